@@ -1,14 +1,18 @@
 # The Device Communication Manager. The protocol library (codec, decoder, serial port, control
 # tables, bus layout) has no DDS in it.
 add_library(mavi_dcm_protocol STATIC
+  src/bus_cycle.cpp
   src/bus_layout.cpp
   src/bus_master.cpp
+  src/cycle_plan.cpp
   src/control_table.cpp
   src/crc16.cpp
   src/decoder.cpp
   src/joint_conversion.cpp
+  src/joint_goals.cpp
   src/packet.cpp
   src/protocol.cpp
+  src/sensor_decoding.cpp
   src/serial_port.cpp
 )
 target_include_directories(mavi_dcm_protocol PUBLIC include)

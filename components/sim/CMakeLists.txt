@@ -1,5 +1,6 @@
 # The embedded default hardware: simulated bus devices (and, later, the world they move in).
-add_library(mavi_simulated_bus STATIC src/simulated_device.cpp src/simulated_bus.cpp src/pty_bus_server.cpp src/servo_model.cpp)
+add_library(mavi_simulated_bus STATIC src/simulated_device.cpp src/simulated_bus.cpp src/pty_bus_server.cpp src/servo_model.cpp
+  src/sensor_module_model.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol)

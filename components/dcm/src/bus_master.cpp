@@ -1,31 +1,59 @@
 #include "mavi/dcm/bus_master.hpp"
 
+#include <algorithm>
+
 namespace mavi::dcm {
+
+using Clock = std::chrono::steady_clock;
+
+std::chrono::nanoseconds line_time(std::size_t bytes, std::uint32_t baud) {
+  if (baud == 0) return std::chrono::nanoseconds(0);
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(bytes) * 10 * 1'000'000'000LL / baud);
+}
 
 void BusMaster::send(const Packet& instruction) {
   wire_.clear();
   encode_into(instruction, wire_);
   port_.write_all(wire_);
+  stats_.bytes_sent += wire_.size();
+  line_free_ = std::max(line_free_, Clock::now()) + line_time(wire_.size(), port_.baud());
 }
 
 std::vector<std::optional<Status>> BusMaster::transact(const Packet& instruction, std::span<const std::uint8_t> expected,
                                                         std::chrono::microseconds timeout) {
-  using Clock = std::chrono::steady_clock;
   ++stats_.transactions;
   // A late reply to an earlier instruction must not be taken for this one's.
   port_.flush_input();
   decoder_.discard_partial();
   while (decoder_.next()) {
   }
+  while (decoder_.next_crc_failure()) {
+  }
   send(instruction);
   std::vector<std::optional<Status>> results(expected.size());
+  faults_.assign(expected.size(), ReplyFault::kTimeout);
   std::size_t next = 0;  // index of the reply awaited
-  auto deadline = Clock::now() + timeout;
+  auto deadline = line_free_ + timeout;
   std::uint8_t buffer[512];
   bool gave_up = false;
   while (next < expected.size()) {
-    while (auto packet = decoder_.next()) {
-      auto status = parse_status(*packet);
+    // Good replies and CRC failures, in the order they arrived. A reply that failed its CRC is
+    // the reply of the device awaited (its ID may well be the corrupted byte).
+    for (;;) {
+      const auto failure = decoder_.next_crc_failure_position();
+      const bool packet_ready = decoder_.ready() > 0;
+      if (failure && (!packet_ready || *failure <= decoder_.next_packet_index())) {
+        decoder_.next_crc_failure();
+        if (next < expected.size()) {
+          faults_[next] = ReplyFault::kCrc;
+          ++stats_.crc_errors;
+          ++next;
+        }
+        deadline = Clock::now() + timeout;
+        continue;
+      }
+      if (!packet_ready) break;
+      auto status = parse_status(*decoder_.next());
       if (!status) continue;  // an instruction echoed by a half-duplex adapter
       // Replies come in order; one from a later device means the ones before it are not coming.
       std::size_t k = next;
@@ -36,6 +64,7 @@ std::vector<std::optional<Status>> BusMaster::transact(const Packet& instruction
       }
       stats_.timeouts += k - next;
       results[k] = std::move(*status);
+      faults_[k] = ReplyFault::kNone;
       next = k + 1;
       deadline = Clock::now() + timeout;
       gave_up = false;
@@ -52,9 +81,12 @@ std::vector<std::optional<Status>> BusMaster::transact(const Packet& instruction
       break;
     }
     const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - now);
-    const std::size_t n = port_.read_some(buffer, left);
+    const std::size_t n = port_.read_some(buffer, std::max(left, std::chrono::microseconds(1)));
+    stats_.bytes_received += n;
     decoder_.feed(std::span(buffer, n));
   }
+  // The last reply has left the line by the time it was read.
+  line_free_ = std::max(line_free_, Clock::now());
   return results;
 }
 

@@ -34,9 +34,14 @@ std::optional<Packet> PacketDecoder::next() {
 
 std::optional<std::uint8_t> PacketDecoder::next_crc_failure() {
   if (crc_failures_.empty()) return std::nullopt;
-  const std::uint8_t id = crc_failures_.front();
+  const std::uint8_t id = crc_failures_.front().id;
   crc_failures_.pop_front();
   return id;
+}
+
+std::optional<std::uint64_t> PacketDecoder::next_crc_failure_position() const {
+  if (crc_failures_.empty()) return std::nullopt;
+  return crc_failures_.front().position;
 }
 
 std::size_t PacketDecoder::give_up_partial() {
@@ -109,7 +114,7 @@ void PacketDecoder::parse() {
     const std::uint16_t expected = static_cast<std::uint16_t>(data[i + total - 2] | (data[i + total - 1] << 8));
     if (crc16(std::span<const std::uint8_t>(data + i, total - 2)) != expected) {
       ++stats_.crc_errors;
-      if (crc_failures_.size() < 64) crc_failures_.push_back(id);
+      if (crc_failures_.size() < 64) crc_failures_.push_back({id, stats_.packets});
       ++begin_;
       continue;
     }

@@ -1,5 +1,7 @@
 #include "mavi/sim/pty_bus_server.hpp"
 
+#include "mavi/dcm/bus_master.hpp"
+
 // termios2 (any baud) from <asm/termbits.h>; <pty.h> is avoided because it pulls in <termios.h>.
 #include <asm/termbits.h>
 #include <fcntl.h>
@@ -22,10 +24,7 @@ using Clock = std::chrono::steady_clock;
 
 [[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what + ": " + std::strerror(errno)); }
 
-std::chrono::nanoseconds line_time(std::size_t bytes, std::uint32_t baud) {
-  // 8N1: a start bit, 8 data bits and a stop bit per byte.
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(bytes) * 10 * 1'000'000'000 / baud);
-}
+using dcm::line_time;  // 8N1: a start bit, 8 data bits and a stop bit per byte
 
 }  // namespace
 
@@ -131,8 +130,10 @@ void PtyBusServer::write_on_line(std::size_t instruction_bytes, const std::vecto
   const std::uint32_t baud = line_baud();
   std::unique_lock<std::mutex> faults_lock(faults_mutex_);
   const Faults faults = faults_;
-  // The instruction had to cross the line before any device could start answering.
-  Clock::time_point line_free = received + line_time(instruction_bytes, baud);
+  // The instruction had to cross the line before any device could start answering, and it could
+  // only start once what was queued before it (Sync Writes written back to back) had left.
+  Clock::time_point line_free = std::max(received, line_free_) + line_time(instruction_bytes, baud);
+  line_free_ = line_free;
   for (const dcm::Packet& reply : replies) {
     const SimulatedDevice* device = bus_.device(reply.id);
     const auto delay = std::chrono::microseconds(2 * (device ? device->value("return_delay_time") : 250));
@@ -158,6 +159,7 @@ void PtyBusServer::write_on_line(std::size_t instruction_bytes, const std::vecto
     }
     ++stats_.replies;
     stats_.bytes_out += wire.size();
+    line_free_ = line_free;
     faults_lock.lock();
   }
 }

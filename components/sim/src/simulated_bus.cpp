@@ -13,6 +13,7 @@ void SimulatedBus::add(SimulatedDevice device) {
   if (this->device(device.id())) throw std::invalid_argument("two devices with ID " + std::to_string(device.id()));
   devices_.push_back(std::move(device));
   models_.emplace_back();
+  modules_.emplace_back();
 }
 
 void SimulatedBus::remove(std::uint8_t id) {
@@ -20,13 +21,18 @@ void SimulatedBus::remove(std::uint8_t id) {
     if (devices_[i].id() == id) {
       devices_.erase(devices_.begin() + static_cast<std::ptrdiff_t>(i));
       models_.erase(models_.begin() + static_cast<std::ptrdiff_t>(i));
+      modules_.erase(modules_.begin() + static_cast<std::ptrdiff_t>(i));
     }
   }
 }
 
 void SimulatedBus::step(std::chrono::nanoseconds dt) {
   for (std::size_t i = 0; i < devices_.size(); ++i) {
-    if (&devices_[i].model() == &dcm::mx106()) models_[i].step(devices_[i], dt);
+    if (&devices_[i].model() == &dcm::mx106()) {
+      models_[i].step(devices_[i], dt);
+    } else {
+      modules_[i].step(devices_[i], dt);
+    }
   }
 }
 

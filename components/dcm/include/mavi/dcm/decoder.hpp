@@ -35,6 +35,10 @@ class PacketDecoder {
   // IDs of whole frames whose CRC failed, oldest first: a device answers such a frame addressed
   // to it with a CRC error status. The ID itself may be the corrupted byte. At most 64 are kept.
   std::optional<std::uint8_t> next_crc_failure();
+  // To take packets and CRC failures in the order they arrived: how many good packets were decoded
+  // before the oldest CRC failure not yet taken (compare with next_packet_index()).
+  std::optional<std::uint64_t> next_crc_failure_position() const;
+  std::uint64_t next_packet_index() const { return stats_.packets - ready_.size(); }
   std::size_t ready() const { return ready_.size(); }
   // After a read timeout: the packet being waited for will not complete (its LEN was probably
   // corrupted and claims bytes that never come), so give it up and decode what follows its first
@@ -53,7 +57,11 @@ class PacketDecoder {
   std::vector<std::uint8_t> buffer_;
   std::size_t begin_ = 0;  // first byte not yet consumed
   std::deque<Packet> ready_;
-  std::deque<std::uint8_t> crc_failures_;
+  struct CrcFailure {
+    std::uint8_t id;
+    std::uint64_t position;  // good packets decoded before it
+  };
+  std::deque<CrcFailure> crc_failures_;
   Stats stats_;
 };
 

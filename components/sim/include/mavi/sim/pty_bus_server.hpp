@@ -74,7 +74,8 @@ class PtyBusServer {
   Stats stats_;
   std::mutex faults_mutex_;
   Faults faults_;
-  std::mt19937_64 rng_{1};  // used by the serving thread only, seeded under faults_mutex_
+  std::mt19937_64 rng_{1};
+  std::chrono::steady_clock::time_point line_free_{};  // when the last byte on the line will have left it  // used by the serving thread only, seeded under faults_mutex_
 };
 
 }  // namespace mavi::sim

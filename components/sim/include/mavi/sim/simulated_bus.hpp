@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mavi/sim/sensor_module_model.hpp"
 #include "mavi/sim/servo_model.hpp"
 #include "mavi/sim/simulated_device.hpp"
 
@@ -22,12 +23,14 @@ class SimulatedBus {
   // Every reply to `instruction`, in the order the devices put them on the line.
   std::vector<dcm::Packet> handle(const dcm::Packet& instruction);
 
-  // Advances every servo's motion by dt (see servo_model.hpp).
+  // Advances every servo's motion and every sensor module's sampling by dt (see servo_model.hpp
+  // and sensor_module_model.hpp).
   void step(std::chrono::nanoseconds dt);
 
  private:
   std::vector<SimulatedDevice> devices_;
-  std::vector<ServoModel> models_;  // one per device, used for the servos
+  std::vector<ServoModel> models_;          // one per device, used for the servos
+  std::vector<SensorModuleModel> modules_;  // one per device, used for the sensor modules
 };
 
 }  // namespace mavi::sim

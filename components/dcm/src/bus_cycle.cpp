@@ -1,0 +1,392 @@
+#include "mavi/dcm/bus_cycle.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace mavi::dcm {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+std::string device_name(const DeviceStatus& d) { return "id " + std::to_string(d.spec->id) + " (" + d.spec->role + ")"; }
+
+// Hardware Error Status bits of the MX-106(2.0).
+std::string hardware_error_text(std::uint8_t bits) {
+  static const char* const kNames[8] = {"input voltage", "bit 1", "overheating", "motor encoder",
+                                        "electrical shock", "overload", "bit 6", "bit 7"};
+  std::string text;
+  for (int b = 0; b < 8; ++b) {
+    if (bits & (1u << b)) text += (text.empty() ? "" : ", ") + std::string(kNames[b]);
+  }
+  return text.empty() ? "unknown" : text;
+}
+
+std::vector<std::uint8_t> le_bytes(std::int64_t value, std::size_t size) {
+  std::vector<std::uint8_t> out;
+  put_le(out, static_cast<std::uint32_t>(value), size);
+  return out;
+}
+
+bool is_wheel(const DeviceSpec& spec) { return spec.is_servo() && *spec.mode == OperatingMode::kVelocity; }
+
+}  // namespace
+
+const char* to_string(DeviceStatus::State state) {
+  switch (state) {
+    case DeviceStatus::State::kOk: return "ok";
+    case DeviceStatus::State::kMissing: return "missing";
+    case DeviceStatus::State::kWrongModel: return "wrong model";
+    case DeviceStatus::State::kFault: return "fault";
+    case DeviceStatus::State::kMisconfigured: return "not configured";
+  }
+  return "?";
+}
+
+BusCycle::BusCycle(BusMaster& master, const BusLayout& layout, BusCycleOptions options)
+    : master_(master), layout_(layout), options_(options), goals_(layout) {
+  std::vector<std::uint8_t> all;
+  for (const DeviceSpec& spec : layout.devices) {
+    devices_.push_back(DeviceStatus{.spec = &spec});
+    all.push_back(spec.id);
+  }
+  full_budget_ = cycle_budget(make_cycle_plan(layout, all, options.plan), layout, layout.baud, options.return_delay_units,
+                              options.period);
+}
+
+DeviceStatus* BusCycle::status_of(std::uint8_t id) {
+  for (auto& d : devices_) {
+    if (d.spec->id == id) return &d;
+  }
+  return nullptr;
+}
+
+const DeviceStatus* BusCycle::device(std::uint8_t id) const {
+  for (const auto& d : devices_) {
+    if (d.spec->id == id) return &d;
+  }
+  return nullptr;
+}
+
+std::optional<Status> BusCycle::transact_one(const Packet& packet, std::uint8_t id) {
+  const std::uint8_t ids[] = {id};
+  return master_.transact(packet, ids, options_.reply_timeout).front();
+}
+
+bool BusCycle::write_item(DeviceStatus& d, const char* item, std::int64_t value) {
+  const ControlItem* entry = d.spec->model->find(item);
+  if (!entry) {
+    d.problem = std::string("model has no item ") + item;
+    return false;
+  }
+  const auto data = le_bytes(value, entry->size);
+  const auto reply = transact_one(write(d.spec->id, entry->address, data), d.spec->id);
+  if (!reply) {
+    d.problem = std::string("no reply to the write of ") + item;
+    return false;
+  }
+  if (reply->error != ErrorNumber::kNone) {
+    d.problem = std::string(item) + " = " + std::to_string(value) + " refused: " + to_string(reply->error);
+    return false;
+  }
+  return true;
+}
+
+bool BusCycle::configure(DeviceStatus& d) {
+  const DeviceSpec& s = *d.spec;
+  d.torque_on = false;
+  // Status return level 2 first, so that every write below is answered (a device left at 0 or 1
+  // answers nothing to this one either, which is why its reply is not required).
+  transact_one(write(s.id, mx106_address::kStatusReturnLevel, le_bytes(2, 1)), s.id);
+  bool ok = write_item(d, "torque_enable", 0) && write_item(d, "return_delay_time", options_.return_delay_units);
+  if (ok && s.is_servo()) {
+    ok = write_item(d, "operating_mode", static_cast<std::int64_t>(*s.mode));
+    const JointConversion conversion(s);
+    std::int64_t velocity_limit = kMaxVelocityUnits;
+    if (ok && s.max_velocity > 0) {
+      velocity_limit = std::clamp<std::int64_t>(std::llabs(conversion.velocity_command(s.max_velocity)->raw), 1, kMaxVelocityUnits);
+      ok = write_item(d, "velocity_limit", velocity_limit);
+    }
+    if (ok && *s.mode == OperatingMode::kPosition && s.min && s.max) {
+      const std::int64_t a = conversion.position_command(*s.min)->raw;
+      const std::int64_t b = conversion.position_command(*s.max)->raw;
+      ok = write_item(d, "min_position_limit", std::clamp<std::int64_t>(std::min(a, b), 0, 4095)) &&
+           write_item(d, "max_position_limit", std::clamp<std::int64_t>(std::max(a, b), 0, 4095));
+    }
+    // A move never faster than the joint's limit, unless a command asks for slower.
+    if (ok && *s.mode != OperatingMode::kVelocity) ok = write_item(d, "profile_velocity", velocity_limit);
+    if (ServoGoal* g = goals_.by_id(s.id)) {
+      g->goal.reset();
+      g->profile_velocity = velocity_limit;
+      g->profile_dirty = false;
+    }
+  }
+  if (!ok) {
+    d.state = DeviceStatus::State::kMisconfigured;
+    return false;
+  }
+  // A device that already reports a hardware error (it keeps it until rebooted) is in fault.
+  const auto status = transact_one(read(s.id, mx106_address::kHardwareErrorStatus, 1), s.id);
+  if (status && status->error == ErrorNumber::kNone && status->data.size() == 1 && status->data[0] != 0) {
+    d.hardware_error = status->data[0];
+    d.state = DeviceStatus::State::kFault;
+    d.problem = "hardware error: " + hardware_error_text(d.hardware_error);
+    return true;
+  }
+  d.state = DeviceStatus::State::kOk;
+  d.problem.clear();
+  d.consecutive_timeouts = 0;
+  return true;
+}
+
+CycleReport BusCycle::start(std::chrono::nanoseconds now) {
+  CycleReport report;
+  const ScanReport scan = scan_bus(master_, layout_, options_.reply_timeout);
+  for (auto& d : devices_) {
+    const std::uint8_t id = d.spec->id;
+    if (std::find(scan.missing.begin(), scan.missing.end(), id) != scan.missing.end()) {
+      d.state = DeviceStatus::State::kMissing;
+      d.problem = "does not answer a ping";
+      d.next_probe = now + options_.probe_period;
+      report.events.push_back(device_name(d) + ": missing (no answer to a ping)");
+    } else if (std::find(scan.wrong_model.begin(), scan.wrong_model.end(), id) != scan.wrong_model.end()) {
+      d.state = DeviceStatus::State::kWrongModel;
+      d.problem = "answers with another model number than " + d.spec->model->name;
+      report.events.push_back(device_name(d) + ": " + d.problem + ", left alone");
+    } else if (!configure(d)) {
+      report.events.push_back(device_name(d) + ": configuration failed: " + d.problem);
+    } else if (d.state == DeviceStatus::State::kFault) {
+      report.events.push_back(device_name(d) + ": " + d.problem);
+    }
+  }
+  rebuild_plan();
+  return report;
+}
+
+void BusCycle::rebuild_plan() {
+  std::vector<std::uint8_t> present;
+  for (const auto& d : devices_) {
+    if (d.state == DeviceStatus::State::kOk || d.state == DeviceStatus::State::kFault ||
+        d.state == DeviceStatus::State::kMisconfigured) {
+      present.push_back(d.spec->id);
+    }
+  }
+  plan_ = make_cycle_plan(layout_, present, options_.plan);
+}
+
+void BusCycle::write_goals() {
+  auto sync_write_of = [this](std::uint16_t address, std::uint16_t size, const std::vector<SyncWriteEntry>& entries) {
+    if (!entries.empty()) master_.send(sync_write(address, size, entries));
+  };
+  auto driven = [this](const ServoGoal& g) {
+    const DeviceStatus* d = device(g.spec->id);
+    return d && d->state == DeviceStatus::State::kOk && d->torque_on;
+  };
+  std::vector<SyncWriteEntry> profile, current, velocity, position;
+  for (ServoGoal& g : goals_.servos()) {
+    const DeviceStatus* d = device(g.spec->id);
+    if (!d || d->state != DeviceStatus::State::kOk) continue;
+    // Limits of a move (RAM items) are written when a command changed them, torque on or off.
+    if (g.profile_dirty && g.profile_velocity) profile.push_back({g.spec->id, le_bytes(*g.profile_velocity, 4)});
+    if (g.current_dirty && g.goal_current) current.push_back({g.spec->id, le_bytes(*g.goal_current, 2)});
+    g.profile_dirty = g.current_dirty = false;
+    if (!driven(g) || !g.goal) continue;
+    (g.velocity_joint() ? velocity : position).push_back({g.spec->id, le_bytes(*g.goal, 4)});
+  }
+  sync_write_of(mx106_address::kProfileVelocity, 4, profile);
+  sync_write_of(mx106_address::kGoalCurrent, 2, current);
+  sync_write_of(mx106_address::kGoalVelocity, 4, velocity);
+  sync_write_of(mx106_address::kGoalPosition, 4, position);
+}
+
+bool BusCycle::take_reply(DeviceStatus& d, const std::optional<Status>& reply, ReplyFault why_none, CycleReport& report) {
+  if (!reply) {
+    if (why_none == ReplyFault::kCrc) {
+      ++d.crc_errors;  // the device is there: a corrupted reply is not a missing device
+      ++report.replies;
+      return false;
+    }
+    ++d.timeouts;
+    if (++d.consecutive_timeouts >= options_.missing_after && d.state != DeviceStatus::State::kMissing) {
+      d.state = DeviceStatus::State::kMissing;
+      d.torque_on = false;  // unknown from now on; it is configured again (torque off) when found
+      d.problem = "no reply for " + std::to_string(d.consecutive_timeouts) + " reads";
+      d.next_probe = std::chrono::nanoseconds(0);
+      report.events.push_back(device_name(d) + ": missing (" + d.problem + "), out of the cycle until it answers a ping");
+    }
+    return false;
+  }
+  ++report.replies;
+  d.consecutive_timeouts = 0;
+  if (reply->hardware_alert && d.state != DeviceStatus::State::kFault) fault(d, report);
+  if (reply->error != ErrorNumber::kNone) {
+    ++d.error_replies;
+    d.last_error = reply->error;
+    d.problem = "replied with error: " + to_string(reply->error);
+    return false;
+  }
+  return true;
+}
+
+void BusCycle::fault(DeviceStatus& d, CycleReport& report) {
+  d.state = DeviceStatus::State::kFault;
+  if (d.spec->is_servo()) {
+    write_item(d, "torque_enable", 0);
+    d.torque_on = false;
+  }
+  const auto status = transact_one(read(d.spec->id, mx106_address::kHardwareErrorStatus, 1), d.spec->id);
+  if (status && status->data.size() == 1) d.hardware_error = status->data[0];
+  d.problem = "hardware error: " + hardware_error_text(d.hardware_error) + "; torque off until it is rebooted";
+  report.events.push_back(device_name(d) + ": " + d.problem);
+  if (is_wheel(*d.spec)) {
+    // The base must not drive on with three wheels.
+    for (ServoGoal& g : goals_.servos()) {
+      if (g.velocity_joint()) g.goal = 0;
+    }
+    report.events.push_back("every wheel stopped: a wheel is in fault");
+  }
+}
+
+void BusCycle::read_servo_states(CycleReport& report) {
+  const auto& ids = plan_.state_servos;
+  if (ids.empty()) return;
+  const auto replies = master_.transact(sync_read(cycle_span::kServoStateAddress, cycle_span::kServoStateLength, ids),
+                                        ids, options_.reply_timeout);
+  const auto faults = master_.last_faults();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    DeviceStatus& d = *status_of(ids[i]);
+    if (take_reply(d, replies[i], faults[i], report) && replies[i]->data.size() == cycle_span::kServoStateLength) {
+      d.data = replies[i]->data;
+      d.fresh = true;
+    }
+  }
+}
+
+void BusCycle::read_modules(std::chrono::nanoseconds now, CycleReport& report) {
+  const auto entries = plan_.bulk_entries(cycles_, layout_);
+  if (entries.empty()) return;
+  std::vector<std::uint8_t> ids;
+  for (const auto& e : entries) ids.push_back(e.id);
+  const auto replies = master_.transact(bulk_read(entries), ids, options_.reply_timeout);
+  const auto faults = master_.last_faults();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    DeviceStatus& d = *status_of(ids[i]);
+    if (!take_reply(d, replies[i], faults[i], report) || replies[i]->data.size() != entries[i].length) continue;
+    const auto& data = replies[i]->data;
+    if (d.spec->is_servo()) {
+      d.voltage_v = get_le(data, 0, 2) * 0.1;
+      d.temperature_c = data[2];
+      d.health_read_at = now;
+    } else {
+      d.data = data;
+      d.fresh = true;
+    }
+  }
+}
+
+void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) {
+  // One ping per cycle at most, to the missing device whose turn has come.
+  for (std::size_t k = 0; k < devices_.size(); ++k) {
+    DeviceStatus& d = devices_[(probe_next_ + k) % devices_.size()];
+    if (d.state != DeviceStatus::State::kMissing || d.next_probe > now) continue;
+    probe_next_ = (probe_next_ + k + 1) % devices_.size();
+    d.next_probe = now + options_.probe_period;
+    const auto reply = transact_one(ping(d.spec->id), d.spec->id);
+    if (!reply || reply->data.size() < 2) return;
+    if (get_le(reply->data, 0, 2) != d.spec->model->model_number) {
+      d.state = DeviceStatus::State::kWrongModel;
+      d.problem = "answers with another model number than " + d.spec->model->name;
+      report.events.push_back(device_name(d) + ": " + d.problem);
+    } else if (configure(d)) {
+      report.events.push_back(device_name(d) + ": answers again, configured" +
+                              (d.spec->is_servo() ? ", torque off until asked" : ""));
+    } else {
+      report.events.push_back(device_name(d) + ": answers again, but configuration failed: " + d.problem);
+    }
+    rebuild_plan();
+    return;
+  }
+}
+
+CycleReport BusCycle::run_cycle(std::chrono::nanoseconds now) {
+  CycleReport report;
+  const auto started = SteadyClock::now();
+  const BusMaster::Stats before = master_.stats();
+  for (auto& d : devices_) d.fresh = false;
+  const auto stopped = goals_.enforce_watchdog(now, options_.command_timeout);
+  if (!stopped.empty()) {
+    std::string names;
+    for (const auto& n : stopped) names += (names.empty() ? "" : ", ") + n;
+    report.events.push_back("watchdog: no command for " +
+                            std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(options_.command_timeout).count()) +
+                            " ms, stopped " + names);
+  }
+  const auto states_before = [this] {
+    std::vector<DeviceStatus::State> s;
+    for (const auto& d : devices_) s.push_back(d.state);
+    return s;
+  }();
+  write_goals();
+  read_servo_states(report);
+  read_modules(now, report);
+  for (std::size_t i = 0; i < devices_.size(); ++i) {
+    if (devices_[i].state != states_before[i]) {
+      rebuild_plan();
+      break;
+    }
+  }
+  probe_missing(now, report);
+  ++cycles_;
+  const BusMaster::Stats& after = master_.stats();
+  report.bytes_to_devices = after.bytes_sent - before.bytes_sent;
+  report.bytes_from_devices = after.bytes_received - before.bytes_received;
+  report.line_time = line_time(report.bytes_to_devices + report.bytes_from_devices, layout_.baud) +
+                     std::chrono::microseconds(2 * options_.return_delay_units) * static_cast<std::int64_t>(report.replies);
+  report.utilization = static_cast<double>(report.line_time.count()) / static_cast<double>(options_.period.count());
+  report.duration = SteadyClock::now() - started;
+  return report;
+}
+
+std::vector<std::string> BusCycle::set_torque(bool on) {
+  std::vector<std::string> problems;
+  torque_requested_ = on;
+  if (!on) {
+    // Off for everyone at once, answered or not: one Sync Write reaches them all.
+    std::vector<SyncWriteEntry> entries;
+    for (auto& d : devices_) {
+      if (d.spec->is_servo() && d.state != DeviceStatus::State::kMissing && d.state != DeviceStatus::State::kWrongModel) {
+        entries.push_back({d.spec->id, {0}});
+        d.torque_on = false;
+      }
+    }
+    if (!entries.empty()) master_.send(sync_write(mx106_address::kTorqueEnable, 1, entries));
+    for (ServoGoal& g : goals_.servos()) {
+      if (g.velocity_joint()) g.goal = 0;
+    }
+    return problems;
+  }
+  for (auto& d : devices_) {
+    if (!d.spec->is_servo() || d.torque_on) continue;
+    if (d.state != DeviceStatus::State::kOk) {
+      problems.push_back(device_name(d) + ": " + to_string(d.state) + ", torque stays off");
+      continue;
+    }
+    ServoGoal& g = *goals_.by_id(d.spec->id);
+    // Hold where it is: the goal becomes the present position (read now, not from an old cycle).
+    const auto present = transact_one(read(d.spec->id, mx106_address::kPresentPosition, 4), d.spec->id);
+    if (!present || present->error != ErrorNumber::kNone || present->data.size() != 4) {
+      problems.push_back(device_name(d) + ": present position not read, torque stays off");
+      continue;
+    }
+    const std::int64_t here = static_cast<std::int32_t>(get_le(present->data, 0, 4));
+    const bool ok = g.velocity_joint() ? write_item(d, "goal_velocity", 0) : write_item(d, "goal_position", here);
+    if (!ok || !write_item(d, "torque_enable", 1)) {
+      problems.push_back(device_name(d) + ": " + d.problem + ", torque stays off");
+      continue;
+    }
+    g.goal = g.velocity_joint() ? 0 : here;
+    d.torque_on = true;
+  }
+  return problems;
+}
+
+}  // namespace mavi::dcm
