@@ -1,4 +1,7 @@
-# The main job of `make run`. Until the simulator exists, it shows the runtime at work:
+# The main job of `make run`. Until the simulated world exists, it shows the bus and the runtime:
+#  - sim_bus plays every device of params/robot_bus.yaml behind a pty at /tmp/mavi_bus, and the
+#    DCM drives it at 100 Hz exactly as it would drive the robot's USB-TTL adapter (each in a
+#    thread of its own: the DCM's cycle must not wait for other callbacks);
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
 #  - talker_dds (robot) -> listener_dds (client) on `chatter_dds`: the client's process is
 #    standalone, so even this all-in-one launch starts it as a second OS process and the messages
@@ -14,7 +17,18 @@ hosts:
   robot:
     processes:
       robot_main:
+        threads:
+          # On the robot: realtime_priority: 80 and lock_memory: true (they degrade to a warning
+          # where the user may not have them).
+          dcm: {}
         components:
+          - type: mavi::SimBus
+            name: sim_bus
+            parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus}
+          - type: mavi::Dcm
+            name: dcm
+            param_file: dcm.yaml
+            thread: dcm
           - type: mavi::Talker
             name: talker
             param_file: talker.yaml

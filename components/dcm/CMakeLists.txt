@@ -56,3 +56,10 @@ endif()
 add_executable(mavi_bench_dcm_decoder bench/decoder_bench.cpp)
 target_compile_options(mavi_bench_dcm_decoder PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bench_dcm_decoder PRIVATE mavi_dcm_protocol benchmark::benchmark)
+
+# The component (the middleware side): mavi::Dcm. Linked whole into executables so that its
+# registration is kept: target_link_libraries(x PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>")
+add_library(mavi_dcm STATIC component/dcm_component.cpp)
+target_include_directories(mavi_dcm PUBLIC component)
+target_compile_options(mavi_dcm PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_dcm PUBLIC mavi_dcm_protocol mavi_runtime mavi_msgs)

@@ -9,6 +9,7 @@ add_library(mavi_runtime STATIC
   src/logger.cpp
   src/parameter_yaml.cpp
   src/parameters.cpp
+  src/params_path.cpp
   src/qos.cpp
   src/registry.cpp
   src/runtime.cpp
@@ -18,6 +19,7 @@ add_library(mavi_runtime STATIC
 )
 target_include_directories(mavi_runtime PUBLIC include)
 target_compile_options(mavi_runtime PRIVATE ${MAVI_WARNINGS})
+target_compile_definitions(mavi_runtime PRIVATE MAVI_PARAMS_DIR="${CMAKE_SOURCE_DIR}/params")
 target_link_libraries(mavi_runtime
   PUBLIC mavi_msgs fastrtps fastcdr Threads::Threads
   PRIVATE yaml-cpp)

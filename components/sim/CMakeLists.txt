@@ -1,6 +1,11 @@
 # The embedded default hardware: simulated bus devices (and, later, the world they move in).
-add_library(mavi_simulated_bus STATIC src/simulated_device.cpp src/simulated_bus.cpp src/pty_bus_server.cpp src/servo_model.cpp
-  src/sensor_module_model.cpp)
+add_library(mavi_simulated_bus STATIC
+  src/bus_from_layout.cpp
+  src/pty_bus_server.cpp
+  src/sensor_module_model.cpp
+  src/servo_model.cpp
+  src/simulated_bus.cpp
+  src/simulated_device.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol)
@@ -10,3 +15,9 @@ mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/pty_bus_serv
 add_executable(mavi_sim_bus src/sim_bus_main.cpp)
 target_compile_options(mavi_sim_bus PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_sim_bus PRIVATE mavi_simulated_bus)
+
+# The component: mavi::SimBus (link whole, as every component library).
+add_library(mavi_sim STATIC component/sim_bus_component.cpp)
+target_include_directories(mavi_sim PUBLIC component)
+target_compile_options(mavi_sim PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_sim PUBLIC mavi_simulated_bus mavi_runtime)

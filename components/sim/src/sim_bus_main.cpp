@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "mavi/dcm/bus_layout.hpp"
+#include "mavi/sim/bus_from_layout.hpp"
 #include "mavi/sim/pty_bus_server.hpp"
 
 namespace {
@@ -72,25 +72,19 @@ int main(int argc, char** argv) {
     return usage("a value is not a number");
   }
   if (bus_file.empty() || link.empty()) return usage("--bus and --link are required");
+  mavi::sim::BusFaultsAtStart at_start;
+  for (int id : removed) {
+    if (id < 0 || id > 252) return usage("--remove " + std::to_string(id) + ": not a device ID");
+    at_start.removed.push_back(static_cast<std::uint8_t>(id));
+  }
+  for (auto [id, bits] : hardware_errors) {
+    if (id < 0 || id > 252 || bits < 1 || bits > 255) return usage("--hardware-error " + std::to_string(id) + ": bad ID or bits");
+    at_start.hardware_errors.emplace_back(static_cast<std::uint8_t>(id), static_cast<std::uint8_t>(bits));
+  }
   mavi::sim::SimulatedBus bus;
   std::uint32_t baud = 0;
   try {
-    const mavi::dcm::BusLayout layout = mavi::dcm::load_bus_layout(bus_file);
-    baud = layout.baud;
-    for (const auto& spec : layout.devices) {
-      mavi::sim::SimulatedDevice device(*spec.model, spec.id);
-      if (spec.mode) device.set_value("operating_mode", static_cast<std::int64_t>(*spec.mode));
-      bus.add(std::move(device));
-    }
-    for (int id : removed) {
-      if (!bus.device(static_cast<std::uint8_t>(id))) return usage("--remove " + std::to_string(id) + ": no such device");
-      bus.remove(static_cast<std::uint8_t>(id));
-    }
-    for (auto [id, bits] : hardware_errors) {
-      auto* device = bus.device(static_cast<std::uint8_t>(id));
-      if (!device || bits < 1 || bits > 255) return usage("--hardware-error " + std::to_string(id) + ": no such device or bits");
-      device->raise_hardware_error(static_cast<std::uint8_t>(bits));
-    }
+    bus = mavi::sim::make_simulated_bus(bus_file, at_start, &baud);
   } catch (const std::exception& e) {
     std::cerr << "mavi_sim_bus: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,367 @@
+#include "dcm_component.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "mavi/dcm/sensor_decoding.hpp"
+#include "mavi/runtime/params_path.hpp"
+#include "mavi/runtime/stamp.hpp"
+
+namespace mavi::dcm {
+
+struct DcmComponent::Connection {
+  SerialPort port;
+  BusMaster master;
+  BusCycle cycle;
+  Connection(const std::string& path, const BusLayout& layout, const BusCycleOptions& options)
+      : port(path, layout.baud), master(port), cycle(master, layout, options) {}
+};
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string format(double v, int precision = 3) {
+  std::ostringstream out;
+  out.precision(precision);
+  out << std::fixed << v;
+  return out.str();
+}
+
+std::int64_t s32(const std::vector<std::uint8_t>& data, std::size_t offset) {
+  return static_cast<std::int32_t>(get_le(data, offset, 4));
+}
+
+std::int64_t s16(const std::vector<std::uint8_t>& data, std::size_t offset) {
+  return static_cast<std::int16_t>(get_le(data, offset, 2));
+}
+
+// Channels of the force module, in the order of its table (SENSOR_MODULES.md).
+const char* const kForceChannels[8] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel",
+                                       "lift", "shoulder", "elbow", "gripper"};
+
+}  // namespace
+
+ComponentDescription DcmComponent::describe() {
+  ComponentDescription d;
+  d.summary = "Device Communication Manager: drives MAVI's Dynamixel bus (servos and sensor modules) at 100 Hz";
+  d.parameters
+      .declare("bus_file", "robot_bus.yaml", {.description = "bus layout (params/ is searched after the working directory)"})
+      .declare("port", "/tmp/mavi_bus",
+               {.description = "serial port: the USB-TTL adapter (/dev/ttyUSB0) or the simulated bus's link"})
+      .declare("rate_hz", 100.0, {.unit = "Hz", .description = "bus cycle rate", .min = 1, .max = 1000})
+      .declare("reply_timeout_us", 1500,
+               {.unit = "us", .description = "wait for each reply (add the adapter's latency timer)", .min = 100, .max = 100000})
+      .declare("return_delay_us", 0,
+               {.unit = "us", .description = "Return Delay Time written to every device (2 us steps)", .min = 0, .max = 508})
+      .declare("ultrasonic_per_cycle", 3, {.description = "ultrasonic modules read per cycle, in turn", .min = 0, .max = 12})
+      .declare("command_timeout_s", 0.2,
+               {.unit = "s", .description = "wheels stop when no velocity command came for this long", .min = 0.01, .max = 10})
+      .declare("missing_after", 5, {.description = "consecutive timeouts before a device is missing", .min = 1, .max = 1000})
+      .declare("probe_period_s", 1.0, {.unit = "s", .description = "ping a missing device this often", .min = 0.01, .max = 60})
+      .declare("reconnect_period_s", 1.0, {.unit = "s", .description = "retry a serial port that is gone", .min = 0.1, .max = 60})
+      .declare("torque_on_start", false, {.description = "switch torque on after start-up (holding where each joint is)"})
+      .declare("ultrasonic_field_of_view", 0.52, {.unit = "rad", .description = "cone of the ultrasonic sensors", .min = 0.01, .max = 3.1})
+      .declare("ultrasonic_min_range", 0.02, {.unit = "m", .description = "closest distance measured", .min = 0, .max = 1})
+      .declare("ultrasonic_max_range", 5.0, {.unit = "m", .description = "farthest distance measured", .min = 0.1, .max = 20});
+  using Dir = TopicDescription::Direction;
+  d.topics = {
+      {Dir::kPublishes, "joint_states", "sensor_msgs/msg/JointState", "rate_hz", "joints with fresh data; effort = motor current [A]"},
+      {Dir::kPublishes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "body IMU module (BNO055)"},
+      {Dir::kPublishes, "imu/head", "sensor_msgs/msg/Imu", "100 Hz", "head IMU module (BNO055)"},
+      {Dir::kPublishes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each", "ultrasonic modules, n = 0..11"},
+      {Dir::kPublishes, "dcm/forces", "mavi_msgs/msg/ForceReadings", "100 Hz", "force sensing module [N]"},
+      {Dir::kPublishes, "dcm/torque_enabled", "std_msgs/msg/Bool", "on change", "latched: torque as last asked"},
+      {Dir::kPublishes, "diagnostics", "diagnostic_msgs/msg/DiagnosticArray", "1 Hz", "one status per bus device"},
+      {Dir::kSubscribes, "joint_commands", "mavi_msgs/msg/JointCommand", "any", "goals by joint name, SI units"},
+      {Dir::kSubscribes, "dcm/torque", "std_msgs/msg/Bool", "on command", "torque on (holding) / off"},
+  };
+  return d;
+}
+
+DcmComponent::DcmComponent(ComponentContext& context)
+    : Component(context),
+      layout_(load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"))),
+      port_path_(params().get<std::string>("port")),
+      torque_on_start_(params().get<bool>("torque_on_start")) {
+  options_.period = from_seconds(1.0 / params().get<double>("rate_hz"));
+  options_.reply_timeout = std::chrono::microseconds(params().get<std::int64_t>("reply_timeout_us"));
+  options_.return_delay_units = static_cast<std::uint8_t>(params().get<std::int64_t>("return_delay_us") / 2);
+  options_.plan.ultrasonic_per_cycle = static_cast<std::size_t>(params().get<std::int64_t>("ultrasonic_per_cycle"));
+  options_.command_timeout = from_seconds(params().get<double>("command_timeout_s"));
+  options_.missing_after = params().get<int>("missing_after");
+  options_.probe_period = from_seconds(params().get<double>("probe_period_s"));
+  last_counter_.resize(layout_.devices.size());
+
+  joint_states_ = context.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
+  body_imu_ = context.create_publisher<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data());
+  head_imu_ = context.create_publisher<sensor_msgs::msg::Imu>("imu/head", Qos::sensor_data());
+  for (const DeviceSpec& spec : layout_.devices) {
+    if (spec.role.rfind("ultrasonic_", 0) == 0) {
+      const auto index = static_cast<std::size_t>(std::stoi(spec.role.substr(11)));
+      if (ranges_.size() <= index) ranges_.resize(index + 1);
+      ranges_[index] = context.create_publisher<sensor_msgs::msg::Range>("range/" + spec.role, Qos::sensor_data());
+    }
+  }
+  forces_ = context.create_publisher<mavi_msgs::msg::ForceReadings>("dcm/forces", Qos::sensor_data());
+  torque_state_ = context.create_publisher<std_msgs::msg::Bool>("dcm/torque_enabled", Qos::latched(1));
+  diagnostics_ = context.create_publisher<diagnostic_msgs::msg::DiagnosticArray>("diagnostics", Qos::reliable(10));
+  commands_ = context.create_subscription<mavi_msgs::msg::JointCommand>(
+      "joint_commands", Qos::reliable(10), [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) { on_command(*m); });
+  torque_commands_ = context.create_subscription<std_msgs::msg::Bool>(
+      "dcm/torque", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) { on_torque(m->data()); });
+  timer_ = context.create_timer(options_.period, [this] { cycle(); });
+}
+
+DcmComponent::~DcmComponent() = default;
+
+void DcmComponent::log_events(const std::vector<std::string>& events, bool as_error) {
+  for (const auto& e : events) as_error ? log().error(e) : log().warn(e);
+}
+
+bool DcmComponent::connect() {
+  try {
+    connection_ = std::make_unique<Connection>(port_path_, layout_, options_);
+  } catch (const SerialError& e) {
+    if (!reported_port_problem_) log().error(std::string(e.what()) + "; retrying");
+    reported_port_problem_ = true;
+    context().diagnostics().set_status(Diagnostics::Level::kError, std::string("serial port: ") + e.what());
+    return false;
+  }
+  reported_port_problem_ = false;
+  BusCycle& bus = connection_->cycle;
+  const BusBudget& budget = bus.full_layout_budget();
+  const std::string figures = std::to_string(budget.bytes_to_devices + budget.bytes_from_devices) + " bytes, " +
+                              format(to_seconds(budget.line_time) * 1e3, 2) + " ms of the " +
+                              format(to_seconds(options_.period) * 1e3, 2) + " ms period (utilization " +
+                              format(budget.utilization, 2) + ")";
+  if (budget.utilization > 1.0) {
+    log().warn("the bus layout does not fit the period: the worst cycle needs " + figures +
+               "; lower rate_hz or ultrasonic_per_cycle, or raise the baud rate");
+  } else {
+    log().info("bus cycle of the full layout: " + figures);
+  }
+  const CycleReport report = bus.start(context().now().time_since_epoch());
+  log_events(report.events, true);
+  std::size_t ok = 0;
+  for (const auto& d : bus.devices()) ok += d.state == DeviceStatus::State::kOk;
+  log().info("opened " + port_path_ + ": " + std::to_string(ok) + " of " + std::to_string(layout_.devices.size()) +
+             " devices ready; torque off");
+  if (torque_on_start_ || bus.torque_requested()) on_torque(true);
+  return true;
+}
+
+void DcmComponent::on_start() {
+  auto message = std::make_unique<std_msgs::msg::Bool>();
+  message->data(false);
+  torque_state_->publish(std::move(message));
+  next_connect_attempt_ = context().now();
+  if (connect()) return;
+  next_connect_attempt_ = context().now() + from_seconds(params().get<double>("reconnect_period_s"));
+}
+
+void DcmComponent::on_stop() {
+  if (!connection_) return;
+  try {
+    connection_->cycle.set_torque(false);
+    log().info("torque off; " + std::to_string(cycles_) + " cycles, " + std::to_string(missed_cycles_) +
+               " missed, mean bus utilization " + format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3));
+  } catch (const SerialError& e) {
+    log().error(std::string("torque off at shutdown failed: ") + e.what());
+  }
+}
+
+void DcmComponent::cycle() {
+  const Time now = context().now();
+  if (!connection_) {
+    if (now < next_connect_attempt_) return;
+    next_connect_attempt_ = now + from_seconds(params().get<double>("reconnect_period_s"));
+    if (!connect()) return;
+  }
+  try {
+    const CycleReport report = connection_->cycle.run_cycle(now.time_since_epoch());
+    log_events(report.events, false);
+    ++cycles_;
+    utilization_sum_ += report.utilization;
+    utilization_max_ = std::max(utilization_max_, report.utilization);
+    publish_readings(now);
+    if (now >= next_device_diagnostics_) {
+      next_device_diagnostics_ = now + std::chrono::seconds(1);
+      publish_device_diagnostics(now);
+    }
+  } catch (const SerialError& e) {
+    // The adapter went away (unplugged, the simulator stopped): nothing is known any more.
+    log().error(std::string("bus lost: ") + e.what() + "; reconnecting");
+    connection_.reset();
+    context().diagnostics().set_status(Diagnostics::Level::kError, std::string("bus lost: ") + e.what());
+    next_connect_attempt_ = now + from_seconds(params().get<double>("reconnect_period_s"));
+  }
+}
+
+void DcmComponent::publish_readings(Time now) {
+  const BusCycle& bus = connection_->cycle;
+  auto joints = std::make_unique<sensor_msgs::msg::JointState>();
+  stamp(joints->header(), now, "");
+  const auto& devices = bus.devices();
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    const DeviceStatus& d = devices[i];
+    if (!d.fresh) continue;  // stale or missing: left out, never repeated
+    const DeviceSpec& spec = *d.spec;
+    if (spec.is_servo()) {
+      const JointConversion conversion(spec);
+      joints->name().push_back(spec.role);
+      joints->position().push_back(conversion.position(s32(d.data, 6)));
+      joints->velocity().push_back(conversion.velocity(s32(d.data, 2)));
+      joints->effort().push_back(JointConversion::current_a(s16(d.data, 0)));
+      continue;
+    }
+    // Modules: only a new sample is published (the counter tells; the module samples at its
+    // own rate, which need not match the cycle).
+    if (spec.model == &imu_module()) {
+      const auto r = decode_imu(d.data);
+      if (!r || last_counter_[i] == r->sample_counter) continue;
+      last_counter_[i] = r->sample_counter;
+      auto imu = std::make_unique<sensor_msgs::msg::Imu>();
+      stamp(imu->header(), now, spec.role == "head_imu" ? "head_imu_link" : "body_imu_link");
+      imu->orientation().w(r->orientation_wxyz[0]);
+      imu->orientation().x(r->orientation_wxyz[1]);
+      imu->orientation().y(r->orientation_wxyz[2]);
+      imu->orientation().z(r->orientation_wxyz[3]);
+      imu->angular_velocity().x(r->angular_velocity[0]);
+      imu->angular_velocity().y(r->angular_velocity[1]);
+      imu->angular_velocity().z(r->angular_velocity[2]);
+      imu->linear_acceleration().x(r->linear_acceleration[0]);
+      imu->linear_acceleration().y(r->linear_acceleration[1]);
+      imu->linear_acceleration().z(r->linear_acceleration[2]);
+      // BNO055 datasheet figures: gyro noise 0.014 °/s/√Hz and accelerometer 150 µg/√Hz over a
+      // 100 Hz band; heading within about 3° once the fusion is calibrated, far worse before.
+      const double orientation_var = r->system_calibration() >= 2 ? 0.0027 : 0.25;
+      const double gyro_var = std::pow(0.014 * std::sqrt(100.0) * kPi / 180, 2);
+      const double accel_var = std::pow(150e-6 * kGravity * std::sqrt(100.0), 2);
+      for (int k = 0; k < 3; ++k) {
+        imu->orientation_covariance()[4 * k] = orientation_var;
+        imu->angular_velocity_covariance()[4 * k] = gyro_var;
+        imu->linear_acceleration_covariance()[4 * k] = accel_var;
+      }
+      (spec.role == "head_imu" ? head_imu_ : body_imu_)->publish(std::move(imu));
+    } else if (spec.model == &ultrasonic_module()) {
+      const auto r = decode_range(d.data);
+      if (!r || last_counter_[i] == r->sample_counter) continue;
+      last_counter_[i] = r->sample_counter;
+      const auto index = static_cast<std::size_t>(std::stoi(spec.role.substr(11)));
+      auto range = std::make_unique<sensor_msgs::msg::Range>();
+      stamp(range->header(), now, spec.role);
+      range->radiation_type(sensor_msgs::msg::Range_Constants::ULTRASOUND);
+      range->field_of_view(static_cast<float>(params().get<double>("ultrasonic_field_of_view")));
+      const double min_range = params().get<double>("ultrasonic_min_range");
+      const double max_range = params().get<double>("ultrasonic_max_range");
+      range->min_range(static_cast<float>(min_range));
+      range->max_range(static_cast<float>(max_range));
+      // REP 117: +Inf when nothing is within range, -Inf when something is closer than measurable.
+      float value = static_cast<float>(r->range_m);
+      if (!r->echo || r->range_m > max_range) value = std::numeric_limits<float>::infinity();
+      if (r->echo && r->range_m < min_range) value = -std::numeric_limits<float>::infinity();
+      range->range(value);
+      ranges_[index]->publish(std::move(range));
+    } else if (spec.model == &force_module()) {
+      const auto r = decode_force(d.data);
+      if (!r || last_counter_[i] == r->sample_counter) continue;
+      last_counter_[i] = r->sample_counter;
+      auto forces = std::make_unique<mavi_msgs::msg::ForceReadings>();
+      stamp(forces->header(), now, "base_link");
+      for (std::size_t c = 0; c < 8; ++c) {
+        forces->channel().push_back(kForceChannels[c]);
+        forces->force().push_back(r->force_n[c]);
+      }
+      forces_->publish(std::move(forces));
+    }
+  }
+  if (!joints->name().empty()) joint_states_->publish(std::move(joints));
+}
+
+void DcmComponent::publish_device_diagnostics(Time now) {
+  const BusCycle& bus = connection_->cycle;
+  auto array = std::make_unique<diagnostic_msgs::msg::DiagnosticArray>();
+  stamp(array->header(), now, "");
+  std::size_t missing = 0, faults = 0;
+  for (const DeviceStatus& d : bus.devices()) {
+    diagnostic_msgs::msg::DiagnosticStatus s;
+    s.name(name() + "/" + d.spec->role);
+    s.hardware_id("dynamixel id " + std::to_string(d.spec->id) + " " + d.spec->model->name);
+    namespace DS = diagnostic_msgs::msg::DiagnosticStatus_Constants;
+    const bool ok = d.state == DeviceStatus::State::kOk;
+    s.level(ok ? (d.problem.empty() ? DS::OK : DS::WARN) : DS::ERROR);
+    s.message(std::string(to_string(d.state)) + (d.problem.empty() ? "" : ": " + d.problem));
+    missing += d.state == DeviceStatus::State::kMissing;
+    faults += d.state == DeviceStatus::State::kFault;
+    auto value = [&s](const std::string& key, const std::string& v) {
+      diagnostic_msgs::msg::KeyValue kv;
+      kv.key(key);
+      kv.value(v);
+      s.values().push_back(kv);
+    };
+    value("state", to_string(d.state));
+    value("timeouts", std::to_string(d.timeouts));
+    value("crc_errors", std::to_string(d.crc_errors));
+    value("error_replies", std::to_string(d.error_replies));
+    value("last_error", to_string(d.last_error));
+    if (d.spec->is_servo()) {
+      value("torque", d.torque_on ? "on" : "off");
+      value("hardware_error", std::to_string(d.hardware_error));
+      if (d.voltage_v) value("voltage_v", format(*d.voltage_v, 1));
+      if (d.temperature_c) value("temperature_c", format(*d.temperature_c, 0));
+    }
+    array->status().push_back(std::move(s));
+  }
+  diagnostics_->publish(std::move(array));
+  const auto& stats = bus.master_stats();
+  Diagnostics& diag = context().diagnostics();
+  std::uint64_t missed = 0;
+  for (const auto& t : context().timers()) missed += t->stats().overruns + t->stats().skipped;
+  missed_cycles_ = missed;
+  if (missing + faults > 0) {
+    diag.set_status(Diagnostics::Level::kError, std::to_string(missing) + " devices missing, " + std::to_string(faults) + " in fault");
+  } else {
+    diag.set_status(Diagnostics::Level::kOk, "all devices answer");
+  }
+  diag.set_value("cycles", static_cast<double>(cycles_));
+  diag.set_value("missed_cycles", static_cast<double>(missed));
+  diag.set_value("bus_utilization_mean", cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0.0);
+  diag.set_value("bus_utilization_max", utilization_max_);
+  diag.set_value("timeouts", static_cast<double>(stats.timeouts));
+  diag.set_value("crc_errors", static_cast<double>(stats.crc_errors));
+  diag.set_value("rejected_command_entries", static_cast<double>(rejected_commands_));
+}
+
+void DcmComponent::on_command(const mavi_msgs::msg::JointCommand& command) {
+  if (!connection_) {
+    log().warn("joint command ignored: the bus is not connected");
+    return;
+  }
+  const JointCommandView view{command.mode(), command.name(), command.position(), command.velocity(), command.effort()};
+  const auto outcome = connection_->cycle.goals().apply(view, context().now().time_since_epoch());
+  rejected_commands_ += outcome.rejected;
+  for (const auto& p : outcome.problems) log().warn(p);
+}
+
+void DcmComponent::on_torque(bool on) {
+  if (!connection_) {
+    log().warn(std::string("torque ") + (on ? "on" : "off") + " ignored: the bus is not connected");
+    return;
+  }
+  try {
+    const auto problems = connection_->cycle.set_torque(on);
+    log_events(problems, true);
+    log().info(std::string("torque ") + (on ? "on" : "off"));
+  } catch (const SerialError& e) {
+    log().error(std::string("torque change failed: ") + e.what());
+  }
+  auto message = std::make_unique<std_msgs::msg::Bool>();
+  message->data(on);
+  torque_state_->publish(std::move(message));
+}
+
+static const RegisterComponent<DcmComponent> kRegistration{"mavi::Dcm"};
+
+}  // namespace mavi::dcm

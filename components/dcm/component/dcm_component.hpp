@@ -1,0 +1,83 @@
+#pragma once
+// mavi::Dcm — the Device Communication Manager component: the only code that touches MAVI's bus.
+//
+// A thin adapter around mavi::dcm::BusCycle (bus_cycle.hpp): it opens the serial port named by
+// `port` (the robot's USB-TTL adapter, or the simulated bus's pty link), runs the bus cycle on a
+// timer at `rate_hz`, and turns what it read into messages and what it receives into goals.
+//
+// Publishes  joint_states         sensor_msgs/JointState  every cycle: the joints with fresh data
+//                                 (position rad|m, velocity rad/s|m/s, effort = motor current A)
+//            imu/body, imu/head   sensor_msgs/Imu         each new module sample (100 Hz)
+//            range/ultrasonic_<n> sensor_msgs/Range       each new measurement (25 Hz per sensor)
+//            dcm/forces           mavi_msgs/ForceReadings each new sample
+//            dcm/torque_enabled   std_msgs/Bool           latched: what was last asked
+//            diagnostics          diagnostic_msgs/DiagnosticArray  one status per device, 1 Hz
+// Subscribes joint_commands       mavi_msgs/JointCommand  goals by joint name (joint_goals.hpp)
+//            dcm/torque           std_msgs/Bool           torque on (holding where it is) / off
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "mavi/dcm/bus_cycle.hpp"
+#include "mavi/dcm/bus_layout.hpp"
+#include "mavi/dcm/bus_master.hpp"
+#include "mavi/dcm/serial_port.hpp"
+#include "mavi/runtime/component.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "diagnostic_msgs/msg/DiagnosticArray.hpp"
+#include "mavi_msgs/msg/ForceReadings.hpp"
+#include "mavi_msgs/msg/JointCommand.hpp"
+#include "sensor_msgs/msg/Imu.hpp"
+#include "sensor_msgs/msg/JointState.hpp"
+#include "sensor_msgs/msg/Range.hpp"
+#include "std_msgs/msg/Bool.hpp"
+
+namespace mavi::dcm {
+
+class DcmComponent : public Component {
+ public:
+  static ComponentDescription describe();
+  explicit DcmComponent(ComponentContext& context);
+  ~DcmComponent() override;
+
+  void on_start() override;
+  void on_stop() override;
+
+ private:
+  struct Connection;  // the port, its master and the bus cycle: rebuilt when the port comes back
+  bool connect();
+  void cycle();
+  void publish_readings(Time now);
+  void publish_device_diagnostics(Time now);
+  void on_command(const mavi_msgs::msg::JointCommand& command);
+  void on_torque(bool on);
+  void log_events(const std::vector<std::string>& events, bool as_error);
+
+  BusLayout layout_;
+  BusCycleOptions options_;
+  std::string port_path_;
+  bool torque_on_start_;
+  std::unique_ptr<Connection> connection_;
+  Time next_connect_attempt_{};
+  bool reported_port_problem_ = false;
+  std::uint64_t missed_cycles_ = 0;
+  double utilization_sum_ = 0;
+  double utilization_max_ = 0;
+  std::uint64_t cycles_ = 0;
+  std::uint64_t rejected_commands_ = 0;
+  Time next_device_diagnostics_{};
+  std::vector<std::optional<std::uint16_t>> last_counter_;  // per device: the sample last published
+
+  std::shared_ptr<Publisher<sensor_msgs::msg::JointState>> joint_states_;
+  std::shared_ptr<Publisher<sensor_msgs::msg::Imu>> body_imu_;
+  std::shared_ptr<Publisher<sensor_msgs::msg::Imu>> head_imu_;
+  std::vector<std::shared_ptr<Publisher<sensor_msgs::msg::Range>>> ranges_;  // by ultrasonic index
+  std::shared_ptr<Publisher<mavi_msgs::msg::ForceReadings>> forces_;
+  std::shared_ptr<Publisher<std_msgs::msg::Bool>> torque_state_;
+  std::shared_ptr<Publisher<diagnostic_msgs::msg::DiagnosticArray>> diagnostics_;
+  std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> commands_;
+  std::shared_ptr<Subscription<std_msgs::msg::Bool>> torque_commands_;
+  std::shared_ptr<Timer> timer_;
+};
+
+}  // namespace mavi::dcm
