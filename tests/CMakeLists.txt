@@ -16,3 +16,13 @@ add_dependencies(multiprocess_test mavi_bringup)
 
 mavi_add_test(dcm_sim_bus_test SOURCES dcm_sim_bus_test.cpp LIBS mavi_simulated_bus mavi_dcm_protocol)
 target_compile_definitions(dcm_sim_bus_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The DCM on the simulated bus over a pty, in one process: the benchmark and the integration test.
+add_library(mavi_dcm_on_sim_bus STATIC dcm_on_sim_bus.cpp)
+target_compile_options(mavi_dcm_on_sim_bus PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_dcm_on_sim_bus PUBLIC mavi_runtime
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")
+
+add_executable(mavi_bench_dcm bench/bench_dcm_main.cpp)
+target_compile_options(mavi_bench_dcm PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_bench_dcm PRIVATE mavi_dcm_on_sim_bus)

@@ -162,11 +162,12 @@ void DcmComponent::on_start() {
 }
 
 void DcmComponent::on_stop() {
+  update_component_diagnostics();
   if (!connection_) return;
   try {
     connection_->cycle.set_torque(false);
-    log().info("torque off; " + std::to_string(cycles_) + " cycles, " + std::to_string(missed_cycles_) +
-               " missed, mean bus utilization " + format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3));
+ log().info("torque off; " + std::to_string(cycles_) + " cycles, " + std::to_string(missed_cycles_) +
+               " missed (" + std::to_string(timer_->stats().overruns) + " overran, " + std::to_string(timer_->stats().skipped) + " skipped), p99 cycle " + format(to_seconds(cycle_durations_.percentile(99)) * 1e6, 0) + " us, mean bus utilization " + format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3));
   } catch (const SerialError& e) {
     log().error(std::string("torque off at shutdown failed: ") + e.what());
   }
@@ -179,6 +180,7 @@ void DcmComponent::cycle() {
     next_connect_attempt_ = now + from_seconds(params().get<double>("reconnect_period_s"));
     if (!connect()) return;
   }
+  const auto started = std::chrono::steady_clock::now();
   try {
     const CycleReport report = connection_->cycle.run_cycle(now.time_since_epoch());
     log_events(report.events, false);
@@ -189,7 +191,12 @@ void DcmComponent::cycle() {
     if (now >= next_device_diagnostics_) {
       next_device_diagnostics_ = now + std::chrono::seconds(1);
       publish_device_diagnostics(now);
+      update_component_diagnostics();
     }
+    if (cycles_ % 10 == 0) update_component_diagnostics();
+    if (!first_cycle_) first_cycle_ = started;
+    last_cycle_ = started;
+    cycle_durations_.record(std::chrono::steady_clock::now() - started);
   } catch (const SerialError& e) {
     // The adapter went away (unplugged, the simulator stopped): nothing is known any more.
     log().error(std::string("bus lost: ") + e.what() + "; reconnecting");
@@ -284,7 +291,6 @@ void DcmComponent::publish_device_diagnostics(Time now) {
   const BusCycle& bus = connection_->cycle;
   auto array = std::make_unique<diagnostic_msgs::msg::DiagnosticArray>();
   stamp(array->header(), now, "");
-  std::size_t missing = 0, faults = 0;
   for (const DeviceStatus& d : bus.devices()) {
     diagnostic_msgs::msg::DiagnosticStatus s;
     s.name(name() + "/" + d.spec->role);
@@ -293,8 +299,6 @@ void DcmComponent::publish_device_diagnostics(Time now) {
     const bool ok = d.state == DeviceStatus::State::kOk;
     s.level(ok ? (d.problem.empty() ? DS::OK : DS::WARN) : DS::ERROR);
     s.message(std::string(to_string(d.state)) + (d.problem.empty() ? "" : ": " + d.problem));
-    missing += d.state == DeviceStatus::State::kMissing;
-    faults += d.state == DeviceStatus::State::kFault;
     auto value = [&s](const std::string& key, const std::string& v) {
       diagnostic_msgs::msg::KeyValue kv;
       kv.key(key);
@@ -315,22 +319,38 @@ void DcmComponent::publish_device_diagnostics(Time now) {
     array->status().push_back(std::move(s));
   }
   diagnostics_->publish(std::move(array));
-  const auto& stats = bus.master_stats();
+}
+
+void DcmComponent::update_component_diagnostics() {
   Diagnostics& diag = context().diagnostics();
   std::uint64_t missed = 0;
   for (const auto& t : context().timers()) missed += t->stats().overruns + t->stats().skipped;
   missed_cycles_ = missed;
-  if (missing + faults > 0) {
-    diag.set_status(Diagnostics::Level::kError, std::to_string(missing) + " devices missing, " + std::to_string(faults) + " in fault");
-  } else {
-    diag.set_status(Diagnostics::Level::kOk, "all devices answer");
+  if (connection_) {
+    std::size_t missing = 0, faults = 0;
+    for (const DeviceStatus& d : connection_->cycle.devices()) {
+      missing += d.state == DeviceStatus::State::kMissing;
+      faults += d.state == DeviceStatus::State::kFault;
+    }
+    if (missing + faults > 0) {
+      diag.set_status(Diagnostics::Level::kError,
+                      std::to_string(missing) + " devices missing, " + std::to_string(faults) + " in fault");
+    } else {
+      diag.set_status(Diagnostics::Level::kOk, "all devices answer");
+    }
+    const auto& stats = connection_->cycle.master_stats();
+    diag.set_value("timeouts", static_cast<double>(stats.timeouts));
+    diag.set_value("crc_errors", static_cast<double>(stats.crc_errors));
   }
+  const double span = first_cycle_ && last_cycle_ ? std::chrono::duration<double>(*last_cycle_ - *first_cycle_).count() : 0;
   diag.set_value("cycles", static_cast<double>(cycles_));
+  diag.set_value("cycle_hz", span > 0 ? static_cast<double>(cycles_ - 1) / span : 0.0);
+  diag.set_value("cycle_p50_us", to_seconds(cycle_durations_.percentile(50)) * 1e6);
+  diag.set_value("cycle_p99_us", to_seconds(cycle_durations_.percentile(99)) * 1e6);
+  diag.set_value("cycle_max_us", to_seconds(cycle_durations_.max()) * 1e6);
   diag.set_value("missed_cycles", static_cast<double>(missed));
   diag.set_value("bus_utilization_mean", cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0.0);
   diag.set_value("bus_utilization_max", utilization_max_);
-  diag.set_value("timeouts", static_cast<double>(stats.timeouts));
-  diag.set_value("crc_errors", static_cast<double>(stats.crc_errors));
   diag.set_value("rejected_command_entries", static_cast<double>(rejected_commands_));
 }
 

@@ -23,6 +23,7 @@
 #include "mavi/dcm/bus_master.hpp"
 #include "mavi/dcm/serial_port.hpp"
 #include "mavi/runtime/component.hpp"
+#include "mavi/runtime/latency_stats.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "diagnostic_msgs/msg/DiagnosticArray.hpp"
 #include "mavi_msgs/msg/ForceReadings.hpp"
@@ -49,6 +50,7 @@ class DcmComponent : public Component {
   void cycle();
   void publish_readings(Time now);
   void publish_device_diagnostics(Time now);
+  void update_component_diagnostics();
   void on_command(const mavi_msgs::msg::JointCommand& command);
   void on_torque(bool on);
   void log_events(const std::vector<std::string>& events, bool as_error);
@@ -65,6 +67,8 @@ class DcmComponent : public Component {
   double utilization_max_ = 0;
   std::uint64_t cycles_ = 0;
   std::uint64_t rejected_commands_ = 0;
+  LatencyStats cycle_durations_{1 << 16};  // wall time of each cycle: bus work and publishing
+  std::optional<std::chrono::steady_clock::time_point> first_cycle_, last_cycle_;
   Time next_device_diagnostics_{};
   std::vector<std::optional<std::uint16_t>> last_counter_;  // per device: the sample last published
 

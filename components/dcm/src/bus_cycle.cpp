@@ -1,7 +1,6 @@
 #include "mavi/dcm/bus_cycle.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace mavi::dcm {
 namespace {

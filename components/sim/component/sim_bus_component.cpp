@@ -1,5 +1,9 @@
 #include "sim_bus_component.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <cstring>
 #include <stdexcept>
 
 #include "mavi/runtime/params_path.hpp"
@@ -33,7 +37,11 @@ ComponentDescription SimBusComponent::describe() {
       .declare("hardware_errors", std::vector<std::int64_t>{},
                {.description = "[id, bits, id, bits, ...]: Hardware Error Status raised at start (32 overload, 4 overheating)",
                 .min = 0, .max = 255})
-      .declare("seed", 1, {.description = "seed of the fault injection", .min = 0, .max = 1e15});
+      .declare("seed", 1, {.description = "seed of the fault injection", .min = 0, .max = 1e15})
+      .declare("realtime_priority", 0,
+               {.description = "SCHED_FIFO priority of the serving thread (0: default scheduler); real devices "
+                               "answer on their own processors, so on a loaded host this keeps the timing honest",
+                .min = 0, .max = 99});
   return d;
 }
 
@@ -53,7 +61,19 @@ SimBusComponent::~SimBusComponent() { on_stop(); }
 
 void SimBusComponent::on_start() {
   stop_ = false;
-  thread_ = std::thread([this] { server_->run(stop_); });
+  const int priority = params().get<int>("realtime_priority");
+  thread_ = std::thread([this, priority] {
+    pthread_setname_np(pthread_self(), "sim_bus");
+    if (priority > 0) {
+      sched_param param{};
+      param.sched_priority = priority;
+      if (const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); rc != 0) {
+        log().warn("cannot get SCHED_FIFO priority " + std::to_string(priority) + ": " + std::strerror(rc) +
+                   "; serving with the default scheduler");
+      }
+    }
+    server_->run(stop_);
+  });
 }
 
 void SimBusComponent::on_stop() {
