@@ -10,7 +10,9 @@ devices:
   - {id: 4, model: MX-106(2.0), role: rear_right_wheel, mode: velocity, direction: -1, max_velocity: 5.0}
   # Cylindrical arm: the vertical lift d0 on an 8 mm lead screw (multi-turn), three planar joints,
   # wrist pitch and roll, and the parallel gripper (current-based position limits the grip force).
-  - {id: 5, model: MX-106(2.0), role: lift, mode: extended_position, lead_m_per_rev: 0.008, min: 0.0, max: 0.60, max_velocity: 0.05}
+  # The lift's speed is the servo's: an MX-106 turns at most about 55 rpm at 12 V without load,
+  # so 8 mm per turn gives 7 mm/s (the full 0.6 m in about 90 s).
+  - {id: 5, model: MX-106(2.0), role: lift, mode: extended_position, lead_m_per_rev: 0.008, min: 0.0, max: 0.60, max_velocity: 0.007}
   - {id: 6, model: MX-106(2.0), role: shoulder, mode: position, offset: -3.14159, min: -2.5, max: 2.5, max_velocity: 2.0}
   - {id: 7, model: MX-106(2.0), role: elbow, mode: position, offset: -3.14159, min: -2.6, max: 2.6, max_velocity: 2.0}
   - {id: 8, model: MX-106(2.0), role: wrist_yaw, mode: position, offset: -3.14159, min: -2.6, max: 2.6, max_velocity: 3.0}

@@ -26,3 +26,6 @@ target_link_libraries(mavi_dcm_on_sim_bus PUBLIC mavi_runtime
 add_executable(mavi_bench_dcm bench/bench_dcm_main.cpp)
 target_compile_options(mavi_bench_dcm PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bench_dcm PRIVATE mavi_dcm_on_sim_bus)
+
+mavi_add_test(dcm_bus_cycle_test SOURCES dcm_bus_cycle_test.cpp LIBS mavi_simulated_bus mavi_dcm_protocol)
+target_compile_definitions(dcm_bus_cycle_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -21,7 +21,8 @@ target_link_libraries(mavi_dcm_protocol PRIVATE yaml-cpp)
 
 mavi_add_test(dcm_protocol_test
   SOURCES test/crc16_test.cpp test/packet_test.cpp test/decoder_test.cpp test/serial_port_test.cpp
-          test/bus_layout_test.cpp test/joint_conversion_test.cpp
+          test/bus_layout_test.cpp test/joint_conversion_test.cpp test/cycle_plan_test.cpp
+          test/sensor_decoding_test.cpp test/joint_goals_test.cpp
   LIBS mavi_dcm_protocol util)
 target_compile_definitions(dcm_protocol_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     arm.name({"lift", "shoulder", "elbow", "wrist_yaw", "wrist_pitch", "wrist_roll", "gripper", "base_gripper", "ptru_pan",
               "ptru_tilt", "ptru_roll"});
     const double s = std::sin(0.5 * t);
-    arm.position({0.3 + 0.1 * s, s, -s, 0.5 * s, 0.5 * s, s, 0.6 + 0.4 * s, 0.6 - 0.4 * s, s, 0.5 * s, 0.3 * s});
+    arm.position({0.3 + 0.01 * s, s, -s, 0.5 * s, 0.5 * s, s, 0.6 + 0.4 * s, 0.6 - 0.4 * s, s, 0.5 * s, 0.3 * s});
     commands->publish(std::move(arm));
   });
   rig.start();

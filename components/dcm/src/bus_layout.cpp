@@ -153,6 +153,14 @@ DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
   if (n["max_velocity"]) {
     d.max_velocity = r.number(n["max_velocity"], "max_velocity");
     if (d.max_velocity < 0) r.fail(n["max_velocity"], "max_velocity must be >= 0");
+    // The servo's own ceiling: Velocity Limit 1023 × 0.229 rpm at the motor. A layout asking for
+    // more would be silently capped by the servo; say so here instead.
+    const double motor_rad_s = d.max_velocity * d.gear_ratio * (d.is_linear() ? 2 * M_PI / d.lead_m_per_rev : 1.0);
+    const double ceiling = 1023 * 0.229 * 2 * M_PI / 60;
+    if (motor_rad_s > ceiling) {
+      r.fail(n["max_velocity"], "max_velocity " + std::to_string(d.max_velocity) + " needs " + std::to_string(motor_rad_s) +
+                                    " rad/s at the motor, beyond the MX-106's " + std::to_string(ceiling) + " rad/s");
+    }
   }
   const bool positional = *d.mode == OperatingMode::kPosition || *d.mode == OperatingMode::kExtendedPosition ||
                           *d.mode == OperatingMode::kCurrentBasedPosition;

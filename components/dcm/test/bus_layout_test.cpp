@@ -71,6 +71,9 @@ TEST_F(BadLayout, ErrorsNameTheLineAndTheProblem) {
   EXPECT_NE(e.find("direction must be 1 or -1"), std::string::npos) << e;
   e = error_of("  - {id: 20, model: MAVI-IMU, role: body_imu, mode: velocity}\n");
   EXPECT_NE(e.find("is for servos"), std::string::npos) << e;
+  e = error_of("  - {id: 5, model: MX-106(2.0), role: lift, mode: extended_position, lead_m_per_rev: 0.008, min: 0, max: 0.6, "
+               "max_velocity: 0.05}\n");
+  EXPECT_NE(e.find("beyond the MX-106's"), std::string::npos) << e;  // 39 rad/s at the motor
   EXPECT_THROW(load_bus_layout("/nonexistent/bus.yaml"), BusLayoutError);
 }
 

@@ -1,0 +1,313 @@
+// The DCM's bus cycle (mavi::dcm::BusCycle) against the simulated bus over a real pty: start-up
+// configuration, torque, commands reaching the servos, the wheel watchdog, missing devices and
+// their recovery, hardware faults, wrong models, and corrupted replies never passed on as data.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <thread>
+
+#include "mavi/dcm/bus_cycle.hpp"
+#include "mavi/sim/bus_from_layout.hpp"
+#include "mavi/sim/pty_bus_server.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using namespace mavi;
+using dcm::DeviceStatus;
+
+const std::string kLayoutFile = std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml";
+
+class BusCycleOnSimBus : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    layout = dcm::load_bus_layout(kLayoutFile);
+    bus = sim::make_simulated_bus(kLayoutFile, {}, nullptr);
+    link = "/tmp/mavi_bus_cycle_test_" + std::to_string(getpid());
+    server = std::make_unique<sim::PtyBusServer>(bus, link);
+    resume();
+    port = std::make_unique<dcm::SerialPort>(link, layout.baud);
+    master = std::make_unique<dcm::BusMaster>(*port);
+    options.probe_period = 100ms;
+  }
+  void TearDown() override { pause(); }
+  // The simulated bus is the server thread's: change it only while that thread is paused.
+  void pause() {
+    stop = true;
+    if (thread.joinable()) thread.join();
+  }
+  void resume() {
+    stop = false;
+    thread = std::thread([this] { server->run(stop); });
+  }
+  dcm::BusCycle& start_cycle() {
+    cycle = std::make_unique<dcm::BusCycle>(*master, layout, options);
+    report = cycle->start(now);
+    return *cycle;
+  }
+  // Runs `n` cycles at the real period (the servos move in real time).
+  void run(int n) {
+    auto next = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      now += options.period;
+      last = cycle->run_cycle(now);
+      for (const auto& e : last.events) events.push_back(e);
+      next += options.period;
+      std::this_thread::sleep_until(next);
+    }
+  }
+  const DeviceStatus& status(std::uint8_t id) { return *cycle->device(id); }
+  double joint_position(std::uint8_t id) {
+    const DeviceStatus& d = status(id);
+    EXPECT_TRUE(d.fresh);
+    return dcm::JointConversion(*d.spec).position(static_cast<std::int32_t>(dcm::get_le(d.data, 6, 4)));
+  }
+  std::int64_t sim_value(std::uint8_t id, const char* item) {
+    pause();
+    const std::int64_t v = bus.device(id)->value(item);
+    resume();
+    return v;
+  }
+  bool any_event(const std::string& text) const {
+    for (const auto& e : events) {
+      if (e.find(text) != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  dcm::BusLayout layout;
+  sim::SimulatedBus bus;
+  std::string link;
+  std::unique_ptr<sim::PtyBusServer> server;
+  std::atomic<bool> stop{false};
+  std::thread thread;
+  std::unique_ptr<dcm::SerialPort> port;
+  std::unique_ptr<dcm::BusMaster> master;
+  dcm::BusCycleOptions options;
+  std::unique_ptr<dcm::BusCycle> cycle;
+  dcm::CycleReport report, last;
+  std::vector<std::string> events;
+  std::chrono::nanoseconds now{0};
+};
+
+TEST_F(BusCycleOnSimBus, StartUpConfiguresEveryDeviceFromTheLayout) {
+  pause();
+  for (const auto& d : layout.devices) bus.device(d.id)->set_value("return_delay_time", 250);  // factory value
+  resume();
+  dcm::BusCycle& c = start_cycle();
+  EXPECT_TRUE(report.events.empty()) << report.events.front();
+  for (const auto& d : c.devices()) EXPECT_EQ(d.state, DeviceStatus::State::kOk) << d.spec->role << ": " << d.problem;
+  pause();
+  for (const auto& spec : layout.devices) {
+    sim::SimulatedDevice& device = *bus.device(spec.id);
+    EXPECT_EQ(device.value("return_delay_time"), 0) << spec.role;
+    EXPECT_EQ(device.value("torque_enable"), 0) << spec.role;
+    if (!spec.is_servo()) continue;
+    EXPECT_EQ(device.value("operating_mode"), static_cast<int>(*spec.mode)) << spec.role;
+    const auto limit = std::llabs(dcm::JointConversion(spec).velocity_command(spec.max_velocity)->raw);
+    EXPECT_EQ(device.value("velocity_limit"), limit) << spec.role;
+  }
+  // The head's tilt: ±0.8 rad about the encoder centre.
+  EXPECT_EQ(bus.device(14)->value("min_position_limit"), 2048 - 522);
+  EXPECT_EQ(bus.device(14)->value("max_position_limit"), 2048 + 522);
+  resume();
+  EXPECT_LE(c.full_layout_budget().utilization, 0.7);
+}
+
+TEST_F(BusCycleOnSimBus, EveryCycleReadsEveryServoAndTheModulesInTurn) {
+  start_cycle();
+  std::map<std::uint8_t, int> fresh;
+  for (int i = 0; i < 8; ++i) {
+    run(1);
+    for (const auto& d : cycle->devices()) fresh[d.spec->id] += d.fresh;
+  }
+  for (std::uint8_t id = 1; id <= 15; ++id) EXPECT_EQ(fresh[id], 8) << int(id);
+  for (std::uint8_t id : {20, 21, 50}) EXPECT_EQ(fresh[id], 8) << int(id);
+  for (std::uint8_t id = 30; id <= 41; ++id) EXPECT_EQ(fresh[id], 2) << int(id);
+  EXPECT_NEAR(last.utilization, 0.546, 0.01);  // torque off: no goals written
+  EXPECT_EQ(master->stats().timeouts, 0u);
+  EXPECT_TRUE(status(5).voltage_v.has_value() || status(1).voltage_v.has_value());
+}
+
+TEST_F(BusCycleOnSimBus, TorqueOnHoldsEveryJointWhereItIsThenCommandsMoveIt) {
+  pause();
+  bus.device(7)->set_value("present_position", 2048 + 300);
+  bus.device(7)->set_value("goal_position", 100);  // a stale goal from before: must not be obeyed
+  resume();
+  start_cycle();
+  run(2);
+  const double elbow = joint_position(7);
+  EXPECT_TRUE(cycle->set_torque(true).empty());
+  EXPECT_EQ(sim_value(7, "torque_enable"), 1);
+  EXPECT_EQ(sim_value(7, "goal_position"), 2048 + 300);
+  run(30);
+  EXPECT_NEAR(joint_position(7), elbow, 1e-9);
+  const std::vector<std::string> names{"elbow"};
+  const std::vector<double> goal{0.2};
+  EXPECT_EQ(cycle->goals().apply({0, names, goal, {}, {}}, now).accepted, 1u);
+  run(150);  // 1.5 s: 0.27 rad at up to 2 rad/s
+  EXPECT_NEAR(joint_position(7), 0.2, 0.01);
+  cycle->set_torque(false);
+  EXPECT_EQ(sim_value(7, "torque_enable"), 0);
+}
+
+TEST_F(BusCycleOnSimBus, WheelsStopWhenTheirCommandsStop) {
+  start_cycle();
+  cycle->set_torque(true);
+  const std::vector<std::string> names{"front_left_wheel", "front_right_wheel"};
+  const std::vector<double> speed{2.0, 2.0};
+  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  run(10);
+  EXPECT_GT(sim_value(1, "goal_velocity"), 0);
+  EXPECT_LT(sim_value(2, "goal_velocity"), 0);  // mirrored
+  run(15);  // 250 ms without a command
+  EXPECT_EQ(sim_value(1, "goal_velocity"), 0);
+  EXPECT_EQ(sim_value(2, "goal_velocity"), 0);
+  EXPECT_TRUE(any_event("watchdog"));
+}
+
+TEST_F(BusCycleOnSimBus, AMissingDeviceLeavesTheCycleAndRejoinsWhenItAnswers) {
+  start_cycle();
+  run(2);
+  pause();
+  sim::SimulatedDevice elbow = *bus.device(7);
+  bus.remove(7);
+  resume();
+  run(6);
+  EXPECT_EQ(status(7).state, DeviceStatus::State::kMissing);
+  EXPECT_FALSE(status(7).fresh);
+  EXPECT_TRUE(any_event("id 7 (elbow): missing"));
+  EXPECT_EQ(std::count(cycle->plan().state_servos.begin(), cycle->plan().state_servos.end(), 7), 0);
+  const auto timeouts = master->stats().timeouts;
+  run(5);
+  EXPECT_TRUE(status(6).fresh);
+  EXPECT_TRUE(status(8).fresh);
+  EXPECT_LE(master->stats().timeouts - timeouts, 1u) << "a missing device must not cost a timeout every cycle";
+  pause();
+  elbow.set_value("return_delay_time", 250);  // it lost power: factory settings again
+  bus.add(elbow);
+  resume();
+  run(15);  // the probe pings it every 100 ms
+  EXPECT_EQ(status(7).state, DeviceStatus::State::kOk);
+  EXPECT_TRUE(status(7).fresh);
+  EXPECT_FALSE(status(7).torque_on);
+  EXPECT_EQ(sim_value(7, "return_delay_time"), 0);
+  EXPECT_TRUE(any_event("id 7 (elbow): answers again"));
+}
+
+TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) {
+  start_cycle();
+  cycle->set_torque(true);
+  const std::vector<std::string> names{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  const std::vector<double> speed{1.0, 1.0, 1.0, 1.0};
+  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  run(5);
+  pause();
+  bus.device(3)->raise_hardware_error(0x20);  // overload
+  resume();
+  run(3);
+  EXPECT_EQ(status(3).state, DeviceStatus::State::kFault);
+  EXPECT_EQ(status(3).hardware_error, 0x20);
+  EXPECT_NE(status(3).problem.find("overload"), std::string::npos);
+  EXPECT_FALSE(status(3).torque_on);
+  EXPECT_EQ(sim_value(3, "torque_enable"), 0);
+  for (std::uint8_t id : {1, 2, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id);
+  EXPECT_TRUE(status(3).fresh) << "a servo in fault still reports where it is";
+  EXPECT_EQ(status(6).state, DeviceStatus::State::kOk);
+}
+
+TEST_F(BusCycleOnSimBus, AnotherModelAtALayoutIdIsLeftAlone) {
+  pause();
+  bus.remove(14);
+  bus.add(sim::SimulatedDevice(dcm::imu_module(), 14));
+  resume();
+  start_cycle();
+  EXPECT_EQ(status(14).state, DeviceStatus::State::kWrongModel);
+  run(3);
+  EXPECT_FALSE(status(14).fresh);
+  EXPECT_EQ(std::count(cycle->plan().state_servos.begin(), cycle->plan().state_servos.end(), 14), 0);
+}
+
+TEST_F(BusCycleOnSimBus, CorruptedRepliesAreStaleNeverRepeated) {
+  // Every servo at rest at a position of its own: any value that is not that one was corrupted.
+  pause();
+  for (std::uint8_t id = 1; id <= 15; ++id) bus.device(id)->set_value("present_position", 1000 + 37 * id);
+  resume();
+  start_cycle();
+  sim::PtyBusServer::Faults faults;
+  faults.corrupt_fraction = 0.02;
+  faults.seed = 3;
+  server->set_faults(faults);
+  std::size_t fresh = 0, stale = 0;
+  for (int i = 0; i < 200; ++i) {
+    run(1);
+    for (std::uint8_t id = 1; id <= 15; ++id) {
+      const DeviceStatus& d = status(id);
+      if (!d.fresh) {
+        ++stale;
+        continue;
+      }
+      ++fresh;
+      ASSERT_EQ(d.data.size(), 10u);
+      ASSERT_EQ(dcm::get_le(d.data, 6, 4), 1000u + 37 * id) << "a corrupted position got through";
+      ASSERT_EQ(dcm::get_le(d.data, 2, 4), 0u) << "a corrupted velocity got through";
+    }
+  }
+  EXPECT_GT(stale, 50u) << "2 % of the bytes corrupted must cost some replies";
+  EXPECT_GT(fresh, 1500u);  // a 21-byte reply survives 2 % corruption about 65 % of the time
+  EXPECT_GT(master->stats().crc_errors, 0u);
+  for (std::uint8_t id = 1; id <= 15; ++id) EXPECT_EQ(status(id).state, DeviceStatus::State::kOk) << int(id);
+}
+
+// Every instruction of Protocol 2.0, sent by the DCM's master through the pty and answered by the
+// simulated servos as an MX-106(2.0) would.
+TEST_F(BusCycleOnSimBus, EveryInstructionThroughThePty) {
+  auto one = [&](const dcm::Packet& p, std::uint8_t id) {
+    const std::uint8_t ids[] = {id};
+    return master->transact(p, ids, 5ms).front();
+  };
+  auto le = [](std::uint32_t v, std::size_t n) {
+    std::vector<std::uint8_t> out;
+    dcm::put_le(out, v, n);
+    return out;
+  };
+  ASSERT_TRUE(one(dcm::ping(6), 6));
+  EXPECT_EQ(dcm::get_le(one(dcm::ping(6), 6)->data, 0, 2), 321u);
+  EXPECT_EQ(one(dcm::write(6, 116, le(1500, 4)), 6)->error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6)->data, 0, 4), 1500u);
+  EXPECT_EQ(one(dcm::reg_write(6, 116, le(1600, 4)), 6)->error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6)->data, 0, 4), 1500u);  // not yet
+  EXPECT_EQ(one(dcm::action(6), 6)->error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6)->data, 0, 4), 1600u);
+  EXPECT_EQ(one(dcm::action(6), 6)->error, dcm::ErrorNumber::kInstruction);  // nothing registered
+  EXPECT_EQ(one(dcm::write(6, 132, le(0, 4)), 6)->error, dcm::ErrorNumber::kAccess);  // read only
+  EXPECT_EQ(one(dcm::write(6, 64, le(2, 1)), 6)->error, dcm::ErrorNumber::kDataRange);
+  EXPECT_EQ(one(dcm::write(6, 117, le(0, 1)), 6)->error, dcm::ErrorNumber::kDataLength);  // mid-item
+  EXPECT_EQ(one(dcm::write(6, 104, le(2000, 4)), 6)->error, dcm::ErrorNumber::kDataRange);
+  one(dcm::write(6, 11, le(1, 1)), 6);                                                    // velocity mode
+  EXPECT_EQ(one(dcm::write(6, 104, le(500, 4)), 6)->error, dcm::ErrorNumber::kDataLimit);  // > velocity limit 210
+  one(dcm::write(6, 64, le(1, 1)), 6);
+  EXPECT_EQ(one(dcm::write(6, 11, le(3, 1)), 6)->error, dcm::ErrorNumber::kAccess);  // EEPROM, torque on
+  one(dcm::write(6, 64, le(0, 1)), 6);
+  const std::vector<dcm::SyncWriteEntry> sw{{6, le(3, 1)}, {7, le(1, 1)}};
+  master->send(dcm::sync_write(11, 1, sw));
+  const std::uint8_t pair[] = {6, 7};
+  const auto modes = master->transact(dcm::sync_read(11, 1, pair), pair, 5ms);
+  EXPECT_EQ(modes[0]->data[0], 3);
+  EXPECT_EQ(modes[1]->data[0], 1);
+  const std::vector<dcm::BulkWriteEntry> bw{{6, 65, {1}}, {7, 116, le(3000, 4)}};
+  master->send(dcm::bulk_write(bw));
+  const std::vector<dcm::BulkReadEntry> br{{6, 65, 1}, {7, 116, 4}};
+  const auto bulk = master->transact(dcm::bulk_read(br), pair, 5ms);
+  EXPECT_EQ(bulk[0]->data[0], 1);
+  EXPECT_EQ(dcm::get_le(bulk[1]->data, 0, 4), 3000u);
+  EXPECT_EQ(one(dcm::clear_multi_turn(6), 6)->error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(one(dcm::factory_reset(7, 0x02), 7)->error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(one(dcm::read(7, 11, 1), 7)->data[0], 3);  // mode back to the factory's position mode
+  EXPECT_EQ(one(dcm::reboot(6), 6)->error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(one(dcm::read(6, 65, 1), 6)->data[0], 0);  // RAM cleared by the reboot
+  EXPECT_EQ(one(dcm::write(dcm::kBroadcastId, 65, le(1, 1)), dcm::kBroadcastId), std::nullopt);  // never answered
+  EXPECT_EQ(one(dcm::read(7, 65, 1), 7)->data[0], 1);
+}
+
+}  // namespace
