@@ -29,6 +29,9 @@ class BusCycleOnSimBus : public ::testing::Test {
     port = std::make_unique<dcm::SerialPort>(link, layout.baud);
     master = std::make_unique<dcm::BusMaster>(*port);
     options.probe_period = 100ms;
+    // Generous: on a loaded test machine the simulated devices' thread may be late by
+    // milliseconds, and these tests are about what the DCM does, not about scheduling.
+    options.reply_timeout = 20ms;
   }
   void TearDown() override { pause(); }
   // The simulated bus is the server thread's: change it only while that thread is paused.

@@ -67,8 +67,14 @@ const DeviceStatus* BusCycle::device(std::uint8_t id) const {
 }
 
 std::optional<Status> BusCycle::transact_one(const Packet& packet, std::uint8_t id) {
+  // Outside the cycle (configuration, probes, torque) an instruction is repeated when its reply
+  // is lost: every one used here may be sent twice without harm (pings, reads, writes of a value).
   const std::uint8_t ids[] = {id};
-  return master_.transact(packet, ids, options_.reply_timeout).front();
+  for (int attempt = 0; attempt < options_.attempts; ++attempt) {
+    auto reply = master_.transact(packet, ids, options_.reply_timeout).front();
+    if (reply) return reply;
+  }
+  return std::nullopt;
 }
 
 bool BusCycle::write_item(DeviceStatus& d, const char* item, std::int64_t value) {
@@ -139,15 +145,14 @@ bool BusCycle::configure(DeviceStatus& d) {
 
 CycleReport BusCycle::start(std::chrono::nanoseconds now) {
   CycleReport report;
-  const ScanReport scan = scan_bus(master_, layout_, options_.reply_timeout);
   for (auto& d : devices_) {
-    const std::uint8_t id = d.spec->id;
-    if (std::find(scan.missing.begin(), scan.missing.end(), id) != scan.missing.end()) {
+    const auto pong = transact_one(ping(d.spec->id), d.spec->id);
+    if (!pong || pong->data.size() < 2) {
       d.state = DeviceStatus::State::kMissing;
       d.problem = "does not answer a ping";
       d.next_probe = now + options_.probe_period;
       report.events.push_back(device_name(d) + ": missing (no answer to a ping)");
-    } else if (std::find(scan.wrong_model.begin(), scan.wrong_model.end(), id) != scan.wrong_model.end()) {
+    } else if (get_le(pong->data, 0, 2) != d.spec->model->model_number) {
       d.state = DeviceStatus::State::kWrongModel;
       d.problem = "answers with another model number than " + d.spec->model->name;
       report.events.push_back(device_name(d) + ": " + d.problem + ", left alone");

@@ -38,6 +38,9 @@ struct BusCycleOptions {
   std::chrono::microseconds reply_timeout{1500};
   std::uint8_t return_delay_units = 0;  // written to every device, 2 µs each
   int missing_after = 5;                // consecutive timeouts
+  // Tries of an instruction outside the cycle (start-up, probes, torque) whose reply was lost or
+  // corrupted; the cycle itself never repeats (the next cycle reads again, 10 ms later).
+  int attempts = 3;
   std::chrono::nanoseconds probe_period = std::chrono::seconds(1);
   std::chrono::nanoseconds command_timeout = std::chrono::milliseconds(200);  // wheel watchdog
 };
