@@ -18,13 +18,13 @@ hosts:
     processes:
       robot_main:
         threads:
-          # On the robot: realtime_priority: 80 and lock_memory: true (they degrade to a warning
-          # where the user may not have them).
-          dcm: {}
+          # The DCM's 100 Hz cycle runs real-time, as on the robot (without the privilege this
+          # degrades to a warning); the simulated devices serve above it, as their own processors would.
+          dcm: {realtime_priority: 80}
         components:
           - type: mavi::SimBus
             name: sim_bus
-            parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus}
+            parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus, realtime_priority: 85}
           - type: mavi::Dcm
             name: dcm
             param_file: dcm.yaml

@@ -1,5 +1,6 @@
 #include "dcm_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -166,8 +167,11 @@ void DcmComponent::on_stop() {
   if (!connection_) return;
   try {
     connection_->cycle.set_torque(false);
- log().info("torque off; " + std::to_string(cycles_) + " cycles, " + std::to_string(missed_cycles_) +
-               " missed (" + std::to_string(timer_->stats().overruns) + " overran, " + std::to_string(timer_->stats().skipped) + " skipped), p99 cycle " + format(to_seconds(cycle_durations_.percentile(99)) * 1e6, 0) + " us, mean bus utilization " + format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3));
+    const TimerStats timer = timer_->stats();
+    log().info(str("torque off; ", cycles_, " cycles, ", missed_cycles_, " missed (", timer.overruns, " overran, ", timer.skipped,
+                   " skipped), cycle p99 ", format(to_seconds(cycle_durations_.percentile(99)) * 1e6, 0), " us, timer jitter p99 ",
+                   format(to_seconds(timer.jitter_p99) * 1e6, 0), " us max ", format(to_seconds(timer.jitter_max) * 1e6, 0),
+                   " us, mean bus utilization ", format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3)));
   } catch (const SerialError& e) {
     log().error(std::string("torque off at shutdown failed: ") + e.what());
   }
@@ -184,6 +188,23 @@ void DcmComponent::cycle() {
   try {
     const CycleReport report = connection_->cycle.run_cycle(now.time_since_epoch());
     log_events(report.events, false);
+    // No device answers at all: the adapter (or the simulator's pty) was probably replaced, and
+    // the descriptor held is a dead one. Open the port afresh.
+    const auto& devices = connection_->cycle.devices();
+    const bool silent = std::all_of(devices.begin(), devices.end(), [](const DeviceStatus& d) {
+      return d.state == DeviceStatus::State::kMissing || d.state == DeviceStatus::State::kWrongModel;
+    });
+    if (!silent) {
+      silent_since_.reset();
+    } else if (!silent_since_) {
+      silent_since_ = now;
+    } else if (now - *silent_since_ > from_seconds(params().get<double>("reconnect_period_s"))) {
+      log().error("no device on " + port_path_ + " answers: reopening the port");
+      connection_.reset();
+      silent_since_.reset();
+      next_connect_attempt_ = now;
+      return;
+    }
     ++cycles_;
     utilization_sum_ += report.utilization;
     utilization_max_ = std::max(utilization_max_, report.utilization);

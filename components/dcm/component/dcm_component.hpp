@@ -61,6 +61,7 @@ class DcmComponent : public Component {
   bool torque_on_start_;
   std::unique_ptr<Connection> connection_;
   Time next_connect_attempt_{};
+  std::optional<Time> silent_since_;  // since when no device answered
   bool reported_port_problem_ = false;
   std::uint64_t missed_cycles_ = 0;
   double utilization_sum_ = 0;
