@@ -176,7 +176,7 @@ TEST_F(BusCycleOnSimBus, AMissingDeviceLeavesTheCycleAndRejoinsWhenItAnswers) {
   sim::SimulatedDevice elbow = *bus.device(7);
   bus.remove(7);
   resume();
-  run(6);
+  run(12);  // 10 reads without a reply
   EXPECT_EQ(status(7).state, DeviceStatus::State::kMissing);
   EXPECT_FALSE(status(7).fresh);
   EXPECT_TRUE(any_event("id 7 (elbow): missing"));
@@ -195,7 +195,33 @@ TEST_F(BusCycleOnSimBus, AMissingDeviceLeavesTheCycleAndRejoinsWhenItAnswers) {
   EXPECT_TRUE(status(7).fresh);
   EXPECT_FALSE(status(7).torque_on);
   EXPECT_EQ(sim_value(7, "return_delay_time"), 0);
-  EXPECT_TRUE(any_event("id 7 (elbow): answers again"));
+  EXPECT_TRUE(any_event("id 7 (elbow): answers again after a reset"));
+}
+
+TEST_F(BusCycleOnSimBus, ADeviceThatOnlyLostTheLinkGoesOnAsItWas) {
+  start_cycle();
+  cycle->set_torque(true);
+  run(2);
+  pause();
+  sim::SimulatedDevice elbow = *bus.device(7);  // torque on, configured
+  bus.remove(7);
+  resume();
+  run(12);
+  ASSERT_EQ(status(7).state, DeviceStatus::State::kMissing);
+  pause();
+  bus.add(elbow);
+  resume();
+  run(15);
+  EXPECT_EQ(status(7).state, DeviceStatus::State::kOk);
+  EXPECT_TRUE(status(7).torque_on);
+  EXPECT_EQ(sim_value(7, "torque_enable"), 1);
+  EXPECT_TRUE(any_event("id 7 (elbow): answers again with its settings kept, torque still on"));
+  // It is driven again: a new goal reaches it.
+  const std::vector<std::string> names{"elbow"};
+  const std::vector<double> goal{0.1};
+  cycle->goals().apply({0, names, goal, {}, {}}, now);
+  run(3);
+  EXPECT_EQ(sim_value(7, "goal_position"), cycle->goals().by_name("elbow")->conversion.position_command(0.1)->raw);
 }
 
 TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) {
@@ -265,52 +291,57 @@ TEST_F(BusCycleOnSimBus, CorruptedRepliesAreStaleNeverRepeated) {
 // Every instruction of Protocol 2.0, sent by the DCM's master through the pty and answered by the
 // simulated servos as an MX-106(2.0) would.
 TEST_F(BusCycleOnSimBus, EveryInstructionThroughThePty) {
+  // The reply of device `id`; a generous timeout, as a loaded machine may delay the simulator.
   auto one = [&](const dcm::Packet& p, std::uint8_t id) {
     const std::uint8_t ids[] = {id};
-    return master->transact(p, ids, 5ms).front();
+    const auto reply = master->transact(p, ids, 50ms).front();
+    if (!reply) throw std::runtime_error("no reply from " + std::to_string(id));
+    return *reply;
   };
   auto le = [](std::uint32_t v, std::size_t n) {
     std::vector<std::uint8_t> out;
     dcm::put_le(out, v, n);
     return out;
   };
-  ASSERT_TRUE(one(dcm::ping(6), 6));
-  EXPECT_EQ(dcm::get_le(one(dcm::ping(6), 6)->data, 0, 2), 321u);
-  EXPECT_EQ(one(dcm::write(6, 116, le(1500, 4)), 6)->error, dcm::ErrorNumber::kNone);
-  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6)->data, 0, 4), 1500u);
-  EXPECT_EQ(one(dcm::reg_write(6, 116, le(1600, 4)), 6)->error, dcm::ErrorNumber::kNone);
-  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6)->data, 0, 4), 1500u);  // not yet
-  EXPECT_EQ(one(dcm::action(6), 6)->error, dcm::ErrorNumber::kNone);
-  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6)->data, 0, 4), 1600u);
-  EXPECT_EQ(one(dcm::action(6), 6)->error, dcm::ErrorNumber::kInstruction);  // nothing registered
-  EXPECT_EQ(one(dcm::write(6, 132, le(0, 4)), 6)->error, dcm::ErrorNumber::kAccess);  // read only
-  EXPECT_EQ(one(dcm::write(6, 64, le(2, 1)), 6)->error, dcm::ErrorNumber::kDataRange);
-  EXPECT_EQ(one(dcm::write(6, 117, le(0, 1)), 6)->error, dcm::ErrorNumber::kDataLength);  // mid-item
-  EXPECT_EQ(one(dcm::write(6, 104, le(2000, 4)), 6)->error, dcm::ErrorNumber::kDataRange);
+    EXPECT_EQ(dcm::get_le(one(dcm::ping(6), 6).data, 0, 2), 321u);
+  EXPECT_EQ(one(dcm::write(6, 116, le(1500, 4)), 6).error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6).data, 0, 4), 1500u);
+  EXPECT_EQ(one(dcm::reg_write(6, 116, le(1600, 4)), 6).error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6).data, 0, 4), 1500u);  // not yet
+  EXPECT_EQ(one(dcm::action(6), 6).error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6).data, 0, 4), 1600u);
+  EXPECT_EQ(one(dcm::action(6), 6).error, dcm::ErrorNumber::kInstruction);  // nothing registered
+  EXPECT_EQ(one(dcm::write(6, 132, le(0, 4)), 6).error, dcm::ErrorNumber::kAccess);  // read only
+  EXPECT_EQ(one(dcm::write(6, 64, le(2, 1)), 6).error, dcm::ErrorNumber::kDataRange);
+  EXPECT_EQ(one(dcm::write(6, 117, le(0, 1)), 6).error, dcm::ErrorNumber::kDataLength);  // mid-item
+  EXPECT_EQ(one(dcm::write(6, 104, le(2000, 4)), 6).error, dcm::ErrorNumber::kDataRange);
   one(dcm::write(6, 11, le(1, 1)), 6);                                                    // velocity mode
-  EXPECT_EQ(one(dcm::write(6, 104, le(500, 4)), 6)->error, dcm::ErrorNumber::kDataLimit);  // > velocity limit 210
+  EXPECT_EQ(one(dcm::write(6, 104, le(500, 4)), 6).error, dcm::ErrorNumber::kDataLimit);  // > velocity limit 210
   one(dcm::write(6, 64, le(1, 1)), 6);
-  EXPECT_EQ(one(dcm::write(6, 11, le(3, 1)), 6)->error, dcm::ErrorNumber::kAccess);  // EEPROM, torque on
+  EXPECT_EQ(one(dcm::write(6, 11, le(3, 1)), 6).error, dcm::ErrorNumber::kAccess);  // EEPROM, torque on
   one(dcm::write(6, 64, le(0, 1)), 6);
   const std::vector<dcm::SyncWriteEntry> sw{{6, le(3, 1)}, {7, le(1, 1)}};
   master->send(dcm::sync_write(11, 1, sw));
   const std::uint8_t pair[] = {6, 7};
-  const auto modes = master->transact(dcm::sync_read(11, 1, pair), pair, 5ms);
+  const auto modes = master->transact(dcm::sync_read(11, 1, pair), pair, 50ms);
+  ASSERT_TRUE(modes[0] && modes[1]);
   EXPECT_EQ(modes[0]->data[0], 3);
   EXPECT_EQ(modes[1]->data[0], 1);
   const std::vector<dcm::BulkWriteEntry> bw{{6, 65, {1}}, {7, 116, le(3000, 4)}};
   master->send(dcm::bulk_write(bw));
   const std::vector<dcm::BulkReadEntry> br{{6, 65, 1}, {7, 116, 4}};
-  const auto bulk = master->transact(dcm::bulk_read(br), pair, 5ms);
+  const auto bulk = master->transact(dcm::bulk_read(br), pair, 50ms);
+  ASSERT_TRUE(bulk[0] && bulk[1]);
   EXPECT_EQ(bulk[0]->data[0], 1);
   EXPECT_EQ(dcm::get_le(bulk[1]->data, 0, 4), 3000u);
-  EXPECT_EQ(one(dcm::clear_multi_turn(6), 6)->error, dcm::ErrorNumber::kNone);
-  EXPECT_EQ(one(dcm::factory_reset(7, 0x02), 7)->error, dcm::ErrorNumber::kNone);
-  EXPECT_EQ(one(dcm::read(7, 11, 1), 7)->data[0], 3);  // mode back to the factory's position mode
-  EXPECT_EQ(one(dcm::reboot(6), 6)->error, dcm::ErrorNumber::kNone);
-  EXPECT_EQ(one(dcm::read(6, 65, 1), 6)->data[0], 0);  // RAM cleared by the reboot
-  EXPECT_EQ(one(dcm::write(dcm::kBroadcastId, 65, le(1, 1)), dcm::kBroadcastId), std::nullopt);  // never answered
-  EXPECT_EQ(one(dcm::read(7, 65, 1), 7)->data[0], 1);
+  EXPECT_EQ(one(dcm::clear_multi_turn(6), 6).error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(one(dcm::factory_reset(7, 0x02), 7).error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(one(dcm::read(7, 11, 1), 7).data[0], 3);  // mode back to the factory's position mode
+  EXPECT_EQ(one(dcm::reboot(6), 6).error, dcm::ErrorNumber::kNone);
+  EXPECT_EQ(one(dcm::read(6, 65, 1), 6).data[0], 0);  // RAM cleared by the reboot
+  const std::uint8_t broadcast[] = {dcm::kBroadcastId};
+  EXPECT_EQ(master->transact(dcm::write(dcm::kBroadcastId, 65, le(1, 1)), broadcast, 20ms).front(), std::nullopt);  // never answered
+  EXPECT_EQ(one(dcm::read(7, 65, 1), 7).data[0], 1);
 }
 
 }  // namespace

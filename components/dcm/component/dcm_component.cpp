@@ -59,7 +59,7 @@ ComponentDescription DcmComponent::describe() {
       .declare("ultrasonic_per_cycle", 3, {.description = "ultrasonic modules read per cycle, in turn", .min = 0, .max = 12})
       .declare("command_timeout_s", 0.2,
                {.unit = "s", .description = "wheels stop when no velocity command came for this long", .min = 0.01, .max = 10})
-      .declare("missing_after", 5, {.description = "consecutive timeouts before a device is missing", .min = 1, .max = 1000})
+      .declare("missing_after", 10, {.description = "consecutive timeouts before a device is missing", .min = 1, .max = 1000})
       .declare("probe_period_s", 1.0, {.unit = "s", .description = "ping a missing device this often", .min = 0.01, .max = 60})
       .declare("reconnect_period_s", 1.0, {.unit = "s", .description = "retry a serial port that is gone", .min = 0.1, .max = 60})
       .declare("torque_on_start", false, {.description = "switch torque on after start-up (holding where each joint is)"})

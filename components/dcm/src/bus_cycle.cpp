@@ -212,7 +212,8 @@ bool BusCycle::take_reply(DeviceStatus& d, const std::optional<Status>& reply, R
     ++d.timeouts;
     if (++d.consecutive_timeouts >= options_.missing_after && d.state != DeviceStatus::State::kMissing) {
       d.state = DeviceStatus::State::kMissing;
-      d.torque_on = false;  // unknown from now on; it is configured again (torque off) when found
+      // Unknown from now on: nothing is written to it until it answers again, and then its
+      // settings tell whether it only lost the link or was reset (kept_settings()).
       d.problem = "no reply for " + std::to_string(d.consecutive_timeouts) + " reads";
       d.next_probe = std::chrono::nanoseconds(0);
       report.events.push_back(device_name(d) + ": missing (" + d.problem + "), out of the cycle until it answers a ping");
@@ -287,6 +288,25 @@ void BusCycle::read_modules(std::chrono::nanoseconds now, CycleReport& report) {
   }
 }
 
+bool BusCycle::kept_settings(DeviceStatus& d) {
+  // A device that lost power or rebooted is back at its factory Return Delay Time (250), or at
+  // least with torque off; one that only lost the link still holds what start-up wrote.
+  const auto delay = transact_one(read(d.spec->id, mx106_address::kReturnDelayTime, 1), d.spec->id);
+  if (!delay || delay->error != ErrorNumber::kNone || delay->data.size() != 1 || delay->data[0] != options_.return_delay_units) {
+    return false;
+  }
+  if (!d.spec->is_servo()) return true;
+  const auto mode = transact_one(read(d.spec->id, mx106_address::kOperatingMode, 1), d.spec->id);
+  const auto torque = transact_one(read(d.spec->id, mx106_address::kTorqueEnable, 1), d.spec->id);
+  if (!mode || mode->data.size() != 1 || mode->data[0] != static_cast<std::uint8_t>(*d.spec->mode)) return false;
+  if (!torque || torque->data.size() != 1) return false;
+  const bool on = torque->data[0] == 1;
+  if (on && !torque_requested_) return false;  // torque nobody asked for: configure it (off) again
+  if (torque_requested_ && !on) return false;  // it dropped torque on its own: treat as a reset
+  d.torque_on = on;
+  return true;
+}
+
 void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) {
   // One ping per cycle at most, to the missing device whose turn has come.
   for (std::size_t k = 0; k < devices_.size(); ++k) {
@@ -300,8 +320,16 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
       d.state = DeviceStatus::State::kWrongModel;
       d.problem = "answers with another model number than " + d.spec->model->name;
       report.events.push_back(device_name(d) + ": " + d.problem);
+    } else if (kept_settings(d)) {
+      // Only the link failed (a loose connector, a stalled adapter): the device kept its
+      // configuration and its torque, and goes on where it was.
+      d.state = DeviceStatus::State::kOk;
+      d.problem.clear();
+      d.consecutive_timeouts = 0;
+      report.events.push_back(device_name(d) + ": answers again with its settings kept" +
+                              (d.torque_on ? ", torque still on" : ""));
     } else if (configure(d)) {
-      report.events.push_back(device_name(d) + ": answers again, configured" +
+      report.events.push_back(device_name(d) + ": answers again after a reset, configured" +
                               (d.spec->is_servo() ? ", torque off until asked" : ""));
     } else {
       report.events.push_back(device_name(d) + ": answers again, but configuration failed: " + d.problem);

@@ -82,6 +82,20 @@ TEST_F(PtyBus, RepliesTakeTheTimeOfARealLine) {
   EXPECT_GE(Clock::now() - start_slow, 4666us);
 }
 
+TEST_F(PtyBus, InstructionsWrittenBackToBackQueueOnTheLine) {
+  dcm::SerialPort port(link, 1'000'000);
+  for (std::uint8_t id : {1, 2, 3}) transact(port, dcm::write(id, 9, std::vector<std::uint8_t>{0}), 1);  // return delay 0
+  // Ten Sync Writes of 1000 bytes' worth of goals, then a ping: the ping's reply cannot come before
+  // all of it has crossed the 1 Mbps line (10 ms), however fast the master wrote it.
+  std::vector<dcm::SyncWriteEntry> entries;
+  for (std::uint8_t id : {1, 2, 3}) entries.push_back({id, std::vector<std::uint8_t>(30, 0)});
+  const auto sync_write = dcm::encode(dcm::sync_write(200, 30, entries));  // 14 + 3 × 31 = 107 bytes
+  const auto start = Clock::now();
+  for (int i = 0; i < 10; ++i) port.write_all(sync_write);
+  ASSERT_EQ(transact(port, dcm::ping(1), 1).size(), 1u);
+  EXPECT_GE(Clock::now() - start, std::chrono::microseconds(10 * sync_write.size() * 10 + 240));
+}
+
 TEST_F(PtyBus, SurvivesTheMasterClosingAndReopening) {
   {
     dcm::SerialPort port(link, 1'000'000);

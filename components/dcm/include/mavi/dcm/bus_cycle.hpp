@@ -13,8 +13,9 @@
 // Data: a device whose reply times out or fails its CRC has no data this cycle (fresh = false);
 // its previous reading is never passed on as new. After `missing_after` consecutive timeouts it is
 // missing: out of the cycle (a missing device would cost a timeout every cycle) and pinged once
-// per `probe_period`; when it answers again it is configured again and rejoins the cycle, with
-// torque off until asked (it may have lost power, and a servo must not jump on its own).
+// per `probe_period`. When it answers again with its settings intact (only the link had failed)
+// it rejoins the cycle as it was, torque included; when it was reset (lost power, rebooted) it is
+// configured again and rejoins with torque off until asked — a servo must not jump on its own.
 // A reply with the hardware alert bit (overload, overheating, ...) is a fault: that servo's torque
 // goes off, its Hardware Error Status is read and reported; a wheel's fault stops every wheel.
 #include <chrono>
@@ -37,7 +38,7 @@ struct BusCycleOptions {
   // line). A USB-TTL adapter adds its latency timer (FTDI: set it to 1 ms) to this.
   std::chrono::microseconds reply_timeout{1500};
   std::uint8_t return_delay_units = 0;  // written to every device, 2 µs each
-  int missing_after = 5;                // consecutive timeouts
+  int missing_after = 10;               // consecutive timeouts (the state read and the health read)
   // Tries of an instruction outside the cycle (start-up, probes, torque) whose reply was lost or
   // corrupted; the cycle itself never repeats (the next cycle reads again, 10 ms later).
   int attempts = 3;
@@ -105,6 +106,9 @@ class BusCycle {
   // Writes one item by name; false (and the device's problem set) if the device did not accept it.
   bool write_item(DeviceStatus& d, const char* item, std::int64_t value);
   bool configure(DeviceStatus& d);
+  // A missing device that answers again: true if it still holds its configuration (and torque as
+  // requested), so only the link had failed.
+  bool kept_settings(DeviceStatus& d);
   void rebuild_plan();
   void write_goals();
   void read_servo_states(CycleReport& report);
