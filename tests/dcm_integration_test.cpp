@@ -184,6 +184,7 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
   std::cout << "joint_states=" << joint_messages << " partial=" << partial_messages << " imu=" << imu_messages
             << " ranges=" << range_messages << " forces=" << force_messages << " crc_errors=" << report.values.at("crc_errors")
             << " timeouts=" << report.values.at("timeouts") << " missed_cycles=" << report.values.at("missed_cycles")
+            << " late_cycles=" << report.values.at("late_cycles")
             << " p99_cycle_us=" << report.values.at("cycle_p99_us") << "\n";
 }
 

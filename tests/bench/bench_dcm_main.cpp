@@ -6,7 +6,9 @@
 // the layout's computed budget and, last:
 //   cycle_hz=<x> p50_cycle_us=<x> p99_cycle_us=<x> bus_utilization=<0..1> missed_cycles=<n> crc_errors=<n>
 // cycle times are wall times of the DCM's cycle callback (bus work and publishing); bus_utilization
-// is the mean share of the line the cycles used (bytes × 10 bits / baud + return delays).
+// is the mean share of the line the cycles used (bytes × 10 bits / baud + return delays);
+// missed_cycles counts periods in which no cycle ran, late_cycles (the line before) cycles that
+// ended after the next one was due.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -90,9 +92,10 @@ int main(int argc, char** argv) {
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   rig.stop();
   const auto r = rig.dcm_report();
-  std::printf("joint_states=%llu rejected_command_entries=%.0f timeouts=%.0f cycle_max_us=%.0f bus_utilization_max=%.3f\n",
+  std::printf("joint_states=%llu rejected_command_entries=%.0f timeouts=%.0f late_cycles=%.0f cycle_max_us=%.0f "
+              "bus_utilization_max=%.3f\n",
               static_cast<unsigned long long>(joint_states), value(r, "rejected_command_entries"), value(r, "timeouts"),
-              value(r, "cycle_max_us"), value(r, "bus_utilization_max"));
+              value(r, "late_cycles"), value(r, "cycle_max_us"), value(r, "bus_utilization_max"));
   std::printf("cycle_hz=%.2f p50_cycle_us=%.0f p99_cycle_us=%.0f bus_utilization=%.3f missed_cycles=%.0f crc_errors=%.0f\n",
               value(r, "cycle_hz"), value(r, "cycle_p50_us"), value(r, "cycle_p99_us"), value(r, "bus_utilization_mean"),
               value(r, "missed_cycles"), value(r, "crc_errors"));

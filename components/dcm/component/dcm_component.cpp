@@ -168,8 +168,7 @@ void DcmComponent::on_stop() {
   try {
     connection_->cycle.set_torque(false);
     const TimerStats timer = timer_->stats();
-    log().info(str("torque off; ", cycles_, " cycles, ", missed_cycles_, " missed (", timer.overruns, " overran, ", timer.skipped,
-                   " skipped), cycle p99 ", format(to_seconds(cycle_durations_.percentile(99)) * 1e6, 0), " us, timer jitter p99 ",
+    log().info(str("torque off; ", cycles_, " cycles, ", timer.skipped, " missed, ", timer.overruns, " late, cycle p99 ", format(to_seconds(cycle_durations_.percentile(99)) * 1e6, 0), " us, timer jitter p99 ",
                    format(to_seconds(timer.jitter_p99) * 1e6, 0), " us max ", format(to_seconds(timer.jitter_max) * 1e6, 0),
                    " us, mean bus utilization ", format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3)));
   } catch (const SerialError& e) {
@@ -344,9 +343,9 @@ void DcmComponent::publish_device_diagnostics(Time now) {
 
 void DcmComponent::update_component_diagnostics() {
   Diagnostics& diag = context().diagnostics();
-  std::uint64_t missed = 0;
-  for (const auto& t : context().timers()) missed += t->stats().overruns + t->stats().skipped;
-  missed_cycles_ = missed;
+  // Missed: a period in which no cycle ran at all (the timer skipped it, it never catches up).
+  // Late: a cycle that ended after the next one was due, which then started late in its period.
+  const TimerStats timer = timer_->stats();
   if (connection_) {
     std::size_t missing = 0, faults = 0;
     for (const DeviceStatus& d : connection_->cycle.devices()) {
@@ -369,7 +368,8 @@ void DcmComponent::update_component_diagnostics() {
   diag.set_value("cycle_p50_us", to_seconds(cycle_durations_.percentile(50)) * 1e6);
   diag.set_value("cycle_p99_us", to_seconds(cycle_durations_.percentile(99)) * 1e6);
   diag.set_value("cycle_max_us", to_seconds(cycle_durations_.max()) * 1e6);
-  diag.set_value("missed_cycles", static_cast<double>(missed));
+  diag.set_value("missed_cycles", static_cast<double>(timer.skipped));
+  diag.set_value("late_cycles", static_cast<double>(timer.overruns));
   diag.set_value("bus_utilization_mean", cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0.0);
   diag.set_value("bus_utilization_max", utilization_max_);
   diag.set_value("rejected_command_entries", static_cast<double>(rejected_commands_));

@@ -63,7 +63,6 @@ class DcmComponent : public Component {
   Time next_connect_attempt_{};
   std::optional<Time> silent_since_;  // since when no device answered
   bool reported_port_problem_ = false;
-  std::uint64_t missed_cycles_ = 0;
   double utilization_sum_ = 0;
   double utilization_max_ = 0;
   std::uint64_t cycles_ = 0;
