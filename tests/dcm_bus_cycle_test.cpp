@@ -169,6 +169,27 @@ TEST_F(BusCycleOnSimBus, WheelsStopWhenTheirCommandsStop) {
   EXPECT_TRUE(any_event("watchdog"));
 }
 
+TEST_F(BusCycleOnSimBus, ServosStopByThemselvesWhenTheDcmFallsSilentAndResumeWhenItIsBack) {
+  start_cycle();
+  cycle->set_torque(true);
+  EXPECT_EQ(sim_value(1, "bus_watchdog"), 5);  // 100 ms
+  const std::vector<std::string> names{"front_left_wheel"};
+  const std::vector<double> speed{2.0};
+  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  run(5);
+  const auto driving = sim_value(1, "goal_velocity");
+  EXPECT_GT(driving, 0);
+  std::this_thread::sleep_for(300ms);  // the DCM hangs: nothing on the bus
+  EXPECT_EQ(sim_value(1, "goal_velocity"), 0);
+  EXPECT_EQ(sim_value(1, "bus_watchdog"), -1);
+  now += 300ms;
+  cycle->goals().apply({1, names, {}, speed, {}}, now + options.period);  // the user is still driving
+  run(3);
+  EXPECT_TRUE(any_event("bus watchdogs stopped them"));
+  EXPECT_EQ(sim_value(1, "bus_watchdog"), 5);
+  EXPECT_EQ(sim_value(1, "goal_velocity"), driving);
+}
+
 TEST_F(BusCycleOnSimBus, AMissingDeviceLeavesTheCycleAndRejoinsWhenItAnswers) {
   start_cycle();
   run(2);

@@ -59,6 +59,9 @@ ComponentDescription DcmComponent::describe() {
       .declare("ultrasonic_per_cycle", 3, {.description = "ultrasonic modules read per cycle, in turn", .min = 0, .max = 12})
       .declare("command_timeout_s", 0.2,
                {.unit = "s", .description = "wheels stop when no velocity command came for this long", .min = 0.01, .max = 10})
+      .declare("bus_watchdog_ms", 100,
+               {.unit = "ms", .description = "servos stop by themselves when the DCM is silent this long (20 ms steps, 0: off)",
+                .min = 0, .max = 2540})
       .declare("missing_after", 10, {.description = "consecutive timeouts before a device is missing", .min = 1, .max = 1000})
       .declare("probe_period_s", 1.0, {.unit = "s", .description = "ping a missing device this often", .min = 0.01, .max = 60})
       .declare("reconnect_period_s", 1.0, {.unit = "s", .description = "retry a serial port that is gone", .min = 0.1, .max = 60})
@@ -92,6 +95,7 @@ DcmComponent::DcmComponent(ComponentContext& context)
   options_.plan.ultrasonic_per_cycle = static_cast<std::size_t>(params().get<std::int64_t>("ultrasonic_per_cycle"));
   options_.command_timeout = from_seconds(params().get<double>("command_timeout_s"));
   options_.missing_after = params().get<int>("missing_after");
+  options_.bus_watchdog = std::chrono::milliseconds(params().get<std::int64_t>("bus_watchdog_ms"));
   options_.probe_period = from_seconds(params().get<double>("probe_period_s"));
   last_counter_.resize(layout_.devices.size());
 

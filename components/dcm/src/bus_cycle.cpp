@@ -104,7 +104,7 @@ bool BusCycle::configure(DeviceStatus& d) {
   transact_one(write(s.id, mx106_address::kStatusReturnLevel, le_bytes(2, 1)), s.id);
   bool ok = write_item(d, "torque_enable", 0) && write_item(d, "return_delay_time", options_.return_delay_units);
   if (ok && s.is_servo()) {
-    ok = write_item(d, "operating_mode", static_cast<std::int64_t>(*s.mode));
+    ok = write_item(d, "operating_mode", static_cast<std::int64_t>(*s.mode)) && write_item(d, "bus_watchdog", 0);
     const JointConversion conversion(s);
     std::int64_t velocity_limit = kMaxVelocityUnits;
     if (ok && s.max_velocity > 0) {
@@ -164,6 +164,26 @@ CycleReport BusCycle::start(std::chrono::nanoseconds now) {
   }
   rebuild_plan();
   return report;
+}
+
+std::int64_t BusCycle::bus_watchdog_units() const {
+  return std::clamp<std::int64_t>(options_.bus_watchdog.count() / 20, 0, 127);
+}
+
+void BusCycle::rearm_bus_watchdogs(CycleReport& report, std::chrono::nanoseconds stalled) {
+  std::vector<SyncWriteEntry> clear, arm;
+  for (const auto& d : devices_) {
+    if (d.spec->is_servo() && d.torque_on && d.state == DeviceStatus::State::kOk) {
+      clear.push_back({d.spec->id, {0}});
+      arm.push_back({d.spec->id, {static_cast<std::uint8_t>(bus_watchdog_units())}});
+    }
+  }
+  if (clear.empty()) return;
+  master_.send(sync_write(mx106_address::kBusWatchdog, 1, clear));
+  master_.send(sync_write(mx106_address::kBusWatchdog, 1, arm));
+  report.events.push_back("the cycle stalled for " +
+                          std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(stalled).count()) +
+                          " ms: the servos' bus watchdogs stopped them; armed again, goals resume");
 }
 
 void BusCycle::rebuild_plan() {
@@ -357,6 +377,10 @@ CycleReport BusCycle::run_cycle(std::chrono::nanoseconds now) {
     for (const auto& d : devices_) s.push_back(d.state);
     return s;
   }();
+  if (last_cycle_ && bus_watchdog_units() > 0 && now - *last_cycle_ > options_.bus_watchdog) {
+    rearm_bus_watchdogs(report, now - *last_cycle_);
+  }
+  last_cycle_ = now;
   write_goals();
   read_servo_states(report);
   read_modules(now, report);
@@ -411,7 +435,8 @@ std::vector<std::string> BusCycle::set_torque(bool on) {
     }
     const std::int64_t here = static_cast<std::int32_t>(get_le(present->data, 0, 4));
     const bool ok = g.velocity_joint() ? write_item(d, "goal_velocity", 0) : write_item(d, "goal_position", here);
-    if (!ok || !write_item(d, "torque_enable", 1)) {
+    if (!ok || !write_item(d, "torque_enable", 1) ||
+        (bus_watchdog_units() > 0 && !write_item(d, "bus_watchdog", bus_watchdog_units()))) {
       problems.push_back(device_name(d) + ": " + d.problem + ", torque stays off");
       continue;
     }

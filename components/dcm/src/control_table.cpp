@@ -57,7 +57,9 @@ const DeviceModel& mx106() {
           {"position_p_gain", 84, 2, true, false, false, 0, 16383, 850},
           {"feedforward_2nd_gain", 88, 2, true, false, false, 0, 16383, 0},
           {"feedforward_1st_gain", 90, 2, true, false, false, 0, 16383, 0},
-          {"bus_watchdog", 98, 1, true, false, false, 0, 127, 0},
+          // Bus Watchdog, 20 ms units: reads -1 once it fired (the servo stopped because nobody spoke to
+          // it for that long); writes take 0..127, and 0 clears the error.
+          {"bus_watchdog", 98, 1, true, false, true, 0, 127, 0},
           {"goal_pwm", 100, 2, true, false, true, -885, 885, 0},
           {"goal_current", 102, 2, true, false, true, -2047, 2047, 0},
           {"goal_velocity", 104, 4, true, false, true, -1023, 1023, 0},

@@ -14,6 +14,7 @@ void SimulatedBus::add(SimulatedDevice device) {
   devices_.push_back(std::move(device));
   models_.emplace_back();
   modules_.emplace_back();
+  silent_.emplace_back(0);
 }
 
 void SimulatedBus::remove(std::uint8_t id) {
@@ -22,13 +23,16 @@ void SimulatedBus::remove(std::uint8_t id) {
       devices_.erase(devices_.begin() + static_cast<std::ptrdiff_t>(i));
       models_.erase(models_.begin() + static_cast<std::ptrdiff_t>(i));
       modules_.erase(modules_.begin() + static_cast<std::ptrdiff_t>(i));
+      silent_.erase(silent_.begin() + static_cast<std::ptrdiff_t>(i));
     }
   }
 }
 
 void SimulatedBus::step(std::chrono::nanoseconds dt) {
   for (std::size_t i = 0; i < devices_.size(); ++i) {
+    silent_[i] += dt;
     if (&devices_[i].model() == &dcm::mx106()) {
+      devices_[i].check_bus_watchdog(silent_[i]);
       models_[i].step(devices_[i], dt);
     } else {
       modules_[i].step(devices_[i], dt);
@@ -43,8 +47,37 @@ SimulatedDevice* SimulatedBus::device(std::uint8_t id) {
   return nullptr;
 }
 
+void SimulatedBus::heard(std::uint8_t id) {
+  for (std::size_t i = 0; i < devices_.size(); ++i) {
+    if (id == dcm::kBroadcastId || devices_[i].id() == id) silent_[i] = std::chrono::nanoseconds(0);
+  }
+}
+
 std::vector<Packet> SimulatedBus::handle(const Packet& p) {
   std::vector<Packet> replies;
+  // Who this instruction speaks to, for the Bus Watchdog: the IDs listed by Sync and Bulk
+  // instructions, else the addressed ID (broadcast: everyone).
+  switch (static_cast<Instruction>(p.instruction)) {
+    case Instruction::kSyncRead:
+      for (std::size_t i = 4; i < p.params.size(); ++i) heard(p.params[i]);
+      break;
+    case Instruction::kBulkRead:
+      for (std::size_t i = 0; i + 5 <= p.params.size(); i += 5) heard(p.params[i]);
+      break;
+    case Instruction::kSyncWrite: {
+      const std::size_t length = p.params.size() >= 4 ? dcm::get_le(p.params, 2, 2) : 0;
+      for (std::size_t i = 4; length > 0 && i + 1 + length <= p.params.size(); i += 1 + length) heard(p.params[i]);
+      break;
+    }
+    case Instruction::kBulkWrite:
+      for (std::size_t i = 0; i + 5 <= p.params.size();) {
+        heard(p.params[i]);
+        i += 5 + dcm::get_le(p.params, i + 3, 2);
+      }
+      break;
+    default:
+      heard(p.id);
+  }
   const auto instruction = static_cast<Instruction>(p.instruction);
   const auto& params = p.params;
   auto answers_reads = [](SimulatedDevice& d) {

@@ -56,6 +56,23 @@ std::optional<Packet> SimulatedDevice::crc_error_reply() const {
   return status(ErrorNumber::kCrc);
 }
 
+bool SimulatedDevice::bus_watchdog_fired() const {
+  return model_->find("bus_watchdog") && value("bus_watchdog") == -1;
+}
+
+void SimulatedDevice::check_bus_watchdog(std::chrono::nanoseconds silent) {
+  if (!model_->find("bus_watchdog")) return;
+  const std::int64_t units = value("bus_watchdog");
+  if (units <= 0 || value("torque_enable") == 0) return;
+  if (silent <= std::chrono::milliseconds(20) * units) return;
+  // The servo stops where it is, whatever its mode, and says so in Bus Watchdog.
+  set_value("goal_velocity", 0);
+  set_value("goal_pwm", 0);
+  set_value("goal_position", value("present_position"));
+  if (value("operating_mode") == 0) set_value("goal_current", 0);
+  set_value("bus_watchdog", -1);
+}
+
 void SimulatedDevice::raise_hardware_error(std::uint8_t bits) {
   memory_[addr::kHardwareErrorStatus] |= bits;
   // A real MX-106 switches its torque off on the shutdown conditions.
@@ -101,6 +118,8 @@ ErrorNumber SimulatedDevice::write_error(std::uint16_t address, std::span<const 
     std::int64_t v = static_cast<std::int64_t>(raw);
     if (item->is_signed && (raw >> (8 * item->size - 1)) & 1) v = static_cast<std::int64_t>(raw | (~0ull << (8 * item->size)));
     if (v < item->min || v > item->max) return ErrorNumber::kDataRange;
+    // After the Bus Watchdog fired, goals are refused until the master clears it (writes 0).
+    if (item->name.rfind("goal_", 0) == 0 && bus_watchdog_fired()) return ErrorNumber::kDataRange;
     for (const auto& limit : model_->limits) {
       if (limit.item != item->name) continue;
       const std::int64_t mode = decode(*model_->find("operating_mode"));

@@ -189,6 +189,30 @@ TEST_F(SimBus, AHardwareErrorSetsTheAlertBitAndCutsTorque) {
   EXPECT_EQ(bus.device(1)->value("hardware_error_status"), 0x20);
 }
 
+TEST_F(SimBus, TheBusWatchdogStopsAServoNobodySpeaksTo) {
+  using std::chrono::milliseconds;
+  bus.handle(dcm::write(1, addr::kOperatingMode, le(1, 1)));  // velocity mode
+  bus.handle(dcm::write(1, addr::kTorqueEnable, le(1, 1)));
+  bus.handle(dcm::write(1, addr::kBusWatchdog, le(5, 1)));  // 100 ms
+  bus.handle(dcm::write(1, addr::kGoalVelocity, le(100, 4)));
+  for (int i = 0; i < 9; ++i) {
+    bus.step(milliseconds(10));
+    const std::uint8_t ids[] = {1, 2};
+    bus.handle(dcm::sync_read(addr::kPresentPosition, 4, ids));  // being read counts as being spoken to
+  }
+  bus.step(milliseconds(90));
+  EXPECT_EQ(bus.device(1)->value("goal_velocity"), 100);
+  bus.step(milliseconds(20));  // 110 ms of silence
+  EXPECT_EQ(bus.device(1)->value("goal_velocity"), 0);
+  EXPECT_EQ(bus.device(1)->value("bus_watchdog"), -1);
+  EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(100, 4)), ErrorNumber::kDataRange);  // refused until cleared
+  EXPECT_EQ(write_error(1, addr::kBusWatchdog, le(0, 1)), ErrorNumber::kNone);
+  EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(100, 4)), ErrorNumber::kNone);
+  // Servo 2 never had a watchdog armed, servo 3 no torque: neither stopped.
+  EXPECT_EQ(bus.device(2)->value("bus_watchdog"), 0);
+  EXPECT_EQ(write_error(1, addr::kBusWatchdog, le(-1, 1)), ErrorNumber::kDataRange);  // -1 is the device's to set
+}
+
 TEST_F(SimBus, MalformedInstructionsAreAnsweredWithErrorsNotCrashes) {
   EXPECT_EQ(one(Packet{1, 0x02, {0x84}}).error, ErrorNumber::kDataLength) << "read without length";
   EXPECT_EQ(one(Packet{1, 0x03, {0x74}}).error, ErrorNumber::kDataLength) << "write without data";

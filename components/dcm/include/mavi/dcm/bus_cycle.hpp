@@ -16,6 +16,7 @@
 // per `probe_period`. When it answers again with its settings intact (only the link had failed)
 // it rejoins the cycle as it was, torque included; when it was reset (lost power, rebooted) it is
 // configured again and rejoins with torque off until asked — a servo must not jump on its own.
+// Torque on arms each servo's Bus Watchdog, so that a dead DCM stops the robot within 100 ms.
 // A reply with the hardware alert bit (overload, overheating, ...) is a fault: that servo's torque
 // goes off, its Hardware Error Status is read and reported; a wheel's fault stops every wheel.
 #include <chrono>
@@ -44,6 +45,9 @@ struct BusCycleOptions {
   int attempts = 3;
   std::chrono::nanoseconds probe_period = std::chrono::seconds(1);
   std::chrono::nanoseconds command_timeout = std::chrono::milliseconds(200);  // wheel watchdog
+  // The servos' own Bus Watchdog, armed with torque: a servo that hears nothing from the DCM for
+  // this long (the process died, the adapter was pulled) stops where it is. 20 ms steps; 0: off.
+  std::chrono::milliseconds bus_watchdog = std::chrono::milliseconds(100);
 };
 
 struct DeviceStatus {
@@ -110,6 +114,10 @@ class BusCycle {
   // requested), so only the link had failed.
   bool kept_settings(DeviceStatus& d);
   void rebuild_plan();
+  // After a stall longer than the Bus Watchdog the servos have stopped and refuse goals: clear and
+  // arm their watchdogs again, so that the next goals are taken.
+  void rearm_bus_watchdogs(CycleReport& report, std::chrono::nanoseconds stalled);
+  std::int64_t bus_watchdog_units() const;
   void write_goals();
   void read_servo_states(CycleReport& report);
   void read_modules(std::chrono::nanoseconds now, CycleReport& report);
@@ -126,6 +134,7 @@ class BusCycle {
   CyclePlan plan_;
   BusBudget full_budget_;
   std::uint64_t cycles_ = 0;
+  std::optional<std::chrono::nanoseconds> last_cycle_;
   std::size_t probe_next_ = 0;
   std::chrono::nanoseconds last_probe_{0};
   bool torque_requested_ = false;

@@ -69,6 +69,7 @@ inline constexpr std::uint16_t kTorqueEnable = 64;
 inline constexpr std::uint16_t kStatusReturnLevel = 68;
 inline constexpr std::uint16_t kRegisteredInstruction = 69;
 inline constexpr std::uint16_t kHardwareErrorStatus = 70;
+inline constexpr std::uint16_t kBusWatchdog = 98;
 inline constexpr std::uint16_t kGoalCurrent = 102;
 inline constexpr std::uint16_t kGoalVelocity = 104;
 inline constexpr std::uint16_t kProfileAcceleration = 108;

@@ -24,13 +24,15 @@ class SimulatedBus {
   std::vector<dcm::Packet> handle(const dcm::Packet& instruction);
 
   // Advances every servo's motion and every sensor module's sampling by dt (see servo_model.hpp
-  // and sensor_module_model.hpp).
+  // and sensor_module_model.hpp), and fires the Bus Watchdog of the servos nobody spoke to.
   void step(std::chrono::nanoseconds dt);
 
  private:
   std::vector<SimulatedDevice> devices_;
   std::vector<ServoModel> models_;          // one per device, used for the servos
   std::vector<SensorModuleModel> modules_;  // one per device, used for the sensor modules
+  std::vector<std::chrono::nanoseconds> silent_;  // per device: since the last instruction addressed to it
+  void heard(std::uint8_t id);                    // an instruction addressed `id` (the broadcast ID: all)
 };
 
 }  // namespace mavi::sim

@@ -11,8 +11,10 @@
 //    nothing registered -> instruction error (2). Unknown instruction -> instruction error (2).
 //  - Factory Reset (0xFF all, 0x01 all but ID, 0x02 all but ID and baud) and Reboot restore the
 //    table; the reply comes first, from the ID the device had.
+//  - Bus Watchdog: see check_bus_watchdog().
 // The dynamics (present position moving towards the goal, and so on) are not here: a servo model
 // reads the goals from memory and writes the present values with set_value().
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -43,6 +45,12 @@ class SimulatedDevice {
   std::optional<dcm::Packet> crc_error_reply() const;
 
   void raise_hardware_error(std::uint8_t bits);  // sets Hardware Error Status, alert bit in replies
+
+  // Bus Watchdog (servos): with torque on and Bus Watchdog = N > 0, a device that no instruction
+  // addressed for longer than N × 20 ms stops where it is and sets Bus Watchdog to -1; goal
+  // writes then fail with a data range error until the master writes 0 to it.
+  void check_bus_watchdog(std::chrono::nanoseconds silent);
+  bool bus_watchdog_fired() const;
 
  private:
   dcm::ErrorNumber write_error(std::uint16_t address, std::span<const std::uint8_t> data) const;
