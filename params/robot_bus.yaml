@@ -2,6 +2,8 @@
 # or m for the lift. direction -1: mounted mirrored. offset: joint value at encoder zero.
 # gear_ratio: motor turns per output turn. Checked strictly by mavi::dcm::load_bus_layout().
 baud: 1000000
+# The Mecanum base: wheel radius and half the wheelbase (lx) and half the track (ly), in m.
+base: {wheel_radius: 0.076, lx: 0.225, ly: 0.215}
 devices:
   # Mecanum base: MX-106(2.0) in velocity mode; the right-hand motors face the other way.
   - {id: 1, model: MX-106(2.0), role: front_left_wheel, mode: velocity, direction: 1, max_velocity: 5.0}

@@ -1,16 +1,21 @@
 # The embedded default hardware: simulated bus devices (and, later, the world they move in).
 add_library(mavi_simulated_bus STATIC
   src/bus_from_layout.cpp
+  src/mecanum_plant.cpp
+  src/occupancy_map.cpp
   src/pty_bus_server.cpp
   src/sensor_module_model.cpp
   src/servo_model.cpp
   src/simulated_bus.cpp
+  src/sim_world.cpp
   src/simulated_device.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol)
+target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol PRIVATE yaml-cpp)
 
-mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/pty_bus_server_test.cpp test/servo_model_test.cpp LIBS mavi_simulated_bus)
+mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/pty_bus_server_test.cpp test/servo_model_test.cpp
+  test/world_test.cpp LIBS mavi_simulated_bus)
+target_compile_definitions(sim_bus_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(mavi_sim_bus src/sim_bus_main.cpp)
 target_compile_options(mavi_sim_bus PRIVATE ${MAVI_WARNINGS})

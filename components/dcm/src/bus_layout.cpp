@@ -182,13 +182,31 @@ BusLayout load_bus_layout(const std::string& path) {
   if (!root.IsMap()) throw BusLayoutError(path + ": a bus layout is a map {baud, devices}");
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
-    if (key != "baud" && key != "devices") r.fail(kv.first, "unknown key '" + key + "' (allowed: baud, devices)");
+    if (key != "baud" && key != "devices" && key != "base") {
+      r.fail(kv.first, "unknown key '" + key + "' (allowed: baud, base, devices)");
+    }
   }
   BusLayout layout;
   if (root["baud"]) {
     const long baud = r.get<long>(root["baud"], "baud", "an integer");
     if (baud < 9600 || baud > 4'500'000) r.fail(root["baud"], "baud " + std::to_string(baud) + " outside [9600, 4500000]");
     layout.baud = static_cast<std::uint32_t>(baud);
+  }
+  if (const YAML::Node base = root["base"]) {
+    if (!base.IsMap()) r.fail(base, "base is a map {wheel_radius, lx, ly}");
+    for (const auto& kv : base) {
+      const std::string key = kv.first.Scalar();
+      if (key != "wheel_radius" && key != "lx" && key != "ly") {
+        r.fail(kv.first, "unknown key '" + key + "' in base (allowed: wheel_radius, lx, ly)");
+      }
+    }
+    BaseGeometry g;
+    for (auto [key, value] : {std::pair{"wheel_radius", &g.wheel_radius}, std::pair{"lx", &g.lx}, std::pair{"ly", &g.ly}}) {
+      if (!base[key]) r.fail(base, std::string("base needs ") + key);
+      *value = r.number(base[key], key);
+      if (!(*value > 0 && *value < 2)) r.fail(base[key], std::string(key) + " must be in (0, 2) m");
+    }
+    layout.base = g;
   }
   if (!root["devices"] || !root["devices"].IsSequence()) r.fail(root, "needs devices: [...]");
   std::set<int> ids;

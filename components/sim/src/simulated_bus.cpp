@@ -15,6 +15,13 @@ void SimulatedBus::add(SimulatedDevice device) {
   models_.emplace_back();
   modules_.emplace_back();
   silent_.emplace_back(0);
+  loads_.push_back(0.0);
+}
+
+void SimulatedBus::set_load_current(std::uint8_t id, double amps) {
+  for (std::size_t i = 0; i < devices_.size(); ++i) {
+    if (devices_[i].id() == id) loads_[i] = amps;
+  }
 }
 
 void SimulatedBus::remove(std::uint8_t id) {
@@ -24,6 +31,7 @@ void SimulatedBus::remove(std::uint8_t id) {
       models_.erase(models_.begin() + static_cast<std::ptrdiff_t>(i));
       modules_.erase(modules_.begin() + static_cast<std::ptrdiff_t>(i));
       silent_.erase(silent_.begin() + static_cast<std::ptrdiff_t>(i));
+      loads_.erase(loads_.begin() + static_cast<std::ptrdiff_t>(i));
     }
   }
 }
@@ -33,7 +41,7 @@ void SimulatedBus::step(std::chrono::nanoseconds dt) {
     silent_[i] += dt;
     if (&devices_[i].model() == &dcm::mx106()) {
       devices_[i].check_bus_watchdog(silent_[i]);
-      models_[i].step(devices_[i], dt);
+      models_[i].step(devices_[i], dt, loads_[i]);
     } else {
       modules_[i].step(devices_[i], dt);
     }

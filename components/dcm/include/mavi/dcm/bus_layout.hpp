@@ -42,8 +42,18 @@ struct DeviceSpec {
   bool is_linear() const { return lead_m_per_rev > 0; }
 };
 
+// Where the four Mecanum wheels sit: radius, and half the distances between the wheel centres
+// along x (lx, front to back) and y (ly, left to right). The robot's geometry, shared by the
+// simulator and the locomotion controller; the wheels' mounting direction is in their DeviceSpec.
+struct BaseGeometry {
+  double wheel_radius = 0;
+  double lx = 0;
+  double ly = 0;
+};
+
 struct BusLayout {
   std::uint32_t baud = 1'000'000;
+  std::optional<BaseGeometry> base;
   std::vector<DeviceSpec> devices;
 
   const DeviceSpec* by_id(std::uint8_t id) const;

@@ -26,11 +26,14 @@ class SimulatedBus {
   // Advances every servo's motion and every sensor module's sampling by dt (see servo_model.hpp
   // and sensor_module_model.hpp), and fires the Bus Watchdog of the servos nobody spoke to.
   void step(std::chrono::nanoseconds dt);
+  // The current an external torque draws from servo `id` (a wall the wheels push against).
+  void set_load_current(std::uint8_t id, double amps);
 
  private:
   std::vector<SimulatedDevice> devices_;
   std::vector<ServoModel> models_;          // one per device, used for the servos
   std::vector<SensorModuleModel> modules_;  // one per device, used for the sensor modules
+  std::vector<double> loads_;                     // per device: external load current, A
   std::vector<std::chrono::nanoseconds> silent_;  // per device: since the last instruction addressed to it
   void heard(std::uint8_t id);                    // an instruction addressed `id` (the broadcast ID: all)
 };

@@ -1,0 +1,68 @@
+#pragma once
+// The simulated world's floor plan: a map_server map (ROS map_server / nav2 format), an image plus
+// a YAML file:
+//
+//   image: flat.pgm            # PGM (P5 or P2), relative to the YAML file
+//   resolution: 0.05           # m per pixel
+//   origin: [-1.0, -1.0, 0.0]  # world pose of the lower-left pixel (x, y, yaw; yaw must be 0)
+//   negate: 0
+//   occupied_thresh: 0.65
+//   free_thresh: 0.196
+//
+// As map_server reads it: a pixel p in 0..255 has occupancy (255 − p)/255 (p/255 with negate),
+// occupied above occupied_thresh, free below free_thresh, unknown between. Image row 0 is the top
+// of the map (largest y). Unknown cells count as obstacles for the simulated robot and its sensors:
+// the simulator has no notion of "unknown" ground.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mavi::sim {
+
+class MapError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class OccupancyMap {
+ public:
+  enum class Cell : std::uint8_t { kFree, kOccupied, kUnknown };
+
+  // Throws MapError naming the file (and line for YAML) and what is wrong.
+  static OccupancyMap load(const std::string& yaml_path);
+  OccupancyMap(int width, int height, double resolution, double origin_x, double origin_y);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double resolution() const { return resolution_; }
+  double origin_x() const { return origin_x_; }
+  double origin_y() const { return origin_y_; }
+  double size_x() const { return width_ * resolution_; }
+  double size_y() const { return height_ * resolution_; }
+
+  // Cell (ix, iy): ix to the right, iy up from the lower-left corner.
+  Cell cell(int ix, int iy) const;
+  void set(int ix, int iy, Cell c);
+  // Anything outside the map is occupied: the robot cannot leave it.
+  bool blocked(double x, double y) const;
+
+  // Distance from (x, y) along `angle` to the first blocked cell, or `max_range` if none is closer.
+  // Exact grid traversal (Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing",
+  // Eurographics 1987): every cell the ray crosses is visited once, in order.
+  double raycast(double x, double y, double angle, double max_range) const;
+
+ private:
+  int width_, height_;
+  double resolution_, origin_x_, origin_y_;
+  std::vector<Cell> cells_;  // row-major, iy = 0 first
+};
+
+// Reads a binary (P5) or ASCII (P2) PGM with maxval ≤ 255; row 0 is the image's top row.
+struct Gray8Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> pixels;
+};
+Gray8Image read_pgm(const std::string& path);  // throws MapError
+
+}  // namespace mavi::sim

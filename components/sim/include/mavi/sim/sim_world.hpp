@@ -1,0 +1,101 @@
+#pragma once
+// The simulated MAVI in its world: the base moved by its wheel servos (mecanum_plant.hpp), and the
+// sensor modules of the bus fed from the true motion — so the DCM reads them exactly as it would
+// read the robot's.
+//
+//   wheels      each wheel servo's Present Velocity → wheel speed through the layout's direction
+//               and gear (the robot's mounting, as the DCM also knows it); a collision stops the
+//               base and loads the wheel motors with their stall current.
+//   body IMU    100 Hz, BNO055 fusion output: the true yaw plus a slowly wandering heading error
+//               (random walk), angular velocity with a constant bias and white noise, linear
+//               acceleration (gravity removed: dv/dt + ω × v in the body frame) with white noise.
+//   head IMU    the body's orientation composed with the head's pan (z), tilt (y) and roll (x),
+//               from the PTRU servos' present positions; its rate is the body's yaw rate plus the
+//               pan rate (the tilt and roll rates are left out).
+//   ultrasonic  25 Hz: each sensor casts 5 rays across its cone from its mounting point and
+//               reports the nearest hit in mm with Gaussian noise; nothing within range reads 0.
+// Every noise has its seed. step() runs on the thread that serves the bus; snapshot() may be
+// called from any thread.
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <random>
+
+#include "mavi/dcm/bus_layout.hpp"
+#include "mavi/sim/mecanum_plant.hpp"
+#include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/simulated_bus.hpp"
+
+namespace mavi::sim {
+
+struct ImuNoise {
+  double gyro_white_dps = 0.14;     // σ per 100 Hz sample: 0.014 °/s/√Hz over 100 Hz
+  double gyro_bias_dps = 0.2;       // σ of each axis' constant bias
+  double accel_white = 0.015;       // m/s², σ per sample: 150 µg/√Hz over 100 Hz
+  double heading_walk_dps = 0.05;   // °/√s: how fast the fused heading wanders
+};
+
+struct UltrasonicSetup {
+  double mount_radius = 0.30;      // m from the base centre
+  double field_of_view = 0.52;     // rad
+  double min_range = 0.02, max_range = 4.0;  // m
+  double noise = 0.01;             // m, σ
+};
+
+struct SimWorldOptions {
+  Pose2 start{1.0, 7.25, 0.0};  // the west end of the default flat's corridor
+  SlipNoise slip;
+  Footprint footprint;
+  ImuNoise imu;
+  UltrasonicSetup ultrasonic;
+  double stall_current_a = 4.5;  // what a wheel motor draws against a wall
+  std::uint64_t seed = 1;
+};
+
+class SimWorld {
+ public:
+  // Throws std::invalid_argument if the layout has no base geometry or the start pose collides.
+  SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptions options);
+
+  void step(SimulatedBus& bus, std::chrono::nanoseconds dt);
+
+  struct Snapshot {
+    double time_s = 0;
+    Pose2 pose;
+    Twist2 twist;  // in base_link
+    bool colliding = false;
+    std::uint64_t collisions = 0;  // collision starts since the beginning
+  };
+  Snapshot snapshot() const;
+  const OccupancyMap& map() const { return map_; }
+
+ private:
+  void write_imus(SimulatedBus& bus, double dt_since_last);
+  void write_ultrasonics(SimulatedBus& bus);
+  double joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const;
+
+  const dcm::BusLayout layout_;  // a copy: the pointers below point into it
+  OccupancyMap map_;
+  SimWorldOptions options_;
+  MecanumPlant plant_;
+  std::mt19937_64 rng_;
+  std::array<const dcm::DeviceSpec*, 4> wheels_{};
+  const dcm::DeviceSpec* body_imu_ = nullptr;
+  const dcm::DeviceSpec* head_imu_ = nullptr;
+  const dcm::DeviceSpec* pan_ = nullptr;
+  const dcm::DeviceSpec* tilt_ = nullptr;
+  const dcm::DeviceSpec* roll_ = nullptr;
+  std::array<const dcm::DeviceSpec*, 12> ultrasonics_{};
+  double time_s_ = 0;
+  double imu_phase_s_ = 0, ultrasonic_phase_s_ = 0;
+  Twist2 last_imu_twist_;
+  double last_pan_ = 0;
+  double heading_error_ = 0;
+  std::array<double, 3> gyro_bias_{};
+  bool was_colliding_ = false;
+  std::uint64_t collisions_ = 0;
+  mutable std::mutex snapshot_mutex_;
+  Snapshot snapshot_;
+};
+
+}  // namespace mavi::sim

@@ -1,0 +1,157 @@
+#include "mavi/sim/sim_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "mavi/dcm/joint_conversion.hpp"
+
+namespace mavi::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Quaternion {
+  double w = 1, x = 0, y = 0, z = 0;
+};
+
+Quaternion multiply(const Quaternion& a, const Quaternion& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+Quaternion about(double angle, int axis) {
+  Quaternion q{std::cos(angle / 2), 0, 0, 0};
+  const double s = std::sin(angle / 2);
+  (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = s;
+  return q;
+}
+
+std::int64_t clamp16(double v) { return std::clamp<std::int64_t>(std::llround(v), -32768, 32767); }
+
+}  // namespace
+
+SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptions options)
+    : layout_(layout),
+      map_(std::move(map)),
+      options_(options),
+      plant_(layout.base.value_or(dcm::BaseGeometry{}), options.footprint, options.slip, options.seed),
+      rng_(options.seed * 7919 + 1) {
+  if (!layout_.base) throw std::invalid_argument("the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
+  const char* const wheel_roles[4] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  for (int i = 0; i < 4; ++i) wheels_[i] = layout_.by_role(wheel_roles[i]);
+  body_imu_ = layout_.by_role("body_imu");
+  head_imu_ = layout_.by_role("head_imu");
+  pan_ = layout_.by_role("ptru_pan");
+  tilt_ = layout_.by_role("ptru_tilt");
+  roll_ = layout_.by_role("ptru_roll");
+  for (int i = 0; i < 12; ++i) ultrasonics_[i] = layout_.by_role("ultrasonic_" + std::to_string(i));
+  plant_.set_pose(options.start);
+  if (!plant_.footprint_free(options.start, map_)) {
+    throw std::invalid_argument("the start pose (" + std::to_string(options.start.x) + ", " + std::to_string(options.start.y) +
+                                ") puts the robot into an obstacle");
+  }
+  std::normal_distribution<double> bias(0.0, options.imu.gyro_bias_dps * kDeg);
+  for (auto& b : gyro_bias_) b = bias(rng_);
+  snapshot_.pose = options.start;
+}
+
+double SimWorld::joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const {
+  if (!spec || !spec->is_servo()) return 0.0;
+  const SimulatedDevice* d = bus.device(spec->id);
+  return d ? dcm::JointConversion(*spec).position(d->value("present_position")) : 0.0;
+}
+
+void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
+  const double dt = std::chrono::duration<double>(dt_ns).count();
+  if (dt <= 0) return;
+  std::array<double, 4> wheel{};
+  for (int i = 0; i < 4; ++i) {
+    const SimulatedDevice* d = wheels_[i] ? bus.device(wheels_[i]->id) : nullptr;
+    if (d) wheel[i] = dcm::JointConversion(*wheels_[i]).velocity(d->value("present_velocity"));
+  }
+  plant_.step(wheel, dt, map_);
+  const bool colliding = plant_.colliding();
+  if (colliding && !was_colliding_) ++collisions_;
+  was_colliding_ = colliding;
+  for (const auto* w : wheels_) {
+    if (w) bus.set_load_current(w->id, colliding ? options_.stall_current_a : 0.0);
+  }
+  time_s_ += dt;
+  imu_phase_s_ += dt;
+  ultrasonic_phase_s_ += dt;
+  if (imu_phase_s_ >= 0.01) {
+    write_imus(bus, imu_phase_s_);
+    imu_phase_s_ = std::fmod(imu_phase_s_, 0.01);
+  }
+  if (ultrasonic_phase_s_ >= 0.04) {
+    write_ultrasonics(bus);
+    ultrasonic_phase_s_ = std::fmod(ultrasonic_phase_s_, 0.04);
+  }
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_};
+}
+
+void SimWorld::write_imus(SimulatedBus& bus, double interval) {
+  const Twist2 t = plant_.twist();
+  // Body-frame acceleration of a frame that turns at ω: dv/dt + ω × v.
+  const double ax = (t.vx - last_imu_twist_.vx) / interval - t.wz * t.vy;
+  const double ay = (t.vy - last_imu_twist_.vy) / interval + t.wz * t.vx;
+  last_imu_twist_ = t;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  heading_error_ += options_.imu.heading_walk_dps * kDeg * std::sqrt(interval) * unit(rng_);
+  const Quaternion body = about(plant_.pose().yaw + heading_error_, 2);
+  const double pan = joint_position(bus, pan_);
+  const double pan_rate = (pan - last_pan_) / interval;
+  last_pan_ = pan;
+  auto write = [&](const dcm::DeviceSpec* spec, const Quaternion& q, double wz) {
+    SimulatedDevice* d = spec ? bus.device(spec->id) : nullptr;
+    if (!d) return;
+    const double white = options_.imu.gyro_white_dps * kDeg;
+    d->set_value("quaternion_w", clamp16(q.w * 16384));
+    d->set_value("quaternion_x", clamp16(q.x * 16384));
+    d->set_value("quaternion_y", clamp16(q.y * 16384));
+    d->set_value("quaternion_z", clamp16(q.z * 16384));
+    const double gyro[3] = {gyro_bias_[0] + white * unit(rng_), gyro_bias_[1] + white * unit(rng_),
+                            wz + gyro_bias_[2] + white * unit(rng_)};
+    const char* const gyro_items[3] = {"gyro_x", "gyro_y", "gyro_z"};
+    for (int k = 0; k < 3; ++k) d->set_value(gyro_items[k], clamp16(gyro[k] / kDeg * 16));  // 1/16 °/s
+    const double acc[3] = {ax + options_.imu.accel_white * unit(rng_), ay + options_.imu.accel_white * unit(rng_),
+                           options_.imu.accel_white * unit(rng_)};
+    const char* const acc_items[3] = {"linear_acceleration_x", "linear_acceleration_y", "linear_acceleration_z"};
+    for (int k = 0; k < 3; ++k) d->set_value(acc_items[k], clamp16(acc[k] * 100));  // 1/100 m/s²
+    d->set_value("calibration_status", 0xFF);
+  };
+  write(body_imu_, body, t.wz);
+  const Quaternion head =
+      multiply(multiply(multiply(body, about(pan, 2)), about(joint_position(bus, tilt_), 1)), about(joint_position(bus, roll_), 0));
+  write(head_imu_, head, t.wz + pan_rate);
+}
+
+void SimWorld::write_ultrasonics(SimulatedBus& bus) {
+  const Pose2& p = plant_.pose();
+  const auto& u = options_.ultrasonic;
+  std::normal_distribution<double> noise(0.0, u.noise);
+  for (int i = 0; i < 12; ++i) {
+    SimulatedDevice* d = ultrasonics_[i] ? bus.device(ultrasonics_[i]->id) : nullptr;
+    if (!d) continue;
+    // Sensor i looks out at 30°·i, counter-clockwise from straight ahead.
+    const double heading = p.yaw + i * M_PI / 6;
+    const double sx = p.x + u.mount_radius * std::cos(heading), sy = p.y + u.mount_radius * std::sin(heading);
+    double nearest = u.max_range;
+    for (int ray = 0; ray < 5; ++ray) {
+      const double a = heading + u.field_of_view * (ray / 4.0 - 0.5);
+      nearest = std::min(nearest, map_.raycast(sx, sy, a, u.max_range));
+    }
+    const double measured = nearest + noise(rng_);
+    const bool echo = nearest < u.max_range && measured >= u.min_range;
+    d->set_value("distance_mm", echo ? std::clamp<std::int64_t>(std::llround(measured * 1000), 1, 65535) : 0);
+  }
+}
+
+SimWorld::Snapshot SimWorld::snapshot() const {
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  return snapshot_;
+}
+
+}  // namespace mavi::sim

@@ -1,0 +1,176 @@
+// The simulated world without any bus traffic: the map, ray casting, the Mecanum base, and the
+// sensor modules it feeds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "mavi/dcm/joint_conversion.hpp"
+#include "mavi/sim/bus_from_layout.hpp"
+#include "mavi/sim/mecanum_plant.hpp"
+#include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/sim_world.hpp"
+
+namespace mavi::sim {
+namespace {
+
+const std::string kFlat = std::string(MAVI_SOURCE_DIR) + "/params/worlds/flat.yaml";
+const std::string kLayout = std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml";
+
+TEST(OccupancyMap, TheDefaultFlatLoadsAsMapServerReadsIt) {
+  const OccupancyMap map = OccupancyMap::load(kFlat);
+  EXPECT_EQ(map.width(), 420);
+  EXPECT_EQ(map.height(), 320);
+  EXPECT_DOUBLE_EQ(map.resolution(), 0.05);
+  EXPECT_GE(map.size_x(), 20.0);
+  EXPECT_GE(map.size_y(), 15.0);
+  EXPECT_TRUE(map.blocked(0.0, 5.0));    // outer wall
+  EXPECT_FALSE(map.blocked(2.0, 7.25));  // the corridor
+  EXPECT_TRUE(map.blocked(2.0, 2.0));    // the bed
+  EXPECT_TRUE(map.blocked(-0.3, 5.0));   // unknown margin counts as an obstacle
+  EXPECT_TRUE(map.blocked(100, 100));    // outside the map
+  // From the corridor: the wall above is at y = 7.95, the outer wall to the left at x = 0.05; at
+  // x = 2.5 the ray goes through the living room's door and stops at the sofa (y = 12).
+  EXPECT_NEAR(map.raycast(1.0, 7.25, M_PI / 2, 10), 0.70, 0.051);
+  EXPECT_NEAR(map.raycast(1.0, 7.25, M_PI, 10), 0.95, 0.051);
+  EXPECT_NEAR(map.raycast(2.5, 7.25, M_PI / 2, 10), 4.75, 0.051);
+  EXPECT_DOUBLE_EQ(map.raycast(1.0, 7.25, 0.0, 1.0), 1.0);  // nothing within 1 m ahead
+}
+
+TEST(OccupancyMap, RaysStopAtTheFirstBlockedCellExactly) {
+  OccupancyMap map(100, 100, 0.1, 0.0, 0.0);
+  for (int iy = 0; iy < 100; ++iy) map.set(50, iy, OccupancyMap::Cell::kOccupied);  // wall at x = 5.0 m
+  EXPECT_NEAR(map.raycast(2.0, 5.0, 0.0, 20), 3.0, 1e-9);
+  EXPECT_NEAR(map.raycast(2.05, 5.05, M_PI / 4, 20), 2.95 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(map.raycast(2.0, 5.0, std::atan2(1, 3), 20), std::hypot(3.0, 1.0), 1e-9);
+  EXPECT_DOUBLE_EQ(map.raycast(2.0, 5.0, M_PI, 1.5), 1.5);   // away from the wall: max range
+  EXPECT_NEAR(map.raycast(2.0, 5.0, M_PI, 20), 2.0, 1e-9);  // the map's edge is an obstacle
+}
+
+TEST(OccupancyMap, BadMapFilesNameTheProblem) {
+  const auto dir = std::filesystem::temp_directory_path() / ("mavi_map_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  auto error_of = [&](const std::string& yaml) {
+    std::ofstream(dir / "m.yaml") << yaml;
+    try {
+      OccupancyMap::load((dir / "m.yaml").string());
+    } catch (const MapError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::ofstream(dir / "tiny.pgm", std::ios::binary) << "P2\n2 2\n255\n0 255\n255 100\n";
+  EXPECT_EQ(error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"), "");
+  EXPECT_NE(error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegat: 1\n").find("unknown key 'negat'"),
+            std::string::npos);
+  EXPECT_NE(error_of("resolution: 0.1\norigin: [0, 0, 0]\n").find("missing 'image'"), std::string::npos);
+  EXPECT_NE(error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n").find("rotated origin"), std::string::npos);
+  EXPECT_NE(error_of("image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n").find("cannot open"), std::string::npos);
+  EXPECT_NE(error_of("image: tiny.pgm\nresolution: -1\norigin: [0, 0, 0]\n").find("resolution"), std::string::npos);
+  // Pixel semantics: black occupied, white free, grey unknown; image row 0 is the top.
+  error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  const OccupancyMap map = OccupancyMap::load((dir / "m.yaml").string());
+  EXPECT_EQ(map.cell(0, 1), OccupancyMap::Cell::kOccupied);  // top-left pixel 0
+  EXPECT_EQ(map.cell(1, 1), OccupancyMap::Cell::kFree);
+  EXPECT_EQ(map.cell(1, 0), OccupancyMap::Cell::kUnknown);   // 100 → occupancy 0.61
+  std::filesystem::remove_all(dir);
+}
+
+class Plant : public ::testing::Test {
+ protected:
+  dcm::BaseGeometry geometry{0.076, 0.225, 0.215};
+  MecanumPlant plant{geometry, {}, {}, 1};
+};
+
+TEST_F(Plant, WheelSignsOfTheBasicMotions) {
+  const double w = 2.0;
+  const Twist2 forward = plant.floor_twist({w, w, w, w});
+  EXPECT_NEAR(forward.vx, w * 0.076, 1e-12);
+  EXPECT_NEAR(forward.vy, 0, 1e-12);
+  EXPECT_NEAR(forward.wz, 0, 1e-12);
+  const Twist2 left = plant.floor_twist({-w, w, w, -w});
+  EXPECT_NEAR(left.vx, 0, 1e-12);
+  EXPECT_NEAR(left.vy, w * 0.076, 1e-12);
+  const Twist2 turn = plant.floor_twist({-w, w, -w, w});
+  EXPECT_NEAR(turn.vx, 0, 1e-12);
+  EXPECT_NEAR(turn.wz, w * 0.076 / (0.225 + 0.215), 1e-12);  // counter-clockwise
+}
+
+TEST_F(Plant, InconsistentWheelsGiveTheLeastSlipTwist) {
+  // The front-left wheel stopped while the others drive forward: the floor takes the least-squares
+  // compromise, 3/4 of the speed forward, a quarter of it to the left, and a turn to the left.
+  const Twist2 t = plant.floor_twist({0, 1, 1, 1});
+  EXPECT_NEAR(t.vx, 0.75 * 0.076, 1e-12);
+  EXPECT_NEAR(t.vy, 0.25 * 0.076, 1e-12);
+  EXPECT_NEAR(t.wz, 0.25 * 0.076 / (0.225 + 0.215), 1e-12);
+}
+
+TEST(Integrate, ConstantTwistFollowsTheExactArc) {
+  const Twist2 t{0.5, 0.0, 0.5};  // a circle of radius 1 m
+  Pose2 p;
+  for (int i = 0; i < 1000; ++i) p = integrate(p, t, 2 * M_PI / 0.5 / 1000);
+  EXPECT_NEAR(p.x, 0, 1e-9);
+  EXPECT_NEAR(p.y, 0, 1e-9);
+  const Pose2 quarter = integrate({}, t, M_PI / 2 / 0.5);  // one step, a quarter circle
+  EXPECT_NEAR(quarter.x, 1.0, 1e-12);
+  EXPECT_NEAR(quarter.y, 1.0, 1e-12);
+  EXPECT_NEAR(quarter.yaw, M_PI / 2, 1e-12);
+}
+
+TEST_F(Plant, AWallStopsTheBase) {
+  OccupancyMap map(100, 100, 0.1, 0.0, 0.0);
+  for (int iy = 0; iy < 100; ++iy) map.set(50, iy, OccupancyMap::Cell::kOccupied);
+  plant.set_pose({3.0, 5.0, 0.0});
+  for (int i = 0; i < 5000 && !plant.colliding(); ++i) plant.step({5, 5, 5, 5}, 0.001, map);
+  EXPECT_TRUE(plant.colliding());
+  EXPECT_NEAR(plant.pose().x, 5.0 - 0.33, 0.02);  // the bumper at the wall
+  EXPECT_EQ(plant.twist().vx, 0.0);
+}
+
+TEST(SimWorld, WheelsDriveTheBaseAndTheSensorsSeeTheWorld) {
+  const dcm::BusLayout layout = dcm::load_bus_layout(kLayout);
+  SimulatedBus bus = make_simulated_bus(kLayout, {}, nullptr);
+  SimWorldOptions options;
+  options.start = {1.0, 7.25, 0.0};
+  SimWorld world(layout, OccupancyMap::load(kFlat), options);
+  // All wheels forward at 2 rad/s (as joints: the mirrored right-hand motors turn the other way).
+  for (const char* role : {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"}) {
+    const dcm::DeviceSpec& spec = *layout.by_role(role);
+    SimulatedDevice& d = *bus.device(spec.id);
+    d.set_value("operating_mode", 1);
+    d.set_value("torque_enable", 1);
+    d.set_value("goal_velocity", dcm::JointConversion(spec).velocity_command(2.0)->raw);
+  }
+  for (int ms = 0; ms < 2000; ++ms) {
+    bus.step(std::chrono::milliseconds(1));
+    world.step(bus, std::chrono::milliseconds(1));
+  }
+  const auto s = world.snapshot();
+  EXPECT_NEAR(s.time_s, 2.0, 1e-9);
+  // 2 rad/s × 0.076 m, less the servos' 50 ms lag at the start (and the 0.229 rpm step).
+  EXPECT_NEAR(s.pose.x, 1.0 + 2 * 0.076 * (2.0 - 0.05), 0.02);
+  EXPECT_NEAR(s.pose.y, 7.25, 1e-6);
+  EXPECT_NEAR(s.twist.vx, 2 * 0.076, 0.003);
+  EXPECT_FALSE(s.colliding);
+  // The body IMU: level, heading ≈ 0, yaw rate ≈ its small bias; the module counts samples.
+  const SimulatedDevice& imu = *bus.device(layout.by_role("body_imu")->id);
+  EXPECT_NEAR(imu.value("quaternion_w"), 16384, 5);
+  EXPECT_LT(std::abs(imu.value("gyro_z")), 16 * 2);  // < 2 °/s
+  EXPECT_NEAR(imu.value("sample_counter"), 200, 1);
+  // Ultrasonic 9 looks right (270°): the corridor wall at y = 6.55 is 0.70 − 0.30 = 0.40 m away.
+  EXPECT_NEAR(bus.device(layout.by_role("ultrasonic_9")->id)->value("distance_mm"), 400, 60);
+  // Ultrasonic 0 looks along the corridor: the edges of its 30° cone meet the corridor's walls
+  // 0.70 / sin 15° = 2.70 m away.
+  EXPECT_NEAR(bus.device(layout.by_role("ultrasonic_0")->id)->value("distance_mm"), 2705, 60);
+}
+
+TEST(SimWorld, AStartPoseInsideAnObstacleIsRefused) {
+  const dcm::BusLayout layout = dcm::load_bus_layout(kLayout);
+  SimWorldOptions options;
+  options.start = {2.0, 2.0, 0.0};  // the bed
+  EXPECT_THROW(SimWorld(layout, OccupancyMap::load(kFlat), options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mavi::sim
