@@ -1,7 +1,8 @@
 # The main job of `make run`. Until the simulated world exists, it shows the bus and the runtime:
-#  - sim_bus plays every device of params/robot_bus.yaml behind a pty at /tmp/mavi_bus, and the
-#    DCM drives it at 100 Hz exactly as it would drive the robot's USB-TTL adapter (each in a
-#    thread of its own: the DCM's cycle must not wait for other callbacks);
+#  - sim plays every device of params/robot_bus.yaml behind a pty at /tmp/mavi_bus and moves the
+#    simulated MAVI in the flat of params/worlds/flat.yaml as its wheel servos turn; the DCM drives
+#    the bus at 100 Hz exactly as it would drive the robot's USB-TTL adapter (each in a thread of
+#    its own: the DCM's cycle must not wait for other callbacks);
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
 #  - talker_dds (robot) -> listener_dds (client) on `chatter_dds`: the client's process is
 #    standalone, so even this all-in-one launch starts it as a second OS process and the messages
@@ -22,9 +23,9 @@ hosts:
           # degrades to a warning); the simulated devices serve above it, as their own processors would.
           dcm: {realtime_priority: 80}
         components:
-          - type: mavi::SimBus
-            name: sim_bus
-            parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus, realtime_priority: 85}
+          - type: mavi::Simulator
+            name: sim
+            parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus, realtime_priority: 85, world: worlds/flat.yaml}
           - type: mavi::Dcm
             name: dcm
             param_file: dcm.yaml

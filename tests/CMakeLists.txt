@@ -33,3 +33,6 @@ target_compile_definitions(dcm_bus_cycle_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_S
 mavi_add_test(dcm_integration_test SOURCES dcm_integration_test.cpp
   LIBS mavi_simulated_bus "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>")
 target_compile_definitions(dcm_integration_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+mavi_add_test(sim_drive_test SOURCES sim_drive_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")

@@ -28,7 +28,8 @@ DcmOnSimBus::DcmOnSimBus(const DcmOnSimBusOptions& options)
   sim["corrupt_fraction"] = options.corrupt_fraction;
   sim["seed"] = static_cast<std::int64_t>(options.seed);
   sim["realtime_priority"] = static_cast<std::int64_t>(options.sim_realtime_priority);
-  runtime_.add_component("mavi::SimBus", "sim_bus", resolve("mavi::SimBus", sim));
+  if (!sim.count("world")) sim["world"] = std::string();  // the bus alone: nothing drives into walls
+  runtime_.add_component("mavi::Simulator", "sim", resolve("mavi::Simulator", sim));
   auto dcm = options.dcm_parameters;
   dcm["port"] = link_;
   runtime_.executor("dcm", ThreadSettings{.realtime_priority = options.dcm_realtime_priority});

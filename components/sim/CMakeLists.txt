@@ -21,8 +21,8 @@ add_executable(mavi_sim_bus src/sim_bus_main.cpp)
 target_compile_options(mavi_sim_bus PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_sim_bus PRIVATE mavi_simulated_bus)
 
-# The component: mavi::SimBus (link whole, as every component library).
-add_library(mavi_sim STATIC component/sim_bus_component.cpp)
+# The component: mavi::Simulator (link whole, as every component library).
+add_library(mavi_sim STATIC component/simulator_component.cpp component/serving_thread.cpp)
 target_include_directories(mavi_sim PUBLIC component)
 target_compile_options(mavi_sim PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_sim PUBLIC mavi_simulated_bus mavi_runtime)

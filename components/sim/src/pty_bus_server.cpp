@@ -87,6 +87,7 @@ void PtyBusServer::run(const std::atomic<bool>& stop) {
     serve_once(std::chrono::milliseconds(1));
     const auto now = Clock::now();
     bus_.step(now - last);
+    if (on_step_) on_step_(now - last);
     last = now;
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The simulated devices of a bus layout file: one per entry, by ID and model, servos set to the
 // layout's operating mode (as a configured robot would power up), with devices taken away and
-// hardware errors raised for fault injection. Shared by mavi_sim_bus and the SimBus component.
+// hardware errors raised for fault injection. Shared by mavi_sim_bus and the Simulator component.
 #include <cstdint>
 #include <string>
 #include <utility>

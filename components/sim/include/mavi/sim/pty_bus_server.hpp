@@ -12,6 +12,7 @@
 // (at another baud rate, say) without the pty going away.
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <mutex>
 #include <random>
@@ -48,8 +49,10 @@ class PtyBusServer {
   };
   void set_faults(const Faults& faults);  // thread-safe: may be called while run() serves
 
-  // Serves until `stop` becomes true, stepping the servos' motion about every millisecond.
+  // Serves until `stop` becomes true, stepping the servos' motion about every millisecond, and
+  // after each step calling `on_step` (the world that moves with the servos), on this thread.
   void run(const std::atomic<bool>& stop);
+  void set_step_hook(std::function<void(std::chrono::nanoseconds)> on_step) { on_step_ = std::move(on_step); }
   // Serves what arrives within `timeout`; returns the number of instructions handled.
   std::size_t serve_once(std::chrono::microseconds timeout);
 
@@ -65,6 +68,7 @@ class PtyBusServer {
                      std::chrono::steady_clock::time_point received);
 
   SimulatedBus& bus_;
+  std::function<void(std::chrono::nanoseconds)> on_step_;
   std::string link_path_;
   std::string slave_path_;
   std::uint32_t default_baud_;

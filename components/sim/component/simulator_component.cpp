@@ -1,0 +1,126 @@
+#include "simulator_component.hpp"
+
+#include <cmath>
+
+#include <stdexcept>
+
+#include "mavi/runtime/params_path.hpp"
+#include "mavi/runtime/stamp.hpp"
+#include "mavi/sim/bus_from_layout.hpp"
+#include "serving_thread.hpp"
+
+namespace mavi::sim {
+namespace {
+
+BusFaultsAtStart faults_at_start(const Parameters& p) {
+  BusFaultsAtStart f;
+  for (std::int64_t id : p.get<std::vector<std::int64_t>>("remove")) f.removed.push_back(static_cast<std::uint8_t>(id));
+  const auto errors = p.get<std::vector<std::int64_t>>("hardware_errors");
+  if (errors.size() % 2 != 0) throw std::invalid_argument("hardware_errors: pairs of [id, bits], got an odd count");
+  for (std::size_t i = 0; i + 1 < errors.size(); i += 2) {
+    if (errors[i + 1] < 1 || errors[i + 1] > 255) throw std::invalid_argument("hardware_errors: bits must be in [1, 255]");
+    f.hardware_errors.emplace_back(static_cast<std::uint8_t>(errors[i]), static_cast<std::uint8_t>(errors[i + 1]));
+  }
+  return f;
+}
+
+}  // namespace
+
+ComponentDescription SimulatorComponent::describe() {
+  ComponentDescription d;
+  d.summary = "the simulated MAVI: its Dynamixel bus behind a pty (1 Mbps line timing) and the robot in its world";
+  d.parameters.declare("bus_file", "robot_bus.yaml", {.description = "bus layout (params/ is searched after the working directory)"})
+      .declare("link", "/tmp/mavi_bus", {.description = "symlink to the pty's slave side: the DCM's `port`"})
+      .declare("corrupt_fraction", 0.0, {.description = "probability that a reply byte is corrupted", .min = 0, .max = 1})
+      .declare("reply_delay_us", 0, {.unit = "us", .description = "extra delay before every reply", .min = 0, .max = 1e6})
+      .declare("remove", std::vector<std::int64_t>{}, {.description = "IDs of devices that are not on the bus", .min = 0, .max = 252})
+      .declare("hardware_errors", std::vector<std::int64_t>{},
+               {.description = "[id, bits, id, bits, ...]: Hardware Error Status raised at start (32 overload, 4 overheating)",
+                .min = 0, .max = 255})
+      .declare("seed", 1, {.description = "seed of the fault injection and the world's noise", .min = 0, .max = 1e15})
+      .declare("realtime_priority", 0,
+               {.description = "SCHED_FIFO priority of the serving thread (0: default scheduler); real devices "
+                               "answer on their own processors, so on a loaded host this keeps the timing honest",
+                .min = 0, .max = 99})
+      .declare("world", "worlds/flat.yaml", {.description = "map_server map of the world (empty: the bus alone, nothing moves)"})
+      .declare("start_pose", std::vector<double>{1.0, 7.25, 0.0}, {.unit = "m, m, rad", .description = "x, y, yaw in map"})
+      .declare("slip_linear", 0.02, {.description = "sigma of the forward/sideways slip factors", .min = 0, .max = 0.5})
+      .declare("slip_yaw", 0.05, {.description = "sigma of the rotation slip factor", .min = 0, .max = 0.5})
+      .declare("lateral_efficiency", 0.95, {.description = "share of the sideways speed the rollers achieve", .min = 0.5, .max = 1})
+      .declare("slip_correlation_s", 0.2, {.unit = "s", .description = "how long a slip factor holds", .min = 0.001, .max = 10})
+      .declare("ground_truth_rate_hz", 100.0, {.unit = "Hz", .description = "sim/ground_truth rate", .min = 1, .max = 1000})
+      .declare("status_period_s", 5.0, {.unit = "s", .description = "status line period (0: none)", .min = 0, .max = 3600});
+  d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/ground_truth", "nav_msgs/msg/Odometry",
+                      "ground_truth_rate_hz", "true pose and twist (map -> base_link), for tests and evaluation"});
+  return d;
+}
+
+SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(context) {
+  const std::string layout_file = find_params_file(params().get<std::string>("bus_file"), "bus_file");
+  layout_ = dcm::load_bus_layout(layout_file);
+  bus_ = make_simulated_bus(layout_file, faults_at_start(params()), nullptr);
+  if (const std::string world = params().get<std::string>("world"); !world.empty()) {
+    const auto start = params().get<std::vector<double>>("start_pose");
+    if (start.size() != 3) throw std::invalid_argument("start_pose: [x, y, yaw], got " + std::to_string(start.size()) + " values");
+    SimWorldOptions options;
+    options.start = {start[0], start[1], start[2]};
+    options.slip = {params().get<double>("slip_linear"), params().get<double>("slip_yaw"),
+                    params().get<double>("lateral_efficiency"), params().get<double>("slip_correlation_s")};
+    options.seed = static_cast<std::uint64_t>(params().get<std::int64_t>("seed"));
+    world_ = std::make_unique<SimWorld>(layout_, OccupancyMap::load(find_params_file(world, "world")), options);
+    ground_truth_ = context.create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10));
+    context.create_timer(from_seconds(1.0 / params().get<double>("ground_truth_rate_hz")), [this] { publish_ground_truth(); });
+    if (const double period = params().get<double>("status_period_s"); period > 0) {
+      context.create_timer(from_seconds(period), [this] { log_status(); });
+    }
+  }
+  server_ = std::make_unique<PtyBusServer>(bus_, params().get<std::string>("link"), layout_.baud);
+  PtyBusServer::Faults faults;
+  faults.corrupt_fraction = params().get<double>("corrupt_fraction");
+  faults.extra_delay = std::chrono::microseconds(params().get<std::int64_t>("reply_delay_us"));
+  faults.seed = static_cast<std::uint64_t>(params().get<std::int64_t>("seed"));
+  server_->set_faults(faults);
+  if (world_) server_->set_step_hook([this](std::chrono::nanoseconds dt) { world_->step(bus_, dt); });
+  log().info("serving the bus on " + server_->link_path() + " -> " + server_->slave_path() +
+             (world_ ? ", world " + params().get<std::string>("world") : ", no world"));
+}
+
+void SimulatorComponent::publish_ground_truth() {
+  const SimWorld::Snapshot s = world_->snapshot();
+  auto m = std::make_unique<nav_msgs::msg::Odometry>();
+  stamp(m->header(), context().now(), "map");
+  m->child_frame_id("base_link");
+  m->pose().pose().position().x(s.pose.x);
+  m->pose().pose().position().y(s.pose.y);
+  m->pose().pose().orientation().w(std::cos(s.pose.yaw / 2));
+  m->pose().pose().orientation().z(std::sin(s.pose.yaw / 2));
+  m->twist().twist().linear().x(s.twist.vx);
+  m->twist().twist().linear().y(s.twist.vy);
+  m->twist().twist().angular().z(s.twist.wz);
+  ground_truth_->publish(std::move(m));
+}
+
+void SimulatorComponent::log_status() {
+  const SimWorld::Snapshot s = world_->snapshot();
+  char line[256];
+  std::snprintf(line, sizeof line, "sim t=%.1f s pose=(%.2f m, %.2f m, %.0f deg) speed=%.2f m/s turn=%.2f rad/s collisions=%llu%s",
+                s.time_s, s.pose.x, s.pose.y, s.pose.yaw * 180 / M_PI, std::hypot(s.twist.vx, s.twist.vy), s.twist.wz,
+                static_cast<unsigned long long>(s.collisions), s.colliding ? " (against an obstacle now)" : "");
+  log().info(line);
+}
+
+SimulatorComponent::~SimulatorComponent() { on_stop(); }
+
+void SimulatorComponent::on_start() {
+  stop_ = false;
+  thread_ = start_serving(*server_, stop_, params().get<int>("realtime_priority"), log());
+}
+
+void SimulatorComponent::on_stop() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+static const RegisterComponent<SimulatorComponent> kRegistration{"mavi::Simulator"};
+
+}  // namespace mavi::sim

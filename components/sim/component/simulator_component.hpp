@@ -1,0 +1,48 @@
+#pragma once
+// mavi::Simulator — the embedded default hardware: every device of a bus layout behind a
+// pseudo-terminal (the DCM's `port`), served with the timing of a real line by a thread of its own,
+// and, unless `world` is empty, the simulated MAVI in its world (sim_world.hpp): the base moved by
+// its wheel servos, the sensor modules fed from the true motion.
+//
+// Publishes  sim/ground_truth  nav_msgs/Odometry  the true pose and twist (frame map, child
+//                                                  base_link), for tests and evaluation only
+// Logs a status line every `status_period_s`: simulated time, pose, speed, collisions.
+// The standalone form of the bus alone is the mavi_sim_bus executable.
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "mavi/dcm/bus_layout.hpp"
+#include "mavi/runtime/component.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/sim_world.hpp"
+#include "mavi/sim/simulated_bus.hpp"
+#include "nav_msgs/msg/Odometry.hpp"
+
+namespace mavi::sim {
+
+class SimulatorComponent : public Component {
+ public:
+  static ComponentDescription describe();
+  explicit SimulatorComponent(ComponentContext& context);
+  ~SimulatorComponent() override;
+
+  void on_start() override;
+  void on_stop() override;
+
+ private:
+  void publish_ground_truth();
+  void log_status();
+
+  dcm::BusLayout layout_;
+  SimulatedBus bus_;
+  std::unique_ptr<SimWorld> world_;  // null: the bus alone
+  std::unique_ptr<PtyBusServer> server_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::shared_ptr<Publisher<nav_msgs::msg::Odometry>> ground_truth_;
+};
+
+}  // namespace mavi::sim
