@@ -1,6 +1,7 @@
 # The embedded default hardware: simulated bus devices (and, later, the world they move in).
 add_library(mavi_simulated_bus STATIC
   src/bus_from_layout.cpp
+  src/linked_pty.cpp
   src/mecanum_plant.cpp
   src/occupancy_map.cpp
   src/pty_bus_server.cpp

@@ -8,8 +8,7 @@
 // (8N1) at the baud rate the master set on its side of the pty. The master therefore sees the cycle
 // times real hardware would give.
 //
-// The server keeps a slave descriptor of its own open, so the master may close and reopen the port
-// (at another baud rate, say) without the pty going away.
+// The pty (linked_pty.hpp) survives the master closing and reopening the port.
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -19,6 +18,7 @@
 #include <string>
 
 #include "mavi/dcm/decoder.hpp"
+#include "mavi/sim/linked_pty.hpp"
 #include "mavi/sim/simulated_bus.hpp"
 
 namespace mavi::sim {
@@ -38,8 +38,8 @@ class PtyBusServer {
   PtyBusServer(const PtyBusServer&) = delete;
   PtyBusServer& operator=(const PtyBusServer&) = delete;
 
-  const std::string& slave_path() const { return slave_path_; }
-  const std::string& link_path() const { return link_path_; }
+  const std::string& slave_path() const { return pty_.slave_path(); }
+  const std::string& link_path() const { return pty_.link_path(); }
 
   // Faults to inject into what the devices send (seeded, so a run can be repeated).
   struct Faults {
@@ -60,7 +60,6 @@ class PtyBusServer {
   const dcm::PacketDecoder::Stats& decoder_stats() const { return decoder_.stats(); }
 
  private:
-  std::uint32_t line_baud() const;  // as the master set it, else the default
   void answer(const dcm::Packet& instruction, std::chrono::steady_clock::time_point received);
   void send_reply(const dcm::Packet& reply, std::chrono::steady_clock::time_point received);
   // Writes each reply when it would have finished arriving on the real line.
@@ -69,11 +68,7 @@ class PtyBusServer {
 
   SimulatedBus& bus_;
   std::function<void(std::chrono::nanoseconds)> on_step_;
-  std::string link_path_;
-  std::string slave_path_;
-  std::uint32_t default_baud_;
-  int master_ = -1;
-  int own_slave_ = -1;
+  LinkedPty pty_;
   dcm::PacketDecoder decoder_;
   Stats stats_;
   std::mutex faults_mutex_;
