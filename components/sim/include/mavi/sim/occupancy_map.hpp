@@ -51,6 +51,12 @@ class OccupancyMap {
   // Exact grid traversal (Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing",
   // Eurographics 1987): every cell the ray crosses is visited once, in order.
   double raycast(double x, double y, double angle, double max_range) const;
+  struct RayHit {
+    double distance = 0;  // max_range when nothing was hit
+    bool hit = false;
+    int face_axis = 0;    // the hit cell's face is perpendicular to x (0) or to y (1)
+  };
+  RayHit cast(double x, double y, double angle, double max_range) const;
 
  private:
   int width_, height_;

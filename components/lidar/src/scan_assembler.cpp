@@ -1,0 +1,96 @@
+#include "mavi/lidar/scan_assembler.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mavi::lidar {
+
+ScanAssembler::ScanAssembler(ScanOptions options) : options_(options) { reset(); }
+
+void ScanAssembler::reset() {
+  assembling_ = false;
+  held_.reset();
+  current_ = {};
+}
+
+void ScanAssembler::begin(double now_s) {
+  current_ = {};
+  current_.angle_min = -M_PI;
+  current_.angle_increment = 2 * M_PI / options_.beams;
+  current_.ranges.assign(static_cast<std::size_t>(options_.beams), std::numeric_limits<float>::infinity());
+  current_.intensities.assign(static_cast<std::size_t>(options_.beams), 0.0f);
+  started_s_ = now_s;
+  assembling_ = true;
+}
+
+bool ScanAssembler::follows(double before_deg, double after_deg) const {
+  const double step = after_deg - before_deg;
+  if (!(step > 0 && step <= options_.max_step_deg)) return false;
+  if (steps_seen_ < 10) return true;  // the step is not known yet
+  // One or two steps of the device's rhythm (a sample may be lost), within 30 %.
+  const double k = std::round(step / expected_step_deg_);
+  return k >= 1 && k <= 2 && std::fabs(step / expected_step_deg_ - k) <= 0.3;
+}
+
+void ScanAssembler::commit(const Sample& s) {
+  ++current_.samples;
+  const double d = s.distance_m();
+  if (s.distance_q2 == 0 || d < options_.range_min || d > options_.range_max) return;
+  // Bin i holds the beam at angle_min + i · increment: the nearest bin centre.
+  const double theta = std::remainder(-s.angle_deg() * M_PI / 180.0, 2 * M_PI);  // counter-clockwise
+  auto bin = static_cast<int>(std::lround((theta - current_.angle_min) / current_.angle_increment));
+  bin = ((bin % options_.beams) + options_.beams) % options_.beams;
+  float& range = current_.ranges[static_cast<std::size_t>(bin)];
+  if (!(range <= d)) {
+    if (std::isinf(range)) ++current_.valid;
+    range = static_cast<float>(d);
+    current_.intensities[static_cast<std::size_t>(bin)] = s.quality;
+  }
+}
+
+std::optional<Scan> ScanAssembler::add(const Sample& s, double now_s) {
+  const double angle = s.angle_deg();
+  std::optional<Scan> finished;
+  if (s.start) {
+    // A new revolution starts near 0° right after the last one came round to near 360°; a start
+    // flag anywhere else is not the device's.
+    const double last = held_ ? held_->angle_deg() : committed_angle_deg_;
+    if (assembling_ && (angle > options_.max_step_deg || last < 360.0 - 2 * options_.max_step_deg)) {
+      ++rejected_;
+      return std::nullopt;
+    }
+    if (assembling_) {
+      if (held_) commit(*held_);
+      if (current_.samples * 2 >= static_cast<std::size_t>(options_.beams)) {
+        current_.scan_time = now_s - started_s_;
+        current_.time_increment = current_.samples > 0 ? current_.scan_time / static_cast<double>(current_.samples) : 0;
+        finished = std::move(current_);
+      }
+    }
+    begin(now_s);
+    held_ = s;  // the start sample, confirmed by the next one like any other
+    committed_angle_deg_ = angle - options_.max_step_deg / 2;
+    return finished;
+  }
+  if (!assembling_) return std::nullopt;  // waiting for the first start flag
+  // A sample counts once the next one confirms it: a stray pattern in garbage that passes the
+  // protocol's checks may land near where a sample is due, but two in a row hardly ever.
+  if (held_ && follows(held_->angle_deg(), angle)) {
+    commit(*held_);
+    const double step = angle - held_->angle_deg();
+    if (step <= 1.5 * expected_step_deg_ || steps_seen_ < 10) {
+      expected_step_deg_ = steps_seen_ == 0 ? step : 0.9 * expected_step_deg_ + 0.1 * step;
+      ++steps_seen_;
+    }
+    committed_angle_deg_ = held_->angle_deg();
+    held_ = s;
+  } else if (follows(committed_angle_deg_, angle)) {
+    if (held_) ++rejected_;  // the held one was the stray: this one follows what came before it
+    held_ = s;
+  } else {
+    ++rejected_;
+  }
+  return finished;
+}
+
+}  // namespace mavi::lidar
