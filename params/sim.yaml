@@ -30,6 +30,9 @@ hosts:
             name: dcm
             param_file: dcm.yaml
             thread: dcm
+          - type: mavi::Lidar
+            name: lidar
+            parameters: {port: /tmp/mavi_lidar}
           - type: mavi::Talker
             name: talker
             param_file: talker.yaml

@@ -36,3 +36,6 @@ target_compile_definitions(dcm_integration_test PRIVATE MAVI_SOURCE_DIR="${CMAKE
 
 mavi_add_test(sim_drive_test SOURCES sim_drive_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")
+
+mavi_add_test(lidar_test SOURCES lidar_test.cpp LIBS mavi_simulated_bus "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>")
+target_compile_definitions(lidar_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -153,7 +153,7 @@ void LidarComponent::poll() {
       case State::kAwaitInfo:
         if (auto data = take_response(kTypeInfo, 20)) {
           if (const auto info = decode_info(*data)) {
-            device_ = "model 0x" + std::to_string(info->model) + ", firmware " + std::to_string(info->firmware_major) + "." +
+            device_ = "model " + std::to_string(info->model) + ", firmware " + std::to_string(info->firmware_major) + "." +
                       std::to_string(info->firmware_minor) + ", hardware " + std::to_string(info->hardware) + ", serial " +
                       info->serial_hex();
             log().info("lidar: " + device_);

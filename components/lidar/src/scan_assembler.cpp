@@ -9,7 +9,7 @@ ScanAssembler::ScanAssembler(ScanOptions options) : options_(options) { reset();
 
 void ScanAssembler::reset() {
   assembling_ = false;
-  held_.reset();
+  held_.clear();
   current_ = {};
 }
 
@@ -54,13 +54,13 @@ std::optional<Scan> ScanAssembler::add(const Sample& s, double now_s) {
   if (s.start) {
     // A new revolution starts near 0° right after the last one came round to near 360°; a start
     // flag anywhere else is not the device's.
-    const double last = held_ ? held_->angle_deg() : committed_angle_deg_;
+    const double last = held_.empty() ? committed_angle_deg_ : held_.back().angle_deg();
     if (assembling_ && (angle > options_.max_step_deg || last < 360.0 - 2 * options_.max_step_deg)) {
       ++rejected_;
       return std::nullopt;
     }
     if (assembling_) {
-      if (held_) commit(*held_);
+      if (!held_.empty()) commit(held_.front());
       if (current_.samples * 2 >= static_cast<std::size_t>(options_.beams)) {
         current_.scan_time = now_s - started_s_;
         current_.time_increment = current_.samples > 0 ? current_.scan_time / static_cast<double>(current_.samples) : 0;
@@ -68,25 +68,42 @@ std::optional<Scan> ScanAssembler::add(const Sample& s, double now_s) {
       }
     }
     begin(now_s);
-    held_ = s;  // the start sample, confirmed by the next one like any other
+    held_.assign(1, s);  // the start sample, confirmed by the next one like any other
     committed_angle_deg_ = angle - options_.max_step_deg / 2;
     return finished;
   }
   if (!assembling_) return std::nullopt;  // waiting for the first start flag
   // A sample counts once the next one confirms it: a stray pattern in garbage that passes the
-  // protocol's checks may land near where a sample is due, but two in a row hardly ever.
-  if (held_ && follows(held_->angle_deg(), angle)) {
-    commit(*held_);
-    const double step = angle - held_->angle_deg();
+  // protocol's checks may land near where a sample is due, but then the next true sample does not
+  // follow it as well as it follows the true one. Up to two candidates wait for that decision.
+  const Sample* best = nullptr;
+  double best_error = 1e9;
+  for (const Sample& c : held_) {
+    if (!follows(c.angle_deg(), angle)) continue;
+    const double step = angle - c.angle_deg();
+    const double error = steps_seen_ < 10 ? 0 : std::fabs(step - expected_step_deg_ * std::round(step / expected_step_deg_));
+    if (error < best_error) {
+      best = &c;
+      best_error = error;
+    }
+  }
+  if (best) {
+    const Sample confirmed = *best;
+    rejected_ += held_.size() - 1;
+    commit(confirmed);
+    const double step = angle - confirmed.angle_deg();
     if (step <= 1.5 * expected_step_deg_ || steps_seen_ < 10) {
       expected_step_deg_ = steps_seen_ == 0 ? step : 0.9 * expected_step_deg_ + 0.1 * step;
       ++steps_seen_;
     }
-    committed_angle_deg_ = held_->angle_deg();
-    held_ = s;
+    committed_angle_deg_ = confirmed.angle_deg();
+    held_.assign(1, s);
   } else if (follows(committed_angle_deg_, angle)) {
-    if (held_) ++rejected_;  // the held one was the stray: this one follows what came before it
-    held_ = s;
+    if (held_.size() >= 2) {
+      held_.erase(held_.begin());
+      ++rejected_;
+    }
+    held_.push_back(s);
   } else {
     ++rejected_;
   }

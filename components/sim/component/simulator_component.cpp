@@ -1,5 +1,7 @@
 #include "simulator_component.hpp"
 
+#include <pthread.h>
+
 #include <cmath>
 
 #include <stdexcept>
@@ -48,6 +50,10 @@ ComponentDescription SimulatorComponent::describe() {
       .declare("slip_yaw", 0.05, {.description = "sigma of the rotation slip factor", .min = 0, .max = 0.5})
       .declare("lateral_efficiency", 0.95, {.description = "share of the sideways speed the rollers achieve", .min = 0.5, .max = 1})
       .declare("slip_correlation_s", 0.2, {.unit = "s", .description = "how long a slip factor holds", .min = 0.001, .max = 10})
+      .declare("lidar_link", "/tmp/mavi_lidar", {.description = "symlink to the simulated RPLIDAR's pty (empty: no lidar)"})
+      .declare("lidar_mount", std::vector<double>{0.15, 0.0, 0.30, 0.0},
+               {.unit = "m, m, m, rad", .description = "x, y, z, yaw of the lidar in base_link (as the driver's mount)"})
+      .declare("lidar_scan_hz", 10.0, {.unit = "Hz", .description = "rotation rate of the simulated lidar", .min = 5, .max = 15})
       .declare("ground_truth_rate_hz", 100.0, {.unit = "Hz", .description = "sim/ground_truth rate", .min = 1, .max = 1000})
       .declare("status_period_s", 5.0, {.unit = "s", .description = "status line period (0: none)", .min = 0, .max = 3600});
   d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/ground_truth", "nav_msgs/msg/Odometry",
@@ -70,6 +76,15 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
     world_ = std::make_unique<SimWorld>(layout_, OccupancyMap::load(find_params_file(world, "world")), options);
     ground_truth_ = context.create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10));
     context.create_timer(from_seconds(1.0 / params().get<double>("ground_truth_rate_hz")), [this] { publish_ground_truth(); });
+    if (const std::string lidar_link = params().get<std::string>("lidar_link"); !lidar_link.empty()) {
+      const auto m = params().get<std::vector<double>>("lidar_mount");
+      if (m.size() != 4) throw std::invalid_argument("lidar_mount: [x, y, z, yaw]");
+      RplidarOptions lidar;
+      lidar.scan_hz = params().get<double>("lidar_scan_hz");
+      lidar.seed = options.seed + 1;
+      lidar_ = std::make_unique<RplidarEmulator>(
+          world_->map(), [this] { return world_->snapshot().pose; }, LidarMount{m[0], m[1], m[3]}, lidar, lidar_link);
+    }
     if (const double period = params().get<double>("status_period_s"); period > 0) {
       context.create_timer(from_seconds(period), [this] { log_status(); });
     }
@@ -82,7 +97,8 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
   server_->set_faults(faults);
   if (world_) server_->set_step_hook([this](std::chrono::nanoseconds dt) { world_->step(bus_, dt); });
   log().info("serving the bus on " + server_->link_path() + " -> " + server_->slave_path() +
-             (world_ ? ", world " + params().get<std::string>("world") : ", no world"));
+             (world_ ? ", world " + params().get<std::string>("world") : ", no world") +
+             (lidar_ ? ", lidar on " + lidar_->link_path() : ""));
 }
 
 void SimulatorComponent::publish_ground_truth() {
@@ -114,11 +130,18 @@ SimulatorComponent::~SimulatorComponent() { on_stop(); }
 void SimulatorComponent::on_start() {
   stop_ = false;
   thread_ = start_serving(*server_, stop_, params().get<int>("realtime_priority"), log());
+  if (lidar_) {
+    lidar_thread_ = std::thread([this] {
+      pthread_setname_np(pthread_self(), "sim_lidar");
+      lidar_->run(stop_);
+    });
+  }
 }
 
 void SimulatorComponent::on_stop() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
+  if (lidar_thread_.joinable()) lidar_thread_.join();
 }
 
 static const RegisterComponent<SimulatorComponent> kRegistration{"mavi::Simulator"};

@@ -2,7 +2,8 @@
 // mavi::Simulator — the embedded default hardware: every device of a bus layout behind a
 // pseudo-terminal (the DCM's `port`), served with the timing of a real line by a thread of its own,
 // and, unless `world` is empty, the simulated MAVI in its world (sim_world.hpp): the base moved by
-// its wheel servos, the sensor modules fed from the true motion.
+// its wheel servos, the sensor modules fed from the true motion, and an RPLIDAR A2 behind a second
+// pty at `lidar_link` (rplidar_emulator.hpp) for the lidar driver.
 //
 // Publishes  sim/ground_truth  nav_msgs/Odometry  the true pose and twist (frame map, child
 //                                                  base_link), for tests and evaluation only
@@ -17,6 +18,7 @@
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/rplidar_emulator.hpp"
 #include "mavi/sim/sim_world.hpp"
 #include "mavi/sim/simulated_bus.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
@@ -40,8 +42,10 @@ class SimulatorComponent : public Component {
   SimulatedBus bus_;
   std::unique_ptr<SimWorld> world_;  // null: the bus alone
   std::unique_ptr<PtyBusServer> server_;
+  std::unique_ptr<RplidarEmulator> lidar_;  // null without a world or a lidar link
   std::atomic<bool> stop_{false};
   std::thread thread_;
+  std::thread lidar_thread_;
   std::shared_ptr<Publisher<nav_msgs::msg::Odometry>> ground_truth_;
 };
 

@@ -56,7 +56,7 @@ class ScanAssembler {
   Scan current_;
   bool assembling_ = false;
   double committed_angle_deg_ = 0;
-  std::optional<Sample> held_;  // the last sample, until the next one confirms it
+  std::vector<Sample> held_;  // candidates, until the next sample confirms one of them
   double expected_step_deg_ = 0;  // the device's rhythm, learnt from confirmed steps
   std::uint64_t steps_seen_ = 0;
   double started_s_ = 0;
