@@ -31,7 +31,7 @@ class LidarOnEmulator : public ::testing::Test {
     map = std::make_unique<sim::OccupancyMap>(sim::OccupancyMap::load(kFlat));
     link = "/tmp/mavi_lidar_test_" + std::to_string(getpid());
     sim::RplidarOptions o;
-    o.dropout = 0;
+    o.dropout = 0;  // every bin of the known walls is checked
     o.glancing_dropout = 0;
     emulator = std::make_unique<sim::RplidarEmulator>(*map, [] { return sim::Pose2{1.0, 7.25, 0.0}; }, sim::LidarMount{0.15, 0, 0},
                                                       o, link);

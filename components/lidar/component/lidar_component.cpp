@@ -53,6 +53,17 @@ void LidarComponent::on_start() {
   update_diagnostics();
 }
 
+void LidarComponent::on_stop() {
+  log().info(str(revolutions_, " revolutions, ", restarts_, " restarts, ", samples_.rejected_bytes(), " bytes and ",
+                 assembler_.rejected_samples(), " samples rejected"));
+  if (port_) {
+    try {
+      send(Command::kStop);  // leave the device quiet, as the next driver expects it
+    } catch (const dcm::SerialError&) {
+    }
+  }
+}
+
 const char* LidarComponent::name_of(State s) {
   switch (s) {
     case State::kDisconnected: return "disconnected";

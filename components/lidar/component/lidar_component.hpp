@@ -32,6 +32,7 @@ class LidarComponent : public Component {
   explicit LidarComponent(ComponentContext& context);
 
   void on_start() override;
+  void on_stop() override;
 
  private:
   enum class State { kDisconnected, kAwaitHealth, kAwaitInfo, kAwaitScan, kScanning };

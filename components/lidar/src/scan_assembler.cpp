@@ -51,11 +51,14 @@ void ScanAssembler::commit(const Sample& s) {
 std::optional<Scan> ScanAssembler::add(const Sample& s, double now_s) {
   const double angle = s.angle_deg();
   std::optional<Scan> finished;
-  if (s.start) {
+  // A revolution may also begin without its flag (that sample's flag byte was hit): the angle came
+  // round past 360° by one step.
+  const double last_angle = held_.empty() ? committed_angle_deg_ : held_.back().angle_deg();
+  const bool wrapped = assembling_ && !s.start && follows(last_angle, angle + 360.0);
+  if (s.start || wrapped) {
     // A new revolution starts near 0° right after the last one came round to near 360°; a start
     // flag anywhere else is not the device's.
-    const double last = held_.empty() ? committed_angle_deg_ : held_.back().angle_deg();
-    if (assembling_ && (angle > options_.max_step_deg || last < 360.0 - 2 * options_.max_step_deg)) {
+    if (assembling_ && (angle > options_.max_step_deg || last_angle < 360.0 - 2 * options_.max_step_deg)) {
       ++rejected_;
       return std::nullopt;
     }

@@ -63,6 +63,21 @@ TEST(ScanAssembler, ClockwiseDeviceAnglesBecomeCounterClockwiseRosAngles) {
   EXPECT_EQ(finite, 1);
 }
 
+TEST(ScanAssembler, ARevolutionWhoseStartFlagWasLostStillBeginsAtTheWrap) {
+  ScanAssembler a;
+  double t = 0;
+  std::vector<Scan> scans;
+  for (int r = 0; r < 4; ++r) {
+    for (Sample s : revolution(2.0)) {
+      if (r == 2) s.start = false;  // that flag byte was hit
+      if (auto scan = a.add(s, t += 0.0005)) scans.push_back(*scan);
+    }
+  }
+  ASSERT_EQ(scans.size(), 3u);
+  for (const Scan& scan : scans) EXPECT_EQ(scan.samples, 200u);
+  EXPECT_EQ(a.rejected_samples(), 0u);
+}
+
 TEST(ScanAssembler, StraySamplesAndStartFlagsAreRejected) {
   ScanAssembler a;
   double t = 0;

@@ -100,7 +100,8 @@ Sample RplidarEmulator::measure(double device_angle_deg, const Pose2& pose) {
 
 void RplidarEmulator::run(const std::atomic<bool>& stop) {
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
-  const double step_deg = 360.0 * options_.scan_hz * options_.sample_us * 1e-6;  // per sample
+  // The angle advances by this much per sample, in the protocol's 1/64°; a revolution is 23040.
+  const double step_q6 = 360.0 * 64 * options_.scan_hz * options_.sample_us * 1e-6;
   std::uint8_t buffer[256];
   while (!stop.load()) {
     const std::size_t n = pty_.read_some(buffer, std::chrono::milliseconds(1));
@@ -124,11 +125,19 @@ void RplidarEmulator::run(const std::atomic<bool>& stop) {
     const Pose2 pose = pose_();
     std::vector<std::uint8_t> out;
     for (; scan_samples_ < due; ++scan_samples_) {
-      const double turn = static_cast<double>(scan_samples_) * step_deg;
-      const double angle = std::fmod(turn, 360.0);
-      Sample s = measure(angle, pose);
       // The first sample of each revolution carries the start flag.
-      s.start = scan_samples_ == 0 || std::floor(turn / 360.0) != std::floor((turn - step_deg) / 360.0);
+      bool start = scan_samples_ == 0;
+      if (scan_samples_ > 0) {
+        phase_q6_ += step_q6;
+        if (phase_q6_ >= 360.0 * 64 - 0.5) {
+          phase_q6_ -= 360.0 * 64;
+          start = true;
+        }
+      } else {
+        phase_q6_ = 0;
+      }
+      Sample s = measure(std::max(0.0, phase_q6_) / 64.0, pose);
+      s.start = start;
       const auto bytes = encode_sample(s);
       out.insert(out.end(), bytes.begin(), bytes.end());
     }

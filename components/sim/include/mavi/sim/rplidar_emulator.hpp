@@ -77,6 +77,7 @@ class RplidarEmulator {
   std::atomic<bool> scanning_{false};
   std::chrono::steady_clock::time_point scan_started_{};
   std::uint64_t scan_samples_ = 0;  // samples of the current scan so far
+  double phase_q6_ = 0;             // angle of the last sample, 1/64°
   std::atomic<std::uint64_t> samples_sent_{0};
   std::atomic<std::size_t> garbage_pending_{0};
   std::atomic<bool> power_cycle_pending_{false};
