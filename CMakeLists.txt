@@ -16,6 +16,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# OpenCV from Debian's per-module packages (libopencv-{core,imgproc,imgcodecs,videoio}-dev): they
+# ship the headers and libraries but not OpenCVConfig.cmake, which only the libopencv-dev meta
+# package brings, together with some 90 packages this project does not use. Hence a target by hand.
+find_path(MAVI_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+add_library(mavi_opencv INTERFACE)
+target_include_directories(mavi_opencv SYSTEM INTERFACE ${MAVI_OPENCV_INCLUDE_DIR})
+foreach(_module core imgproc imgcodecs videoio)
+  find_library(MAVI_OPENCV_${_module} opencv_${_module} REQUIRED)
+  target_link_libraries(mavi_opencv INTERFACE ${MAVI_OPENCV_${_module}})
+endforeach()
 
 enable_testing()
 include(GoogleTest)

@@ -7,7 +7,8 @@ packages=(
   build-essential cmake make pkg-config
   clang libclang-rt-14-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libyaml-cpp-dev
+  libyaml-cpp-dev libeigen3-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

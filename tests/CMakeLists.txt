@@ -39,3 +39,7 @@ mavi_add_test(sim_drive_test SOURCES sim_drive_test.cpp
 
 mavi_add_test(lidar_test SOURCES lidar_test.cpp LIBS mavi_simulated_bus "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>")
 target_compile_definitions(lidar_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(mavi_bench_render bench/bench_render_main.cpp)
+target_compile_options(mavi_bench_render PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_bench_render PRIVATE mavi_simulated_bus mavi_runtime mavi_opencv)

@@ -10,6 +10,7 @@ add_library(mavi_simulated_bus STATIC
   src/servo_model.cpp
   src/simulated_bus.cpp
   src/sim_world.cpp
+  src/stereo_renderer.cpp
   src/simulated_device.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})

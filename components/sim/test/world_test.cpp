@@ -11,6 +11,7 @@
 #include "mavi/sim/mecanum_plant.hpp"
 #include "mavi/sim/occupancy_map.hpp"
 #include "mavi/sim/sim_world.hpp"
+#include "mavi/sim/stereo_renderer.hpp"
 
 namespace mavi::sim {
 namespace {
@@ -170,6 +171,83 @@ TEST(SimWorld, AStartPoseInsideAnObstacleIsRefused) {
   SimWorldOptions options;
   options.start = {2.0, 2.0, 0.0};  // the bed
   EXPECT_THROW(SimWorld(layout, OccupancyMap::load(kFlat), options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mavi::sim
+
+namespace mavi::sim {
+namespace {
+
+// Disparity by block matching: the shift along the row that best matches a patch of the left view.
+double disparity_at(const RgbImage& left, const RgbImage& right, int u, int v) {
+  auto gray = [](const RgbImage& im, int x, int y) {
+    const auto* p = &im.data[(static_cast<std::size_t>(y) * im.width + x) * 3];
+    return p[0] + p[1] + p[2];
+  };
+  double best = 1e18;
+  int best_d = -1;
+  std::vector<double> cost(200, 1e18);
+  for (int d = 0; d < 200; ++d) {
+    double sad = 0;
+    for (int dy = -7; dy <= 7; ++dy) {
+      for (int dx = -7; dx <= 7; ++dx) sad += std::abs(gray(left, u + dx, v + dy) - gray(right, u + dx - d, v + dy));
+    }
+    cost[static_cast<std::size_t>(d)] = sad;
+    if (sad < best) {
+      best = sad;
+      best_d = d;
+    }
+  }
+  // Sub-pixel: the parabola through the best cost and its neighbours.
+  if (best_d <= 0 || best_d >= 199) return best_d;
+  const double c0 = cost[best_d - 1], c1 = cost[best_d], c2 = cost[best_d + 1];
+  return best_d + 0.5 * (c0 - c2) / (c0 - 2 * c1 + c2);
+}
+
+TEST(StereoRenderer, AWallAtAKnownDistanceHasTheDisparityOfPinholeStereo) {
+  // A wall across the whole map at x = 5 m; the head 2 m before it at 1.2 m height, level.
+  OccupancyMap map(200, 200, 0.05, 0.0, 0.0);
+  for (int iy = 0; iy < 200; ++iy) map.set(100, iy, OccupancyMap::Cell::kOccupied);
+  CameraModel camera;  // pinhole 640 × 480, 69°
+  const double baseline = 0.06;
+  StereoRenderer renderer(map, {}, camera, baseline);
+  RgbImage left, right;
+  renderer.render(head_pose(3.0, 5.0, 0.0, {0, 0, 1.2}, 0, 0, 0), left, right);
+  ASSERT_EQ(left.data.size(), 640u * 480 * 3);
+  // The wall is 5.0 − 3.0 = 2.0 m ahead: d = f·b/Z.
+  const double expected = camera.focal_px() * baseline / 2.0;
+  EXPECT_NEAR(disparity_at(left, right, 320, 240), expected, 0.5);
+  EXPECT_NEAR(disparity_at(left, right, 200, 150), expected, 0.5);
+  // Lower down (the head at 0.5 m), the lowest rows see the floor 0.98 m ahead: larger disparity.
+  renderer.render(head_pose(3.0, 5.0, 0.0, {0, 0, 0.5}, 0, 0, 0), left, right);
+  EXPECT_GT(disparity_at(left, right, 320, 470), expected + 5);
+}
+
+TEST(StereoRenderer, TheHeadsPanTurnsTheView) {
+  const OccupancyMap map = OccupancyMap::load(kFlat);
+  StereoRenderer renderer(map, {}, {}, 0.06);
+  RgbImage a, b, c, d;
+  renderer.render(head_pose(1.0, 7.25, 0.0, {0.05, 0, 1.3}, 0.0, 0, 0), a, b);
+  renderer.render(head_pose(1.0, 7.25, 0.0, {0.05, 0, 1.3}, M_PI / 2, 0, 0), c, d);
+  EXPECT_NE(a.data, c.data);
+  // Panned to the corridor wall 0.7 m away instead of along the corridor: the disparity grows.
+  const double along = disparity_at(a, b, 320, 120), wall = disparity_at(c, d, 320, 240);
+  EXPECT_GT(wall, along);
+  EXPECT_NEAR(wall, renderer.camera().focal_px() * 0.06 / 0.7, 1.5);
+}
+
+TEST(StereoRenderer, AFisheyeSeesNothingOutsideItsImageCircle) {
+  const OccupancyMap map = OccupancyMap::load(kFlat);
+  CameraModel fisheye;
+  fisheye.kind = CameraModel::Kind::kFisheye;
+  fisheye.horizontal_fov = M_PI;  // 180°: the circle touches the image's sides
+  StereoRenderer renderer(map, {}, fisheye, 0.06);
+  RgbImage l, r;
+  renderer.render(head_pose(1.0, 7.25, 0.0, {0.05, 0, 1.3}, 0, 0, 0), l, r);
+  EXPECT_EQ(l.data[0] + l.data[1] + l.data[2], 0);  // the corner
+  const std::size_t centre = (240u * 640 + 320) * 3;
+  EXPECT_GT(l.data[centre] + l.data[centre + 1] + l.data[centre + 2], 0);
 }
 
 }  // namespace

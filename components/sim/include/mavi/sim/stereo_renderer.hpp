@@ -1,0 +1,74 @@
+#pragma once
+// The head's stereo pair, rendered from the simulated world: walls (and furniture) extruded from
+// the map to `wall_height`, a floor and a ceiling, each textured so that stereo matching has
+// something to match — a texture is a function of the world point, never of the pixel, so the
+// left and right views agree on it and disparity is real.
+//
+// Rendering, exactly per pixel and cheap: every pixel's ray meets either a wall, the floor or the
+// ceiling. The wall a ray meets depends only on its horizontal direction, so each frame first casts
+// `azimuth_bins` 2-D rays from the camera through the map (occupancy_map.hpp); each pixel then
+// looks its azimuth up, and compares the height at which its ray reaches that wall with the floor
+// and the ceiling. Cameras: pinhole (fx = fy, principal point at the centre) or fisheye
+// (equidistant, r = f·θ), per CameraModel.
+//
+// Frames (REP 103/105): the head frame is x forward, y left, z up; a camera's optical frame is
+// z forward, x right, y down. The left camera sits at +baseline/2 along the head's y axis.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "mavi/sim/occupancy_map.hpp"
+
+namespace mavi::sim {
+
+struct CameraModel {
+  enum class Kind { kPinhole, kFisheye };
+  Kind kind = Kind::kPinhole;
+  int width = 640, height = 480;
+  double horizontal_fov = 1.2;  // rad: pinhole 69° (fx ≈ 467 px); fisheye up to π and beyond
+  double focal_px() const;      // fx = fy
+};
+
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> data;  // rgb8, row-major
+};
+
+// A rigid transform of the world (map) frame: rotation (row-major 3 × 3) and translation.
+struct Transform3 {
+  std::array<double, 9> r{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::array<double, 3> t{0, 0, 0};
+};
+
+// The head in the map: the base's pose, the head's mounting point, then pan (z), tilt (y) and roll
+// (x) in that order, as the PTRU stacks them.
+Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> head_offset, double pan, double tilt, double roll);
+
+struct SceneOptions {
+  double wall_height = 2.5;  // m
+  int azimuth_bins = 8192;
+  double max_range = 30.0;   // m
+};
+
+class StereoRenderer {
+ public:
+  StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m);
+  // Renders both views from the head's pose; the images are resized as needed.
+  void render(const Transform3& head, RgbImage& left, RgbImage& right);
+  const CameraModel& camera() const { return camera_; }
+  double baseline() const { return baseline_; }
+
+ private:
+  void render_one(const Transform3& head, double y_offset, RgbImage& out);
+
+  const OccupancyMap& map_;
+  SceneOptions scene_;
+  CameraModel camera_;
+  double baseline_;
+  std::vector<std::array<float, 3>> rays_;  // per pixel, in the optical frame, unit length
+  std::vector<float> wall_distance_;        // per azimuth bin
+  std::vector<float> wall_s_;               // where along the wall (m), for its texture
+  std::vector<std::uint8_t> wall_region_;   // which colour
+};
+
+}  // namespace mavi::sim

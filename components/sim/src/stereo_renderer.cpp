@@ -1,0 +1,165 @@
+#include "mavi/sim/stereo_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mavi::sim {
+namespace {
+
+// A hash of integer coordinates to 0..255, for textures (Squirrel-style integer noise).
+inline std::uint32_t hash3(std::int32_t a, std::int32_t b, std::int32_t c) {
+  std::uint32_t h = static_cast<std::uint32_t>(a) * 0x8DA6B343u ^ static_cast<std::uint32_t>(b) * 0xD8163841u ^
+                    static_cast<std::uint32_t>(c) * 0xCB1AB31Fu;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  h ^= h >> 15;
+  return h;
+}
+
+// floor() without the library call (the build does not assume SSE4.1's roundsd).
+inline std::int32_t fast_floor(double x) {
+  const auto i = static_cast<std::int32_t>(x);
+  return i - (x < i);
+}
+
+// Texture detail: two octaves of 2 cm and 8 cm blocks, -40..+40 around the base colour.
+inline int detail(double u, double v) {
+  const auto fine = hash3(fast_floor(u * 50.0), fast_floor(v * 50.0), 7) & 0xFF;
+  const auto coarse = hash3(fast_floor(u * 12.5), fast_floor(v * 12.5), 11) & 0xFF;
+  return (static_cast<int>(fine) + static_cast<int>(coarse)) * 80 / 510 - 40;
+}
+
+// A "diamond angle": a monotonic stand-in for atan2 over [0, 4) with one division and no
+// trigonometry — the walls are looked up per pixel, so this is the hot path. The bins are uniform in
+// this measure (not quite in angle: they are up to 1.41 × finer along the diagonals).
+inline double diamond_angle(double dx, double dy) {
+  if (dy >= 0) return dx >= 0 ? dy / (dx + dy + 1e-300) : 1 - dx / (-dx + dy);
+  return dx < 0 ? 2 - dy / (-dx - dy) : 3 + dx / (dx - dy);
+}
+
+// The direction of a diamond angle (the inverse of the above, not normalised).
+inline void diamond_direction(double p, double& dx, double& dy) {
+  if (p < 1) {
+    dx = 1 - p, dy = p;
+  } else if (p < 2) {
+    dx = 1 - p, dy = 2 - p;
+  } else if (p < 3) {
+    dx = p - 3, dy = 2 - p;
+  } else {
+    dx = p - 3, dy = p - 4;
+  }
+}
+
+constexpr std::array<std::array<int, 3>, 8> kPalette{{{200, 190, 170}, {170, 190, 210}, {210, 180, 160}, {180, 210, 180},
+                                                      {220, 210, 150}, {190, 170, 200}, {160, 160, 160}, {210, 200, 190}}};
+
+inline void put(std::uint8_t* px, const std::array<int, 3>& base, int d) {
+  for (int k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(std::clamp(base[k] + d, 0, 255));
+}
+
+}  // namespace
+
+double CameraModel::focal_px() const {
+  // Pinhole: the half-width covers half the field of view, tan. Fisheye (equidistant): angle.
+  return kind == Kind::kPinhole ? (width / 2.0) / std::tan(horizontal_fov / 2) : (width / 2.0) / (horizontal_fov / 2);
+}
+
+Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> offset, double pan, double tilt, double roll) {
+  // R = Rz(yaw + pan) · Ry(tilt) · Rx(roll); the head point is the base pose plus the offset.
+  const double a = yaw + pan, cz = std::cos(a), sz = std::sin(a);
+  const double cy = std::cos(tilt), sy = std::sin(tilt), cx = std::cos(roll), sx = std::sin(roll);
+  Transform3 t;
+  t.r = {cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,  //
+         sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,  //
+         -sy,     cy * sx,                cy * cx};
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  t.t = {x + c * offset[0] - s * offset[1], y + s * offset[0] + c * offset[1], offset[2]};
+  return t;
+}
+
+StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m)
+    : map_(map), scene_(scene), camera_(camera), baseline_(baseline_m) {
+  const double f = camera_.focal_px(), cx = camera_.width / 2.0 - 0.5, cy = camera_.height / 2.0 - 0.5;
+  rays_.resize(static_cast<std::size_t>(camera_.width) * camera_.height);
+  for (int v = 0; v < camera_.height; ++v) {
+    for (int u = 0; u < camera_.width; ++u) {
+      double x = (u - cx) / f, y = (v - cy) / f, z = 1.0;
+      if (camera_.kind == CameraModel::Kind::kFisheye) {
+        // Equidistant: the distance from the centre is the angle from the axis. Outside the
+        // image circle (the corners of a wide lens) there is no light: a zero ray, drawn black.
+        const double theta = std::hypot(x, y), phi = std::atan2(y, x);
+        if (theta > camera_.horizontal_fov / 2) {
+          rays_[static_cast<std::size_t>(v) * camera_.width + u] = {0, 0, 0};
+          continue;
+        }
+        x = std::sin(theta) * std::cos(phi);
+        y = std::sin(theta) * std::sin(phi);
+        z = std::cos(theta);
+      }
+      const double n = std::sqrt(x * x + y * y + z * z);
+      rays_[static_cast<std::size_t>(v) * camera_.width + u] = {static_cast<float>(x / n), static_cast<float>(y / n), static_cast<float>(z / n)};
+    }
+  }
+  wall_distance_.resize(static_cast<std::size_t>(scene_.azimuth_bins));
+  wall_s_.resize(wall_distance_.size());
+  wall_region_.resize(wall_distance_.size());
+}
+
+void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& right) {
+  render_one(head, +baseline_ / 2, left);
+  render_one(head, -baseline_ / 2, right);
+}
+
+void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImage& out) {
+  out.width = camera_.width;
+  out.height = camera_.height;
+  out.data.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  const auto& R = head.r;
+  // The camera centre: the head point moved along the head's y axis.
+  const double px = head.t[0] + R[1] * y_offset, py = head.t[1] + R[4] * y_offset, pz = head.t[2] + R[7] * y_offset;
+  // Optical axes in the head frame: x_opt = −y_head, y_opt = −z_head, z_opt = x_head; so a ray
+  // (a, b, c) in the optical frame is (c, −a, −b) in the head frame, then R into the world.
+  const int bins = scene_.azimuth_bins;
+  const double bin_width = 4.0 / bins;  // in diamond angle
+  for (int i = 0; i < bins; ++i) {
+    double ux, uy;
+    diamond_direction((i + 0.5) * bin_width, ux, uy);
+    const double az = std::atan2(uy, ux);
+    const OccupancyMap::RayHit hit = map_.cast(px, py, az, scene_.max_range);
+    wall_distance_[i] = static_cast<float>(hit.hit ? hit.distance : 1e9);
+    const double hx = px + std::cos(az) * hit.distance, hy = py + std::sin(az) * hit.distance;
+    wall_s_[i] = static_cast<float>(hit.face_axis == 0 ? hy : hx);
+    const int ix = static_cast<int>(std::floor((hx - map_.origin_x()) / 4.0)), iy = static_cast<int>(std::floor((hy - map_.origin_y()) / 4.0));
+    wall_region_[i] = static_cast<std::uint8_t>(hash3(ix, iy, hit.face_axis) % kPalette.size());
+  }
+  const double H = scene_.wall_height;
+  std::uint8_t* px_out = out.data.data();
+  for (const auto& ray : rays_) {
+    const double a = ray[0], b = ray[1], c = ray[2];
+    if (a == 0 && b == 0 && c == 0) {  // outside a fisheye's image circle
+      px_out[0] = px_out[1] = px_out[2] = 0;
+      px_out += 3;
+      continue;
+    }
+    const double hx = c, hy = -a, hz = -b;
+    const double dx = R[0] * hx + R[1] * hy + R[2] * hz, dy = R[3] * hx + R[4] * hy + R[5] * hz, dz = R[6] * hx + R[7] * hy + R[8] * hz;
+    const double horizontal = std::hypot(dx, dy);
+    const int bin = std::clamp(static_cast<int>(diamond_angle(dx, dy) / bin_width), 0, bins - 1);
+    const double t_wall = horizontal > 1e-9 ? wall_distance_[bin] / horizontal : 1e18;
+    const double z_wall = pz + t_wall * dz;
+    if (z_wall >= 0 && z_wall <= H) {
+      const auto& base = kPalette[wall_region_[bin]];
+      put(px_out, base, detail(wall_s_[bin], z_wall));
+    } else if (dz < 0) {
+      const double t = -pz / dz, fx = px + t * dx, fy = py + t * dy;
+      const bool dark = (fast_floor(fx * 2.0) + fast_floor(fy * 2.0)) & 1;
+      put(px_out, dark ? std::array<int, 3>{120, 95, 70} : std::array<int, 3>{160, 130, 95}, detail(fx, fy));
+    } else {
+      const double t = (H - pz) / dz, fx = px + t * dx, fy = py + t * dy;
+      put(px_out, {235, 235, 230}, detail(fx, fy) / 4);
+    }
+    px_out += 3;
+  }
+}
+
+}  // namespace mavi::sim
