@@ -54,6 +54,13 @@ ComponentDescription SimulatorComponent::describe() {
       .declare("lidar_mount", std::vector<double>{0.15, 0.0, 0.30, 0.0},
                {.unit = "m, m, m, rad", .description = "x, y, z, yaw of the lidar in base_link (as the driver's mount)"})
       .declare("lidar_scan_hz", 10.0, {.unit = "Hz", .description = "rotation rate of the simulated lidar", .min = 5, .max = 15})
+      .declare("camera_rate_hz", 30.0, {.unit = "Hz", .description = "stereo pairs rendered per second (0: no cameras)", .min = 0, .max = 60})
+      .declare("camera_model", "pinhole", {.description = "lens of both cameras", .choices = {"pinhole", "fisheye"}})
+      .declare("camera_fov", 1.2, {.unit = "rad", .description = "horizontal field of view of each camera", .min = 0.2, .max = 3.5})
+      .declare("camera_width", 640, {.unit = "px", .description = "image width", .min = 16, .max = 4096})
+      .declare("camera_height", 480, {.unit = "px", .description = "image height", .min = 16, .max = 4096})
+      .declare("baseline", 0.06, {.unit = "m", .description = "between the two cameras (MAVI: 60 mm ± 10 mm)", .min = 0.01, .max = 1})
+      .declare("head_offset", std::vector<double>{0.05, 0.0, 1.30}, {.unit = "m", .description = "the head's centre in base_link"})
       .declare("ground_truth_rate_hz", 100.0, {.unit = "Hz", .description = "sim/ground_truth rate", .min = 1, .max = 1000})
       .declare("status_period_s", 5.0, {.unit = "s", .description = "status line period (0: none)", .min = 0, .max = 3600});
   d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/ground_truth", "nav_msgs/msg/Odometry",
@@ -84,6 +91,24 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       lidar.seed = options.seed + 1;
       lidar_ = std::make_unique<RplidarEmulator>(
           world_->map(), [this] { return world_->snapshot().pose; }, LidarMount{m[0], m[1], m[3]}, lidar, lidar_link);
+    }
+    if (const double rate = params().get<double>("camera_rate_hz"); rate > 0) {
+      const auto offset = params().get<std::vector<double>>("head_offset");
+      if (offset.size() != 3) throw std::invalid_argument("head_offset: [x, y, z]");
+      head_offset_ = {offset[0], offset[1], offset[2]};
+      CameraModel camera;
+      camera.kind = params().get<std::string>("camera_model") == "fisheye" ? CameraModel::Kind::kFisheye : CameraModel::Kind::kPinhole;
+      camera.horizontal_fov = params().get<double>("camera_fov");
+      camera.width = params().get<int>("camera_width");
+      camera.height = params().get<int>("camera_height");
+      if (camera.kind == CameraModel::Kind::kPinhole && camera.horizontal_fov >= 3.0) {
+        throw std::invalid_argument("camera_fov: a pinhole camera sees less than 172 degrees; use camera_model: fisheye");
+      }
+      renderer_ = std::make_unique<StereoRenderer>(world_->map(), SceneOptions{}, camera, params().get<double>("baseline"));
+      stereo_ = std::make_unique<camera::StereoPublisher>(
+          context, "stereo", "stereo",
+          camera::StereoIntrinsics{camera.focal_px(), camera.kind == CameraModel::Kind::kFisheye, params().get<double>("baseline")});
+      context.create_timer(from_seconds(1.0 / rate), [this] { render_cameras(); });
     }
     if (const double period = params().get<double>("status_period_s"); period > 0) {
       context.create_timer(from_seconds(period), [this] { log_status(); });
@@ -116,13 +141,32 @@ void SimulatorComponent::publish_ground_truth() {
   ground_truth_->publish(std::move(m));
 }
 
+void SimulatorComponent::render_cameras() {
+  const SimWorld::Snapshot s = world_->snapshot();
+  const auto started = std::chrono::steady_clock::now();
+  renderer_->render(head_pose(s.pose.x, s.pose.y, s.pose.yaw, head_offset_, s.pan, s.tilt, s.roll), left_, right_);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  render_ms_sum_ += ms;
+  render_ms_max_ = std::max(render_ms_max_, ms);
+  ++renders_;
+  auto frame = [](const RgbImage& im) { return camera::Frame{im.width, im.height, im.data}; };
+  stereo_->publish(frame(left_), frame(right_), context().now());
+}
+
 void SimulatorComponent::log_status() {
   const SimWorld::Snapshot s = world_->snapshot();
   char line[256];
   std::snprintf(line, sizeof line, "sim t=%.1f s pose=(%.2f m, %.2f m, %.0f deg) speed=%.2f m/s turn=%.2f rad/s collisions=%llu%s",
                 s.time_s, s.pose.x, s.pose.y, s.pose.yaw * 180 / M_PI, std::hypot(s.twist.vx, s.twist.vy), s.twist.wz,
                 static_cast<unsigned long long>(s.collisions), s.colliding ? " (against an obstacle now)" : "");
-  log().info(line);
+  std::string text = line;
+  if (renders_ > 0) {
+    char cams[128];
+    std::snprintf(cams, sizeof cams, " cameras=%llu pairs (%.1f ms each, max %.1f)", static_cast<unsigned long long>(renders_),
+                  render_ms_sum_ / static_cast<double>(renders_), render_ms_max_);
+    text += cams;
+  }
+  log().info(text);
 }
 
 SimulatorComponent::~SimulatorComponent() { on_stop(); }

@@ -7,6 +7,8 @@
 //
 // Publishes  sim/ground_truth  nav_msgs/Odometry  the true pose and twist (frame map, child
 //                                                  base_link), for tests and evaluation only
+//            stereo/{left,right}/image_raw, .../camera_info   the head's cameras rendered from the
+//                                                  true head pose (stereo_renderer.hpp), camera_rate_hz
 // Logs a status line every `status_period_s`: simulated time, pose, speed, collisions.
 // The standalone form of the bus alone is the mavi_sim_bus executable.
 #include <atomic>
@@ -21,6 +23,8 @@
 #include "mavi/sim/rplidar_emulator.hpp"
 #include "mavi/sim/sim_world.hpp"
 #include "mavi/sim/simulated_bus.hpp"
+#include "mavi/sim/stereo_renderer.hpp"
+#include "stereo_publisher.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 
 namespace mavi::sim {
@@ -37,6 +41,7 @@ class SimulatorComponent : public Component {
  private:
   void publish_ground_truth();
   void log_status();
+  void render_cameras();
 
   dcm::BusLayout layout_;
   SimulatedBus bus_;
@@ -47,6 +52,12 @@ class SimulatorComponent : public Component {
   std::thread thread_;
   std::thread lidar_thread_;
   std::shared_ptr<Publisher<nav_msgs::msg::Odometry>> ground_truth_;
+  std::unique_ptr<StereoRenderer> renderer_;  // null: no cameras
+  std::unique_ptr<camera::StereoPublisher> stereo_;
+  std::array<double, 3> head_offset_{};
+  RgbImage left_, right_;
+  double render_ms_sum_ = 0, render_ms_max_ = 0;
+  std::uint64_t renders_ = 0;
 };
 
 }  // namespace mavi::sim

@@ -89,7 +89,7 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
     ultrasonic_phase_s_ = std::fmod(ultrasonic_phase_s_, 0.04);
   }
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
-  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_};
+  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_, pan_angle_, tilt_angle_, roll_angle_};
 }
 
 void SimWorld::write_imus(SimulatedBus& bus, double interval) {
@@ -104,6 +104,9 @@ void SimWorld::write_imus(SimulatedBus& bus, double interval) {
   const double pan = joint_position(bus, pan_);
   const double pan_rate = (pan - last_pan_) / interval;
   last_pan_ = pan;
+  pan_angle_ = pan;
+  tilt_angle_ = joint_position(bus, tilt_);
+  roll_angle_ = joint_position(bus, roll_);
   auto write = [&](const dcm::DeviceSpec* spec, const Quaternion& q, double wz) {
     SimulatedDevice* d = spec ? bus.device(spec->id) : nullptr;
     if (!d) return;
@@ -123,8 +126,7 @@ void SimWorld::write_imus(SimulatedBus& bus, double interval) {
     d->set_value("calibration_status", 0xFF);
   };
   write(body_imu_, body, t.wz);
-  const Quaternion head =
-      multiply(multiply(multiply(body, about(pan, 2)), about(joint_position(bus, tilt_), 1)), about(joint_position(bus, roll_), 0));
+  const Quaternion head = multiply(multiply(multiply(body, about(pan, 2)), about(tilt_angle_, 1)), about(roll_angle_, 0));
   write(head_imu_, head, t.wz + pan_rate);
 }
 

@@ -65,6 +65,7 @@ class SimWorld {
     Twist2 twist;  // in base_link
     bool colliding = false;
     std::uint64_t collisions = 0;  // collision starts since the beginning
+    double pan = 0, tilt = 0, roll = 0;  // the head's joints, rad
   };
   Snapshot snapshot() const;
   const OccupancyMap& map() const { return map_; }
@@ -90,6 +91,7 @@ class SimWorld {
   double imu_phase_s_ = 0, ultrasonic_phase_s_ = 0;
   Twist2 last_imu_twist_;
   double last_pan_ = 0;
+  double pan_angle_ = 0, tilt_angle_ = 0, roll_angle_ = 0;  // the head joints at the last IMU sample
   double heading_error_ = 0;
   std::array<double, 3> gyro_bias_{};
   bool was_colliding_ = false;

@@ -1,0 +1,77 @@
+// mavi::StereoCamera — the head's stereo pair from real cameras or a recording, through OpenCV's
+// VideoCapture (video_capture_source.hpp), published as stereo_publisher.hpp describes. In the
+// simulator, mavi::Simulator renders and publishes the same topics instead.
+#include <cmath>
+#include <memory>
+
+#include "mavi/camera/video_capture_source.hpp"
+#include "mavi/runtime/component.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "stereo_publisher.hpp"
+
+namespace mavi::camera {
+
+class StereoCameraComponent : public Component {
+ public:
+  static ComponentDescription describe() {
+    ComponentDescription d;
+    d.summary = "stereo pair from two cameras, or one side-by-side camera or video file, via OpenCV VideoCapture";
+    d.parameters.declare("left", "0", {.description = "device index or video file; alone: side-by-side pairs"})
+        .declare("right", "", {.description = "device index or video file of the right camera (empty: side by side)"})
+        .declare("loop", true, {.description = "start a video file again at its end"})
+        .declare("rate_hz", 30.0, {.unit = "Hz", .description = "frames per second to grab", .min = 1, .max = 120})
+        .declare("horizontal_fov", 1.2, {.unit = "rad", .description = "of each camera, for camera_info", .min = 0.1, .max = 3.5})
+        .declare("fisheye", false, {.description = "equidistant lenses (else pinhole)"})
+        .declare("baseline", 0.06, {.unit = "m", .description = "distance between the cameras", .min = 0.01, .max = 1})
+        .declare("prefix", "stereo", {.description = "topic prefix"})
+        .declare("frame", "stereo", {.description = "frame prefix (<frame>_left_optical)"});
+    d.topics = {{TopicDescription::Direction::kPublishes, "<prefix>/left/image_raw", "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
+                {TopicDescription::Direction::kPublishes, "<prefix>/right/image_raw", "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
+                {TopicDescription::Direction::kPublishes, "<prefix>/{left,right}/camera_info", "sensor_msgs/msg/CameraInfo",
+                 "rate_hz", "intrinsics, baseline"}};
+    return d;
+  }
+
+  explicit StereoCameraComponent(ComponentContext& context)
+      : Component(context),
+        source_(params().get<std::string>("left"), params().get<std::string>("right"), params().get<bool>("loop")) {
+    const double fov = params().get<double>("horizontal_fov");
+    intrinsics_.fisheye = params().get<bool>("fisheye");
+    intrinsics_.baseline_m = params().get<double>("baseline");
+    fov_ = fov;
+    publisher_ = std::make_unique<StereoPublisher>(context, params().get<std::string>("prefix"), params().get<std::string>("frame"),
+                                                   intrinsics_);
+    context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { grab(); });
+    log().info("stereo from " + source_.describe());
+  }
+
+ private:
+  void grab() {
+    Frame left, right;
+    if (!source_.grab(left, right)) {
+      if (!reported_) log().error("no frame from " + source_.describe());
+      reported_ = true;
+      context().diagnostics().set_status(Diagnostics::Level::kError, "no frame from " + source_.describe());
+      return;
+    }
+    reported_ = false;
+    if (left.width != width_) {
+      // The focal length follows from the frame width and the field of view.
+      width_ = left.width;
+      intrinsics_.focal_px = intrinsics_.fisheye ? (width_ / 2.0) / (fov_ / 2) : (width_ / 2.0) / std::tan(fov_ / 2);
+      publisher_->set_intrinsics(intrinsics_);
+    }
+    publisher_->publish(std::move(left), std::move(right), context().now());
+  }
+
+  VideoCaptureSource source_;
+  StereoIntrinsics intrinsics_;
+  double fov_ = 1.2;
+  int width_ = 0;
+  bool reported_ = false;
+  std::unique_ptr<StereoPublisher> publisher_;
+};
+
+static const RegisterComponent<StereoCameraComponent> kRegistration{"mavi::StereoCamera"};
+
+}  // namespace mavi::camera

@@ -1,0 +1,50 @@
+#include "stereo_publisher.hpp"
+
+#include "mavi/runtime/stamp.hpp"
+
+namespace mavi::camera {
+
+StereoPublisher::StereoPublisher(ComponentContext& context, const std::string& prefix, const std::string& frame,
+                                 StereoIntrinsics intrinsics)
+    : frame_(frame), intrinsics_(intrinsics) {
+  left_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/left/image_raw", Qos::sensor_data());
+  right_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/right/image_raw", Qos::sensor_data());
+  left_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/left/camera_info", Qos::sensor_data());
+  right_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/right/camera_info", Qos::sensor_data());
+}
+
+std::unique_ptr<sensor_msgs::msg::CameraInfo> StereoPublisher::info(const Frame& f, bool right, Time t) const {
+  auto m = std::make_unique<sensor_msgs::msg::CameraInfo>();
+  stamp(m->header(), t, frame_ + (right ? "_right_optical" : "_left_optical"));
+  m->width(static_cast<std::uint32_t>(f.width));
+  m->height(static_cast<std::uint32_t>(f.height));
+  const double fx = intrinsics_.focal_px, cx = f.width / 2.0 - 0.5, cy = f.height / 2.0 - 0.5;
+  m->distortion_model(intrinsics_.fisheye ? "equidistant" : "plumb_bob");
+  m->d(std::vector<double>(intrinsics_.fisheye ? 4 : 5, 0.0));
+  m->k({fx, 0, cx, 0, fx, cy, 0, 0, 1});
+  m->r({1, 0, 0, 0, 1, 0, 0, 0, 1});
+  // The right camera's projection carries the baseline: Tx = −fx · B.
+  m->p({fx, 0, cx, right ? -fx * intrinsics_.baseline_m : 0.0, 0, fx, cy, 0, 0, 0, 1, 0});
+  return m;
+}
+
+void StereoPublisher::publish(Frame&& left, Frame&& right, Time t) {
+  auto image = [&](Frame&& f, bool is_right) {
+    auto m = std::make_unique<sensor_msgs::msg::Image>();
+    stamp(m->header(), t, frame_ + (is_right ? "_right_optical" : "_left_optical"));
+    m->width(static_cast<std::uint32_t>(f.width));
+    m->height(static_cast<std::uint32_t>(f.height));
+    m->encoding("rgb8");
+    m->is_bigendian(0);
+    m->step(static_cast<std::uint32_t>(f.width * 3));
+    m->data(std::move(f.rgb));
+    return m;
+  };
+  left_info_->publish(info(left, false, t));
+  right_info_->publish(info(right, true, t));
+  left_->publish(image(std::move(left), false));
+  right_->publish(image(std::move(right), true));
+  ++published_;
+}
+
+}  // namespace mavi::camera
