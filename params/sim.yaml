@@ -25,7 +25,8 @@ hosts:
         components:
           - type: mavi::Simulator
             name: sim
-            parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus, realtime_priority: 85, world: worlds/flat.yaml}
+            parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus, realtime_priority: 85, world: worlds/flat.yaml,
+                         snapshot_path: /tmp/mavi_sim.png, snapshot_period_s: 5.0}
           - type: mavi::Dcm
             name: dcm
             param_file: dcm.yaml

@@ -9,6 +9,7 @@
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
+#include "mavi/sim/top_down_view.hpp"
 #include "serving_thread.hpp"
 
 namespace mavi::sim {
@@ -61,6 +62,8 @@ ComponentDescription SimulatorComponent::describe() {
       .declare("camera_height", 480, {.unit = "px", .description = "image height", .min = 16, .max = 4096})
       .declare("baseline", 0.06, {.unit = "m", .description = "between the two cameras (MAVI: 60 mm ± 10 mm)", .min = 0.01, .max = 1})
       .declare("head_offset", std::vector<double>{0.05, 0.0, 1.30}, {.unit = "m", .description = "the head's centre in base_link"})
+      .declare("snapshot_path", "/tmp/mavi_sim.png", {.description = "where the top-down picture goes"})
+      .declare("snapshot_period_s", 0.0, {.unit = "s", .description = "write it this often (0: only on sim/snapshot)", .min = 0, .max = 3600})
       .declare("ground_truth_rate_hz", 100.0, {.unit = "Hz", .description = "sim/ground_truth rate", .min = 1, .max = 1000})
       .declare("status_period_s", 5.0, {.unit = "s", .description = "status line period (0: none)", .min = 0, .max = 3600});
   d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/ground_truth", "nav_msgs/msg/Odometry",
@@ -89,8 +92,9 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       RplidarOptions lidar;
       lidar.scan_hz = params().get<double>("lidar_scan_hz");
       lidar.seed = options.seed + 1;
+      lidar_mount_ = LidarMount{m[0], m[1], m[3]};
       lidar_ = std::make_unique<RplidarEmulator>(
-          world_->map(), [this] { return world_->snapshot().pose; }, LidarMount{m[0], m[1], m[3]}, lidar, lidar_link);
+          world_->map(), [this] { return world_->snapshot().pose; }, lidar_mount_, lidar, lidar_link);
     }
     if (const double rate = params().get<double>("camera_rate_hz"); rate > 0) {
       const auto offset = params().get<std::vector<double>>("head_offset");
@@ -109,6 +113,11 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
           context, "stereo", "stereo",
           camera::StereoIntrinsics{camera.focal_px(), camera.kind == CameraModel::Kind::kFisheye, params().get<double>("baseline")});
       context.create_timer(from_seconds(1.0 / rate), [this] { render_cameras(); });
+    }
+    snapshot_requests_ = context.create_subscription<std_msgs::msg::String>(
+        "sim/snapshot", Qos::reliable(5), [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot(m->data()); });
+    if (const double period = params().get<double>("snapshot_period_s"); period > 0) {
+      context.create_timer(from_seconds(period), [this] { snapshot(""); });
     }
     if (const double period = params().get<double>("status_period_s"); period > 0) {
       context.create_timer(from_seconds(period), [this] { log_status(); });
@@ -151,6 +160,16 @@ void SimulatorComponent::render_cameras() {
   ++renders_;
   auto frame = [](const RgbImage& im) { return camera::Frame{im.width, im.height, im.data}; };
   stereo_->publish(frame(left_), frame(right_), context().now());
+}
+
+void SimulatorComponent::snapshot(const std::string& requested) {
+  const std::string path = requested.empty() ? params().get<std::string>("snapshot_path") : requested;
+  if (!write_top_down_png(path, world_->map(), world_->snapshot(), world_->options(), lidar_mount_)) {
+    log().error("cannot write the top-down picture to " + path);
+    return;
+  }
+  if (!snapshot_logged_ || !requested.empty()) log().info("top-down picture: " + path);
+  snapshot_logged_ = true;
 }
 
 void SimulatorComponent::log_status() {

@@ -9,7 +9,10 @@
 //                                                  base_link), for tests and evaluation only
 //            stereo/{left,right}/image_raw, .../camera_info   the head's cameras rendered from the
 //                                                  true head pose (stereo_renderer.hpp), camera_rate_hz
-// Logs a status line every `status_period_s`: simulated time, pose, speed, collisions.
+// Subscribes sim/snapshot       std_msgs/String     writes a top-down PNG (top_down_view.hpp) to the
+//                                                  path given, or to `snapshot_path` if empty;
+//                                                  also every `snapshot_period_s`
+// Logs a status line every `status_period_s`: simulated time, pose, speed, collisions, cameras.
 // The standalone form of the bus alone is the mavi_sim_bus executable.
 #include <atomic>
 #include <memory>
@@ -26,6 +29,7 @@
 #include "mavi/sim/stereo_renderer.hpp"
 #include "stereo_publisher.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
+#include "std_msgs/msg/String.hpp"
 
 namespace mavi::sim {
 
@@ -42,6 +46,7 @@ class SimulatorComponent : public Component {
   void publish_ground_truth();
   void log_status();
   void render_cameras();
+  void snapshot(const std::string& path);
 
   dcm::BusLayout layout_;
   SimulatedBus bus_;
@@ -58,6 +63,9 @@ class SimulatorComponent : public Component {
   RgbImage left_, right_;
   double render_ms_sum_ = 0, render_ms_max_ = 0;
   std::uint64_t renders_ = 0;
+  LidarMount lidar_mount_;
+  std::shared_ptr<Subscription<std_msgs::msg::String>> snapshot_requests_;
+  bool snapshot_logged_ = false;
 };
 
 }  // namespace mavi::sim

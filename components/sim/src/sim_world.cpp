@@ -89,7 +89,7 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
     ultrasonic_phase_s_ = std::fmod(ultrasonic_phase_s_, 0.04);
   }
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
-  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_, pan_angle_, tilt_angle_, roll_angle_};
+  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_, pan_angle_, tilt_angle_, roll_angle_, ultrasonic_m_};
 }
 
 void SimWorld::write_imus(SimulatedBus& bus, double interval) {
@@ -148,6 +148,7 @@ void SimWorld::write_ultrasonics(SimulatedBus& bus) {
     const double measured = nearest + noise(rng_);
     const bool echo = nearest < u.max_range && measured >= u.min_range;
     d->set_value("distance_mm", echo ? std::clamp<std::int64_t>(std::llround(measured * 1000), 1, 65535) : 0);
+    ultrasonic_m_[i] = echo ? measured : 0.0;
   }
 }
 

@@ -66,7 +66,9 @@ class SimWorld {
     bool colliding = false;
     std::uint64_t collisions = 0;  // collision starts since the beginning
     double pan = 0, tilt = 0, roll = 0;  // the head's joints, rad
+    std::array<double, 12> ultrasonic_m{};  // the last measurements (0: no echo)
   };
+  const SimWorldOptions& options() const { return options_; }
   Snapshot snapshot() const;
   const OccupancyMap& map() const { return map_; }
 
@@ -95,6 +97,7 @@ class SimWorld {
   double heading_error_ = 0;
   std::array<double, 3> gyro_bias_{};
   bool was_colliding_ = false;
+  std::array<double, 12> ultrasonic_m_{};
   std::uint64_t collisions_ = 0;
   mutable std::mutex snapshot_mutex_;
   Snapshot snapshot_;
