@@ -43,3 +43,5 @@ target_compile_definitions(lidar_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DI
 add_executable(mavi_bench_render bench/bench_render_main.cpp)
 target_compile_options(mavi_bench_render PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bench_render PRIVATE mavi_simulated_bus mavi_runtime mavi_opencv)
+
+mavi_add_test(sim_clock_test SOURCES sim_clock_test.cpp LIBS mavi_dcm_protocol "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")

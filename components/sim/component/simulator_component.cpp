@@ -64,6 +64,10 @@ ComponentDescription SimulatorComponent::describe() {
       .declare("head_offset", std::vector<double>{0.05, 0.0, 1.30}, {.unit = "m", .description = "the head's centre in base_link"})
       .declare("snapshot_path", "/tmp/mavi_sim.png", {.description = "where the top-down picture goes"})
       .declare("snapshot_period_s", 0.0, {.unit = "s", .description = "write it this often (0: only on sim/snapshot)", .min = 0, .max = 3600})
+      .declare("step_with_clock", false,
+               {.description = "move the world in 1 ms steps of the runtime's clock (a simulated clock runs it faster "
+                               "than real time), not of the wall clock"})
+      .declare("line_timing", true, {.description = "reply when a 1 Mbps line would have delivered (off: at once)"})
       .declare("ground_truth_rate_hz", 100.0, {.unit = "Hz", .description = "sim/ground_truth rate", .min = 1, .max = 1000})
       .declare("status_period_s", 5.0, {.unit = "s", .description = "status line period (0: none)", .min = 0, .max = 3600});
   d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/ground_truth", "nav_msgs/msg/Odometry",
@@ -130,6 +134,11 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
   faults.seed = static_cast<std::uint64_t>(params().get<std::int64_t>("seed"));
   server_->set_faults(faults);
   if (world_) server_->set_step_hook([this](std::chrono::nanoseconds dt) { world_->step(bus_, dt); });
+  server_->set_line_timing(params().get<bool>("line_timing"));
+  if (params().get<bool>("step_with_clock")) {
+    server_->set_step_externally(true);
+    context.create_timer(std::chrono::milliseconds(1), [this] { server_->step(std::chrono::milliseconds(1)); });
+  }
   log().info("serving the bus on " + server_->link_path() + " -> " + server_->slave_path() +
              (world_ ? ", world " + params().get<std::string>("world") : ", no world") +
              (lidar_ ? ", lidar on " + lidar_->link_path() : ""));

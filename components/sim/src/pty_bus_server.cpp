@@ -31,10 +31,15 @@ void PtyBusServer::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
     serve_once(std::chrono::milliseconds(1));
     const auto now = Clock::now();
-    bus_.step(now - last);
-    if (on_step_) on_step_(now - last);
+    if (!external_stepping_) step(now - last);
     last = now;
   }
+}
+
+void PtyBusServer::step(std::chrono::nanoseconds dt) {
+  std::lock_guard<std::mutex> lock(bus_mutex_);
+  bus_.step(dt);
+  if (on_step_) on_step_(dt);
 }
 
 std::size_t PtyBusServer::serve_once(std::chrono::microseconds timeout) {
@@ -47,9 +52,12 @@ std::size_t PtyBusServer::serve_once(std::chrono::microseconds timeout) {
   std::size_t handled = 0;
   // Frames that failed their CRC (decoded before any later packet, so order is kept per read).
   while (auto id = decoder_.next_crc_failure()) {
-    if (SimulatedDevice* device = bus_.device(*id)) {
-      if (auto reply = device->crc_error_reply()) send_reply(*reply, received);
+    std::optional<dcm::Packet> reply;
+    {
+      std::lock_guard<std::mutex> lock(bus_mutex_);
+      if (SimulatedDevice* device = bus_.device(*id)) reply = device->crc_error_reply();
     }
+    if (reply) send_reply(*reply, received);
   }
   while (auto packet = decoder_.next()) {
     if (packet->instruction == static_cast<std::uint8_t>(dcm::Instruction::kStatus)) continue;
@@ -61,7 +69,12 @@ std::size_t PtyBusServer::serve_once(std::chrono::microseconds timeout) {
 }
 
 void PtyBusServer::answer(const dcm::Packet& instruction, Clock::time_point received) {
-  write_on_line(dcm::encode(instruction).size(), bus_.handle(instruction), received);
+  std::vector<dcm::Packet> replies;
+  {
+    std::lock_guard<std::mutex> lock(bus_mutex_);
+    replies = bus_.handle(instruction);
+  }
+  write_on_line(dcm::encode(instruction).size(), replies, received);
 }
 
 void PtyBusServer::send_reply(const dcm::Packet& reply, Clock::time_point received) {
@@ -78,8 +91,12 @@ void PtyBusServer::write_on_line(std::size_t instruction_bytes, const std::vecto
   Clock::time_point line_free = std::max(received, line_free_) + line_time(instruction_bytes, baud);
   line_free_ = line_free;
   for (const dcm::Packet& reply : replies) {
-    const SimulatedDevice* device = bus_.device(reply.id);
-    const auto delay = std::chrono::microseconds(2 * (device ? device->value("return_delay_time") : 250));
+    std::int64_t delay_units = 250;
+    {
+      std::lock_guard<std::mutex> lock(bus_mutex_);
+      if (const SimulatedDevice* device = bus_.device(reply.id)) delay_units = device->value("return_delay_time");
+    }
+    const auto delay = std::chrono::microseconds(2 * delay_units);
     std::vector<std::uint8_t> wire = dcm::encode(reply);
     if (faults.corrupt_fraction > 0) {
       std::bernoulli_distribution flip(faults.corrupt_fraction);
@@ -90,7 +107,7 @@ void PtyBusServer::write_on_line(std::size_t instruction_bytes, const std::vecto
     }
     line_free += delay + faults.extra_delay + line_time(wire.size(), baud);
     faults_lock.unlock();
-    std::this_thread::sleep_until(line_free);
+    if (line_timing_) std::this_thread::sleep_until(line_free);
     if (!pty_.write_all(wire)) return;  // the master went away mid-reply; the next instruction starts afresh
     ++stats_.replies;
     stats_.bytes_out += wire.size();

@@ -14,6 +14,7 @@
 #include <functional>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -53,6 +54,12 @@ class PtyBusServer {
   // after each step calling `on_step` (the world that moves with the servos), on this thread.
   void run(const std::atomic<bool>& stop);
   void set_step_hook(std::function<void(std::chrono::nanoseconds)> on_step) { on_step_ = std::move(on_step); }
+  // Under a simulated clock the world moves in the clock's steps, not the serving thread's: run()
+  // then only serves, and the owner calls step(dt) (from any thread: the bus is locked).
+  void set_step_externally(bool external) { external_stepping_ = external; }
+  void step(std::chrono::nanoseconds dt);
+  // Without line timing, replies go out at once (a simulated clock has no use for real-time delays).
+  void set_line_timing(bool on) { line_timing_ = on; }
   // Serves what arrives within `timeout`; returns the number of instructions handled.
   std::size_t serve_once(std::chrono::microseconds timeout);
 
@@ -67,7 +74,10 @@ class PtyBusServer {
                      std::chrono::steady_clock::time_point received);
 
   SimulatedBus& bus_;
+  std::mutex bus_mutex_;  // the serving thread and an external stepper share the bus
   std::function<void(std::chrono::nanoseconds)> on_step_;
+  std::atomic<bool> external_stepping_{false};
+  std::atomic<bool> line_timing_{true};
   LinkedPty pty_;
   dcm::PacketDecoder decoder_;
   Stats stats_;
