@@ -43,6 +43,8 @@ std::shared_ptr<TopicChannel> ComponentContext::channel(const std::string& topic
   return runtime_.channel(topic, type_name, std::move(hooks));
 }
 
+std::vector<TopicStats> ComponentContext::topic_stats() const { return runtime_.topic_stats(); }
+
 Qos ComponentContext::effective_qos(const std::string& topic, const Qos& code_default) const {
   return runtime_.effective_qos(topic, code_default);
 }

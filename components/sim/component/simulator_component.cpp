@@ -2,7 +2,9 @@
 
 #include <pthread.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <stdexcept>
 
@@ -116,7 +118,12 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       stereo_ = std::make_unique<camera::StereoPublisher>(
           context, "stereo", "stereo",
           camera::StereoIntrinsics{camera.focal_px(), camera.kind == CameraModel::Kind::kFisheye, params().get<double>("baseline")});
-      context.create_timer(from_seconds(1.0 / rate), [this] { render_cameras(); });
+      context.create_timer(from_seconds(1.0 / rate), [this] {
+        std::lock_guard<std::mutex> lock(camera_mutex_);
+        if (camera_request_) ++camera_dropped_;
+        camera_request_ = this->context().now();
+        camera_cv_.notify_one();
+      });
     }
     snapshot_requests_ = context.create_subscription<std_msgs::msg::String>(
         "sim/snapshot", Qos::reliable(5), [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot(m->data()); });
@@ -159,16 +166,33 @@ void SimulatorComponent::publish_ground_truth() {
   ground_truth_->publish(std::move(m));
 }
 
-void SimulatorComponent::render_cameras() {
+void SimulatorComponent::camera_loop() {
+  pthread_setname_np(pthread_self(), "sim_cameras");
+  std::unique_lock<std::mutex> lock(camera_mutex_);
+  for (;;) {
+    camera_cv_.wait(lock, [this] { return camera_stop_ || camera_request_; });
+    if (camera_stop_) return;
+    const Time stamp = *camera_request_;
+    camera_request_.reset();
+    lock.unlock();
+    render_cameras(stamp);
+    lock.lock();
+  }
+}
+
+void SimulatorComponent::render_cameras(Time stamp) {
   const SimWorld::Snapshot s = world_->snapshot();
   const auto started = std::chrono::steady_clock::now();
   renderer_->render(head_pose(s.pose.x, s.pose.y, s.pose.yaw, head_offset_, s.pan, s.tilt, s.roll), left_, right_);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  render_ms_sum_ += ms;
-  render_ms_max_ = std::max(render_ms_max_, ms);
-  ++renders_;
+  {
+    std::lock_guard<std::mutex> lock(camera_mutex_);
+    render_ms_sum_ += ms;
+    render_ms_max_ = std::max(render_ms_max_, ms);
+    ++renders_;
+  }
   auto frame = [](const RgbImage& im) { return camera::Frame{im.width, im.height, im.data}; };
-  stereo_->publish(frame(left_), frame(right_), context().now());
+  stereo_->publish(frame(left_), frame(right_), stamp);
 }
 
 void SimulatorComponent::snapshot(const std::string& requested) {
@@ -184,14 +208,36 @@ void SimulatorComponent::snapshot(const std::string& requested) {
 void SimulatorComponent::log_status() {
   const SimWorld::Snapshot s = world_->snapshot();
   char line[256];
-  std::snprintf(line, sizeof line, "sim t=%.1f s pose=(%.2f m, %.2f m, %.0f deg) speed=%.2f m/s turn=%.2f rad/s collisions=%llu%s",
+  std::snprintf(line, sizeof line, "sim t=%.1f s pose=(%.2f m, %.2f m, %.0f deg) speed=%.2f m/s turn=%.2f rad/s collisions=%llu",
                 s.time_s, s.pose.x, s.pose.y, s.pose.yaw * 180 / M_PI, std::hypot(s.twist.vx, s.twist.vy), s.twist.wz,
-                static_cast<unsigned long long>(s.collisions), s.colliding ? " (against an obstacle now)" : "");
+                static_cast<unsigned long long>(s.collisions));
   std::string text = line;
+  // The rates of the robot's main streams since the last line, in this process; a stream that
+  // exists but went silent is a warning.
+  const Time now = context().now();
+  const double span = last_status_ == Time{} ? 0.0 : to_seconds(now - last_status_);
+  std::string rates, warnings = s.colliding ? " against an obstacle" : "";
+  for (const auto& t : context().topic_stats()) {
+    static const char* const kWatched[] = {"joint_states", "imu/body", "scan", "stereo/left/image_raw", "sim/ground_truth"};
+    if (std::find(std::begin(kWatched), std::end(kWatched), t.topic) == std::end(kWatched)) continue;
+    const std::uint64_t count = std::max(t.published, t.received);
+    if (span > 0) {
+      const double hz = static_cast<double>(count - last_counts_[t.topic]) / span;
+      char r[64];
+      std::snprintf(r, sizeof r, " %s=%.0fHz", t.topic.c_str(), hz);
+      rates += r;
+      if (hz == 0) warnings += " " + t.topic + " silent;";
+    }
+    last_counts_[t.topic] = count;
+  }
+  last_status_ = now;
+  if (!rates.empty()) text += " rates:" + rates;
+  if (!warnings.empty()) text += " WARN:" + warnings;
+  std::lock_guard<std::mutex> lock(camera_mutex_);
   if (renders_ > 0) {
     char cams[128];
-    std::snprintf(cams, sizeof cams, " cameras=%llu pairs (%.1f ms each, max %.1f)", static_cast<unsigned long long>(renders_),
-                  render_ms_sum_ / static_cast<double>(renders_), render_ms_max_);
+    std::snprintf(cams, sizeof cams, " cameras=%llu pairs (%.1f ms each, max %.1f; %llu skipped)", static_cast<unsigned long long>(renders_),
+                  render_ms_sum_ / static_cast<double>(renders_), render_ms_max_, static_cast<unsigned long long>(camera_dropped_));
     text += cams;
   }
   log().info(text);
@@ -202,6 +248,7 @@ SimulatorComponent::~SimulatorComponent() { on_stop(); }
 void SimulatorComponent::on_start() {
   stop_ = false;
   thread_ = start_serving(*server_, stop_, params().get<int>("realtime_priority"), log());
+  if (renderer_) camera_thread_ = std::thread([this] { camera_loop(); });
   if (lidar_) {
     lidar_thread_ = std::thread([this] {
       pthread_setname_np(pthread_self(), "sim_lidar");
@@ -214,6 +261,12 @@ void SimulatorComponent::on_stop() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
   if (lidar_thread_.joinable()) lidar_thread_.join();
+  {
+    std::lock_guard<std::mutex> lock(camera_mutex_);
+    camera_stop_ = true;
+    camera_cv_.notify_one();
+  }
+  if (camera_thread_.joinable()) camera_thread_.join();
 }
 
 static const RegisterComponent<SimulatorComponent> kRegistration{"mavi::Simulator"};

@@ -15,6 +15,9 @@
 // Logs a status line every `status_period_s`: simulated time, pose, speed, collisions, cameras.
 // The standalone form of the bus alone is the mavi_sim_bus executable.
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <map>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -45,7 +48,8 @@ class SimulatorComponent : public Component {
  private:
   void publish_ground_truth();
   void log_status();
-  void render_cameras();
+  void render_cameras(Time stamp);
+  void camera_loop();
   void snapshot(const std::string& path);
 
   dcm::BusLayout layout_;
@@ -61,11 +65,21 @@ class SimulatorComponent : public Component {
   std::unique_ptr<camera::StereoPublisher> stereo_;
   std::array<double, 3> head_offset_{};
   RgbImage left_, right_;
+  // The cameras render on a thread of their own (as real cameras expose on their own), so a 20 ms
+  // frame does not hold up the 100 Hz ground truth; the timer only asks for a frame.
+  std::thread camera_thread_;
+  std::mutex camera_mutex_;
+  std::condition_variable camera_cv_;
+  std::optional<Time> camera_request_;
+  bool camera_stop_ = false;
+  std::uint64_t camera_dropped_ = 0;  // asked for while the previous one was still rendering
   double render_ms_sum_ = 0, render_ms_max_ = 0;
   std::uint64_t renders_ = 0;
   LidarMount lidar_mount_;
   std::shared_ptr<Subscription<std_msgs::msg::String>> snapshot_requests_;
   bool snapshot_logged_ = false;
+  std::map<std::string, std::uint64_t> last_counts_;  // topic -> messages at the last status line
+  Time last_status_{};
 };
 
 }  // namespace mavi::sim

@@ -55,6 +55,9 @@ class ComponentContext {
       std::function<void(std::shared_ptr<const T>)> callback);
 
   std::shared_ptr<Timer> create_timer(Duration period, std::function<void()> callback);
+
+  // The process's topics and their counters (for status lines; see topic_channel.hpp).
+  std::vector<TopicStats> topic_stats() const;
   std::vector<std::shared_ptr<Timer>> timers() const;
 
   // Cancels this context's timers and unsubscribes its subscriptions: nothing will call into the
