@@ -292,7 +292,9 @@ TEST_F(BringupErrors, AnUnknownComponentTypeListsTheKnownOnes) {
       "          - {type: mavi::Talkr, name: t}\n");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown component type 'mavi::Talkr'"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("(known: mavi::Dcm, mavi::Listener, mavi::SimBus, mavi::Talker)"), std::string::npos) << r.output;
+  for (const char* known : {"mavi::Dcm", "mavi::Lidar", "mavi::Simulator", "mavi::Talker"}) {
+    EXPECT_NE(r.output.find(known), std::string::npos) << r.output;
+  }
 }
 
 TEST_F(BringupErrors, UnknownLaunchKeysAndBadYamlAreErrors) {

@@ -12,6 +12,7 @@ add_library(mavi_simulated_bus STATIC
   src/sim_world.cpp
   src/stereo_renderer.cpp
   src/top_down_view.cpp
+  src/world_regions.cpp
   src/simulated_device.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})

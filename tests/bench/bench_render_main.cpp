@@ -14,6 +14,7 @@
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/sim/occupancy_map.hpp"
 #include "mavi/sim/stereo_renderer.hpp"
+#include "mavi/sim/world_regions.hpp"
 
 int main(int argc, char** argv) {
   int pairs = 200;
@@ -32,13 +33,14 @@ int main(int argc, char** argv) {
     }
   }
   using namespace mavi::sim;
-  const OccupancyMap map = OccupancyMap::load(mavi::find_params_file("worlds/flat.yaml", "world"));
+  const std::string world = mavi::find_params_file("worlds/flat.yaml", "world");
+  const OccupancyMap map = OccupancyMap::load(world);
   CameraModel camera;
   if (fisheye) {
     camera.kind = CameraModel::Kind::kFisheye;
     camera.horizontal_fov = 185 * M_PI / 180;
   }
-  StereoRenderer renderer(map, {}, camera, 0.06);
+  StereoRenderer renderer(map, {}, camera, 0.06, load_world_regions(world));
   RgbImage left, right;
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < pairs; ++i) {

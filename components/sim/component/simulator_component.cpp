@@ -12,6 +12,7 @@
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
 #include "mavi/sim/top_down_view.hpp"
+#include "mavi/sim/world_regions.hpp"
 #include "serving_thread.hpp"
 
 namespace mavi::sim {
@@ -114,7 +115,8 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       if (camera.kind == CameraModel::Kind::kPinhole && camera.horizontal_fov >= 3.0) {
         throw std::invalid_argument("camera_fov: a pinhole camera sees less than 172 degrees; use camera_model: fisheye");
       }
-      renderer_ = std::make_unique<StereoRenderer>(world_->map(), SceneOptions{}, camera, params().get<double>("baseline"));
+      renderer_ = std::make_unique<StereoRenderer>(world_->map(), SceneOptions{}, camera, params().get<double>("baseline"),
+                                                   load_world_regions(find_params_file(world, "world")));
       stereo_ = std::make_unique<camera::StereoPublisher>(
           context, "stereo", "stereo",
           camera::StereoIntrinsics{camera.focal_px(), camera.kind == CameraModel::Kind::kFisheye, params().get<double>("baseline")});

@@ -80,7 +80,8 @@ OccupancyMap OccupancyMap::load(const std::string& yaml_path) {
     throw MapError(yaml_path + ": " + e.what());
   }
   if (!root.IsMap()) throw MapError(yaml_path + ": a map file is a YAML map (image, resolution, origin, ...)");
-  static const std::set<std::string> known = {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"};
+  // `regions` is MAVI's own (world_regions.hpp); map_server ignores it.
+  static const std::set<std::string> known = {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode", "regions"};
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     if (!known.count(key)) throw MapError(where(yaml_path, kv.first) + ": unknown key '" + key + "'");

@@ -77,8 +77,9 @@ Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> offse
   return t;
 }
 
-StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m)
-    : map_(map), scene_(scene), camera_(camera), baseline_(baseline_m) {
+StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m,
+                               std::vector<WorldRegion> regions)
+    : map_(map), scene_(scene), camera_(camera), baseline_(baseline_m), regions_(std::move(regions)) {
   const double f = camera_.focal_px(), cx = camera_.width / 2.0 - 0.5, cy = camera_.height / 2.0 - 0.5;
   rays_.resize(static_cast<std::size_t>(camera_.width) * camera_.height);
   for (int v = 0; v < camera_.height; ++v) {
@@ -100,9 +101,78 @@ StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, Came
       rays_[static_cast<std::size_t>(v) * camera_.width + u] = {static_cast<float>(x / n), static_cast<float>(y / n), static_cast<float>(z / n)};
     }
   }
-  wall_distance_.resize(static_cast<std::size_t>(scene_.azimuth_bins));
-  wall_s_.resize(wall_distance_.size());
-  wall_region_.resize(wall_distance_.size());
+  surfaces_.resize(static_cast<std::size_t>(scene_.azimuth_bins));
+  surface_count_.resize(surfaces_.size());
+}
+
+void StereoRenderer::walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out, std::uint8_t& count) const {
+  // A grid traversal as OccupancyMap::cast (Amanatides & Woo 1987), noting every entry into an
+  // obstacle and the exit that follows, until a full-height wall, kSurfaces obstacles or the range.
+  const double res = map_.resolution();
+  const double gx = (x - map_.origin_x()) / res, gy = (y - map_.origin_y()) / res;
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  int ix = fast_floor(gx), iy = fast_floor(gy);
+  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+  constexpr double kInf = 1e30;
+  const double t_delta_x = dx != 0 ? std::fabs(1.0 / dx) : kInf, t_delta_y = dy != 0 ? std::fabs(1.0 / dy) : kInf;
+  double t_max_x = dx != 0 ? ((dx > 0 ? ix + 1 - gx : gx - ix) * t_delta_x) : kInf;
+  double t_max_y = dy != 0 ? ((dy > 0 ? iy + 1 - gy : gy - iy) * t_delta_y) : kInf;
+  const double t_end = scene_.max_range / res;
+  count = 0;
+  bool inside = map_.cell(ix, iy) != OccupancyMap::Cell::kFree;
+  if (inside) {  // the camera inside an obstacle: it sees only that
+    out[0] = {0, 0, 0, static_cast<float>(scene_.wall_height), kPalette[0]};
+    count = 1;
+    return;
+  }
+  for (;;) {
+    double t;
+    int axis;
+    if (t_max_x < t_max_y) {
+      t = t_max_x;
+      t_max_x += t_delta_x;
+      ix += step_x;
+      axis = 0;
+    } else {
+      t = t_max_y;
+      t_max_y += t_delta_y;
+      iy += step_y;
+      axis = 1;
+    }
+    if (t >= t_end) {
+      if (inside) out[count - 1].d_out = static_cast<float>(t_end * res);
+      return;
+    }
+    const bool blocked = map_.cell(ix, iy) != OccupancyMap::Cell::kFree;
+    if (blocked == inside) continue;
+    const double d = t * res;
+    if (inside) {  // leaving an obstacle
+      out[count - 1].d_out = static_cast<float>(d);
+      inside = false;
+      if (count == kSurfaces) return;
+      continue;
+    }
+    const double hx = x + dx * d, hy = y + dy * d;
+    Surface f;
+    f.d_in = static_cast<float>(d);
+    f.d_out = static_cast<float>(d);
+    f.s = static_cast<float>(axis == 0 ? hy : hx);
+    f.height = static_cast<float>(scene_.wall_height);
+    f.colour = kPalette[hash3(fast_floor((hx - map_.origin_x()) / 4.0), fast_floor((hy - map_.origin_y()) / 4.0), axis) % kPalette.size()];
+    // The region is the one the obstacle's cell lies in (the entry point itself is on the cell's
+    // edge, and rounding may put it just outside a region's box).
+    const double cx = map_.origin_x() + (ix + 0.5) * res, cy = map_.origin_y() + (iy + 0.5) * res;
+    for (const WorldRegion& r : regions_) {
+      if (r.contains(cx, cy)) {
+        f.height = static_cast<float>(r.wall_height);
+        f.colour = r.colour;
+        break;
+      }
+    }
+    out[count++] = f;
+    inside = true;
+    if (f.height >= scene_.wall_height) return;  // a full wall: nothing behind it shows
+  }
 }
 
 void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& right) {
@@ -124,13 +194,7 @@ void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImag
   for (int i = 0; i < bins; ++i) {
     double ux, uy;
     diamond_direction((i + 0.5) * bin_width, ux, uy);
-    const double az = std::atan2(uy, ux);
-    const OccupancyMap::RayHit hit = map_.cast(px, py, az, scene_.max_range);
-    wall_distance_[i] = static_cast<float>(hit.hit ? hit.distance : 1e9);
-    const double hx = px + std::cos(az) * hit.distance, hy = py + std::sin(az) * hit.distance;
-    wall_s_[i] = static_cast<float>(hit.face_axis == 0 ? hy : hx);
-    const int ix = static_cast<int>(std::floor((hx - map_.origin_x()) / 4.0)), iy = static_cast<int>(std::floor((hy - map_.origin_y()) / 4.0));
-    wall_region_[i] = static_cast<std::uint8_t>(hash3(ix, iy, hit.face_axis) % kPalette.size());
+    walk(px, py, std::atan2(uy, ux), surfaces_[static_cast<std::size_t>(i)], surface_count_[static_cast<std::size_t>(i)]);
   }
   const double H = scene_.wall_height;
   std::uint8_t* px_out = out.data.data();
@@ -144,12 +208,26 @@ void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImag
     const double hx = c, hy = -a, hz = -b;
     const double dx = R[0] * hx + R[1] * hy + R[2] * hz, dy = R[3] * hx + R[4] * hy + R[5] * hz, dz = R[6] * hx + R[7] * hy + R[8] * hz;
     const double horizontal = std::hypot(dx, dy);
-    const int bin = std::clamp(static_cast<int>(diamond_angle(dx, dy) / bin_width), 0, bins - 1);
-    const double t_wall = horizontal > 1e-9 ? wall_distance_[bin] / horizontal : 1e18;
-    const double z_wall = pz + t_wall * dz;
-    if (z_wall >= 0 && z_wall <= H) {
-      const auto& base = kPalette[wall_region_[bin]];
-      put(px_out, base, detail(wall_s_[bin], z_wall));
+    const auto bin = static_cast<std::size_t>(std::clamp(static_cast<int>(diamond_angle(dx, dy) / bin_width), 0, bins - 1));
+    const double slope = horizontal > 1e-9 ? dz / horizontal : (dz > 0 ? 1e9 : -1e9);  // height gained per m
+    bool drawn = false;
+    for (int k = 0; k < surface_count_[bin] && !drawn; ++k) {
+      const Surface& f = surfaces_[bin][static_cast<std::size_t>(k)];
+      const double z_in = pz + f.d_in * slope;
+      if (z_in < 0) break;  // the floor comes first
+      if (z_in <= f.height) {
+        put(px_out, f.colour, detail(f.s, z_in));  // the side facing the camera
+        drawn = true;
+      } else if (pz + f.d_out * slope <= f.height) {
+        // Over the side, down onto the top: where the ray comes down to the top's height.
+        const double d = (f.height - pz) / slope, tx = px + dx / horizontal * d, ty = py + dy / horizontal * d;
+        std::array<int, 3> top = f.colour;
+        for (auto& c : top) c = c * 9 / 10;
+        put(px_out, top, detail(tx, ty));
+        drawn = true;
+      }
+    }
+    if (drawn) {
     } else if (dz < 0) {
       const double t = -pz / dz, fx = px + t * dx, fy = py + t * dy;
       const bool dark = (fast_floor(fx * 2.0) + fast_floor(fy * 2.0)) & 1;

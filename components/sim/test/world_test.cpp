@@ -12,6 +12,7 @@
 #include "mavi/sim/occupancy_map.hpp"
 #include "mavi/sim/sim_world.hpp"
 #include "mavi/sim/stereo_renderer.hpp"
+#include "mavi/sim/world_regions.hpp"
 
 namespace mavi::sim {
 namespace {
@@ -222,6 +223,48 @@ TEST(StereoRenderer, AWallAtAKnownDistanceHasTheDisparityOfPinholeStereo) {
   // Lower down (the head at 0.5 m), the lowest rows see the floor 0.98 m ahead: larger disparity.
   renderer.render(head_pose(3.0, 5.0, 0.0, {0, 0, 0.5}, 0, 0, 0), left, right);
   EXPECT_GT(disparity_at(left, right, 320, 470), expected + 5);
+}
+
+TEST(StereoRenderer, OverALowObstacleTheWallBehindShows) {
+  // A 0.5 m high block 1.5 m ahead, a wall 3 m ahead; the head at 1.2 m sees the block's side
+  // low in the picture, its top above that, and the wall above the top.
+  OccupancyMap map(200, 200, 0.05, 0.0, 0.0);
+  for (int iy = 0; iy < 200; ++iy) map.set(120, iy, OccupancyMap::Cell::kOccupied);  // x = 6 m
+  for (int ix = 90; ix < 100; ++ix) {
+    for (int iy = 80; iy < 120; ++iy) map.set(ix, iy, OccupancyMap::Cell::kOccupied);  // x 4.5..5 m
+  }
+  const std::vector<WorldRegion> regions{{"block", {4.5, 4.0, 5.0, 6.0}, 0.5, {200, 40, 40}}};
+  CameraModel camera;
+  StereoRenderer renderer(map, {}, camera, 0.06, regions);
+  RgbImage left, right;
+  renderer.render(head_pose(3.0, 5.0, 0.0, {0, 0, 1.2}, 0, 0.3, 0), left, right);  // tilted down 0.3 rad
+  const double f = camera.focal_px();
+  // A wall point seen at row v: the ray is α = atan((v − cy)/f) below the optical axis, which is
+  // 0.3 rad below the horizon; it meets the wall 3 m away at t = 3 / cos(0.3 + α), whose depth
+  // along the axis is Z = t · cos α, and disparity is f·b/Z.
+  const auto wall_disparity = [&](int v) {
+    const double alpha = std::atan((v - 239.5) / f);
+    return f * 0.06 / (3.0 * std::cos(alpha) / std::cos(0.3 + alpha));
+  };
+  EXPECT_NEAR(disparity_at(left, right, 320, 100), wall_disparity(100), 0.5);
+  // Low in the picture the block's side, 1.5 m ahead: about twice the wall's disparity.
+  const double wall = disparity_at(left, right, 320, 100), block = disparity_at(left, right, 320, 420);
+  EXPECT_GT(block, 1.6 * wall);
+  const std::size_t px = (420u * 640 + 320) * 3;
+  EXPECT_GT(left.data[px], 2 * left.data[px + 1]);  // red: the block's colour
+}
+
+TEST(WorldRegions, TheDefaultFlatsFurnitureAndBadEntries) {
+  const auto regions = load_world_regions(kFlat);
+  ASSERT_GE(regions.size(), 10u);
+  EXPECT_EQ(regions[0].name, "bed");
+  EXPECT_DOUBLE_EQ(regions[0].wall_height, 0.55);
+  const auto dir = std::filesystem::temp_directory_path() / ("mavi_regions_" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(dir) << "regions:\n  - {name: a, box: [1, 1, 0, 2], wall_height: 1}\n";
+  EXPECT_THROW(load_world_regions(dir.string()), MapError);
+  std::ofstream(dir) << "regions:\n  - {name: a, box: [0, 0, 1, 1], hight: 1}\n";
+  EXPECT_THROW(load_world_regions(dir.string()), MapError);
+  std::filesystem::remove(dir);
 }
 
 TEST(StereoRenderer, TheHeadsPanTurnsTheView) {

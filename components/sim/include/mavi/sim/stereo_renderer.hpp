@@ -4,11 +4,14 @@
 // something to match — a texture is a function of the world point, never of the pixel, so the
 // left and right views agree on it and disparity is real.
 //
-// Rendering, exactly per pixel and cheap: every pixel's ray meets either a wall, the floor or the
-// ceiling. The wall a ray meets depends only on its horizontal direction, so each frame first casts
-// `azimuth_bins` 2-D rays from the camera through the map (occupancy_map.hpp); each pixel then
-// looks its azimuth up, and compares the height at which its ray reaches that wall with the floor
-// and the ceiling. Cameras: pinhole (fx = fy, principal point at the centre) or fisheye
+// Rendering, exactly per pixel and cheap: every pixel's ray meets a wall or an obstacle's side or
+// top, the floor or the ceiling. What a ray can meet depends only on its horizontal direction, so
+// each frame first walks `azimuth_bins` 2-D rays from the camera through the map
+// (occupancy_map.hpp), noting the obstacles each passes — where it enters and leaves them, their
+// height and colour (world_regions.hpp) — up to the first full-height wall. Each pixel then looks
+// its azimuth up and follows its own height along it: below an obstacle's top at its entry, it sees
+// the side; above it, and below it at the exit, the top; above throughout, the next one; what is
+// left is floor or ceiling. Cameras: pinhole (fx = fy, principal point at the centre) or fisheye
 // (equidistant, r = f·θ), per CameraModel.
 //
 // Frames (REP 103/105): the head frame is x forward, y left, z up; a camera's optical frame is
@@ -18,6 +21,7 @@
 #include <vector>
 
 #include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/world_regions.hpp"
 
 namespace mavi::sim {
 
@@ -52,7 +56,8 @@ struct SceneOptions {
 
 class StereoRenderer {
  public:
-  StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m);
+  StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m,
+                 std::vector<WorldRegion> regions = {});
   // Renders both views from the head's pose; the images are resized as needed.
   void render(const Transform3& head, RgbImage& left, RgbImage& right);
   const CameraModel& camera() const { return camera_; }
@@ -66,9 +71,18 @@ class StereoRenderer {
   CameraModel camera_;
   double baseline_;
   std::vector<std::array<float, 3>> rays_;  // per pixel, in the optical frame, unit length
-  std::vector<float> wall_distance_;        // per azimuth bin
-  std::vector<float> wall_s_;               // where along the wall (m), for its texture
-  std::vector<std::uint8_t> wall_region_;   // which colour
+  // What an azimuth's ray passes, nearest first; the last is a full-height wall (or nothing).
+  struct Surface {
+    float d_in = 0, d_out = 0;  // horizontal distances where the ray enters and leaves it
+    float s = 0;                // where along the entry face (m), for its texture
+    float height = 0;
+    std::array<int, 3> colour{};
+  };
+  static constexpr int kSurfaces = 4;
+  void walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out, std::uint8_t& count) const;
+  std::vector<WorldRegion> regions_;
+  std::vector<std::array<Surface, kSurfaces>> surfaces_;  // per azimuth bin
+  std::vector<std::uint8_t> surface_count_;
 };
 
 }  // namespace mavi::sim
