@@ -7,4 +7,5 @@ add_executable(mavi_bringup src/main.cpp)
 target_compile_options(mavi_bringup PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bringup PRIVATE mavi_launch "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_demo>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_camera>")
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_camera>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>")
