@@ -3,6 +3,8 @@
 #    simulated MAVI in the flat of params/worlds/flat.yaml as its wheel servos turn; the DCM drives
 #    the bus at 100 Hz exactly as it would drive the robot's USB-TTL adapter (each in a thread of
 #    its own: the DCM's cycle must not wait for other callbacks);
+#  - the lidar driver reads the simulated RPLIDAR on /tmp/mavi_lidar; the locomotion controller
+#    turns cmd_vel into wheel goals for the DCM and publishes odom;
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
 #  - talker_dds (robot) -> listener_dds (client) on `chatter_dds`: the client's process is
 #    standalone, so even this all-in-one launch starts it as a second OS process and the messages
@@ -34,6 +36,10 @@ hosts:
           - type: mavi::Lidar
             name: lidar
             parameters: {port: /tmp/mavi_lidar}
+          # Drive it: build/bin/mavi_drive --vx 0.3 --seconds 3 (from another terminal).
+          - type: mavi::Locomotion
+            name: locomotion
+            thread: dcm
           - type: mavi::Talker
             name: talker
             param_file: talker.yaml

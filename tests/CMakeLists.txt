@@ -45,3 +45,7 @@ target_compile_options(mavi_bench_render PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bench_render PRIVATE mavi_simulated_bus mavi_runtime mavi_opencv)
 
 mavi_add_test(sim_clock_test SOURCES sim_clock_test.cpp LIBS mavi_dcm_protocol "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")
+
+add_executable(mavi_bench_kinematics bench/bench_kinematics_main.cpp)
+target_compile_options(mavi_bench_kinematics PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_bench_kinematics PRIVATE mavi_locomotion_core)
