@@ -43,6 +43,10 @@ TEST(VelocityLimiter, RampsUpAndDownWithinItsLimits) {
   l.step({-0.5, 0, 0}, 0.1);
   EXPECT_NEAR(l.current().vx, -0.05, 1e-12);  // then accelerating the other way
   EXPECT_DOUBLE_EQ(l.longest_stop_s(), 0.5);
+  // Beyond a speed limit the command is scaled as a whole: (2, 1, 0) becomes (0.5, 0.25, 0).
+  const Twist2D scaled = l.within_speed_limits({2.0, 1.0, 0.0});
+  EXPECT_DOUBLE_EQ(scaled.vx, 0.5);
+  EXPECT_DOUBLE_EQ(scaled.vy, 0.25);
 }
 
 }  // namespace

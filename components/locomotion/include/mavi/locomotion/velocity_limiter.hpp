@@ -1,8 +1,9 @@
 #pragma once
 // Limits on the body twist, per axis (x, y, yaw): a speed, an acceleration (speeding up) and a
-// deceleration (slowing down, or reversing through zero). Each call moves the current twist
-// towards the target by at most what the limits allow in dt, so a stop is a ramp down at the
-// deceleration limit, never a jump.
+// deceleration (slowing down, or reversing through zero). A command beyond an axis' speed is
+// scaled down as a whole (all axes by one factor), so its direction is kept; each call then moves
+// the current twist towards it by at most what the limits allow in dt, so a stop is a ramp down at
+// the deceleration limit, never a jump.
 #include <array>
 
 #include "mavi/locomotion/mecanum_kinematics.hpp"
@@ -23,6 +24,7 @@ class VelocityLimiter {
   void set_current(const Twist2D& t) { current_ = t; }
   // The time a stop from the limits' top speeds takes, the longest over the axes.
   double longest_stop_s() const;
+  Twist2D within_speed_limits(const Twist2D& command) const;
 
  private:
   std::array<AxisLimits, 3> limits_;
