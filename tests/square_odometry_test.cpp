@@ -10,6 +10,8 @@
 #include <thread>
 
 #include "geometry_msgs/msg/Twist.hpp"
+#include "mavi_msgs/msg/JointCommand.hpp"
+#include "std_msgs/msg/Bool.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
@@ -145,6 +147,62 @@ TEST(SquareOdometry, square_odometry_FusedEstimateStaysWithinTwoPercentAndBeatsT
   EXPECT_GT(distance, 9.0);
   EXPECT_LE(fused_error, 0.02 * distance);
   EXPECT_LT(fused_error, wheels_error);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SquareOdometry, DrivingIntoAWallIsAStallThatStopsTheBase) {
+  RuntimeOptions options;
+  options.enable_dds = false;
+  options.diagnostics_period = Duration(0);
+  Runtime runtime(options);
+  const std::string link = "/tmp/mavi_stall_" + std::to_string(getpid());
+  // The west end of the corridor, facing the flat's west wall 0.6 m ahead of the bumper.
+  runtime.add_component("mavi::Simulator", "sim",
+                        resolve("mavi::Simulator", {{"link", link},
+                                                    {"start_pose", std::vector<double>{1.0, 7.25, M_PI}},
+                                                    {"camera_rate_hz", 0.0},
+                                                    {"lidar_link", std::string()},
+                                                    {"status_period_s", 0.0}}));
+  runtime.executor("control");
+  runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
+  runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}), "control");
+  ComponentContext& test = runtime.create_context("test");
+  std::atomic<bool> stalled{false};
+  std::atomic<int> collisions{0};
+  auto flag = test.create_subscription<std_msgs::msg::Bool>("locomotion/stalled", Qos::latched(1),
+                                                            [&](std::shared_ptr<const std_msgs::msg::Bool> m) { stalled = m->data(); });
+  auto truth = test.create_subscription<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10),
+                                                                 [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
+                                                                   if (m->pose().pose().position().x() < 0.7) ++collisions;
+                                                                 });
+  std::vector<double> wheel_goals;
+  std::mutex mutex;
+  auto goals = test.create_subscription<mavi_msgs::msg::JointCommand>(
+      "joint_commands", Qos::reliable(100), [&](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        wheel_goals = m->velocity();
+      });
+  auto cmd = test.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", Qos::reliable(10));
+  test.create_timer(20ms, [&] {
+    geometry_msgs::msg::Twist t;
+    t.linear().x(0.3);  // on and on: the user keeps pushing the stick
+    cmd->publish(std::move(t));
+  });
+  runtime.start();
+  for (int i = 0; i < 100 && !stalled; ++i) std::this_thread::sleep_for(100ms);
+  EXPECT_TRUE(stalled) << "10 s of pushing against the wall";
+  std::this_thread::sleep_for(800ms);  // the base decelerates to a stop
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_EQ(wheel_goals.size(), 4u);
+    for (double w : wheel_goals) EXPECT_EQ(w, 0.0) << "stalled, though the command goes on";
+  }
+  EXPECT_TRUE(stalled);
+  EXPECT_GT(collisions.load(), 0) << "it did reach the wall";
+  runtime.stop();
 }
 
 }  // namespace
