@@ -144,37 +144,14 @@ double OccupancyMap::raycast(double x, double y, double angle, double max_range)
 }
 
 OccupancyMap::RayHit OccupancyMap::cast(double x, double y, double angle, double max_range) const {
-  // In cell units, from the map's lower-left corner.
-  const double gx = (x - origin_x_) / resolution_, gy = (y - origin_y_) / resolution_;
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
-  if (cell(ix, iy) != Cell::kFree) return {0.0, true, 0};
-  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  // t: distance along the ray in cells. t_max: where the ray crosses the next cell boundary in
-  // x (resp. y); t_delta: how far it goes between two such crossings.
-  const double t_delta_x = dx != 0 ? std::fabs(1.0 / dx) : kInf;
-  const double t_delta_y = dy != 0 ? std::fabs(1.0 / dy) : kInf;
-  double t_max_x = dx != 0 ? ((dx > 0 ? ix + 1 - gx : gx - ix) * t_delta_x) : kInf;
-  double t_max_y = dy != 0 ? ((dy > 0 ? iy + 1 - gy : gy - iy) * t_delta_y) : kInf;
-  const double t_end = max_range / resolution_;
-  for (;;) {
-    double t;
-    int axis;
-    if (t_max_x < t_max_y) {
-      t = t_max_x;
-      t_max_x += t_delta_x;
-      ix += step_x;
-      axis = 0;
-    } else {
-      t = t_max_y;
-      t_max_y += t_delta_y;
-      iy += step_y;
-      axis = 1;
-    }
-    if (t >= t_end) return {max_range, false, 0};
-    if (cell(ix, iy) != Cell::kFree) return {t * resolution_, true, axis};
-  }
+  if (blocked(x, y)) return {0.0, true, 0};
+  RayHit hit{max_range, false, 0};
+  walk(x, y, angle, max_range, [&](double d, int ix, int iy, int axis) {
+    if (cell(ix, iy) == Cell::kFree) return true;
+    hit = {d, true, axis};
+    return false;
+  });
+  return hit;
 }
 
 }  // namespace mavi::sim

@@ -106,56 +106,28 @@ StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, Came
 }
 
 void StereoRenderer::walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out, std::uint8_t& count) const {
-  // A grid traversal as OccupancyMap::cast (Amanatides & Woo 1987), noting every entry into an
-  // obstacle and the exit that follows, until a full-height wall, kSurfaces obstacles or the range.
-  const double res = map_.resolution();
-  const double gx = (x - map_.origin_x()) / res, gy = (y - map_.origin_y()) / res;
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  int ix = fast_floor(gx), iy = fast_floor(gy);
-  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
-  constexpr double kInf = 1e30;
-  const double t_delta_x = dx != 0 ? std::fabs(1.0 / dx) : kInf, t_delta_y = dy != 0 ? std::fabs(1.0 / dy) : kInf;
-  double t_max_x = dx != 0 ? ((dx > 0 ? ix + 1 - gx : gx - ix) * t_delta_x) : kInf;
-  double t_max_y = dy != 0 ? ((dy > 0 ? iy + 1 - gy : gy - iy) * t_delta_y) : kInf;
-  const double t_end = scene_.max_range / res;
+  // Along the ray (OccupancyMap::walk), every entry into an obstacle and the exit that follows,
+  // until a full-height wall, kSurfaces obstacles or the range.
   count = 0;
-  bool inside = map_.cell(ix, iy) != OccupancyMap::Cell::kFree;
-  if (inside) {  // the camera inside an obstacle: it sees only that
+  if (map_.blocked(x, y)) {  // the camera inside an obstacle: it sees only that
     out[0] = {0, 0, 0, static_cast<float>(scene_.wall_height), kPalette[0]};
     count = 1;
     return;
   }
-  for (;;) {
-    double t;
-    int axis;
-    if (t_max_x < t_max_y) {
-      t = t_max_x;
-      t_max_x += t_delta_x;
-      ix += step_x;
-      axis = 0;
-    } else {
-      t = t_max_y;
-      t_max_y += t_delta_y;
-      iy += step_y;
-      axis = 1;
-    }
-    if (t >= t_end) {
-      if (inside) out[count - 1].d_out = static_cast<float>(t_end * res);
-      return;
-    }
+  const double res = map_.resolution();
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  bool inside = false;
+  const bool stopped = map_.walk(x, y, angle, scene_.max_range, [&](double d, int ix, int iy, int axis) {
     const bool blocked = map_.cell(ix, iy) != OccupancyMap::Cell::kFree;
-    if (blocked == inside) continue;
-    const double d = t * res;
+    if (blocked == inside) return true;
     if (inside) {  // leaving an obstacle
       out[count - 1].d_out = static_cast<float>(d);
       inside = false;
-      if (count == kSurfaces) return;
-      continue;
+      return count < kSurfaces;
     }
     const double hx = x + dx * d, hy = y + dy * d;
     Surface f;
-    f.d_in = static_cast<float>(d);
-    f.d_out = static_cast<float>(d);
+    f.d_in = f.d_out = static_cast<float>(d);
     f.s = static_cast<float>(axis == 0 ? hy : hx);
     f.height = static_cast<float>(scene_.wall_height);
     f.colour = kPalette[hash3(fast_floor((hx - map_.origin_x()) / 4.0), fast_floor((hy - map_.origin_y()) / 4.0), axis) % kPalette.size()];
@@ -171,8 +143,9 @@ void StereoRenderer::walk(double x, double y, double angle, std::array<Surface, 
     }
     out[count++] = f;
     inside = true;
-    if (f.height >= scene_.wall_height) return;  // a full wall: nothing behind it shows
-  }
+    return f.height < scene_.wall_height;  // a full wall: nothing behind it shows
+  });
+  if (!stopped && inside) out[count - 1].d_out = static_cast<float>(scene_.max_range);
 }
 
 void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& right) {

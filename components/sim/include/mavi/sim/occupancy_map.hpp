@@ -13,6 +13,7 @@
 // occupied above occupied_thresh, free below free_thresh, unknown between. Image row 0 is the top
 // of the map (largest y). Unknown cells count as obstacles for the simulated robot and its sensors:
 // the simulator has no notion of "unknown" ground.
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -58,11 +59,51 @@ class OccupancyMap {
   };
   RayHit cast(double x, double y, double angle, double max_range) const;
 
+  // The grid traversal behind cast(): calls visit(distance_m, ix, iy, face_axis) for every cell the
+  // ray enters after the start cell, in order, until visit returns false (then true is returned)
+  // or the ray passes `max_range` (false). face_axis: the face crossed is perpendicular to x (0)
+  // or y (1).
+  template <class Visit>
+  bool walk(double x, double y, double angle, double max_range, Visit&& visit) const;
+
  private:
   int width_, height_;
   double resolution_, origin_x_, origin_y_;
   std::vector<Cell> cells_;  // row-major, iy = 0 first
 };
+
+template <class Visit>
+bool OccupancyMap::walk(double x, double y, double angle, double max_range, Visit&& visit) const {
+  // In cell units, from the map's lower-left corner. t: distance along the ray in cells; t_max:
+  // where it crosses the next cell boundary in x (resp. y); t_delta: how far between two of those.
+  const double gx = (x - origin_x_) / resolution_, gy = (y - origin_y_) / resolution_;
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  int ix = static_cast<int>(std::floor(gx)), iy = static_cast<int>(std::floor(gy));
+  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+  constexpr double kInf = 1e300;
+  const double t_delta_x = dx != 0 ? std::fabs(1.0 / dx) : kInf;
+  const double t_delta_y = dy != 0 ? std::fabs(1.0 / dy) : kInf;
+  double t_max_x = dx != 0 ? ((dx > 0 ? ix + 1 - gx : gx - ix) * t_delta_x) : kInf;
+  double t_max_y = dy != 0 ? ((dy > 0 ? iy + 1 - gy : gy - iy) * t_delta_y) : kInf;
+  const double t_end = max_range / resolution_;
+  for (;;) {
+    double t;
+    int axis;
+    if (t_max_x < t_max_y) {
+      t = t_max_x;
+      t_max_x += t_delta_x;
+      ix += step_x;
+      axis = 0;
+    } else {
+      t = t_max_y;
+      t_max_y += t_delta_y;
+      iy += step_y;
+      axis = 1;
+    }
+    if (t >= t_end) return false;
+    if (!visit(t * resolution_, ix, iy, axis)) return true;
+  }
+}
 
 // Reads a binary (P5) or ASCII (P2) PGM with maxval ≤ 255; row 0 is the image's top row.
 struct Gray8Image {
