@@ -32,9 +32,7 @@ class StereoCameraComponent : public Component {
     return d;
   }
 
-  explicit StereoCameraComponent(ComponentContext& context)
-      : Component(context),
-        source_(params().get<std::string>("left"), params().get<std::string>("right"), params().get<bool>("loop")) {
+  explicit StereoCameraComponent(ComponentContext& context) : Component(context) {
     const double fov = params().get<double>("horizontal_fov");
     intrinsics_.fisheye = params().get<bool>("fisheye");
     intrinsics_.baseline_m = params().get<double>("baseline");
@@ -42,18 +40,39 @@ class StereoCameraComponent : public Component {
     publisher_ = std::make_unique<StereoPublisher>(context, params().get<std::string>("prefix"), params().get<std::string>("frame"),
                                                    intrinsics_);
     context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { grab(); });
-    log().info("stereo from " + source_.describe());
+    open();
   }
 
  private:
-  void grab() {
-    Frame left, right;
-    if (!source_.grab(left, right)) {
-      if (!reported_) log().error("no frame from " + source_.describe());
+  // A camera that is not there (unplugged, not yet enumerated) is retried every second; the rest
+  // of the robot starts without it.
+  bool open() {
+    try {
+      source_ = std::make_unique<VideoCaptureSource>(params().get<std::string>("left"), params().get<std::string>("right"),
+                                                     params().get<bool>("loop"));
+    } catch (const std::exception& e) {
+      if (!reported_) log().error(std::string(e.what()) + "; retrying every second");
       reported_ = true;
-      context().diagnostics().set_status(Diagnostics::Level::kError, "no frame from " + source_.describe());
+      context().diagnostics().set_status(Diagnostics::Level::kError, e.what());
+      next_open_ = context().now() + std::chrono::seconds(1);
+      return false;
+    }
+    log().info("stereo from " + source_->describe());
+    reported_ = false;
+    return true;
+  }
+
+  void grab() {
+    if (!source_ && (context().now() < next_open_ || !open())) return;
+    Frame left, right;
+    if (!source_->grab(left, right)) {
+      log().error("no frame from " + source_->describe() + "; reopening");
+      context().diagnostics().set_status(Diagnostics::Level::kError, "no frame from " + source_->describe());
+      source_.reset();
+      next_open_ = context().now() + std::chrono::seconds(1);
       return;
     }
+    context().diagnostics().set_status(Diagnostics::Level::kOk, "streaming");
     reported_ = false;
     if (left.width != width_) {
       // The focal length follows from the frame width and the field of view.
@@ -64,7 +83,8 @@ class StereoCameraComponent : public Component {
     publisher_->publish(std::move(left), std::move(right), context().now());
   }
 
-  VideoCaptureSource source_;
+  std::unique_ptr<VideoCaptureSource> source_;
+  Time next_open_{};
   StereoIntrinsics intrinsics_;
   double fov_ = 1.2;
   int width_ = 0;

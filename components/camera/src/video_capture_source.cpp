@@ -1,5 +1,6 @@
 #include "mavi/camera/video_capture_source.hpp"
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -34,6 +35,9 @@ void to_frame(const cv::Mat& bgr, cv::Mat& rgb, Frame& out) {
 }  // namespace
 
 VideoCaptureSource::VideoCaptureSource(const std::string& left, const std::string& right, bool loop) : impl_(std::make_unique<Impl>()) {
+  // OpenCV's own warnings for a camera that is not there would repeat at every retry; the
+  // exception below says it once, in our words.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   impl_->left_name = left;
   impl_->right_name = right;
   impl_->loop = loop;

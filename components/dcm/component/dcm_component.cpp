@@ -153,7 +153,7 @@ bool DcmComponent::connect() {
   for (const auto& d : bus.devices()) ok += d.state == DeviceStatus::State::kOk;
   log().info("opened " + port_path_ + ": " + std::to_string(ok) + " of " + std::to_string(layout_.devices.size()) +
              " devices ready; torque off");
-  if (torque_on_start_ || bus.torque_requested()) on_torque(true);
+  if (torque_on_start_ || torque_wanted_) on_torque(true);
   return true;
 }
 
@@ -381,9 +381,13 @@ void DcmComponent::update_component_diagnostics() {
 
 void DcmComponent::on_command(const mavi_msgs::msg::JointCommand& command) {
   if (!connection_) {
-    log().warn("joint command ignored: the bus is not connected");
+    // Said once per outage, not at the commands' 100 Hz.
+    if (!reported_dropped_commands_) log().warn("joint commands ignored while the bus is not connected");
+    reported_dropped_commands_ = true;
+    ++rejected_commands_;
     return;
   }
+  reported_dropped_commands_ = false;
   const JointCommandView view{command.mode(), command.name(), command.position(), command.velocity(), command.effort()};
   const auto outcome = connection_->cycle.goals().apply(view, context().now().time_since_epoch());
   rejected_commands_ += outcome.rejected;
@@ -391,8 +395,9 @@ void DcmComponent::on_command(const mavi_msgs::msg::JointCommand& command) {
 }
 
 void DcmComponent::on_torque(bool on) {
+  torque_wanted_ = on;
   if (!connection_) {
-    log().warn(std::string("torque ") + (on ? "on" : "off") + " ignored: the bus is not connected");
+    log().warn(std::string("torque ") + (on ? "on" : "off") + " asked while the bus is not connected: done once it is");
     return;
   }
   try {

@@ -63,6 +63,8 @@ class DcmComponent : public Component {
   Time next_connect_attempt_{};
   std::optional<Time> silent_since_;  // since when no device answered
   bool reported_port_problem_ = false;
+  bool reported_dropped_commands_ = false;
+  bool torque_wanted_ = false;  // as last asked on dcm/torque: applied when the bus (re)connects
   double utilization_sum_ = 0;
   double utilization_max_ = 0;
   std::uint64_t cycles_ = 0;

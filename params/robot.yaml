@@ -1,0 +1,30 @@
+# MAVI on the real robot: the robot host runs the drivers and the control layer; the client
+# drives it over the network (build/bin/mavi_drive, or any cmd_vel publisher on the same domain).
+#   robot:  build/bin/mavi_bringup params/robot.yaml --host robot
+# Ports: the Dynamixel bus's USB-TTL adapter and the lidar's USB adapter (udev rules giving them
+# stable names, e.g. /dev/mavi_bus and /dev/mavi_lidar, are better than ttyUSB numbers).
+domain: 0
+clock: steady
+discovery:
+  mode: multicast   # over WiFi: {mode: static_peers, peers: [<client ip>]} or a discovery server
+hosts:
+  robot:
+    processes:
+      robot_main:
+        threads:
+          control: {realtime_priority: 80, lock_memory: true}
+        components:
+          - type: mavi::Dcm
+            name: dcm
+            param_file: dcm.yaml
+            parameters: {port: /dev/ttyUSB0, reply_timeout_us: 2500}
+            thread: control
+          - type: mavi::Locomotion
+            name: locomotion
+            thread: control
+          - type: mavi::Lidar
+            name: lidar
+            parameters: {port: /dev/ttyUSB1}
+          - type: mavi::StereoCamera
+            name: stereo
+            parameters: {left: "0", right: "", rate_hz: 30.0, fisheye: true, horizontal_fov: 3.2}
