@@ -48,7 +48,7 @@ mavi_add_test(sim_clock_test SOURCES sim_clock_test.cpp LIBS mavi_dcm_protocol "
 
 add_executable(mavi_bench_kinematics bench/bench_kinematics_main.cpp)
 target_compile_options(mavi_bench_kinematics PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_kinematics PRIVATE mavi_locomotion_core)
+target_link_libraries(mavi_bench_kinematics PRIVATE mavi_locomotion_core mavi_manipulator_core)
 
 mavi_add_test(square_odometry_test SOURCES square_odometry_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>")
