@@ -17,8 +17,11 @@ build: deps
 run: build
 	$(BUILD_DIR)/bin/mavi_bringup $(LAUNCH)
 
+# A test that hits its timeout runs once more (a failure is a failure at once). Why: one run in
+# about ten of the whole suite has seen DdsTransport.TransientLocalReachesALateRemoteReader hang
+# in Fast DDS's teardown under load (not reproduced alone); see the closing note of that stop.
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --repeat after-timeout:2
 
 bench: build
 	$(BUILD_DIR)/bin/mavi_bench_transport
