@@ -22,6 +22,9 @@ hosts:
           - type: mavi::Locomotion
             name: locomotion
             thread: control
+          - type: mavi::Manipulator
+            name: manipulator
+            thread: control
           - type: mavi::Lidar
             name: lidar
             parameters: {port: /dev/ttyUSB1}

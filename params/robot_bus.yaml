@@ -11,17 +11,19 @@ devices:
   - {id: 3, model: MX-106(2.0), role: rear_left_wheel, mode: velocity, direction: 1, max_velocity: 5.0}
   - {id: 4, model: MX-106(2.0), role: rear_right_wheel, mode: velocity, direction: -1, max_velocity: 5.0}
   # Cylindrical arm: the vertical lift d0 on an 8 mm lead screw (multi-turn), three planar joints,
-  # wrist pitch and roll, and the parallel gripper (current-based position limits the grip force).
+  # wrist pitch and roll, and the parallel gripper. All in current-based position mode: the Goal
+  # Current caps each joint's torque, so the arm yields to what it runs into (compliance) and the
+  # grippers squeeze with a chosen force; max_current is the hard Current Limit behind it.
   # The lift's speed is the servo's: an MX-106 turns at most about 55 rpm at 12 V without load,
   # so 8 mm per turn gives 7 mm/s (the full 0.6 m in about 90 s).
-  - {id: 5, model: MX-106(2.0), role: lift, mode: extended_position, lead_m_per_rev: 0.008, min: 0.0, max: 0.60, max_velocity: 0.007}
-  - {id: 6, model: MX-106(2.0), role: shoulder, mode: position, offset: -3.14159, min: -2.5, max: 2.5, max_velocity: 2.0}
-  - {id: 7, model: MX-106(2.0), role: elbow, mode: position, offset: -3.14159, min: -2.6, max: 2.6, max_velocity: 2.0}
-  - {id: 8, model: MX-106(2.0), role: wrist_yaw, mode: position, offset: -3.14159, min: -2.6, max: 2.6, max_velocity: 3.0}
-  - {id: 9, model: MX-106(2.0), role: wrist_pitch, mode: position, offset: -3.14159, min: -1.6, max: 1.6, max_velocity: 3.0}
-  - {id: 10, model: MX-106(2.0), role: wrist_roll, mode: position, offset: -3.14159, min: -3.1, max: 3.1, max_velocity: 4.0}
-  - {id: 11, model: MX-106(2.0), role: gripper, mode: current_based_position, offset: -3.14159, min: 0.0, max: 1.2, max_velocity: 3.0}
-  - {id: 12, model: MX-106(2.0), role: base_gripper, mode: current_based_position, offset: -3.14159, min: 0.0, max: 1.2, max_velocity: 3.0}
+  - {id: 5, model: MX-106(2.0), role: lift, mode: current_based_position, lead_m_per_rev: 0.008, min: 0.0, max: 0.60, max_velocity: 0.007, max_current: 4.0}
+  - {id: 6, model: MX-106(2.0), role: shoulder, mode: current_based_position, offset: -3.14159, min: -2.5, max: 2.5, max_velocity: 2.0, max_current: 4.0}
+  - {id: 7, model: MX-106(2.0), role: elbow, mode: current_based_position, offset: -3.14159, min: -2.6, max: 2.6, max_velocity: 2.0, max_current: 4.0}
+  - {id: 8, model: MX-106(2.0), role: wrist_yaw, mode: current_based_position, offset: -3.14159, min: -2.6, max: 2.6, max_velocity: 3.0, max_current: 4.0}
+  - {id: 9, model: MX-106(2.0), role: wrist_pitch, mode: current_based_position, offset: -3.14159, min: -1.6, max: 1.6, max_velocity: 3.0, max_current: 4.0}
+  - {id: 10, model: MX-106(2.0), role: wrist_roll, mode: current_based_position, offset: -3.14159, min: -3.1, max: 3.1, max_velocity: 4.0, max_current: 4.0}
+  - {id: 11, model: MX-106(2.0), role: gripper, mode: current_based_position, offset: -3.14159, min: 0.0, max: 1.2, max_velocity: 3.0, max_current: 2.0}
+  - {id: 12, model: MX-106(2.0), role: base_gripper, mode: current_based_position, offset: -3.14159, min: 0.0, max: 1.2, max_velocity: 3.0, max_current: 2.0}
   # Pan-tilt-roll head following the HMD.
   - {id: 13, model: MX-106(2.0), role: ptru_pan, mode: position, offset: -3.14159, min: -2.8, max: 2.8, max_velocity: 5.0}
   - {id: 14, model: MX-106(2.0), role: ptru_tilt, mode: position, offset: -3.14159, min: -0.8, max: 0.8, max_velocity: 5.0}

@@ -1,10 +1,12 @@
-# The main job of `make run`. Until the simulated world exists, it shows the bus and the runtime:
+# The main job of `make run`: the simulated MAVI and the robot's stack on it.
 #  - sim plays every device of params/robot_bus.yaml behind a pty at /tmp/mavi_bus and moves the
-#    simulated MAVI in the flat of params/worlds/flat.yaml as its wheel servos turn; the DCM drives
-#    the bus at 100 Hz exactly as it would drive the robot's USB-TTL adapter (each in a thread of
-#    its own: the DCM's cycle must not wait for other callbacks);
+#    simulated MAVI in the flat of params/worlds/flat.yaml as its wheel servos turn (and loads the
+#    arm's servos with gravity and pushes); the DCM drives the bus at 100 Hz exactly as it would
+#    drive the robot's USB-TTL adapter (each in a thread of its own: the DCM's cycle must not wait
+#    for other callbacks);
 #  - the lidar driver reads the simulated RPLIDAR on /tmp/mavi_lidar; the locomotion controller
-#    turns cmd_vel into wheel goals for the DCM and publishes odom;
+#    turns cmd_vel into wheel goals for the DCM and publishes odom; the manipulator takes pose,
+#    joint and twist goals for the arm and commands for the grippers;
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
 #  - talker_dds (robot) -> listener_dds (client) on `chatter_dds`: the client's process is
 #    standalone, so even this all-in-one launch starts it as a second OS process and the messages
@@ -39,6 +41,10 @@ hosts:
           # Drive it: build/bin/mavi_drive --vx 0.3 --seconds 3 (from another terminal).
           - type: mavi::Locomotion
             name: locomotion
+            thread: dcm
+          # Move the arm: build/bin/mavi_arm pose 0.55 -0.25 0.75 (from another terminal).
+          - type: mavi::Manipulator
+            name: manipulator
             thread: dcm
           - type: mavi::Talker
             name: talker

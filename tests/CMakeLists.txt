@@ -52,3 +52,8 @@ target_link_libraries(mavi_bench_kinematics PRIVATE mavi_locomotion_core mavi_ma
 
 mavi_add_test(square_odometry_test SOURCES square_odometry_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>")
+
+# The arm on the simulated robot: a Cartesian move, compliance, the grippers (real time, ~25 s).
+mavi_add_test(arm_sim_test SOURCES arm_sim_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>")
+target_compile_definitions(arm_sim_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -71,7 +71,7 @@ ComponentDescription DcmComponent::describe() {
       .declare("ultrasonic_max_range", 5.0, {.unit = "m", .description = "farthest distance measured", .min = 0.1, .max = 20});
   using Dir = TopicDescription::Direction;
   d.topics = {
-      {Dir::kPublishes, "joint_states", "sensor_msgs/msg/JointState", "rate_hz", "joints with fresh data; effort = motor current [A]"},
+      {Dir::kPublishes, "joint_states", "sensor_msgs/msg/JointState", "rate_hz", "joints with fresh data; effort = motor current [A], signed as the joint (positive drives it positive)"},
       {Dir::kPublishes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "body IMU module (BNO055)"},
       {Dir::kPublishes, "imu/head", "sensor_msgs/msg/Imu", "100 Hz", "head IMU module (BNO055)"},
       {Dir::kPublishes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each", "ultrasonic modules, n = 0..11"},
@@ -98,6 +98,14 @@ DcmComponent::DcmComponent(ComponentContext& context)
   options_.bus_watchdog = std::chrono::milliseconds(params().get<std::int64_t>("bus_watchdog_ms"));
   options_.probe_period = from_seconds(params().get<double>("probe_period_s"));
   last_counter_.resize(layout_.devices.size());
+  // What the 100 Hz publishing needs per device, worked out once.
+  for (const DeviceSpec& spec : layout_.devices) {
+    conversions_.push_back(spec.is_servo() ? std::optional<JointConversion>(JointConversion(spec)) : std::nullopt);
+    range_index_.push_back(spec.role.rfind("ultrasonic_", 0) == 0 ? std::stoi(spec.role.substr(11)) : -1);
+  }
+  ultrasonic_fov_ = params().get<double>("ultrasonic_field_of_view");
+  ultrasonic_min_ = params().get<double>("ultrasonic_min_range");
+  ultrasonic_max_ = params().get<double>("ultrasonic_max_range");
 
   joint_states_ = context.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
   body_imu_ = context.create_publisher<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data());
@@ -240,11 +248,11 @@ void DcmComponent::publish_readings(Time now) {
     if (!d.fresh) continue;  // stale or missing: left out, never repeated
     const DeviceSpec& spec = *d.spec;
     if (spec.is_servo()) {
-      const JointConversion conversion(spec);
+      const JointConversion& conversion = *conversions_[i];
       joints->name().push_back(spec.role);
       joints->position().push_back(conversion.position(s32(d.data, 6)));
       joints->velocity().push_back(conversion.velocity(s32(d.data, 2)));
-      joints->effort().push_back(JointConversion::current_a(s16(d.data, 0)));
+      joints->effort().push_back(spec.direction * JointConversion::current_a(s16(d.data, 0)));  // signed as the joint
       continue;
     }
     // Modules: only a new sample is published (the counter tells; the module samples at its
@@ -280,13 +288,12 @@ void DcmComponent::publish_readings(Time now) {
       const auto r = decode_range(d.data);
       if (!r || last_counter_[i] == r->sample_counter) continue;
       last_counter_[i] = r->sample_counter;
-      const auto index = static_cast<std::size_t>(std::stoi(spec.role.substr(11)));
+      const auto index = static_cast<std::size_t>(range_index_[i]);
       auto range = std::make_unique<sensor_msgs::msg::Range>();
       stamp(range->header(), now, spec.role);
       range->radiation_type(sensor_msgs::msg::Range_Constants::ULTRASOUND);
-      range->field_of_view(static_cast<float>(params().get<double>("ultrasonic_field_of_view")));
-      const double min_range = params().get<double>("ultrasonic_min_range");
-      const double max_range = params().get<double>("ultrasonic_max_range");
+      range->field_of_view(static_cast<float>(ultrasonic_fov_));
+      const double min_range = ultrasonic_min_, max_range = ultrasonic_max_;
       range->min_range(static_cast<float>(min_range));
       range->max_range(static_cast<float>(max_range));
       // REP 117: +Inf when nothing is within range, -Inf when something is closer than measurable.

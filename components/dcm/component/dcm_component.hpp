@@ -21,6 +21,7 @@
 #include "mavi/dcm/bus_cycle.hpp"
 #include "mavi/dcm/bus_layout.hpp"
 #include "mavi/dcm/bus_master.hpp"
+#include "mavi/dcm/joint_conversion.hpp"
 #include "mavi/dcm/serial_port.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/latency_stats.hpp"
@@ -73,6 +74,9 @@ class DcmComponent : public Component {
   std::optional<std::chrono::steady_clock::time_point> first_cycle_, last_cycle_;
   Time next_device_diagnostics_{};
   std::vector<std::optional<std::uint16_t>> last_counter_;  // per device: the sample last published
+  std::vector<std::optional<JointConversion>> conversions_;  // per device: servos only
+  std::vector<int> range_index_;                             // per device: ultrasonic n, else -1
+  double ultrasonic_fov_ = 0, ultrasonic_min_ = 0, ultrasonic_max_ = 0;
 
   std::shared_ptr<Publisher<sensor_msgs::msg::JointState>> joint_states_;
   std::shared_ptr<Publisher<sensor_msgs::msg::Imu>> body_imu_;

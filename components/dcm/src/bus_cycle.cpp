@@ -1,6 +1,7 @@
 #include "mavi/dcm/bus_cycle.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mavi::dcm {
 namespace {
@@ -119,10 +120,19 @@ bool BusCycle::configure(DeviceStatus& d) {
     }
     // A move never faster than the joint's limit, unless a command asks for slower.
     if (ok && *s.mode != OperatingMode::kVelocity) ok = write_item(d, "profile_velocity", velocity_limit);
+    // The current cap: in current-based position mode the Goal Current limits the torque (0 after a
+    // reset would leave the joint limp), so it starts at the joint's ceiling; commands lower it.
+    std::int64_t current_limit = kMaxCurrentUnits;
+    if (s.max_current > 0) current_limit = std::clamp<std::int64_t>(std::llround(s.max_current / kAmpsPerCurrentUnit), 1, kMaxCurrentUnits);
+    if (ok) ok = write_item(d, "current_limit", current_limit);
+    const bool current_based = *s.mode == OperatingMode::kCurrentBasedPosition;
+    if (ok && current_based) ok = write_item(d, "goal_current", current_limit);
     if (ServoGoal* g = goals_.by_id(s.id)) {
       g->goal.reset();
       g->profile_velocity = velocity_limit;
       g->profile_dirty = false;
+      if (current_based) g->goal_current = current_limit;
+      g->current_dirty = false;
     }
   }
   if (!ok) {

@@ -98,7 +98,7 @@ OperatingMode parse_mode(const Reader& r, const YAML::Node& n) {
 
 DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
   static const std::set<std::string> keys = {"id",   "model", "role", "mode", "direction", "offset",
-                                             "gear_ratio", "lead_m_per_rev", "min", "max", "max_velocity"};
+                                             "gear_ratio", "lead_m_per_rev", "min", "max", "max_velocity", "max_current"};
   if (!n.IsMap()) r.fail(n, "a device is a map {id, model, role, ...}");
   std::set<std::string> seen;
   for (const auto& kv : n) {
@@ -126,7 +126,7 @@ DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
     if (model != model_for_sensor(d.role)) {
       r.fail(n["model"], "role " + d.role + " needs a " + model_for_sensor(d.role) + ", not a " + model);
     }
-    for (const char* servo_key : {"mode", "direction", "offset", "gear_ratio", "lead_m_per_rev", "min", "max", "max_velocity"}) {
+    for (const char* servo_key : {"mode", "direction", "offset", "gear_ratio", "lead_m_per_rev", "min", "max", "max_velocity", "max_current"}) {
       if (n[servo_key]) r.fail(n[servo_key], std::string(servo_key) + " is for servos, not for " + d.role);
     }
     return d;
@@ -161,6 +161,11 @@ DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
       r.fail(n["max_velocity"], "max_velocity " + std::to_string(d.max_velocity) + " needs " + std::to_string(motor_rad_s) +
                                     " rad/s at the motor, beyond the MX-106's " + std::to_string(ceiling) + " rad/s");
     }
+  }
+  if (n["max_current"]) {
+    d.max_current = r.number(n["max_current"], "max_current");
+    // The MX-106's Current Limit tops out at 2047 × 3.36 mA.
+    if (!(d.max_current > 0 && d.max_current <= 2047 * 0.00336)) r.fail(n["max_current"], "max_current must be in (0, 6.88] A");
   }
   const bool positional = *d.mode == OperatingMode::kPosition || *d.mode == OperatingMode::kExtendedPosition ||
                           *d.mode == OperatingMode::kCurrentBasedPosition;

@@ -114,11 +114,15 @@ JointGoals::Outcome JointGoals::apply(const JointCommandView& c, std::chrono::na
           continue;
         }
         auto units = static_cast<std::int64_t>(std::llround(amps / kAmpsPerCurrentUnit));
-        if (units > kMaxCurrentUnits) {
+        // The servo's Current Limit, as configured from the layout: a Goal Current beyond it is refused.
+        const std::int64_t ceiling = servo->spec->max_current > 0
+                                         ? std::clamp<std::int64_t>(std::llround(servo->spec->max_current / kAmpsPerCurrentUnit), 1, kMaxCurrentUnits)
+                                         : kMaxCurrentUnits;
+        if (units > ceiling) {
           clamped = true;
           out.problems.push_back(name + ": current limit " + number(amps) + " A beyond " +
-                                 number(kMaxCurrentUnits * kAmpsPerCurrentUnit) + " A, clamped");
-          units = kMaxCurrentUnits;
+                                 number(static_cast<double>(ceiling) * kAmpsPerCurrentUnit) + " A, clamped");
+          units = ceiling;
         }
         current = units;
       }

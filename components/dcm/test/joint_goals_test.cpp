@@ -106,7 +106,11 @@ TEST_F(JointGoalsTest, SpeedAndCurrentLimitsAreWrittenOnlyWhenTheyChange) {
   EXPECT_FALSE(g.profile_dirty);
   EXPECT_FALSE(g.current_dirty);
   // A current limit is for current-based position joints only; a zero speed would mean "unlimited".
-  EXPECT_EQ(position({"elbow"}, {0.1}, {}, {1.0}).rejected, 1u);
+  EXPECT_EQ(position({"ptru_pan"}, {0.1}, {}, {1.0}).rejected, 1u);
+  // Beyond the layout's max_current (2 A for the gripper): clamped to it, reported.
+  const auto beyond = position({"gripper"}, {0.6}, {}, {3.0});
+  EXPECT_EQ(beyond.clamped, 1u);
+  EXPECT_EQ(g.goal_current, std::lround(2.0 / kAmpsPerCurrentUnit));
   EXPECT_EQ(position({"elbow"}, {0.1}, {0.0}).rejected, 1u);
   EXPECT_EQ(position({"gripper"}, {0.1}, {}, {-1.0}).rejected, 1u);
 }

@@ -92,6 +92,7 @@ class LocomotionComponent : public Component {
   Twist2D last_wheel_twist_;
   std::uint64_t partial_joint_states_ = 0, rejected_stale_ = 0;
   double last_cycle_s_ = 0;
+  std::uint64_t cycles_ = 0;
 
   std::shared_ptr<Publisher<mavi_msgs::msg::JointCommand>> wheel_commands_;
   std::shared_ptr<Publisher<nav_msgs::msg::Odometry>> odom_;
@@ -183,6 +184,7 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
         const double age = now_s() - seconds(m->header().stamp());
         if (!(age <= stamped_max_age_s_)) {
           ++rejected_stale_;
+          this->context().diagnostics().set_value("stale_stamped_commands", static_cast<double>(rejected_stale_));
           log().warn("cmd_vel_stamped rejected: " + std::to_string(age) + " s old (max " + std::to_string(stamped_max_age_s_) + ")");
           return;
         }
@@ -294,6 +296,7 @@ void LocomotionComponent::cycle() {
   t.transform().rotation().z(std::sin(p.yaw / 2));
   tf->transforms().push_back(t);
   tf_->publish(std::move(tf));
+  if (++cycles_ % 10 != 0) return;  // the report is read once a second: 10 Hz is plenty
   Diagnostics& d = context().diagnostics();
   d.set_value("active_source", active_source_);
   d.set_value("distance_m", odometry_.distance());

@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 
+#include "mavi/manipulator/tool_frame.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
@@ -71,10 +72,18 @@ ComponentDescription SimulatorComponent::describe() {
                {.description = "move the world in 1 ms steps of the runtime's clock (a simulated clock runs it faster "
                                "than real time), not of the wall clock"})
       .declare("line_timing", true, {.description = "reply when a 1 Mbps line would have delivered (off: at once)"})
+      .declare("arm_file", "arm.yaml", {.description = "the arm: gravity and pushes load its servos (empty: no arm loads)"})
+      .declare("gripper_objects", std::vector<double>{0.0, 0.0},
+               {.unit = "m", .description = "width of an object between each gripper's fingers, in arm.yaml's order (0: none)",
+                .min = 0, .max = 0.5})
       .declare("ground_truth_rate_hz", 100.0, {.unit = "Hz", .description = "sim/ground_truth rate", .min = 1, .max = 1000})
       .declare("status_period_s", 5.0, {.unit = "s", .description = "status line period (0: none)", .min = 0, .max = 3600});
   d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/ground_truth", "nav_msgs/msg/Odometry",
                       "ground_truth_rate_hz", "true pose and twist (map -> base_link), for tests and evaluation"});
+  d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/arm_joints", "sensor_msgs/msg/JointState", "ground_truth_rate_hz",
+                      "the arm's and the grippers' true positions, for tests and evaluation"});
+  d.topics.push_back({TopicDescription::Direction::kSubscribes, "sim/tool_push", "geometry_msgs/msg/WrenchStamped", "any",
+                      "base_link axes: a push on the tool point (a person, an obstacle), held until the next"});
   return d;
 }
 
@@ -90,9 +99,34 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
     options.slip = {params().get<double>("slip_linear"), params().get<double>("slip_yaw"),
                     params().get<double>("lateral_efficiency"), params().get<double>("slip_correlation_s")};
     options.seed = static_cast<std::uint64_t>(params().get<std::int64_t>("seed"));
+    if (const std::string arm = params().get<std::string>("arm_file"); !arm.empty()) {
+      options.arm = manipulator::load_arm_description(find_params_file(arm, "arm_file"));
+      options.gripper_objects = params().get<std::vector<double>>("gripper_objects");
+      if (options.gripper_objects.size() > options.arm->grippers.size()) {
+        throw std::invalid_argument("gripper_objects: " + std::to_string(options.gripper_objects.size()) + " values for " +
+                                    std::to_string(options.arm->grippers.size()) + " grippers");
+      }
+    }
     world_ = std::make_unique<SimWorld>(layout_, OccupancyMap::load(find_params_file(world, "world")), options);
     ground_truth_ = context.create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10));
     context.create_timer(from_seconds(1.0 / params().get<double>("ground_truth_rate_hz")), [this] { publish_ground_truth(); });
+    if (options.arm) {
+      arm_ = options.arm;
+      arm_truth_ = context.create_publisher<sensor_msgs::msg::JointState>("sim/arm_joints", Qos::reliable(10));
+      tool_push_ = context.create_subscription<geometry_msgs::msg::WrenchStamped>(
+          "sim/tool_push", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::WrenchStamped> m) {
+            const auto& f = m->wrench().force();
+            const auto& t = m->wrench().torque();
+            if (!std::isfinite(f.x() + f.y() + f.z() + t.x() + t.y() + t.z())) {
+              log().warn("sim/tool_push with NaN or Inf ignored");
+              return;
+            }
+            manipulator::Wrench w;
+            w.force = manipulator::to_arm_frame(arm_->mount, {f.x(), f.y(), f.z()});
+            w.torque = manipulator::to_arm_frame(arm_->mount, {t.x(), t.y(), t.z()});
+            world_->push_tool(w);
+          });
+    }
     if (const std::string lidar_link = params().get<std::string>("lidar_link"); !lidar_link.empty()) {
       const auto m = params().get<std::vector<double>>("lidar_mount");
       if (m.size() != 4) throw std::invalid_argument("lidar_mount: [x, y, z, yaw]");
@@ -166,6 +200,19 @@ void SimulatorComponent::publish_ground_truth() {
   m->twist().twist().linear().y(s.twist.vy);
   m->twist().twist().angular().z(s.twist.wz);
   ground_truth_->publish(std::move(m));
+  if (arm_truth_) {
+    auto j = std::make_unique<sensor_msgs::msg::JointState>();
+    stamp(j->header(), context().now(), "");
+    for (std::size_t i = 0; i < 6; ++i) {
+      j->name().push_back(arm_->joint_names[i]);
+      j->position().push_back(s.arm[i]);
+    }
+    for (std::size_t i = 0; i < arm_->grippers.size() && i < s.gripper_width.size(); ++i) {
+      j->name().push_back(arm_->grippers[i].role);
+      j->position().push_back(arm_->grippers[i].position(s.gripper_width[i]));
+    }
+    arm_truth_->publish(std::move(j));
+  }
 }
 
 void SimulatorComponent::camera_loop() {

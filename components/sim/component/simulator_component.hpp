@@ -31,7 +31,9 @@
 #include "mavi/sim/simulated_bus.hpp"
 #include "mavi/sim/stereo_renderer.hpp"
 #include "stereo_publisher.hpp"
+#include "geometry_msgs/msg/WrenchStamped.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
+#include "sensor_msgs/msg/JointState.hpp"
 #include "std_msgs/msg/String.hpp"
 
 namespace mavi::sim {
@@ -61,6 +63,9 @@ class SimulatorComponent : public Component {
   std::thread thread_;
   std::thread lidar_thread_;
   std::shared_ptr<Publisher<nav_msgs::msg::Odometry>> ground_truth_;
+  std::optional<manipulator::ArmDescription> arm_;
+  std::shared_ptr<Publisher<sensor_msgs::msg::JointState>> arm_truth_;
+  std::shared_ptr<Subscription<geometry_msgs::msg::WrenchStamped>> tool_push_;
   std::unique_ptr<StereoRenderer> renderer_;  // null: no cameras
   std::unique_ptr<camera::StereoPublisher> stereo_;
   std::array<double, 3> head_offset_{};

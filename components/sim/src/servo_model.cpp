@@ -59,15 +59,36 @@ void ServoModel::step(SimulatedDevice& s, std::chrono::nanoseconds dt_ns, double
   const double accel_limit = static_cast<double>(s.value("acceleration_limit"));  // 214.577 rev/min² units
   const double max_dv = accel_limit * 214.577 / 60.0 / 60.0 / 0.229 * dt;  // in velocity units
   v_next = std::clamp(v_next, v - max_dv, v + max_dv);
+
+  // The current that motion needs: I = J/k_t · dω/dt + b/k_t · ω + load. The motor cannot draw more
+  // than its cap — the Current Limit, and in current-based position mode the Goal Current as well
+  // (that is what makes the mode compliant). When the need exceeds the cap, the cap is what drives
+  // the joint and the motion follows from it: dω/dt = (I_cap − b/k_t · ω − load) / (J/k_t), so a
+  // load beyond the cap stalls the joint or pushes it back.
+  const double current_limit_a = static_cast<double>(s.value("current_limit")) * kAmpsPerCurrentUnit;
+  double cap_a = current_limit_a;
+  if (mode == 5) cap_a = std::min(cap_a, std::fabs(static_cast<double>(s.value("goal_current"))) * kAmpsPerCurrentUnit);
+  auto needed_a = [&](double v_to) {
+    const double rad_s2 = (v_to - v) * kRadPerSecPerVelocityUnit / dt;
+    return params_.amps_per_rad_s2 * rad_s2 + params_.amps_per_rad_s * v_to * kRadPerSecPerVelocityUnit + load_current_a;
+  };
+  double amps = 0.0;
+  if (torque) {
+    amps = needed_a(v_next);
+    if (std::fabs(amps) > cap_a) {
+      amps = std::copysign(cap_a, amps);
+      // Implicit in the viscous term, so that a stiff step stays stable: solve
+      // J/k_t · (ω' − ω)/dt + b/k_t · ω' + load = I_cap for ω'.
+      const double j = params_.amps_per_rad_s2 / dt, b = params_.amps_per_rad_s;
+      const double omega = (amps - load_current_a + j * v * kRadPerSecPerVelocityUnit) / (j + b);
+      v_next = omega / kRadPerSecPerVelocityUnit;
+    }
+  }
   const double v_mean = 0.5 * (v + v_next);
   position += v_mean * kRadPerSecPerVelocityUnit / kRadPerCount * dt;
   if (mode == 3) position = std::clamp(position, 0.0, 4095.0);
 
-  const double rad_s = v_next * kRadPerSecPerVelocityUnit;
-  const double rad_s2 = (v_next - v) * kRadPerSecPerVelocityUnit / dt;
-  const double amps = torque ? params_.amps_per_rad_s2 * rad_s2 + params_.amps_per_rad_s * rad_s + load_current_a : 0.0;
-  const double current_limit = static_cast<double>(s.value("current_limit"));
-  const double current_units = std::clamp(amps / kAmpsPerCurrentUnit, -current_limit, current_limit);
+  const double current_units = std::clamp(amps / kAmpsPerCurrentUnit, -current_limit_a / kAmpsPerCurrentUnit, current_limit_a / kAmpsPerCurrentUnit);
 
   velocity_ = v_next;
   position_ = position;

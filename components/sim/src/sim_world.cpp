@@ -46,6 +46,21 @@ SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptio
   tilt_ = layout_.by_role("ptru_tilt");
   roll_ = layout_.by_role("ptru_roll");
   for (int i = 0; i < 12; ++i) ultrasonics_[i] = layout_.by_role("ultrasonic_" + std::to_string(i));
+  if (options_.arm) {
+    for (std::size_t j = 0; j < 6; ++j) {
+      arm_joints_[j] = layout_.by_role(options_.arm->joint_names[j]);
+      if (!arm_joints_[j] || !arm_joints_[j]->is_servo()) {
+        throw std::invalid_argument("the arm joint " + options_.arm->joint_names[j] + " is not a servo of the bus layout");
+      }
+    }
+    for (const auto& g : options_.arm->grippers) {
+      grippers_.push_back(layout_.by_role(g.role));
+      if (!grippers_.back()) throw std::invalid_argument("the gripper " + g.role + " is not on the bus layout");
+    }
+    options_.gripper_objects.resize(grippers_.size(), 0.0);
+    gripper_width_.resize(grippers_.size(), 0.0);
+    squeeze_.resize(grippers_.size(), 0.0);
+  }
   plant_.set_pose(options.start);
   if (!plant_.footprint_free(options.start, map_)) {
     throw std::invalid_argument("the start pose (" + std::to_string(options.start.x) + ", " + std::to_string(options.start.y) +
@@ -54,6 +69,52 @@ SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptio
   std::normal_distribution<double> bias(0.0, options.imu.gyro_bias_dps * kDeg);
   for (auto& b : gyro_bias_) b = bias(rng_);
   snapshot_.pose = options.start;
+}
+
+double SimWorld::true_joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const {
+  const auto counts = bus.true_position(spec->id);
+  if (!counts) return 0.0;
+  // The conversion is affine in the counts: q = q(0) + counts · (q(1) − q(0)).
+  const dcm::JointConversion c(*spec);
+  const double q0 = c.position(0);
+  return q0 + *counts * (c.position(1) - q0);
+}
+
+void SimWorld::push_tool(const manipulator::Wrench& w) {
+  std::lock_guard<std::mutex> lock(push_mutex_);
+  push_ = w;
+}
+
+void SimWorld::load_arm(SimulatedBus& bus, double dt) {
+  using namespace manipulator;
+  const ArmDescription& arm = *options_.arm;
+  for (std::size_t j = 0; j < 6; ++j) arm_[j] = true_joint_position(bus, arm_joints_[j]);
+  Wrench push;
+  {
+    std::lock_guard<std::mutex> lock(push_mutex_);
+    push = push_;
+  }
+  const JointVector gravity = gravity_forces(arm.statics, arm_), pushed = joint_forces(arm.geometry, arm_, push);
+  for (std::size_t j = 0; j < 6; ++j) {
+    // The motor must hold −(τ_gravity + τ_push): that is the current the load draws, as the joint;
+    // the bus's current is the motor's, mirrored for a mirrored mounting.
+    const double joint_amps = -(gravity[j] + pushed[j]) * amps_per_unit_force(arm.statics, j);
+    bus.set_load_current(arm_joints_[j]->id, arm_joints_[j]->direction * joint_amps);
+  }
+  for (std::size_t i = 0; i < grippers_.size(); ++i) {
+    const GripperSpec& g = arm.grippers[i];
+    const double q = true_joint_position(bus, grippers_[i]);
+    gripper_width_[i] = g.width(q);
+    const double object = options_.gripper_objects[i];
+    const double squeeze = object > 0 ? std::max(0.0, object - gripper_width_[i]) : 0.0;
+    const double rate = (squeeze - squeeze_[i]) / dt;
+    squeeze_[i] = squeeze;
+    // The pad pushes the fingers open (it never pulls them shut): a torque against closing, F · dw/dq.
+    const double force = squeeze > 0 ? std::max(0.0, options_.object_stiffness_n_per_m * squeeze + options_.object_damping_n_s_per_m * rate) : 0.0;
+    const double closing = g.closed_position > g.open_position ? 1.0 : -1.0;
+    const double joint_amps = closing * force * g.metres_per_rad() / arm.statics.torque_constant_nm_per_a;
+    bus.set_load_current(grippers_[i]->id, grippers_[i]->direction * joint_amps);
+  }
 }
 
 double SimWorld::joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const {
@@ -77,6 +138,7 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
   for (const auto* w : wheels_) {
     if (w) bus.set_load_current(w->id, colliding ? options_.stall_current_a : 0.0);
   }
+  if (options_.arm) load_arm(bus, dt);
   time_s_ += dt;
   imu_phase_s_ += dt;
   ultrasonic_phase_s_ += dt;
@@ -89,7 +151,8 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
     ultrasonic_phase_s_ = std::fmod(ultrasonic_phase_s_, 0.04);
   }
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
-  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_, pan_angle_, tilt_angle_, roll_angle_, ultrasonic_m_};
+  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_, pan_angle_, tilt_angle_, roll_angle_, ultrasonic_m_,
+               arm_,    gripper_width_};
 }
 
 void SimWorld::write_imus(SimulatedBus& bus, double interval) {

@@ -24,6 +24,15 @@ void SimulatedBus::set_load_current(std::uint8_t id, double amps) {
   }
 }
 
+std::optional<double> SimulatedBus::true_position(std::uint8_t id) const {
+  for (std::size_t i = 0; i < devices_.size(); ++i) {
+    if (devices_[i].id() == id && &devices_[i].model() == &dcm::mx106()) {
+      return models_[i].position_counts().value_or(static_cast<double>(devices_[i].value("present_position")));
+    }
+  }
+  return std::nullopt;
+}
+
 void SimulatedBus::remove(std::uint8_t id) {
   for (std::size_t i = devices_.size(); i-- > 0;) {
     if (devices_[i].id() == id) {

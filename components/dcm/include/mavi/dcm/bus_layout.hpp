@@ -37,6 +37,8 @@ struct DeviceSpec {
   std::optional<double> min;     // joint limits (rad, or m)
   std::optional<double> max;
   double max_velocity = 0.0;     // rad/s or m/s; 0: the servo's own limit
+  double max_current = 0.0;      // A: Current Limit, and the start's Goal Current in current-based
+                                 // position mode; 0: the servo's own limit
 
   bool is_servo() const { return mode.has_value(); }
   bool is_linear() const { return lead_m_per_rev > 0; }

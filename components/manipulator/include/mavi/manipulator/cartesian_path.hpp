@@ -7,11 +7,14 @@
 // `step` (at most 5 mm or 0.01 rad), each sample solved by the analytic IK on the branch nearest
 // the previous sample, so the elbow never flips mid-move; a sample that does not solve fails the
 // whole plan, typed, before anything moves.
-// Time scaling: a trapezoid on s. With q'(s) the joints' rate of change along the path (from the
-// samples), the path speed ṡ ≤ v_j / |q_j'| and acceleration s̈ ≤ a_j / |q_j'| for every joint j at
-// every sample; the trapezoid takes the smallest of these, so no joint exceeds its limits (the
-// q''·ṡ² term is neglected: on these slow moves it stays well below the margin left by taking the
-// worst sample for the whole path).
+// Time scaling (after Bobrow et al., "Time-optimal control of robotic manipulators along specified
+// paths", IJRR 1985, discretized): along s the joints move at q' ṡ and accelerate at
+// q' s̈ + q'' ṡ². At every sample the path speed is capped so that no joint exceeds its velocity
+// limit (ṡ ≤ v_j / |q_j'|) and the curvature term takes at most half of its acceleration limit
+// (ṡ² ≤ a_j / 2|q_j''|); the other half bounds s̈ ≤ a_j / 2|q_j'|. A forward pass from rest
+// (ṡ²_{i+1} ≤ ṡ²_i + 2 s̈ Δs) and a backward pass to rest give the fastest profile under these caps,
+// with constant s̈ between samples. So the arm slows down only where the path needs it (near a
+// stretched elbow, for instance), not along the whole line.
 #include <optional>
 #include <vector>
 
@@ -26,9 +29,10 @@ struct JointMotionLimits {
 
 struct CartesianPlan {
   std::vector<JointVector> samples;  // along s, evenly spaced
+  std::vector<double> times;         // when each sample is passed, s
+  std::vector<double> speeds;        // ṡ there
   double duration = 0;               // s
-  double s_velocity = 0, s_acceleration = 0;  // the trapezoid's top speed and acceleration on s
-  // The joints at time t (clamped to [0, duration]).
+  // The joints at time t (clamped to [0, duration]), and how far along the path that is.
   JointVector at(double t) const;
   double s_at(double t) const;
 };
@@ -39,6 +43,13 @@ struct PlanResult {
   std::string detail;
   bool ok() const { return plan.has_value(); }
 };
+
+// A joint-space move: every joint from start to goal in proportion (a straight line in joint space),
+// time-scaled in the same way. Fails typed on a non-finite goal or one beyond a joint limit.
+PlanResult plan_joint_move(const JointLimits& limits, const JointMotionLimits& motion, const JointVector& start, const JointVector& goal);
+
+// Sets times, speeds and duration of a plan whose samples (at least 3) are set (see above).
+void time_scale(CartesianPlan& plan, const JointMotionLimits& motion);
 
 PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, const JointMotionLimits& motion,
                               const JointVector& start, const ArmPose& goal);

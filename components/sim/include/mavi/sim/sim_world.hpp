@@ -14,14 +14,25 @@
 //               pan rate (the tilt and roll rates are left out).
 //   ultrasonic  25 Hz: each sensor casts 5 rays across its cone from its mounting point and
 //               reports the nearest hit in mm with Gaussian noise; nothing within range reads 0.
+//   arm         (with an arm description) the loads on the arm's servos, as motor currents:
+//               gravity on the lift and the wrist pitch, and a push on the tool (push_tool(), a
+//               person or an obstacle) through the Jacobian's transpose — the same statics the
+//               manipulator inverts (arm_statics.hpp); each must hold −(τ_gravity + τ_push).
+//   grippers    an object of a given width between a gripper's fingers resists their closing
+//               like a firm pad (F = k · squeeze + c · d(squeeze)/dt, never pulling), so
+//               current-based position stalls them on it.
 // Every noise has its seed. step() runs on the thread that serves the bus; snapshot() may be
 // called from any thread.
 #include <chrono>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <random>
+#include <vector>
 
 #include "mavi/dcm/bus_layout.hpp"
+#include "mavi/manipulator/arm_description.hpp"
+#include "mavi/manipulator/arm_statics.hpp"
 #include "mavi/sim/mecanum_plant.hpp"
 #include "mavi/sim/occupancy_map.hpp"
 #include "mavi/sim/simulated_bus.hpp"
@@ -49,6 +60,10 @@ struct SimWorldOptions {
   ImuNoise imu;
   UltrasonicSetup ultrasonic;
   double stall_current_a = 4.5;  // what a wheel motor draws against a wall
+  std::optional<manipulator::ArmDescription> arm;  // none: the arm's servos carry no load
+  std::vector<double> gripper_objects;             // m, per gripper of the arm description (0: nothing held)
+  double object_stiffness_n_per_m = 20000.0;  // a firm object between rubber finger pads
+  double object_damping_n_s_per_m = 200.0;     // the pads' losses: without them the fingers ring at 20 Hz
   std::uint64_t seed = 1;
 };
 
@@ -67,7 +82,11 @@ class SimWorld {
     std::uint64_t collisions = 0;  // collision starts since the beginning
     double pan = 0, tilt = 0, roll = 0;  // the head's joints, rad
     std::array<double, 12> ultrasonic_m{};  // the last measurements (0: no echo)
+    manipulator::JointVector arm{};          // the arm's true joints (m, rad), with an arm description
+    std::vector<double> gripper_width;       // m, per gripper
   };
+  // A force and torque on the tool point, in the arm frame, held until changed.
+  void push_tool(const manipulator::Wrench& w);
   const SimWorldOptions& options() const { return options_; }
   Snapshot snapshot() const;
   const OccupancyMap& map() const { return map_; }
@@ -76,6 +95,8 @@ class SimWorld {
   void write_imus(SimulatedBus& bus, double dt_since_last);
   void write_ultrasonics(SimulatedBus& bus);
   double joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const;
+  double true_joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const;
+  void load_arm(SimulatedBus& bus, double dt);
 
   const dcm::BusLayout layout_;  // a copy: the pointers below point into it
   OccupancyMap map_;
@@ -89,6 +110,13 @@ class SimWorld {
   const dcm::DeviceSpec* tilt_ = nullptr;
   const dcm::DeviceSpec* roll_ = nullptr;
   std::array<const dcm::DeviceSpec*, 12> ultrasonics_{};
+  std::array<const dcm::DeviceSpec*, 6> arm_joints_{};
+  std::vector<const dcm::DeviceSpec*> grippers_;
+  manipulator::JointVector arm_{};
+  std::vector<double> gripper_width_;
+  std::vector<double> squeeze_;  // per gripper, m, at the last step
+  std::mutex push_mutex_;
+  manipulator::Wrench push_;
   double time_s_ = 0;
   double imu_phase_s_ = 0, ultrasonic_phase_s_ = 0;
   Twist2 last_imu_twist_;

@@ -6,6 +6,7 @@
 // their current ID, so writing the ID item moves a device to its new address at once.
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "mavi/sim/sensor_module_model.hpp"
@@ -28,6 +29,8 @@ class SimulatedBus {
   void step(std::chrono::nanoseconds dt);
   // The current an external torque draws from servo `id` (a wall the wheels push against).
   void set_load_current(std::uint8_t id, double amps);
+  // Servo `id`'s true position in counts (not rounded as the table's), if it is a servo on the bus.
+  std::optional<double> true_position(std::uint8_t id) const;
 
  private:
   std::vector<SimulatedDevice> devices_;
