@@ -255,7 +255,7 @@ TEST_F(ArmSim, APushOnTheToolStopsTheArmAndTheWrenchPointsAlongThePush) {
   EXPECT_EQ(s.result(), "aborted");
   EXPECT_NE(s.reason().find("collision"), std::string::npos) << s.reason();
   std::printf("stopped at %.1f N of push: %s\n", f, s.reason().c_str());
-  EXPECT_LT(f, 20.0);
+  EXPECT_LT(f, 22.0);
   const JointVector at_stop = truth();
   std::this_thread::sleep_for(500ms);
   const JointVector later = truth();

@@ -121,8 +121,9 @@ ComponentDescription ManipulatorComponent::describe() {
       .declare("rate_hz", 100.0, {.unit = "Hz", .description = "control rate", .min = 10, .max = 1000})
       .declare("current_limit_a", std::vector<double>{4.0, 3.0, 3.0, 2.5, 2.5, 2.0},
                {.unit = "A", .description = "Goal Current per arm joint (lift, θ1..θ5): the compliance", .min = 0.05, .max = 6.8})
-      .declare("collision_force_n", 12.0, {.unit = "N", .description = "an estimated force at the tool above this stops a motion", .min = 1, .max = 500})
-      .declare("collision_time_s", 0.03, {.unit = "s", .description = "for this long", .min = 0, .max = 1})
+      .declare("collision_force_n", 15.0,
+               {.unit = "N", .description = "an estimated force at the tool above this stops a motion (the lift's lead screw reads about 5 N of its own while moving)", .min = 1, .max = 500})
+      .declare("collision_time_s", 0.05, {.unit = "s", .description = "for this long", .min = 0, .max = 1})
       .declare("twist_timeout_s", 0.2, {.unit = "s", .description = "teleoperation ends this long after the last twist", .min = 0.02, .max = 5})
       .declare("max_linear_speed", 0.2, {.unit = "m/s", .description = "of a teleop twist, capped as a whole", .min = 0.001, .max = 2})
       .declare("max_angular_speed", 1.0, {.unit = "rad/s", .description = "of a teleop twist", .min = 0.001, .max = 10})
@@ -268,6 +269,7 @@ void ManipulatorComponent::on_joint_states(const sensor_msgs::msg::JointState& m
   const double now = now_s();
   const bool full = m.position().size() == m.name().size() && m.velocity().size() == m.name().size() && m.effort().size() == m.name().size();
   if (!full) return;  // the DCM always fills all three; anything else is not from it
+  measured_.stamp = m.header().stamp().sec() + m.header().stamp().nanosec() * 1e-9;
   for (std::size_t i = 0; i < m.name().size(); ++i) {
     const auto it = joint_index_.find(m.name()[i]);
     if (it != joint_index_.end()) {

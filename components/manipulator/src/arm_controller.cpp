@@ -147,13 +147,16 @@ void ArmController::estimate_wrench(double now) {
   // acceleration at the middle of the span, so the currents, velocities and positions are taken
   // from there as well: aligned, the rotor-inertia term cancels the currents of a start or a stop
   // (for the lift it is large: 0.02 m/s² is 30 N), at a cost of 25 ms of latency.
-  history_.emplace_back(now, measured_);
-  while (history_.size() > 2 && now - history_[1].first >= 0.05) history_.pop_front();
+  (void)now;
+  const double stamp = measured_.stamp;
+  if (!history_.empty() && stamp <= history_.back().first) return;  // no new reading this cycle: the estimate stands
+  history_.emplace_back(stamp, measured_);
+  while (history_.size() > 2 && stamp - history_[1].first >= 0.05) history_.pop_front();
   const auto& [t0, first] = history_.front();
   const auto& [t_mid, middle] = history_[history_.size() / 2];
   JointVector acceleration{};
-  if (now - t0 > 0.015) {
-    for (std::size_t j = 0; j < 6; ++j) acceleration[j] = (measured_.velocity[j] - first.velocity[j]) / (now - t0);
+  if (stamp - t0 > 0.015) {
+    for (std::size_t j = 0; j < 6; ++j) acceleration[j] = (measured_.velocity[j] - first.velocity[j]) / (stamp - t0);
   }
   (void)t_mid;
   const JointVector contact = contact_forces(arm_.statics, middle.position, middle.current, middle.velocity, acceleration);

@@ -41,7 +41,9 @@ struct ArmRun {
   double t = 0;
   void steps(int n) {
     for (int i = 0; i < n; ++i) {
-      const auto s = c.step(plant.measure(), t);
+      MeasuredJoints m = plant.measure();
+      m.stamp = t;
+      const auto s = c.step(m, t);
       ASSERT_TRUE(s);
       plant.follow(*s, 0.01);
       t += 0.01;

@@ -29,8 +29,8 @@
 namespace mavi::manipulator {
 
 struct ArmControllerOptions {
-  double collision_force_n = 12.0;
-  double collision_time_s = 0.03;
+  double collision_force_n = 15.0;
+  double collision_time_s = 0.05;
   double twist_timeout_s = 0.2;
   double max_linear_speed = 0.20;   // m/s of a teleop twist
   double max_angular_speed = 1.0;   // rad/s
@@ -47,6 +47,7 @@ struct ArmControllerOptions {
 
 struct MeasuredJoints {
   JointVector position{}, velocity{}, current{};  // current in A, signed as the joint
+  double stamp = 0;  // s, when the bus was read (the accelerations are differences over these)
 };
 
 struct ArmStatusView {
