@@ -122,7 +122,7 @@ ComponentDescription ManipulatorComponent::describe() {
       .declare("current_limit_a", std::vector<double>{4.0, 3.0, 3.0, 2.5, 2.5, 2.0},
                {.unit = "A", .description = "Goal Current per arm joint (lift, θ1..θ5): the compliance", .min = 0.05, .max = 6.8})
       .declare("collision_force_n", 15.0,
-               {.unit = "N", .description = "an estimated force at the tool above this stops a motion (the lift's lead screw reads about 5 N of its own while moving)", .min = 1, .max = 500})
+               {.unit = "N", .description = "an estimated force at the tool above this stops a motion (the lift's lead screw reads up to ~12 N of its own while moving)", .min = 1, .max = 500})
       .declare("collision_time_s", 0.05, {.unit = "s", .description = "for this long", .min = 0, .max = 1})
       .declare("twist_timeout_s", 0.2, {.unit = "s", .description = "teleoperation ends this long after the last twist", .min = 0.02, .max = 5})
       .declare("max_linear_speed", 0.2, {.unit = "m/s", .description = "of a teleop twist, capped as a whole", .min = 0.001, .max = 2})
