@@ -266,6 +266,52 @@ TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) 
   EXPECT_EQ(status(6).state, DeviceStatus::State::kOk);
 }
 
+TEST_F(BusCycleOnSimBus, OverheatingCutsTheTorqueOfThatServoAlone) {
+  start_cycle();
+  cycle->set_torque(true);
+  run(3);
+  pause();
+  bus.device(7)->raise_hardware_error(0x04);  // the elbow overheats
+  resume();
+  run(3);
+  EXPECT_EQ(status(7).state, DeviceStatus::State::kFault);
+  EXPECT_NE(status(7).problem.find("overheating"), std::string::npos) << status(7).problem;
+  EXPECT_FALSE(status(7).torque_on);
+  EXPECT_EQ(sim_value(7, "torque_enable"), 0);
+  EXPECT_TRUE(status(6).torque_on) << "the shoulder is not at fault";
+  EXPECT_EQ(sim_value(1, "torque_enable"), 1) << "an arm joint's fault does not stop the wheels";
+}
+
+TEST_F(BusCycleOnSimBus, RepliesLaterThanTheTimeoutAreStaleAndTheDevicesComeBackWhenTheyAreOnTimeAgain) {
+  pause();
+  for (std::uint8_t id = 1; id <= 15; ++id) bus.device(id)->set_value("present_position", 1000 + 37 * id);
+  resume();
+  start_cycle();
+  run(3);
+  for (std::uint8_t id = 1; id <= 15; ++id) ASSERT_TRUE(status(id).fresh) << int(id);
+  // Every reply now arrives 5 ms after the master has given up on it.
+  sim::PtyBusServer::Faults late;
+  late.extra_delay = std::chrono::duration_cast<std::chrono::microseconds>(options.reply_timeout) + 5ms;
+  server->set_faults(late);
+  run(15);
+  for (std::uint8_t id = 1; id <= 15; ++id) {
+    EXPECT_FALSE(status(id).fresh) << int(id) << ": a late reply must not count, nor the last value be repeated";
+  }
+  EXPECT_GT(master->stats().timeouts, 15u);
+  server->set_faults({});
+  // Missing devices are pinged every probe period (100 ms here) and configured again.
+  for (int i = 0; i < 100; ++i) {
+    run(1);
+    bool all = true;
+    for (std::uint8_t id = 1; id <= 15; ++id) all = all && status(id).fresh;
+    if (all) break;
+  }
+  for (std::uint8_t id = 1; id <= 15; ++id) {
+    ASSERT_TRUE(status(id).fresh) << int(id) << " state " << static_cast<int>(status(id).state) << ": " << status(id).problem;
+    EXPECT_EQ(dcm::get_le(status(id).data, 6, 4), 1000u + 37 * id) << "a late reply was taken for a later read's";
+  }
+}
+
 TEST_F(BusCycleOnSimBus, AnotherModelAtALayoutIdIsLeftAlone) {
   pause();
   bus.remove(14);

@@ -70,10 +70,18 @@ const DeviceStatus* BusCycle::device(std::uint8_t id) const {
 std::optional<Status> BusCycle::transact_one(const Packet& packet, std::uint8_t id) {
   // Outside the cycle (configuration, probes, torque) an instruction is repeated when its reply
   // is lost: every one used here may be sent twice without harm (pings, reads, writes of a value).
+  // A reply of another length answers an earlier instruction: one that came after its timeout
+  // (Protocol 2.0 has no sequence numbers, so the length is all that tells). Taking a late read's
+  // reply for a ping's would make a servo of the right model look like another model.
+  std::size_t expected = 0;  // a write's status has no data
+  if (packet.instruction == static_cast<std::uint8_t>(Instruction::kPing)) expected = 3;
+  if (packet.instruction == static_cast<std::uint8_t>(Instruction::kRead) && packet.params.size() == 4) {
+    expected = get_le(packet.params, 2, 2);
+  }
   const std::uint8_t ids[] = {id};
   for (int attempt = 0; attempt < options_.attempts; ++attempt) {
     auto reply = master_.transact(packet, ids, options_.reply_timeout).front();
-    if (reply) return reply;
+    if (reply && (reply->data.size() == expected || (reply->error != ErrorNumber::kNone && reply->data.empty()))) return reply;
   }
   return std::nullopt;
 }
