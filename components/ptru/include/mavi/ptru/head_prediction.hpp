@@ -1,0 +1,100 @@
+#pragma once
+// Where the user's head will be: predictors of the HMD's orientation at t + horizon (pure maths).
+//
+// The robot sees the head through a delay, and its camera's picture reaches the user through
+// another; pointing the cameras where the head will be when the picture is shown hides both
+// (after Aykut et al., "Delay compensation for actuated stereoscopic 360 degree telepresence
+// systems with probabilistic head motion prediction", WACV 2018, and their earlier work on MAVI).
+// Every predictor works on SO(3), in the tangent space at the newest sample: the samples become
+// rotation vectors r_i = log(q_i · q_last⁻¹), so no Euler angle and no gimbal lock is involved.
+//   hold                 the newest sample (no compensation).
+//   constant_velocity    ω from the newest sample and the one `velocity_span_s` before it
+//                        (33 ms: the reference of ../shared/data/head/README.md);
+//                        q(t + h) = exp(ω h) · q_last.
+//   damped_velocity      ours: ω from a weighted least-squares line through the window's r_i
+//                        (exponential weights with time constant `window_s`), then extrapolated as
+//                        a velocity that decays with time constant `decay_s`:
+//                        r(h) = ω τ (1 − e^{−h/τ}). Heads accelerate and stop in saccade-like turns;
+//                        a velocity held for the whole horizon overshoots every stop, a decaying
+//                        one hedges. `accel_gain` adds that share of a fitted acceleration.
+//   linear               ours, the default: a linear predictor learnt from recorded heads. The
+//                        history is resampled every `lag_s` (slerp between the samples) into
+//                        r_1 … r_N, where the head was 1 … N lags ago seen from the newest sample;
+//                        the prediction is r(h) = Σ c_i(h) r_i, the same coefficients for the three
+//                        axes (so it does not depend on how the reference frame is turned), one set
+//                        per horizon on a grid, interpolated between. fit_linear_predictor() finds
+//                        them by ridge least squares over traces (the normal equations are N × N).
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mavi/ptru/rotation.hpp"
+
+namespace mavi::ptru {
+
+// One orientation of a head at a time (a trace is a vector of them, in time order).
+struct TraceSample {
+  double t;
+  Quat q;
+};
+
+// The learnt linear predictor's parameters (params/head_predictor.yaml).
+struct LinearPredictorModel {
+  double lag_s = 0.01;
+  std::size_t order = 10;                         // lags
+  bool speed_terms = false;                       // also |ω| r_i (see head_prediction.cpp)
+  std::vector<double> horizons_s;                 // increasing
+  std::vector<std::vector<double>> coefficients;  // [horizon][lag]
+};
+
+struct PredictorParams {
+  double velocity_span_s = 0.033;  // constant_velocity
+  double window_s = 0.05;          // damped_velocity: weight time constant of the fit
+  double decay_s = 0.12;           // damped_velocity: how long the velocity lasts
+  double accel_gain = 0.0;         // damped_velocity: share of the fitted acceleration extrapolated
+  LinearPredictorModel linear;     // linear
+};
+
+class HeadPredictor {
+ public:
+  virtual ~HeadPredictor() = default;
+  // Samples must come in time order; a sample with NaN, or not later than the previous one, is
+  // ignored and counted.
+  void add(double t, const Quat& q);
+  // The orientation at `t_last + horizon`; the newest sample before any sample was added.
+  Quat predict(double horizon) const;
+  bool empty() const { return samples_.empty(); }
+  double last_time() const { return samples_.empty() ? 0.0 : samples_.back().t; }
+  std::uint64_t rejected() const { return rejected_; }
+  virtual std::string name() const = 0;
+
+ protected:
+  struct Sample {
+    double t;
+    Quat q;
+  };
+  // The rotation vector to apply to the newest sample for `horizon`.
+  virtual Vec3 extrapolate(double horizon) const = 0;
+  double keep_s_ = 0.5;  // history kept
+  std::deque<Sample> samples_;
+
+ private:
+  std::uint64_t rejected_ = 0;
+};
+
+// "hold", "constant_velocity", "damped_velocity", "linear" (which needs params.linear to hold
+// coefficients); nullptr for an unknown name.
+std::unique_ptr<HeadPredictor> make_predictor(const std::string& name, const PredictorParams& params = {});
+const std::vector<std::string>& predictor_names();
+
+// The linear predictor's coefficients for `horizons_s`, by ridge least squares over every sample of
+// every trace (after the first order × lag seconds) that has a future `horizon` ahead in the trace.
+LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, double lag_s, std::size_t lags,
+                                          const std::vector<double>& horizons_s, bool speed_terms, double ridge = 1e-6);
+// params/head_predictor.yaml: {lag_s, order, horizons_s: [...], coefficients: [[...], ...]}.
+// Throws std::runtime_error naming the file for a missing key or inconsistent sizes.
+LinearPredictorModel load_linear_predictor(const std::string& path);
+void save_linear_predictor(const LinearPredictorModel& model, const std::string& path, const std::string& comment);
+
+}  // namespace mavi::ptru

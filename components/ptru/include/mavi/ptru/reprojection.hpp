@@ -1,0 +1,34 @@
+#pragma once
+// Re-projection of a camera image to where the head is now (pure C++, no OpenCV).
+//
+// A picture taken with the head at orientation C (the capture), shown to a head now at D (the
+// display), must be turned by the rotation between them so that the world stays where it is:
+// each display pixel's ray, in the display head's frame, goes to the world by D, back into the
+// capture head's frame by C⁻¹, and is looked up in the picture. For a pinhole camera this is the
+// rotation-only homography H = K_c · Rᵀ_opt(C⁻¹ D) · K_d⁻¹ (the optical frames' axes: x right,
+// y down, z along the line of sight; the head's: x along the line of sight, y left, z up); for a
+// fisheye (equidistant, r = f θ) the ray's angle from the axis gives the radius: a remap. The
+// cameras sit a few centimetres off the PTRU's axes, so a rotation also moves them a little; that
+// parallax is ignored (the world is far compared with it). What the picture does not contain is
+// black, and its share of the display is returned.
+#include <cstdint>
+#include <vector>
+
+#include "mavi/ptru/rotation.hpp"
+
+namespace mavi::ptru {
+
+struct Intrinsics {
+  int width = 0, height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  bool fisheye = false;  // equidistant
+  // A pinhole view of `fov` (full horizontal angle) on width × height, principal point centred.
+  static Intrinsics pinhole(int width, int height, double fov);
+};
+
+// `source` and `out` are rgb8, row-major; `out` is resized to the display's size. Returns the share
+// of display pixels the picture does not cover.
+double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& camera, const Quat& capture, const Quat& display,
+                 const Intrinsics& view, std::vector<std::uint8_t>& out);
+
+}  // namespace mavi::ptru

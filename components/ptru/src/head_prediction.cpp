@@ -1,0 +1,333 @@
+#include "mavi/ptru/head_prediction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace mavi::ptru {
+
+void HeadPredictor::add(double t, const Quat& q) {
+  if (!finite(q) || !std::isfinite(t) || norm(q) < 0.5 || (!samples_.empty() && t <= samples_.back().t)) {
+    ++rejected_;
+    return;
+  }
+  samples_.push_back({t, normalized(q)});
+  while (samples_.size() > 2 && t - samples_.front().t > keep_s_) samples_.pop_front();
+}
+
+Quat HeadPredictor::predict(double horizon) const {
+  if (samples_.empty()) return {};
+  return normalized(exp_map(extrapolate(horizon)) * samples_.back().q);
+}
+
+namespace {
+
+class Hold : public HeadPredictor {
+ public:
+  std::string name() const override { return "hold"; }
+
+ protected:
+  Vec3 extrapolate(double) const override { return {0, 0, 0}; }
+};
+
+// r_i = log(q_i · q_last⁻¹): where sample i is, seen from the newest, in the reference frame.
+Vec3 relative(const Quat& q, const Quat& last) { return log_map(q * conjugate(last)); }
+
+class ConstantVelocity : public HeadPredictor {
+ public:
+  explicit ConstantVelocity(double span) : span_(span) {}
+  std::string name() const override { return "constant_velocity"; }
+
+ protected:
+  Vec3 extrapolate(double h) const override {
+    if (samples_.size() < 2) return {0, 0, 0};
+    const Sample& last = samples_.back();
+    // The newest sample at least `span` older than the last (or the oldest there is).
+    std::size_t i = samples_.size() - 2;
+    while (i > 0 && last.t - samples_[i].t < span_) --i;
+    const Sample& old = samples_[i];
+    const Vec3 r = relative(old.q, last.q);  // = −ω (t_last − t_old)
+    const double dt = last.t - old.t;
+    return {-r[0] / dt * h, -r[1] / dt * h, -r[2] / dt * h};
+  }
+
+ private:
+  double span_;
+};
+
+class DampedVelocity : public HeadPredictor {
+ public:
+  DampedVelocity(const PredictorParams& p) : p_(p) { keep_s_ = std::max(0.5, 6 * p.window_s); }
+  std::string name() const override { return "damped_velocity"; }
+
+ protected:
+  Vec3 extrapolate(double h) const override {
+    if (samples_.size() < 3) return {0, 0, 0};
+    const Sample& last = samples_.back();
+    // Weighted least squares of r(τ) = a + ω τ + ½ α τ² (τ = t − t_last ≤ 0), per axis, with
+    // weights e^{τ/window}: the normal equations of the three unknowns.
+    double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    double b[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // [axis][unknown]
+    for (const Sample& s : samples_) {
+      const double tau = s.t - last.t;
+      const double w = std::exp(tau / p_.window_s);
+      const double f[3] = {1, tau, 0.5 * tau * tau};
+      const Vec3 r = relative(s.q, last.q);
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m[i][j] += w * f[i] * f[j];
+        for (int k = 0; k < 3; ++k) b[k][i] += w * f[i] * r[static_cast<std::size_t>(k)];
+      }
+    }
+    // Solve by Cramer's rule (3 × 3, well conditioned for a window of several samples).
+    const auto det3 = [](const double a[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double d = det3(m);
+    if (std::fabs(d) < 1e-30) return {0, 0, 0};
+    const double gain = p_.decay_s > 0 ? p_.decay_s * (1 - std::exp(-h / p_.decay_s)) : h;
+    Vec3 out;
+    for (std::size_t k = 0; k < 3; ++k) {
+      double mw[3][3], ma[3][3];
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) mw[i][j] = ma[i][j] = m[i][j];
+        mw[i][1] = b[k][i];
+        ma[i][2] = b[k][i];
+      }
+      const double omega = det3(mw) / d, alpha = det3(ma) / d;
+      out[k] = omega * gain + 0.5 * alpha * h * h * p_.accel_gain;
+    }
+    return out;
+  }
+
+ private:
+  PredictorParams p_;
+};
+
+// The orientation at t from samples in time order (slerp; clamped to the ends).
+template <class Samples>
+Quat at_time(const Samples& samples, double t) {
+  if (t <= samples.front().t) return samples.front().q;
+  if (t >= samples.back().t) return samples.back().q;
+  const auto it = std::upper_bound(samples.begin(), samples.end(), t, [](double v, const auto& s) { return v < s.t; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return slerp(a.q, b.q, (t - a.t) / (b.t - a.t));
+}
+
+// r_1 … r_N: the head 1 … N lags before `t_last`, seen from the orientation at t_last.
+template <class Samples>
+std::vector<double> lagged(const Samples& samples, double t_last, const Quat& last, double lag, std::size_t order) {
+  std::vector<double> r(3 * order);
+  for (std::size_t i = 0; i < order; ++i) {
+    const Vec3 v = relative(at_time(samples, t_last - static_cast<double>(i + 1) * lag), last);
+    for (std::size_t k = 0; k < 3; ++k) r[3 * i + k] = v[k];
+  }
+  return r;
+}
+
+// The features of the linear predictor, per axis: r_1 … r_N, and with speed terms also
+// |ω| r_1 … |ω| r_N (|ω| = |r_1| / lag, the newest speed): the coefficients can then depend on
+// how fast the head turns — a slow drift and a fast turn end differently — and the predictor stays
+// linear in its coefficients.
+std::vector<double> features(const std::vector<double>& r, std::size_t order, double lag, bool speed_terms) {
+  if (!speed_terms) return r;
+  const double speed = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) / lag;
+  std::vector<double> f(r);
+  f.resize(6 * order);
+  for (std::size_t i = 0; i < 3 * order; ++i) f[3 * order + i] = speed * r[i];
+  return f;
+}
+
+class Linear : public HeadPredictor {
+ public:
+  explicit Linear(LinearPredictorModel m) : m_(std::move(m)) {
+    keep_s_ = std::max(0.5, static_cast<double>(m_.order + 2) * m_.lag_s);
+  }
+  std::string name() const override { return "linear"; }
+
+ protected:
+  Vec3 extrapolate(double h) const override {
+    if (samples_.size() < 2 || m_.horizons_s.empty()) return {0, 0, 0};
+    const Sample& last = samples_.back();
+    const std::vector<double> r = features(lagged(samples_, last.t, last.q, m_.lag_s, m_.order), m_.order, m_.lag_s, m_.speed_terms);
+    const std::size_t n = r.size() / 3;
+    // The coefficients at h, linear between the grid's horizons (0 at h = 0: the newest sample).
+    std::vector<double> c(n, 0.0);
+    const auto& hs = m_.horizons_s;
+    if (h <= hs.front()) {
+      for (std::size_t i = 0; i < n; ++i) c[i] = m_.coefficients.front()[i] * std::max(0.0, h) / hs.front();
+    } else if (h >= hs.back()) {
+      for (std::size_t i = 0; i < n; ++i) c[i] = m_.coefficients.back()[i];
+    } else {
+      const auto k = static_cast<std::size_t>(std::upper_bound(hs.begin(), hs.end(), h) - hs.begin());
+      const double f = (h - hs[k - 1]) / (hs[k] - hs[k - 1]);
+      for (std::size_t i = 0; i < n; ++i) c[i] = (1 - f) * m_.coefficients[k - 1][i] + f * m_.coefficients[k][i];
+    }
+    Vec3 out{0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < 3; ++k) out[k] += c[i] * r[3 * i + k];
+    }
+    return out;
+  }
+
+ private:
+  LinearPredictorModel m_;
+};
+
+}  // namespace
+
+LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, double lag_s, std::size_t lags,
+                                          const std::vector<double>& horizons_s, bool speed_terms, double ridge) {
+  LinearPredictorModel m;
+  m.lag_s = lag_s;
+  m.order = lags;
+  m.speed_terms = speed_terms;
+  m.horizons_s = horizons_s;
+  const std::size_t order = lags * (speed_terms ? 2 : 1);  // coefficients per horizon
+  for (const double h : horizons_s) {
+    // Normal equations: Σ over samples and axes of x xᵀ c = Σ x y, x = (r_1[k] … r_N[k]).
+    std::vector<double> A(order * order, 0.0), b(order, 0.0);
+    std::size_t rows = 0;
+    for (const auto& trace : traces) {
+      for (const TraceSample& s : trace) {
+        if (s.t - trace.front().t < static_cast<double>(lags) * lag_s || s.t + h > trace.back().t) continue;
+        const std::vector<double> r = features(lagged(trace, s.t, s.q, lag_s, lags), lags, lag_s, speed_terms);
+        const Vec3 y = relative(at_time(trace, s.t + h), s.q);
+        for (std::size_t k = 0; k < 3; ++k) {
+          for (std::size_t i = 0; i < order; ++i) {
+            b[i] += r[3 * i + k] * y[k];
+            for (std::size_t j = 0; j < order; ++j) A[i * order + j] += r[3 * i + k] * r[3 * j + k];
+          }
+        }
+        ++rows;
+      }
+    }
+    if (rows < order) throw std::invalid_argument("fit_linear_predictor: too little data");
+    double scale = 0;
+    for (std::size_t i = 0; i < order; ++i) scale += A[i * order + i];
+    for (std::size_t i = 0; i < order; ++i) A[i * order + i] += ridge * scale / static_cast<double>(order);
+    // Cholesky solve (A is symmetric positive definite with the ridge).
+    std::vector<double> L(order * order, 0.0);
+    for (std::size_t i = 0; i < order; ++i) {
+      for (std::size_t j = 0; j <= i; ++j) {
+        double sum = A[i * order + j];
+        for (std::size_t k = 0; k < j; ++k) sum -= L[i * order + k] * L[j * order + k];
+        L[i * order + j] = i == j ? std::sqrt(std::max(sum, 1e-300)) : sum / L[j * order + j];
+      }
+    }
+    std::vector<double> z(order), c(order);
+    for (std::size_t i = 0; i < order; ++i) {
+      double sum = b[i];
+      for (std::size_t k = 0; k < i; ++k) sum -= L[i * order + k] * z[k];
+      z[i] = sum / L[i * order + i];
+    }
+    for (std::size_t i = order; i-- > 0;) {
+      double sum = z[i];
+      for (std::size_t k = i + 1; k < order; ++k) sum -= L[k * order + i] * c[k];
+      c[i] = sum / L[i * order + i];
+    }
+    m.coefficients.push_back(c);
+  }
+  return m;
+}
+
+LinearPredictorModel load_linear_predictor(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  LinearPredictorModel m;
+  bool have_lag = false, have_order = false;
+  std::string line;
+  // A small YAML subset, as save_linear_predictor() writes it: `key: value` and `key: [a, b, ...]`
+  // lines, `- [..]` lines under `coefficients:`; '#' starts a comment.
+  bool in_coefficients = false;
+  const auto numbers = [&](const std::string& text) {
+    std::vector<double> v;
+    const auto open = text.find('['), close = text.find(']');
+    if (open == std::string::npos || close == std::string::npos) throw std::runtime_error(path + ": '" + text + "' is not a [list]");
+    std::stringstream ss(text.substr(open + 1, close - open - 1));
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (end == cell.c_str() || !std::isfinite(x)) throw std::runtime_error(path + ": '" + cell + "' is not a number");
+      v.push_back(x);
+    }
+    return v;
+  };
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto first = line.find_first_not_of(" \t");
+    if (line[first] == '-') {
+      if (!in_coefficients) throw std::runtime_error(path + ": a list item outside coefficients");
+      m.coefficients.push_back(numbers(line));
+      continue;
+    }
+    in_coefficients = false;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) throw std::runtime_error(path + ": '" + line + "' is not `key: value`");
+    const std::string key = line.substr(first, colon - first), value = line.substr(colon + 1);
+    if (key == "lag_s") {
+      m.lag_s = std::stod(value);
+      have_lag = true;
+    } else if (key == "order") {
+      m.order = static_cast<std::size_t>(std::stoul(value));
+      have_order = true;
+    } else if (key == "speed_terms") {
+      m.speed_terms = value.find("true") != std::string::npos;
+    } else if (key == "horizons_s") {
+      m.horizons_s = numbers(value);
+    } else if (key == "coefficients") {
+      in_coefficients = true;
+    } else {
+      throw std::runtime_error(path + ": unknown key '" + key + "' (known: lag_s, order, speed_terms, horizons_s, coefficients)");
+    }
+  }
+  if (!have_lag || !have_order || m.horizons_s.empty()) throw std::runtime_error(path + ": needs lag_s, order, horizons_s and coefficients");
+  if (!(m.lag_s > 0) || m.order == 0 || m.coefficients.size() != m.horizons_s.size()) {
+    throw std::runtime_error(path + ": one coefficient row per horizon, lag_s > 0, order > 0");
+  }
+  for (const auto& row : m.coefficients) {
+    if (row.size() != m.order * (m.speed_terms ? 2 : 1)) {
+      throw std::runtime_error(path + ": every coefficient row needs `order` values (twice that with speed_terms)");
+    }
+  }
+  for (std::size_t i = 1; i < m.horizons_s.size(); ++i) {
+    if (!(m.horizons_s[i] > m.horizons_s[i - 1])) throw std::runtime_error(path + ": horizons_s must increase");
+  }
+  if (!(m.horizons_s.front() > 0)) throw std::runtime_error(path + ": horizons_s must be > 0");
+  return m;
+}
+
+void save_linear_predictor(const LinearPredictorModel& m, const std::string& path, const std::string& comment) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot be written");
+  out << comment;
+  out.precision(9);
+  out << "lag_s: " << m.lag_s << "\norder: " << m.order << "\nspeed_terms: " << (m.speed_terms ? "true" : "false") << "\nhorizons_s: [";
+  for (std::size_t i = 0; i < m.horizons_s.size(); ++i) out << (i ? ", " : "") << m.horizons_s[i];
+  out << "]\ncoefficients:  # one row per horizon: c_1 (the newest lag) … c_order\n";
+  for (const auto& row : m.coefficients) {
+    out << "  - [";
+    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? ", " : "") << row[i];
+    out << "]\n";
+  }
+}
+
+std::unique_ptr<HeadPredictor> make_predictor(const std::string& name, const PredictorParams& p) {
+  if (name == "hold") return std::make_unique<Hold>();
+  if (name == "constant_velocity") return std::make_unique<ConstantVelocity>(p.velocity_span_s);
+  if (name == "damped_velocity") return std::make_unique<DampedVelocity>(p);
+  if (name == "linear") return p.linear.coefficients.empty() ? nullptr : std::make_unique<Linear>(p.linear);
+  return nullptr;
+}
+
+const std::vector<std::string>& predictor_names() {
+  static const std::vector<std::string> names{"hold", "constant_velocity", "damped_velocity", "linear"};
+  return names;
+}
+
+}  // namespace mavi::ptru

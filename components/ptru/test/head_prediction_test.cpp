@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "mavi/ptru/head_trace.hpp"
+
+namespace mavi::ptru {
+namespace {
+
+const std::string kSource = MAVI_SOURCE_DIR;
+
+TEST(HeadPrediction, ConstantVelocityIsExactOnAConstantRateRotation) {
+  const Vec3 omega{0.3, -0.8, 1.1};  // rad/s, any axis
+  const Quat start = orientation_of({0.2, -0.1, 0.05});
+  auto p = make_predictor("constant_velocity");
+  for (int i = 0; i <= 30; ++i) {
+    const double t = i / 60.0;
+    p->add(t, exp_map({omega[0] * t, omega[1] * t, omega[2] * t}) * start);
+  }
+  const double t = 30 / 60.0 + 0.1;
+  const Quat truth = exp_map({omega[0] * t, omega[1] * t, omega[2] * t}) * start;
+  EXPECT_LT(angle_between(p->predict(0.1), truth), 1e-9);
+}
+
+TEST(HeadPrediction, BadSamplesAreIgnored) {
+  auto p = make_predictor("constant_velocity");
+  p->add(0.0, {1, 0, 0, 0});
+  p->add(0.0, {1, 0, 0, 0});  // not later
+  p->add(0.1, {std::numeric_limits<double>::quiet_NaN(), 0, 0, 0});
+  p->add(0.2, {0, 0, 0, 0});
+  EXPECT_EQ(p->rejected(), 3u);
+  EXPECT_LT(angle_between(p->predict(0.1), {1, 0, 0, 0}), 1e-12);
+  EXPECT_EQ(make_predictor("telepathy"), nullptr);
+  EXPECT_EQ(make_predictor("linear"), nullptr) << "the linear predictor needs its coefficients";
+}
+
+TEST(HeadPrediction, PredictionLowersTheErrorOnBothSyntheticTracesAt100Ms) {
+  for (const char* name : {"/tests/data/head_sinusoids.csv", "/tests/data/head_saccades.csv"}) {
+    const HeadTrace trace = load_head_trace(kSource + name);
+    ReplayOptions o;
+    o.latency = 0.1;
+    o.params.linear = load_linear_predictor(kSource + "/params/head_predictor.yaml");
+    for (const char* predictor : {"constant_velocity", "linear"}) {
+      o.predictor = predictor;
+      const ReplayResult r = replay(trace, o);
+      EXPECT_LT(r.predicted_p95, 0.6 * r.raw_p95) << name << " " << predictor;
+      EXPECT_LT(r.reprojected_p95, r.predicted_p95) << name << " " << predictor;
+      EXPECT_GT(r.samples, 3000u);
+    }
+  }
+}
+
+TEST(HeadPrediction, AFittedLinearPredictorReproducesAConstantRateRotation) {
+  HeadTrace trace;
+  for (int i = 0; i < 600; ++i) {
+    const double t = i / 60.0;
+    trace.push_back({t, exp_map({0.0, 0.2 * t, 0.9 * t})});
+  }
+  const LinearPredictorModel m = fit_linear_predictor({trace}, 0.01, 6, {0.05, 0.1, 0.2}, false);
+  PredictorParams params;
+  params.linear = m;
+  auto p = make_predictor("linear", params);
+  ASSERT_TRUE(p);
+  for (int i = 0; i < 300; ++i) p->add(trace[static_cast<std::size_t>(i)].t, trace[static_cast<std::size_t>(i)].q);
+  const double t = trace[299].t + 0.1;
+  EXPECT_LT(angle_between(p->predict(0.1), exp_map({0.0, 0.2 * t, 0.9 * t})), 1e-4);
+}
+
+TEST(HeadPrediction, TheShippedCoefficientsLoadAndBrokenFilesAreNamed) {
+  const LinearPredictorModel m = load_linear_predictor(kSource + "/params/head_predictor.yaml");
+  EXPECT_EQ(m.horizons_s.size(), m.coefficients.size());
+  EXPECT_THROW(load_linear_predictor("/nonexistent.yaml"), std::runtime_error);
+  const std::string bad = ::testing::TempDir() + "/bad_predictor.yaml";
+  std::ofstream(bad) << "lag_s: 0.01\norder: 2\nhorizons_s: [0.1]\ncoefficients:\n  - [1, 2, 3]\n";
+  try {
+    load_linear_predictor(bad);
+    FAIL() << "three coefficients for order 2";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_predictor.yaml"), std::string::npos);
+  }
+}
+
+TEST(HeadTrace, BothFormatsLoadAndMalformedLinesAreNamed) {
+  const HeadTrace ours = load_head_trace(kSource + "/tests/data/head_sinusoids.csv");
+  EXPECT_EQ(ours.size(), 3600u);
+  const std::string recorded = ::testing::TempDir() + "/recorded.csv";
+  // The recorded format: looking straight ahead (identity) is +z in Unity, and must become x.
+  std::ofstream(recorded) << "0,0,0,0,1,0,0,1\n0.017,0,0,0,1,0,0,1\n";
+  const HeadTrace r = load_head_trace(recorded);
+  const Vec3 sight = rotate(r[0].q, {1, 0, 0});
+  EXPECT_NEAR(sight[0], 1.0, 1e-9);
+  const std::string broken = ::testing::TempDir() + "/broken.csv";
+  std::ofstream(broken) << "0,1,0,0,0\n0.01,1,0,zero,0\n";
+  try {
+    load_head_trace(broken);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.csv:2"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mavi::ptru
