@@ -8,7 +8,8 @@ target_compile_options(mavi_bringup PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bringup PRIVATE mavi_launch "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_demo>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_camera>"
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>")
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")
 
 add_executable(mavi_drive src/drive_main.cpp)
 target_compile_options(mavi_drive PRIVATE ${MAVI_WARNINGS})
@@ -17,3 +18,7 @@ target_link_libraries(mavi_drive PRIVATE mavi_runtime)
 add_executable(mavi_arm src/arm_main.cpp)
 target_compile_options(mavi_arm PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_arm PRIVATE mavi_runtime mavi_msgs)
+
+add_executable(mavi_head src/head_main.cpp)
+target_compile_options(mavi_head PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_head PRIVATE mavi_runtime mavi_msgs mavi_ptru_core)

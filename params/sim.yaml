@@ -6,11 +6,12 @@
 #    for other callbacks);
 #  - the lidar driver reads the simulated RPLIDAR on /tmp/mavi_lidar; the locomotion controller
 #    turns cmd_vel into wheel goals for the DCM and publishes odom; the manipulator takes pose,
-#    joint and twist goals for the arm and commands for the grippers;
+#    joint and twist goals for the arm and commands for the grippers; the PTRU points the head
+#    where the client's HMD will be when the picture is shown;
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
 #  - talker_dds (robot) -> listener_dds (client) on `chatter_dds`: the client's process is
 #    standalone, so even this all-in-one launch starts it as a second OS process and the messages
-#    cross Fast DDS.
+#    cross Fast DDS; so do the stereo pictures to the client's headset view (mavi::HeadsetView).
 # Run one host's share with --host robot / --host client (on two machines, for instance).
 domain: 0
 clock: steady
@@ -29,8 +30,9 @@ hosts:
         components:
           - type: mavi::Simulator
             name: sim
+            # MAVI's stereo head has fisheye lenses: they cover the headset's view however it turns.
             parameters: {bus_file: robot_bus.yaml, link: /tmp/mavi_bus, realtime_priority: 85, world: worlds/flat.yaml,
-                         snapshot_path: /tmp/mavi_sim.png, snapshot_period_s: 5.0}
+                         snapshot_path: /tmp/mavi_sim.png, snapshot_period_s: 5.0, camera_model: fisheye, camera_fov: 3.2}
           - type: mavi::Dcm
             name: dcm
             param_file: dcm.yaml
@@ -45,6 +47,10 @@ hosts:
           # Move the arm: build/bin/mavi_arm pose 0.55 -0.25 0.75 (from another terminal).
           - type: mavi::Manipulator
             name: manipulator
+            thread: dcm
+          # Turn the head: build/bin/mavi_head --pan-deg 40 --tilt-deg 10 (the client's HMD).
+          - type: mavi::Ptru
+            name: ptru
             thread: dcm
           - type: mavi::Talker
             name: talker
@@ -63,3 +69,6 @@ hosts:
           - type: mavi::Listener
             name: listener_dds
             parameters: {topic: chatter_dds}
+          # The HMD's eye views, re-projected to the head's orientation at display.
+          - type: mavi::HeadsetView
+            name: headset

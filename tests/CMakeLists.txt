@@ -57,3 +57,7 @@ mavi_add_test(square_odometry_test SOURCES square_odometry_test.cpp
 mavi_add_test(arm_sim_test SOURCES arm_sim_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>")
 target_compile_definitions(arm_sim_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The head on the simulated robot: HMD orientations move the PTRU, the head IMU agrees (~6 s).
+mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")

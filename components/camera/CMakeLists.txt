@@ -9,7 +9,7 @@ target_link_libraries(mavi_camera_source PRIVATE mavi_opencv)
 add_library(mavi_stereo_publisher STATIC component/stereo_publisher.cpp)
 target_include_directories(mavi_stereo_publisher PUBLIC component)
 target_compile_options(mavi_stereo_publisher PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_stereo_publisher PUBLIC mavi_camera_source mavi_runtime mavi_msgs)
+target_link_libraries(mavi_stereo_publisher PUBLIC mavi_camera_source mavi_runtime mavi_msgs PRIVATE mavi_opencv)
 
 add_library(mavi_camera STATIC component/stereo_camera_component.cpp)
 target_compile_options(mavi_camera PRIVATE ${MAVI_WARNINGS})

@@ -13,3 +13,8 @@ target_compile_definitions(mavi_head_eval PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURC
 mavi_add_test(ptru_test SOURCES test/head_mapping_test.cpp test/head_prediction_test.cpp test/reprojection_test.cpp
   test/latency_estimator_test.cpp LIBS mavi_ptru_core)
 target_compile_definitions(ptru_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# mavi::Ptru (robot) and mavi::HeadsetView (client; OpenCV for JPEG and PNG, in its .cpp only).
+add_library(mavi_ptru STATIC component/ptru_component.cpp component/headset_view_component.cpp)
+target_compile_options(mavi_ptru PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_ptru PUBLIC mavi_ptru_core mavi_dcm_protocol mavi_runtime mavi_msgs PRIVATE mavi_opencv)

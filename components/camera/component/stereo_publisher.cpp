@@ -1,5 +1,8 @@
 #include "stereo_publisher.hpp"
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "mavi/runtime/stamp.hpp"
 
 namespace mavi::camera {
@@ -11,6 +14,20 @@ StereoPublisher::StereoPublisher(ComponentContext& context, const std::string& p
   right_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/right/image_raw", Qos::sensor_data());
   left_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/left/camera_info", Qos::sensor_data());
   right_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/right/camera_info", Qos::sensor_data());
+  left_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(prefix + "/left/image_raw/compressed", Qos::sensor_data());
+  right_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(prefix + "/right/image_raw/compressed", Qos::sensor_data());
+  capture_ = context.create_publisher<geometry_msgs::msg::QuaternionStamped>(prefix + "/capture_orientation", Qos::sensor_data());
+}
+
+void StereoPublisher::publish(Frame&& left, Frame&& right, Time t, const std::array<double, 4>& q) {
+  auto m = std::make_unique<geometry_msgs::msg::QuaternionStamped>();
+  stamp(m->header(), t, "base_link");
+  m->quaternion().w(q[0]);
+  m->quaternion().x(q[1]);
+  m->quaternion().y(q[2]);
+  m->quaternion().z(q[3]);
+  capture_->publish(std::move(m));  // first, so that a client has it when the frames arrive
+  publish(std::move(left), std::move(right), t);
 }
 
 std::unique_ptr<sensor_msgs::msg::CameraInfo> StereoPublisher::info(const Frame& f, bool right, Time t) const {
@@ -42,6 +59,21 @@ void StereoPublisher::publish(Frame&& left, Frame&& right, Time t) {
   };
   left_info_->publish(info(left, false, t));
   right_info_->publish(info(right, true, t));
+  if (jpeg_quality_ > 0) {
+    auto jpeg = [&](const Frame& f, bool is_right) {
+      auto m = std::make_unique<sensor_msgs::msg::CompressedImage>();
+      stamp(m->header(), t, frame_ + (is_right ? "_right_optical" : "_left_optical"));
+      m->format("rgb8; jpeg compressed bgr8");
+      cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data())), bgr;
+      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      std::vector<std::uint8_t> bytes;
+      cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality_});
+      m->data(std::move(bytes));
+      return m;
+    };
+    left_jpeg_->publish(jpeg(left, false));
+    right_jpeg_->publish(jpeg(right, true));
+  }
   left_->publish(image(std::move(left), false));
   right_->publish(image(std::move(right), true));
   ++published_;

@@ -41,6 +41,12 @@ std::optional<double> LatencyEstimator::update() {
     range = std::max(range, hi - lo);
   }
   if (range < options_.min_motion_rad) return estimate_;
+  for (std::size_t i = 1; i < commands_.size(); ++i) {
+    const double dt = commands_[i].t - commands_[i - 1].t;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (std::fabs(commands_[i].a[k] - commands_[i - 1].a[k]) > options_.max_command_speed * dt) return estimate_;
+    }
+  }
   double best = std::numeric_limits<double>::infinity(), best_lag = 0;
   for (double lag = 0; lag <= options_.max_lag_s + 1e-12; lag += options_.step_s) {
     double sum = 0;

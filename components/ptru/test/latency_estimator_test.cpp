@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mavi/ptru/latency_estimator.hpp"
@@ -21,6 +22,18 @@ TEST(LatencyEstimator, FindsTheDelayOfALaggingServo) {
   const auto d = e.update();
   ASSERT_TRUE(d);
   EXPECT_NEAR(*d, 0.09, 0.02);
+}
+
+TEST(LatencyEstimator, AJumpOfTheCommandIsNotTakenForADelay) {
+  LatencyEstimator e;
+  double joint = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double t = i * 0.01, goal = t < 1.0 ? 0.0 : 1.4;  // a jump: the servo slews at 5 rad/s
+    e.command(t, {goal, 0, 0});
+    joint += std::clamp(goal - joint, -0.05, 0.05);
+    e.measured(t, {joint, 0, 0});
+  }
+  EXPECT_FALSE(e.update());
 }
 
 TEST(LatencyEstimator, AStillHeadSaysNothing) {

@@ -65,6 +65,7 @@ ComponentDescription SimulatorComponent::describe() {
       .declare("camera_width", 640, {.unit = "px", .description = "image width", .min = 16, .max = 4096})
       .declare("camera_height", 480, {.unit = "px", .description = "image height", .min = 16, .max = 4096})
       .declare("baseline", 0.06, {.unit = "m", .description = "between the two cameras (MAVI: 60 mm ± 10 mm)", .min = 0.01, .max = 1})
+      .declare("jpeg_quality", 0, {.description = "also publish JPEG stereo/*/image_raw/compressed at this quality (0: none)", .min = 0, .max = 100})
       .declare("head_offset", std::vector<double>{0.05, 0.0, 1.30}, {.unit = "m", .description = "the head's centre in base_link"})
       .declare("snapshot_path", "/tmp/mavi_sim.png", {.description = "where the top-down picture goes"})
       .declare("snapshot_period_s", 0.0, {.unit = "s", .description = "write it this often (0: only on sim/snapshot)", .min = 0, .max = 3600})
@@ -154,6 +155,7 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       stereo_ = std::make_unique<camera::StereoPublisher>(
           context, "stereo", "stereo",
           camera::StereoIntrinsics{camera.focal_px(), camera.kind == CameraModel::Kind::kFisheye, params().get<double>("baseline")});
+      stereo_->set_jpeg_quality(params().get<int>("jpeg_quality"));
       context.create_timer(from_seconds(1.0 / rate), [this] {
         std::lock_guard<std::mutex> lock(camera_mutex_);
         if (camera_request_) ++camera_dropped_;
@@ -241,7 +243,13 @@ void SimulatorComponent::render_cameras(Time stamp) {
     ++renders_;
   }
   auto frame = [](const RgbImage& im) { return camera::Frame{im.width, im.height, im.data}; };
-  stereo_->publish(frame(left_), frame(right_), stamp);
+  // The head's orientation in base_link when the pair was taken: Rz(pan) · Ry(tilt) · Rx(roll),
+  // as the PTRU stacks its joints (the renderer's head_pose() too).
+  const double hz = s.pan / 2, hy = s.tilt / 2, hx = s.roll / 2;
+  const double cz = std::cos(hz), sz = std::sin(hz), cy = std::cos(hy), sy = std::sin(hy), cx = std::cos(hx), sx = std::sin(hx);
+  const std::array<double, 4> capture{cz * cy * cx + sz * sy * sx, cz * cy * sx - sz * sy * cx, cz * sy * cx + sz * cy * sx,
+                                      sz * cy * cx - cz * sy * sx};
+  stereo_->publish(frame(left_), frame(right_), stamp, capture);
 }
 
 void SimulatorComponent::snapshot(const std::string& requested) {
