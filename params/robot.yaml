@@ -1,6 +1,10 @@
 # MAVI on the real robot: the robot host runs the drivers and the control layer; the client
-# drives it over the network (build/bin/mavi_drive, or any cmd_vel publisher on the same domain).
+# drives it over the network (build/bin/mavi_drive, or any cmd_vel publisher on the same domain),
+# moves the arm (build/bin/mavi_arm), streams the HMD's orientation on hmd/orientation and shows
+# the headset's views (mavi::HeadsetView, from the JPEG pictures).
 #   robot:  build/bin/mavi_bringup params/robot.yaml --host robot
+#   client: build/bin/mavi_bringup params/robot.yaml --host client
+# The hosts' clocks must agree (chrony or PTP): the head's prediction reads the HMD samples' age.
 # Ports: the Dynamixel bus's USB-TTL adapter and the lidar's USB adapter (udev rules giving them
 # stable names, e.g. /dev/mavi_bus and /dev/mavi_lidar, are better than ttyUSB numbers).
 domain: 0
@@ -25,9 +29,19 @@ hosts:
           - type: mavi::Manipulator
             name: manipulator
             thread: control
+          - type: mavi::Ptru
+            name: ptru
+            thread: control
           - type: mavi::Lidar
             name: lidar
             parameters: {port: /dev/ttyUSB1}
           - type: mavi::StereoCamera
             name: stereo
             parameters: {left: "0", right: "", rate_hz: 30.0, fisheye: true, horizontal_fov: 3.2}
+  client:
+    processes:
+      client_main:
+        components:
+          - type: mavi::HeadsetView
+            name: headset
+            parameters: {compressed: true}

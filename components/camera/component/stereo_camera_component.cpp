@@ -7,6 +7,7 @@
 #include "mavi/camera/video_capture_source.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
+#include "sensor_msgs/msg/JointState.hpp"
 #include "stereo_publisher.hpp"
 
 namespace mavi::camera {
@@ -24,11 +25,16 @@ class StereoCameraComponent : public Component {
         .declare("fisheye", false, {.description = "equidistant lenses (else pinhole)"})
         .declare("baseline", 0.06, {.unit = "m", .description = "distance between the cameras", .min = 0.01, .max = 1})
         .declare("prefix", "stereo", {.description = "topic prefix"})
-        .declare("frame", "stereo", {.description = "frame prefix (<frame>_left_optical)"});
+        .declare("frame", "stereo", {.description = "frame prefix (<frame>_left_optical)"})
+        .declare("jpeg_quality", 80, {.description = "JPEG <prefix>/*/image_raw/compressed for links off the robot (0: none)", .min = 0, .max = 100})
+        .declare("capture_orientation", true, {.description = "stamp each pair with the head's orientation from the PTRU's joint_states"});
     d.topics = {{TopicDescription::Direction::kPublishes, "<prefix>/left/image_raw", "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
                 {TopicDescription::Direction::kPublishes, "<prefix>/right/image_raw", "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
                 {TopicDescription::Direction::kPublishes, "<prefix>/{left,right}/camera_info", "sensor_msgs/msg/CameraInfo",
-                 "rate_hz", "intrinsics, baseline"}};
+                 "rate_hz", "intrinsics, baseline"},
+                {TopicDescription::Direction::kPublishes, "<prefix>/capture_orientation", "geometry_msgs/msg/QuaternionStamped", "rate_hz",
+                 "the head at capture, base_link"},
+                {TopicDescription::Direction::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "ptru_pan, ptru_tilt, ptru_roll"}};
     return d;
   }
 
@@ -39,6 +45,19 @@ class StereoCameraComponent : public Component {
     fov_ = fov;
     publisher_ = std::make_unique<StereoPublisher>(context, params().get<std::string>("prefix"), params().get<std::string>("frame"),
                                                    intrinsics_);
+    publisher_->set_jpeg_quality(params().get<int>("jpeg_quality"));
+    if (params().get<bool>("capture_orientation")) {
+      joints_ = context.create_subscription<sensor_msgs::msg::JointState>(
+          "joint_states", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+            static const char* const kJoints[3] = {"ptru_pan", "ptru_tilt", "ptru_roll"};
+            for (std::size_t i = 0; i < m->name().size() && i < m->position().size(); ++i) {
+              for (std::size_t k = 0; k < 3; ++k) {
+                if (m->name()[i] == kJoints[k]) head_[k] = m->position()[i];
+              }
+            }
+            head_known_ = true;
+          });
+    }
     context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { grab(); });
     open();
   }
@@ -80,7 +99,16 @@ class StereoCameraComponent : public Component {
       intrinsics_.focal_px = intrinsics_.fisheye ? (width_ / 2.0) / (fov_ / 2) : (width_ / 2.0) / std::tan(fov_ / 2);
       publisher_->set_intrinsics(intrinsics_);
     }
-    publisher_->publish(std::move(left), std::move(right), context().now());
+    if (!head_known_) {
+      publisher_->publish(std::move(left), std::move(right), context().now());
+      return;
+    }
+    // The head's orientation in base_link: Rz(pan) · Ry(tilt) · Rx(roll), as the PTRU stacks its
+    // joints; the joints were read within the last 10 ms.
+    const double hz = head_[0] / 2, hy = head_[1] / 2, hx = head_[2] / 2;
+    const double cz = std::cos(hz), sz = std::sin(hz), cy = std::cos(hy), sy = std::sin(hy), cx = std::cos(hx), sx = std::sin(hx);
+    publisher_->publish(std::move(left), std::move(right), context().now(),
+                        {cz * cy * cx + sz * sy * sx, cz * cy * sx - sz * sy * cx, cz * sy * cx + sz * cy * sx, sz * cy * cx - cz * sy * sx});
   }
 
   std::unique_ptr<VideoCaptureSource> source_;
@@ -90,6 +118,9 @@ class StereoCameraComponent : public Component {
   int width_ = 0;
   bool reported_ = false;
   std::unique_ptr<StereoPublisher> publisher_;
+  std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joints_;
+  std::array<double, 3> head_{};
+  bool head_known_ = false;
 };
 
 static const RegisterComponent<StereoCameraComponent> kRegistration{"mavi::StereoCamera"};

@@ -133,7 +133,7 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
     return i + 1 < h.size() ? slerp(h[i], h[i + 1], x - static_cast<double>(i)) : h[i];
   };
   // Display side, at every sample of the trace.
-  std::vector<double> raw, pred, reproj, uncovered;
+  std::vector<double> raw, pred, reproj, uncovered, range;
   std::size_t client_fed = 0;
   for (const TraceSample& s : trace) {
     while (client_fed < trace.size() && trace[client_fed].t <= s.t - o.display_latency + 1e-12) {
@@ -142,6 +142,8 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
     }
     if (s.t - t0 < o.warm_up || client->empty()) continue;
     const Quat shown_raw = head_at(raw_head, s.t - down), captured = head_at(pred_head, s.t - down);
+    const auto best = command_for(s.q, o.limits);  // what the PTRU could show of this head at best
+    range.push_back(best->view_error * 180 / M_PI);
     raw.push_back(view_angle(s.q, shown_raw) * 180 / M_PI);
     pred.push_back(view_angle(s.q, captured) * 180 / M_PI);
     const Quat expected = client->predict(s.t - client->last_time());
@@ -156,6 +158,10 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
   r.predicted_p95 = percentile(pred, 0.95);
   r.reprojected_p95 = percentile(reproj, 0.95);
   r.uncovered_p95 = percentile(uncovered, 0.95);
+  r.out_of_range_p95 = percentile(range, 0.95);
+  r.out_of_range_share = range.empty() ? 0.0
+                                        : static_cast<double>(std::count_if(range.begin(), range.end(), [](double e) { return e > 0.5; })) /
+                                              static_cast<double>(range.size());
   return r;
 }
 

@@ -13,8 +13,9 @@
 // prints, per trace, last:
 //   latency_ms=<L> raw_p50_deg=<x> raw_p95_deg=<x> predicted_p50_deg=<x> predicted_p95_deg=<x> reprojected_p95_deg=<x> uncovered_p95=<0..1>
 // the great-circle angle between the head's line of sight and the view shown: uncompensated, with
-// the prediction, and with the prediction and the client's re-projection. With several traces a
-// final line `mean` averages each figure over them.
+// the prediction, and with the prediction and the client's re-projection. The line before gives
+// how often and how far the head was beyond the PTRU's range (head_trace.hpp). With several traces a final line `mean`
+// averages each figure over them.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -158,8 +159,9 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < traces.size(); ++i) {
     if (o.predictor == "linear" && leave_one_out) o.params.linear = fit(i);
     const ReplayResult r = replay(traces[i], o);
-    std::printf("trace=%s samples=%zu predictor=%s%s\n", files[i].c_str(), r.samples, o.predictor.c_str(),
-                leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "");
+    std::printf("trace=%s samples=%zu predictor=%s%s out_of_range_share=%.3f out_of_range_p95_deg=%.2f\n", files[i].c_str(), r.samples,
+                o.predictor.c_str(), leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "", r.out_of_range_share,
+                r.out_of_range_p95);
     print("", latency_ms, r);
     const double n = static_cast<double>(traces.size());
     mean.raw_p50 += r.raw_p50 / n;

@@ -45,9 +45,15 @@ struct ReplayOptions {
   double warm_up = 1.0;          // s of the trace before errors count
 };
 
+// Every error is the great-circle angle between the head's line of sight and the view shown. A user
+// looking beyond the PTRU's range (behind the robot: the base must turn for that) adds an error no
+// delay compensation can remove; how often and how far is reported on its own, and `--unlimited`
+// replays with a head without joint limits to measure the delay compensation alone.
 struct ReplayResult {
   double raw_p50 = 0, raw_p95 = 0;              // deg: the PTRU following the delayed head
   double predicted_p50 = 0, predicted_p95 = 0;  // deg: the PTRU following the prediction
+  double out_of_range_share = 0;                // of the samples, the head beyond the PTRU's reach (> 0.5°)
+  double out_of_range_p95 = 0;                  // deg, of the range's own error over all samples
   double reprojected_p95 = 0;                   // deg: after the client's re-projection
   double uncovered_p95 = 0;                     // share of the display's view without picture
   std::size_t samples = 0;
