@@ -73,11 +73,13 @@ class LidarOnEmulator : public ::testing::Test {
       for (std::size_t i = 0; i < s.ranges().size(); ++i) {
         if (!std::isfinite(s.ranges()[i])) continue;
         const double angle = s.angle_min() + static_cast<double>(i) * s.angle_increment();
-        // The true range along the bin's centre; the sample may be up to half a bin off it, and
-        // near a corner or door edge that changes the range: compare with the bin's two edges too.
+        // The true range near the bin's centre: the sample may be up to half a bin off it, plus
+        // the 1/64° of the protocol's angle, and near a corner or a door edge that changes the
+        // range: compare along the whole bin, edges included.
         // Range noise: σ = 2 mm + 0.5 % of the range; allow 5 σ.
         double best = 1e9;
-        for (double da : {-0.5, 0.0, 0.5}) {
+        const double q = (1.0 / 64) * M_PI / 180 / s.angle_increment();
+        for (double da : {-0.5 - q, -0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5 + q}) {
           const double truth = map->raycast(1.15, 7.25, angle + da * s.angle_increment(), 12.0);
           best = std::min(best, std::fabs(truth - s.ranges()[i]) / (0.01 + 0.025 * truth));
         }

@@ -113,11 +113,18 @@ JointGoals::Outcome JointGoals::apply(const JointCommandView& c, std::chrono::na
           reject("current limit " + number(amps) + " A is not a finite value >= 0");
           continue;
         }
-        auto units = static_cast<std::int64_t>(std::llround(amps / kAmpsPerCurrentUnit));
-        // The servo's Current Limit, as configured from the layout: a Goal Current beyond it is refused.
+        // The servo's Current Limit, as configured from the layout: the servo would refuse a Goal
+        // Current beyond it, so it is clamped to it here (and reported). Compared before rounding,
+        // so that no value can overflow the conversion.
         const std::int64_t ceiling = servo->spec->max_current > 0
                                          ? std::clamp<std::int64_t>(std::llround(servo->spec->max_current / kAmpsPerCurrentUnit), 1, kMaxCurrentUnits)
                                          : kMaxCurrentUnits;
+        if (amps < 0.5 * kAmpsPerCurrentUnit) {
+          reject("current limit " + number(amps) + " A rounds to 0: the joint would go limp");
+          continue;
+        }
+        auto units = amps > static_cast<double>(ceiling) * kAmpsPerCurrentUnit ? ceiling + 1
+                                                                                : static_cast<std::int64_t>(std::llround(amps / kAmpsPerCurrentUnit));
         if (units > ceiling) {
           clamped = true;
           out.problems.push_back(name + ": current limit " + number(amps) + " A beyond " +

@@ -98,7 +98,7 @@ class ManipulatorComponent : public Component {
   std::array<std::optional<double>, 6> seen_{};  // per arm joint: when last in joint_states
   std::map<std::string, std::size_t> joint_index_;
   std::uint64_t published_version_ = ~0ull;
-  std::uint64_t cycles_ = 0;
+  std::uint64_t cycles_ = 0, tenth_ = 10;  // cycles per 0.1 s
   bool warned_stale_ = false;
 
   std::shared_ptr<Publisher<mavi_msgs::msg::JointCommand>> commands_;
@@ -119,7 +119,11 @@ ComponentDescription ManipulatorComponent::describe() {
   d.parameters.declare("arm_file", "arm.yaml", {.description = "the arm: mount, links, joints, statics, grippers"})
       .declare("bus_file", "robot_bus.yaml", {.description = "bus layout, checked against the arm's joints"})
       .declare("rate_hz", 100.0, {.unit = "Hz", .description = "control rate", .min = 10, .max = 1000})
-      .declare("current_limit_a", std::vector<double>{4.0, 3.0, 3.0, 2.5, 2.5, 2.0},
+      // The lift's lead screw multiplies its torque into ~470 N/A. It needs 0.06 A for the arm's
+      // weight and 0.27 A for its friction at full speed, and more for the rotor's acceleration
+      // at a start; a cap of 1.5 A leaves that headroom (a lower one saturates at every start and
+      // corrupts the force estimate) and stops the screw from pushing with more than ~550 N.
+      .declare("current_limit_a", std::vector<double>{1.5, 3.0, 3.0, 2.5, 2.5, 2.0},
                {.unit = "A", .description = "Goal Current per arm joint (lift, θ1..θ5): the compliance", .min = 0.05, .max = 6.8})
       .declare("collision_force_n", 15.0,
                {.unit = "N", .description = "an estimated force at the tool above this stops a motion (the lift's lead screw reads up to ~12 N of its own while moving)", .min = 1, .max = 500})
@@ -131,7 +135,8 @@ ComponentDescription ManipulatorComponent::describe() {
                {.unit = "s", .description = "1/Kp of the servos' position loop: the velocity feedforward along a plan (0: none)", .min = 0, .max = 1})
       .declare("joint_state_timeout_s", 0.1, {.unit = "s", .description = "an arm joint silent this long stops a motion", .min = 0.02, .max = 5})
       .declare("gripper_default_force_n", 20.0, {.unit = "N", .description = "squeeze when a command gives 0", .min = 0.5, .max = 200})
-      .declare("gripper_max_force_n", 60.0, {.unit = "N", .description = "the most a command may ask for", .min = 0.5, .max = 200})
+      .declare("gripper_max_force_n", 40.0,
+               {.unit = "N", .description = "the most a command may ask for (within each gripper's max_current)", .min = 0.5, .max = 200})
       .declare("enable_torque", true, {.description = "ask the DCM for torque at start"});
   using Dir = TopicDescription::Direction;
   d.topics = {{Dir::kSubscribes, "arm/pose_goal", "geometry_msgs/msg/PoseStamped", "any", "base_link: a straight-line move of the tool"},
@@ -162,6 +167,7 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       joint_timeout_s_(params().get<double>("joint_state_timeout_s")) {
   if (current_limits_.size() != 6) throw std::invalid_argument("current_limit_a needs 6 values: lift, θ1, θ2, θ3, θ4, θ5");
   check_against_layout(arm_, dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file")), current_limits_);
+  tenth_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(params().get<double>("rate_hz") / 10)));
   for (std::size_t j = 0; j < 6; ++j) joint_index_[arm_.joint_names[j]] = j;
 
   commands_ = context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
@@ -174,7 +180,15 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
   tuning.default_force_n = params().get<double>("gripper_default_force_n");
   tuning.max_force_n = params().get<double>("gripper_max_force_n");
   if (tuning.default_force_n > tuning.max_force_n) throw std::invalid_argument("gripper_default_force_n is beyond gripper_max_force_n");
+  const dcm::BusLayout layout = dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
   for (const GripperSpec& spec : arm_.grippers) {
+    // The most a command may ask must be within what the servo's Current Limit can give.
+    const double amps = tuning.max_force_n * spec.metres_per_rad() / arm_.statics.torque_constant_nm_per_a;
+    const dcm::DeviceSpec* device = layout.by_role(spec.role);
+    if (device && device->max_current > 0 && amps > device->max_current + 1e-9) {
+      throw std::invalid_argument("gripper_max_force_n " + std::to_string(tuning.max_force_n) + " N needs " + std::to_string(amps) + " A on " +
+                                  spec.role + ", beyond its max_current " + std::to_string(device->max_current) + " A in the bus layout");
+    }
     auto g = std::make_unique<Gripper>(Gripper{GripperController(spec, arm_.statics, tuning), false, "", std::nullopt, nullptr, nullptr});
     Gripper* raw = g.get();
     g->state = context.create_publisher<mavi_msgs::msg::GripperState>(spec.role + "/state", Qos::latched(1));
@@ -349,10 +363,10 @@ void ManipulatorComponent::cycle() {
       g->send = false;
     }
     const std::string state = GripperController::to_string(g->controller.state());
-    if (state != g->last_state || cycles_ % 10 == 0) publish_gripper(*g);
+    if (state != g->last_state || cycles_ % tenth_ == 0) publish_gripper(*g);
   }
   if (!command->name().empty()) commands_->publish(std::move(command));
-  if (controller_.status_version() != published_version_ || (controller_.status().state != "idle" && cycles_ % 10 == 0)) publish_status();
+  if (controller_.status_version() != published_version_ || (controller_.status().state != "idle" && cycles_ % tenth_ == 0)) publish_status();
 }
 
 void ManipulatorComponent::publish_status() {

@@ -22,7 +22,7 @@ ArmController::ArmController(ArmDescription arm, ArmControllerOptions options) :
 void ArmController::begin(Mode mode, const std::string& goal) {
   if (mode_ == Mode::kPlan || mode_ == Mode::kTeleop) {
     status_.result = "aborted";
-    status_.reason = "preempted by a new " + goal + " goal";
+    status_.reason = "goal " + std::to_string(status_.goal_id) + " preempted by a new " + goal + " goal";
   } else {
     status_.result.clear();
     status_.reason.clear();
@@ -149,6 +149,7 @@ void ArmController::estimate_wrench(double now) {
   // (for the lift it is large: 0.02 m/s² is 30 N), at a cost of 25 ms of latency.
   (void)now;
   const double stamp = measured_.stamp;
+  if (!history_.empty() && stamp < history_.back().first - 0.5) history_.clear();  // the bus's clock restarted
   if (!history_.empty() && stamp <= history_.back().first) return;  // no new reading this cycle: the estimate stands
   history_.emplace_back(stamp, measured_);
   while (history_.size() > 2 && stamp - history_[1].first >= 0.05) history_.pop_front();
@@ -178,7 +179,9 @@ void ArmController::teleop_step(double dt) {
   wanted.roll = wrap_angle(wanted.roll + rates->roll * dt);
   const ArmPose inside = nearest_reachable(arm_.geometry, arm_.limits, wanted);
   const bool pulled_back = std::hypot(inside.x - wanted.x, inside.y - wanted.y) + std::fabs(inside.z - wanted.z) > 1e-9;
-  const IkResult ik = inverse_kinematics(arm_.geometry, arm_.limits, inside, setpoint_);
+  // On the setpoint's elbow branch: teleoperation never flips the elbow; where that branch does not
+  // reach, the arm stops at the boundary.
+  const IkResult ik = inverse_kinematics(arm_.geometry, arm_.limits, inside, branch_for(arm_.geometry, arm_.limits, setpoint_, inside));
   if (!ik.ok()) {
     set_reason(std::string("at the workspace boundary: ") + to_string(ik.error) + (ik.detail.empty() ? "" : ", " + ik.detail));
     return;
@@ -210,9 +213,11 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
   }
   estimate_wrench(now);
   const double force = wrench_.force_norm();
-  over_threshold_s_ = force > options_.collision_force_n ? over_threshold_s_ + dt : 0.0;
   const bool moving = mode_ == Mode::kPlan || mode_ == Mode::kTeleop;
-  if (moving && over_threshold_s_ >= options_.collision_time_s) {
+  // Counted while moving only: a new goal away from a contact must be able to start.
+  const bool over = moving && force > options_.collision_force_n;
+  over_threshold_s_ = over ? over_threshold_s_ + dt : 0.0;
+  if (over && over_threshold_s_ >= options_.collision_time_s) {
     setpoint_ = m.position;  // hold where it is: pushing on into what it hit would only press harder
     end("aborted",
         "collision: " + fixed(force, 1) + " N at the tool, towards (" + fixed(wrench_.force[0] / force, 2) + ", " +
@@ -258,6 +263,14 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
     }
     return goal;
   } else if (mode_ == Mode::kTeleop) {
+    for (std::size_t j = 0; j < 6; ++j) {
+      const double lag = std::fabs(m.position[j] - setpoint_[j]);
+      if (lag > options_.tracking_limit * scale(j)) {  // blocked or limp: the target must not run away
+        setpoint_ = m.position;
+        end("aborted", arm_.joint_names[j] + " lags its setpoint by " + fixed(lag) + (j == 0 ? " m" : " rad"), Mode::kHolding);
+        return setpoint_;
+      }
+    }
     if (now - last_twist_ > options_.twist_timeout_s) {
       end("stopped", "no twist for " + fixed(options_.twist_timeout_s, 2) + " s", Mode::kIdle);
     } else {

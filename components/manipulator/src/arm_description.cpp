@@ -81,7 +81,14 @@ ArmDescription load_arm_description(const std::string& path) {
   const YAML::Node j = root["joints"];
   r.keys(j, "joints", {"names", "lower", "upper", "max_velocity", "max_acceleration"});
   if (!j["names"].IsSequence() || j["names"].size() != 6) r.fail(j["names"], "joints.names must list the 6 bus roles: lift, θ1, θ2, θ3, θ4, θ5");
-  for (std::size_t i = 0; i < 6; ++i) d.joint_names[i] = j["names"][i].as<std::string>();
+  for (std::size_t i = 0; i < 6; ++i) {
+    const YAML::Node name = j["names"][i];
+    if (!name.IsScalar() || name.Scalar().empty()) r.fail(name, "joints.names must be 6 bus roles");
+    d.joint_names[i] = name.Scalar();
+    for (std::size_t k = 0; k < i; ++k) {
+      if (d.joint_names[k] == d.joint_names[i]) r.fail(name, "joint '" + d.joint_names[i] + "' is named twice");
+    }
+  }
   d.limits.lower = r.six(j["lower"], "joints.lower", false);
   d.limits.upper = r.six(j["upper"], "joints.upper", false);
   for (std::size_t i = 0; i < 6; ++i) {
@@ -108,7 +115,13 @@ ArmDescription load_arm_description(const std::string& path) {
   if (!grippers.IsMap()) r.fail(grippers, "grippers must map a bus role to {open_position, closed_position, max_width}");
   for (const auto& kv : grippers) {
     GripperSpec spec;
-    spec.role = kv.first.as<std::string>();
+    spec.role = kv.first.Scalar();
+    for (const auto& joint : d.joint_names) {
+      if (joint == spec.role) r.fail(kv.first, "gripper '" + spec.role + "' is also an arm joint");
+    }
+    for (const auto& other : d.grippers) {
+      if (other.role == spec.role) r.fail(kv.first, "gripper '" + spec.role + "' is described twice");
+    }
     r.keys(kv.second, "grippers." + spec.role, {"open_position", "closed_position", "max_width"});
     spec.open_position = r.number(kv.second["open_position"], "open_position");
     spec.closed_position = r.number(kv.second["closed_position"], "closed_position");

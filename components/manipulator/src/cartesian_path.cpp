@@ -36,6 +36,13 @@ JointVector CartesianPlan::at(double t) const {
   return q;
 }
 
+Branch branch_for(const ArmGeometry& g, const JointLimits& limits, const JointVector& start, const ArmPose& goal) {
+  if (start[2] > 1e-6) return Branch::kElbowPositive;
+  if (start[2] < -1e-6) return Branch::kElbowNegative;
+  const IkResult nearest = inverse_kinematics(g, limits, goal, start);
+  return nearest.ok() && (*nearest.joints)[2] < 0 ? Branch::kElbowNegative : Branch::kElbowPositive;
+}
+
 PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, const JointMotionLimits& motion,
                               const JointVector& start, const ArmPose& goal) {
   PlanResult r;
@@ -53,6 +60,9 @@ PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, c
   // apart would let the joints' interpolation cut the line's corner: the sampling is refined
   // until no joint moves more than 0.01 rad between samples.
   int n = std::max(2, static_cast<int>(std::ceil(std::max(length / 0.005, turn / 0.01))));
+  // The whole line on one elbow branch: the start's, or, from a stretched elbow (θ2 = 0, on both),
+  // the branch the goal is nearest on. A line the branch cannot follow fails; the elbow never flips.
+  const Branch branch = branch_for(g, limits, start, goal);
   CartesianPlan plan;
   for (;;) {
     plan.samples.assign(1, start);
@@ -61,7 +71,7 @@ PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, c
       const double s = static_cast<double>(i) / n;
       const ArmPose p{from.x + s * dx, from.y + s * dy, from.z + s * dz, from.pitch + s * dpitch, wrap_angle(from.yaw + s * dyaw),
                       from.roll + s * droll};
-      const IkResult ik = inverse_kinematics(g, limits, p, plan.samples.back());
+      const IkResult ik = inverse_kinematics(g, limits, p, branch);
       if (!ik.ok()) {
         r.error = ik.error;
         r.detail = "at " + std::to_string(static_cast<int>(std::lround(100 * s))) + " % of the line: " +
@@ -71,7 +81,17 @@ PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, c
       for (std::size_t j = 1; j < 6; ++j) largest_step = std::max(largest_step, std::fabs((*ik.joints)[j] - plan.samples.back()[j]));
       plan.samples.push_back(*ik.joints);
     }
-    if (largest_step <= 0.01 || n >= 20000) break;
+    if (largest_step <= 0.01) break;
+    if (n >= 20000) {
+      // Only next to a singularity do the joints turn this fast for the tool's motion; a step of
+      // more than 0.1 rad between samples 0.03 mm apart is a jump, not a motion.
+      if (largest_step > 0.1) {
+        r.error = IkError::kSingular;
+        r.detail = "the line passes through a singular configuration (a joint would jump " + std::to_string(largest_step) + " rad)";
+        return r;
+      }
+      break;
+    }
     n = std::min(20000, static_cast<int>(std::ceil(n * std::min(16.0, largest_step / 0.01 * 1.2))));
   }
   time_scale(plan, motion);

@@ -22,6 +22,7 @@ const char* GripperController::to_string(State s) {
 std::optional<std::string> GripperController::command(GripperAction action, double width, double max_force_n) {
   if (!std::isfinite(max_force_n) || max_force_n < 0) return "max_force is not a finite value >= 0";
   const double force = max_force_n == 0 ? tuning_.default_force_n : max_force_n;
+  if (force < 0.5) return "max_force " + std::to_string(force) + " N is too weak to move the fingers (at least 0.5 N)";
   if (force > tuning_.max_force_n) {
     return "max_force " + std::to_string(force) + " N beyond the gripper's " + std::to_string(tuning_.max_force_n) + " N";
   }

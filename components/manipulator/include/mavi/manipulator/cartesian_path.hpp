@@ -4,9 +4,9 @@
 //
 // Path: the tool point moves along the segment from the start pose to the goal; the angles
 // (pitch, yaw the short way round, roll) move in proportion, s ∈ [0, 1]. The path is sampled every
-// `step` (at most 5 mm or 0.01 rad), each sample solved by the analytic IK on the branch nearest
-// the previous sample, so the elbow never flips mid-move; a sample that does not solve fails the
-// whole plan, typed, before anything moves.
+// `step` (at most 5 mm or 0.01 rad, finer where the joints turn fast), each sample solved by the
+// analytic IK on the start's elbow branch, so the elbow never flips mid-move; a sample that does
+// not solve on it fails the whole plan, typed, before anything moves.
 // Time scaling (after Bobrow et al., "Time-optimal control of robotic manipulators along specified
 // paths", IJRR 1985, discretized): along s the joints move at q' ṡ and accelerate at
 // q' s̈ + q'' ṡ². At every sample the path speed is capped so that no joint exceeds its velocity
@@ -50,6 +50,10 @@ PlanResult plan_joint_move(const JointLimits& limits, const JointMotionLimits& m
 
 // Sets times, speeds and duration of a plan whose samples (at least 3) are set (see above).
 void time_scale(CartesianPlan& plan, const JointMotionLimits& motion);
+
+// The elbow branch a move from `start` keeps: the sign of θ2, or with θ2 = 0 (a stretched elbow,
+// on both) the branch of the goal's solution nearest the start.
+Branch branch_for(const ArmGeometry& g, const JointLimits& limits, const JointVector& start, const ArmPose& goal);
 
 PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, const JointMotionLimits& motion,
                               const JointVector& start, const ArmPose& goal);
