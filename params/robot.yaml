@@ -8,7 +8,7 @@
 # Ports: the Dynamixel bus's USB-TTL adapter and the lidar's USB adapter (udev rules giving them
 # stable names, e.g. /dev/mavi_bus and /dev/mavi_lidar, are better than ttyUSB numbers).
 domain: 0
-clock: steady
+clock: system   # stamps comparable across hosts (chrony); the HMD and the cameras are timed by it
 discovery:
   mode: multicast   # over WiFi: {mode: static_peers, peers: [<client ip>]} or a discovery server
 hosts:

@@ -14,7 +14,7 @@
 #    cross Fast DDS; so do the stereo pictures to the client's headset view (mavi::HeadsetView).
 # Run one host's share with --host robot / --host client (on two machines, for instance).
 domain: 0
-clock: steady
+clock: system   # stamps comparable across hosts (chrony); the HMD and the cameras are timed by it
 discovery:
   mode: multicast
 qos:

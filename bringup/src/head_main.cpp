@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
   options.process_name = "mavi_head";
   options.dds.domain_id = domain;
   options.diagnostics_period = mavi::Duration(0);
+  // The HMD's stamps are compared with the robot's clock: wall time, synchronized between hosts
+  // (the launch files run on the system clock too).
+  options.clock = std::make_shared<mavi::SystemClock>();
   mavi::Runtime runtime(options);
   auto& ctx = runtime.create_context("head_cli");
   auto hmd = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation", mavi::Qos::sensor_data());

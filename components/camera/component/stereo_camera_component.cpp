@@ -3,6 +3,7 @@
 // simulator, mavi::Simulator renders and publishes the same topics instead.
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "mavi/camera/video_capture_source.hpp"
 #include "mavi/runtime/component.hpp"
@@ -50,12 +51,15 @@ class StereoCameraComponent : public Component {
       joints_ = context.create_subscription<sensor_msgs::msg::JointState>(
           "joint_states", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
             static const char* const kJoints[3] = {"ptru_pan", "ptru_tilt", "ptru_roll"};
+            std::array<std::optional<double>, 3> a;
             for (std::size_t i = 0; i < m->name().size() && i < m->position().size(); ++i) {
               for (std::size_t k = 0; k < 3; ++k) {
-                if (m->name()[i] == kJoints[k]) head_[k] = m->position()[i];
+                if (m->name()[i] == kJoints[k]) a[k] = m->position()[i];
               }
             }
-            head_known_ = true;
+            if (!a[0] || !a[1] || !a[2]) return;  // the DCM leaves out joints without fresh data
+            head_ = {*a[0], *a[1], *a[2]};
+            head_read_ = this->context().now();
           });
     }
     context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { grab(); });
@@ -99,12 +103,13 @@ class StereoCameraComponent : public Component {
       intrinsics_.focal_px = intrinsics_.fisheye ? (width_ / 2.0) / (fov_ / 2) : (width_ / 2.0) / std::tan(fov_ / 2);
       publisher_->set_intrinsics(intrinsics_);
     }
-    if (!head_known_) {
+    // Only a reading of all three joints within the last 50 ms says where the head is.
+    if (!head_read_ || context().now() - *head_read_ > std::chrono::milliseconds(50)) {
       publisher_->publish(std::move(left), std::move(right), context().now());
       return;
     }
     // The head's orientation in base_link: Rz(pan) · Ry(tilt) · Rx(roll), as the PTRU stacks its
-    // joints; the joints were read within the last 10 ms.
+    // joints.
     const double hz = head_[0] / 2, hy = head_[1] / 2, hx = head_[2] / 2;
     const double cz = std::cos(hz), sz = std::sin(hz), cy = std::cos(hy), sy = std::sin(hy), cx = std::cos(hx), sx = std::sin(hx);
     publisher_->publish(std::move(left), std::move(right), context().now(),
@@ -120,7 +125,7 @@ class StereoCameraComponent : public Component {
   std::unique_ptr<StereoPublisher> publisher_;
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joints_;
   std::array<double, 3> head_{};
-  bool head_known_ = false;
+  std::optional<Time> head_read_;
 };
 
 static const RegisterComponent<StereoCameraComponent> kRegistration{"mavi::StereoCamera"};

@@ -186,7 +186,10 @@ void HeadsetViewComponent::show() {
     latency_sum_ = 0;
     latency_count_ = 0;
   }
-  if (!camera_ || left_.stamp < 0 || right_.stamp < 0 || left_.width != camera_->width || left_.height != camera_->height) return;
+  if (!camera_ || left_.stamp < 0 || right_.stamp != left_.stamp) return;  // a whole pair, one capture
+  for (const Picture* p : {&left_, &right_}) {
+    if (p->width != camera_->width || p->height != camera_->height || p->rgb.size() != std::size_t(p->width) * p->height * 3) return;
+  }
   // The head's orientation when the left picture was taken (the pair shares its stamp).
   const auto capture = captures_.find(left_.stamp);
   if (capture == captures_.end()) return;

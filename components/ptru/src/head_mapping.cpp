@@ -43,12 +43,20 @@ std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& 
   if (n < 0.5 || n > 2.0) return std::nullopt;
   const Quat q = normalized(requested);
   PtruAngles wanted = angles_of(q);
-  for (const double turn : {2 * M_PI, -2 * M_PI}) {
-    const double other = wanted.pan + turn;
-    if (std::fabs(other - current.pan) < std::fabs(wanted.pan - current.pan) && other >= limits.lower.pan && other <= limits.upper.pan) {
-      wanted.pan = other;
+  // The pan the short way round: among pan, pan ± 2π, one the joint can reach nearest to where it
+  // is; if none can (the head looks behind the robot), the one whose saturated value is nearest, so
+  // the head waits at the limit on its side instead of swinging to the other.
+  double best = wanted.pan, best_cost = 1e9;
+  for (const double turn : {0.0, 2 * M_PI, -2 * M_PI}) {
+    const double candidate = wanted.pan + turn;
+    const bool reachable = candidate >= limits.lower.pan && candidate <= limits.upper.pan;
+    const double cost = (reachable ? 0.0 : 100.0) + std::fabs(saturate(candidate, limits.lower.pan, limits.upper.pan, limits.knee) - current.pan);
+    if (cost < best_cost) {
+      best = candidate;
+      best_cost = cost;
     }
   }
+  wanted.pan = best;
   HeadCommand c;
   c.angles.pan = saturate(wanted.pan, limits.lower.pan, limits.upper.pan, limits.knee);
   c.angles.tilt = saturate(wanted.tilt, limits.lower.tilt, limits.upper.tilt, limits.knee);

@@ -9,10 +9,21 @@
 namespace mavi::ptru {
 
 void HeadPredictor::add(double t, const Quat& q) {
-  if (!finite(q) || !std::isfinite(t) || norm(q) < 0.5 || (!samples_.empty() && t <= samples_.back().t)) {
+  if (!finite(q) || !std::isfinite(t) || norm(q) < 0.5) {
     ++rejected_;
     return;
   }
+  if (!samples_.empty() && t <= samples_.back().t) {
+    // A little out of order: a late duplicate, dropped. Far back: the HMD's clock restarted (or
+    // stepped); the history is of another time line and starts again.
+    if (t > samples_.back().t - 0.5) {
+      ++rejected_;
+      return;
+    }
+    samples_.clear();
+  }
+  // After a gap longer than the history kept, the old samples say nothing about the motion now.
+  if (!samples_.empty() && t - samples_.back().t > keep_s_) samples_.clear();
   samples_.push_back({t, normalized(q)});
   while (samples_.size() > 2 && t - samples_.front().t > keep_s_) samples_.pop_front();
 }
@@ -270,13 +281,26 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
     const auto colon = line.find(':');
     if (colon == std::string::npos) throw std::runtime_error(path + ": '" + line + "' is not `key: value`");
     const std::string key = line.substr(first, colon - first), value = line.substr(colon + 1);
+    const auto scalar = [&](double lo, double hi) {
+      char* end = nullptr;
+      const double x = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || !std::isfinite(x) || x < lo || x > hi || value.find_first_not_of(" \t\r", static_cast<std::size_t>(end - value.c_str())) != std::string::npos) {
+        throw std::runtime_error(path + ": " + key + " = '" + value + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      }
+      return x;
+    };
     if (key == "lag_s") {
-      m.lag_s = std::stod(value);
+      m.lag_s = scalar(1e-4, 1.0);
       have_lag = true;
     } else if (key == "order") {
-      m.order = static_cast<std::size_t>(std::stoul(value));
+      const double n = scalar(1, 100);
+      if (n != std::floor(n)) throw std::runtime_error(path + ": order must be a whole number");
+      m.order = static_cast<std::size_t>(n);
       have_order = true;
     } else if (key == "speed_terms") {
+      if (value.find("true") == std::string::npos && value.find("false") == std::string::npos) {
+        throw std::runtime_error(path + ": speed_terms must be true or false");
+      }
       m.speed_terms = value.find("true") != std::string::npos;
     } else if (key == "horizons_s") {
       m.horizons_s = numbers(value);

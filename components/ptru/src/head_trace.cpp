@@ -15,7 +15,7 @@ HeadTrace load_head_trace(const std::string& path) {
   std::string line;
   int number = 0;
   std::size_t columns = 0;
-  const Quat P{0.5, 0.5, 0.5, 0.5};
+  const Quat P{0.5, -0.5, 0.5, -0.5};
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -36,7 +36,13 @@ HeadTrace load_head_trace(const std::string& path) {
     Quat q = columns == 5 ? Quat{v[1], v[2], v[3], v[4]} : Quat{v[4], v[1], v[2], v[3]};
     if (std::fabs(norm(q) - 1) > 0.05) fail("the quaternion is not of unit length");
     q = normalized(q);
-    if (columns == 8) q = normalized(P * q * conjugate(P));
+    if (columns == 8) {
+      q = normalized(P * q * conjugate(P));
+      const Vec3 sight = rotate(q, {1, 0, 0});
+      if (std::hypot(std::hypot(sight[0] - v[7], sight[1] + v[5]), sight[2] - v[6]) > 0.01) {
+        fail("the view vector does not match the quaternion (is this the recorded traces' format?)");
+      }
+    }
     if (!trace.empty() && v[0] <= trace.back().t) fail("time does not increase");
     trace.push_back({v[0], q});
   }
@@ -104,7 +110,7 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
   auto robot_raw = make_predictor("hold");
   auto robot_pred = make_predictor(o.predictor, o.params);
   auto client = make_predictor(o.predictor, o.params);
-  if (!robot_pred) throw std::invalid_argument("unknown predictor '" + o.predictor + "'");
+  if (!robot_pred) throw std::invalid_argument("predictor '" + o.predictor + "' is unknown, or has no coefficients (linear)");
   // Robot side at 100 Hz: what the PTRU does, kept for the pictures' capture times.
   constexpr double kDt = 0.01;
   std::vector<Quat> raw_head, pred_head;  // the head's orientation at t0 + k·kDt

@@ -60,6 +60,12 @@ double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam,
       double su, sv;
       if (cam.fisheye) {
         const double r = std::hypot(x, y), theta = std::atan2(r, z);
+        // Beyond the lens's field of view (half of it is the image's half width over f) there is
+        // no light: the corners of a fisheye picture are black, not picture.
+        if (theta > (cam.width / 2.0) / cam.fx) {
+          ++uncovered;
+          continue;
+        }
         const double scale = r > 1e-12 ? theta / r : 1.0 / std::max(z, 1e-12);
         su = cam.fx * x * scale + cam.cx;
         sv = cam.fy * y * scale + cam.cy;

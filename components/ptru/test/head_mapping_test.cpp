@@ -115,6 +115,15 @@ TEST(HeadMapping, APanThroughTheBackIsTakenTheShortWay) {
   const auto c = command_for(orientation_of({-3.1, 0, 0}), wide, {3.1, 0, 0});
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->angles.pan, 2 * M_PI - 3.1, 1e-9) << "on from +3.1, not back through 0";
+  // With MAVI's ±2.8: a head looking behind, past 180°, keeps the PTRU at the limit on its side
+  // rather than swinging it across; once the head is back in range, the PTRU follows it there.
+  const PtruLimits mavi;
+  const auto behind = command_for(orientation_of({-3.05, 0, 0}), mavi, {2.78, 0, 0});
+  ASSERT_TRUE(behind);
+  EXPECT_GT(behind->angles.pan, 2.7);
+  const auto back = command_for(orientation_of({-2.0, 0, 0}), mavi, {2.78, 0, 0});
+  ASSERT_TRUE(back);
+  EXPECT_NEAR(back->angles.pan, -2.0, 1e-9);
 }
 
 }  // namespace

@@ -36,6 +36,15 @@ TEST(HeadPrediction, BadSamplesAreIgnored) {
   EXPECT_EQ(make_predictor("linear"), nullptr) << "the linear predictor needs its coefficients";
 }
 
+TEST(HeadPrediction, AClockThatStartsAgainStartsTheHistoryAgain) {
+  auto p = make_predictor("constant_velocity");
+  for (int i = 0; i < 10; ++i) p->add(100.0 + i / 60.0, exp_map({0, 0, 0.5 * i / 60.0}));
+  p->add(0.5, {1, 0, 0, 0});  // the client restarted: its clock is back near zero
+  p->add(0.5 + 1 / 60.0, exp_map({0, 0, -0.01}));
+  EXPECT_NEAR(p->last_time(), 0.5 + 1 / 60.0, 1e-12);
+  EXPECT_LT(angle_between(p->predict(1 / 60.0), exp_map({0, 0, -0.02})), 1e-9) << "the velocity of the new samples";
+}
+
 TEST(HeadPrediction, PredictionLowersTheErrorOnBothSyntheticTracesAt100Ms) {
   for (const char* name : {"/tests/data/head_sinusoids.csv", "/tests/data/head_saccades.csv"}) {
     const HeadTrace trace = load_head_trace(kSource + name);
@@ -91,6 +100,15 @@ TEST(HeadTrace, BothFormatsLoadAndMalformedLinesAreNamed) {
   const HeadTrace r = load_head_trace(recorded);
   const Vec3 sight = rotate(r[0].q, {1, 0, 0});
   EXPECT_NEAR(sight[0], 1.0, 1e-9);
+  // Turned 90° about Unity's up (y): the view vector (1, 0, 0) in the file is to the right, which
+  // is −y in the ROS frame; a file whose view vector disagrees with its quaternion is refused.
+  const std::string turned = ::testing::TempDir() + "/turned.csv";
+  std::ofstream(turned) << "0,0,0.70710678,0,0.70710678,1,0,0\n0.017,0,0.70710678,0,0.70710678,1,0,0\n";
+  const Vec3 right = rotate(load_head_trace(turned)[0].q, {1, 0, 0});
+  EXPECT_NEAR(right[1], -1.0, 1e-6);
+  const std::string wrong = ::testing::TempDir() + "/wrong.csv";
+  std::ofstream(wrong) << "0,0,0.70710678,0,0.70710678,-1,0,0\n";
+  EXPECT_THROW(load_head_trace(wrong), std::runtime_error);
   const std::string broken = ::testing::TempDir() + "/broken.csv";
   std::ofstream(broken) << "0,1,0,0,0\n0.01,1,0,zero,0\n";
   try {

@@ -76,6 +76,15 @@ TEST(Reprojection, WhatTheCameraDidNotSeeIsBlackAndCounted) {
   EXPECT_GT(uncovered, 0.4);
   EXPECT_LT(uncovered, 0.6);
   EXPECT_EQ(reproject(render(cam, {1, 0, 0, 0}), cam, {1, 0, 0, 0}, about_z(M_PI), view, out), 1.0) << "looking backwards";
+  // A fisheye of 180° sees no ray from behind its plane, even where its image's corners are.
+  Intrinsics fisheye;
+  fisheye.width = fisheye.height = 100;
+  fisheye.fx = fisheye.fy = 50 / (M_PI / 2);
+  fisheye.cx = fisheye.cy = 49.5;
+  fisheye.fisheye = true;
+  const double behind = reproject(render(fisheye, {1, 0, 0, 0}), fisheye, {1, 0, 0, 0}, about_z(M_PI / 2), view, out);
+  EXPECT_GT(behind, 0.3);
+  EXPECT_LT(behind, 0.7);
 }
 
 }  // namespace

@@ -140,36 +140,42 @@ int main(int argc, char** argv) {
     }
     return fit_linear_predictor(train, fit_lag_ms / 1000, static_cast<std::size_t>(fit_order), horizons, speed_terms);
   };
-  if (!fit_out.empty()) {
-    std::string comment = "# The linear head predictor (head_prediction.hpp), fitted by `mavi_head_eval --fit` on:\n";
-    for (const std::string& f : files) comment += "#   " + f.substr(f.find_last_of('/') + 1) + "\n";
-    save_linear_predictor(fit(traces.size()), fit_out, comment);
-    std::printf("wrote %s from %zu traces\n", fit_out.c_str(), traces.size());
-    return 0;
-  }
-  if (o.predictor == "linear" && !leave_one_out) {
-    try {
-      o.params.linear = load_linear_predictor(model_file);
-    } catch (const std::exception& e) {
-      std::cerr << "mavi_head_eval: " << e.what() << "\n";
-      return 1;
-    }
-  }
   ReplayResult mean;
-  for (std::size_t i = 0; i < traces.size(); ++i) {
-    if (o.predictor == "linear" && leave_one_out) o.params.linear = fit(i);
-    const ReplayResult r = replay(traces[i], o);
-    std::printf("trace=%s samples=%zu predictor=%s%s out_of_range_share=%.3f out_of_range_p95_deg=%.2f\n", files[i].c_str(), r.samples,
-                o.predictor.c_str(), leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "", r.out_of_range_share,
-                r.out_of_range_p95);
-    print("", latency_ms, r);
-    const double n = static_cast<double>(traces.size());
-    mean.raw_p50 += r.raw_p50 / n;
-    mean.raw_p95 += r.raw_p95 / n;
-    mean.predicted_p50 += r.predicted_p50 / n;
-    mean.predicted_p95 += r.predicted_p95 / n;
-    mean.reprojected_p95 += r.reprojected_p95 / n;
-    mean.uncovered_p95 += r.uncovered_p95 / n;
+  try {
+    if (!fit_out.empty()) {
+      std::string comment = "# The linear head predictor (head_prediction.hpp), fitted by `mavi_head_eval --fit` on:\n";
+      for (const std::string& f : files) comment += "#   " + f.substr(f.find_last_of('/') + 1) + "\n";
+      save_linear_predictor(fit(traces.size()), fit_out, comment);
+      std::printf("wrote %s from %zu traces\n", fit_out.c_str(), traces.size());
+      return 0;
+    }
+    if (o.predictor == "linear" && !leave_one_out) {
+      try {
+        o.params.linear = load_linear_predictor(model_file);
+      } catch (const std::exception& e) {
+        std::cerr << "mavi_head_eval: " << e.what() << "\n";
+        return 1;
+      }
+    }
+    for (std::size_t i = 0; i < traces.size(); ++i) {
+      if (o.predictor == "linear" && leave_one_out) o.params.linear = fit(i);
+      const ReplayResult r = replay(traces[i], o);
+      std::printf("trace=%s samples=%zu predictor=%s%s out_of_range_share=%.3f out_of_range_p95_deg=%.2f\n", files[i].c_str(), r.samples,
+                  o.predictor.c_str(), leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "", r.out_of_range_share,
+                  r.out_of_range_p95);
+      print("", latency_ms, r);
+      const double n = static_cast<double>(traces.size());
+      mean.raw_p50 += r.raw_p50 / n;
+      mean.raw_p95 += r.raw_p95 / n;
+      mean.predicted_p50 += r.predicted_p50 / n;
+      mean.predicted_p95 += r.predicted_p95 / n;
+      mean.reprojected_p95 += r.reprojected_p95 / n;
+      mean.uncovered_p95 += r.uncovered_p95 / n;
+    }
+
+  } catch (const std::exception& e) {  // too little data to fit, an unwritable file, a bad model
+    std::cerr << "mavi_head_eval: " << e.what() << "\n";
+    return 1;
   }
   if (traces.size() > 1) print("mean ", latency_ms, mean);
   return 0;

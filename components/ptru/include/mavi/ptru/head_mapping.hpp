@@ -44,7 +44,8 @@ struct HeadCommand {
 
 // nullopt for a non-finite quaternion or one far from unit length (|q| outside [0.5, 2]).
 // `current`: the pan is taken the short way round from it (pan ± 2π where the limits allow), so a
-// head turning through 180° does not send the PTRU back the long way.
+// head turning through 180° does not send the PTRU back the long way; a pan beyond the limits
+// holds at the limit on the side the head is on.
 std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& limits, const PtruAngles& current = {});
 
 // The smooth saturation of one angle into [lower, upper].

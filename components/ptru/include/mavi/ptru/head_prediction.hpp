@@ -59,10 +59,11 @@ struct PredictorParams {
 class HeadPredictor {
  public:
   virtual ~HeadPredictor() = default;
-  // Samples must come in time order; a sample with NaN, or not later than the previous one, is
-  // ignored and counted.
+  // Samples must come in time order; a sample with NaN, or a little earlier than the newest (a late
+  // duplicate), is ignored and counted. One from more than 0.5 s back (the HMD's clock restarted)
+  // or after a gap longer than the history starts the history again.
   void add(double t, const Quat& q);
-  // The orientation at `t_last + horizon`; the newest sample before any sample was added.
+  // The orientation at `t_last + horizon`; the identity before any sample was added.
   Quat predict(double horizon) const;
   bool empty() const { return samples_.empty(); }
   double last_time() const { return samples_.empty() ? 0.0 : samples_.back().t; }

@@ -6,9 +6,11 @@
 //   5 columns  `t, qw, qx, qy, qz` — ours: seconds, a unit quaternion in the ROS frame (x the line
 //              of sight, z up).
 //   8 columns  `t, qx, qy, qz, qw, vx, vy, vz` — the recorded traces of ../shared/data/head/
-//              (Unity: +z forward, y up). Their orientation is turned into the ROS frame by
-//              q = P · q_unity · P⁻¹ with P the rotation taking z to x, y to z and x to y
-//              (120° about (1, 1, 1)/√3): the line of sight becomes x, up becomes z.
+//              (Unity: +z forward; their view vector is R(q)·(0, 0, 1) with y negated, so in the
+//              quaternion's own frame y points down). The orientation is turned into the ROS frame
+//              by q = P · q_unity · P⁻¹ with P taking z to x, −y to z and x to −y (P = (0.5, −0.5,
+//              0.5, −0.5)): the line of sight becomes x, up z, and the line of sight in the ROS
+//              frame is (vz, −vx, vy) of the file's view vector — checked against it on load.
 // Throws std::runtime_error naming the file and line for a malformed line, a NaN, a time that
 // does not increase, or a quaternion far from unit length.
 #include <string>
