@@ -127,13 +127,23 @@ std::optional<SampleRate> decode_sample_rate(std::span<const std::uint8_t> d) {
 
 void SampleStream::feed(std::span<const std::uint8_t> bytes) { buffer_.insert(buffer_.end(), bytes.begin(), bytes.end()); }
 
+std::optional<Sample> SampleStream::at(std::size_t offset) const {
+  const std::array<std::uint8_t, 5> candidate{buffer_[offset], buffer_[offset + 1], buffer_[offset + 2], buffer_[offset + 3],
+                                              buffer_[offset + 4]};
+  return decode_sample(candidate);
+}
+
 std::optional<Sample> SampleStream::next() {
   while (buffer_.size() >= 5) {
-    const std::array<std::uint8_t, 5> candidate{buffer_[0], buffer_[1], buffer_[2], buffer_[3], buffer_[4]};
-    if (auto s = decode_sample(candidate)) {
+    if (!aligned_ && buffer_.size() < 15) return std::nullopt;  // wait for the two windows that confirm
+    auto s = at(0);
+    if (s && !aligned_ && !(at(5) && at(10))) s.reset();
+    if (s) {
+      aligned_ = true;
       buffer_.erase(buffer_.begin(), buffer_.begin() + 5);
       return s;
     }
+    aligned_ = false;
     buffer_.pop_front();
     ++rejected_;
   }

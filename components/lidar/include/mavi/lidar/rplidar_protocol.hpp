@@ -114,17 +114,25 @@ std::optional<SampleRate> decode_sample_rate(std::span<const std::uint8_t> data)
 
 // The host's side of a scan: 5-byte samples out of a byte stream that may hold garbage (a
 // restarted device's banner, line noise). A candidate that fails the checks loses its first byte
-// and the search goes on, so the stream realigns on the next good sample.
+// and the search goes on, so the stream realigns on the next good sample. The protocol's checks
+// (the start flag and its inverse, the check bit) pass one random 5-byte window in four, so after
+// losing the alignment a window counts only when the two windows after it check out as well (one
+// in 64 for garbage); while aligned, each window that checks out counts.
 class SampleStream {
  public:
   void feed(std::span<const std::uint8_t> bytes);
   std::optional<Sample> next();
   std::uint64_t rejected_bytes() const { return rejected_; }
-  void clear() { buffer_.clear(); }
+  void clear() {
+    buffer_.clear();
+    aligned_ = false;
+  }
 
  private:
+  std::optional<Sample> at(std::size_t offset) const;
   std::deque<std::uint8_t> buffer_;
   std::uint64_t rejected_ = 0;
+  bool aligned_ = false;
 };
 
 }  // namespace mavi::lidar
