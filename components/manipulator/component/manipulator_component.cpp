@@ -351,9 +351,17 @@ void ManipulatorComponent::cycle() {
     tool_pose_->publish(std::move(pose));
   } else if (!warned_stale_ && !waiting) {
     warned_stale_ = true;
-    // The DCM holds the last goals; a motion must not go on blind.
+    // The DCM holds the last goals; a motion must not go on blind. The last goal sent led the plan
+    // by the servos' lag: hold at the setpoint itself instead.
     controller_.stop("no joint data from " + silent);
     log().warn("no joint data from " + silent + " for " + std::to_string(joint_timeout_s_) + " s: the arm holds");
+    if (controller_.started()) {
+      for (std::size_t j = 0; j < 6; ++j) {
+        command->name().push_back(arm_.joint_names[j]);
+        command->position().push_back(controller_.setpoint()[j]);
+        command->effort().push_back(current_limits_[j]);
+      }
+    }
   }
   for (auto& g : grippers_) {
     if (g->send) {

@@ -48,7 +48,11 @@ PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, c
   PlanResult r;
   const ArmPose from = forward_kinematics(g, start);
   const double dx = goal.x - from.x, dy = goal.y - from.y, dz = goal.z - from.z;
-  const double dpitch = wrap_angle(goal.pitch - from.pitch), dyaw = wrap_angle(goal.yaw - from.yaw), droll = wrap_angle(goal.roll - from.roll);
+  // Pitch and yaw the short way round. The roll is the wrist-roll joint itself (θ5 = ψ), limited to
+  // less than a turn: it goes from the joint's angle to the goal's within (−π, π], the way the joint
+  // can go, even where the short way would cross its stop at ±π.
+  const double dpitch = wrap_angle(goal.pitch - from.pitch), dyaw = wrap_angle(goal.yaw - from.yaw);
+  const double droll = wrap_angle(goal.roll) - from.roll;
   if (!std::isfinite(dx + dy + dz + dpitch + dyaw + droll)) {
     r.error = IkError::kNotFinite;
     r.detail = "the goal has NaN or Inf";

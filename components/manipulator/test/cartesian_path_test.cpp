@@ -66,6 +66,17 @@ TEST(CartesianPath, OutOfTheStretchedArmItSlowsOnlyWhereThePathNeedsIt) {
   EXPECT_LT(r.plan->duration, 8.0);
 }
 
+TEST(CartesianPath, TheRollGoesTheWayItsJointCanAcrossTheBackOfItsRange) {
+  // From roll 3.0 to −3.0: 0.28 rad the short way, through the stop at ±3.1; the joint turns back.
+  const JointVector start{0.3, 0.4, 1.0, -0.5, 0.2, 3.0};
+  ArmPose goal = forward_kinematics(kArm, start);
+  goal.roll = -3.0;
+  const PlanResult r = plan_straight_line(kArm, kLimits, kMotion, start, goal);
+  ASSERT_TRUE(r.ok()) << r.detail;
+  EXPECT_NEAR(r.plan->at(r.plan->duration)[5], -3.0, 1e-9);
+  for (const JointVector& q : r.plan->samples) EXPECT_LE(std::fabs(q[5]), 3.1);
+}
+
 TEST(CartesianPath, AJointMoveKeepsEveryJointWithinItsLimits) {
   const JointVector start{0.1, 0.4, 1.0, -0.5, 0.2, 0.1}, goal{0.12, -0.6, 1.5, 0.5, -0.3, 1.0};
   const PlanResult r = plan_joint_move(kLimits, kMotion, start, goal);

@@ -74,6 +74,8 @@ class ArmController {
   std::optional<JointVector> step(const MeasuredJoints& measured, double now);
 
   const ArmStatusView& status() const { return status_; }
+  const JointVector& setpoint() const { return setpoint_; }  // where the arm is held (no feedforward lead)
+  bool started() const { return measured_once_; }
   std::uint64_t status_version() const { return version_; }  // grows with every change of status
   const Wrench& wrench() const { return wrench_; }
   ArmPose measured_pose() const { return forward_kinematics(arm_.geometry, measured_.position); }
