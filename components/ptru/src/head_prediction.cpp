@@ -139,6 +139,18 @@ std::vector<double> lagged(const Samples& samples, double t_last, const Quat& la
   return r;
 }
 
+// The frame the anisotropic predictor works in: turned about the vertical so that x is the newest
+// line of sight's heading (yaw axis z, pitch about y, roll about x, roughly): heads turn
+// differently about the vertical than up and down.
+double heading_of(const Quat& q) {
+  const Vec3 s = rotate(q, {1, 0, 0});
+  return std::atan2(s[1], s[0]);
+}
+Vec3 turn_z(const Vec3& v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]};
+}
+
 // The features of the linear predictor, per axis: r_1 … r_N, and with speed terms also
 // |ω| r_1 … |ω| r_N (|ω| = |r_1| / lag, the newest speed): the coefficients can then depend on
 // how fast the head turns — a slow drift and a fast turn end differently — and the predictor stays
@@ -163,84 +175,115 @@ class Linear : public HeadPredictor {
   Vec3 extrapolate(double h) const override {
     if (samples_.size() < 2 || m_.horizons_s.empty()) return {0, 0, 0};
     const Sample& last = samples_.back();
-    const std::vector<double> r = features(lagged(samples_, last.t, last.q, m_.lag_s, m_.order), m_.order, m_.lag_s, m_.speed_terms);
-    const std::size_t n = r.size() / 3;
+    std::vector<double> r = lagged(samples_, last.t, last.q, m_.lag_s, m_.order);
+    const double heading = m_.per_axis ? heading_of(last.q) : 0.0;
+    if (m_.per_axis) {
+      for (std::size_t i = 0; i < m_.order; ++i) {
+        const Vec3 v = turn_z({r[3 * i], r[3 * i + 1], r[3 * i + 2]}, -heading);
+        for (std::size_t k = 0; k < 3; ++k) r[3 * i + k] = v[k];
+      }
+    }
+    r = features(r, m_.order, m_.lag_s, m_.speed_terms);
+    const std::size_t n = r.size() / 3;  // features per axis
+    const std::size_t sets = m_.per_axis ? 3 : 1;
     // The coefficients at h, linear between the grid's horizons (0 at h = 0: the newest sample).
-    std::vector<double> c(n, 0.0);
+    std::vector<double> c(n * sets, 0.0);
     const auto& hs = m_.horizons_s;
     if (h <= hs.front()) {
-      for (std::size_t i = 0; i < n; ++i) c[i] = m_.coefficients.front()[i] * std::max(0.0, h) / hs.front();
+      for (std::size_t i = 0; i < c.size(); ++i) c[i] = m_.coefficients.front()[i] * std::max(0.0, h) / hs.front();
     } else if (h >= hs.back()) {
-      for (std::size_t i = 0; i < n; ++i) c[i] = m_.coefficients.back()[i];
+      for (std::size_t i = 0; i < c.size(); ++i) c[i] = m_.coefficients.back()[i];
     } else {
       const auto k = static_cast<std::size_t>(std::upper_bound(hs.begin(), hs.end(), h) - hs.begin());
       const double f = (h - hs[k - 1]) / (hs[k] - hs[k - 1]);
-      for (std::size_t i = 0; i < n; ++i) c[i] = (1 - f) * m_.coefficients[k - 1][i] + f * m_.coefficients[k][i];
+      for (std::size_t i = 0; i < c.size(); ++i) c[i] = (1 - f) * m_.coefficients[k - 1][i] + f * m_.coefficients[k][i];
     }
     Vec3 out{0, 0, 0};
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t k = 0; k < 3; ++k) out[k] += c[i] * r[3 * i + k];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::size_t set = m_.per_axis ? k : 0;
+      for (std::size_t i = 0; i < n; ++i) out[k] += c[set * n + i] * r[3 * i + k];
     }
-    return out;
+    return m_.per_axis ? turn_z(out, heading) : out;
   }
 
  private:
   LinearPredictorModel m_;
 };
 
+// Ridge least squares by Cholesky: (A + λ tr(A)/n I) c = b, A symmetric positive semi-definite.
+std::vector<double> solve_ridge(std::vector<double> A, const std::vector<double>& b, std::size_t order, double ridge) {
+  double scale = 0;
+  for (std::size_t i = 0; i < order; ++i) scale += A[i * order + i];
+  for (std::size_t i = 0; i < order; ++i) A[i * order + i] += ridge * scale / static_cast<double>(order) + 1e-300;
+  std::vector<double> L(order * order, 0.0);
+  for (std::size_t i = 0; i < order; ++i) {
+    for (std::size_t j = 0; j <= i; ++j) {
+      double sum = A[i * order + j];
+      for (std::size_t k = 0; k < j; ++k) sum -= L[i * order + k] * L[j * order + k];
+      L[i * order + j] = i == j ? std::sqrt(std::max(sum, 1e-300)) : sum / L[j * order + j];
+    }
+  }
+  std::vector<double> z(order), c(order);
+  for (std::size_t i = 0; i < order; ++i) {
+    double sum = b[i];
+    for (std::size_t k = 0; k < i; ++k) sum -= L[i * order + k] * z[k];
+    z[i] = sum / L[i * order + i];
+  }
+  for (std::size_t i = order; i-- > 0;) {
+    double sum = z[i];
+    for (std::size_t k = i + 1; k < order; ++k) sum -= L[k * order + i] * c[k];
+    c[i] = sum / L[i * order + i];
+  }
+  return c;
+}
+
 }  // namespace
 
 LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, double lag_s, std::size_t lags,
-                                          const std::vector<double>& horizons_s, bool speed_terms, double ridge) {
+                                          const std::vector<double>& horizons_s, bool speed_terms, bool per_axis, double ridge) {
   LinearPredictorModel m;
   m.lag_s = lag_s;
   m.order = lags;
   m.speed_terms = speed_terms;
   m.horizons_s = horizons_s;
-  const std::size_t order = lags * (speed_terms ? 2 : 1);  // coefficients per horizon
+  m.per_axis = per_axis;
+  const std::size_t order = lags * (speed_terms ? 2 : 1);  // coefficients per axis and horizon
+  const std::size_t sets = per_axis ? 3 : 1;
   for (const double h : horizons_s) {
-    // Normal equations: Σ over samples and axes of x xᵀ c = Σ x y, x = (r_1[k] … r_N[k]).
-    std::vector<double> A(order * order, 0.0), b(order, 0.0);
+    // Normal equations per coefficient set: Σ x xᵀ c = Σ x y, x = (feature_1[k] … feature_N[k]).
+    std::vector<std::vector<double>> A(sets, std::vector<double>(order * order, 0.0)), b(sets, std::vector<double>(order, 0.0));
     std::size_t rows = 0;
     for (const auto& trace : traces) {
       for (const TraceSample& s : trace) {
         if (s.t - trace.front().t < static_cast<double>(lags) * lag_s || s.t + h > trace.back().t) continue;
-        const std::vector<double> r = features(lagged(trace, s.t, s.q, lag_s, lags), lags, lag_s, speed_terms);
-        const Vec3 y = relative(at_time(trace, s.t + h), s.q);
+        std::vector<double> r = lagged(trace, s.t, s.q, lag_s, lags);
+        Vec3 y = relative(at_time(trace, s.t + h), s.q);
+        if (per_axis) {
+          const double heading = heading_of(s.q);
+          for (std::size_t i = 0; i < lags; ++i) {
+            const Vec3 v = turn_z({r[3 * i], r[3 * i + 1], r[3 * i + 2]}, -heading);
+            for (std::size_t k = 0; k < 3; ++k) r[3 * i + k] = v[k];
+          }
+          y = turn_z(y, -heading);
+        }
+        r = features(r, lags, lag_s, speed_terms);
         for (std::size_t k = 0; k < 3; ++k) {
+          const std::size_t set = per_axis ? k : 0;
           for (std::size_t i = 0; i < order; ++i) {
-            b[i] += r[3 * i + k] * y[k];
-            for (std::size_t j = 0; j < order; ++j) A[i * order + j] += r[3 * i + k] * r[3 * j + k];
+            b[set][i] += r[3 * i + k] * y[k];
+            for (std::size_t j = 0; j < order; ++j) A[set][i * order + j] += r[3 * i + k] * r[3 * j + k];
           }
         }
         ++rows;
       }
     }
     if (rows < order) throw std::invalid_argument("fit_linear_predictor: too little data");
-    double scale = 0;
-    for (std::size_t i = 0; i < order; ++i) scale += A[i * order + i];
-    for (std::size_t i = 0; i < order; ++i) A[i * order + i] += ridge * scale / static_cast<double>(order);
-    // Cholesky solve (A is symmetric positive definite with the ridge).
-    std::vector<double> L(order * order, 0.0);
-    for (std::size_t i = 0; i < order; ++i) {
-      for (std::size_t j = 0; j <= i; ++j) {
-        double sum = A[i * order + j];
-        for (std::size_t k = 0; k < j; ++k) sum -= L[i * order + k] * L[j * order + k];
-        L[i * order + j] = i == j ? std::sqrt(std::max(sum, 1e-300)) : sum / L[j * order + j];
-      }
+    std::vector<double> row;
+    for (std::size_t set = 0; set < sets; ++set) {
+      const std::vector<double> c = solve_ridge(A[set], b[set], order, ridge);
+      row.insert(row.end(), c.begin(), c.end());
     }
-    std::vector<double> z(order), c(order);
-    for (std::size_t i = 0; i < order; ++i) {
-      double sum = b[i];
-      for (std::size_t k = 0; k < i; ++k) sum -= L[i * order + k] * z[k];
-      z[i] = sum / L[i * order + i];
-    }
-    for (std::size_t i = order; i-- > 0;) {
-      double sum = z[i];
-      for (std::size_t k = i + 1; k < order; ++k) sum -= L[k * order + i] * c[k];
-      c[i] = sum / L[i * order + i];
-    }
-    m.coefficients.push_back(c);
+    m.coefficients.push_back(row);
   }
   return m;
 }
@@ -297,6 +340,11 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
       if (n != std::floor(n)) throw std::runtime_error(path + ": order must be a whole number");
       m.order = static_cast<std::size_t>(n);
       have_order = true;
+    } else if (key == "per_axis") {
+      if (value.find("true") == std::string::npos && value.find("false") == std::string::npos) {
+        throw std::runtime_error(path + ": per_axis must be true or false");
+      }
+      m.per_axis = value.find("true") != std::string::npos;
     } else if (key == "speed_terms") {
       if (value.find("true") == std::string::npos && value.find("false") == std::string::npos) {
         throw std::runtime_error(path + ": speed_terms must be true or false");
@@ -307,7 +355,7 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
     } else if (key == "coefficients") {
       in_coefficients = true;
     } else {
-      throw std::runtime_error(path + ": unknown key '" + key + "' (known: lag_s, order, speed_terms, horizons_s, coefficients)");
+      throw std::runtime_error(path + ": unknown key '" + key + "' (known: lag_s, order, speed_terms, per_axis, horizons_s, coefficients)");
     }
   }
   if (!have_lag || !have_order || m.horizons_s.empty()) throw std::runtime_error(path + ": needs lag_s, order, horizons_s and coefficients");
@@ -315,7 +363,7 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
     throw std::runtime_error(path + ": one coefficient row per horizon, lag_s > 0, order > 0");
   }
   for (const auto& row : m.coefficients) {
-    if (row.size() != m.order * (m.speed_terms ? 2 : 1)) {
+    if (row.size() != m.order * (m.speed_terms ? 2 : 1) * (m.per_axis ? 3 : 1)) {
       throw std::runtime_error(path + ": every coefficient row needs `order` values (twice that with speed_terms)");
     }
   }
@@ -331,7 +379,8 @@ void save_linear_predictor(const LinearPredictorModel& m, const std::string& pat
   if (!out) throw std::runtime_error(path + ": cannot be written");
   out << comment;
   out.precision(9);
-  out << "lag_s: " << m.lag_s << "\norder: " << m.order << "\nspeed_terms: " << (m.speed_terms ? "true" : "false") << "\nhorizons_s: [";
+  out << "lag_s: " << m.lag_s << "\norder: " << m.order << "\nspeed_terms: " << (m.speed_terms ? "true" : "false")
+      << "\nper_axis: " << (m.per_axis ? "true" : "false") << "\nhorizons_s: [";
   for (std::size_t i = 0; i < m.horizons_s.size(); ++i) out << (i ? ", " : "") << m.horizons_s[i];
   out << "]\ncoefficients:  # one row per horizon: c_1 (the newest lag) … c_order\n";
   for (const auto& row : m.coefficients) {

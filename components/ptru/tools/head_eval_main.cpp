@@ -1,5 +1,5 @@
 // mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor NAME] [--model FILE] [--display-ms D]
-//                [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--speed-terms]
+//                [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--speed-terms] [--isotropic]
 //                [--unlimited] [--joint-speed W]
 //                [--window-ms W] [--decay-ms T] [--accel-gain G] [--span-ms S]
 //                [--camera-fov-deg F] [--pinhole] [--display-fov-deg F]
@@ -49,13 +49,17 @@ int main(int argc, char** argv) {
   double latency_ms = 100;
   std::string model_file = std::string(MAVI_SOURCE_DIR) + "/params/head_predictor.yaml", fit_out;
   bool leave_one_out = false;
-  double fit_lag_ms = 10, fit_order = 10;
-  bool speed_terms = false;
+  double fit_lag_ms = 8, fit_order = 12;
+  bool speed_terms = false, per_axis = true;
   o.predictor = "linear";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--pinhole") {
       o.camera_fisheye = false;
+      continue;
+    }
+    if (arg == "--isotropic") {  // one coefficient set for all three axes
+      per_axis = false;
       continue;
     }
     if (arg == "--speed-terms") {
@@ -130,7 +134,8 @@ int main(int argc, char** argv) {
     std::cerr << "mavi_head_eval: " << e.what() << "\n";
     return 1;
   }
-  // The linear predictor's grid: every 10 ms up to 400 ms; by default 10 lags of 10 ms.
+  // The linear predictor's grid: every 10 ms up to 400 ms; by default 12 lags of 8 ms, one
+  // coefficient set per axis of the heading frame.
   std::vector<double> horizons;
   for (int h = 10; h <= 400; h += 10) horizons.push_back(h / 1000.0);
   auto fit = [&](std::size_t skip) {
@@ -138,7 +143,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < traces.size(); ++i) {
       if (i != skip) train.push_back(traces[i]);
     }
-    return fit_linear_predictor(train, fit_lag_ms / 1000, static_cast<std::size_t>(fit_order), horizons, speed_terms);
+    return fit_linear_predictor(train, fit_lag_ms / 1000, static_cast<std::size_t>(fit_order), horizons, speed_terms, per_axis);
   };
   ReplayResult mean;
   try {

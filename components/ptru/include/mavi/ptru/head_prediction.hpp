@@ -20,10 +20,13 @@
 //   linear               ours, the default: a linear predictor learnt from recorded heads. The
 //                        history is resampled every `lag_s` (slerp between the samples) into
 //                        r_1 … r_N, where the head was 1 … N lags ago seen from the newest sample;
-//                        the prediction is r(h) = Σ c_i(h) r_i, the same coefficients for the three
-//                        axes (so it does not depend on how the reference frame is turned), one set
-//                        per horizon on a grid, interpolated between. fit_linear_predictor() finds
-//                        them by ridge least squares over traces (the normal equations are N × N).
+//                        the prediction is r(h) = Σ c_i(h) r_i, one set of coefficients per horizon
+//                        on a grid, interpolated between. With `per_axis` the vectors are taken in
+//                        the heading frame (turned about the vertical to the newest line of sight's
+//                        heading) and each axis has its own set: heads turn differently about the
+//                        vertical than up and down or about the line of sight (on the recorded
+//                        traces this is 6 % better than one set for all axes). fit_linear_predictor()
+//                        finds them by ridge least squares over traces (N × N normal equations).
 #include <deque>
 #include <memory>
 #include <string>
@@ -44,6 +47,7 @@ struct LinearPredictorModel {
   double lag_s = 0.01;
   std::size_t order = 10;                         // lags
   bool speed_terms = false;                       // also |ω| r_i (see head_prediction.cpp)
+  bool per_axis = false;                          // one set per axis of the heading frame (see above)
   std::vector<double> horizons_s;                 // increasing
   std::vector<std::vector<double>> coefficients;  // [horizon][lag]
 };
@@ -92,7 +96,8 @@ const std::vector<std::string>& predictor_names();
 // The linear predictor's coefficients for `horizons_s`, by ridge least squares over every sample of
 // every trace (after the first order × lag seconds) that has a future `horizon` ahead in the trace.
 LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, double lag_s, std::size_t lags,
-                                          const std::vector<double>& horizons_s, bool speed_terms, double ridge = 1e-6);
+                                          const std::vector<double>& horizons_s, bool speed_terms, bool per_axis = false,
+                                          double ridge = 1e-6);
 // params/head_predictor.yaml: {lag_s, order, horizons_s: [...], coefficients: [[...], ...]}.
 // Throws std::runtime_error naming the file for a missing key or inconsistent sizes.
 LinearPredictorModel load_linear_predictor(const std::string& path);
