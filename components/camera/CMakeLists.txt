@@ -13,6 +13,6 @@ target_link_libraries(mavi_stereo_publisher PUBLIC mavi_camera_source mavi_runti
 
 add_library(mavi_camera STATIC component/stereo_camera_component.cpp)
 target_compile_options(mavi_camera PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_camera PUBLIC mavi_stereo_publisher)
+target_link_libraries(mavi_camera PUBLIC mavi_stereo_publisher PRIVATE mavi_ptru_core)
 
 mavi_add_test(camera_test SOURCES test/video_capture_source_test.cpp LIBS mavi_camera_source mavi_opencv)

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "mavi/camera/video_capture_source.hpp"
+#include "mavi/ptru/head_mapping.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
@@ -108,12 +109,9 @@ class StereoCameraComponent : public Component {
       publisher_->publish(std::move(left), std::move(right), context().now());
       return;
     }
-    // The head's orientation in base_link: Rz(pan) · Ry(tilt) · Rx(roll), as the PTRU stacks its
-    // joints.
-    const double hz = head_[0] / 2, hy = head_[1] / 2, hx = head_[2] / 2;
-    const double cz = std::cos(hz), sz = std::sin(hz), cy = std::cos(hy), sy = std::sin(hy), cx = std::cos(hx), sx = std::sin(hx);
-    publisher_->publish(std::move(left), std::move(right), context().now(),
-                        {cz * cy * cx + sz * sy * sx, cz * cy * sx - sz * sy * cx, cz * sy * cx + sz * cy * sx, sz * cy * cx - cz * sy * sx});
+    // The head's orientation in base_link, as the PTRU stacks its joints.
+    const ptru::Quat q = ptru::orientation_of({head_[0], head_[1], head_[2]});
+    publisher_->publish(std::move(left), std::move(right), context().now(), {q.w, q.x, q.y, q.z});
   }
 
   std::unique_ptr<VideoCaptureSource> source_;

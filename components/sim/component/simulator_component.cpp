@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "mavi/manipulator/tool_frame.hpp"
+#include "mavi/ptru/head_mapping.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
@@ -243,13 +244,10 @@ void SimulatorComponent::render_cameras(Time stamp) {
     ++renders_;
   }
   auto frame = [](const RgbImage& im) { return camera::Frame{im.width, im.height, im.data}; };
-  // The head's orientation in base_link when the pair was taken: Rz(pan) · Ry(tilt) · Rx(roll),
-  // as the PTRU stacks its joints (the renderer's head_pose() too).
-  const double hz = s.pan / 2, hy = s.tilt / 2, hx = s.roll / 2;
-  const double cz = std::cos(hz), sz = std::sin(hz), cy = std::cos(hy), sy = std::sin(hy), cx = std::cos(hx), sx = std::sin(hx);
-  const std::array<double, 4> capture{cz * cy * cx + sz * sy * sx, cz * cy * sx - sz * sy * cx, cz * sy * cx + sz * cy * sx,
-                                      sz * cy * cx - cz * sy * sx};
-  stereo_->publish(frame(left_), frame(right_), stamp, capture);
+  // The head's orientation in base_link when the pair was taken, as the PTRU stacks its joints
+  // (the renderer's head_pose() too).
+  const ptru::Quat q = ptru::orientation_of({s.pan, s.tilt, s.roll});
+  stereo_->publish(frame(left_), frame(right_), stamp, {q.w, q.x, q.y, q.z});
 }
 
 void SimulatorComponent::snapshot(const std::string& requested) {
