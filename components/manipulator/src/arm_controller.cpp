@@ -141,25 +141,23 @@ void ArmController::stop(const std::string& why) {
   }
 }
 
-void ArmController::estimate_wrench(double now) {
+void ArmController::estimate_wrench() {
   // Accelerations from the measured velocities over about 50 ms (the DCM's velocity counts are
   // coarse, 0.024 rad/s, so a shorter span would be mostly quantization). That difference is the
   // acceleration at the middle of the span, so the currents, velocities and positions are taken
   // from there as well: aligned, the rotor-inertia term cancels the currents of a start or a stop
   // (for the lift it is large: 0.02 m/s² is 30 N), at a cost of 25 ms of latency.
-  (void)now;
   const double stamp = measured_.stamp;
   if (!history_.empty() && stamp < history_.back().first - 0.5) history_.clear();  // the bus's clock restarted
   if (!history_.empty() && stamp <= history_.back().first) return;  // no new reading this cycle: the estimate stands
   history_.emplace_back(stamp, measured_);
   while (history_.size() > 2 && stamp - history_[1].first >= 0.05) history_.pop_front();
   const auto& [t0, first] = history_.front();
-  const auto& [t_mid, middle] = history_[history_.size() / 2];
+  const MeasuredJoints& middle = history_[history_.size() / 2].second;
   JointVector acceleration{};
   if (stamp - t0 > 0.015) {
     for (std::size_t j = 0; j < 6; ++j) acceleration[j] = (measured_.velocity[j] - first.velocity[j]) / (stamp - t0);
   }
-  (void)t_mid;
   const JointVector contact = contact_forces(arm_.statics, middle.position, middle.current, middle.velocity, acceleration);
   wrench_ = tool_wrench(arm_.geometry, middle.position, contact);
 }
@@ -211,7 +209,7 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
     setpoint_ = m.position;  // start by holding where the arm is
     measured_once_ = true;
   }
-  estimate_wrench(now);
+  estimate_wrench();
   const double force = wrench_.force_norm();
   const bool moving = mode_ == Mode::kPlan || mode_ == Mode::kTeleop;
   // Counted while moving only: a new goal away from a contact must be able to start.
