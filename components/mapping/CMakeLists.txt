@@ -1,0 +1,12 @@
+# Laser SLAM. Library (no DDS, Eigen only): the tiled maps, the scan matcher, the particle filter,
+# CARMEN logs, the relation metric, map_server files. tools/: mavi_slam_offline. component/: mavi::Mapping.
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(mavi_mapping_core STATIC src/tiled_map.cpp src/scan_matcher.cpp src/parallel_for.cpp src/rbpf_slam.cpp
+  src/carmen_log.cpp src/relation_metric.cpp src/map_io.cpp)
+target_include_directories(mavi_mapping_core PUBLIC include)
+target_compile_options(mavi_mapping_core PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_mapping_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
+
+add_executable(mavi_slam_offline tools/slam_offline_main.cpp)
+target_compile_options(mavi_slam_offline PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_slam_offline PRIVATE mavi_mapping_core mavi_opencv)

@@ -1,0 +1,42 @@
+#pragma once
+// Scan-to-map matching by Gauss-Newton on the interpolated occupancy, coarse to fine.
+//
+// Kohlbrecher et al., "A flexible and scalable SLAM system with full 3D motion estimation"
+// (Hector SLAM, SSRR 2011): the pose ξ = (x, y, θ) minimizes Σᵢ (1 − M(Sᵢ(ξ)))², where Sᵢ(ξ) is
+// scan point i in the world and M the map's occupancy interpolated bilinearly between cell
+// centres, which makes the cost smooth and the pose sub-cell accurate. With r = 1 − M(S(ξ)),
+// ∂r/∂ξ = −∇M(S) · ∂S/∂ξ, ∂S/∂ξ = [1 0 −sinθ·pₓ − cosθ·p_y; 0 1 cosθ·pₓ − sinθ·p_y], and the
+// step solves (JᵀJ + λ·diag(JᵀJ)) Δξ = −Jᵀr (Levenberg-Marquardt, a step kept only when it lowers
+// the cost). Levels 2 and 1 of the map (4 × 4 and 2 × 2 cells maxed) widen the basin from one
+// cell to four before level 0 refines.
+#include <Eigen/Core>
+#include <vector>
+
+#include "mavi/mapping/pose2.hpp"
+#include "mavi/mapping/tiled_map.hpp"
+
+namespace mavi::mapping {
+
+struct ScanPoint {
+  double x, y;  // m, in the robot frame
+};
+
+struct MatcherParams {
+  int iterations_per_level[kLevels] = {8, 4, 4};  // level 0, 1, 2
+  double min_step = 1e-4;                         // m or rad: smaller steps end a level
+};
+
+struct MatchResult {
+  Pose2 pose;
+  double cost = 0;             // Σ r² at level 0
+  Eigen::Matrix3d jtj;         // JᵀJ at level 0 at the pose: the cost's curvature / 2
+  int points = 0;
+};
+
+MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& guess,
+                       const MatcherParams& params = {});
+
+// Σ r² at level 0 for the points at a pose (the score the proposal samples).
+double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& pose);
+
+}  // namespace mavi::mapping

@@ -1,0 +1,94 @@
+#include "mavi/mapping/scan_matcher.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace mavi::mapping {
+namespace {
+
+// Occupancy at a world point on a level, bilinear between the centres of that level's cells,
+// with its gradient in world coordinates.
+double interpolate(const TiledMap& map, int level, double x, double y, double& gx, double& gy) {
+  const double inv = 1.0 / (map.resolution() * (1 << level));
+  const double u = x * inv - 0.5, v = y * inv - 0.5;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const int i = static_cast<int>(fu), j = static_cast<int>(fv);
+  const double a = u - fu, b = v - fv;
+  const double m00 = map.value(level, i, j), m10 = map.value(level, i + 1, j);
+  const double m01 = map.value(level, i, j + 1), m11 = map.value(level, i + 1, j + 1);
+  gx = ((1 - b) * (m10 - m00) + b * (m11 - m01)) * inv;
+  gy = ((1 - a) * (m01 - m00) + a * (m11 - m10)) * inv;
+  return (1 - b) * ((1 - a) * m00 + a * m10) + b * ((1 - a) * m01 + a * m11);
+}
+
+double cost_at(const TiledMap& map, int level, const std::vector<ScanPoint>& points, const Pose2& pose) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  double cost = 0, gx, gy;
+  for (const ScanPoint& p : points) {
+    const double r = 1.0 - interpolate(map, level, pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y, gx, gy);
+    cost += r * r;
+  }
+  return cost;
+}
+
+// JᵀJ and Jᵀr at a pose.
+double normal_equations(const TiledMap& map, int level, const std::vector<ScanPoint>& points, const Pose2& pose,
+                        Eigen::Matrix3d& jtj, Eigen::Vector3d& jtr) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  jtj.setZero();
+  jtr.setZero();
+  double cost = 0, gx, gy;
+  for (const ScanPoint& p : points) {
+    const double rx = c * p.x - s * p.y, ry = s * p.x + c * p.y;  // the point turned into the world
+    const double r = 1.0 - interpolate(map, level, pose.x + rx, pose.y + ry, gx, gy);
+    // J = −∇M · [1 0 −ry; 0 1 rx]
+    const Eigen::Vector3d j(-gx, -gy, gx * ry - gy * rx);
+    jtj.noalias() += j * j.transpose();
+    jtr += j * r;
+    cost += r * r;
+  }
+  return cost;
+}
+
+}  // namespace
+
+double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& pose) {
+  return cost_at(map, 0, points, pose);
+}
+
+MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& guess,
+                       const MatcherParams& params) {
+  MatchResult result;
+  result.pose = guess;
+  result.points = static_cast<int>(points.size());
+  Eigen::Matrix3d jtj;
+  Eigen::Vector3d jtr;
+  for (int level = kLevels - 1; level >= 0; --level) {
+    double lambda = 1e-3;
+    double cost = normal_equations(map, level, points, result.pose, jtj, jtr);
+    for (int it = 0; it < params.iterations_per_level[level]; ++it) {
+      Eigen::Matrix3d a = jtj;
+      a.diagonal() += lambda * jtj.diagonal() + Eigen::Vector3d::Constant(1e-9);
+      const Eigen::Vector3d step = a.ldlt().solve(-jtr);
+      if (!step.allFinite()) break;
+      const Pose2 trial{result.pose.x + step.x(), result.pose.y + step.y(), wrap_angle(result.pose.theta + step.z())};
+      const double trial_cost = cost_at(map, level, points, trial);
+      if (trial_cost < cost) {
+        result.pose = trial;
+        cost = normal_equations(map, level, points, result.pose, jtj, jtr);
+        lambda = std::max(lambda * 0.3, 1e-6);
+        if (step.head<2>().norm() < params.min_step && std::abs(step.z()) < params.min_step) break;
+      } else {
+        lambda *= 10;
+        if (lambda > 1e4) break;
+      }
+    }
+    if (level == 0) {
+      result.cost = cost;
+      result.jtj = jtj;
+    }
+  }
+  return result;
+}
+
+}  // namespace mavi::mapping

@@ -1,0 +1,153 @@
+// mavi_slam_offline: runs the SLAM over a CARMEN log, writes the map and the trajectory, and
+// scores the trajectory on the Kümmerle et al. (2009) relations when given them.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <thread>
+
+#include "mavi/mapping/carmen_log.hpp"
+#include "mavi/mapping/rbpf_slam.hpp"
+#include "mavi/mapping/relation_metric.hpp"
+
+using namespace mavi::mapping;
+
+namespace {
+
+int usage(const std::string& why) {
+  std::cerr << "mavi_slam_offline: " << why
+            << "\nusage: mavi_slam_offline --log <file.clf> [--relations <file>] [--particles N] [--seed S]"
+               " [--threads T] [--map-out map.png] [--traj-out traj.txt] [--quiet]\n";
+  return 2;
+}
+
+bool parse_unsigned(const std::string& text, unsigned long long& out) {
+  if (text.empty() || text[0] == '-') return false;
+  char* end = nullptr;
+  out = std::strtoull(text.c_str(), &end, 10);
+  return *end == '\0';
+}
+
+void write_map_png(const OccupancyGrid& grid, const std::string& path) {
+  // map_server's colours: occupied black, free white, unknown grey; the image's top row is the
+  // map's highest y.
+  cv::Mat image(grid.height, grid.width, CV_8UC1);
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x) {
+      const int v = grid.at(x, y);
+      image.at<unsigned char>(grid.height - 1 - y, x) = v < 0 ? 205 : v >= 50 ? 0 : 254;
+    }
+  if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the map");
+}
+
+void progress(std::size_t done, std::size_t total) {
+  const int width = 40, filled = static_cast<int>(width * done / std::max<std::size_t>(total, 1));
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu scans", filled, "########################################",
+               width - filled, "", done, total);
+  if (done == total) std::fputc('\n', stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log_path, relations_path, map_out, traj_out;
+  SlamParams params;
+  unsigned long long seed = 1, threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--quiet") {
+      quiet = true;
+      continue;
+    }
+    if (arg == "-h" || arg == "--help") return usage("runs the SLAM over a CARMEN log"), 0;
+    if (i + 1 >= argc) return usage("missing value after " + arg);
+    const std::string value = argv[++i];
+    unsigned long long n = 0;
+    if (arg == "--log") log_path = value;
+    else if (arg == "--relations") relations_path = value;
+    else if (arg == "--map-out") map_out = value;
+    else if (arg == "--traj-out") traj_out = value;
+    else if (arg == "--particles") {
+      if (!parse_unsigned(value, n) || n < 1 || n > 10000) return usage("--particles: '" + value + "' is not 1 … 10000");
+      params.particles = static_cast<int>(n);
+    } else if (arg == "--seed") {
+      if (!parse_unsigned(value, seed)) return usage("--seed: '" + value + "' is not a number >= 0");
+    } else if (arg == "--threads") {
+      if (!parse_unsigned(value, threads) || threads < 1 || threads > 64) return usage("--threads: '" + value + "' is not 1 … 64");
+    } else {
+      return usage("unknown option " + arg);
+    }
+  }
+  if (log_path.empty()) return usage("no --log given");
+
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    const CarmenLog log = read_carmen_log(log_path);
+    if (log.scans.empty()) throw std::runtime_error(log_path + ": no laser scans");
+    std::vector<Relation> relations;
+    if (!relations_path.empty()) relations = read_relations(relations_path);
+
+    RbpfSlam slam(params, seed, static_cast<int>(threads));
+    const bool bar = !quiet && isatty(STDERR_FILENO);
+    const std::size_t total = log.scans.size();
+    double first = log.scans.front().stamp, last = first;
+    ScanInput input;
+    for (std::size_t i = 0; i < total; ++i) {
+      const LaserReading& r = log.scans[i];
+      first = std::min(first, r.stamp), last = std::max(last, r.stamp);
+      input.stamp = r.stamp;
+      input.odom = r.odom;
+      input.laser_offset = r.laser_offset;
+      input.angle_min = r.angle_min;
+      input.angle_increment = r.angle_increment;
+      input.max_range = r.max_range;
+      input.ranges = r.ranges;
+      try {
+        slam.add_scan(input);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "\n" << log_path << ":" << r.line << ": " << e.what() << " (skipped)\n";
+      }
+      if (bar && (i % 100 == 0 || i + 1 == total)) progress(i + 1, total);
+    }
+    const std::vector<Pose2> poses = slam.trajectory();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::vector<StampedPose> trajectory;
+    trajectory.reserve(poses.size());
+    for (std::size_t i = 0; i < poses.size() && i < total; ++i) trajectory.push_back({log.scans[i].stamp, poses[i]});
+    if (!traj_out.empty()) {
+      std::ofstream out(traj_out);
+      if (!out) throw std::runtime_error(traj_out + ": cannot write the trajectory");
+      out.precision(17);
+      for (const StampedPose& p : trajectory) out << p.stamp << ' ' << p.pose.x << ' ' << p.pose.y << ' ' << p.pose.theta << '\n';
+    }
+    if (!map_out.empty()) write_map_png(slam.map(), map_out);
+
+    rusage usage_now{};
+    getrusage(RUSAGE_SELF, &usage_now);
+    const SlamStats& stats = slam.stats();
+    std::printf("updates=%zu resamples=%zu rejected_matches=%zu particles=%d threads=%llu wall_s=%.2f peak_rss_mb=%.1f\n",
+                stats.updates, stats.resamples, stats.rejected_matches, params.particles, threads, wall,
+                usage_now.ru_maxrss / 1024.0);
+    const double realtime = (last - first) / wall;
+    if (!relations.empty()) {
+      const RelationError e = relation_error(trajectory, relations);
+      if (e.unmatched > 0) std::fprintf(stderr, "%zu of %zu relations matched no laser stamp\n", e.unmatched, relations.size());
+      std::printf("trans_mean_m=%.4f trans_std_m=%.4f rot_mean_deg=%.3f rot_std_deg=%.3f realtime_factor=%.1f scans=%zu\n",
+                  e.trans_mean_m, e.trans_std_m, e.rot_mean_deg, e.rot_std_deg, realtime, total);
+    } else {
+      std::printf("realtime_factor=%.1f scans=%zu\n", realtime, total);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "mavi_slam_offline: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
