@@ -2,7 +2,7 @@
 # CARMEN logs, the relation metric, map_server files. tools/: mavi_slam_offline. component/: mavi::Mapping.
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(mavi_mapping_core STATIC src/tiled_map.cpp src/scan_matcher.cpp src/parallel_for.cpp src/rbpf_slam.cpp
-  src/carmen_log.cpp src/relation_metric.cpp src/map_io.cpp)
+  src/carmen_log.cpp src/relation_metric.cpp src/map_io.cpp src/slam_params_io.cpp)
 target_include_directories(mavi_mapping_core PUBLIC include)
 target_compile_options(mavi_mapping_core PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_mapping_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)

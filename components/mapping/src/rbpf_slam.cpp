@@ -149,7 +149,10 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
                                const Eigen::Matrix3d& motion_information) const {
   const Pose2 predicted = p.pose;
   const double s2 = params_.likelihood_sigma * params_.likelihood_sigma * params_.likelihood_gain;
-  const MatchResult match = match_scan(p.map, points, predicted, params_.matcher);
+  // The mode of likelihood × motion prior; the information is isotropic in translation, so it
+  // is the same in the world's axes as in the prediction's.
+  MatchPrior prior{predicted, motion_information, s2};
+  const MatchResult match = match_scan(p.map, points, predicted, params_.matcher, params_.prior_in_match ? &prior : nullptr);
   // A match that ran off (not finite, or further than 5 σ of the motion model) is not trusted:
   // the proposal is then sampled around the prediction, where the motion model weighs in.
   Pose2 centre = match.pose;
@@ -202,7 +205,8 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
   std::mt19937_64 rng = rng_for(seed_, stats_.updates, index);
   std::normal_distribution<double> normal;
   const Eigen::Matrix3d l = cov.llt().matrixL();
-  const Eigen::Vector3d draw = mean + l * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+  const double k = std::getenv("MAVI_NOISE") ? std::atof(std::getenv("MAVI_NOISE")) : 1.0;
+  const Eigen::Vector3d draw = mean + k * (l * Eigen::Vector3d(normal(rng), normal(rng), normal(rng)));
   p.pose = {centre.x + draw.x(), centre.y + draw.y(), wrap_angle(centre.theta + draw.z())};
   p.proposal_covariance = cov;
   return rejected;

@@ -57,7 +57,21 @@ double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, cons
 }
 
 MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& guess,
-                       const MatcherParams& params) {
+                       const MatcherParams& params, const MatchPrior* prior) {
+  auto prior_offset = [&](const Pose2& x) {
+    return Eigen::Vector3d(x.x - prior->mean.x, x.y - prior->mean.y, wrap_angle(x.theta - prior->mean.theta));
+  };
+  auto prior_cost = [&](const Pose2& x) {
+    if (prior == nullptr) return 0.0;
+    const Eigen::Vector3d e = prior_offset(x);
+    return prior->weight * e.dot(prior->information * e);
+  };
+  // The prior's rows of the normal equations: J = 1, so JᵀJ += w·I and Jᵀr += w·I·e.
+  auto add_prior = [&](const Pose2& x, Eigen::Matrix3d& a, Eigen::Vector3d& b) {
+    if (prior == nullptr) return;
+    a += prior->weight * prior->information;
+    b += prior->weight * prior->information * prior_offset(x);
+  };
   MatchResult result;
   result.pose = guess;
   result.points = static_cast<int>(points.size());
@@ -66,16 +80,20 @@ MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points
   for (int level = kLevels - 1; level >= 0; --level) {
     double lambda = 1e-3;
     double cost = normal_equations(map, level, points, result.pose, jtj, jtr);
+    double total = cost + prior_cost(result.pose);
     for (int it = 0; it < params.iterations_per_level[level]; ++it) {
       Eigen::Matrix3d a = jtj;
-      a.diagonal() += lambda * jtj.diagonal() + Eigen::Vector3d::Constant(1e-9);
-      const Eigen::Vector3d step = a.ldlt().solve(-jtr);
+      Eigen::Vector3d b = jtr;
+      add_prior(result.pose, a, b);
+      a.diagonal() += lambda * a.diagonal() + Eigen::Vector3d::Constant(1e-9);
+      const Eigen::Vector3d step = a.ldlt().solve(-b);
       if (!step.allFinite()) break;
       const Pose2 trial{result.pose.x + step.x(), result.pose.y + step.y(), wrap_angle(result.pose.theta + step.z())};
-      const double trial_cost = cost_at(map, level, points, trial);
-      if (trial_cost < cost) {
+      const double trial_total = cost_at(map, level, points, trial) + prior_cost(trial);
+      if (trial_total < total) {
         result.pose = trial;
         cost = normal_equations(map, level, points, result.pose, jtj, jtr);
+        total = cost + prior_cost(result.pose);
         lambda = std::max(lambda * 0.3, 1e-6);
         if (step.head<2>().norm() < params.min_step && std::abs(step.z()) < params.min_step) break;
       } else {

@@ -182,6 +182,14 @@ TEST_F(MapIoTest, SaveThresholdsLikeMapSaver) {
   EXPECT_NE(text.find("free_thresh: 0.1\n"), std::string::npos) << text;
 }
 
+TEST_F(MapIoTest, SaveThresholdsTolerateBinaryRounding) {
+  // 0.55 * 100 == 55.00000000000001 in binary floating point: 55 must still count as occupied.
+  OccupancyGrid g = make_grid(3, 1, 0);
+  g.data = {54, 55, 14};
+  save_map(g, path("map.yaml"), {.occupied_thresh = 0.55, .free_thresh = 0.14, .negate = false});
+  EXPECT_EQ(pixels_of(read(path("map.pgm")), 3), (std::vector<std::uint8_t>{205, 0, 254}));
+}
+
 TEST_F(MapIoTest, PgmHeaderWrittenByMapSaverLayout) {
   save_map(make_grid(3, 2, 0), path("map.yaml"));
   const std::string pgm = read(path("map.pgm"));
@@ -485,7 +493,9 @@ TEST_F(MapIoTest, BadPgmFiles) {
       {"zero width", "P5\n0 1\n255\n", {"0x1"}},
       {"too large", "P5\n20001 10\n255\n", {"20001x10", "20000x20000"}},
       {"way too large", "P5\n99999999999999999999 1\n255\n", {"larger than the maximum"}},
-      {"truncated P5", "P5\n3 2\n255\n\x01\x02\x03\x04", {"truncated", "expected 6 bytes", "4"}},
+      {"truncated P5",
+       "P5\n3 2\n255\n\x01\x02\x03\x04",
+       {"truncated", "expected 6 bytes", "file has only 4"}},
       {"no raster separator", "P5\n1 1\n255", {"whitespace after maxval"}},
       {"truncated P2", "P2\n3 2\n255\n1 2 3 4 5", {"truncated"}},
       {"truncated P2 short", "P2\n3 2\n255\n1 2 3 4 5 ", {"truncated", "found only 5"}},

@@ -9,12 +9,14 @@
 #include <iostream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <thread>
 
 #include "mavi/mapping/carmen_log.hpp"
 #include "mavi/mapping/rbpf_slam.hpp"
 #include "mavi/mapping/relation_metric.hpp"
+#include "mavi/mapping/slam_params_io.hpp"
 
 using namespace mavi::mapping;
 
@@ -23,7 +25,8 @@ namespace {
 int usage(const std::string& why) {
   std::cerr << "mavi_slam_offline: " << why
             << "\nusage: mavi_slam_offline --log <file.clf> [--relations <file>] [--particles N] [--seed S]"
-               " [--threads T] [--map-out map.png] [--traj-out traj.txt] [--quiet]\n";
+               " [--threads T] [--map-out map.png] [--traj-out traj.txt] [--set name=value]... [--draw-trajectory] [--quiet]\n"
+               "--set changes a SLAM parameter for experiments; the defaults are the ones measured in README.\n";
   return 2;
 }
 
@@ -34,7 +37,7 @@ bool parse_unsigned(const std::string& text, unsigned long long& out) {
   return *end == '\0';
 }
 
-void write_map_png(const OccupancyGrid& grid, const std::string& path) {
+void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_drawn, const std::string& path) {
   // map_server's colours: occupied black, free white, unknown grey; the image's top row is the
   // map's highest y.
   cv::Mat image(grid.height, grid.width, CV_8UC1);
@@ -43,6 +46,20 @@ void write_map_png(const OccupancyGrid& grid, const std::string& path) {
       const int v = grid.at(x, y);
       image.at<unsigned char>(grid.height - 1 - y, x) = v < 0 ? 205 : v >= 50 ? 0 : 254;
     }
+  if (!path_drawn.empty()) {
+    // The trajectory over the map, its colour going from blue (start) to red (end).
+    cv::Mat colour;
+    cv::cvtColor(image, colour, cv::COLOR_GRAY2BGR);
+    auto pixel = [&](const Pose2& p) {
+      return cv::Point(static_cast<int>((p.x - grid.origin_x) / grid.resolution),
+                       grid.height - 1 - static_cast<int>((p.y - grid.origin_y) / grid.resolution));
+    };
+    for (std::size_t i = 1; i < path_drawn.size(); ++i) {
+      const double f = static_cast<double>(i) / static_cast<double>(path_drawn.size());
+      cv::line(colour, pixel(path_drawn[i - 1]), pixel(path_drawn[i]), cv::Scalar(255 * (1 - f), 0, 255 * f), 1, cv::LINE_AA);
+    }
+    image = colour;
+  }
   if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the map");
 }
 
@@ -59,11 +76,11 @@ int main(int argc, char** argv) {
   std::string log_path, relations_path, map_out, traj_out;
   SlamParams params;
   unsigned long long seed = 1, threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-  bool quiet = false;
+  bool quiet = false, draw_trajectory = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--quiet") {
-      quiet = true;
+    if (arg == "--quiet" || arg == "--draw-trajectory") {
+      (arg == "--quiet" ? quiet : draw_trajectory) = true;
       continue;
     }
     if (arg == "-h" || arg == "--help") return usage("runs the SLAM over a CARMEN log"), 0;
@@ -81,6 +98,14 @@ int main(int argc, char** argv) {
       if (!parse_unsigned(value, seed)) return usage("--seed: '" + value + "' is not a number >= 0");
     } else if (arg == "--threads") {
       if (!parse_unsigned(value, threads) || threads < 1 || threads > 64) return usage("--threads: '" + value + "' is not 1 … 64");
+    } else if (arg == "--set") {
+      const auto eq = value.find('=');
+      if (eq == std::string::npos) return usage("--set: '" + value + "' is not name=value");
+      try {
+        set_slam_param(params, value.substr(0, eq), value.substr(eq + 1));
+      } catch (const std::invalid_argument& e) {
+        return usage(e.what());
+      }
     } else {
       return usage("unknown option " + arg);
     }
@@ -128,7 +153,7 @@ int main(int argc, char** argv) {
       out.precision(17);
       for (const StampedPose& p : trajectory) out << p.stamp << ' ' << p.pose.x << ' ' << p.pose.y << ' ' << p.pose.theta << '\n';
     }
-    if (!map_out.empty()) write_map_png(slam.map(), map_out);
+    if (!map_out.empty()) write_map_png(slam.map(), draw_trajectory ? poses : std::vector<Pose2>{}, map_out);
 
     rusage usage_now{};
     getrusage(RUSAGE_SELF, &usage_now);

@@ -51,6 +51,7 @@ struct SlamParams {
   double min_translation_sigma = 0.01, min_rotation_sigma = 0.01;  // m, rad
   double resample_threshold = 0.5;  // of N
   double occupied_above = 0.25;     // hits / visits over which a cell shows occupied
+  bool prior_in_match = true;       // the matcher looks for the mode of likelihood × motion model
   int max_match_points = 360;       // points used for matching (every k-th beam beyond that)
   MatcherParams matcher;
 

@@ -28,13 +28,22 @@ struct MatcherParams {
 
 struct MatchResult {
   Pose2 pose;
-  double cost = 0;             // Σ r² at level 0
-  Eigen::Matrix3d jtj;         // JᵀJ at level 0 at the pose: the cost's curvature / 2
+  double cost = 0;             // Σ r² at level 0 (the prior's term not included)
+  Eigen::Matrix3d jtj;         // JᵀJ of the scan's residuals at level 0 at the pose (no prior)
   int points = 0;
 };
 
+// A Gaussian prior on the pose (the motion model's prediction): with it the matcher minimizes
+// Σ r² + weight·eᵀ·information·e, e = (x − mean, y − mean, θ − mean), which is −2·weight·log of
+// likelihood × prior when the likelihood is exp(−Σ r² / (2·weight)).
+struct MatchPrior {
+  Pose2 mean;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  // in world axes
+  double weight = 1;
+};
+
 MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& guess,
-                       const MatcherParams& params = {});
+                       const MatcherParams& params = {}, const MatchPrior* prior = nullptr);
 
 // Σ r² at level 0 for the points at a pose (the score the proposal samples).
 double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& pose);
