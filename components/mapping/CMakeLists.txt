@@ -10,3 +10,13 @@ target_link_libraries(mavi_mapping_core PUBLIC Eigen3::Eigen Threads::Threads PR
 add_executable(mavi_slam_offline tools/slam_offline_main.cpp)
 target_compile_options(mavi_slam_offline PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_slam_offline PRIVATE mavi_mapping_core mavi_opencv)
+
+# The full benchmark logs live outside the repository (../shared/data); the tests that read them
+# are compiled in only where they are, and a short slice of Intel is in tests/data for the rest.
+set(MAVI_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "the shared benchmark data")
+mavi_add_test(mapping_test SOURCES test/tiled_map_test.cpp test/scan_matcher_test.cpp test/rbpf_slam_test.cpp
+  test/carmen_log_test.cpp test/relation_metric_test.cpp test/map_io_test.cpp LIBS mavi_mapping_core)
+target_compile_definitions(mapping_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(EXISTS "${MAVI_DATA_DIR}/slam/intel.clf")
+  target_compile_definitions(mapping_test PRIVATE MAVI_DATA_DIR="${MAVI_DATA_DIR}")
+endif()
