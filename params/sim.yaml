@@ -4,7 +4,8 @@
 #    arm's servos with gravity and pushes); the DCM drives the bus at 100 Hz exactly as it would
 #    drive the robot's USB-TTL adapter (each in a thread of its own: the DCM's cycle must not wait
 #    for other callbacks);
-#  - the lidar driver reads the simulated RPLIDAR on /tmp/mavi_lidar; the locomotion controller
+#  - the lidar driver reads the simulated RPLIDAR on /tmp/mavi_lidar (the mapping builds the map
+#    from it and the odometry); the locomotion controller
 #    turns cmd_vel into wheel goals for the DCM and publishes odom; the manipulator takes pose,
 #    joint and twist goals for the arm and commands for the grippers; the PTRU points the head
 #    where the client's HMD will be when the picture is shown;
@@ -52,6 +53,11 @@ hosts:
           - type: mavi::Ptru
             name: ptru
             thread: dcm
+          # Laser SLAM on the scans and the odometry; its filter runs on a thread of its own.
+          # Save the map: publish a YAML path on map/save (or set save_map_on_exit).
+          - type: mavi::Mapping
+            name: mapping
+            parameters: {initial_pose: [1.0, 7.25, 0.0]}   # the simulator's start_pose: map = its world
           - type: mavi::Talker
             name: talker
             param_file: talker.yaml

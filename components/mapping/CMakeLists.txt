@@ -20,3 +20,10 @@ target_compile_definitions(mapping_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_
 if(EXISTS "${MAVI_DATA_DIR}/slam/intel.clf")
   target_compile_definitions(mapping_test PRIVATE MAVI_DATA_DIR="${MAVI_DATA_DIR}")
 endif()
+
+# mavi::Mapping (link whole).
+add_library(mavi_mapping STATIC component/mapping_component.cpp)
+target_compile_options(mavi_mapping PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_mapping PUBLIC mavi_mapping_core mavi_runtime mavi_msgs PRIVATE yaml-cpp)
+
+mavi_add_test(mapping_component_test SOURCES test/mapping_component_test.cpp LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>")

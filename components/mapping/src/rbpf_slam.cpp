@@ -205,8 +205,7 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
   std::mt19937_64 rng = rng_for(seed_, stats_.updates, index);
   std::normal_distribution<double> normal;
   const Eigen::Matrix3d l = cov.llt().matrixL();
-  const double k = std::getenv("MAVI_NOISE") ? std::atof(std::getenv("MAVI_NOISE")) : 1.0;
-  const Eigen::Vector3d draw = mean + k * (l * Eigen::Vector3d(normal(rng), normal(rng), normal(rng)));
+  const Eigen::Vector3d draw = mean + l * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
   p.pose = {centre.x + draw.x(), centre.y + draw.y(), wrap_angle(centre.theta + draw.z())};
   p.proposal_covariance = cov;
   return rejected;

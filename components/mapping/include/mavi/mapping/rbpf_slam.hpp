@@ -44,14 +44,15 @@ struct SlamParams {
   double usable_range = 15.0;      // m; longer readings only clear space up to here
   bool clear_on_no_return = false;  // a beam without a return clears up to usable_range
   double likelihood_sigma = 0.5;   // σ of an end point's (1 − occupancy)
-  double likelihood_gain = 3.0;    // g
+  double likelihood_gain = 1.0;    // g (1: measured best on Intel, 0.023 m against 0.029 m with 3)
   // Odometry noise (standard deviations), as Gmapping's srr, srt, str, stt: translation per
   // metre and per radian, rotation per metre and per radian of the motion since the last update.
   double srr = 0.1, srt = 0.1, str = 0.1, stt = 0.2;
   double min_translation_sigma = 0.01, min_rotation_sigma = 0.01;  // m, rad
   double resample_threshold = 0.5;  // of N
   double occupied_above = 0.25;     // hits / visits over which a cell shows occupied
-  bool prior_in_match = true;       // the matcher looks for the mode of likelihood × motion model
+  bool prior_in_match = false;      // the matcher looks for the mode of likelihood × motion model
+                                    // (off: the mode of the likelihood alone, 0.023 m against 0.024 m on Intel)
   int max_match_points = 360;       // points used for matching (every k-th beam beyond that)
   MatcherParams matcher;
 
