@@ -55,7 +55,7 @@ void set_slam_param(SlamParams& params, const std::string& name, const std::stri
     throw std::invalid_argument("unknown SLAM parameter '" + name + "' (known: " + known + ")");
   }
   std::string text = value;
-  if ((name == "clear_on_no_return" || name == "prior_in_match") && (text == "true" || text == "false")) text = text == "true" ? "1" : "0";
+  if ((name == "clear_on_no_return" || name == "prior_in_match") && (text == "true" || text == "false")) text.assign(1, text == "true" ? '1' : '0');
   double v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
