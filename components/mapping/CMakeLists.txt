@@ -15,7 +15,8 @@ target_link_libraries(mavi_slam_offline PRIVATE mavi_mapping_core mavi_opencv)
 # are compiled in only where they are, and a short slice of Intel is in tests/data for the rest.
 set(MAVI_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "the shared benchmark data")
 mavi_add_test(mapping_test SOURCES test/tiled_map_test.cpp test/scan_matcher_test.cpp test/rbpf_slam_test.cpp
-  test/carmen_log_test.cpp test/relation_metric_test.cpp test/map_io_test.cpp LIBS mavi_mapping_core)
+  test/carmen_log_test.cpp test/relation_metric_test.cpp test/map_io_test.cpp LIBS mavi_mapping_core
+  PROCESSORS 2)  # the filter runs on two threads
 target_compile_definitions(mapping_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(EXISTS "${MAVI_DATA_DIR}/slam/intel.clf")
   target_compile_definitions(mapping_test PRIVATE MAVI_DATA_DIR="${MAVI_DATA_DIR}")
@@ -26,4 +27,5 @@ add_library(mavi_mapping STATIC component/mapping_component.cpp)
 target_compile_options(mavi_mapping PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_mapping PUBLIC mavi_mapping_core mavi_runtime mavi_msgs PRIVATE yaml-cpp)
 
-mavi_add_test(mapping_component_test SOURCES test/mapping_component_test.cpp LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>")
+mavi_add_test(mapping_component_test SOURCES test/mapping_component_test.cpp LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>"
+  PROCESSORS 2)

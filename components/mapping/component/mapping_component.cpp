@@ -141,7 +141,7 @@ class MappingComponent : public Component {
   std::optional<Job> pending_;
   std::vector<std::string> save_requests_;
   bool stopping_ = false;
-  std::atomic<std::uint64_t> dropped_scans_{0}, processed_scans_{0};
+  std::atomic<std::uint64_t> dropped_scans_{0}, processed_scans_{0}, refused_by_filter_{0};
   double last_map_s_ = -1e9;
   double worst_update_ms_ = 0;
 
@@ -331,8 +331,7 @@ void MappingComponent::process(Job& job) {
   try {
     estimate = slam_->add_scan(job.scan);
   } catch (const std::invalid_argument& e) {
-    ++rejected_scans_;
-    log().warn(e.what());
+    if (refused_by_filter_++ % 50 == 0) log().warn(e.what());
     return;
   }
   ++processed_scans_;
