@@ -379,6 +379,4 @@ OccupancyGrid RbpfSlam::map() const { return particles_[best_index()].map.to_gri
 
 const TiledMap& RbpfSlam::best_map() const { return particles_[best_index()].map; }
 
-Pose2 RbpfSlam::map_to_odom() const { return compose(particles_[best_index()].pose, inverse(last_odom_)); }
-
 }  // namespace mavi::mapping

@@ -105,7 +105,6 @@ class RbpfSlam {
   std::vector<Pose2> trajectory() const;
   OccupancyGrid map() const;               // the best particle's
   const TiledMap& best_map() const;
-  Pose2 map_to_odom() const;               // map ← odom, from the best particle and the last odometry
   const SlamStats& stats() const { return stats_; }
   const SlamParams& params() const { return params_; }
 
