@@ -10,6 +10,7 @@ packages=(
   libyaml-cpp-dev libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libompl-dev
 )
 
 missing=()

@@ -1,0 +1,1 @@
+# The planner: filled in by the NAV work.
