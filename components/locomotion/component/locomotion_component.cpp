@@ -8,6 +8,12 @@
 // (nav_msgs/Odometry odom -> base_link) and tf at rate_hz, locomotion/active_source and
 // locomotion/stalled (latched, on change), and dcm/torque (on at start, if enable_torque).
 //
+// The collision monitor (mavi/planner/collision_monitor.hpp) checks the active command, whatever
+// its source, against the newest scan (laser mount from tf_static) and ultrasonic ranges
+// (range/ultrasonic_<n>), slowing or stopping it; its state goes to collision_monitor/state
+// (latched, on change). Until the first scan it only has the ultrasonic sensors; a lidar that
+// then falls silent stops the base.
+//
 // Every cycle: the mux picks the active command; none (its source timed out: the link dropped)
 // or a stall means a target of zero, which the limiter reaches at the deceleration limits; the
 // wheel speeds follow from the inverse kinematics, all scaled together if one would exceed the
@@ -24,6 +30,8 @@
 #include "mavi/locomotion/odometry.hpp"
 #include "mavi/locomotion/velocity_limiter.hpp"
 #include "mavi/locomotion/yaw_fusion.hpp"
+#include "mavi/planner/collision_monitor.hpp"
+#include "mavi/planner/obstacle_sensors.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -32,6 +40,8 @@
 #include "nav_msgs/msg/Odometry.hpp"
 #include "sensor_msgs/msg/Imu.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
+#include "sensor_msgs/msg/LaserScan.hpp"
+#include "sensor_msgs/msg/Range.hpp"
 #include "std_msgs/msg/Bool.hpp"
 #include "std_msgs/msg/String.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
@@ -70,6 +80,7 @@ class LocomotionComponent : public Component {
   void cycle();
   void on_joint_states(const sensor_msgs::msg::JointState& m);
   void set_stalled(bool stalled, const std::string& why);
+  Twist2D monitored(const Twist2D& target, double now);
   double now_s() const { return to_seconds(context().now().time_since_epoch()); }
 
   MecanumGeometry geometry_;
@@ -93,6 +104,14 @@ class LocomotionComponent : public Component {
   std::uint64_t partial_joint_states_ = 0, rejected_stale_ = 0;
   double last_cycle_s_ = 0;
   std::uint64_t cycles_ = 0;
+  bool monitor_enabled_;
+  planner::CollisionMonitorParams monitor_params_;
+  planner::ObstacleSensors sensors_;
+  std::optional<std::array<double, 3>> laser_mount_;
+  std::string laser_frame_;
+  planner::MonitorResult::Action monitor_action_ = planner::MonitorResult::Action::kFree;
+  double monitor_published_s_ = -1e9;
+  std::uint64_t monitor_stops_ = 0;
 
   std::shared_ptr<Publisher<mavi_msgs::msg::JointCommand>> wheel_commands_;
   std::shared_ptr<Publisher<nav_msgs::msg::Odometry>> odom_;
@@ -104,6 +123,10 @@ class LocomotionComponent : public Component {
   std::shared_ptr<Subscription<geometry_msgs::msg::TwistStamped>> stamped_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joints_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::Imu>> imu_sub_;
+  std::shared_ptr<Subscription<sensor_msgs::msg::LaserScan>> scan_sub_;
+  std::shared_ptr<Subscription<tf2_msgs::msg::TFMessage>> tf_static_sub_;
+  std::vector<std::shared_ptr<Subscription<sensor_msgs::msg::Range>>> range_subs_;
+  std::shared_ptr<Publisher<std_msgs::msg::String>> monitor_pub_;
 };
 
 ComponentDescription LocomotionComponent::describe() {
@@ -123,13 +146,24 @@ ComponentDescription LocomotionComponent::describe() {
       .declare("use_imu", true, {.description = "fuse the body IMU's yaw rate into the odometry"})
       .declare("stall_current_a", 3.5, {.unit = "A", .description = "a wheel drawing this much without turning is stalled", .min = 0.1, .max = 10})
       .declare("stall_time_s", 0.3, {.unit = "s", .description = "for this long", .min = 0.02, .max = 5})
-      .declare("enable_torque", true, {.description = "ask the DCM for torque at start"});
+      .declare("enable_torque", true, {.description = "ask the DCM for torque at start"})
+      .declare("collision_monitor", true, {.description = "slow and stop commands that would reach an obstacle"})
+      .declare("footprint", std::vector<double>{0.42, 0.42}, {.unit = "m", .description = "length, width of the base about base_link", .min = 0.05, .max = 3})
+      .declare("monitor_stop_margin", 0.05, {.unit = "m", .description = "around the footprint: contact", .min = 0, .max = 1})
+      .declare("monitor_slow_margin", 0.30, {.unit = "m", .description = "around the footprint: slow to monitor_slow_factor", .min = 0, .max = 3})
+      .declare("monitor_slow_factor", 0.4, {.description = "speed share near obstacles", .min = 0.01, .max = 1})
+      .declare("monitor_horizon_s", 1.0, {.unit = "s", .description = "time to contact kept when approaching", .min = 0.1, .max = 10})
+      .declare("scan_timeout_s", 0.5, {.unit = "s", .description = "a lidar silent this long stops the base", .min = 0.05, .max = 10});
   using Dir = TopicDescription::Direction;
   d.topics = {{Dir::kSubscribes, "cmd_vel", "geometry_msgs/msg/Twist", "any", "the default source"},
               {Dir::kSubscribes, "cmd_vel_stamped", "geometry_msgs/msg/TwistStamped", "any", "the default source, with an age check"},
               {Dir::kSubscribes, "cmd_vel/<source>", "geometry_msgs/msg/Twist", "any", "per named source"},
               {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the wheels"},
               {Dir::kSubscribes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "yaw rate"},
+              {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "the collision monitor"},
+              {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> the scan's frame"},
+              {Dir::kSubscribes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each", "the collision monitor"},
+              {Dir::kPublishes, "collision_monitor/state", "std_msgs/msg/String", "on change", "latched: free, or why it slows or stops"},
               {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz", "wheel velocity goals"},
               {Dir::kPublishes, "odom", "nav_msgs/msg/Odometry", "rate_hz", "odom -> base_link"},
               {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "rate_hz", "odom -> base_link"},
@@ -152,7 +186,25 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
       default_source_(params().get<std::string>("default_source")),
       stamped_max_age_s_(params().get<double>("stamped_max_age_s")),
       stall_current_a_(params().get<double>("stall_current_a")),
-      stall_time_s_(params().get<double>("stall_time_s")) {
+      stall_time_s_(params().get<double>("stall_time_s")),
+      monitor_enabled_(params().get<bool>("collision_monitor")),
+      monitor_params_([&] {
+        const auto f = params().get<std::vector<double>>("footprint");
+        if (f.size() != 2) throw std::invalid_argument("footprint: [length, width]");
+        planner::CollisionMonitorParams m;
+        m.half_length = f[0] / 2, m.half_width = f[1] / 2;
+        m.stop_margin = params().get<double>("monitor_stop_margin");
+        m.slow_margin = params().get<double>("monitor_slow_margin");
+        m.slow_factor = params().get<double>("monitor_slow_factor");
+        m.horizon_s = params().get<double>("monitor_horizon_s");
+        m.validate();
+        return m;
+      }()),
+      sensors_([&] {
+        planner::ObstacleSensorParams o;
+        o.scan_timeout_s = params().get<double>("scan_timeout_s");
+        return o;
+      }(), monitor_params_) {
   const dcm::BusLayout layout = dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
   if (!layout.base) throw std::invalid_argument("the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
   geometry_ = {layout.base->wheel_radius, layout.base->lx, layout.base->ly};
@@ -198,7 +250,59 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
                        std::fabs(limiter_.current().vx) + std::fabs(limiter_.current().vy) + std::fabs(limiter_.current().wz) == 0;
     fusion_.gyro(m->angular_velocity().z(), still, now_s());
   });
+  if (monitor_enabled_) {
+    monitor_pub_ = context.create_publisher<std_msgs::msg::String>("collision_monitor/state", Qos::latched(1));
+    tf_static_sub_ = context.create_subscription<tf2_msgs::msg::TFMessage>(
+        "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+          for (const auto& t : m->transforms()) {
+            if (t.header().frame_id() != "base_link") continue;
+            const auto& q = t.transform().rotation();
+            const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+            laser_mount_ = std::array<double, 3>{t.transform().translation().x(), t.transform().translation().y(), yaw};
+            laser_frame_ = t.child_frame_id();
+          }
+        });
+    scan_sub_ = context.create_subscription<sensor_msgs::msg::LaserScan>(
+        "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
+          if (!laser_mount_ || m->header().frame_id() != laser_frame_) return;  // where it looks from is unknown
+          const auto& mount = *laser_mount_;
+          sensors_.add_scan(now_s(), m->ranges(), m->angle_min(), m->angle_increment(), m->range_min(), m->range_max(), mount[0],
+                            mount[1], mount[2]);
+        });
+    for (int n = 0; n < 12; ++n) {
+      range_subs_.push_back(context.create_subscription<sensor_msgs::msg::Range>(
+          "range/ultrasonic_" + std::to_string(n), Qos::sensor_data(), [this, n](std::shared_ptr<const sensor_msgs::msg::Range> m) {
+            sensors_.add_range(now_s(), n, m->range(), m->field_of_view(), m->min_range());
+          }));
+    }
+  }
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { cycle(); });
+}
+
+Twist2D LocomotionComponent::monitored(const Twist2D& target, double now) {
+  if (!monitor_enabled_) return target;
+  planner::MonitorResult r;
+  if (sensors_.lidar_lost(now) && (target.vx != 0 || target.vy != 0 || target.wz != 0)) {
+    r.action = planner::MonitorResult::Action::kStop;
+    r.scale = 0;
+    r.reason = "stop: no scan for more than the scan timeout: the base is blind";
+  } else {
+    r = planner::monitor_command(monitor_params_, sensors_.points(now), {target.vx, target.vy, target.wz});
+  }
+  // Reported on a change of action, and while it lasts once a second (the reason changes with
+  // every cycle's distance).
+  if (r.action != monitor_action_ || (r.action != planner::MonitorResult::Action::kFree && now - monitor_published_s_ >= 1.0)) {
+    if (r.action == planner::MonitorResult::Action::kStop && monitor_action_ != r.action) {
+      ++monitor_stops_;
+      log().warn("collision monitor: " + r.reason);
+    }
+    monitor_action_ = r.action;
+    monitor_published_s_ = now;
+    auto m = std::make_unique<std_msgs::msg::String>();
+    m->data(r.action == planner::MonitorResult::Action::kFree ? "free" : r.reason);
+    monitor_pub_->publish(std::move(m));
+  }
+  return r.action == planner::MonitorResult::Action::kStop ? Twist2D{} : Twist2D{r.command.vx, r.command.vy, r.command.wz};
 }
 
 void LocomotionComponent::on_start() {
@@ -208,6 +312,11 @@ void LocomotionComponent::on_start() {
   auto source = std::make_unique<std_msgs::msg::String>();
   source->data(active_source_);
   active_->publish(std::move(source));
+  if (monitor_pub_) {
+    auto m = std::make_unique<std_msgs::msg::String>();
+    m->data("free");
+    monitor_pub_->publish(std::move(m));
+  }
   if (params().get<bool>("enable_torque")) {
     auto on = std::make_unique<std_msgs::msg::Bool>();
     on->data(true);
@@ -251,7 +360,7 @@ void LocomotionComponent::cycle() {
     m->data(source);
     active_->publish(std::move(m));
   }
-  Twist2D target = active ? active->command : Twist2D{};
+  Twist2D target = monitored(active ? active->command : Twist2D{}, now);
   const bool idle = target.vx == 0 && target.vy == 0 && target.wz == 0;
   if (!idle) idle_since_s_ = now;
   if (stalled_) {
@@ -306,6 +415,7 @@ void LocomotionComponent::cycle() {
   d.set_value("gyro_bias", fusion_.bias());
   d.set_value("partial_joint_states", static_cast<double>(partial_joint_states_));
   d.set_value("stale_stamped_commands", static_cast<double>(rejected_stale_));
+  d.set_value("collision_monitor_stops", static_cast<double>(monitor_stops_));
 }
 
 void LocomotionComponent::on_joint_states(const sensor_msgs::msg::JointState& m) {

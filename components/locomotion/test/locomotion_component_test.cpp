@@ -11,6 +11,9 @@
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
+#include "sensor_msgs/msg/LaserScan.hpp"
+#include "std_msgs/msg/String.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
 
 namespace mavi::locomotion {
 namespace {
@@ -37,6 +40,10 @@ class LocomotionOnSimClock : public ::testing::Test {
           last = *m;
           ++received;
         });
+    scan = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
+    tf_static = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
+    monitor_state = ctx.create_subscription<std_msgs::msg::String>(
+        "collision_monitor/state", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) { monitor = m->data(); });
     runtime->start(false);
   }
   void TearDown() override { runtime->stop(); }
@@ -73,6 +80,10 @@ class LocomotionOnSimClock : public ::testing::Test {
   std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> twist, safety;
   std::shared_ptr<Publisher<geometry_msgs::msg::TwistStamped>> stamped;
   std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> goals;
+  std::shared_ptr<Publisher<sensor_msgs::msg::LaserScan>> scan;
+  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_static;
+  std::shared_ptr<Subscription<std_msgs::msg::String>> monitor_state;
+  std::string monitor;
   mavi_msgs::msg::JointCommand last;
   std::size_t received = 0;
 };
@@ -89,6 +100,60 @@ TEST_F(LocomotionOnSimClock, WhenCommandsStopTheWheelsAreStillByTimeoutPlusOneDe
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(last.mode(), mavi_msgs::msg::JointCommand_Constants::MODE_VELOCITY);
   EXPECT_EQ(last.name().size(), 4u);
+}
+
+// The wall ahead at `distance` from base_link, as a 360-beam scan of a laser at base_link.
+sensor_msgs::msg::LaserScan wall_scan(double distance, Time now) {
+  sensor_msgs::msg::LaserScan m;
+  stamp(m.header(), now, "laser");
+  m.angle_min(static_cast<float>(-M_PI));
+  m.angle_increment(static_cast<float>(2 * M_PI / 360));
+  m.range_min(0.15f);
+  m.range_max(12.0f);
+  std::vector<float> r(360);
+  for (int i = 0; i < 360; ++i) {
+    const double a = -M_PI + i * 2 * M_PI / 360;
+    r[static_cast<std::size_t>(i)] = std::cos(a) > 0.05 ? static_cast<float>(std::min(distance / std::cos(a), 12.0))
+                                                        : std::numeric_limits<float>::infinity();
+  }
+  m.ranges(r);
+  return m;
+}
+
+TEST_F(LocomotionOnSimClock, TheCollisionMonitorStopsATeleopCommandDrivingIntoAWall) {
+  tf2_msgs::msg::TFMessage mount;
+  geometry_msgs::msg::TransformStamped laser;
+  laser.header().frame_id("base_link");
+  laser.child_frame_id("laser");
+  laser.transform().rotation().w(1);
+  mount.transforms().push_back(laser);
+  tf_static->publish(mount);
+  runtime->spin_some();
+  auto run_with_wall = [&](double until, double distance, const geometry_msgs::msg::Twist& command) {
+    while (t() < until - 1e-9) {
+      if (std::lround(t() * 1000) % 100 == 0) scan->publish(wall_scan(distance, clock->now()));
+      if (std::lround(t() * 1000) % 20 == 0) twist->publish(command);
+      clock->advance(1ms);
+      runtime->spin_some();
+    }
+  };
+  // Far away: the command goes through (0.3 m/s forward: 3.95 rad/s per wheel).
+  run_with_wall(t() + 2.0, 3.0, make(0.3, 0, 0));
+  EXPECT_NEAR(fastest_wheel(), 0.3 / 0.076, 0.01);
+  EXPECT_EQ(monitor, "free");
+  // 0.25 m ahead: inside the stop zone (0.21 + 0.05): the teleop command is stopped, and why.
+  run_with_wall(t() + 1.0, 0.25, make(0.3, 0, 0));
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  EXPECT_EQ(monitor.rfind("stop", 0), 0u) << monitor;
+  EXPECT_NE(monitor.find("lidar"), std::string::npos) << monitor;
+  // Backing away is let through, slowly.
+  run_with_wall(t() + 1.0, 0.25, make(-0.3, 0, 0));
+  EXPECT_GT(fastest_wheel(), 0.5);
+  EXPECT_LT(fastest_wheel(), 0.3 / 0.076);
+  // A lidar that falls silent stops the base.
+  run_until(t() + 1.0, make(-0.3, 0, 0));
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  EXPECT_NE(monitor.find("blind"), std::string::npos) << monitor;
 }
 
 TEST_F(LocomotionOnSimClock, NanIsRejectedAndHugeValuesAreLimitedWithTheirDirection) {

@@ -1,0 +1,50 @@
+#pragma once
+// The collision monitor: the last check on every velocity command, whatever its source
+// (teleoperation, navigation), against what the lidar and the ultrasonic sensors see now.
+//
+// As Nav2's collision monitor in its "approach" mode: the command is followed forward for
+// `horizon_s` as a constant twist (exactly: the base moves on a circular arc), with the square
+// footprint grown by `stop_margin`; if an obstacle point enters it after t_c, the command is scaled
+// by t_c / horizon_s, so that the base slows as it closes in and the time to contact stays
+// `horizon_s`; below `min_scale` it stops. Points within `slow_margin` of the footprint now cap
+// the scale at `slow_factor`. A base already closer than the stop margin may only move so that
+// its clearance grows (backing out of a corner), slowly.
+#include <string>
+#include <vector>
+
+namespace mavi::planner {
+
+struct Twist2 {
+  double vx = 0, vy = 0, wz = 0;  // m/s, m/s, rad/s in base_link
+};
+
+struct ObstaclePoint {
+  double x, y;        // m, in base_link
+  const char* source;  // "lidar", "ultrasonic_3", …: for the reason given
+};
+
+struct CollisionMonitorParams {
+  double half_length = 0.21, half_width = 0.21;  // the footprint (0.42 m × 0.42 m) about base_link
+  double stop_margin = 0.05;   // m around the footprint: contact
+  double slow_margin = 0.30;   // m around the footprint: slow
+  double slow_factor = 0.4;
+  double horizon_s = 1.0;      // time to contact kept
+  double min_scale = 0.1;      // below this the command stops
+  void validate() const;       // throws std::invalid_argument
+};
+
+struct MonitorResult {
+  enum class Action { kFree, kSlow, kStop };
+  Twist2 command;      // what may be sent
+  Action action = Action::kFree;
+  double scale = 1;    // command = scale × the command given
+  std::string reason;  // empty when free
+};
+
+// Signed distance from a point (base_link) to the footprint grown by `margin`: < 0 inside.
+double footprint_distance(const CollisionMonitorParams& p, double margin, double x, double y);
+
+MonitorResult monitor_command(const CollisionMonitorParams& params, const std::vector<ObstaclePoint>& points,
+                              const Twist2& command);
+
+}  // namespace mavi::planner

@@ -1,0 +1,149 @@
+#include "mavi/planner/collision_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+namespace mavi::planner {
+
+void CollisionMonitorParams::validate() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("collision monitor: ") + what);
+  };
+  require(std::isfinite(half_length) && half_length > 0 && std::isfinite(half_width) && half_width > 0, "footprint must be positive");
+  require(std::isfinite(stop_margin) && stop_margin >= 0, "stop_margin must be >= 0");
+  require(std::isfinite(slow_margin) && slow_margin >= stop_margin, "slow_margin must be >= stop_margin");
+  require(std::isfinite(slow_factor) && slow_factor > 0 && slow_factor <= 1, "slow_factor must be in (0, 1]");
+  require(std::isfinite(horizon_s) && horizon_s > 0 && horizon_s <= 10, "horizon_s must be in (0, 10]");
+  require(std::isfinite(min_scale) && min_scale >= 0 && min_scale < 1, "min_scale must be in [0, 1)");
+}
+
+double footprint_distance(const CollisionMonitorParams& p, double margin, double x, double y) {
+  // Distance to a box of half sizes (a, b): outside, the length of the excess; inside, minus the
+  // distance to the nearest side.
+  const double dx = std::abs(x) - (p.half_length + margin), dy = std::abs(y) - (p.half_width + margin);
+  const double outside = std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+  return outside > 0 ? outside : std::max(dx, dy);
+}
+
+namespace {
+
+// A point given in base_link now, seen from the base after it moved for t at the twist:
+// the base's pose after t is (R(wz·t), p(t)) with p(t) = ∫ R(wz·s)·v ds, and the point is
+// R(−wz·t)·(q − p(t)).
+void point_at(const Twist2& c, double t, double qx, double qy, double& x, double& y) {
+  const double th = c.wz * t;
+  double px, py;
+  if (std::abs(c.wz) < 1e-9) {
+    px = c.vx * t, py = c.vy * t;
+  } else {
+    // ∫₀ᵗ R(w s) v ds = (1/w)·[sin θ, cos θ − 1; 1 − cos θ, sin θ]·v
+    const double s = std::sin(th), k = 1 - std::cos(th);
+    px = (s * c.vx - k * c.vy) / c.wz;
+    py = (k * c.vx + s * c.vy) / c.wz;
+  }
+  const double cs = std::cos(th), sn = std::sin(th), dx = qx - px, dy = qy - py;
+  x = cs * dx + sn * dy;
+  y = -sn * dx + cs * dy;
+}
+
+std::string describe(const char* what, const ObstaclePoint& p, double distance) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s: obstacle at (%.2f, %.2f) m from %s, %.2f m from the footprint", what, p.x, p.y,
+                p.source, std::max(distance, 0.0));
+  return text;
+}
+
+}  // namespace
+
+MonitorResult monitor_command(const CollisionMonitorParams& params, const std::vector<ObstaclePoint>& points,
+                              const Twist2& command) {
+  MonitorResult result;
+  result.command = command;
+  if (!std::isfinite(command.vx) || !std::isfinite(command.vy) || !std::isfinite(command.wz)) {
+    result.command = {};
+    result.action = MonitorResult::Action::kStop;
+    result.scale = 0;
+    result.reason = "stop: the command is not finite";
+    return result;
+  }
+  const bool moving = command.vx != 0 || command.vy != 0 || command.wz != 0;
+  if (!moving || points.empty()) return result;
+
+  // Now: the nearest point, and whether the base is already inside the stop zone.
+  double nearest = std::numeric_limits<double>::infinity();
+  const ObstaclePoint* nearest_point = nullptr;
+  for (const ObstaclePoint& p : points) {
+    const double d = footprint_distance(params, 0, p.x, p.y);
+    if (d < nearest) nearest = d, nearest_point = &p;
+  }
+  double scale = 1;
+  if (nearest < params.slow_margin) {
+    scale = params.slow_factor;
+    result.action = MonitorResult::Action::kSlow;
+    result.reason = describe("slow", *nearest_point, nearest);
+  }
+
+  // The step: the footprint's corners move at most 1 cm per step.
+  const double corner = std::hypot(params.half_length + params.slow_margin, params.half_width + params.slow_margin);
+  const double speed = std::hypot(command.vx, command.vy) + std::abs(command.wz) * corner;
+  const double dt = std::min(0.05, 0.01 / speed);
+  const int steps = static_cast<int>(std::ceil(params.horizon_s / dt));
+
+  if (nearest < params.stop_margin) {
+    // Inside the stop zone: only a move that opens the clearance of the closest points is let
+    // through, slowly.
+    double before = std::numeric_limits<double>::infinity(), after = before;
+    for (const ObstaclePoint& p : points) {
+      double x, y;
+      point_at(command, dt, p.x, p.y, x, y);
+      before = std::min(before, footprint_distance(params, 0, p.x, p.y));
+      after = std::min(after, footprint_distance(params, 0, x, y));
+    }
+    if (after > before) {
+      result.scale = std::min(scale, params.slow_factor);
+      result.command = {command.vx * result.scale, command.vy * result.scale, command.wz * result.scale};
+      result.action = MonitorResult::Action::kSlow;
+      result.reason = describe("slow, moving away", *nearest_point, nearest);
+      return result;
+    }
+    result.command = {};
+    result.scale = 0;
+    result.action = MonitorResult::Action::kStop;
+    result.reason = describe("stop", *nearest_point, nearest);
+    return result;
+  }
+
+  // Time to contact along the command.
+  for (int k = 1; k <= steps; ++k) {
+    const double t = std::min(k * dt, params.horizon_s);
+    for (const ObstaclePoint& p : points) {
+      double x, y;
+      point_at(command, t, p.x, p.y, x, y);
+      const double d = footprint_distance(params, params.stop_margin, x, y);
+      if (d >= 0) continue;
+      const double s = t / params.horizon_s;
+      if (s < params.min_scale) {
+        result.command = {};
+        result.scale = 0;
+        result.action = MonitorResult::Action::kStop;
+        result.reason = describe("stop", p, footprint_distance(params, 0, p.x, p.y));
+        return result;
+      }
+      if (s < scale) {
+        scale = s;
+        result.action = MonitorResult::Action::kSlow;
+        result.reason = describe("slow, approaching", p, footprint_distance(params, 0, p.x, p.y));
+      }
+      k = steps + 1;  // the first contact decides
+      break;
+    }
+  }
+  result.scale = scale;
+  result.command = {command.vx * scale, command.vy * scale, command.wz * scale};
+  return result;
+}
+
+}  // namespace mavi::planner
