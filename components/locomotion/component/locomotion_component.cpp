@@ -110,7 +110,7 @@ class LocomotionComponent : public Component {
   std::optional<std::array<double, 3>> laser_mount_;
   std::string laser_frame_;
   planner::MonitorResult::Action monitor_action_ = planner::MonitorResult::Action::kFree;
-  double monitor_published_s_ = -1e9;
+  double monitor_published_s_ = -1e9, monitor_warned_s_ = -1e9;
   std::uint64_t monitor_stops_ = 0;
 
   std::shared_ptr<Publisher<mavi_msgs::msg::JointCommand>> wheel_commands_;
@@ -148,7 +148,8 @@ ComponentDescription LocomotionComponent::describe() {
       .declare("stall_time_s", 0.3, {.unit = "s", .description = "for this long", .min = 0.02, .max = 5})
       .declare("enable_torque", true, {.description = "ask the DCM for torque at start"})
       .declare("collision_monitor", true, {.description = "slow and stop commands that would reach an obstacle"})
-      .declare("footprint", std::vector<double>{0.42, 0.42}, {.unit = "m", .description = "length, width of the base about base_link", .min = 0.05, .max = 3})
+      .declare("footprint", std::vector<double>{0.66, 0.60},
+               {.unit = "m", .description = "length, width of the base about base_link (the simulated body's)", .min = 0.05, .max = 3})
       .declare("monitor_stop_margin", 0.05, {.unit = "m", .description = "around the footprint: contact", .min = 0, .max = 1})
       .declare("monitor_slow_margin", 0.30, {.unit = "m", .description = "around the footprint: slow to monitor_slow_factor", .min = 0, .max = 3})
       .declare("monitor_slow_factor", 0.4, {.description = "speed share near obstacles", .min = 0.01, .max = 1})
@@ -294,7 +295,9 @@ Twist2D LocomotionComponent::monitored(const Twist2D& target, double now) {
   if (r.action != monitor_action_ || (r.action != planner::MonitorResult::Action::kFree && now - monitor_published_s_ >= 1.0)) {
     if (r.action == planner::MonitorResult::Action::kStop && monitor_action_ != r.action) {
       ++monitor_stops_;
-      log().warn("collision monitor: " + r.reason);
+      // Against a wall the sensors' noise flips stop and slow every few cycles: one line in 2 s.
+      if (now - monitor_warned_s_ >= 2.0) log().warn("collision monitor: " + r.reason);
+      monitor_warned_s_ = now;
     }
     monitor_action_ = r.action;
     monitor_published_s_ = now;

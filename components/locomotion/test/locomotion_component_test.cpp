@@ -141,13 +141,13 @@ TEST_F(LocomotionOnSimClock, TheCollisionMonitorStopsATeleopCommandDrivingIntoAW
   run_with_wall(t() + 2.0, 3.0, make(0.3, 0, 0));
   EXPECT_NEAR(fastest_wheel(), 0.3 / 0.076, 0.01);
   EXPECT_EQ(monitor, "free");
-  // 0.25 m ahead: inside the stop zone (0.21 + 0.05): the teleop command is stopped, and why.
-  run_with_wall(t() + 1.0, 0.25, make(0.3, 0, 0));
+  // 0.36 m ahead: inside the stop zone (0.33 + 0.05): the teleop command is stopped, and why.
+  run_with_wall(t() + 1.0, 0.36, make(0.3, 0, 0));
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(monitor.rfind("stop", 0), 0u) << monitor;
   EXPECT_NE(monitor.find("lidar"), std::string::npos) << monitor;
   // Backing away is let through, slowly.
-  run_with_wall(t() + 1.0, 0.25, make(-0.3, 0, 0));
+  run_with_wall(t() + 1.0, 0.36, make(-0.3, 0, 0));
   EXPECT_GT(fastest_wheel(), 0.5);
   EXPECT_LT(fastest_wheel(), 0.3 / 0.076);
   // A lidar that falls silent stops the base.

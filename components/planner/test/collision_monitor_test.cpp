@@ -16,10 +16,17 @@ std::vector<ObstaclePoint> wall_ahead(double distance) {
   return w;
 }
 
+// The figures below are worked out for a 0.42 m square footprint.
+CollisionMonitorParams square_footprint() {
+  CollisionMonitorParams p;
+  p.half_length = p.half_width = 0.21;
+  return p;
+}
+
 }  // namespace
 
 TEST(CollisionMonitor, FootprintDistanceIsSignedAndGrowsWithTheMargin) {
-  CollisionMonitorParams p;
+  CollisionMonitorParams p = square_footprint();
   EXPECT_NEAR(footprint_distance(p, 0, 1.0, 0.0), 0.79, 1e-12);
   EXPECT_NEAR(footprint_distance(p, 0.05, 1.0, 0.0), 0.74, 1e-12);
   EXPECT_NEAR(footprint_distance(p, 0, 0.0, 0.0), -0.21, 1e-12);
@@ -27,7 +34,7 @@ TEST(CollisionMonitor, FootprintDistanceIsSignedAndGrowsWithTheMargin) {
 }
 
 TEST(CollisionMonitor, FarObstaclesAndStandingStillLeaveTheCommandAlone) {
-  CollisionMonitorParams p;
+  CollisionMonitorParams p = square_footprint();
   const MonitorResult far = monitor_command(p, wall_ahead(3.0), {0.5, 0, 0});
   EXPECT_EQ(far.action, MonitorResult::Action::kFree);
   EXPECT_DOUBLE_EQ(far.command.vx, 0.5);
@@ -40,7 +47,7 @@ TEST(CollisionMonitor, FarObstaclesAndStandingStillLeaveTheCommandAlone) {
 }
 
 TEST(CollisionMonitor, ApproachingAWallScalesTheCommandByTheTimeToContact) {
-  CollisionMonitorParams p;
+  CollisionMonitorParams p = square_footprint();
   // 0.9 m ahead: the stop zone (0.26 m) is reached after 0.64 m, 0.8 s at 0.8 m/s.
   const MonitorResult r = monitor_command(p, wall_ahead(0.9), {0.8, 0, 0});
   EXPECT_EQ(r.action, MonitorResult::Action::kSlow);
@@ -53,7 +60,7 @@ TEST(CollisionMonitor, ApproachingAWallScalesTheCommandByTheTimeToContact) {
 }
 
 TEST(CollisionMonitor, AtTheStopZoneItStopsButLetsTheBaseBackAway) {
-  CollisionMonitorParams p;
+  CollisionMonitorParams p = square_footprint();
   const MonitorResult forward = monitor_command(p, wall_ahead(0.25), {0.3, 0, 0});
   EXPECT_EQ(forward.action, MonitorResult::Action::kStop);
   EXPECT_EQ(forward.command.vx, 0.0);
@@ -66,7 +73,7 @@ TEST(CollisionMonitor, AtTheStopZoneItStopsButLetsTheBaseBackAway) {
 }
 
 TEST(CollisionMonitor, TurningOnTheSpotNextToAWallIsStoppedByTheCorners) {
-  CollisionMonitorParams p;
+  CollisionMonitorParams p = square_footprint();
   // 0.28 m ahead: clear of the square's side (0.21 + 0.05), not of its corners (0.30 + 0.05).
   EXPECT_EQ(monitor_command(p, wall_ahead(0.28), {0, 0, 1.0}).action, MonitorResult::Action::kStop);
   // 0.45 m: the turning corners (0.35 m with the margin) stay clear; only the slow zone counts.
@@ -74,7 +81,7 @@ TEST(CollisionMonitor, TurningOnTheSpotNextToAWallIsStoppedByTheCorners) {
 }
 
 TEST(CollisionMonitor, ANonFiniteCommandStops) {
-  CollisionMonitorParams p;
+  CollisionMonitorParams p = square_footprint();
   const MonitorResult r = monitor_command(p, {}, {std::numeric_limits<double>::quiet_NaN(), 0, 0});
   EXPECT_EQ(r.action, MonitorResult::Action::kStop);
   EXPECT_EQ(r.command.vx, 0.0);
@@ -82,7 +89,7 @@ TEST(CollisionMonitor, ANonFiniteCommandStops) {
 
 TEST(CollisionMonitor, ATeleopCommandDrivingIntoAWallStopsShortOfItWithoutContact) {
   // The base at 100 Hz, following the monitored command exactly, from 2 m away at 0.5 m/s.
-  CollisionMonitorParams p;
+  CollisionMonitorParams p = square_footprint();
   double x = 0, travelled_last_second = 0;
   const double wall = 2.0;
   for (int k = 0; k < 1500; ++k) {
@@ -101,7 +108,7 @@ TEST(CollisionMonitor, ATeleopCommandDrivingIntoAWallStopsShortOfItWithoutContac
 #include "mavi/planner/obstacle_sensors.hpp"
 
 TEST(ObstacleSensors, ScansAndRangesBecomePointsInBaseLinkAndExpire) {
-  CollisionMonitorParams footprint;
+  CollisionMonitorParams footprint = square_footprint();
   ObstacleSensors sensors({}, footprint);
   // The laser 0.15 m ahead, turned to look left; a return at 1 m straight ahead of it.
   sensors.add_scan(10.0, {1.0f, std::numeric_limits<float>::infinity(), 0.05f}, 0.0, 0.1, 0.15, 12.0, 0.15, 0.0, M_PI / 2);

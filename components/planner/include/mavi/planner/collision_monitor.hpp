@@ -24,7 +24,9 @@ struct ObstaclePoint {
 };
 
 struct CollisionMonitorParams {
-  double half_length = 0.21, half_width = 0.21;  // the footprint (0.42 m × 0.42 m) about base_link
+  // The footprint about base_link: the simulated MAVI's body, 0.66 m × 0.60 m (mecanum_plant.hpp;
+  // the wheels alone reach 0.30 m ahead of the centre: ±0.225 m plus their 0.076 m radius).
+  double half_length = 0.33, half_width = 0.30;
   double stop_margin = 0.05;   // m around the footprint: contact
   double slow_margin = 0.30;   // m around the footprint: slow
   double slow_factor = 0.4;
