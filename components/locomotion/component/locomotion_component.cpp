@@ -296,8 +296,10 @@ Twist2D LocomotionComponent::monitored(const Twist2D& target, double now) {
     if (r.action == planner::MonitorResult::Action::kStop && monitor_action_ != r.action) {
       ++monitor_stops_;
       // Against a wall the sensors' noise flips stop and slow every few cycles: one line in 2 s.
-      if (now - monitor_warned_s_ >= 2.0) log().warn("collision monitor: " + r.reason);
-      monitor_warned_s_ = now;
+      if (now - monitor_warned_s_ >= 2.0) {
+        log().warn("collision monitor: " + r.reason);
+        monitor_warned_s_ = now;
+      }
     }
     monitor_action_ = r.action;
     monitor_published_s_ = now;
