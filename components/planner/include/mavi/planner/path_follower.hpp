@@ -1,0 +1,60 @@
+#pragma once
+// Path following for the holonomic base: pure pursuit in x/y with the heading controlled on its
+// own (Coulter, "Implementation of the pure pursuit path tracking algorithm", CMU-RI-TR-92-01,
+// with the steering replaced by a velocity towards the look-ahead point, which a Mecanum base can
+// drive directly). Pure: poses in, a twist in base_link out.
+//
+// The speed is the least of: the limit; √(2·a·d) to stop at the goal d ahead along the path;
+// √(a_lat / κ) for the path's curvature κ over the look-ahead (the turn ahead). Each axis of the
+// twist changes by at most its acceleration × dt from the last command.
+#include <cstddef>
+#include <vector>
+
+#include "mavi/planner/collision_monitor.hpp"  // Twist2
+#include "mavi/planner/pose2d.hpp"
+
+namespace mavi::planner {
+
+struct FollowerParams {
+  double max_speed = 0.4;           // m/s
+  double max_yaw_rate = 1.0;        // rad/s
+  double max_acceleration = 0.5;    // m/s²
+  double max_yaw_acceleration = 1.5;  // rad/s²
+  double lateral_acceleration = 0.3;  // m/s², for the curvature limit
+  double lookahead = 0.5;           // m
+  double heading_gain = 1.5;        // 1/s
+  double position_gain = 1.0;       // 1/s, the final approach to the goal
+  double goal_tolerance_xy = 0.08;  // m
+  double goal_tolerance_yaw = 0.08; // rad
+  void validate() const;            // throws std::invalid_argument
+};
+
+struct FollowerOutput {
+  Twist2 command;                  // base_link
+  bool reached = false;
+  double distance_to_goal = 0;     // m, along the path
+  double cross_track = 0;          // m, from the path
+};
+
+class PathFollower {
+ public:
+  explicit PathFollower(const FollowerParams& params);
+  // A new path (map frame, at least one pose); the last is the goal with its heading.
+  void set_path(std::vector<Pose2D> path);
+  void clear();
+  bool active() const { return !path_.empty(); }
+  const std::vector<Pose2D>& path() const { return path_; }
+  // One control step from the robot's pose in map; dt since the last step. A pose that is not
+  // finite gives a zero command.
+  FollowerOutput step(const Pose2D& robot, double dt);
+
+ private:
+  Pose2D at_arc(double s) const;
+  FollowerParams params_;
+  std::vector<Pose2D> path_;
+  std::vector<double> arc_;  // arc length at each pose
+  std::size_t segment_ = 0;  // progress: the segment of the last projection
+  Twist2 last_;
+};
+
+}  // namespace mavi::planner
