@@ -33,19 +33,22 @@ include(GoogleTest)
 # Warnings for our own code only (generated message code is compiled without them).
 set(MAVI_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
-# mavi_add_test(<name> SOURCES ... LIBS ... [PROCESSORS n]): a GoogleTest executable registered
+# mavi_add_test(<name> SOURCES ... LIBS ... [PROCESSORS n] [TIMEOUT s]): a GoogleTest executable registered
 # with ctest. PROCESSORS: the cores each of its tests keeps busy, so that `ctest -j` runs nothing
 # beside a test that fills the machine (the real-time tests miss their cycles next to one).
 function(mavi_add_test name)
-  cmake_parse_arguments(ARG "" "PROCESSORS" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PROCESSORS;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_PROCESSORS)
     set(ARG_PROCESSORS 1)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${MAVI_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
-                       PROPERTIES TIMEOUT 120 PROCESSORS ${ARG_PROCESSORS})
+                       PROPERTIES TIMEOUT ${ARG_TIMEOUT} PROCESSORS ${ARG_PROCESSORS})
 endfunction()
 
 add_subdirectory(idl)

@@ -90,12 +90,29 @@ ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, 
   passable.force(sx, sy);
   passable.force(gx, gy);
 
-  // A* with the octile distance, exact for 8-connected moves on an empty grid (consistent).
-  const auto octile = [&](int ix, int iy) {
-    const int dx = std::abs(ix - gx), dy = std::abs(iy - gy);
-    return res * (std::max(dx, dy) + (std::sqrt(2.0) - 1) * std::min(dx, dy));
-  };
+  // Lazy Theta* (Nash, Koenig & Tovey, AAAI 2010; Theta*: Nash, Daniel, Koenig & Felner, AAAI
+  // 2007): A* on the 8-connected grid in which a cell takes its parent's parent as its own when
+  // that one sees it — checked lazily, when the cell is expanded, once per expansion instead of
+  // once per neighbour. The Euclidean distance is the heuristic (consistent for any-angle moves).
   const std::size_t cells = std::size_t(w) * h;
+  const auto centre = [&](std::int32_t i) { return std::pair<double, double>{(i % w + 0.5) * res, (i / w + 0.5) * res}; };
+  const auto distance = [&](std::int32_t a, std::int32_t b) {
+    return res * std::hypot(double(a % w - b % w), double(a / w - b / w));
+  };
+  const auto sees = [&](std::int32_t a, std::int32_t b) {
+    const auto [ax, ay] = centre(a);
+    const auto [bx, by] = centre(b);
+    return line_of_sight(map, passable, ax, ay, bx, by);
+  };
+  // The 8-connected neighbour j of i, if the step is allowed: j passable and, diagonally, both
+  // cells beside the step too (no cutting a blocked corner).
+  const auto step = [&](std::int32_t i, int dx, int dy, std::int32_t& j) {
+    const int ix = i % w, iy = i / w, nx = ix + dx, ny = iy + dy;
+    if (!passable(nx, ny)) return false;
+    if (dx != 0 && dy != 0 && (!passable(ix + dx, iy) || !passable(ix, iy + dy))) return false;
+    j = ny * w + nx;
+    return true;
+  };
   std::vector<double> g(cells, std::numeric_limits<double>::infinity());
   std::vector<std::int32_t> parent(cells, -1);
   std::vector<std::uint8_t> closed(cells, 0);
@@ -103,28 +120,38 @@ ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, 
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   const std::int32_t s = sy * w + sx, goal_index = gy * w + gx;
   g[s] = 0;
-  open.push({octile(sx, sy), s});
+  parent[s] = s;
+  open.push({distance(s, goal_index), s});
   while (!open.empty()) {
     const std::int32_t i = open.top().second;
     open.pop();
     if (closed[i]) continue;  // a stale entry
+    if (parent[i] != i && !sees(parent[i], i)) {
+      // The lazy assumption failed: the best closed neighbour becomes the parent (the one that
+      // put i on the open list is among them, so there is one).
+      g[i] = std::numeric_limits<double>::infinity();
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          std::int32_t j;
+          if ((dx != 0 || dy != 0) && step(i, dx, dy, j) && closed[j] && g[j] + distance(j, i) < g[i]) {
+            g[i] = g[j] + distance(j, i);
+            parent[i] = j;
+          }
+        }
+    }
     closed[i] = 1;
     ++result.expanded;
     if (i == goal_index) break;
-    const int ix = i % w, iy = i / w;
+    const std::int32_t p = parent[i];
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int nx = ix + dx, ny = iy + dy;
-        if (!passable(nx, ny)) continue;
-        if (dx != 0 && dy != 0 && (!passable(ix + dx, iy) || !passable(ix, iy + dy))) continue;
-        const std::int32_t j = ny * w + nx;
-        if (closed[j]) continue;
-        const double cost = g[i] + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0) * res;
-        if (cost < g[j]) {
-          g[j] = cost;
-          parent[j] = i;
-          open.push({cost + octile(nx, ny), j});
+        std::int32_t j;
+        if ((dx == 0 && dy == 0) || !step(i, dx, dy, j) || closed[j]) continue;
+        const double through_parent = g[p] + distance(p, j);
+        if (through_parent < g[j]) {
+          g[j] = through_parent;
+          parent[j] = p;
+          open.push({through_parent + distance(j, goal_index), j});
         }
       }
   }
@@ -132,14 +159,16 @@ ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, 
 
   // The cell chain, start to goal, with the exact start and goal positions at its ends.
   std::vector<std::pair<double, double>> chain;
-  for (std::int32_t i = goal_index; i != -1; i = parent[i])
-    chain.push_back({(i % w + 0.5) * res, (i / w + 0.5) * res});
+  for (std::int32_t i = goal_index;; i = parent[i]) {
+    chain.push_back(centre(i));
+    if (i == s) break;
+  }
   std::reverse(chain.begin(), chain.end());
+  if (chain.size() == 1) chain.push_back(chain.front());  // start and goal in one cell
   chain.front() = {start.x, start.y};
   chain.back() = {goal.x, goal.y};
-  for (std::size_t k = 1; k < chain.size(); ++k)
-    result.grid_length_m += std::hypot(chain[k].first - chain[k - 1].first, chain[k].second - chain[k - 1].second);
 
+  // The exact ends may see further than their cells' centres did: one more pass of shortcuts.
   std::vector<Pose2D> path{start};
   std::size_t from = 0;
   while (from + 1 < chain.size()) {

@@ -6,6 +6,10 @@
 namespace mavi::planner {
 namespace {
 
+// sqrt(x² + y²): std::hypot's care against overflow is not needed for metres on a map, and it
+// is several times slower in glibc; these are the hot paths.
+double norm(double x, double y) { return std::sqrt(x * x + y * y); }
+
 double wrap(double a) {
   a = std::remainder(a, 2 * M_PI);
   return a <= -M_PI ? a + 2 * M_PI : a;
@@ -18,22 +22,33 @@ Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t) {
 }
 
 int motion_steps(const PlanningMap& map, const Pose2D& a, const Pose2D& b) {
-  const double xy = std::hypot(b.x - a.x, b.y - a.y);
+  const double xy = norm(b.x - a.x, b.y - a.y);
   const double turn = std::abs(std::remainder(b.yaw - a.yaw, 2 * M_PI)) *
                       map.params().footprint.circumscribed_radius();
-  const double n = std::ceil(std::max(xy, turn) / map.resolution());
+  const double n = std::ceil((xy + turn) / map.resolution());
   return n >= 1 ? int(std::min(n, 1e8)) : 1;
 }
 
 bool motion_valid(const PlanningMap& map, const Pose2D& a, const Pose2D& b, double* last_valid_t) {
   const int n = motion_steps(map, a, b);
-  for (int i = 1; i <= n; ++i) {
-    const double t = double(i) / n;
-    const Pose2D p = interpolate(a, b, t);
+  const double step_xy = norm(b.x - a.x, b.y - a.y) / n;  // between consecutive poses
+  int last_valid = 0;
+  for (int i = 1; i <= n;) {
+    const Pose2D p = interpolate(a, b, double(i) / n);
+    const double free = map.free_radius(p.x, p.y);
+    if (free >= 0) {
+      // Poses i … i + k lie within `free` of this one (at any heading): valid.
+      if (step_xy <= 0) return true;  // a turn on the spot, all of it inside the disc
+      const int k = int(std::min(free / step_xy, double(n)));
+      last_valid = std::min(n, i + k);
+      i = last_valid + 1;
+      continue;
+    }
     if (!map.valid(p.x, p.y, p.yaw)) {
-      if (last_valid_t) *last_valid_t = double(i - 1) / n;
+      if (last_valid_t) *last_valid_t = double(last_valid) / n;
       return false;
     }
+    last_valid = i++;
   }
   return true;
 }

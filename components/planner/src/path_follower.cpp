@@ -96,11 +96,17 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
   // Within the tolerance only the heading is left to settle.
   if (to_goal_straight < params_.goal_tolerance_xy * 0.5 || norm < 1e-9) speed = 0;
   else speed = std::min(speed, params_.position_gain * to_goal_straight + 0.02);  // + 2 cm/s: no endless creep
+  // The heading the plan has where the base is (a step ahead, for the lag): the plan was checked
+  // for collision at its own headings, and a corner swung early through a door would not be.
+  const double yaw_target = at_arc(s_robot + 0.1).yaw;
+  const double yaw_error = wrap(yaw_target - robot.yaw);
+  // The heading must keep up: no faster than half the yaw rate limit allows for the turn the path
+  // makes over the look-ahead, and slower still while the heading lags (on the spot beyond 0.3 rad).
+  const double path_turn = std::abs(wrap(target.yaw - here.yaw));
+  if (path_turn > 1e-6) speed = std::min(speed, 0.5 * params_.max_yaw_rate * params_.lookahead / path_turn);
+  speed *= std::clamp(1.0 - (std::abs(yaw_error) - 0.1) / 0.2, 0.0, 1.0);
   const double vx_map = norm > 1e-9 ? speed * dx / norm : 0, vy_map = norm > 1e-9 ? speed * dy / norm : 0;
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
-  // The heading of the path ahead, the goal's near it.
-  const double yaw_target = to_goal_straight < params_.lookahead ? goal.yaw : target.yaw;
-  const double yaw_error = wrap(yaw_target - robot.yaw);
   const double wz = std::clamp(params_.heading_gain * yaw_error, -params_.max_yaw_rate, params_.max_yaw_rate);
   const Twist2 wanted{c * vx_map + s * vy_map, -s * vx_map + c * vy_map, wz};
   last_ = {toward(last_.vx, wanted.vx, params_.max_acceleration * dt), toward(last_.vy, wanted.vy, params_.max_acceleration * dt),

@@ -9,6 +9,10 @@
 namespace mavi::planner {
 namespace {
 
+// sqrt(x² + y²): std::hypot's care against overflow is not needed for metres on a map, and it
+// is several times slower in glibc; these are the hot paths.
+double norm(double x, double y) { return std::sqrt(x * x + y * y); }
+
 double wrap(double a) {
   a = std::remainder(a, 2 * M_PI);
   return a <= -M_PI ? a + 2 * M_PI : a;
@@ -89,15 +93,28 @@ double PlanningMap::center_distance(int ix, int iy) const {
   return distance_[padded_index(ix, iy)];
 }
 
+bool PlanningMap::possibly_free(int ix, int iy) const {
+  if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return false;
+  return component_[padded_index(ix, iy)] >= 0;
+}
+
 bool PlanningMap::valid(double x, double y, double yaw) const {
   if (!contains(x, y) || !std::isfinite(yaw)) return false;
   const int ix = std::min(int(x / resolution_), width_ - 1);
   const int iy = std::min(int(y / resolution_), height_ - 1);
   const double e = distance_[padded_index(ix, iy)];
-  const double delta = std::hypot(x - (ix + 0.5) * resolution_, y - (iy + 0.5) * resolution_);
+  const double delta = norm(x - (ix + 0.5) * resolution_, y - (iy + 0.5) * resolution_);
   if (e - delta - rho_ >= r_circ_ + margin_) return true;
   if (e + delta - rho_ < r_in_ + margin_) return false;
   return exact_footprint_free(x, y, yaw);
+}
+
+double PlanningMap::free_radius(double x, double y) const {
+  if (!contains(x, y)) return -1;
+  const int ix = std::min(int(x / resolution_), width_ - 1);
+  const int iy = std::min(int(y / resolution_), height_ - 1);
+  const double delta = norm(x - (ix + 0.5) * resolution_, y - (iy + 0.5) * resolution_);
+  return distance_[padded_index(ix, iy)] - delta - rho_ - (r_circ_ + margin_);
 }
 
 // Every obstacle centre q that could come within m + ρ of the rectangle, i.e. |q − p| < r_c + m
@@ -137,12 +154,49 @@ double PlanningMap::clearance(double x, double y) const {
   return std::max(e - rho_, 0.0);
 }
 
-double PlanningMap::cost(double x, double y) const {
-  const double gap = clearance(x, y) - r_in_;
-  const double g = params_.preferred_gap_m;
+namespace {
+
+// max(0, (g − gap)/g)², capped at 1.
+double cost_of_gap(double gap, double g) {
   if (gap >= g) return 0;
   const double t = std::min((g - gap) / g, 1.0);
   return t * t;
+}
+
+}  // namespace
+
+double PlanningMap::cost(double x, double y) const {
+  if (!contains(x, y)) return 1;
+  const int ix = std::min(int(x / resolution_), width_ - 1), iy = std::min(int(y / resolution_), height_ - 1);
+  return cost_of_gap(distance_[padded_index(ix, iy)] - rho_ - r_in_, params_.preferred_gap_m);
+}
+
+double PlanningMap::cost_integral(double x0, double y0, double x1, double y1) const {
+  const double length = norm(x1 - x0, y1 - y0);
+  if (length <= 0) return 0;
+  const double piece = 2 * resolution_;
+  const double ux = (x1 - x0) / length, uy = (y1 - y0) / length;
+  const double g = params_.preferred_gap_m;
+  double sum = 0;
+  for (double s = 0; s < length;) {
+    const double ds = std::min(piece, length - s);
+    const double mx = x0 + ux * (s + ds / 2), my = y0 + uy * (s + ds / 2);
+    if (!contains(mx, my)) {
+      sum += ds;
+      s += ds;
+      continue;
+    }
+    const int ix = std::min(int(mx / resolution_), width_ - 1), iy = std::min(int(my / resolution_), height_ - 1);
+    const double gap = distance_[padded_index(ix, iy)] - rho_ - r_in_;
+    const double free = gap - g - 2 * rho_;  // no cost within this of the midpoint
+    if (free > 0) {
+      s += std::max(ds, ds / 2 + free);
+      continue;
+    }
+    sum += cost_of_gap(gap, g) * ds;
+    s += ds;
+  }
+  return sum;
 }
 
 bool PlanningMap::may_connect(double x1, double y1, double x2, double y2) const {

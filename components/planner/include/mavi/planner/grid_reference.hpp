@@ -1,18 +1,19 @@
 #pragma once
-// The reference the OMPL paths are measured against: the shortest path on the grid, made
-// any-angle. An 8-connected A* (Hart, Nilsson & Raphael 1968) over the cells whose centre is a
-// valid state (PlanningMap::valid) for at least one of 16 headings in [0, π) — the base is
-// holonomic and may turn where it likes, so a cell is passable if the footprint fits there in
-// some heading; diagonal steps may not cut a blocked corner. Then line-of-sight shortcutting
-// ("string pulling", as in the post-processing Botea, Müller & Schaeffer 2004 and Nash et al.
-// 2007 compare Theta* with): from each kept point, advance along the A* path while the straight
-// segment to the next point crosses only passable cells (Amanatides & Woo 1987 traversal).
+// The reference the OMPL paths are measured against: the shortest any-angle path on the grid.
+// Lazy Theta* (Nash, Koenig & Tovey 2010, the lazy form of Theta*: Nash, Daniel, Koenig & Felner
+// 2007), i.e. A* on the 8-connected grid in which a cell may take its parent's parent as parent
+// when the straight segment between them is clear, over the cells whose centre is a valid state
+// (PlanningMap::valid) for at least one of 16 headings in [0, π) — the base is holonomic and may
+// turn where it likes, so a cell is passable if the footprint fits there in some heading. A step
+// may not cut a blocked corner; a segment is clear if every cell it crosses is passable
+// (Amanatides & Woo 1987 traversal, both cells beside a lattice point it passes exactly). Then one
+// pass of line-of-sight shortcuts from the exact start and goal positions.
 //
 // The start's and the goal's own cells count as passable (their exact poses are the caller's
 // business), and the path runs from the exact start to the exact goal position. It ignores the
-// turning between cells, so it is optimistic — a slightly short yardstick, never a long one
-// for a path through the same cells — and the OMPL path's length over it is an upper bound of
-// how far OMPL is from the shortest.
+// turning between cells, and Theta*'s paths come close to the true any-angle shortest ones
+// (grid_reference_test: 0.25 % over the analytic shortest path around a disc, most of it the
+// model's conservatism), so it is a fair to slightly optimistic yardstick for OMPL's lengths.
 #include <cstddef>
 #include <vector>
 
@@ -25,8 +26,7 @@ struct ReferenceResult {
   bool found = false;
   std::vector<Pose2D> path;   // map frame; the headings are the start's, then the goal's
   double length_m = 0;        // of `path`
-  double grid_length_m = 0;   // of the 8-connected A* path, before shortcutting
-  std::size_t expanded = 0;   // A* expansions
+  std::size_t expanded = 0;   // Theta* expansions
   double ms = 0;              // wall time
 };
 

@@ -2,7 +2,11 @@
 // Checking motions and paths against the planning map at its resolution. A straight motion
 // between two poses moves x, y linearly and the heading along the shorter arc (as OMPL's SE2
 // space interpolates); it is checked at n + 1 evenly spaced poses, n chosen so that no point of
-// the footprint moves more than one cell between two checks: n = ⌈max(|Δxy|, r_c·|Δyaw|) / res⌉.
+// the footprint moves more than one cell between two checks: n = ⌈(|Δxy| + r_c·|Δyaw|) / res⌉.
+// So at every instant of a valid motion the footprint is within res/2 of a checked pose: it keeps
+// at least margin − res/2 from every obstacle, and the full margin at the checked poses.
+// Poses within PlanningMap::free_radius of a checked one are valid at any heading, so they are
+// skipped: the answer is that of checking every pose, in a fraction of the time in open space.
 // The planner's OMPL motion validator is this same function, so a path it returns passes
 // path_valid by construction; path_valid is still run on every result, as the last word.
 // All poses in the grid frame (PlanningMap::to_grid).

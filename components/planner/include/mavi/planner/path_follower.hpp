@@ -6,7 +6,10 @@
 //
 // The speed is the least of: the limit; √(2·a·d) to stop at the goal d ahead along the path;
 // √(a_lat / κ) for the path's curvature κ over the look-ahead (the turn ahead). Each axis of the
-// twist changes by at most its acceleration × dt from the last command.
+// twist changes by at most its acceleration × dt from the last command. The heading follows the
+// plan's own heading where the base is, not the direction of travel: the planner checked the
+// footprint at those headings. So the speed is also held to what lets the heading keep up with
+// the path's turn, and falls to zero while the heading lags by more than 0.3 rad.
 #include <cstddef>
 #include <vector>
 

@@ -17,12 +17,14 @@
 //   E + δ − ρ < r_i + m   → invalid at every heading (an obstacle reaches the inscribed disc);
 //   otherwise             → the rectangle itself, at this yaw, against the obstacle cells around.
 // The two tests are bounds of the third, so the result is exactly the model's, decided in one
-// look-up for most states. The holonomic base may take any heading, so a gap of
-// Footprint::inflated_width() (0.52 m) is the narrowest it could pass, and only square-on.
+// look-up for most states. Why the rectangle and not a disc: the circumscribed disc would need a
+// 0.69 m gap where the square passes 0.54 m square-on, the inscribed disc would let its corners
+// into walls. The holonomic base may take any heading, so a gap of Footprint::inflated_width()
+// (0.52 m; in the model 2 × 0.21 cells more) is the narrowest it could pass, and only square-on.
 //
 // The cost: with g the gap between an obstacle and the side of a square-on footprint (the centre's
-// clearance − r_i), cost = max(0, (g_pref − g)/g_pref)², 0 where there is room, up to 1 against
-// the margin. The planner's objective integrates it along the path (clearance_objective), so
+// clearance − r_i), cost = max(0, (g_pref − g)/g_pref)²: 0 where there is room, (1 − m/g_pref)²
+// at the margin. The planner's objective integrates it along the path (clearance_objective), so
 // paths keep away from walls where that costs little length.
 //
 // Frames: the map frame is the OccupancyGrid's; the grid frame has its origin at the lower-left
@@ -66,13 +68,25 @@ class PlanningMap {
   bool unknown(int ix, int iy) const;
   // E: distance from the cell's centre to the nearest obstacle cell's centre, m.
   double center_distance(int ix, int iy) const;
+  // Whether the cell may hold a valid state at all (E >= r_i + m; see may_connect).
+  bool possibly_free(int ix, int iy) const;
 
   // The collision model above (grid frame). False outside the grid.
   bool valid(double x, double y, double yaw) const;
+  // A radius within which every pose, at any heading, is valid: E − δ − ρ − (r_c + m), from the
+  // first test above; negative when that test does not hold. Motions use it to skip poses that
+  // are valid for certain (path_check.hpp).
+  double free_radius(double x, double y) const;
   // Distance from (x, y) to the nearest obstacle disc, bilinear between cell centres, m.
   double clearance(double x, double y) const;
-  // The cost above, in [0, 1].
+  // The cost above, in [0, 1], of the cell holding (x, y) (its clearance taken at its centre,
+  // E − ρ): constant over a cell, so that the integral below costs one look-up per piece.
   double cost(double x, double y) const;
+  // ∫ cost ds along the straight segment (x0, y0) → (x1, y1), by the midpoint rule on pieces of
+  // at most two cells. Stretches where the cost is zero for certain are skipped: E is
+  // 1-Lipschitz, so from a point whose cell has E − ρ − r_i − g_pref = R + 2ρ > 2ρ, every point
+  // within R lies in a cell without cost.
+  double cost_integral(double x0, double y0, double x1, double y1) const;
   // False if no valid motion can join the two points: a cell holding a valid state has
   // E >= r_i + m, so the points' cells must share a component of those cells (8-connected).
   // True does not promise a path.

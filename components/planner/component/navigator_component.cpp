@@ -1,0 +1,502 @@
+// mavi::Navigator — goes where the user clicks: plans on the map with OMPL (planner.hpp), follows
+// the plan (path_follower.hpp), replans when something new blocks it.
+//
+// Subscribes goal_pose (geometry_msgs/PoseStamped in map), navigation/cancel (std_msgs/Bool),
+// map (nav_msgs/OccupancyGrid, latched), tf (map -> odom from the mapping, odom -> base_link
+// from the locomotion), tf_static (the laser's mount) and scan. Publishes plan (nav_msgs/Path,
+// latched), navigation/status (std_msgs/String, latched: idle, planning, following, reached,
+// cancelled, failed: <reason>) and cmd_vel/navigation (geometry_msgs/Twist) at rate_hz while it
+// follows. The locomotion's collision monitor checks every command on its way to the wheels.
+//
+// The plan's headings are replaced by ones that turn the base only where it must
+// (steady_headings.hpp). Planning runs on a thread of its own (a plan takes up to time_budget_s); the control loop only
+// reads its result. A path is blocked when a scan return lies in the footprint (grown by the
+// margin) at a pose of the path within blocked_lookahead_m ahead: the base stops, the returns are
+// added to the map as obstacles for this goal, and it plans again from where it is. It also plans
+// again after stuck_timeout_s without progress. After goal_timeout_s, or max_replans plans in a
+// row that found nothing or got nowhere, it gives up with the reason.
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "geometry_msgs/msg/PoseStamped.hpp"
+#include "geometry_msgs/msg/Twist.hpp"
+#include "mavi/planner/path_follower.hpp"
+#include "mavi/planner/planner.hpp"
+#include "mavi/planner/steady_headings.hpp"
+#include "mavi/runtime/component.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "mavi/runtime/stamp.hpp"
+#include "nav_msgs/msg/OccupancyGrid.hpp"
+#include "nav_msgs/msg/Path.hpp"
+#include "sensor_msgs/msg/LaserScan.hpp"
+#include "std_msgs/msg/Bool.hpp"
+#include "std_msgs/msg/String.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
+
+namespace mavi::planner {
+namespace {
+
+double yaw_of(const geometry_msgs::msg::Quaternion& q) {
+  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+Pose2D compose(const Pose2D& a, const Pose2D& b) {
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, std::remainder(a.yaw + b.yaw, 2 * M_PI)};
+}
+
+bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+
+}  // namespace
+
+class NavigatorComponent : public Component {
+ public:
+  static ComponentDescription describe();
+  explicit NavigatorComponent(ComponentContext& context);
+  ~NavigatorComponent() override;
+  void on_start() override;
+  void on_stop() override;
+
+ private:
+  enum class State { kIdle, kPlanning, kFollowing };
+  void on_goal(const geometry_msgs::msg::PoseStamped& m);
+  void cycle();
+  void request_plan(const Pose2D& start);
+  void plan_worker();
+  void finish(const std::string& status);
+  void set_status(const std::string& status);
+  std::optional<Pose2D> robot_pose() const;
+  bool path_blocked(const Pose2D& robot, std::vector<std::pair<double, double>>& hits) const;
+  void publish_cmd(const Twist2& t);
+  double now_s() const { return to_seconds(context().now().time_since_epoch()); }
+
+  PlanningMapParams map_params_;
+  PlannerParams planner_params_;
+  std::string planner_name_;
+  double time_budget_s_, goal_timeout_s_, blocked_lookahead_m_, rate_hz_, stuck_timeout_s_;
+  double best_distance_ = 1e18, progress_s_ = 0;  // the least distance to the goal so far, and when
+  int max_replans_;
+  std::uint64_t seed_;
+  PathFollower follower_;
+
+  // Executor side.
+  std::optional<mapping::OccupancyGrid> map_;   // as received
+  mapping::OccupancyGrid goal_map_;             // the map plus what blocked this goal's paths
+  std::optional<Pose2D> map_to_odom_, odom_to_base_;
+  std::optional<Pose2D> laser_mount_;
+  std::string laser_frame_;
+  std::vector<std::pair<double, double>> scan_points_;  // base_link
+  double scan_time_ = -1e9;
+  State state_ = State::kIdle;
+  std::optional<Pose2D> goal_;
+  double goal_since_s_ = 0;
+  int failed_plans_ = 0, replans_ = 0, stuck_replans_ = 0;
+  double last_cycle_s_ = 0;
+  std::string status_;
+
+  // Planning thread.
+  std::thread worker_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<std::pair<std::shared_ptr<const PlanningMap>, PlanRequest>> job_;
+  std::optional<PlanResult> result_;
+  std::uint64_t job_id_ = 0, result_id_ = 0;
+  bool stopping_ = false;
+
+  std::shared_ptr<Publisher<nav_msgs::msg::Path>> plan_pub_;
+  std::shared_ptr<Publisher<std_msgs::msg::String>> status_pub_;
+  std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_pub_;
+  std::vector<std::shared_ptr<void>> subscriptions_;
+};
+
+ComponentDescription NavigatorComponent::describe() {
+  ComponentDescription d;
+  d.summary = "goal_pose to wheels: OMPL planning on the map, path following, replanning around new obstacles";
+  d.parameters.declare("planner", "informed_rrtstar", {.description = "OMPL planner", .choices = {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"}})
+      .declare("time_budget_s", 1.0, {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
+      .declare("seed", 1, {.description = "planning seed", .min = 0, .max = 1000000000})
+      .declare("footprint", std::vector<double>{0.66, 0.60}, {.unit = "m", .description = "length, width of the base", .min = 0.05, .max = 3})
+      .declare("safety_margin", 0.10,
+               {.unit = "m", .description = "kept between the footprint and obstacles (more than the collision monitor's stop margin, 0.05)", .min = 0, .max = 1})
+      .declare("preferred_gap", 0.3, {.unit = "m", .description = "no cost beyond this gap to obstacles", .min = 0.01, .max = 3})
+      .declare("unknown_is_obstacle", true, {.description = "plan only through known free space"})
+      .declare("rate_hz", 20.0, {.unit = "Hz", .description = "control rate", .min = 1, .max = 100})
+      .declare("max_speed", 0.4, {.unit = "m/s", .description = "path following", .min = 0.01, .max = 2})
+      .declare("max_yaw_rate", 1.0, {.unit = "rad/s", .description = "path following", .min = 0.01, .max = 5})
+      .declare("max_acceleration", 0.5, {.unit = "m/s^2", .description = "path following", .min = 0.01, .max = 5})
+      .declare("lookahead", 0.5, {.unit = "m", .description = "pure pursuit look-ahead", .min = 0.05, .max = 5})
+      .declare("goal_tolerance", std::vector<double>{0.08, 0.08}, {.unit = "m, rad", .description = "position, heading", .min = 0.001, .max = 3})
+      .declare("goal_timeout_s", 180.0, {.unit = "s", .description = "give up on a goal after this long", .min = 1, .max = 3600})
+      .declare("max_replans", 5, {.description = "plans in a row that find nothing before giving up", .min = 1, .max = 100})
+      .declare("stuck_timeout_s", 10.0, {.unit = "s", .description = "no progress this long (the collision monitor holding the base): plan again", .min = 1, .max = 600})
+      .declare("blocked_lookahead_m", 2.0, {.unit = "m", .description = "how far ahead a blocked path counts", .min = 0.1, .max = 20});
+  using Dir = TopicDescription::Direction;
+  d.topics = {{Dir::kSubscribes, "goal_pose", "geometry_msgs/msg/PoseStamped", "on demand", "in map"},
+              {Dir::kSubscribes, "navigation/cancel", "std_msgs/msg/Bool", "on demand", "true cancels"},
+              {Dir::kSubscribes, "map", "nav_msgs/msg/OccupancyGrid", "latched", "the map"},
+              {Dir::kSubscribes, "tf", "tf2_msgs/msg/TFMessage", "100 Hz", "map -> odom, odom -> base_link"},
+              {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> laser"},
+              {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "blocked paths"},
+              {Dir::kPublishes, "plan", "nav_msgs/msg/Path", "per plan", "latched"},
+              {Dir::kPublishes, "navigation/status", "std_msgs/msg/String", "on change", "latched"},
+              {Dir::kPublishes, "cmd_vel/navigation", "geometry_msgs/msg/Twist", "rate_hz", "while following"}};
+  return d;
+}
+
+namespace {
+FollowerParams follower_params(const Parameters& p) {
+  FollowerParams f;
+  f.max_speed = p.get<double>("max_speed");
+  f.max_yaw_rate = p.get<double>("max_yaw_rate");
+  f.max_acceleration = p.get<double>("max_acceleration");
+  f.lookahead = p.get<double>("lookahead");
+  const auto tol = p.get<std::vector<double>>("goal_tolerance");
+  if (tol.size() != 2) throw std::invalid_argument("goal_tolerance: [position m, heading rad]");
+  f.goal_tolerance_xy = tol[0];
+  f.goal_tolerance_yaw = tol[1];
+  return f;
+}
+}  // namespace
+
+NavigatorComponent::NavigatorComponent(ComponentContext& context)
+    : Component(context),
+      planner_name_(params().get<std::string>("planner")),
+      time_budget_s_(params().get<double>("time_budget_s")),
+      goal_timeout_s_(params().get<double>("goal_timeout_s")),
+      blocked_lookahead_m_(params().get<double>("blocked_lookahead_m")),
+      rate_hz_(params().get<double>("rate_hz")),
+      stuck_timeout_s_(params().get<double>("stuck_timeout_s")),
+      max_replans_(params().get<int>("max_replans")),
+      seed_(static_cast<std::uint64_t>(params().get<std::int64_t>("seed"))),
+      follower_(follower_params(params())) {
+  const auto f = params().get<std::vector<double>>("footprint");
+  if (f.size() != 2) throw std::invalid_argument("footprint: [length, width]");
+  map_params_.footprint = {f[0], f[1], params().get<double>("safety_margin")};
+  map_params_.preferred_gap_m = params().get<double>("preferred_gap");
+  map_params_.unknown_is_obstacle = params().get<bool>("unknown_is_obstacle");
+
+  plan_pub_ = context.create_publisher<nav_msgs::msg::Path>("plan", Qos::latched(1));
+  status_pub_ = context.create_publisher<std_msgs::msg::String>("navigation/status", Qos::latched(1));
+  cmd_pub_ = context.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/navigation", Qos::reliable(10));
+  subscriptions_.push_back(context.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "goal_pose", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) { on_goal(*m); }));
+  subscriptions_.push_back(context.create_subscription<std_msgs::msg::Bool>(
+      "navigation/cancel", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        if (m->data() && state_ != State::kIdle) finish("cancelled");
+      }));
+  subscriptions_.push_back(context.create_subscription<nav_msgs::msg::OccupancyGrid>(
+      "map", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::OccupancyGrid> m) {
+        mapping::OccupancyGrid g;
+        g.resolution = m->info().resolution();
+        g.origin_x = m->info().origin().position().x();
+        g.origin_y = m->info().origin().position().y();
+        g.origin_yaw = yaw_of(m->info().origin().orientation());
+        g.width = static_cast<int>(m->info().width());
+        g.height = static_cast<int>(m->info().height());
+        g.data = m->data();
+        if (g.width <= 0 || g.height <= 0 || g.data.size() != static_cast<std::size_t>(g.width) * g.height || !(g.resolution > 0)) {
+          log().warn("map rejected: its size does not match its cells");
+          return;
+        }
+        map_ = std::move(g);
+      }));
+  subscriptions_.push_back(context.create_subscription<tf2_msgs::msg::TFMessage>(
+      "tf", Qos::reliable(100), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+        for (const auto& t : m->transforms()) {
+          const Pose2D p{t.transform().translation().x(), t.transform().translation().y(), yaw_of(t.transform().rotation())};
+          if (!finite(p)) continue;
+          if (t.header().frame_id() == "map" && t.child_frame_id() == "odom") map_to_odom_ = p;
+          if (t.header().frame_id() == "odom" && t.child_frame_id() == "base_link") odom_to_base_ = p;
+        }
+      }));
+  subscriptions_.push_back(context.create_subscription<tf2_msgs::msg::TFMessage>(
+      "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+        for (const auto& t : m->transforms())
+          if (t.header().frame_id() == "base_link") {
+            laser_mount_ = Pose2D{t.transform().translation().x(), t.transform().translation().y(), yaw_of(t.transform().rotation())};
+            laser_frame_ = t.child_frame_id();
+          }
+      }));
+  subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::LaserScan>(
+      "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
+        if (!laser_mount_ || m->header().frame_id() != laser_frame_) return;
+        scan_points_.clear();
+        for (std::size_t i = 0; i < m->ranges().size(); ++i) {
+          const double r = m->ranges()[i];
+          if (!std::isfinite(r) || r < m->range_min() || r > m->range_max()) continue;
+          const Pose2D p = compose(*laser_mount_, Pose2D{r * std::cos(m->angle_min() + i * m->angle_increment()),
+                                                         r * std::sin(m->angle_min() + i * m->angle_increment()), 0});
+          scan_points_.emplace_back(p.x, p.y);
+        }
+        scan_time_ = now_s();
+      }));
+  context.create_timer(from_seconds(1.0 / rate_hz_), [this] { cycle(); });
+}
+
+NavigatorComponent::~NavigatorComponent() { on_stop(); }
+
+void NavigatorComponent::on_start() {
+  stopping_ = false;
+  worker_ = std::thread([this] { plan_worker(); });
+  set_status("idle");
+  last_cycle_s_ = now_s();
+}
+
+void NavigatorComponent::on_stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    wake_.notify_one();
+  }
+  if (worker_.joinable()) worker_.join();
+}
+
+void NavigatorComponent::set_status(const std::string& status) {
+  if (status == status_) return;
+  status_ = status;
+  if (status.rfind("failed", 0) == 0) log().warn("navigation " + status);
+  else log().info("navigation: " + status);
+  auto m = std::make_unique<std_msgs::msg::String>();
+  m->data(status);
+  status_pub_->publish(std::move(m));
+}
+
+std::optional<Pose2D> NavigatorComponent::robot_pose() const {
+  if (!map_to_odom_ || !odom_to_base_) return std::nullopt;
+  return compose(*map_to_odom_, *odom_to_base_);
+}
+
+void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
+  const Pose2D goal{m.pose().position().x(), m.pose().position().y(), yaw_of(m.pose().orientation())};
+  if (m.header().frame_id() != "map") {
+    set_status("failed: goal in frame '" + m.header().frame_id() + "', not map");
+    return;
+  }
+  if (!finite(goal)) {
+    set_status("failed: invalid_input: the goal is not finite");
+    return;
+  }
+  const auto pose = robot_pose();
+  if (!map_ || !pose) {
+    set_status(std::string("failed: ") + (!map_ ? "no map yet" : "no pose yet (map -> odom -> base_link)"));
+    return;
+  }
+  goal_ = goal;
+  goal_since_s_ = now_s();
+  goal_map_ = *map_;
+  failed_plans_ = replans_ = stuck_replans_ = 0;
+  follower_.clear();
+  request_plan(*pose);
+}
+
+void NavigatorComponent::request_plan(const Pose2D& start) {
+  std::shared_ptr<const PlanningMap> map;
+  try {
+    map = std::make_shared<const PlanningMap>(goal_map_, map_params_);
+  } catch (const std::exception& e) {
+    finish(std::string("failed: invalid_input: ") + e.what());
+    return;
+  }
+  PlanRequest request;
+  request.start = start;
+  request.goal = *goal_;
+  request.planner = planner_name_;
+  request.time_budget_s = time_budget_s_;
+  request.seed = seed_ + static_cast<std::uint64_t>(replans_);
+  {
+    std::lock_guard lock(mutex_);
+    job_ = std::make_pair(std::move(map), request);
+    ++job_id_;
+    wake_.notify_one();
+  }
+  state_ = State::kPlanning;
+  publish_cmd({});
+  set_status("planning");
+}
+
+void NavigatorComponent::plan_worker() {
+  pthread_setname_np(pthread_self(), "navigator_plan");
+  for (;;) {
+    std::pair<std::shared_ptr<const PlanningMap>, PlanRequest> job;
+    std::uint64_t id;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || job_; });
+      if (stopping_) return;
+      job = std::move(*job_);
+      job_.reset();
+      id = job_id_;
+    }
+    PlanResult r = plan(*job.first, job.second, planner_params_);
+    if (r.status == PlanStatus::kOk) r.path = steady_headings(*job.first, r.path);
+    std::lock_guard lock(mutex_);
+    result_ = std::move(r);
+    result_id_ = id;
+  }
+}
+
+void NavigatorComponent::finish(const std::string& status) {
+  state_ = State::kIdle;
+  goal_.reset();
+  follower_.clear();
+  {
+    std::lock_guard lock(mutex_);
+    job_.reset();
+    result_.reset();
+    ++job_id_;  // a plan still running is for nothing now
+  }
+  publish_cmd({});
+  set_status(status);
+}
+
+void NavigatorComponent::publish_cmd(const Twist2& t) {
+  auto m = std::make_unique<geometry_msgs::msg::Twist>();
+  m->linear().x(t.vx);
+  m->linear().y(t.vy);
+  m->angular().z(t.wz);
+  cmd_pub_->publish(std::move(m));
+}
+
+bool NavigatorComponent::path_blocked(const Pose2D& robot, std::vector<std::pair<double, double>>& hits) const {
+  if (now_s() - scan_time_ > 0.5 || !follower_.active()) return false;
+  // The scan's returns in map, against the footprint (grown by the margin) at the path's poses
+  // ahead, every 10 cm; a return the base is about to touch anyway (within 0.1 m of it now) is the
+  // collision monitor's, not a new obstacle on the path.
+  const auto& path = follower_.path();
+  std::vector<Pose2D> ahead;
+  double s = 0, nearest = 1e18;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double d = std::hypot(path[i].x - robot.x, path[i].y - robot.y);
+    if (d < nearest) nearest = d, start = i;
+  }
+  for (std::size_t i = start; i + 1 < path.size() && s < blocked_lookahead_m_; ++i) {
+    const double len = std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+    for (double f = 0; f < len; f += 0.1)
+      ahead.push_back({path[i].x + f / len * (path[i + 1].x - path[i].x), path[i].y + f / len * (path[i + 1].y - path[i].y),
+                       path[i].yaw + f / len * std::remainder(path[i + 1].yaw - path[i].yaw, 2 * M_PI)});
+    s += len;
+  }
+  const double hl = map_params_.footprint.length_m / 2 + map_params_.footprint.margin_m;
+  const double hw = map_params_.footprint.width_m / 2 + map_params_.footprint.margin_m;
+  const double cr = std::cos(robot.yaw), sr = std::sin(robot.yaw);
+  // A return on or next to an obstacle the map has is that obstacle (seen from a pose a few
+  // centimetres off): only returns two cells clear of the map's obstacles are new.
+  auto known = [&](double x, double y) {
+    const int ix = static_cast<int>(std::floor((x - goal_map_.origin_x) / goal_map_.resolution));
+    const int iy = static_cast<int>(std::floor((y - goal_map_.origin_y) / goal_map_.resolution));
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int cx = ix + dx, cy = iy + dy;
+        if (cx < 0 || cy < 0 || cx >= goal_map_.width || cy >= goal_map_.height) return true;
+        if (goal_map_.data[static_cast<std::size_t>(cy) * goal_map_.width + cx] >= 50) return true;
+      }
+    return false;
+  };
+  for (const auto& [bx, by] : scan_points_) {
+    const double x = robot.x + cr * bx - sr * by, y = robot.y + sr * bx + cr * by;
+    if (known(x, y)) continue;
+    for (const Pose2D& p : ahead) {
+      const double dx = x - p.x, dy = y - p.y, c = std::cos(p.yaw), sn = std::sin(p.yaw);
+      if (std::abs(c * dx + sn * dy) <= hl && std::abs(-sn * dx + c * dy) <= hw) {
+        hits.emplace_back(x, y);
+        break;
+      }
+    }
+  }
+  return !hits.empty();
+}
+
+void NavigatorComponent::cycle() {
+  const double now = now_s(), dt = std::clamp(now - last_cycle_s_, 1e-3, 0.2);
+  last_cycle_s_ = now;
+  if (state_ == State::kIdle) return;
+  if (now - goal_since_s_ > goal_timeout_s_) {
+    finish("failed: timeout after " + std::to_string(static_cast<int>(goal_timeout_s_)) + " s");
+    return;
+  }
+  const auto pose = robot_pose();
+  if (state_ == State::kPlanning) {
+    std::optional<PlanResult> r;
+    {
+      std::lock_guard lock(mutex_);
+      if (result_ && result_id_ == job_id_) r = std::move(result_), result_.reset();
+    }
+    if (!r) return;
+    if (r->status != PlanStatus::kOk) {
+      // The start or the path may clear (a person walking away): try again, up to max_replans.
+      if (++failed_plans_ >= max_replans_ || r->status == PlanStatus::kInvalidInput || r->status == PlanStatus::kGoalInCollision) {
+        finish(std::string("failed: ") + to_string(r->status) + ": " + r->message);
+      } else if (pose) {
+        request_plan(*pose);
+      }
+      return;
+    }
+    failed_plans_ = 0;
+    auto path = std::make_unique<nav_msgs::msg::Path>();
+    stamp(path->header(), context().now(), "map");
+    for (const Pose2D& p : r->path) {
+      geometry_msgs::msg::PoseStamped ps;
+      ps.header(path->header());
+      ps.pose().position().x(p.x);
+      ps.pose().position().y(p.y);
+      ps.pose().orientation().w(std::cos(p.yaw / 2));
+      ps.pose().orientation().z(std::sin(p.yaw / 2));
+      path->poses().push_back(ps);
+    }
+    plan_pub_->publish(std::move(path));
+    log().info("plan: " + std::to_string(r->length_m) + " m in " + std::to_string(r->planning_ms) + " ms");
+    follower_.set_path(r->path);
+    best_distance_ = 1e18;
+    progress_s_ = now;
+    state_ = State::kFollowing;
+    set_status("following");
+    return;
+  }
+  // Following.
+  if (!pose) {
+    publish_cmd({});
+    return;
+  }
+  std::vector<std::pair<double, double>> hits;
+  if (path_blocked(*pose, hits)) {
+    // Something new is on the path: stop, put it in this goal's map (a cell per return), plan again.
+    for (const auto& [x, y] : hits) {
+      const double gx = x - goal_map_.origin_x, gy = y - goal_map_.origin_y;  // origin_yaw 0 (map_server)
+      const int ix = static_cast<int>(std::floor(gx / goal_map_.resolution)), iy = static_cast<int>(std::floor(gy / goal_map_.resolution));
+      if (ix >= 0 && iy >= 0 && ix < goal_map_.width && iy < goal_map_.height)
+        goal_map_.data[static_cast<std::size_t>(iy) * goal_map_.width + ix] = 100;
+    }
+    ++replans_;
+    log().info("path blocked by " + std::to_string(hits.size()) + " scan returns: replanning");
+    request_plan(*pose);
+    return;
+  }
+  const FollowerOutput out = follower_.step(*pose, dt);
+  if (out.reached) {
+    finish("reached");
+    return;
+  }
+  if (out.distance_to_goal < best_distance_ - 0.05) best_distance_ = out.distance_to_goal, progress_s_ = now;
+  if (now - progress_s_ > stuck_timeout_s_) {
+    // Held (by the collision monitor, by something the scan shows but the path check does not
+    // count): another plan from here, which counts against max_replans.
+    if (++stuck_replans_ >= max_replans_) {
+      finish("failed: no progress for " + std::to_string(static_cast<int>(stuck_timeout_s_)) + " s, " + std::to_string(stuck_replans_) + " times");
+      return;
+    }
+    ++replans_;
+    log().info("no progress for " + std::to_string(stuck_timeout_s_) + " s: replanning");
+    request_plan(*pose);
+    return;
+  }
+  publish_cmd(out.command);
+}
+
+static const RegisterComponent<NavigatorComponent> kRegistration{"mavi::Navigator"};
+
+}  // namespace mavi::planner

@@ -1,0 +1,36 @@
+#pragma once
+// OMPL's view of the planning map: the state validity checker is PlanningMap::valid, the motion
+// validator is path_check's motion_valid — the same test the final path check applies, so what
+// OMPL accepts passes it (planner.hpp).
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include "mavi/planner/planning_map.hpp"
+#include "mavi/planner/pose2d.hpp"
+
+namespace mavi::planner::detail {
+
+Pose2D to_pose(const ompl::base::State* state);  // an SE2 state
+
+class FootprintValidityChecker : public ompl::base::StateValidityChecker {
+ public:
+  FootprintValidityChecker(const ompl::base::SpaceInformationPtr& si, const PlanningMap& map);
+  bool isValid(const ompl::base::State* state) const override;
+  double clearance(const ompl::base::State* state) const override;
+
+ private:
+  const PlanningMap& map_;
+};
+
+class FootprintMotionValidator : public ompl::base::MotionValidator {
+ public:
+  FootprintMotionValidator(const ompl::base::SpaceInformationPtr& si, const PlanningMap& map);
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& last_valid) const override;
+
+ private:
+  const PlanningMap& map_;
+};
+
+}  // namespace mavi::planner::detail

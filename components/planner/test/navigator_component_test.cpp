@@ -1,0 +1,217 @@
+// mavi::Navigator in a runtime on a simulated clock, with the base simulated as a point that
+// follows cmd_vel/navigation exactly: a goal across an empty room is planned, followed and
+// reached; a box put on the path after the start is seen by the scan, stops the base, and the
+// new plan goes round it; bad goals fail with their reason.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "geometry_msgs/msg/PoseStamped.hpp"
+#include "geometry_msgs/msg/Twist.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "mavi/runtime/runtime.hpp"
+#include "mavi/runtime/stamp.hpp"
+#include "nav_msgs/msg/OccupancyGrid.hpp"
+#include "nav_msgs/msg/Path.hpp"
+#include "sensor_msgs/msg/LaserScan.hpp"
+#include "std_msgs/msg/String.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
+
+namespace mavi::planner {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+// Distance along a ray to the nearest box side (slab method), or max_range.
+double cast(const std::vector<Box>& boxes, double ox, double oy, double a, double max_range) {
+  const double dx = std::cos(a), dy = std::sin(a);
+  double best = max_range;
+  for (const Box& b : boxes) {
+    double t0 = 0, t1 = max_range;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double o = axis == 0 ? ox : oy, d = axis == 0 ? dx : dy, lo = axis == 0 ? b.x0 : b.y0, hi = axis == 0 ? b.x1 : b.y1;
+      if (std::abs(d) < 1e-12) {
+        if (o < lo || o > hi) t0 = max_range + 1;
+        continue;
+      }
+      double ta = (lo - o) / d, tb = (hi - o) / d;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+    }
+    if (t0 <= t1 && t0 > 0) best = std::min(best, t0);
+  }
+  return best;
+}
+
+class NavigatorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    RuntimeOptions options;
+    options.enable_dds = false;
+    options.diagnostics_period = Duration(0);
+    options.clock = clock;
+    runtime = std::make_unique<Runtime>(options);
+    const auto& type = ComponentRegistry::instance().get("mavi::Navigator");
+    runtime->add_component("mavi::Navigator", "navigator", Parameters(type.description.parameters, {}, "test"));
+    auto& ctx = runtime->create_context("test");
+    map_pub = ctx.create_publisher<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1));
+    goal_pub = ctx.create_publisher<geometry_msgs::msg::PoseStamped>("goal_pose", Qos::reliable(10));
+    tf_pub = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
+    tf_static_pub = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
+    scan_pub = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
+    cmd_sub = ctx.create_subscription<geometry_msgs::msg::Twist>("cmd_vel/navigation", Qos::reliable(10),
+                                                                 [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) { cmd = *m; });
+    status_sub = ctx.create_subscription<std_msgs::msg::String>("navigation/status", Qos::latched(1),
+                                                               [this](std::shared_ptr<const std_msgs::msg::String> m) {
+                                                                 if (statuses.empty() || statuses.back() != m->data()) statuses.push_back(m->data());
+                                                               });
+    plan_sub = ctx.create_subscription<nav_msgs::msg::Path>("plan", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::Path>) { ++plans; });
+    runtime->start(false);
+    // A 10 m × 6 m room, walls 0.1 m thick, at 0.05 m.
+    walls = {{0, 0, 10, 0.1}, {0, 5.9, 10, 6}, {0, 0, 0.1, 6}, {9.9, 0, 10, 6}};
+    nav_msgs::msg::OccupancyGrid m;
+    m.header().frame_id("map");
+    m.info().resolution(0.05f);
+    m.info().width(200);
+    m.info().height(120);
+    m.info().origin().orientation().w(1);
+    std::vector<std::int8_t> cells(200 * 120, 0);
+    for (int y = 0; y < 120; ++y)
+      for (int x = 0; x < 200; ++x)
+        if (x < 2 || y < 2 || x >= 198 || y >= 118) cells[static_cast<std::size_t>(y) * 200 + x] = 100;
+    m.data(cells);
+    map_pub->publish(m);
+    tf2_msgs::msg::TFMessage mount;
+    geometry_msgs::msg::TransformStamped laser;
+    laser.header().frame_id("base_link");
+    laser.child_frame_id("laser");
+    laser.transform().rotation().w(1);
+    mount.transforms().push_back(laser);
+    tf_static_pub->publish(mount);
+    publish_tf();
+    runtime->spin_some();
+  }
+  void TearDown() override { runtime->stop(); }
+
+  void publish_tf() {
+    tf2_msgs::msg::TFMessage tf;
+    geometry_msgs::msg::TransformStamped a, b;
+    stamp(a.header(), clock->now(), "map");
+    a.child_frame_id("odom");
+    a.transform().rotation().w(1);
+    stamp(b.header(), clock->now(), "odom");
+    b.child_frame_id("base_link");
+    b.transform().translation().x(x);
+    b.transform().translation().y(y);
+    b.transform().rotation().w(std::cos(yaw / 2));
+    b.transform().rotation().z(std::sin(yaw / 2));
+    tf.transforms().push_back(a);
+    tf.transforms().push_back(b);
+    tf_pub->publish(tf);
+  }
+  void publish_scan() {
+    sensor_msgs::msg::LaserScan s;
+    stamp(s.header(), clock->now(), "laser");
+    s.angle_min(static_cast<float>(-M_PI));
+    s.angle_increment(static_cast<float>(2 * M_PI / 360));
+    s.range_min(0.15f);
+    s.range_max(12.0f);
+    std::vector<Box> all = walls;
+    all.insert(all.end(), obstacles.begin(), obstacles.end());
+    std::vector<float> r(360);
+    for (int i = 0; i < 360; ++i) r[static_cast<std::size_t>(i)] = static_cast<float>(cast(all, x, y, yaw - M_PI + i * 2 * M_PI / 360, 12.0));
+    s.ranges(r);
+    scan_pub->publish(s);
+  }
+  void send_goal(double gx, double gy, double gyaw, const std::string& frame = "map") {
+    geometry_msgs::msg::PoseStamped g;
+    g.header().frame_id(frame);
+    g.pose().position().x(gx);
+    g.pose().position().y(gy);
+    g.pose().orientation().w(std::cos(gyaw / 2));
+    g.pose().orientation().z(std::sin(gyaw / 2));
+    goal_pub->publish(g);
+  }
+  // Steps the world 10 ms at a time (the base follows the command exactly) until `done` or
+  // `seconds` of simulated time. Planning runs on the navigator's thread in real time: while it
+  // plans, each step also waits a millisecond of real time for it (the command is zero then).
+  template <class Done>
+  bool run(double seconds, Done done) {
+    for (int k = 0; k < static_cast<int>(seconds * 100); ++k) {
+      if (done()) return true;
+      const bool planning = !statuses.empty() && statuses.back() == "planning";
+      if (planning) std::this_thread::sleep_for(1ms);
+      clock->advance(10ms);
+      const double c = std::cos(yaw), s = std::sin(yaw), dt = 0.01;
+      x += (c * cmd.linear().x() - s * cmd.linear().y()) * dt;
+      y += (s * cmd.linear().x() + c * cmd.linear().y()) * dt;
+      yaw += cmd.angular().z() * dt;
+      for (const Box& b : obstacles) min_box_gap = std::min(min_box_gap, std::hypot(std::max({b.x0 - x, 0.0, x - b.x1}), std::max({b.y0 - y, 0.0, y - b.y1})));
+      publish_tf();
+      if (k % 10 == 0) publish_scan();
+      runtime->spin_some();
+    }
+    return done();
+  }
+
+  std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(time_from_ns(1'000'000'000));
+  std::unique_ptr<Runtime> runtime;
+  std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> map_pub;
+  std::shared_ptr<Publisher<geometry_msgs::msg::PoseStamped>> goal_pub;
+  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_pub, tf_static_pub;
+  std::shared_ptr<Publisher<sensor_msgs::msg::LaserScan>> scan_pub;
+  std::shared_ptr<Subscription<geometry_msgs::msg::Twist>> cmd_sub;
+  std::shared_ptr<Subscription<std_msgs::msg::String>> status_sub;
+  std::shared_ptr<Subscription<nav_msgs::msg::Path>> plan_sub;
+  geometry_msgs::msg::Twist cmd;
+  std::vector<std::string> statuses;
+  std::vector<Box> walls, obstacles;
+  int plans = 0;
+  double x = 1.5, y = 3.0, yaw = 0, min_box_gap = 1e9;
+};
+
+TEST_F(NavigatorTest, PlansFollowsAndReachesAGoal) {
+  send_goal(8.0, 2.0, M_PI / 2);
+  ASSERT_TRUE(run(60, [&] { return !statuses.empty() && (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0); }));
+  EXPECT_EQ(statuses.back(), "reached");
+  EXPECT_NEAR(x, 8.0, 0.1);
+  EXPECT_NEAR(y, 2.0, 0.1);
+  EXPECT_NEAR(std::remainder(yaw - M_PI / 2, 2 * M_PI), 0.0, 0.1);
+  EXPECT_EQ(plans, 1);
+  EXPECT_EQ(cmd.linear().x(), 0.0);  // stopped at the goal
+}
+
+TEST_F(NavigatorTest, ABoxOnThePathStopsTheBaseAndTheNewPlanGoesRoundIt) {
+  send_goal(8.5, 3.0, 0.0);
+  ASSERT_TRUE(run(30, [&] { return x > 2.5; })) << "never got going";
+  obstacles.push_back({4.6, 2.6, 5.4, 3.4});  // across the straight line to the goal
+  ASSERT_TRUE(run(90, [&] { return !statuses.empty() && (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0); }));
+  EXPECT_EQ(statuses.back(), "reached");
+  EXPECT_GE(plans, 2) << "no replanning";
+  EXPECT_GT(min_box_gap, 0.30) << "the base centre came within its half-width of the box";
+  // planning, following, planning (blocked), following, reached
+  ASSERT_GE(statuses.size(), 5u);
+  EXPECT_EQ(statuses[statuses.size() - 3], "planning");
+}
+
+TEST_F(NavigatorTest, GoalsThatCannotBeReachedFailWithTheirReason) {
+  send_goal(0.05, 3.0, 0.0);  // in the wall
+  run(5, [&] { return !statuses.empty() && statuses.back().rfind("failed", 0) == 0; });
+  EXPECT_NE(statuses.back().find("goal_in_collision"), std::string::npos) << statuses.back();
+  send_goal(5.0, 3.0, 0.0, "odom");
+  run(1, [] { return false; });
+  EXPECT_NE(statuses.back().find("frame"), std::string::npos) << statuses.back();
+  send_goal(std::nan(""), 3.0, 0.0);
+  run(1, [] { return false; });
+  EXPECT_NE(statuses.back().find("invalid_input"), std::string::npos) << statuses.back();
+  EXPECT_EQ(cmd.linear().x(), 0.0);
+}
+
+}  // namespace
+}  // namespace mavi::planner
