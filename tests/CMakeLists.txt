@@ -62,3 +62,4 @@ target_compile_definitions(arm_sim_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_
 mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")
 
+

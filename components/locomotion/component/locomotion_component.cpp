@@ -153,7 +153,8 @@ ComponentDescription LocomotionComponent::describe() {
       .declare("monitor_stop_margin", 0.05, {.unit = "m", .description = "around the footprint: contact", .min = 0, .max = 1})
       .declare("monitor_slow_margin", 0.30, {.unit = "m", .description = "around the footprint: slow to monitor_slow_factor", .min = 0, .max = 3})
       .declare("monitor_slow_factor", 0.4, {.description = "speed share near obstacles", .min = 0.01, .max = 1})
-      .declare("monitor_horizon_s", 1.0, {.unit = "s", .description = "time to contact kept when approaching", .min = 0.1, .max = 10})
+      .declare("monitor_horizon_s", 0.5,
+               {.unit = "s", .description = "time to contact kept when approaching (about the time to stop: 0.5 m/s at 1.2 m/s^2)", .min = 0.1, .max = 10})
       .declare("scan_timeout_s", 0.5, {.unit = "s", .description = "a lidar silent this long stops the base", .min = 0.05, .max = 10});
   using Dir = TopicDescription::Direction;
   d.topics = {{Dir::kSubscribes, "cmd_vel", "geometry_msgs/msg/Twist", "any", "the default source"},

@@ -51,6 +51,9 @@ Pose2D compose(const Pose2D& a, const Pose2D& b) {
 
 bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 
+// The margin of a plan out of a tight spot: the collision monitor's stop margin.
+constexpr double kTightMargin = 0.05;
+
 }  // namespace
 
 class NavigatorComponent : public Component {
@@ -95,6 +98,7 @@ class NavigatorComponent : public Component {
   std::optional<Pose2D> goal_;
   double goal_since_s_ = 0;
   int failed_plans_ = 0, replans_ = 0, stuck_replans_ = 0;
+  std::uint64_t plans_requested_ = 0;
   double last_cycle_s_ = 0;
   std::string status_;
 
@@ -102,7 +106,12 @@ class NavigatorComponent : public Component {
   std::thread worker_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::optional<std::pair<std::shared_ptr<const PlanningMap>, PlanRequest>> job_;
+  struct Job {
+    std::shared_ptr<const PlanningMap> map;
+    std::shared_ptr<const mapping::OccupancyGrid> grid;  // for a plan out of a tight spot
+    PlanRequest request;
+  };
+  std::optional<Job> job_;
   std::optional<PlanResult> result_;
   std::uint64_t job_id_ = 0, result_id_ = 0;
   bool stopping_ = false;
@@ -116,13 +125,14 @@ class NavigatorComponent : public Component {
 ComponentDescription NavigatorComponent::describe() {
   ComponentDescription d;
   d.summary = "goal_pose to wheels: OMPL planning on the map, path following, replanning around new obstacles";
-  d.parameters.declare("planner", "informed_rrtstar", {.description = "OMPL planner", .choices = {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"}})
-      .declare("time_budget_s", 1.0, {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
+  d.parameters.declare("planner", "bitstar", {.description = "OMPL planner", .choices = {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"}})
+      .declare("time_budget_s", 2.0, {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
       .declare("seed", 1, {.description = "planning seed", .min = 0, .max = 1000000000})
       .declare("footprint", std::vector<double>{0.66, 0.60}, {.unit = "m", .description = "length, width of the base", .min = 0.05, .max = 3})
       .declare("safety_margin", 0.10,
                {.unit = "m", .description = "kept between the footprint and obstacles (more than the collision monitor's stop margin, 0.05)", .min = 0, .max = 1})
       .declare("preferred_gap", 0.3, {.unit = "m", .description = "no cost beyond this gap to obstacles", .min = 0.01, .max = 3})
+      .declare("turn_weight", 1.5, {.unit = "m/rad", .description = "what a radian of turning costs the planner: a base that turns little", .min = 0.01, .max = 10})
       .declare("unknown_is_obstacle", true, {.description = "plan only through known free space"})
       .declare("rate_hz", 20.0, {.unit = "Hz", .description = "control rate", .min = 1, .max = 100})
       .declare("max_speed", 0.4, {.unit = "m/s", .description = "path following", .min = 0.01, .max = 2})
@@ -178,6 +188,7 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
   map_params_.footprint = {f[0], f[1], params().get<double>("safety_margin")};
   map_params_.preferred_gap_m = params().get<double>("preferred_gap");
   map_params_.unknown_is_obstacle = params().get<bool>("unknown_is_obstacle");
+  planner_params_.turn_weight = params().get<double>("turn_weight");
 
   plan_pub_ = context.create_publisher<nav_msgs::msg::Path>("plan", Qos::latched(1));
   status_pub_ = context.create_publisher<std_msgs::msg::String>("navigation/status", Qos::latched(1));
@@ -306,10 +317,10 @@ void NavigatorComponent::request_plan(const Pose2D& start) {
   request.goal = *goal_;
   request.planner = planner_name_;
   request.time_budget_s = time_budget_s_;
-  request.seed = seed_ + static_cast<std::uint64_t>(replans_);
+  request.seed = seed_ + plans_requested_++;  // a retry samples anew
   {
     std::lock_guard lock(mutex_);
-    job_ = std::make_pair(std::move(map), request);
+    job_ = Job{std::move(map), std::make_shared<const mapping::OccupancyGrid>(goal_map_), request};
     ++job_id_;
     wake_.notify_one();
   }
@@ -321,7 +332,7 @@ void NavigatorComponent::request_plan(const Pose2D& start) {
 void NavigatorComponent::plan_worker() {
   pthread_setname_np(pthread_self(), "navigator_plan");
   for (;;) {
-    std::pair<std::shared_ptr<const PlanningMap>, PlanRequest> job;
+    Job job;
     std::uint64_t id;
     {
       std::unique_lock lock(mutex_);
@@ -331,8 +342,18 @@ void NavigatorComponent::plan_worker() {
       job_.reset();
       id = job_id_;
     }
-    PlanResult r = plan(*job.first, job.second, planner_params_);
-    if (r.status == PlanStatus::kOk) r.path = steady_headings(*job.first, r.path);
+    PlanResult r = plan(*job.map, job.request, planner_params_);
+    std::shared_ptr<const PlanningMap> used = job.map;
+    if (r.status == PlanStatus::kStartInCollision && map_params_.footprint.margin_m > kTightMargin) {
+      // The base stands closer to something than the planning margin (it was held in a door,
+      // a person came close): out of there with the collision monitor's margin only.
+      PlanningMapParams tight = map_params_;
+      tight.footprint.margin_m = kTightMargin;
+      used = std::make_shared<const PlanningMap>(*job.grid, tight);
+      r = plan(*used, job.request, planner_params_);
+      if (r.status == PlanStatus::kOk) r.message += " (from a tight spot, with a margin of 0.05 m)";
+    }
+    if (r.status == PlanStatus::kOk) r.path = steady_headings(*used, r.path);
     std::lock_guard lock(mutex_);
     result_ = std::move(r);
     result_id_ = id;

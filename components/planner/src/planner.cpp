@@ -1,7 +1,7 @@
 #include "mavi/planner/planner.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -54,6 +54,20 @@ double ms_since(Clock::time_point t0) {
 }
 
 bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+
+// Empty if the parameters make sense, else what is wrong.
+std::string check(const PlannerParams& p) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!std::isfinite(p.clearance_weight) || p.clearance_weight < 0) return "clearance_weight must be finite and >= 0";
+  if (!std::isfinite(p.turn_weight) || p.turn_weight <= 0) return "turn_weight must be finite and > 0";
+  if (!positive(p.range_m)) return "range_m must be finite and > 0";
+  if (!(p.goal_bias >= 0 && p.goal_bias <= 1)) return "goal_bias must be in [0, 1]";
+  if (p.bitstar_samples_per_batch == 0) return "bitstar_samples_per_batch must be > 0";
+  if (!std::isfinite(p.extra_iterations_factor) || p.extra_iterations_factor < 0) return "extra_iterations_factor must be >= 0";
+  if (!(p.guide_probability >= 0 && p.guide_probability <= 1)) return "guide_probability must be in [0, 1]";
+  if (!positive(p.guide_spread_m) || !positive(p.guide_block_m)) return "guide_spread_m and guide_block_m must be > 0";
+  return {};
+}
 
 std::string where(const Pose2D& p) {
   char text[96];
@@ -134,6 +148,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
     return finish(PlanStatus::kInvalidInput, "start or goal is not finite");
   if (!std::isfinite(request.time_budget_s) || request.time_budget_s <= 0)
     return finish(PlanStatus::kInvalidInput, "the time budget must be finite and > 0");
+  if (const std::string wrong = check(params); !wrong.empty())
+    return finish(PlanStatus::kInvalidInput, "planner parameters: " + wrong);
   if (!is_known_planner(request.planner))
     return finish(PlanStatus::kInvalidInput, "unknown planner '" + request.planner +
                                                  "' (rrtstar, informed_rrtstar, bitstar, prmstar)");
@@ -164,6 +180,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
   bounds.setLow(0, 0), bounds.setHigh(0, map.size_x());
   bounds.setLow(1, 0), bounds.setHigh(1, map.size_y());
   space->setBounds(bounds);
+  // The SE(2) distance is √(Δxy² ) + w·|Δyaw| (compound space): turning costs like w metres.
+  space->setSubspaceWeight(1, params.turn_weight);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<detail::FootprintValidityChecker>(si, map));
   si->setMotionValidator(std::make_shared<detail::FootprintMotionValidator>(si, map));
@@ -172,7 +190,7 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
   auto guide = std::make_shared<detail::Guide>();
   if (params.guide_probability > 0) {
     guide->route = guide_route(map, start.x, start.y, goal.x, goal.y, params.guide_block_m);
-    guide->probability = std::min(params.guide_probability, 1.0);
+    guide->probability = params.guide_probability;
     guide->spread_m = params.guide_spread_m;
     space->setStateSamplerAllocator(
         [guide](const ob::StateSpace* s) { return std::make_shared<detail::GuidedStateSampler>(s, guide); });

@@ -16,10 +16,11 @@ std::vector<ObstaclePoint> wall_ahead(double distance) {
   return w;
 }
 
-// The figures below are worked out for a 0.42 m square footprint.
+// The figures below are worked out for a 0.42 m square footprint and a horizon of 1 s.
 CollisionMonitorParams square_footprint() {
   CollisionMonitorParams p;
   p.half_length = p.half_width = 0.21;
+  p.horizon_s = 1.0;
   return p;
 }
 

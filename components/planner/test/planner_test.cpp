@@ -72,6 +72,9 @@ TEST(PlannerFailures, InvalidInput) {
     EXPECT_TRUE(r.path.empty());
     EXPECT_FALSE(r.message.empty());
   }
+  PlannerParams bad;
+  bad.guide_probability = 1.5;
+  EXPECT_EQ(plan(map, request(a, b), bad).status, PlanStatus::kInvalidInput);
 }
 
 TEST(PlannerFailures, StartInCollision) {

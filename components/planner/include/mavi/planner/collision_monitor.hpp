@@ -30,7 +30,7 @@ struct CollisionMonitorParams {
   double stop_margin = 0.05;   // m around the footprint: contact
   double slow_margin = 0.30;   // m around the footprint: slow
   double slow_factor = 0.4;
-  double horizon_s = 1.0;      // time to contact kept
+  double horizon_s = 0.5;      // time to contact kept: about the time the base needs to stop
   double min_scale = 0.1;      // below this the command stops
   void validate() const;       // throws std::invalid_argument
 };

@@ -1,11 +1,11 @@
 #pragma once
 // Planning for the holonomic base with OMPL: one request, one typed result.
 //
-// plan() checks the request (finite poses and budget, a known planner, both poses on the map),
-// the start and the goal (PlanningMap::valid; a goal whose cell is unknown counts as in collision
-// even when unknown cells are not obstacles), then whether the two can be connected at all
-// (PlanningMap::may_connect: if not, kNoPath at once — no budget is spent proving it), then runs
-// the chosen OMPL planner in SE(2) on the grid frame:
+// plan() checks the request (finite poses and budget, a known planner, both poses on the map,
+// sensible PlannerParams), the start and the goal (PlanningMap::valid; a goal whose cell is
+// unknown counts as in collision even when unknown cells are not obstacles), then whether the
+// two can be connected at all (PlanningMap::may_connect: if not, kNoPath at once — no budget is
+// spent proving it), then runs the chosen OMPL planner in SE(2) on the grid frame:
 //   rrtstar           RRT* (Karaman & Frazzoli, IJRR 2011)
 //   informed_rrtstar  Informed RRT* (Gammell, Srinivasa & Barfoot, IROS 2014)
 //   bitstar           BIT* (Gammell, Srinivasa & Barfoot, ICRA 2015)
@@ -19,8 +19,9 @@
 // returned as kOk.
 //
 // The guide. In a building, sampling-based planners spend most of their time finding the doors:
-// on the benchmark floor (50 m × 50 m, ≥ 40 m apart) RRT* took a median 0.46 s and BIT* failed
-// half the runs within 1 s with uniform samples. An 8-connected A* over 0.2 m blocks finds the
+// on the benchmark floor (50 m × 50 m, ≥ 40 m apart), with uniform samples, RRT* took a median
+// 0.27 s and came 22 % over the reference at p95, and BIT* failed half the runs within 1 s
+// (with the guide: 0.13 s and 3 %, 0.03 s and 3 %). An 8-connected A* over 0.2 m blocks finds the
 // sequence of rooms in a few milliseconds; half the samples are then drawn near that route, and
 // the planners find and optimise the path through it. guide_probability = 0 turns it off.
 //
@@ -80,6 +81,7 @@ struct PlanResult {
 // Tuning; the defaults are what the benchmark (mavi_bench_planner) was measured with.
 struct PlannerParams {
   double clearance_weight = 1.0;       // objective: length + this × ∫ cost ds
+  double turn_weight = 0.5;            // m of length a radian of turning counts as (OMPL's SE(2) default)
   double range_m = 5.0;                // RRT*, Informed RRT*: the longest extension
   double goal_bias = 0.05;             // RRT*, Informed RRT*
   unsigned bitstar_samples_per_batch = 400;
