@@ -168,7 +168,9 @@ TEST(SquareOdometry, DrivingIntoAWallIsAStallThatStopsTheBase) {
                                                     {"status_period_s", 0.0}}));
   runtime.executor("control");
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
-  runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}), "control");
+  // The collision monitor would stop the base short of the wall (the ultrasonic sensors see it):
+  // off, so that the wall is reached and the stall detection, the last line of defence, is tested.
+  runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {{"collision_monitor", false}}), "control");
   ComponentContext& test = runtime.create_context("test");
   std::atomic<bool> stalled{false};
   std::atomic<int> collisions{0};
