@@ -125,14 +125,14 @@ class NavigatorComponent : public Component {
 ComponentDescription NavigatorComponent::describe() {
   ComponentDescription d;
   d.summary = "goal_pose to wheels: OMPL planning on the map, path following, replanning around new obstacles";
-  d.parameters.declare("planner", "bitstar", {.description = "OMPL planner", .choices = {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"}})
+  d.parameters.declare("planner", "rrtstar", {.description = "OMPL planner", .choices = {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"}})
       .declare("time_budget_s", 2.0, {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
       .declare("seed", 1, {.description = "planning seed", .min = 0, .max = 1000000000})
       .declare("footprint", std::vector<double>{0.66, 0.60}, {.unit = "m", .description = "length, width of the base", .min = 0.05, .max = 3})
-      .declare("safety_margin", 0.10,
+      .declare("safety_margin", 0.07,
                {.unit = "m", .description = "kept between the footprint and obstacles (more than the collision monitor's stop margin, 0.05)", .min = 0, .max = 1})
       .declare("preferred_gap", 0.3, {.unit = "m", .description = "no cost beyond this gap to obstacles", .min = 0.01, .max = 3})
-      .declare("turn_weight", 1.5, {.unit = "m/rad", .description = "what a radian of turning costs the planner: a base that turns little", .min = 0.01, .max = 10})
+      .declare("turn_weight", 1.0, {.unit = "m/rad", .description = "what a radian of turning costs the planner: a base that turns little", .min = 0.01, .max = 10})
       .declare("unknown_is_obstacle", true, {.description = "plan only through known free space"})
       .declare("rate_hz", 20.0, {.unit = "Hz", .description = "control rate", .min = 1, .max = 100})
       .declare("max_speed", 0.4, {.unit = "m/s", .description = "path following", .min = 0.01, .max = 2})

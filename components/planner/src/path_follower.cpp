@@ -22,6 +22,7 @@ void FollowerParams::validate() const {
   for (double v : {max_speed, max_yaw_rate, max_acceleration, max_yaw_acceleration, lateral_acceleration, lookahead,
                    heading_gain, position_gain, goal_tolerance_xy, goal_tolerance_yaw})
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument("path follower: every limit, gain and tolerance must be > 0");
+  if (!std::isfinite(cross_track_gain) || cross_track_gain < 0) throw std::invalid_argument("path follower: cross_track_gain must be >= 0");
 }
 
 PathFollower::PathFollower(const FollowerParams& params) : params_(params) { params_.validate(); }
@@ -105,7 +106,20 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
   const double path_turn = std::abs(wrap(target.yaw - here.yaw));
   if (path_turn > 1e-6) speed = std::min(speed, 0.5 * params_.max_yaw_rate * params_.lookahead / path_turn);
   speed *= std::clamp(1.0 - (std::abs(yaw_error) - 0.1) / 0.2, 0.0, 1.0);
-  const double vx_map = norm > 1e-9 ? speed * dx / norm : 0, vy_map = norm > 1e-9 ? speed * dy / norm : 0;
+  double vx_map = norm > 1e-9 ? speed * dx / norm : 0, vy_map = norm > 1e-9 ? speed * dy / norm : 0;
+  if (params_.cross_track_gain > 0 && to_goal_straight >= params_.lookahead && speed > 0) {
+    // Along the path's tangent, with the offset from the path fed back: the pursuit of a point
+    // ahead alone cuts corners by a good part of the look-ahead, which at a door frame is more
+    // than the margin.
+    const Pose2D ahead = at_arc(s_robot + 0.1);
+    const double tx = ahead.x - here.x, ty = ahead.y - here.y, tn = std::hypot(tx, ty);
+    if (tn > 1e-9) {
+      vx_map = speed * tx / tn + params_.cross_track_gain * (here.x - robot.x);
+      vy_map = speed * ty / tn + params_.cross_track_gain * (here.y - robot.y);
+      const double v = std::hypot(vx_map, vy_map), cap = std::max(speed, params_.cross_track_gain * out.cross_track);
+      if (v > cap) vx_map *= cap / v, vy_map *= cap / v;
+    }
+  }
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
   const double wz = std::clamp(params_.heading_gain * yaw_error, -params_.max_yaw_rate, params_.max_yaw_rate);
   const Twist2 wanted{c * vx_map + s * vy_map, -s * vx_map + c * vy_map, wz};

@@ -101,3 +101,15 @@ TEST(PathFollower, BadInputGivesNoMotion) {
   bad.max_speed = -1;
   EXPECT_THROW(PathFollower{bad}, std::invalid_argument);
 }
+
+TEST(PathFollower, FeedbackOnTheOffsetCutsTheCornerLessThanPurePursuit) {
+  FollowerParams pursuit;
+  pursuit.cross_track_gain = 0;
+  PathFollower plain(pursuit), tracked(FollowerParams{});
+  plain.set_path(l_path());
+  tracked.set_path(l_path());
+  const FollowRun a = follow(plain, {0, 0, 0}, 40), b = follow(tracked, {0, 0, 0}, 40);
+  ASSERT_TRUE(a.reached);
+  ASSERT_TRUE(b.reached);
+  EXPECT_LT(b.max_cross_track, 0.6 * a.max_cross_track) << a.max_cross_track << " against " << b.max_cross_track;
+}

@@ -1,5 +1,7 @@
 #pragma once
-// Path following for the holonomic base: pure pursuit in x/y with the heading controlled on its
+// Path following for the holonomic base: pure pursuit in x/y (by default with its direction
+// replaced by the path's tangent plus feedback on the offset from the path, which does not cut
+// corners) with the heading controlled on its
 // own (Coulter, "Implementation of the pure pursuit path tracking algorithm", CMU-RI-TR-92-01,
 // with the steering replaced by a velocity towards the look-ahead point, which a Mecanum base can
 // drive directly). Pure: poses in, a twist in base_link out.
@@ -27,6 +29,7 @@ struct FollowerParams {
   double lookahead = 0.5;           // m
   double heading_gain = 1.5;        // 1/s
   double position_gain = 1.0;       // 1/s, the final approach to the goal
+  double cross_track_gain = 2.0;    // 1/s: velocity along the tangent plus this × the offset (0: pure pursuit)
   double goal_tolerance_xy = 0.08;  // m
   double goal_tolerance_yaw = 0.08; // rad
   void validate() const;            // throws std::invalid_argument
