@@ -61,6 +61,3 @@ target_compile_definitions(arm_sim_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_
 # The head on the simulated robot: HMD orientations move the PTRU, the head IMU agrees (~6 s).
 mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")
-
-
-
