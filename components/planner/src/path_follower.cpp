@@ -7,10 +7,6 @@
 namespace mavi::planner {
 namespace {
 
-double wrap(double a) {
-  a = std::remainder(a, 2 * M_PI);
-  return a <= -M_PI ? a + 2 * M_PI : a;
-}
 
 double toward(double current, double target, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);

@@ -13,10 +13,6 @@ namespace {
 // is several times slower in glibc; these are the hot paths.
 double norm(double x, double y) { return std::sqrt(x * x + y * y); }
 
-double wrap(double a) {
-  a = std::remainder(a, 2 * M_PI);
-  return a <= -M_PI ? a + 2 * M_PI : a;
-}
 
 }  // namespace
 

@@ -5,14 +5,6 @@
 #include "mavi/planner/path_check.hpp"
 
 namespace mavi::planner {
-namespace {
-
-double wrap(double a) {
-  a = std::remainder(a, 2 * M_PI);
-  return a <= -M_PI ? a + 2 * M_PI : a;
-}
-
-}  // namespace
 
 std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Pose2D>& path) {
   if (path.size() < 2) return path;
