@@ -19,7 +19,8 @@ set(MAVI_OMPL_LIBRARY ${OMPL_LIBRARIES})
 list(FILTER MAVI_OMPL_LIBRARY INCLUDE REGEX "libompl")
 add_library(mavi_planner_core STATIC src/distance_transform.cpp src/planning_map.cpp src/path_check.cpp
   src/grid_reference.cpp src/planner.cpp src/ompl_run_scope.cpp src/footprint_checkers.cpp
-  src/clearance_objective.cpp src/deterministic_prm_star.cpp src/guide_route.cpp src/guided_sampler.cpp src/path_relaxation.cpp)
+  src/clearance_objective.cpp src/deterministic_prm_star.cpp src/guide_route.cpp src/guided_sampler.cpp src/path_relaxation.cpp
+  src/steady_headings.cpp)
 target_include_directories(mavi_planner_core PUBLIC include)
 target_include_directories(mavi_planner_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(mavi_planner_core PRIVATE ${MAVI_WARNINGS})
@@ -43,7 +44,7 @@ mavi_add_test(planner_test SOURCES test/distance_transform_test.cpp test/plannin
   test/grid_reference_test.cpp test/planner_test.cpp LIBS mavi_planner_core mavi_planner_floor_plan PROCESSORS 1)
 
 # mavi::Navigator (link whole): goal_pose to cmd_vel/navigation.
-add_library(mavi_navigator STATIC component/navigator_component.cpp src/steady_headings.cpp)
+add_library(mavi_navigator STATIC component/navigator_component.cpp)
 target_compile_options(mavi_navigator PRIVATE ${MAVI_WARNINGS})
 target_include_directories(mavi_navigator PUBLIC include)
 target_link_libraries(mavi_navigator PUBLIC mavi_planner_core mavi_motion_control mavi_runtime mavi_msgs)

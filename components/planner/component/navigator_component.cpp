@@ -8,10 +8,11 @@
 // cancelled, failed: <reason>) and cmd_vel/navigation (geometry_msgs/Twist) at rate_hz while it
 // follows. The locomotion's collision monitor checks every command on its way to the wheels.
 //
-// The plan's headings are replaced by ones that turn the base only where it must
-// (steady_headings.hpp). Planning runs on a thread of its own (a plan takes up to time_budget_s); the control loop only
-// reads its result. A path is blocked when a scan return lies in the footprint (grown by the
-// margin) at a pose of the path within blocked_lookahead_m ahead: the base stops, the returns are
+// The plan's headings are replaced by ones that turn the base little and keep it clear of door
+// frames (steady_headings.hpp). Planning runs on a thread of its own (a plan takes up to
+// time_budget_s); the control loop only reads its result. A path is blocked when three scan
+// returns that the map does not explain lie in the footprint (grown by the margin) at poses of
+// the path within blocked_lookahead_m ahead: the base stops, the returns are
 // added to the map as obstacles for this goal, and it plans again from where it is. It also plans
 // again after stuck_timeout_s without progress. After goal_timeout_s, or max_replans plans in a
 // row that found nothing or got nowhere, it gives up with the reason.
@@ -53,6 +54,8 @@ bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) &
 
 // The margin of a plan out of a tight spot: the collision monitor's stop margin.
 constexpr double kTightMargin = 0.05;
+// Scan returns on the path ahead that make it blocked.
+constexpr std::size_t kBlockingReturns = 3;
 
 }  // namespace
 
@@ -79,6 +82,7 @@ class NavigatorComponent : public Component {
 
   PlanningMapParams map_params_;
   PlannerParams planner_params_;
+  HeadingParams heading_params_;
   std::string planner_name_;
   double time_budget_s_, goal_timeout_s_, blocked_lookahead_m_, rate_hz_, stuck_timeout_s_;
   double best_distance_ = 1e18, progress_s_ = 0;  // the least distance to the goal so far, and when
@@ -133,6 +137,10 @@ ComponentDescription NavigatorComponent::describe() {
                {.unit = "m", .description = "kept between the footprint and obstacles (more than the collision monitor's stop margin, 0.05)", .min = 0, .max = 1})
       .declare("preferred_gap", 0.3, {.unit = "m", .description = "no cost beyond this gap to obstacles", .min = 0.01, .max = 3})
       .declare("turn_weight", 1.0, {.unit = "m/rad", .description = "what a radian of turning costs the planner: a base that turns little", .min = 0.01, .max = 10})
+      .declare("clearance_weight", 3.0,
+               {.description = "the planner's objective: path length + this x the cost of passing near obstacles (planning_map.hpp)", .min = 0, .max = 1000})
+      .declare("heading_clearance_weight", 1.0,
+               {.description = "how much the headings of a plan favour clearance over turning (steady_headings.hpp)", .min = 0, .max = 1000})
       .declare("unknown_is_obstacle", true, {.description = "plan only through known free space"})
       .declare("rate_hz", 20.0, {.unit = "Hz", .description = "control rate", .min = 1, .max = 100})
       .declare("max_speed", 0.4, {.unit = "m/s", .description = "path following", .min = 0.01, .max = 2})
@@ -189,6 +197,9 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
   map_params_.preferred_gap_m = params().get<double>("preferred_gap");
   map_params_.unknown_is_obstacle = params().get<bool>("unknown_is_obstacle");
   planner_params_.turn_weight = params().get<double>("turn_weight");
+  planner_params_.clearance_weight = params().get<double>("clearance_weight");
+  heading_params_.turn_weight = planner_params_.turn_weight;
+  heading_params_.clearance_weight = params().get<double>("heading_clearance_weight");
 
   plan_pub_ = context.create_publisher<nav_msgs::msg::Path>("plan", Qos::latched(1));
   status_pub_ = context.create_publisher<std_msgs::msg::String>("navigation/status", Qos::latched(1));
@@ -353,7 +364,7 @@ void NavigatorComponent::plan_worker() {
       r = plan(*used, job.request, planner_params_);
       if (r.status == PlanStatus::kOk) r.message += " (from a tight spot, with a margin of 0.05 m)";
     }
-    if (r.status == PlanStatus::kOk) r.path = steady_headings(*used, r.path);
+    if (r.status == PlanStatus::kOk) r.path = steady_headings(*used, r.path, heading_params_);
     std::lock_guard lock(mutex_);
     result_ = std::move(r);
     result_id_ = id;
@@ -429,7 +440,9 @@ bool NavigatorComponent::path_blocked(const Pose2D& robot, std::vector<std::pair
       }
     }
   }
-  return !hits.empty();
+  // One return alone is noise more often than an obstacle (a grazing beam at a door frame, a
+  // mixed pixel): it takes three. A chair leg of 3 cm gives three returns from 1.5 m, at 1°.
+  return hits.size() >= kBlockingReturns;
 }
 
 void NavigatorComponent::cycle() {

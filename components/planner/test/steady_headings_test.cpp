@@ -76,3 +76,32 @@ TEST(SteadyHeadings, NearAWallTheHeadingTurnsWhereTheHeldOneWouldHitIt) {
   EXPECT_GT(in_slot, 0);
   EXPECT_LT(total_turn(steady), total_turn(path) + 1e-9);
 }
+
+TEST(SteadyHeadings, TheTurnToTheGoalIsMadeBeforeADoorWhereItGivesRoom) {
+  // A 0.95 m door (x 3.50 … 4.45) in a wall across the room at y = 3. Held at 0 the 0.66 m side is
+  // across: it fits with 0.07 m margins, but leaves 0.14 m on each side; turned a quarter, the
+  // 0.60 m side leaves 0.17 m. The goal's heading is π/2: the quarter turn is made anyway, and
+  // before the door rather than at the goal.
+  auto grid = room();
+  for (int x = 1; x < 159; ++x)
+    if (x < 70 || x > 88) grid.data[static_cast<std::size_t>(60) * 160 + x] = 100;
+  PlanningMapParams params;
+  params.footprint = {0.66, 0.60, 0.07};
+  const PlanningMap map(grid, params);
+  const std::vector<Pose2D> path{{3.975, 1.0, 0}, {3.975, 5.0, 0}, {3.975, 5.0, M_PI / 2}};
+  std::vector<Pose2D> in_grid;
+  for (const Pose2D& p : path) in_grid.push_back(map.to_grid(p));
+  ASSERT_TRUE(path_valid(map, in_grid)) << "held at 0 it fits";
+  const std::vector<Pose2D> steady = steady_headings(map, path);
+  in_grid.clear();
+  double least = 1e9;
+  for (const Pose2D& p : steady) {
+    in_grid.push_back(map.to_grid(p));
+    least = std::min(least, footprint_clearance(map, in_grid.back()));
+    if (std::abs(p.y - 3.0) < 0.05) EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI / 2, 0.09) << "in the door at y " << p.y;
+  }
+  EXPECT_TRUE(path_valid(map, in_grid));
+  EXPECT_GT(least, 0.15) << "square-on: about 0.17 m (less the cells' discs)";
+  EXPECT_NEAR(total_turn(steady), M_PI / 2, 1e-6) << "one quarter turn";
+  EXPECT_DOUBLE_EQ(steady.back().yaw, M_PI / 2);
+}

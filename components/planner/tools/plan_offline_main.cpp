@@ -1,5 +1,13 @@
 // mavi_plan_offline --map <map.yaml> --start x,y,yaw --goal x,y,yaw
 //                   [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N] [--png out.png]
+//                   [--footprint L,W] [--margin M] [--turn-weight W] [--clearance-weight C] [--headings plan|steady]
+//                   [--path-csv out.csv]
+//
+// --footprint, --margin, --turn-weight, --clearance-weight and --headings steady plan as
+// mavi::Navigator does (its defaults); the defaults here are the planning core's (0.42 m square,
+// 0.05 m, 0.5 m/rad, 1) and the planner's own headings. --path-csv writes the path, a pose
+// "x y yaw" per line. The line before last gives the
+// path's turning and the footprint's least clearance along it.
 //
 // Plans once on a map_server map with the planning core's defaults (planner.hpp), computes the
 // grid reference (grid_reference.hpp) and prints last
@@ -17,7 +25,9 @@
 
 #include "mavi/mapping/map_io.hpp"
 #include "mavi/planner/grid_reference.hpp"
+#include "mavi/planner/path_check.hpp"
 #include "mavi/planner/planner.hpp"
+#include "mavi/planner/steady_headings.hpp"
 #include "plan_png.hpp"
 
 namespace {
@@ -25,7 +35,8 @@ namespace {
 int usage(const std::string& why) {
   std::cerr << "mavi_plan_offline: " << why
             << "\nusage: mavi_plan_offline --map <map.yaml> --start x,y,yaw --goal x,y,yaw"
-               " [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N] [--png out.png]\n";
+               " [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N] [--png out.png]"
+               " [--footprint L,W] [--margin M] [--turn-weight W] [--clearance-weight C] [--headings plan|steady] [--path-csv out.csv]\n";
   return 2;
 }
 
@@ -51,6 +62,10 @@ bool parse_pose(const std::string& text, mavi::planner::Pose2D& pose) {
 int main(int argc, char** argv) {
   std::string map_file, png;
   mavi::planner::PlanRequest request;
+  mavi::planner::PlanningMapParams map_params;
+  mavi::planner::PlannerParams planner_params;
+  bool steady = false;
+  std::string path_csv;
   bool have_start = false, have_goal = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -81,6 +96,28 @@ int main(int argc, char** argv) {
       if (used == 0 || used != value.size()) return usage("--seed wants a non-negative integer, got '" + value + "'");
     } else if (arg == "--png") {
       png = value;
+    } else if (arg == "--footprint") {
+      const std::size_t comma = value.find(',');
+      double l = 0, w = 0;
+      if (comma == std::string::npos || !parse_number(value.substr(0, comma), l) || !parse_number(value.substr(comma + 1), w) ||
+          !(l > 0 && l < 10) || !(w > 0 && w < 10))
+        return usage("--footprint wants length,width in m (each in (0, 10)), got '" + value + "'");
+      map_params.footprint.length_m = l;
+      map_params.footprint.width_m = w;
+    } else if (arg == "--margin") {
+      if (!parse_number(value, map_params.footprint.margin_m) || !(map_params.footprint.margin_m >= 0 && map_params.footprint.margin_m < 5))
+        return usage("--margin wants metres in [0, 5), got '" + value + "'");
+    } else if (arg == "--turn-weight") {
+      if (!parse_number(value, planner_params.turn_weight) || !(planner_params.turn_weight > 0 && planner_params.turn_weight < 100))
+        return usage("--turn-weight wants m/rad in (0, 100), got '" + value + "'");
+    } else if (arg == "--path-csv") {
+      path_csv = value;
+    } else if (arg == "--clearance-weight") {
+      if (!parse_number(value, planner_params.clearance_weight) || !(planner_params.clearance_weight >= 0 && planner_params.clearance_weight < 1000))
+        return usage("--clearance-weight wants a weight in [0, 1000), got '" + value + "'");
+    } else if (arg == "--headings") {
+      if (value != "plan" && value != "steady") return usage("--headings wants plan or steady, got '" + value + "'");
+      steady = value == "steady";
     } else {
       return usage("unknown option " + arg);
     }
@@ -94,8 +131,10 @@ int main(int argc, char** argv) {
     std::cerr << "mavi_plan_offline: " << e.what() << "\n";
     return 1;
   }
-  const mavi::planner::PlanningMap map(grid);
-  const mavi::planner::PlanResult result = mavi::planner::plan(map, request);
+  const mavi::planner::PlanningMap map(grid, map_params);
+  mavi::planner::PlanResult result = mavi::planner::plan(map, request, planner_params);
+  if (steady && result.status == mavi::planner::PlanStatus::kOk)
+    result.path = mavi::planner::steady_headings(map, result.path, {.turn_weight = planner_params.turn_weight});
   const mavi::planner::ReferenceResult reference = mavi::planner::grid_reference(map, request.start, request.goal);
 
   std::printf("map=%s cells=%dx%d resolution=%g planner=%s seed=%llu budget_s=%g\n", map_file.c_str(), grid.width,
@@ -104,6 +143,24 @@ int main(int argc, char** argv) {
   std::printf("message=\"%s\" poses=%zu planner_ms=%.1f simplify_ms=%.1f reference_ms=%.1f reference_expanded=%zu\n",
               result.message.c_str(), result.path.size(), result.planner_ms, result.simplify_ms, reference.ms,
               reference.expanded);
+  if (!result.path.empty()) {
+    double turn = 0, least = INFINITY;
+    mavi::planner::Pose2D where;
+    for (std::size_t i = 0; i < result.path.size(); ++i) {
+      if (i > 0) turn += std::abs(mavi::planner::wrap(result.path[i].yaw - result.path[i - 1].yaw));
+      const double c = mavi::planner::footprint_clearance(map, map.to_grid(result.path[i]));
+      if (c < least) least = c, where = result.path[i];
+    }
+    std::printf("headings=%s turn_rad=%.2f least_clearance_m=%.3f at=%.2f,%.2f,%.2f\n", steady ? "steady" : "plan", turn, least,
+                where.x, where.y, where.yaw);
+  }
+  if (!path_csv.empty()) {
+    FILE* f = std::fopen(path_csv.c_str(), "w");
+    if (!f) std::cerr << "mavi_plan_offline: could not write " << path_csv << "\n";
+    for (const auto& p : result.path)
+      if (f) std::fprintf(f, "%.4f %.4f %.4f\n", p.x, p.y, p.yaw);
+    if (f) std::fclose(f);
+  }
   if (!png.empty() &&
       !mavi::planner::write_plan_png(png, grid, map, result.path, reference.path, request.start, request.goal))
     std::cerr << "mavi_plan_offline: could not write " << png << "\n";

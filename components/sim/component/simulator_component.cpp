@@ -86,6 +86,8 @@ ComponentDescription SimulatorComponent::describe() {
                       "the arm's and the grippers' true positions, for tests and evaluation"});
   d.topics.push_back({TopicDescription::Direction::kSubscribes, "sim/tool_push", "geometry_msgs/msg/WrenchStamped", "any",
                       "base_link axes: a push on the tool point (a person, an obstacle), held until the next"});
+  d.topics.push_back({TopicDescription::Direction::kSubscribes, "sim/obstacle", "mavi_msgs/msg/SimObstacle", "any",
+                      "a box put into the world (or taken out) while it runs: lidar, sonars, cameras and collisions see it"});
   return d;
 }
 
@@ -164,6 +166,14 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
         camera_cv_.notify_one();
       });
     }
+    obstacles_ = context.create_subscription<mavi_msgs::msg::SimObstacle>(
+        "sim/obstacle", Qos::reliable(10), [this](std::shared_ptr<const mavi_msgs::msg::SimObstacle> m) {
+          const std::string why = m->remove() ? world_->remove_box(m->name())
+                                              : world_->place_box(m->name(), m->min_x(), m->min_y(), m->max_x(), m->max_y());
+          if (!why.empty()) log().warn("sim/obstacle '" + m->name() + "' ignored: " + why);
+          else if (m->remove()) log().info("obstacle '" + m->name() + "' taken out");
+          else log().info(str("obstacle '", m->name(), "' put at [", m->min_x(), ", ", m->min_y(), "] .. [", m->max_x(), ", ", m->max_y(), "]"));
+        });
     snapshot_requests_ = context.create_subscription<std_msgs::msg::String>(
         "sim/snapshot", Qos::reliable(5), [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot(m->data()); });
     if (const double period = params().get<double>("snapshot_period_s"); period > 0) {

@@ -32,6 +32,7 @@
 #include "mavi/sim/stereo_renderer.hpp"
 #include "stereo_publisher.hpp"
 #include "geometry_msgs/msg/WrenchStamped.hpp"
+#include "mavi_msgs/msg/SimObstacle.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
 #include "std_msgs/msg/String.hpp"
@@ -82,6 +83,7 @@ class SimulatorComponent : public Component {
   std::uint64_t renders_ = 0;
   LidarMount lidar_mount_;
   std::shared_ptr<Subscription<std_msgs::msg::String>> snapshot_requests_;
+  std::shared_ptr<Subscription<mavi_msgs::msg::SimObstacle>> obstacles_;
   bool snapshot_logged_ = false;
   std::map<std::string, std::uint64_t> last_counts_;  // topic -> messages at the last status line
   Time last_status_{};

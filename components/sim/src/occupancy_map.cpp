@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -125,12 +126,14 @@ OccupancyMap OccupancyMap::load(const std::string& yaml_path) {
 
 OccupancyMap::Cell OccupancyMap::cell(int ix, int iy) const {
   if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return Cell::kOccupied;
-  return cells_[static_cast<std::size_t>(iy) * width_ + ix];
+  // atomic_ref: obstacles placed while the simulation runs change cells that the lidar's, the
+  // cameras' and the bus's threads read (occupancy_map.hpp).
+  return std::atomic_ref<Cell>(const_cast<Cell&>(cells_[static_cast<std::size_t>(iy) * width_ + ix])).load(std::memory_order_relaxed);
 }
 
 void OccupancyMap::set(int ix, int iy, Cell c) {
   if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return;
-  cells_[static_cast<std::size_t>(iy) * width_ + ix] = c;
+  std::atomic_ref<Cell>(cells_[static_cast<std::size_t>(iy) * width_ + ix]).store(c, std::memory_order_relaxed);
 }
 
 bool OccupancyMap::blocked(double x, double y) const {

@@ -221,3 +221,57 @@ SimWorld::Snapshot SimWorld::snapshot() const {
 }
 
 }  // namespace mavi::sim
+
+namespace mavi::sim {
+
+std::string SimWorld::place_box(const std::string& name, double min_x, double min_y, double max_x, double max_y) {
+  if (!std::isfinite(min_x) || !std::isfinite(min_y) || !std::isfinite(max_x) || !std::isfinite(max_y)) return "a corner is not finite";
+  if (!(min_x < max_x) || !(min_y < max_y)) return "the box is empty (min must be below max)";
+  if (max_x - min_x > 10 || max_y - min_y > 10) return "the box is larger than 10 m";
+  const double r = map_.resolution();
+  // The cells whose centres lie in the box (at least the one holding its centre).
+  int x0 = static_cast<int>(std::ceil((min_x - map_.origin_x()) / r - 0.5)), x1 = static_cast<int>(std::floor((max_x - map_.origin_x()) / r - 0.5));
+  int y0 = static_cast<int>(std::ceil((min_y - map_.origin_y()) / r - 0.5)), y1 = static_cast<int>(std::floor((max_y - map_.origin_y()) / r - 0.5));
+  if (x1 < x0) x0 = x1 = static_cast<int>(std::floor(((min_x + max_x) / 2 - map_.origin_x()) / r));
+  if (y1 < y0) y0 = y1 = static_cast<int>(std::floor(((min_y + max_y) / 2 - map_.origin_y()) / r));
+  if (x0 < 0 || y0 < 0 || x1 >= map_.width() || y1 >= map_.height()) return "the box is not inside the map";
+  // On the robot: the box against the footprint's circumscribed circle, grown by 5 cm (the
+  // pose moves on the bus's thread meanwhile: a little room for that).
+  const Pose2 p = snapshot().pose;
+  const double reach = std::hypot(options_.footprint.half_length, options_.footprint.half_width) + 0.05;
+  const double nx = std::clamp(p.x, min_x, max_x), ny = std::clamp(p.y, min_y, max_y);
+  if (std::hypot(p.x - nx, p.y - ny) < reach) return "the box would be on the robot";
+  std::lock_guard<std::mutex> lock(boxes_mutex_);
+  for (const PlacedBox& b : boxes_)
+    if (b.name == name) return "a box named '" + name + "' is already in the world";
+  // Per cell, how many boxes cover it and what it was before the first did: boxes may overlap,
+  // and taking one out must not clear another.
+  if (cover_.empty()) {
+    cover_.assign(static_cast<std::size_t>(map_.width()) * map_.height(), 0);
+    before_.assign(cover_.size(), OccupancyMap::Cell::kFree);
+  }
+  PlacedBox box{name, {}};
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) {
+      const std::size_t i = static_cast<std::size_t>(iy) * map_.width() + ix;
+      if (cover_[i]++ == 0) before_[i] = map_.cell(ix, iy);
+      box.cells.push_back(i);
+      map_.set(ix, iy, OccupancyMap::Cell::kOccupied);
+    }
+  boxes_.push_back(std::move(box));
+  return "";
+}
+
+std::string SimWorld::remove_box(const std::string& name) {
+  std::lock_guard<std::mutex> lock(boxes_mutex_);
+  for (auto it = boxes_.begin(); it != boxes_.end(); ++it) {
+    if (it->name != name) continue;
+    for (const std::size_t i : it->cells)
+      if (--cover_[i] == 0) map_.set(static_cast<int>(i % map_.width()), static_cast<int>(i / map_.width()), before_[i]);
+    boxes_.erase(it);
+    return "";
+  }
+  return "no box named '" + name + "' is in the world";
+}
+
+}  // namespace mavi::sim

@@ -167,6 +167,36 @@ TEST(SimWorld, WheelsDriveTheBaseAndTheSensorsSeeTheWorld) {
   EXPECT_NEAR(bus.device(layout.by_role("ultrasonic_0")->id)->value("distance_mm"), 2705, 60);
 }
 
+TEST(SimWorld, ABoxPutIntoTheWorldIsSeenAndTakenOutAgain) {
+  const dcm::BusLayout layout = dcm::load_bus_layout(kLayout);
+  SimulatedBus bus = make_simulated_bus(kLayout, {}, nullptr);
+  SimWorldOptions options;
+  options.start = {1.0, 7.25, 0.0};
+  SimWorld world(layout, OccupancyMap::load(kFlat), options);
+  auto sonar0 = [&] {
+    for (int ms = 0; ms < 50; ++ms) world.step(bus, std::chrono::milliseconds(1));
+    return bus.device(layout.by_role("ultrasonic_0")->id)->value("distance_mm");
+  };
+  EXPECT_GT(sonar0(), 2000) << "along the corridor";
+  // A box 1 m ahead of the base's centre: sonar 0 (at 0.30 m) sees it at 0.70 m.
+  EXPECT_EQ(world.place_box("crate", 2.0, 6.9, 2.4, 7.6), "");
+  EXPECT_EQ(world.map().cell(static_cast<int>((2.2 + 0.5) / 0.05), static_cast<int>((7.25 + 0.5) / 0.05)), OccupancyMap::Cell::kOccupied);
+  EXPECT_NEAR(sonar0(), 700, 40);
+  // Bad boxes change nothing and say why.
+  EXPECT_NE(world.place_box("crate", 5.0, 7.0, 5.5, 7.5), "") << "the name is in use";
+  EXPECT_NE(world.place_box("nan", NAN, 7.0, 5.5, 7.5), "");
+  EXPECT_NE(world.place_box("empty", 5.5, 7.0, 5.0, 7.5), "");
+  EXPECT_NE(world.place_box("outside", 30.0, 7.0, 31.0, 7.5), "");
+  EXPECT_NE(world.place_box("on the robot", 1.2, 7.0, 1.4, 7.5), "");
+  // An overlapping box stays when the first is taken out; each restores what it found.
+  EXPECT_EQ(world.place_box("second", 2.3, 6.9, 2.6, 7.6), "");
+  EXPECT_EQ(world.remove_box("crate"), "");
+  EXPECT_NE(world.remove_box("crate"), "") << "taken out already";
+  EXPECT_NEAR(sonar0(), 700 + 300, 40) << "the second box, from x = 2.3";
+  EXPECT_EQ(world.remove_box("second"), "");
+  EXPECT_GT(sonar0(), 2000) << "the corridor is clear again";
+}
+
 TEST(SimWorld, AStartPoseInsideAnObstacleIsRefused) {
   const dcm::BusLayout layout = dcm::load_bus_layout(kLayout);
   SimWorldOptions options;

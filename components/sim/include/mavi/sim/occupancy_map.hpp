@@ -42,7 +42,9 @@ class OccupancyMap {
   double size_x() const { return width_ * resolution_; }
   double size_y() const { return height_ * resolution_; }
 
-  // Cell (ix, iy): ix to the right, iy up from the lower-left corner.
+  // Cell (ix, iy): ix to the right, iy up from the lower-left corner. Each cell is read and
+  // written atomically, so one thread may set cells (an obstacle placed in a running simulation)
+  // while others read them; a reader sees each cell either before or after.
   Cell cell(int ix, int iy) const;
   void set(int ix, int iy, Cell c);
   // Anything outside the map is occupied: the robot cannot leave it.

@@ -28,6 +28,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "mavi/dcm/bus_layout.hpp"
@@ -91,6 +92,14 @@ class SimWorld {
   Snapshot snapshot() const;
   const OccupancyMap& map() const { return map_; }
 
+  // A box put into the world while it runs (the map's cells in [min, max] become occupied), or
+  // taken out again (its cells get back what they were). Any thread; the others see each cell
+  // change atomically. Returns an empty string, or why nothing changed: a corner not finite, an
+  // empty box or one larger than 10 m, a box outside the map, one on the robot (its footprint's
+  // circle grown by 5 cm), a name in use, or no box of that name.
+  std::string place_box(const std::string& name, double min_x, double min_y, double max_x, double max_y);
+  std::string remove_box(const std::string& name);
+
  private:
   void write_imus(SimulatedBus& bus, double dt_since_last);
   void write_ultrasonics(SimulatedBus& bus);
@@ -128,6 +137,14 @@ class SimWorld {
   std::array<double, 12> ultrasonic_m_{};
   std::uint64_t collisions_ = 0;
   mutable std::mutex snapshot_mutex_;
+  struct PlacedBox {
+    std::string name;
+    std::vector<std::size_t> cells;  // ix + iy·width
+  };
+  std::mutex boxes_mutex_;
+  std::vector<PlacedBox> boxes_;
+  std::vector<std::uint16_t> cover_;        // per cell, the boxes on it (allocated with the first)
+  std::vector<OccupancyMap::Cell> before_;  // per cell, what it was before the first box
   Snapshot snapshot_;
 };
 
