@@ -23,3 +23,7 @@ target_link_libraries(mavi_arm PRIVATE mavi_runtime mavi_msgs)
 add_executable(mavi_head src/head_main.cpp)
 target_compile_options(mavi_head PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_head PRIVATE mavi_runtime mavi_msgs mavi_ptru_core)
+
+add_executable(mavi_goal src/goal_main.cpp)
+target_compile_options(mavi_goal PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_goal PRIVATE mavi_runtime mavi_msgs)

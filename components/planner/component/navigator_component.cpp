@@ -9,7 +9,8 @@
 // follows. The locomotion's collision monitor checks every command on its way to the wheels.
 //
 // The plan's headings are replaced by ones that turn the base little and keep it clear of door
-// frames (steady_headings.hpp). Planning runs on a thread of its own (a plan takes up to
+// frames (steady_headings.hpp); where the plan passes close to something the base slows, to
+// tight_speed at the margin. Planning runs on a thread of its own (a plan takes up to
 // time_budget_s); the control loop only reads its result. A path is blocked when three scan
 // returns that the map does not explain lie in the footprint (grown by the margin) at poses of
 // the path within blocked_lookahead_m ahead: the base stops, the returns are
@@ -74,7 +75,9 @@ class NavigatorComponent : public Component {
   void request_plan(const Pose2D& start);
   void plan_worker();
   void finish(const std::string& status);
-  void set_status(const std::string& status);
+  // Publishes the status when it changes; `always`: also when it is the same (the answer to a new
+  // goal, which a client waits for).
+  void set_status(const std::string& status, bool always = false);
   std::optional<Pose2D> robot_pose() const;
   bool path_blocked(const Pose2D& robot, std::vector<std::pair<double, double>>& hits) const;
   void publish_cmd(const Twist2& t);
@@ -84,7 +87,7 @@ class NavigatorComponent : public Component {
   PlannerParams planner_params_;
   HeadingParams heading_params_;
   std::string planner_name_;
-  double time_budget_s_, goal_timeout_s_, blocked_lookahead_m_, rate_hz_, stuck_timeout_s_;
+  double time_budget_s_, goal_timeout_s_, blocked_lookahead_m_, rate_hz_, stuck_timeout_s_, max_speed_, tight_speed_;
   double best_distance_ = 1e18, progress_s_ = 0;  // the least distance to the goal so far, and when
   int max_replans_;
   std::uint64_t seed_;
@@ -117,6 +120,7 @@ class NavigatorComponent : public Component {
   };
   std::optional<Job> job_;
   std::optional<PlanResult> result_;
+  std::vector<double> result_limits_;  // per pose of result_'s path, m/s
   std::uint64_t job_id_ = 0, result_id_ = 0;
   bool stopping_ = false;
 
@@ -146,6 +150,9 @@ ComponentDescription NavigatorComponent::describe() {
       .declare("max_speed", 0.4, {.unit = "m/s", .description = "path following", .min = 0.01, .max = 2})
       .declare("max_yaw_rate", 1.0, {.unit = "rad/s", .description = "path following", .min = 0.01, .max = 5})
       .declare("max_acceleration", 0.5, {.unit = "m/s^2", .description = "path following", .min = 0.01, .max = 5})
+      .declare("tight_speed", 0.15,
+               {.unit = "m/s", .description = "speed where the plan passes at the safety margin (a door), rising to max_speed 0.2 m further out",
+                .min = 0.01, .max = 2})
       .declare("lookahead", 0.5, {.unit = "m", .description = "pure pursuit look-ahead", .min = 0.05, .max = 5})
       .declare("goal_tolerance", std::vector<double>{0.08, 0.08}, {.unit = "m, rad", .description = "position, heading", .min = 0.001, .max = 3})
       .declare("goal_timeout_s", 180.0, {.unit = "s", .description = "give up on a goal after this long", .min = 1, .max = 3600})
@@ -188,6 +195,8 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
       blocked_lookahead_m_(params().get<double>("blocked_lookahead_m")),
       rate_hz_(params().get<double>("rate_hz")),
       stuck_timeout_s_(params().get<double>("stuck_timeout_s")),
+      max_speed_(params().get<double>("max_speed")),
+      tight_speed_(std::min(params().get<double>("tight_speed"), max_speed_)),
       max_replans_(params().get<int>("max_replans")),
       seed_(static_cast<std::uint64_t>(params().get<std::int64_t>("seed"))),
       follower_(follower_params(params())) {
@@ -277,8 +286,8 @@ void NavigatorComponent::on_stop() {
   if (worker_.joinable()) worker_.join();
 }
 
-void NavigatorComponent::set_status(const std::string& status) {
-  if (status == status_) return;
+void NavigatorComponent::set_status(const std::string& status, bool always) {
+  if (status == status_ && !always) return;
   status_ = status;
   if (status.rfind("failed", 0) == 0) log().warn("navigation " + status);
   else log().info("navigation: " + status);
@@ -295,16 +304,16 @@ std::optional<Pose2D> NavigatorComponent::robot_pose() const {
 void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
   const Pose2D goal{m.pose().position().x(), m.pose().position().y(), yaw_of(m.pose().orientation())};
   if (m.header().frame_id() != "map") {
-    set_status("failed: goal in frame '" + m.header().frame_id() + "', not map");
+    set_status("failed: goal in frame '" + m.header().frame_id() + "', not map", true);
     return;
   }
   if (!finite(goal)) {
-    set_status("failed: invalid_input: the goal is not finite");
+    set_status("failed: invalid_input: the goal is not finite", true);
     return;
   }
   const auto pose = robot_pose();
   if (!map_ || !pose) {
-    set_status(std::string("failed: ") + (!map_ ? "no map yet" : "no pose yet (map -> odom -> base_link)"));
+    set_status(std::string("failed: ") + (!map_ ? "no map yet" : "no pose yet (map -> odom -> base_link)"), true);
     return;
   }
   goal_ = goal;
@@ -364,8 +373,18 @@ void NavigatorComponent::plan_worker() {
       r = plan(*used, job.request, planner_params_);
       if (r.status == PlanStatus::kOk) r.message += " (from a tight spot, with a margin of 0.05 m)";
     }
-    if (r.status == PlanStatus::kOk) r.path = steady_headings(*used, r.path, heading_params_);
+    std::vector<double> limits;
+    if (r.status == PlanStatus::kOk) {
+      r.path = steady_headings(*used, r.path, heading_params_);
+      // Slow where the footprint passes close to something: a door at tight_speed.
+      const double margin = used->params().footprint.margin_m;
+      for (const Pose2D& p : r.path) {
+        const double g = footprint_clearance(*used, used->to_grid(p));
+        limits.push_back(tight_speed_ + (max_speed_ - tight_speed_) * std::clamp((g - margin) / 0.2, 0.0, 1.0));
+      }
+    }
     std::lock_guard lock(mutex_);
+    result_limits_ = std::move(limits);
     result_ = std::move(r);
     result_id_ = id;
   }
@@ -456,9 +475,10 @@ void NavigatorComponent::cycle() {
   const auto pose = robot_pose();
   if (state_ == State::kPlanning) {
     std::optional<PlanResult> r;
+    std::vector<double> limits;
     {
       std::lock_guard lock(mutex_);
-      if (result_ && result_id_ == job_id_) r = std::move(result_), result_.reset();
+      if (result_ && result_id_ == job_id_) r = std::move(result_), result_.reset(), limits = std::move(result_limits_);
     }
     if (!r) return;
     if (r->status != PlanStatus::kOk) {
@@ -484,7 +504,7 @@ void NavigatorComponent::cycle() {
     }
     plan_pub_->publish(std::move(path));
     log().info("plan: " + std::to_string(r->length_m) + " m in " + std::to_string(r->planning_ms) + " ms");
-    follower_.set_path(r->path);
+    follower_.set_path(r->path, std::move(limits));
     best_distance_ = 1e18;
     progress_s_ = now;
     state_ = State::kFollowing;

@@ -122,7 +122,10 @@ MonitorResult monitor_command(const CollisionMonitorParams& params, const std::v
     for (const ObstaclePoint& p : points) {
       double x, y;
       point_at(command, t, p.x, p.y, x, y);
-      const double d = footprint_distance(params, params.stop_margin, x, y);
+      // Within the stop margin of the footprint, measured as a distance: the margin's zone has
+      // round corners (the footprint grown as a rectangle would stop a base whose corner moves
+      // away from a door frame, the frame diagonal to it and 0.07 m off).
+      const double d = footprint_distance(params, 0, x, y) - params.stop_margin;
       if (d >= 0) continue;
       const double s = t / params.horizon_s;
       if (s < params.min_scale) {

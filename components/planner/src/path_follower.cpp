@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace mavi::planner {
 namespace {
@@ -19,14 +20,21 @@ void FollowerParams::validate() const {
                    heading_gain, position_gain, goal_tolerance_xy, goal_tolerance_yaw})
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument("path follower: every limit, gain and tolerance must be > 0");
   if (!std::isfinite(cross_track_gain) || cross_track_gain < 0) throw std::invalid_argument("path follower: cross_track_gain must be >= 0");
+  if (!(cross_track_slow >= 0) || !(cross_track_hold > cross_track_slow) || !std::isfinite(cross_track_hold))
+    throw std::invalid_argument("path follower: want 0 <= cross_track_slow < cross_track_hold");
 }
 
 PathFollower::PathFollower(const FollowerParams& params) : params_(params) { params_.validate(); }
 
-void PathFollower::set_path(std::vector<Pose2D> path) {
+void PathFollower::set_path(std::vector<Pose2D> path, std::vector<double> speed_limits) {
   for (const Pose2D& p : path)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) throw std::invalid_argument("path follower: a path pose is not finite");
+  if (!speed_limits.empty() && speed_limits.size() != path.size())
+    throw std::invalid_argument("path follower: " + std::to_string(speed_limits.size()) + " speed limits for " + std::to_string(path.size()) + " poses");
+  for (double v : speed_limits)
+    if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument("path follower: a speed limit must be finite and > 0");
   path_ = std::move(path);
+  limits_ = std::move(speed_limits);
   arc_.assign(path_.size(), 0.0);
   for (std::size_t i = 1; i < path_.size(); ++i)
     arc_[i] = arc_[i - 1] + std::hypot(path_[i].x - path_[i - 1].x, path_[i].y - path_[i - 1].y);
@@ -35,6 +43,7 @@ void PathFollower::set_path(std::vector<Pose2D> path) {
 
 void PathFollower::clear() {
   path_.clear();
+  limits_.clear();
   arc_.clear();
   segment_ = 0;
   last_ = {};
@@ -87,6 +96,8 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
   double speed = params_.max_speed;
   speed = std::min(speed, std::sqrt(2 * params_.max_acceleration * out.distance_to_goal));
   if (curvature > 1e-6) speed = std::min(speed, std::sqrt(params_.lateral_acceleration / curvature));
+  if (!limits_.empty())
+    for (std::size_t i = segment_; i < path_.size() && arc_[i] <= s_robot + params_.lookahead; ++i) speed = std::min(speed, limits_[i]);
   double dx = target.x - robot.x, dy = target.y - robot.y;
   if (to_goal_straight < params_.lookahead) dx = goal.x - robot.x, dy = goal.y - robot.y;  // home in on the goal
   const double norm = std::hypot(dx, dy);
@@ -110,8 +121,10 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
     const Pose2D ahead = at_arc(s_robot + 0.1);
     const double tx = ahead.x - here.x, ty = ahead.y - here.y, tn = std::hypot(tx, ty);
     if (tn > 1e-9) {
-      vx_map = speed * tx / tn + params_.cross_track_gain * (here.x - robot.x);
-      vy_map = speed * ty / tn + params_.cross_track_gain * (here.y - robot.y);
+      const double along = speed * std::clamp(1 - (out.cross_track - params_.cross_track_slow) /
+                                                      (params_.cross_track_hold - params_.cross_track_slow), 0.0, 1.0);
+      vx_map = along * tx / tn + params_.cross_track_gain * (here.x - robot.x);
+      vy_map = along * ty / tn + params_.cross_track_gain * (here.y - robot.y);
       const double v = std::hypot(vx_map, vy_map), cap = std::max(speed, params_.cross_track_gain * out.cross_track);
       if (v > cap) vx_map *= cap / v, vy_map *= cap / v;
     }

@@ -75,10 +75,26 @@ TEST(CollisionMonitor, AtTheStopZoneItStopsButLetsTheBaseBackAway) {
 
 TEST(CollisionMonitor, TurningOnTheSpotNextToAWallIsStoppedByTheCorners) {
   CollisionMonitorParams p = square_footprint();
-  // 0.28 m ahead: clear of the square's side (0.21 + 0.05), not of its corners (0.30 + 0.05).
-  EXPECT_EQ(monitor_command(p, wall_ahead(0.28), {0, 0, 1.0}).action, MonitorResult::Action::kStop);
+  // 0.27 m ahead: clear of the square's side (0.21 + 0.05), not of its corners (0.30 + 0.05); at
+  // 1 rad/s a corner is within the margin after 0.05 s, under the least scale (0.1 of the 1 s
+  // horizon).
+  EXPECT_EQ(monitor_command(p, wall_ahead(0.27), {0, 0, 1.0}).action, MonitorResult::Action::kStop);
   // 0.45 m: the turning corners (0.35 m with the margin) stay clear; only the slow zone counts.
   EXPECT_EQ(monitor_command(p, wall_ahead(0.45), {0, 0, 1.0}).action, MonitorResult::Action::kSlow);
+}
+
+TEST(CollisionMonitor, ACornerMovingAwayFromADoorFrameDiagonalToItIsNotStopped) {
+  CollisionMonitorParams p = square_footprint();
+  // A door frame's edge 0.03 m ahead of the front and 0.05 m right of the right side: 0.058 m from
+  // the footprint's corner, outside the stop margin. Backing away to the right, the corner gets
+  // further from it (although the right side comes level with it): the base may go. Driving
+  // forward to the right, it would touch the frame.
+  const std::vector<ObstaclePoint> frame{{0.24, -0.26, "lidar"}};
+  EXPECT_GT(footprint_distance(p, 0, 0.24, -0.26), p.stop_margin);
+  const MonitorResult away = monitor_command(p, frame, {-0.25, -0.15, 0});
+  EXPECT_NE(away.action, MonitorResult::Action::kStop) << away.reason;
+  EXPECT_GT(away.command.vx * -1, 0.0);
+  EXPECT_EQ(monitor_command(p, frame, {0.25, -0.15, 0}).action, MonitorResult::Action::kStop);
 }
 
 TEST(CollisionMonitor, ANonFiniteCommandStops) {

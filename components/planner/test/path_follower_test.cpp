@@ -113,3 +113,46 @@ TEST(PathFollower, FeedbackOnTheOffsetCutsTheCornerLessThanPurePursuit) {
   ASSERT_TRUE(b.reached);
   EXPECT_LT(b.max_cross_track, 0.6 * a.max_cross_track) << a.max_cross_track << " against " << b.max_cross_track;
 }
+
+TEST(PathFollower, ThePathsSpeedLimitsHoldTheBaseWhereTheyAreLow) {
+  // Along x, with 0.1 m/s allowed from x = 1.0 to 1.6 (a door) and the default 0.4 elsewhere.
+  std::vector<Pose2D> path;
+  std::vector<double> limits;
+  for (double x = 0; x <= 3.0 + 1e-9; x += 0.05) {
+    path.push_back({x, 0, 0});
+    limits.push_back(x >= 1.0 - 1e-9 && x <= 1.6 + 1e-9 ? 0.1 : 10.0);
+  }
+  PathFollower f(FollowerParams{});
+  f.set_path(path, limits);
+  Pose2D pose{0, 0, 0};
+  double fastest_in_door = 0, fastest = 0;
+  for (int k = 0; k < 3000 && pose.x < 2.9; ++k) {
+    const FollowerOutput o = f.step(pose, 0.02);
+    const double v = std::hypot(o.command.vx, o.command.vy);
+    if (pose.x > 1.0 && pose.x < 1.6) fastest_in_door = std::max(fastest_in_door, v);
+    fastest = std::max(fastest, v);
+    pose.x += o.command.vx * 0.02;
+  }
+  EXPECT_LE(fastest_in_door, 0.1 + 1e-9);
+  EXPECT_GT(fastest, 0.35) << "elsewhere the follower's own limit";
+  EXPECT_THROW(f.set_path(path, {0.1, 0.2}), std::invalid_argument) << "one limit per pose";
+  EXPECT_THROW(f.set_path(path, std::vector<double>(path.size(), NAN)), std::invalid_argument);
+}
+
+TEST(PathFollower, FarOffThePathItGoesBackOntoItBeforeGoingOn) {
+  std::vector<Pose2D> path;
+  for (double x = 0; x <= 3.0 + 1e-9; x += 0.05) path.push_back({x, 0, 0});
+  FollowerParams params;
+  PathFollower f(params);
+  f.set_path(path);
+  // 0.07 m to the left of the path (beyond cross_track_hold), standing: straight back, no speed
+  // along the path; 0.03 m off: on along it, and back.
+  Twist2 c{};
+  for (int k = 0; k < 50; ++k) c = f.step({1.0, 0.07, 0}, 0.02).command;
+  EXPECT_NEAR(c.vx, 0.0, 1e-9);
+  EXPECT_LT(c.vy, -0.1);
+  f.set_path(path);
+  for (int k = 0; k < 50; ++k) c = f.step({1.0, 0.03, 0}, 0.02).command;
+  EXPECT_GT(c.vx, 0.1);
+  EXPECT_LT(c.vy, 0.0);
+}

@@ -3,8 +3,9 @@
 // (teleoperation, navigation), against what the lidar and the ultrasonic sensors see now.
 //
 // As Nav2's collision monitor in its "approach" mode: the command is followed forward for
-// `horizon_s` as a constant twist (exactly: the base moves on a circular arc), with the square
-// footprint grown by `stop_margin`; if an obstacle point enters it after t_c, the command is scaled
+// `horizon_s` as a constant twist (exactly: the base moves on a circular arc); if an obstacle
+// point comes within `stop_margin` of the footprint (a distance: the zone has round corners)
+// after t_c, the command is scaled
 // by t_c / horizon_s, so that the base slows as it closes in and the time to contact stays
 // `horizon_s`; below `min_scale` it stops. Points within `slow_margin` of the footprint now cap
 // the scale at `slow_factor`. A base already closer than the stop margin may only move so that

@@ -7,7 +7,8 @@
 // drive directly). Pure: poses in, a twist in base_link out.
 //
 // The speed is the least of: the limit; √(2·a·d) to stop at the goal d ahead along the path;
-// √(a_lat / κ) for the path's curvature κ over the look-ahead (the turn ahead). Each axis of the
+// √(a_lat / κ) for the path's curvature κ over the look-ahead (the turn ahead); the path's own
+// speed limits from here to the look-ahead point; less the further the base is off the path. Each axis of the
 // twist changes by at most its acceleration × dt from the last command. The heading follows the
 // plan's own heading where the base is, not the direction of travel: the planner checked the
 // footprint at those headings. So the speed is also held to what lets the heading keep up with
@@ -30,6 +31,9 @@ struct FollowerParams {
   double heading_gain = 1.5;        // 1/s
   double position_gain = 1.0;       // 1/s, the final approach to the goal
   double cross_track_gain = 2.0;    // 1/s: velocity along the tangent plus this × the offset (0: pure pursuit)
+  // Off the path by more than the first, the speed along it falls, to nothing at the second: back
+  // onto the path first (only the path was checked for collisions). Only with cross_track_gain.
+  double cross_track_slow = 0.02, cross_track_hold = 0.06;  // m
   double goal_tolerance_xy = 0.08;  // m
   double goal_tolerance_yaw = 0.08; // rad
   void validate() const;            // throws std::invalid_argument
@@ -46,7 +50,9 @@ class PathFollower {
  public:
   explicit PathFollower(const FollowerParams& params);
   // A new path (map frame, at least one pose); the last is the goal with its heading.
-  void set_path(std::vector<Pose2D> path);
+  // speed_limits, if given, one per pose (m/s, > 0): the most the base may drive there (slow in a
+  // door, say); the speed is held to the least of them from the base to the look-ahead point.
+  void set_path(std::vector<Pose2D> path, std::vector<double> speed_limits = {});
   void clear();
   bool active() const { return !path_.empty(); }
   const std::vector<Pose2D>& path() const { return path_; }
@@ -59,6 +65,7 @@ class PathFollower {
   FollowerParams params_;
   std::vector<Pose2D> path_;
   std::vector<double> arc_;  // arc length at each pose
+  std::vector<double> limits_;  // per pose, m/s (empty: none)
   std::size_t segment_ = 0;  // progress: the segment of the last projection
   Twist2 last_;
 };
