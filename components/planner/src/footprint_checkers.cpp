@@ -14,6 +14,13 @@ Pose2D to_pose(const ob::State* state) {
   return {s->getX(), s->getY(), s->getYaw()};
 }
 
+void set_state(ob::State* state, const Pose2D& p) {
+  auto* s = state->as<ob::SE2StateSpace::StateType>();
+  const double yaw = wrap(p.yaw);
+  s->setXY(p.x, p.y);
+  s->setYaw(yaw >= M_PI ? yaw - 2 * M_PI : yaw);
+}
+
 FootprintValidityChecker::FootprintValidityChecker(const ob::SpaceInformationPtr& si, const PlanningMap& map)
     : ob::StateValidityChecker(si), map_(map) {
   specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::APPROXIMATE;
@@ -49,10 +56,7 @@ bool FootprintMotionValidator::checkMotion(const ob::State* s1, const ob::State*
   ++invalid_;
   last_valid.second = t;
   if (last_valid.first) {  // the very pose motion_valid found valid
-    const Pose2D p = interpolate(to_pose(s1), to_pose(s2), t);
-    auto* out = last_valid.first->as<ob::SE2StateSpace::StateType>();
-    out->setXY(p.x, p.y);
-    out->setYaw(p.yaw);
+    set_state(last_valid.first, interpolate(to_pose(s1), to_pose(s2), t));
   }
   return false;
 }

@@ -11,6 +11,9 @@
 namespace mavi::planner::detail {
 
 Pose2D to_pose(const ompl::base::State* state);  // an SE2 state
+// Sets an SE2 state to the pose, the heading in OMPL's SO(2) range [−π, π): wrap() gives (−π, π],
+// and a state at exactly π fails OMPL's bounds check, an assertion that aborts the process.
+void set_state(ompl::base::State* state, const Pose2D& p);
 
 class FootprintValidityChecker : public ompl::base::StateValidityChecker {
  public:

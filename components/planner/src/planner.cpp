@@ -123,8 +123,7 @@ std::vector<std::vector<Pose2D>> simplified(const PlanningMap& map, const ob::Sp
   og::PathGeometric smooth(si);
   ob::ScopedState<ob::SE2StateSpace> state(si->getStateSpace());
   for (const Pose2D& p : relaxed) {
-    state->setXY(p.x, p.y);
-    state->setYaw(p.yaw);
+    detail::set_state(state.get(), p);
     smooth.append(state.get());
   }
   simplifier.smoothBSpline(smooth, 3);
@@ -198,8 +197,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
   si->setup();
 
   ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
-  s->setXY(start.x, start.y), s->setYaw(start.yaw);
-  g->setXY(goal.x, goal.y), g->setYaw(goal.yaw);
+  detail::set_state(s.get(), start);
+  detail::set_state(g.get(), goal);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(s, g);
   auto objective = std::make_shared<detail::ClearanceObjective>(si, map, params.clearance_weight);

@@ -180,6 +180,18 @@ TEST(Planner, MapFrameWithAnOffsetAndATurn) {
   expect_ok(plan(map, q), q, grid, map);
 }
 
+// ±π: OMPL's SO(2) range is [−π, π), so a heading of exactly π given to it aborted the process
+// (an assertion in OMPL's distance) — the navigator's whole process with it.
+TEST(Planner, HeadingsOfExactlyPiPlanWithEveryPlanner) {
+  const mapping::OccupancyGrid grid = test::corridor_map();
+  const PlanningMap map(grid);
+  for (const char* planner : {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"})
+    for (const double yaw : {M_PI, -M_PI}) {
+      const PlanRequest q = request({1, 2, yaw}, {13, 2.5, yaw}, planner, 1.0);
+      expect_ok(plan(map, q), q, grid, map);
+    }
+}
+
 TEST(Planner, StartAtTheGoal) {
   const mapping::OccupancyGrid grid = test::corridor_map();
   const PlanningMap map(grid);
