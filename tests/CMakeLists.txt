@@ -61,3 +61,10 @@ target_compile_definitions(arm_sim_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_
 # The head on the simulated robot: HMD orientations move the PTRU, the head IMU agrees (~6 s).
 mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")
+
+# Navigation on the simulated robot: five goals through the flat's doors, and a box dropped on the
+# path (real time, a few minutes; the SLAM's localization and the planner keep both cores busy).
+mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 TIMEOUT 900
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")

@@ -460,7 +460,8 @@ bool NavigatorComponent::path_blocked(const Pose2D& robot, std::vector<std::pair
     }
   }
   // One return alone is noise more often than an obstacle (a grazing beam at a door frame, a
-  // mixed pixel): it takes three. A chair leg of 3 cm gives three returns from 1.5 m, at 1°.
+  // mixed pixel): it takes three. The lidar's 1.8° steps put three on something 0.1 m wide from
+  // 1.5 m, on a 3 cm chair leg from 0.5 m (nearer, the collision monitor has it anyway).
   return hits.size() >= kBlockingReturns;
 }
 
@@ -526,7 +527,9 @@ void NavigatorComponent::cycle() {
         goal_map_.data[static_cast<std::size_t>(iy) * goal_map_.width + ix] = 100;
     }
     ++replans_;
-    log().info("path blocked by " + std::to_string(hits.size()) + " scan returns: replanning");
+    double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+    for (const auto& [x, y] : hits) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    log().info(str("path blocked by ", hits.size(), " scan returns in [", x0, ", ", y0, "] .. [", x1, ", ", y1, "]: replanning"));
     request_plan(*pose);
     return;
   }

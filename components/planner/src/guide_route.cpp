@@ -36,10 +36,29 @@ GuideRoute guide_route(const PlanningMap& map, double start_x, double start_y, d
   const int bw = (map.width() + k - 1) / k, bh = (map.height() + k - 1) / k;
   const double block = k * res;
 
-  std::vector<std::uint8_t> passable(std::size_t(bw) * bh, 1);
+  std::vector<std::uint8_t> passable(std::size_t(bw) * bh, 0);
   for (int iy = 0; iy < map.height(); ++iy)
     for (int ix = 0; ix < map.width(); ++ix)
-      if (!map.possibly_free(ix, iy)) passable[std::size_t(iy / k) * bw + ix / k] = 0;
+      if (map.possibly_free(ix, iy)) passable[std::size_t(iy / k) * bw + ix / k] = 1;
+  const auto free_cell = [&](int ix, int iy) {
+    return ix >= 0 && iy >= 0 && ix < map.width() && iy < map.height() && map.possibly_free(ix, iy);
+  };
+  // Whether a possibly-free cell of block (bx, by) touches one of block (bx + dx, by + dy): along
+  // the shared side (either neighbour of each cell on it), or at the shared corner.
+  const auto joined = [&](int bx, int by, int dx, int dy) {
+    if (dx != 0 && dy != 0) {
+      const int x = dx > 0 ? (bx + 1) * k - 1 : bx * k, y = dy > 0 ? (by + 1) * k - 1 : by * k;
+      return free_cell(x, y) && free_cell(x + dx, y + dy);
+    }
+    for (int i = 0; i < k; ++i) {
+      const int x = dx > 0 ? (bx + 1) * k - 1 : dx < 0 ? bx * k : bx * k + i;
+      const int y = dy > 0 ? (by + 1) * k - 1 : dy < 0 ? by * k : by * k + i;
+      if (!free_cell(x, y)) continue;
+      for (int j = -1; j <= 1; ++j)
+        if (free_cell(x + dx + (dx == 0 ? j : 0), y + dy + (dy == 0 ? j : 0))) return true;
+    }
+    return false;
+  };
   const auto block_of = [&](double x, double y) {
     return std::min(int(y / block), bh - 1) * bw + std::min(int(x / block), bw - 1);
   };
@@ -69,7 +88,9 @@ GuideRoute guide_route(const PlanningMap& map, double start_x, double start_y, d
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         if ((dx == 0 && dy == 0) || !open_at(bx + dx, by + dy)) continue;
-        if (dx != 0 && dy != 0 && (!open_at(bx + dx, by) || !open_at(bx, by + dy))) continue;
+        // The start's and the goal's blocks join their neighbours as they are: the base is there.
+        const std::int32_t to = (by + dy) * bw + bx + dx;
+        if (i != s && to != g && !joined(bx, by, dx, dy)) continue;
         const std::int32_t j = (by + dy) * bw + bx + dx;
         const double c = cost[i] + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
         if (!closed[j] && c < cost[j]) {

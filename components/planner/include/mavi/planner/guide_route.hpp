@@ -5,12 +5,16 @@
 // thousands of iterations. The route only biases where samples fall (a share of them, the rest
 // uniform, so the planners keep their guarantees); OMPL still finds and optimises the path.
 //
-// The blocks are about block_m square (a whole number of cells); a block is passable when every
-// cell in it may hold a valid state (PlanningMap::possibly_free), so a passage narrower than a
-// block plus the inflation has no route through it and the guide leads elsewhere or nowhere —
-// then the planners sample uniformly. 8-connected A* (Hart, Nilsson & Raphael 1968) on the
-// blocks, with no diagonal step past a blocked one; the start's and the goal's blocks count as
-// passable. Grid frame throughout.
+// The blocks are about block_m square (a whole number of cells); a block is passable when some
+// cell in it may hold a valid state (PlanningMap::possibly_free), and two neighbouring blocks
+// are joined when a possibly-free cell of one touches (8-connected) one of the other. So a
+// passage as narrow as the base itself has a route through it: requiring every cell of a block
+// to be possibly free closed the flat's 0.9 m doors, and a corridor beside a box, to the
+// 0.66 × 0.60 m base (its centre's free strip is 2 cells wide there), and the guide led the
+// planner the long way round. Sound, since possibly-free cells lie at least r_i + m from every
+// obstacle, more than a block's diagonal for any base that matters here: two of them in one block
+// see each other. 8-connected A* (Hart, Nilsson & Raphael 1968) on the blocks; the start's and
+// the goal's blocks count as passable. Grid frame throughout.
 #include <utility>
 #include <vector>
 
