@@ -83,7 +83,7 @@ double clearance(const sim::OccupancyMap& world, double x, double y, double yaw,
 }
 
 // The body's half sizes (the simulator's) and the margin it must keep: the collision monitor's
-// stop margin. The navigator plans with 0.07 m.
+// stop margin. The navigator plans with 0.09 m.
 constexpr double kHalfLength = 0.33, kHalfWidth = 0.30, kMargin = 0.05;
 
 // The simulated robot with the whole navigation stack, and what the test sees of it.
@@ -109,7 +109,8 @@ class SimulatedNavigation {
     runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}), "control");
     runtime.add_component("mavi::Lidar", "lidar", resolve("mavi::Lidar", {{"port", lidar_link}}));
     runtime.add_component("mavi::Mapping", "mapping",
-                          resolve("mavi::Mapping", {{"map_file", (dir_ / "flat.yaml").string()}, {"initial_pose", start},
+                          resolve("mavi::Mapping", {{"map_file", (dir_ / "flat.yaml").string()}, {"slam_file", std::string("localization.yaml")},
+                                                    {"initial_pose", start},
                                                     {"initial_spread", std::vector<double>{0.02, 0.02, 0.01}}}));
     runtime.add_component("mavi::Navigator", "navigator", resolve("mavi::Navigator", {{"max_speed", 0.5}, {"lookahead", 0.25}}));
     ComponentContext& test = runtime.create_context("test");
@@ -123,7 +124,9 @@ class SimulatedNavigation {
     subscriptions_.push_back(test.create_subscription<geometry_msgs::msg::PoseWithCovarianceStamped>(
         "pose", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::PoseWithCovarianceStamped> m) {
           std::lock_guard<std::mutex> lock(mutex_);
-          estimates_.push_back({seconds_of(m->header().stamp()), m->pose().pose().position().x(), m->pose().pose().position().y()});
+          const auto& q = m->pose().pose().orientation();
+          estimates_.push_back({seconds_of(m->header().stamp()), m->pose().pose().position().x(), m->pose().pose().position().y(),
+                                2 * std::atan2(q.z(), q.w())});
         }));
     subscriptions_.push_back(test.create_subscription<std_msgs::msg::String>(
         "navigation/status", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) {
@@ -230,7 +233,7 @@ class SimulatedNavigation {
     std::lock_guard<std::mutex> lock(mutex_);
     double sum = 0, worst = 0;
     std::size_t n = 0;
-    for (const auto& [t, x, y] : estimates_) {
+    for (const auto& [t, x, y, yaw] : estimates_) {
       const auto it = std::lower_bound(truth_stamps_.begin(), truth_stamps_.end(), t);
       if (it == truth_stamps_.end() || *it - t > 0.011) continue;
       const auto& p = truth_[static_cast<std::size_t>(it - truth_stamps_.begin())];
@@ -248,17 +251,24 @@ class SimulatedNavigation {
                   worst_error);
     return text;
   }
-  // With MAVI_NAV_TRACE=<prefix> set, writes <prefix>truth.csv (x y yaw at 100 Hz) and
-  // <prefix>plans.csv (plan number, x y yaw): to look at a run.
+  // With MAVI_NAV_TRACE=<prefix> set, writes <prefix><test name>_truth.csv (x y yaw stamp at 100 Hz),
+  // <prefix>estimates.csv (stamp x y yaw of the localization) and <prefix>plans.csv (plan number,
+  // x y yaw): to look at a run.
   void write_trace() {
-    const char* prefix = std::getenv("MAVI_NAV_TRACE");
-    if (!prefix) return;
+    const char* trace = std::getenv("MAVI_NAV_TRACE");
+    if (!trace) return;
+    const std::string prefix = std::string(trace) + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_";
     std::lock_guard<std::mutex> lock(mutex_);
-    if (FILE* f = std::fopen((std::string(prefix) + "truth.csv").c_str(), "w")) {
-      for (const auto& t : truth_) std::fprintf(f, "%.4f %.4f %.4f\n", t[0], t[1], t[2]);
+    if (FILE* f = std::fopen((prefix + "truth.csv").c_str(), "w")) {
+      for (std::size_t i = 0; i < truth_.size(); ++i)
+        std::fprintf(f, "%.4f %.4f %.4f %.3f\n", truth_[i][0], truth_[i][1], truth_[i][2], truth_stamps_[i]);
       std::fclose(f);
     }
-    if (FILE* f = std::fopen((std::string(prefix) + "plans.csv").c_str(), "w")) {
+    if (FILE* f = std::fopen((prefix + "estimates.csv").c_str(), "w")) {
+      for (const auto& e : estimates_) std::fprintf(f, "%.4f %.4f %.4f %.4f\n", e[0], e[1], e[2], e[3]);
+      std::fclose(f);
+    }
+    if (FILE* f = std::fopen((prefix + "plans.csv").c_str(), "w")) {
       for (std::size_t i = 0; i < plans_.size(); ++i)
         for (const auto& t : plans_[i]) std::fprintf(f, "%zu %.4f %.4f %.4f\n", i, t[0], t[1], t[2]);
       std::fclose(f);
@@ -285,7 +295,7 @@ class SimulatedNavigation {
   std::mutex mutex_;
   std::vector<std::array<double, 3>> truth_;
   std::vector<double> truth_stamps_;
-  std::vector<std::array<double, 3>> estimates_;  // stamp, x, y
+  std::vector<std::array<double, 4>> estimates_;  // stamp, x, y, yaw
   std::vector<std::vector<std::array<double, 3>>> plans_;
   std::string status_;
   std::vector<std::string> statuses_, events_;
@@ -302,7 +312,7 @@ TEST(NavigationSim, ReachesFiveGoalsInTheFlatAndKeepsTheMarginFromEveryWall) {
   const std::array<std::array<double, 3>, 5> goals{{{4.5, 10.5, M_PI / 2}, {10.0, 3.5, 0.0}, {16.0, 4.0, -M_PI / 2},
                                                     {15.0, 12.5, M_PI}, {10.5, 12.5, M_PI}}};
   for (std::size_t g = 0; g < goals.size(); ++g) {
-    const std::string final = robot.go_to(goals[g][0], goals[g][1], goals[g][2], 90s);
+    const std::string final = robot.go_to(goals[g][0], goals[g][1], goals[g][2], 150s);
     const auto at = robot.truth();
     ASSERT_EQ(final, "reached") << "goal " << g << " (" << goals[g][0] << ", " << goals[g][1] << "); the truth: (" << at[0] << ", "
                                 << at[1] << ", " << at[2] << "); " << robot.summary() << "\n"

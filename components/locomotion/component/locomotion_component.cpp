@@ -151,7 +151,8 @@ ComponentDescription LocomotionComponent::describe() {
       .declare("footprint", std::vector<double>{0.66, 0.60},
                {.unit = "m", .description = "length, width of the base about base_link (the simulated body's)", .min = 0.05, .max = 3})
       .declare("monitor_stop_margin", 0.05, {.unit = "m", .description = "around the footprint: contact", .min = 0, .max = 1})
-      .declare("monitor_slow_margin", 0.30, {.unit = "m", .description = "around the footprint: slow to monitor_slow_factor", .min = 0, .max = 3})
+      .declare("monitor_slow_margin", 0.15,
+               {.unit = "m", .description = "around the footprint: slow to monitor_slow_factor (0.30 slowed the base in the whole of the flat's corridor)", .min = 0, .max = 3})
       .declare("monitor_slow_factor", 0.4, {.description = "speed share near obstacles", .min = 0.01, .max = 1})
       .declare("monitor_horizon_s", 0.5,
                {.unit = "s", .description = "time to contact kept when approaching (about the time to stop: 0.5 m/s at 1.2 m/s^2)", .min = 0.1, .max = 10})

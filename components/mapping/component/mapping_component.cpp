@@ -274,7 +274,12 @@ void MappingComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
     if (rejected_scans_++ % 50 == 0) log().warn("scan in frame '" + m.header().frame_id() + "', the mount is for '" + laser_frame_ + "': skipped");
     return;
   }
-  const double t = seconds(m.header().stamp());
+  // The scan's time: the middle of its revolution, not its stamp (the first beam, as ROS has it).
+  // The beams span scan_time; matched as a whole, the scan tells where the base was halfway
+  // through, and the odometry taken at the stamp lagged by half a revolution: 2.5 cm at 0.5 m/s,
+  // 0.05 rad at 1 rad/s, in every correction of map -> odom.
+  const double half = std::isfinite(m.scan_time()) && m.scan_time() > 0 && m.scan_time() < 1 ? 0.5 * m.scan_time() : 0.0;
+  const double t = seconds(m.header().stamp()) + half;
   const std::optional<Pose2> odom = odom_history_.at(t, odom_slack_s_);
   if (!odom) {
     if (skipped_no_odom_++ % 50 == 0) log().warn("scan skipped: no odometry at its stamp");
@@ -293,7 +298,8 @@ void MappingComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
   last_odom_ = *odom;
 
   Job job;
-  job.stamp = m.header().stamp();
+  const auto& first = m.header().stamp();
+  write_time(job.stamp, Time(std::chrono::seconds(first.sec()) + std::chrono::nanoseconds(first.nanosec())) + from_seconds(half));
   job.scan.stamp = t;
   job.scan.odom = fused_odom_;
   job.odom = *odom;

@@ -137,11 +137,11 @@ ComponentDescription NavigatorComponent::describe() {
       .declare("time_budget_s", 2.0, {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
       .declare("seed", 1, {.description = "planning seed", .min = 0, .max = 1000000000})
       .declare("footprint", std::vector<double>{0.66, 0.60}, {.unit = "m", .description = "length, width of the base", .min = 0.05, .max = 3})
-      .declare("safety_margin", 0.07,
+      .declare("safety_margin", 0.09,
                {.unit = "m", .description = "kept between the footprint and obstacles (more than the collision monitor's stop margin, 0.05)", .min = 0, .max = 1})
       .declare("preferred_gap", 0.3, {.unit = "m", .description = "no cost beyond this gap to obstacles", .min = 0.01, .max = 3})
       .declare("turn_weight", 1.0, {.unit = "m/rad", .description = "what a radian of turning costs the planner: a base that turns little", .min = 0.01, .max = 10})
-      .declare("clearance_weight", 3.0,
+      .declare("clearance_weight", 10.0,
                {.description = "the planner's objective: path length + this x the cost of passing near obstacles (planning_map.hpp)", .min = 0, .max = 1000})
       .declare("heading_clearance_weight", 1.0,
                {.description = "how much the headings of a plan favour clearance over turning (steady_headings.hpp)", .min = 0, .max = 1000})

@@ -106,7 +106,10 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
   else speed = std::min(speed, params_.position_gain * to_goal_straight + 0.02);  // + 2 cm/s: no endless creep
   // The heading the plan has where the base is (a step ahead, for the lag): the plan was checked
   // for collision at its own headings, and a corner swung early through a door would not be.
-  const double yaw_target = at_arc(s_robot + 0.1).yaw;
+  // At the goal's position, the goal's heading whatever the projection says: a path that ends
+  // with a hook (or a turn on the spot) can leave the base's projection short of the end, with a
+  // heading ahead that is not the goal's, and no speed left to get further.
+  const double yaw_target = to_goal_straight < params_.goal_tolerance_xy ? goal.yaw : at_arc(s_robot + 0.1).yaw;
   const double yaw_error = wrap(yaw_target - robot.yaw);
   // The heading must keep up: no faster than half the yaw rate limit allows for the turn the path
   // makes over the look-ahead, and slower still while the heading lags (on the spot beyond 0.3 rad).

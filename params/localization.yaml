@@ -1,0 +1,10 @@
+# The filter's parameters for localization in a saved map (mavi::Mapping with map_file; give it
+# slam_file: localization.yaml). As slam.yaml, but every scan is an update: in a fixed map an
+# update only re-matches the scan, and between updates the pose drifts with the odometry and
+# keeps what the last match got wrong. Along the flat's corridor that was 4-7 cm, which is the
+# error across the side doors; and a base held still at a door frame (by the collision monitor)
+# never moved 0.2 m to be corrected. Measured on navigation_sim_test: README, "Navigation".
+resolution: 0.05
+particles: 30
+linear_update: 0.0
+angular_update: 0.0
