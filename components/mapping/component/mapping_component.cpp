@@ -146,6 +146,7 @@ class MappingComponent : public Component {
   double worst_update_ms_ = 0;
 
   std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> map_pub_;
+  std::optional<OccupancyGrid> fixed_map_;  // localizing: the map as loaded
   std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_pub_;
   std::shared_ptr<Publisher<geometry_msgs::msg::PoseWithCovarianceStamped>> pose_pub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::LaserScan>> scan_sub_;
@@ -198,8 +199,8 @@ MappingComponent::MappingComponent(ComponentContext& context)
                                      params().get<int>("threads"));
   const Pose2 start{initial[0], initial[1], initial[2]};
   if (!map_file_.empty()) {
-    const OccupancyGrid map = load_map(find_params_file(map_file_, "map_file"));
-    slam_->localize_in(map, start, Eigen::Vector3d(spread[0], spread[1], spread[2]));
+    fixed_map_ = load_map(find_params_file(map_file_, "map_file"));
+    slam_->localize_in(*fixed_map_, start, Eigen::Vector3d(spread[0], spread[1], spread[2]));
   } else {
     slam_->set_initial_pose(start);
   }
@@ -395,7 +396,8 @@ void MappingComponent::process(Job& job) {
 }
 
 void MappingComponent::publish_map(const builtin_interfaces::msg::Time& stamp) {
-  const OccupancyGrid grid = slam_->map();
+  // Localizing: the map as loaded (map_server's), not the filter's copy on its tiles.
+  const OccupancyGrid grid = fixed_map_ ? *fixed_map_ : slam_->map();
   if (grid.width == 0) return;
   auto m = std::make_unique<nav_msgs::msg::OccupancyGrid>();
   m->header().stamp(stamp);

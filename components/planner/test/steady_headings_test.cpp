@@ -98,7 +98,9 @@ TEST(SteadyHeadings, TheTurnToTheGoalIsMadeBeforeADoorWhereItGivesRoom) {
   for (const Pose2D& p : steady) {
     in_grid.push_back(map.to_grid(p));
     least = std::min(least, footprint_clearance(map, in_grid.back()));
-    if (std::abs(p.y - 3.0) < 0.05) EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI / 2, 0.09) << "in the door at y " << p.y;
+    if (std::abs(p.y - 3.0) < 0.05) {
+      EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI / 2, 0.09) << "in the door at y " << p.y;
+    }
   }
   EXPECT_TRUE(path_valid(map, in_grid));
   EXPECT_GT(least, 0.15) << "square-on: about 0.17 m (less the cells' discs)";
