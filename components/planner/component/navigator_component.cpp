@@ -325,6 +325,23 @@ void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
 }
 
 void NavigatorComponent::request_plan(const Pose2D& start) {
+  // Where the base stands is free, whatever the map says: a SLAM map has not seen the floor
+  // under the base (its lidar is on top, and starts there), and unknown counts as an obstacle,
+  // so every plan from the start pose was start_in_collision. Only unknown cells are cleared, in
+  // the footprint grown by the margin and a cell (the base may stand there, so may its margin).
+  if (std::abs(goal_map_.origin_yaw) < 1e-9) {
+    const double c = std::cos(start.yaw), s = std::sin(start.yaw), r = goal_map_.resolution;
+    const double grow = map_params_.footprint.margin_m + r;
+    const double hl = map_params_.footprint.length_m / 2 + grow, hw = map_params_.footprint.width_m / 2 + grow;
+    for (double bx = -hl; bx <= hl; bx += r / 2)
+      for (double by = -hw; by <= hw; by += r / 2) {
+        const int ix = static_cast<int>(std::floor((start.x + c * bx - s * by - goal_map_.origin_x) / r));
+        const int iy = static_cast<int>(std::floor((start.y + s * bx + c * by - goal_map_.origin_y) / r));
+        if (ix < 0 || iy < 0 || ix >= goal_map_.width || iy >= goal_map_.height) continue;
+        std::int8_t& cell = goal_map_.data[static_cast<std::size_t>(iy) * goal_map_.width + ix];
+        if (cell < 0) cell = 0;
+      }
+  }
   std::shared_ptr<const PlanningMap> map;
   try {
     map = std::make_shared<const PlanningMap>(goal_map_, map_params_);

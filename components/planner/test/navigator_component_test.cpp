@@ -213,5 +213,30 @@ TEST_F(NavigatorTest, GoalsThatCannotBeReachedFailWithTheirReason) {
   EXPECT_EQ(cmd.linear().x(), 0.0);
 }
 
+TEST_F(NavigatorTest, TheFloorUnderTheBaseCountsAsFreeInAMapThatHasNotSeenIt) {
+  // A SLAM map at the start: the cells under the base and round it unknown (its lidar is on top),
+  // the rest of the room known free. Unknown counts as an obstacle; the base must still get out.
+  nav_msgs::msg::OccupancyGrid m;
+  m.header().frame_id("map");
+  m.info().resolution(0.05f);
+  m.info().width(200);
+  m.info().height(120);
+  m.info().origin().orientation().w(1);
+  std::vector<std::int8_t> cells(200 * 120, 0);
+  for (int cy = 0; cy < 120; ++cy)
+    for (int cx = 0; cx < 200; ++cx) {
+      std::int8_t& c = cells[static_cast<std::size_t>(cy) * 200 + cx];
+      if (cx < 2 || cy < 2 || cx >= 198 || cy >= 118) c = 100;
+      else if (std::abs((cx + 0.5) * 0.05 - x) < 0.5 && std::abs((cy + 0.5) * 0.05 - y) < 0.45) c = -1;
+    }
+  m.data(cells);
+  map_pub->publish(m);
+  runtime->spin_some();
+  send_goal(6.0, 3.0, 0.0);
+  ASSERT_TRUE(run(60, [&] { return !statuses.empty() && (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0); }));
+  EXPECT_EQ(statuses.back(), "reached");
+  EXPECT_NEAR(x, 6.0, 0.1);
+}
+
 }  // namespace
 }  // namespace mavi::planner
