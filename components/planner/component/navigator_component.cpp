@@ -478,7 +478,7 @@ bool NavigatorComponent::path_blocked(const Pose2D& robot, std::vector<std::pair
   }
   // One return alone is noise more often than an obstacle (a grazing beam at a door frame, a
   // mixed pixel): it takes three. The lidar's 1.8° steps put three on something 0.1 m wide from
-  // 1.5 m, on a 3 cm chair leg from 0.5 m (nearer, the collision monitor has it anyway).
+  // 1.5 m, on a 5 cm chair leg from 0.8 m (nearer, the collision monitor has it anyway).
   return hits.size() >= kBlockingReturns;
 }
 

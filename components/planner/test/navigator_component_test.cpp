@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
@@ -75,18 +76,7 @@ class NavigatorTest : public ::testing::Test {
     runtime->start(false);
     // A 10 m × 6 m room, walls 0.1 m thick, at 0.05 m.
     walls = {{0, 0, 10, 0.1}, {0, 5.9, 10, 6}, {0, 0, 0.1, 6}, {9.9, 0, 10, 6}};
-    nav_msgs::msg::OccupancyGrid m;
-    m.header().frame_id("map");
-    m.info().resolution(0.05f);
-    m.info().width(200);
-    m.info().height(120);
-    m.info().origin().orientation().w(1);
-    std::vector<std::int8_t> cells(200 * 120, 0);
-    for (int y = 0; y < 120; ++y)
-      for (int x = 0; x < 200; ++x)
-        if (x < 2 || y < 2 || x >= 198 || y >= 118) cells[static_cast<std::size_t>(y) * 200 + x] = 100;
-    m.data(cells);
-    map_pub->publish(m);
+    publish_room();
     tf2_msgs::msg::TFMessage mount;
     geometry_msgs::msg::TransformStamped laser;
     laser.header().frame_id("base_link");
@@ -99,6 +89,24 @@ class NavigatorTest : public ::testing::Test {
   }
   void TearDown() override { runtime->stop(); }
 
+  // The room's map at 0.05 m; cells for which `unknown(x, y)` (their centre, in map) holds are -1.
+  void publish_room(const std::function<bool(double, double)>& unknown = {}) {
+    nav_msgs::msg::OccupancyGrid m;
+    m.header().frame_id("map");
+    m.info().resolution(0.05f);
+    m.info().width(200);
+    m.info().height(120);
+    m.info().origin().orientation().w(1);
+    std::vector<std::int8_t> cells(200 * 120, 0);
+    for (int cy = 0; cy < 120; ++cy)
+      for (int cx = 0; cx < 200; ++cx) {
+        std::int8_t& c = cells[static_cast<std::size_t>(cy) * 200 + cx];
+        if (cx < 2 || cy < 2 || cx >= 198 || cy >= 118) c = 100;
+        else if (unknown && unknown((cx + 0.5) * 0.05, (cy + 0.5) * 0.05)) c = -1;
+      }
+    m.data(cells);
+    map_pub->publish(m);
+  }
   void publish_tf() {
     tf2_msgs::msg::TFMessage tf;
     geometry_msgs::msg::TransformStamped a, b;
@@ -216,21 +224,7 @@ TEST_F(NavigatorTest, GoalsThatCannotBeReachedFailWithTheirReason) {
 TEST_F(NavigatorTest, TheFloorUnderTheBaseCountsAsFreeInAMapThatHasNotSeenIt) {
   // A SLAM map at the start: the cells under the base and round it unknown (its lidar is on top),
   // the rest of the room known free. Unknown counts as an obstacle; the base must still get out.
-  nav_msgs::msg::OccupancyGrid m;
-  m.header().frame_id("map");
-  m.info().resolution(0.05f);
-  m.info().width(200);
-  m.info().height(120);
-  m.info().origin().orientation().w(1);
-  std::vector<std::int8_t> cells(200 * 120, 0);
-  for (int cy = 0; cy < 120; ++cy)
-    for (int cx = 0; cx < 200; ++cx) {
-      std::int8_t& c = cells[static_cast<std::size_t>(cy) * 200 + cx];
-      if (cx < 2 || cy < 2 || cx >= 198 || cy >= 118) c = 100;
-      else if (std::abs((cx + 0.5) * 0.05 - x) < 0.5 && std::abs((cy + 0.5) * 0.05 - y) < 0.45) c = -1;
-    }
-  m.data(cells);
-  map_pub->publish(m);
+  publish_room([&](double cx, double cy) { return std::abs(cx - x) < 0.5 && std::abs(cy - y) < 0.45; });
   runtime->spin_some();
   send_goal(6.0, 3.0, 0.0);
   ASSERT_TRUE(run(60, [&] { return !statuses.empty() && (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0); }));
