@@ -8,35 +8,82 @@
 
 namespace mavi::ptru {
 
+double dejittered_stamp(const std::deque<double>& stamps, std::size_t window) {
+  const std::size_t n = stamps.size();
+  if (window < 2 || n < window) return n ? stamps.back() : 0.0;
+  std::vector<double> steps;
+  for (std::size_t i = n - window + 1; i < n; ++i) steps.push_back(stamps[i] - stamps[i - 1]);
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (const double d : steps) {
+    if (!(d > 0.7 * median && d < 1.3 * median)) return stamps.back();
+  }
+  // The line t_j = a + b j through (j, t_j), j = 0 … w−1, at j = w−1 (stamps taken relative to
+  // the newest, so the sums stay small).
+  double sj = 0, st = 0, sjj = 0, sjt = 0;
+  const double w = static_cast<double>(window);
+  for (std::size_t j = 0; j < window; ++j) {
+    const double x = static_cast<double>(j), y = stamps[n - window + j] - stamps.back();
+    sj += x;
+    st += y;
+    sjj += x * x;
+    sjt += x * y;
+  }
+  const double b = (w * sjt - sj * st) / (w * sjj - sj * sj), a = (st - b * sj) / w;
+  return stamps.back() + a + b * (w - 1);
+}
+
+std::vector<TraceSample> dejittered(const std::vector<TraceSample>& trace, std::size_t window) {
+  std::vector<TraceSample> out = trace;
+  std::deque<double> stamps;
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    stamps.push_back(trace[i].t);
+    if (stamps.size() > std::max<std::size_t>(window, 1)) stamps.pop_front();
+    // Kept in order: the estimate moves a stamp by a fraction of a step at most.
+    out[i].t = std::max(dejittered_stamp(stamps, window), i ? out[i - 1].t + 1e-6 : -1e300);
+  }
+  return out;
+}
+
 void HeadPredictor::add(double t, const Quat& q) {
   if (!finite(q) || !std::isfinite(t) || norm(q) < 0.5) {
     ++rejected_;
     return;
   }
-  if (!samples_.empty() && t <= samples_.back().t) {
+  if (!stamps_.empty() && t <= stamps_.back()) {
     // A little out of order: a late duplicate, dropped. Far back: the HMD's clock restarted (or
     // stepped); the history is of another time line and starts again.
-    if (t > samples_.back().t - 0.5) {
+    if (t > stamps_.back() - 0.5) {
       ++rejected_;
       return;
     }
     samples_.clear();
+    stamps_.clear();
   }
   // After a gap longer than the history kept, the old samples say nothing about the motion now.
-  if (!samples_.empty() && t - samples_.back().t > keep_s_) samples_.clear();
-  samples_.push_back({t, normalized(q)});
+  if (!stamps_.empty() && t - stamps_.back() > keep_s_) {
+    samples_.clear();
+    stamps_.clear();
+  }
+  stamps_.push_back(t);
+  if (stamps_.size() > std::max<std::size_t>(dejitter_samples_, 1)) stamps_.pop_front();
+  const double clock = dejittered_stamp(stamps_, dejitter_samples_);
+  samples_.push_back({samples_.empty() ? clock : std::max(clock, samples_.back().t + 1e-6), normalized(q)});
   while (samples_.size() > 2 && t - samples_.front().t > keep_s_) samples_.pop_front();
 }
 
 Quat HeadPredictor::predict(double horizon) const {
   if (samples_.empty()) return {};
-  return normalized(exp_map(extrapolate(horizon)) * samples_.back().q);
+  // The horizon counts from the stamp as received; the motion, from the de-jittered one.
+  return normalized(exp_map(extrapolate(horizon + stamps_.back() - samples_.back().t)) * samples_.back().q);
 }
 
 namespace {
 
 class Hold : public HeadPredictor {
  public:
+  explicit Hold(std::size_t dejitter) { dejitter_samples_ = dejitter; }
   std::string name() const override { return "hold"; }
 
  protected:
@@ -48,7 +95,7 @@ Vec3 relative(const Quat& q, const Quat& last) { return log_map(q * conjugate(la
 
 class ConstantVelocity : public HeadPredictor {
  public:
-  explicit ConstantVelocity(double span) : span_(span) {}
+  ConstantVelocity(double span, std::size_t dejitter) : span_(span) { dejitter_samples_ = dejitter; }
   std::string name() const override { return "constant_velocity"; }
 
  protected:
@@ -70,7 +117,10 @@ class ConstantVelocity : public HeadPredictor {
 
 class DampedVelocity : public HeadPredictor {
  public:
-  DampedVelocity(const PredictorParams& p) : p_(p) { keep_s_ = std::max(0.5, 6 * p.window_s); }
+  explicit DampedVelocity(const PredictorParams& p) : p_(p) {
+    keep_s_ = std::max(0.5, 6 * p.window_s);
+    dejitter_samples_ = p.dejitter_samples;
+  }
   std::string name() const override { return "damped_velocity"; }
 
  protected:
@@ -167,6 +217,7 @@ std::vector<double> features(const std::vector<double>& r, std::size_t order, do
 class Linear : public HeadPredictor {
  public:
   explicit Linear(LinearPredictorModel m) : m_(std::move(m)) {
+    dejitter_samples_ = m_.dejitter_samples;
     keep_s_ = std::max(0.5, static_cast<double>(m_.order + 2) * m_.lag_s);
   }
   std::string name() const override { return "linear"; }
@@ -239,25 +290,47 @@ std::vector<double> solve_ridge(std::vector<double> A, const std::vector<double>
 
 }  // namespace
 
-LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, double lag_s, std::size_t lags,
-                                          const std::vector<double>& horizons_s, bool speed_terms, bool per_axis, double ridge) {
+std::vector<double> LinearFitOptions::default_horizons() {
+  std::vector<double> h;
+  for (int ms = 10; ms <= 400; ms += 10) h.push_back(ms / 1000.0);
+  return h;
+}
+
+LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, const LinearFitOptions& o) {
+  const double lag_s = o.lag_s, ridge = o.ridge, tail_power = o.tail_power;
+  const std::size_t lags = o.lags;
+  const bool speed_terms = o.speed_terms, per_axis = o.per_axis;
+  if (!(lag_s > 0) || lags == 0 || o.horizons_s.empty() || !(tail_power >= 1)) {
+    throw std::invalid_argument("fit_linear_predictor: lag_s > 0, lags > 0, horizons and tail_power >= 1 needed");
+  }
   LinearPredictorModel m;
   m.lag_s = lag_s;
   m.order = lags;
+  m.dejitter_samples = o.dejitter_samples;
   m.speed_terms = speed_terms;
-  m.horizons_s = horizons_s;
+  m.horizons_s = o.horizons_s;
   m.per_axis = per_axis;
   const std::size_t order = lags * (speed_terms ? 2 : 1);  // coefficients per axis and horizon
   const std::size_t sets = per_axis ? 3 : 1;
-  for (const double h : horizons_s) {
-    // Normal equations per coefficient set: Σ x xᵀ c = Σ x y, x = (feature_1[k] … feature_N[k]).
-    std::vector<std::vector<double>> A(sets, std::vector<double>(order * order, 0.0)), b(sets, std::vector<double>(order, 0.0));
-    std::size_t rows = 0;
-    for (const auto& trace : traces) {
-      for (const TraceSample& s : trace) {
+  // One row per usable sample: its features (3 × order, axis k of feature i at 3 i + k), the
+  // rotation to predict, and the line of sight (in the features' frame) for the residual's weight.
+  struct Row {
+    std::vector<double> x;
+    Vec3 y, sight;
+  };
+  // The features see the stamps as the predictor will (de-jittered); what they predict is the
+  // trace as recorded, `h` after the de-jittered stamp (predict() asks for that horizon).
+  std::vector<std::vector<TraceSample>> clocked;
+  for (const auto& trace : traces) clocked.push_back(dejittered(trace, o.dejitter_samples));
+  for (const double h : o.horizons_s) {
+    std::vector<Row> rows;
+    for (std::size_t n = 0; n < traces.size(); ++n) {
+      const auto& trace = traces[n];
+      for (const TraceSample& s : clocked[n]) {
         if (s.t - trace.front().t < static_cast<double>(lags) * lag_s || s.t + h > trace.back().t) continue;
-        std::vector<double> r = lagged(trace, s.t, s.q, lag_s, lags);
+        std::vector<double> r = lagged(clocked[n], s.t, s.q, lag_s, lags);
         Vec3 y = relative(at_time(trace, s.t + h), s.q);
+        Vec3 sight = rotate(s.q, {1, 0, 0});
         if (per_axis) {
           const double heading = heading_of(s.q);
           for (std::size_t i = 0; i < lags; ++i) {
@@ -265,23 +338,50 @@ LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSam
             for (std::size_t k = 0; k < 3; ++k) r[3 * i + k] = v[k];
           }
           y = turn_z(y, -heading);
+          sight = turn_z(sight, -heading);
         }
-        r = features(r, lags, lag_s, speed_terms);
+        rows.push_back({features(r, lags, lag_s, speed_terms), y, sight});
+      }
+    }
+    if (rows.size() < order) throw std::invalid_argument("fit_linear_predictor: too little data");
+    // Iteratively reweighted least squares for the L_p norm of the view's error (Lawson's
+    // algorithm; Schlossmacher 1973 for p = 1): each pass solves weighted normal equations with
+    // w = |e|^(p−2) from the last pass's residuals. Only the part of e across the line of sight
+    // turns the view (a rotation by a small e moves the sight by e × sight), so the roll about it
+    // is left out of |e|. p = 2 is plain least squares, one pass.
+    std::vector<double> weight(rows.size(), 1.0), row;
+    const int passes = tail_power == 2.0 ? 1 : 12;
+    for (int pass = 0; pass < passes; ++pass) {
+      std::vector<std::vector<double>> A(sets, std::vector<double>(order * order, 0.0)), b(sets, std::vector<double>(order, 0.0));
+      for (std::size_t n = 0; n < rows.size(); ++n) {
+        const Row& q = rows[n];
         for (std::size_t k = 0; k < 3; ++k) {
           const std::size_t set = per_axis ? k : 0;
           for (std::size_t i = 0; i < order; ++i) {
-            b[set][i] += r[3 * i + k] * y[k];
-            for (std::size_t j = 0; j < order; ++j) A[set][i * order + j] += r[3 * i + k] * r[3 * j + k];
+            const double wx = weight[n] * q.x[3 * i + k];
+            b[set][i] += wx * q.y[k];
+            for (std::size_t j = 0; j < order; ++j) A[set][i * order + j] += wx * q.x[3 * j + k];
           }
         }
-        ++rows;
       }
-    }
-    if (rows < order) throw std::invalid_argument("fit_linear_predictor: too little data");
-    std::vector<double> row;
-    for (std::size_t set = 0; set < sets; ++set) {
-      const std::vector<double> c = solve_ridge(A[set], b[set], order, ridge);
-      row.insert(row.end(), c.begin(), c.end());
+      row.clear();
+      for (std::size_t set = 0; set < sets; ++set) {
+        const std::vector<double> c = solve_ridge(A[set], b[set], order, ridge);
+        row.insert(row.end(), c.begin(), c.end());
+      }
+      if (pass + 1 == passes) break;
+      for (std::size_t n = 0; n < rows.size(); ++n) {
+        const Row& q = rows[n];
+        Vec3 e = q.y;
+        for (std::size_t k = 0; k < 3; ++k) {
+          const std::size_t set = per_axis ? k : 0;
+          for (std::size_t i = 0; i < order; ++i) e[k] -= row[set * order + i] * q.x[3 * i + k];
+        }
+        const double along = e[0] * q.sight[0] + e[1] * q.sight[1] + e[2] * q.sight[2];
+        const double across = std::sqrt(std::max(0.0, e[0] * e[0] + e[1] * e[1] + e[2] * e[2] - along * along));
+        // A floor of 0.05° keeps a sample predicted exactly from taking all the weight (p < 2).
+        weight[n] = std::pow(std::max(across, 0.05 * M_PI / 180), tail_power - 2);
+      }
     }
     m.coefficients.push_back(row);
   }
@@ -340,6 +440,10 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
       if (n != std::floor(n)) throw std::runtime_error(path + ": order must be a whole number");
       m.order = static_cast<std::size_t>(n);
       have_order = true;
+    } else if (key == "dejitter_samples") {
+      const double n = scalar(0, 64);
+      if (n != std::floor(n)) throw std::runtime_error(path + ": dejitter_samples must be a whole number");
+      m.dejitter_samples = static_cast<std::size_t>(n);
     } else if (key == "per_axis") {
       if (value.find("true") == std::string::npos && value.find("false") == std::string::npos) {
         throw std::runtime_error(path + ": per_axis must be true or false");
@@ -355,7 +459,7 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
     } else if (key == "coefficients") {
       in_coefficients = true;
     } else {
-      throw std::runtime_error(path + ": unknown key '" + key + "' (known: lag_s, order, speed_terms, per_axis, horizons_s, coefficients)");
+      throw std::runtime_error(path + ": unknown key '" + key + "' (known: lag_s, order, dejitter_samples, speed_terms, per_axis, horizons_s, coefficients)");
     }
   }
   if (!have_lag || !have_order || m.horizons_s.empty()) throw std::runtime_error(path + ": needs lag_s, order, horizons_s and coefficients");
@@ -379,7 +483,7 @@ void save_linear_predictor(const LinearPredictorModel& m, const std::string& pat
   if (!out) throw std::runtime_error(path + ": cannot be written");
   out << comment;
   out.precision(9);
-  out << "lag_s: " << m.lag_s << "\norder: " << m.order << "\nspeed_terms: " << (m.speed_terms ? "true" : "false")
+  out << "lag_s: " << m.lag_s << "\norder: " << m.order << "\ndejitter_samples: " << m.dejitter_samples << "\nspeed_terms: " << (m.speed_terms ? "true" : "false")
       << "\nper_axis: " << (m.per_axis ? "true" : "false") << "\nhorizons_s: [";
   for (std::size_t i = 0; i < m.horizons_s.size(); ++i) out << (i ? ", " : "") << m.horizons_s[i];
   out << "]\ncoefficients:  # one row per horizon: c_1 (the newest lag) … c_order\n";
@@ -391,8 +495,8 @@ void save_linear_predictor(const LinearPredictorModel& m, const std::string& pat
 }
 
 std::unique_ptr<HeadPredictor> make_predictor(const std::string& name, const PredictorParams& p) {
-  if (name == "hold") return std::make_unique<Hold>();
-  if (name == "constant_velocity") return std::make_unique<ConstantVelocity>(p.velocity_span_s);
+  if (name == "hold") return std::make_unique<Hold>(p.dejitter_samples);
+  if (name == "constant_velocity") return std::make_unique<ConstantVelocity>(p.velocity_span_s, p.dejitter_samples);
   if (name == "damped_velocity") return std::make_unique<DampedVelocity>(p);
   if (name == "linear") return p.linear.coefficients.empty() ? nullptr : std::make_unique<Linear>(p.linear);
   return nullptr;

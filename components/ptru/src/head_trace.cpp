@@ -119,6 +119,8 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
   const auto first = command_for(trace.front().q, o.limits);
   raw_model.now = pred_model.now = first->angles;
   std::size_t fed = 0;
+  double horizon_sum = 0;
+  std::size_t horizons = 0;
   for (double t = t0; t <= trace.back().t + kDt / 2; t += kDt) {
     while (fed < trace.size() && trace[fed].t + up <= t) {
       robot_raw->add(trace[fed].t, trace[fed].q);
@@ -127,6 +129,10 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
     }
     if (!robot_pred->empty()) {
       const double horizon = t + down - robot_pred->last_time();
+      if (t - t0 >= o.warm_up) {
+        horizon_sum += horizon;
+        ++horizons;
+      }
       raw_model.step(command_for(robot_raw->predict(0), o.limits, raw_model.now)->angles, o.joint_speed, kDt);
       pred_model.step(command_for(robot_pred->predict(horizon), o.limits, pred_model.now)->angles, o.joint_speed, kDt);
     }
@@ -158,6 +164,7 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
   }
   ReplayResult r;
   r.samples = raw.size();
+  r.horizon_mean_ms = horizons ? 1000 * horizon_sum / static_cast<double>(horizons) : 0.0;
   r.raw_p50 = percentile(raw, 0.5);
   r.raw_p95 = percentile(raw, 0.95);
   r.predicted_p50 = percentile(pred, 0.5);

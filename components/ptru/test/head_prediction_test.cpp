@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <random>
 
 #include "mavi/ptru/head_trace.hpp"
 
@@ -67,7 +68,7 @@ TEST(HeadPrediction, AFittedLinearPredictorReproducesAConstantRateRotation) {
     const double t = i / 60.0;
     trace.push_back({t, exp_map({0.0, 0.2 * t, 0.9 * t})});
   }
-  const LinearPredictorModel m = fit_linear_predictor({trace}, 0.01, 6, {0.05, 0.1, 0.2}, false);
+  const LinearPredictorModel m = fit_linear_predictor({trace}, {.lag_s = 0.01, .lags = 6, .horizons_s = {0.05, 0.1, 0.2}});
   PredictorParams params;
   params.linear = m;
   auto p = make_predictor("linear", params);
@@ -75,6 +76,87 @@ TEST(HeadPrediction, AFittedLinearPredictorReproducesAConstantRateRotation) {
   for (int i = 0; i < 300; ++i) p->add(trace[static_cast<std::size_t>(i)].t, trace[static_cast<std::size_t>(i)].q);
   const double t = trace[299].t + 0.1;
   EXPECT_LT(angle_between(p->predict(0.1), exp_map({0.0, 0.2 * t, 0.9 * t})), 1e-4);
+}
+
+// Stamps of a 60 Hz HMD read with up to ±1 ms of jitter and kept to whole milliseconds, as in the
+// recorded traces.
+std::vector<double> jittered_stamps(std::size_t n, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.001, 0.001);
+  std::vector<double> t;
+  for (std::size_t i = 0; i < n; ++i) t.push_back(std::round((static_cast<double>(i) / 60.0 + jitter(rng)) * 1000) / 1000);
+  return t;
+}
+
+TEST(HeadPrediction, TheClockEstimateTakesTheJitterOutOfEvenStamps) {
+  const std::vector<double> t = jittered_stamps(600, 7);
+  HeadTrace trace;
+  for (const double s : t) trace.push_back({s, {1, 0, 0, 0}});
+  const HeadTrace clocked = dejittered(trace, 24);
+  double raw = 0, fixed = 0;  // sums of squared errors
+  for (std::size_t i = 24; i < t.size(); ++i) {
+    const double truth = static_cast<double>(i) / 60.0;
+    raw += (t[i] - truth) * (t[i] - truth);
+    fixed += (clocked[i].t - truth) * (clocked[i].t - truth);
+  }
+  EXPECT_LT(std::sqrt(fixed), 0.4 * std::sqrt(raw)) << "the line through 24 stamps is within a fraction of the jitter";
+  // A dropped frame breaks the even rate: the stamps after it are kept as they are until the
+  // window is even again.
+  std::deque<double> window(t.begin(), t.begin() + 23);
+  window.push_back(t[23] + 1 / 60.0);
+  EXPECT_EQ(dejittered_stamp(window, 24), window.back());
+  EXPECT_EQ(dejittered_stamp(window, 0), window.back());
+}
+
+TEST(HeadPrediction, ConstantVelocityFromJitteredStampsIsCloserWithTheClockEstimate) {
+  const Vec3 omega{0.0, 0.4, 2.0};  // rad/s: a quick turn
+  const std::vector<double> t = jittered_stamps(120, 3);
+  double error[2] = {0, 0};
+  for (const std::size_t window : {std::size_t{0}, std::size_t{24}}) {
+    PredictorParams p;
+    p.dejitter_samples = window;
+    auto predictor = make_predictor("constant_velocity", p);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double truth_t = static_cast<double>(i) / 60.0;  // when the HMD sampled
+      predictor->add(t[i], exp_map({omega[0] * truth_t, omega[1] * truth_t, omega[2] * truth_t}));
+      if (i < 30) continue;
+      const double at = truth_t + 0.1;
+      error[window ? 1 : 0] += angle_between(predictor->predict(0.1), exp_map({omega[0] * at, omega[1] * at, omega[2] * at}));
+    }
+  }
+  EXPECT_LT(error[1], 0.5 * error[0]) << "raw " << error[0] << " clocked " << error[1];
+}
+
+TEST(HeadPrediction, TheLeastAbsoluteDeviationsFitIsNotPulledByTheRareTurnOnsets) {
+  // Turns at a constant rate, a new random one every 3 s. The rows around each change (no
+  // predictor of the past sees it coming) have large errors; least squares bends its coefficients
+  // towards them, least absolute deviations (the default) keeps those of a steady turn.
+  HeadTrace trace;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> rate(-1.5, 1.5);
+  Vec3 omega{0, 0, 0};
+  Quat q{1, 0, 0, 0};
+  for (int i = 0; i < 60 * 120; ++i) {
+    if (i % 180 == 0) omega = {0.2 * rate(rng), 0.5 * rate(rng), rate(rng)};
+    trace.push_back({i / 60.0, q});
+    q = exp_map({omega[0] / 60, omega[1] / 60, omega[2] / 60}) * q;
+  }
+  const Vec3 steady{0.05, 0.2, 0.9};
+  const auto turn = [&](double t) { return exp_map({steady[0] * t, steady[1] * t, steady[2] * t}); };
+  double error[2];
+  for (const double power : {2.0, 1.0}) {
+    LinearFitOptions o;
+    o.lag_s = 0.01;
+    o.lags = 6;
+    o.horizons_s = {0.05, 0.1};
+    o.tail_power = power;
+    PredictorParams params;
+    params.linear = fit_linear_predictor({trace}, o);
+    auto p = make_predictor("linear", params);
+    for (int i = 0; i < 60; ++i) p->add(i / 60.0, turn(i / 60.0));
+    error[power == 1.0 ? 1 : 0] = angle_between(p->predict(0.1), turn(59 / 60.0 + 0.1));
+  }
+  EXPECT_LT(error[1], 0.5 * error[0]) << "least squares " << error[0] << " rad, least absolute deviations " << error[1];
 }
 
 TEST(HeadPrediction, TheShippedCoefficientsLoadAndBrokenFilesAreNamed) {

@@ -1,5 +1,6 @@
 // mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor NAME] [--model FILE] [--display-ms D]
-//                [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--speed-terms] [--isotropic]
+//                [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--fit-power P] [--fit-ridge R]
+//                [--speed-terms] [--isotropic] [--dejitter N]
 //                [--unlimited] [--joint-speed W]
 //                [--window-ms W] [--decay-ms T] [--accel-gain G] [--span-ms S]
 //                [--camera-fov-deg F] [--pinhole] [--display-fov-deg F]
@@ -7,6 +8,9 @@
 // The default predictor is `linear`, with the coefficients of --model (params/head_predictor.yaml).
 // --fit fits them on the given traces instead and writes them; --leave-one-out evaluates each
 // trace with coefficients fitted on the others only (the honest figure for traces it learnt from).
+// The fit's options default to the shipped model's (LinearFitOptions in head_prediction.hpp).
+// --dejitter N sets the stamps' clock window of the fit and of the other predictors (0: stamps as
+// recorded, as the dataset's reference figures take them).
 //
 // Replays head-orientation traces through the PTRU model (joint limits, servo speed) with a
 // motion-to-photon delay of L ms (head_trace.hpp has the timeline and the trace formats) and
@@ -30,8 +34,10 @@ namespace {
 
 int usage(const std::string& why) {
   std::cerr << "mavi_head_eval: " << why
-            << "\nusage: mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor hold|constant_velocity|damped_velocity]"
-               " [--display-ms D] [--window-ms W] [--decay-ms T] [--span-ms S] [--camera-fov-deg F] [--pinhole] [--display-fov-deg F]\n";
+            << "\nusage: mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor hold|constant_velocity|damped_velocity|linear]"
+               " [--model FILE] [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--fit-power P] [--fit-ridge R]"
+               " [--speed-terms] [--isotropic] [--dejitter N] [--unlimited] [--joint-speed W] [--display-ms D] [--window-ms W]"
+               " [--decay-ms T] [--accel-gain G] [--span-ms S] [--camera-fov-deg F] [--pinhole] [--display-fov-deg F]\n";
   return 2;
 }
 
@@ -49,8 +55,7 @@ int main(int argc, char** argv) {
   double latency_ms = 100;
   std::string model_file = std::string(MAVI_SOURCE_DIR) + "/params/head_predictor.yaml", fit_out;
   bool leave_one_out = false;
-  double fit_lag_ms = 8, fit_order = 12;
-  bool speed_terms = false, per_axis = true;
+  LinearFitOptions fit_options;
   o.predictor = "linear";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -59,11 +64,11 @@ int main(int argc, char** argv) {
       continue;
     }
     if (arg == "--isotropic") {  // one coefficient set for all three axes
-      per_axis = false;
+      fit_options.per_axis = false;
       continue;
     }
     if (arg == "--speed-terms") {
-      speed_terms = true;
+      fit_options.speed_terms = true;
       continue;
     }
     if (arg == "--leave-one-out") {
@@ -106,9 +111,15 @@ int main(int argc, char** argv) {
     } else if (arg == "--window-ms" && v > 0) {
       o.params.window_s = v / 1000;
     } else if (arg == "--fit-lag-ms" && v > 0) {
-      fit_lag_ms = v;
-    } else if (arg == "--fit-order" && v >= 1 && v <= 100) {
-      fit_order = v;
+      fit_options.lag_s = v / 1000;
+    } else if (arg == "--fit-power" && v >= 1 && v <= 8) {
+      fit_options.tail_power = v;
+    } else if (arg == "--fit-ridge") {
+      fit_options.ridge = v;
+    } else if (arg == "--fit-order" && v >= 1 && v <= 100 && v == std::floor(v)) {
+      fit_options.lags = static_cast<std::size_t>(v);
+    } else if (arg == "--dejitter" && v <= 64 && v == std::floor(v)) {
+      fit_options.dejitter_samples = o.params.dejitter_samples = static_cast<std::size_t>(v);
     } else if (arg == "--joint-speed" && v > 0) {
       o.joint_speed = v;
     } else if (arg == "--accel-gain") {
@@ -134,22 +145,23 @@ int main(int argc, char** argv) {
     std::cerr << "mavi_head_eval: " << e.what() << "\n";
     return 1;
   }
-  // The linear predictor's grid: every 10 ms up to 400 ms; by default 12 lags of 8 ms, one
-  // coefficient set per axis of the heading frame.
-  std::vector<double> horizons;
-  for (int h = 10; h <= 400; h += 10) horizons.push_back(h / 1000.0);
   auto fit = [&](std::size_t skip) {
     std::vector<HeadTrace> train;
     for (std::size_t i = 0; i < traces.size(); ++i) {
       if (i != skip) train.push_back(traces[i]);
     }
-    return fit_linear_predictor(train, fit_lag_ms / 1000, static_cast<std::size_t>(fit_order), horizons, speed_terms, per_axis);
+    return fit_linear_predictor(train, fit_options);
   };
   ReplayResult mean;
   try {
     if (!fit_out.empty()) {
       std::string comment = "# The linear head predictor (head_prediction.hpp), fitted by `mavi_head_eval --fit` on:\n";
       for (const std::string& f : files) comment += "#   " + f.substr(f.find_last_of('/') + 1) + "\n";
+      char how[200];
+      std::snprintf(how, sizeof how, "# with %zu lags of %g ms, %s, the L%g norm of the view's error, ridge %g, clock window %zu.\n",
+                    fit_options.lags, fit_options.lag_s * 1000, fit_options.per_axis ? "per axis" : "isotropic", fit_options.tail_power,
+                    fit_options.ridge, fit_options.dejitter_samples);
+      comment += how;
       save_linear_predictor(fit(traces.size()), fit_out, comment);
       std::printf("wrote %s from %zu traces\n", fit_out.c_str(), traces.size());
       return 0;
@@ -165,9 +177,9 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < traces.size(); ++i) {
       if (o.predictor == "linear" && leave_one_out) o.params.linear = fit(i);
       const ReplayResult r = replay(traces[i], o);
-      std::printf("trace=%s samples=%zu predictor=%s%s out_of_range_share=%.3f out_of_range_p95_deg=%.2f\n", files[i].c_str(), r.samples,
-                  o.predictor.c_str(), leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "", r.out_of_range_share,
-                  r.out_of_range_p95);
+      std::printf("trace=%s samples=%zu predictor=%s%s out_of_range_share=%.3f out_of_range_p95_deg=%.2f horizon_mean_ms=%.1f\n",
+                  files[i].c_str(), r.samples, o.predictor.c_str(), leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "",
+                  r.out_of_range_share, r.out_of_range_p95, r.horizon_mean_ms);
       print("", latency_ms, r);
       const double n = static_cast<double>(traces.size());
       mean.raw_p50 += r.raw_p50 / n;

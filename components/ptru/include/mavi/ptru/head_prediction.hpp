@@ -26,7 +26,8 @@
 //                        heading) and each axis has its own set: heads turn differently about the
 //                        vertical than up and down or about the line of sight (on the recorded
 //                        traces this is 6 % better than one set for all axes). fit_linear_predictor()
-//                        finds them by ridge least squares over traces (N × N normal equations).
+//                        finds them by least absolute deviations (IRLS) over traces.
+// Every predictor first takes the jitter out of the samples' stamps (dejittered_stamp below).
 #include <deque>
 #include <memory>
 #include <string>
@@ -42,10 +43,22 @@ struct TraceSample {
   Quat q;
 };
 
+// An HMD samples at its frame rate, but the stamps carry the jitter of when the client read them:
+// the recorded traces have 1 ms steps, 15–19 ms apart at 60 Hz, so a velocity from two stamps
+// 17 ms apart is off by a few per cent. While the last `window` stamps come at an even rate (every
+// interval within 30 % of their median), the newest is replaced by the newest point of the
+// least-squares line of stamp against sample count through them: a clock estimate. Otherwise (a
+// dropped frame, a pause, too few samples) it stays as it is. `stamps` are in time order, newest
+// last; window < 2 turns it off.
+double dejittered_stamp(const std::deque<double>& stamps, std::size_t window);
+// The same, causally, over a whole trace (each sample from its own and the earlier stamps).
+std::vector<TraceSample> dejittered(const std::vector<TraceSample>& trace, std::size_t window);
+
 // The learnt linear predictor's parameters (params/head_predictor.yaml).
 struct LinearPredictorModel {
   double lag_s = 0.01;
   std::size_t order = 10;                         // lags
+  std::size_t dejitter_samples = 0;               // the stamps' clock window it was fitted with
   bool speed_terms = false;                       // also |ω| r_i (see head_prediction.cpp)
   bool per_axis = false;                          // one set per axis of the heading frame (see above)
   std::vector<double> horizons_s;                 // increasing
@@ -53,6 +66,7 @@ struct LinearPredictorModel {
 };
 
 struct PredictorParams {
+  std::size_t dejitter_samples = 24;  // every predictor but linear, which has its fit's
   double velocity_span_s = 0.033;  // constant_velocity
   double window_s = 0.05;          // damped_velocity: weight time constant of the fit
   double decay_s = 0.12;           // damped_velocity: how long the velocity lasts
@@ -70,7 +84,8 @@ class HeadPredictor {
   // The orientation at `t_last + horizon`; the identity before any sample was added.
   Quat predict(double horizon) const;
   bool empty() const { return samples_.empty(); }
-  double last_time() const { return samples_.empty() ? 0.0 : samples_.back().t; }
+  // The newest sample's stamp as received (horizons count from it).
+  double last_time() const { return stamps_.empty() ? 0.0 : stamps_.back(); }
   std::uint64_t rejected() const { return rejected_; }
   virtual std::string name() const = 0;
 
@@ -82,9 +97,11 @@ class HeadPredictor {
   // The rotation vector to apply to the newest sample for `horizon`.
   virtual Vec3 extrapolate(double horizon) const = 0;
   double keep_s_ = 0.5;  // history kept
-  std::deque<Sample> samples_;
+  std::size_t dejitter_samples_ = 0;
+  std::deque<Sample> samples_;  // stamps de-jittered; the extrapolation counts from the newest of them
 
  private:
+  std::deque<double> stamps_;  // as received, the newest few, for the clock estimate
   std::uint64_t rejected_ = 0;
 };
 
@@ -93,12 +110,28 @@ class HeadPredictor {
 std::unique_ptr<HeadPredictor> make_predictor(const std::string& name, const PredictorParams& params = {});
 const std::vector<std::string>& predictor_names();
 
-// The linear predictor's coefficients for `horizons_s`, by ridge least squares over every sample of
-// every trace (after the first order × lag seconds) that has a future `horizon` ahead in the trace.
-LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, double lag_s, std::size_t lags,
-                                          const std::vector<double>& horizons_s, bool speed_terms, bool per_axis = false,
-                                          double ridge = 1e-6);
-// params/head_predictor.yaml: {lag_s, order, horizons_s: [...], coefficients: [[...], ...]}.
+// How fit_linear_predictor() fits. The defaults are the shipped model's (params/head_predictor.yaml).
+struct LinearFitOptions {
+  double lag_s = 0.008;
+  std::size_t lags = 12;
+  std::vector<double> horizons_s = default_horizons();  // the grid, increasing
+  bool speed_terms = false;
+  bool per_axis = true;
+  // Ridge on the normal equations, relative to their mean diagonal. The lags of a smooth motion
+  // are nearly collinear; more than this (1e-5 and up) damps what they tell apart.
+  double ridge = 1e-7;
+  // The fit minimizes Σ |e|^p of the view's error. p = 1 (least absolute deviations) lowers the
+  // p95 below least squares' (p = 2), whose coefficients are pulled by the few largest errors:
+  // the onsets of fast turns, which no predictor of the past sees coming.
+  double tail_power = 1.0;
+  std::size_t dejitter_samples = 24;  // 0.4 s at 60 Hz (12–48 do as well on the recorded traces)
+  static std::vector<double> default_horizons();  // every 10 ms up to 400 ms
+};
+// The linear predictor's coefficients for every horizon of the grid, over every sample of every
+// trace (after the first lags × lag_s seconds) that has a future `horizon` ahead in the trace.
+LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, const LinearFitOptions& options = {});
+// params/head_predictor.yaml: {lag_s, order, dejitter_samples, speed_terms, per_axis, horizons_s: [...],
+// coefficients: [[...], ...]} (dejitter_samples, speed_terms and per_axis may be left out: 0, false, false).
 // Throws std::runtime_error naming the file for a missing key or inconsistent sizes.
 LinearPredictorModel load_linear_predictor(const std::string& path);
 void save_linear_predictor(const LinearPredictorModel& model, const std::string& path, const std::string& comment);

@@ -59,6 +59,10 @@ struct ReplayResult {
   double reprojected_p95 = 0;                   // deg: after the client's re-projection
   double uncovered_p95 = 0;                     // share of the display's view without picture
   std::size_t samples = 0;
+  // ms, the mean time from the newest head sample the robot had to the picture's display: the
+  // latency plus the sample's age when the robot used it (up to a frame of the HMD and a tick of
+  // the 100 Hz loop). The dataset's reference horizons are this time.
+  double horizon_mean_ms = 0;
 };
 
 ReplayResult replay(const HeadTrace& trace, const ReplayOptions& options);
