@@ -8,3 +8,8 @@ resolution: 0.05
 particles: 30
 linear_update: 0.0
 angular_update: 0.0
+# The flat's map is the simulator's world, drawn with solid cells: its walls' surfaces are on the
+# cells' edges, half a cell before where the matcher pulls the end points (rbpf_slam.hpp). Without
+# this the localization was 2-3 cm off beside the side doors, 1 cm with it (navigation_sim_test).
+# Localizing in a map the filter made itself, leave it at 0.
+match_range_offset: 0.025

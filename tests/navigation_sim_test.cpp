@@ -2,8 +2,8 @@
 // the locomotion (with its collision monitor), the mapping localizing in the world's own map and
 // the navigator. Five goals in the default flat, one after the other through its doors; and a box
 // dropped on the path, which the base must stop for, plan round and pass. The ground truth must
-// never bring the body closer to a wall (or the box) than the collision monitor's stop margin,
-// less the sensors' noise (kMargin).
+// never bring the body closer to a wall (or the box) than the collision monitor's stop margin
+// (kMargin).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -83,12 +83,11 @@ double clearance(const sim::OccupancyMap& world, double x, double y, double yaw,
   return best;
 }
 
-// The body's half sizes (the simulator's) and the margin it must keep. The navigator plans with
-// 0.09 m; what holds the base off a wall whatever the localization's error (2-4 cm beside the
-// flat's side doors, 8 cm at worst) is the collision monitor, with its 0.05 m stop margin measured
-// by the sensors: the ultrasonic ones have 1 cm of noise (σ), the lidar 2 mm + 0.5 % of the range.
-// So the margin checked against the truth is the stop margin less 1 cm.
-constexpr double kHalfLength = 0.33, kHalfWidth = 0.30, kMargin = 0.05 - 0.01;
+// The body's half sizes (the simulator's) and the margin it must keep: the collision monitor's stop
+// margin, the distance the robot guarantees (locomotion's monitor_stop_margin). The navigator
+// plans with 0.09 m and keeps more where there is room; the localization's error (1 cm on average,
+// 6 cm at worst) and the follower eat into that, and the monitor, on the sensors, holds the rest.
+constexpr double kHalfLength = 0.33, kHalfWidth = 0.30, kMargin = 0.05;
 
 // The simulated robot with the whole navigation stack, and what the test sees of it.
 class SimulatedNavigation {

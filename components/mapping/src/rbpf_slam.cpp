@@ -51,6 +51,7 @@ void SlamParams::validate() const {
   for (double s : {srr, srt, str, stt}) require(std::isfinite(s) && s >= 0 && s <= 10, "srr/srt/str/stt (0 … 10)");
   require(std::isfinite(min_translation_sigma) && min_translation_sigma > 0, "min_translation_sigma (> 0 m)");
   require(std::isfinite(min_rotation_sigma) && min_rotation_sigma > 0, "min_rotation_sigma (> 0 rad)");
+  require(std::isfinite(match_range_offset) && std::abs(match_range_offset) <= 0.5, "match_range_offset (|offset| <= 0.5 m)");
   require(std::isfinite(resample_threshold) && resample_threshold >= 0 && resample_threshold <= 1, "resample_threshold (0 … 1)");
   require(std::isfinite(occupied_above) && occupied_above > 0 && occupied_above < 1, "occupied_above (0 … 1)");
   require(max_match_points >= 10, "max_match_points (>= 10)");
@@ -222,7 +223,8 @@ std::vector<ScanPoint> RbpfSlam::match_points(const ScanInput& scan) const {
     const double r = scan.ranges[i];
     if (!std::isfinite(r) || r <= params_.min_range || r >= scan.max_range || r > params_.usable_range) continue;
     const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    const Pose2 end = compose(scan.laser_offset, Pose2{r * std::cos(a), r * std::sin(a), 0});
+    const double matched = r + params_.match_range_offset;
+    const Pose2 end = compose(scan.laser_offset, Pose2{matched * std::cos(a), matched * std::sin(a), 0});
     points.push_back({end.x, end.y});
   }
   return points;

@@ -30,6 +30,7 @@ const std::map<std::string, Setter>& setters() {
       {"resample_threshold", [](SlamParams& p, double v) { p.resample_threshold = v; }},
       {"occupied_above", [](SlamParams& p, double v) { p.occupied_above = v; }},
       {"prior_in_match", [](SlamParams& p, double v) { p.prior_in_match = v != 0; }},
+      {"match_range_offset", [](SlamParams& p, double v) { p.match_range_offset = v; }},
       {"max_match_points", [](SlamParams& p, double v) { p.max_match_points = static_cast<int>(v); }},
       {"matcher_iterations_fine", [](SlamParams& p, double v) { p.matcher.iterations_per_level[0] = static_cast<int>(v); }},
       {"matcher_iterations_medium", [](SlamParams& p, double v) { p.matcher.iterations_per_level[1] = static_cast<int>(v); }},

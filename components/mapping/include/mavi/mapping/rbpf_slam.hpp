@@ -53,6 +53,14 @@ struct SlamParams {
   double occupied_above = 0.25;     // hits / visits over which a cell shows occupied
   bool prior_in_match = false;      // the matcher looks for the mode of likelihood × motion model
                                     // (off: the mode of the likelihood alone, 0.023 m against 0.024 m on Intel)
+  // Added to every range for matching only (m). A map drawn with solid cells (a floor plan, the
+  // simulator's world, map_server files made from them) has its surfaces on the cells' edges; a
+  // laser's hits, and a SLAM map made from them, put them at the centres of the cells hit, where
+  // the matcher (1 − occupancy) pulls every end point. Localizing in the former, each end point is
+  // then pulled half a cell into its wall, and the pose with them wherever the walls it sees
+  // are not balanced by opposite ones: 2–4 cm along the flat's corridor. Half a cell
+  // (localization.yaml) puts the end points where such a map has its surfaces' centres.
+  double match_range_offset = 0.0;
   int max_match_points = 360;       // points used for matching (every k-th beam beyond that)
   MatcherParams matcher;
 
