@@ -57,7 +57,7 @@ hosts:
           # Save the map: publish a YAML path on map/save (or set save_map_on_exit).
           - type: mavi::Mapping
             name: mapping
-            parameters: {initial_pose: [1.0, 7.25, 0.0]}   # the simulator's start_pose: map = its world
+            parameters: {initial_pose: [1.0, 7.25, 0.0], slam_file: slam_sim.yaml}   # the simulator's start_pose: map = its world
           # Goes where goal_pose says (in map): OMPL plans on the mapping's map, the path is followed,
           # new obstacles on it make it plan again; the locomotion's collision monitor has the last word.
           - type: mavi::Navigator

@@ -132,10 +132,14 @@ void RbpfSlam::integrate(TiledMap& map, const Pose2& pose, const ScanInput& scan
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     double r = scan.ranges[i];
     bool hit = true;
-    if (!std::isfinite(r) || r <= params_.min_range) continue;
-    if (r >= scan.max_range) {
-      if (!params_.clear_on_no_return) continue;
-      r = params_.usable_range, hit = false;
+    // No return: +inf (REP 117: nothing within range_max, as our lidar driver reports it) or a
+    // reading at the range limit (CARMEN logs). It clears, if asked, only as far as the sensor
+    // vouches for: its range limit, or the usable range when shorter.
+    if (r == std::numeric_limits<double>::infinity() || (std::isfinite(r) && r >= scan.max_range)) {
+      if (!params_.clear_on_no_return || !std::isfinite(scan.max_range)) continue;
+      r = std::min(params_.usable_range, scan.max_range), hit = false;
+    } else if (!std::isfinite(r) || r <= params_.min_range) {
+      continue;
     } else if (r > params_.usable_range) {
       r = params_.usable_range, hit = false;
     }

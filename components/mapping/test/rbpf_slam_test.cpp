@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "mavi/mapping/carmen_log.hpp"
 #include "mavi/mapping/relation_metric.hpp"
 #include "mavi/mapping/slam_params_io.hpp"
@@ -130,6 +132,34 @@ TEST(RbpfSlam, AScanThatCannotBeUsedIsRefusedAndChangesNothing) {
   const PoseEstimate e = slam.add_scan(run.scans[1]);
   EXPECT_TRUE(is_finite(e.pose));
   EXPECT_TRUE(e.covariance.allFinite());
+}
+
+TEST(RbpfSlam, ABeamWithoutAReturnClearsAsFarAsTheSensorReachesWhenAsked) {
+  // One scan, every beam without a return (+inf) but one wall straight behind: a long corridor
+  // whose end is beyond the lidar's 12 m.
+  ScanInput scan;
+  scan.angle_min = -M_PI;
+  scan.angle_increment = 2 * M_PI / 360;
+  scan.max_range = 12.0;
+  scan.ranges.assign(360, std::numeric_limits<float>::infinity());
+  scan.ranges[0] = 2.0f;  // the beam at −π
+  for (const bool clear : {false, true}) {
+    SlamParams params;
+    params.particles = 1;
+    params.clear_on_no_return = clear;
+    RbpfSlam slam(params, 1, 1);
+    slam.set_initial_pose({20.0, 20.0, 0.0});
+    slam.add_scan(scan);
+    const TiledMap& map = slam.best_map();
+    const auto cell = [&](double x, double y) {
+      return map.counts(static_cast<int>(std::floor(x / params.resolution)), static_cast<int>(std::floor(y / params.resolution)));
+    };
+    EXPECT_EQ(cell(19.0, 20.01).first, 0) << "the wall's beam crosses free cells";
+    EXPECT_GT(cell(19.0, 20.01).second, 0);
+    EXPECT_EQ(cell(25.0, 20.01).second > 0, clear) << "straight ahead, 5 m: seen only when no return clears";
+    EXPECT_EQ(cell(25.0, 20.01).first, 0) << "no return is never a hit";
+    EXPECT_EQ(cell(33.0, 20.01).second, 0) << "beyond the lidar's 12 m nothing is known";
+  }
 }
 
 TEST(RbpfSlam, LocalizesInAFixedMap) {

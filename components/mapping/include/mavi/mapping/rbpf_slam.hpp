@@ -42,7 +42,10 @@ struct SlamParams {
   double angular_update = 0.2;     // rad turned between updates
   double min_range = 0.05;         // m; shorter readings are dropped
   double usable_range = 15.0;      // m; longer readings only clear space up to here
-  bool clear_on_no_return = false;  // a beam without a return clears up to usable_range
+  // A beam without a return (+inf, or at max_range) clears up to usable_range or the sensor's
+  // max_range, the shorter. Off by default: a real lidar also misses dark and shiny surfaces.
+  // On in the simulator (slam_sim.yaml), whose lidar misses nothing within its range.
+  bool clear_on_no_return = false;
   double likelihood_sigma = 0.5;   // σ of an end point's (1 − occupancy)
   double likelihood_gain = 1.0;    // g (1: measured best on Intel, 0.023 m against 0.029 m with 3)
   // Odometry noise (standard deviations), as Gmapping's srr, srt, str, stt: translation per
