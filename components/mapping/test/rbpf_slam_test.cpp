@@ -189,6 +189,50 @@ TEST(RbpfSlam, LocalizesInAFixedMap) {
   }());
 }
 
+TEST(RbpfSlam, InAMapOfSolidCellsTheRangeOffsetTakesOutTheHalfCellPull) {
+  // A corridor's closed end drawn with solid cells (as the simulator's world is): walls of one
+  // cell along y = 0 and y = 2 and across x = 0, open to the east. The lidar's rays end on the
+  // cells' edges (y = 0.05, y = 1.95, x = 0.05). Along x only the end wall constrains the pose,
+  // and the matcher pulls its end points to the cells' centres, half a cell into the wall.
+  OccupancyGrid grid;
+  grid.resolution = 0.05;
+  grid.width = 160;
+  grid.height = 40;
+  grid.data.assign(static_cast<std::size_t>(grid.width * grid.height), 0);
+  for (int ix = 0; ix < grid.width; ++ix) grid.data[static_cast<std::size_t>(ix)] = grid.data[static_cast<std::size_t>(39 * grid.width + ix)] = 100;
+  for (int iy = 0; iy < grid.height; ++iy) grid.data[static_cast<std::size_t>(iy * grid.width)] = 100;
+  std::vector<Segment> surfaces;
+  surfaces.push_back({0.05, 0.05, 100, 0.05});
+  surfaces.push_back({0.05, 1.95, 100, 1.95});
+  surfaces.push_back({0.05, 0.05, 0.05, 1.95});
+  const Pose2 truth{1.5, 1.0, 0.0};
+  ScanInput scan;
+  scan.angle_min = -M_PI;
+  scan.angle_increment = 2 * M_PI / 360;
+  scan.max_range = 12.0;
+  for (int i = 0; i < 360; ++i) {
+    const double r = cast(surfaces, truth.x, truth.y, scan.angle_min + i * scan.angle_increment, scan.max_range);
+    scan.ranges.push_back(r < scan.max_range ? static_cast<float>(r) : std::numeric_limits<float>::infinity());
+  }
+  double error[2];
+  for (const double offset : {0.0, 0.025}) {
+    SlamParams params;
+    params.particles = 10;
+    params.linear_update = params.angular_update = 0;  // every scan an update, as localization.yaml
+    params.match_range_offset = offset;
+    RbpfSlam slam(params, 5, 1);
+    slam.localize_in(grid, truth, Eigen::Vector3d::Zero());
+    PoseEstimate e;
+    for (int k = 0; k < 50; ++k) {
+      scan.stamp = 0.1 * k;
+      e = slam.add_scan(scan);
+    }
+    error[offset > 0 ? 1 : 0] = position_error(e.pose, truth);
+  }
+  EXPECT_GT(error[0], 0.01) << "the half-cell pull, without the offset";
+  EXPECT_LT(error[1], 0.5 * error[0]) << "without " << error[0] << " m, with " << error[1] << " m";
+}
+
 TEST(RbpfSlam, TheIntelLogsFirstSixHundredScansStayWithinTheirRelations) {
   const CarmenLog log = read_carmen_log(MAVI_SOURCE_DIR "/tests/data/intel_first600.clf");
   const std::vector<Relation> relations = read_relations(MAVI_SOURCE_DIR "/tests/data/intel_first600.relations");

@@ -61,7 +61,7 @@ struct SlamParams {
   // laser's hits, and a SLAM map made from them, put them at the centres of the cells hit, where
   // the matcher (1 − occupancy) pulls every end point. Localizing in the former, each end point is
   // then pulled half a cell into its wall, and the pose with them wherever the walls it sees
-  // are not balanced by opposite ones: 2–4 cm along the flat's corridor. Half a cell
+  // are not balanced by opposite ones: 2–3 cm along the flat's corridor. Half a cell
   // (localization.yaml) puts the end points where such a map has its surfaces' centres.
   double match_range_offset = 0.0;
   int max_match_points = 360;       // points used for matching (every k-th beam beyond that)
