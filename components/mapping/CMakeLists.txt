@@ -2,7 +2,7 @@
 # CARMEN logs, the relation metric, map_server files. tools/: mavi_slam_offline. component/: mavi::Mapping.
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(mavi_mapping_core STATIC src/tiled_map.cpp src/scan_matcher.cpp src/parallel_for.cpp src/rbpf_slam.cpp
-  src/carmen_log.cpp src/relation_metric.cpp src/map_io.cpp src/slam_params_io.cpp)
+  src/laser_scan.cpp src/laser_odometry.cpp src/carmen_log.cpp src/relation_metric.cpp src/map_io.cpp src/slam_params_io.cpp)
 target_include_directories(mavi_mapping_core PUBLIC include)
 target_compile_options(mavi_mapping_core PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_mapping_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
@@ -15,7 +15,7 @@ target_link_libraries(mavi_slam_offline PRIVATE mavi_mapping_core mavi_opencv)
 # are compiled in only where they are, and a short slice of Intel is in tests/data for the rest.
 set(MAVI_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "the shared benchmark data")
 mavi_add_test(mapping_test SOURCES test/tiled_map_test.cpp test/scan_matcher_test.cpp test/rbpf_slam_test.cpp
-  test/carmen_log_test.cpp test/relation_metric_test.cpp test/map_io_test.cpp LIBS mavi_mapping_core
+  test/laser_odometry_test.cpp test/carmen_log_test.cpp test/relation_metric_test.cpp test/map_io_test.cpp LIBS mavi_mapping_core
   PROCESSORS 2)  # the filter runs on two threads
 target_compile_definitions(mapping_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(EXISTS "${MAVI_DATA_DIR}/slam/intel.clf")

@@ -16,7 +16,7 @@ namespace mavi::mapping {
 // descend from it: resampling copies a pointer, not a path.
 struct RbpfSlam::Node {
   Pose2 pose;   // robot in the map frame
-  Pose2 odom;   // the odometry of the scan
+  Pose2 odom;   // the laser odometry at the scan
   bool updated = false;
   std::shared_ptr<const Node> parent;
 
@@ -55,6 +55,7 @@ void SlamParams::validate() const {
   require(std::isfinite(resample_threshold) && resample_threshold >= 0 && resample_threshold <= 1, "resample_threshold (0 … 1)");
   require(std::isfinite(occupied_above) && occupied_above > 0 && occupied_above < 1, "occupied_above (0 … 1)");
   require(max_match_points >= 10, "max_match_points (>= 10)");
+  odometry.validate();
   for (int it : matcher.iterations_per_level) require(it >= 0 && it <= 100, "matcher iterations (0 … 100)");
 }
 
@@ -85,8 +86,10 @@ void check_scan(const ScanInput& scan) {
 
 }  // namespace
 
-RbpfSlam::RbpfSlam(const SlamParams& params, std::uint64_t seed, int threads) : params_(params), seed_(seed) {
-  params_.validate();
+RbpfSlam::RbpfSlam(const SlamParams& params, std::uint64_t seed, int threads)
+    : params_(params),
+      seed_(seed),
+      odometry_((params.validate(), params.odometry), params.matcher, params.resolution, params.beam_limits()) {
   if (threads < 1) throw std::invalid_argument("SLAM threads must be >= 1");
   pool_ = std::make_unique<ParallelFor>(threads);
   particles_.resize(static_cast<std::size_t>(params_.particles), Particle{TiledMap(params_.resolution), {}, 0, {}, {}});
@@ -124,30 +127,7 @@ void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2& initial, cons
   initial_pose_ = initial;
   fixed_map_ = true;
   started_ = false;
-}
-
-void RbpfSlam::integrate(TiledMap& map, const Pose2& pose, const ScanInput& scan) const {
-  const Pose2 laser = compose(pose, scan.laser_offset);
-  const double c = std::cos(laser.theta), s = std::sin(laser.theta);
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    double r = scan.ranges[i];
-    bool hit = true;
-    // No return: +inf (REP 117: nothing within range_max, as our lidar driver reports it) or a
-    // reading at the range limit (CARMEN logs). It clears, if asked, only as far as the sensor
-    // vouches for: its range limit, or the usable range when shorter.
-    if (r == std::numeric_limits<double>::infinity() || (std::isfinite(r) && r >= scan.max_range)) {
-      if (!params_.clear_on_no_return || !std::isfinite(scan.max_range)) continue;
-      r = std::min(params_.usable_range, scan.max_range), hit = false;
-    } else if (!std::isfinite(r) || r <= params_.min_range) {
-      continue;
-    } else if (r > params_.usable_range) {
-      r = params_.usable_range, hit = false;
-    }
-    const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    const double lx = r * std::cos(a), ly = r * std::sin(a);
-    map.add_beam(laser.x, laser.y, laser.x + c * lx - s * ly, laser.y + s * lx + c * ly, hit);
-  }
-  map.finish_update();
+  odometry_ = LaserOdometry(params_.odometry, params_.matcher, params_.resolution, params_.beam_limits());
 }
 
 bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector<ScanPoint>& points,
@@ -216,24 +196,6 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
   return rejected;
 }
 
-std::vector<ScanPoint> RbpfSlam::match_points(const ScanInput& scan) const {
-  // The returns within the usable range, every k-th beam when there are more than
-  // max_match_points.
-  std::vector<ScanPoint> points;
-  const std::size_t limit = static_cast<std::size_t>(params_.max_match_points);
-  const std::size_t stride = std::max<std::size_t>(1, (scan.ranges.size() + limit - 1) / limit);
-  points.reserve(scan.ranges.size() / stride + 1);
-  for (std::size_t i = 0; i < scan.ranges.size(); i += stride) {
-    const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r <= params_.min_range || r >= scan.max_range || r > params_.usable_range) continue;
-    const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
-    const double matched = r + params_.match_range_offset;
-    const Pose2 end = compose(scan.laser_offset, Pose2{matched * std::cos(a), matched * std::sin(a), 0});
-    points.push_back({end.x, end.y});
-  }
-  return points;
-}
-
 PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
   check_scan(scan);
   ++stats_.scans;
@@ -241,26 +203,30 @@ PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
   bool updated = false;
   if (!started_) {
     started_ = true;
-    last_odom_ = update_odom_ = scan.odom;
+    update_odom_ = odometry_.add(scan, scan_points(scan, params_.beam_limits(), params_.max_match_points));
     travelled_ = turned_ = 0;
     for (Particle& p : particles_) {
       if (!fixed_map_) {
         p.pose = initial_pose_;
-        integrate(p.map, p.pose, scan);
+        insert_scan(p.map, p.pose, scan, params_.beam_limits());
       }
     }
     updated = !fixed_map_;
     if (updated) ++stats_.updates;
   } else {
-    const Pose2 step = between(last_odom_, scan.odom);
-    last_odom_ = scan.odom;
+    // The laser odometry matches the end points as they are, to a map of its own; the particles
+    // match them with the range offset meant for their (possibly fixed) map.
+    const Pose2 before = odometry_.pose();
+    const Pose2 odom_now = odometry_.add(scan, scan_points(scan, params_.beam_limits(), params_.max_match_points));
+    const Pose2 step = between(before, odom_now);
     travelled_ += std::hypot(step.x, step.y);
     turned_ += std::abs(step.theta);
     for (Particle& p : particles_) p.pose = compose(p.pose, step);
 
-    const std::vector<ScanPoint> points = match_points(scan);
+    const std::vector<ScanPoint> points =
+        scan_points(scan, params_.beam_limits(), params_.max_match_points, params_.match_range_offset);
     if ((travelled_ >= params_.linear_update || turned_ >= params_.angular_update) && points.size() >= 10) {
-      const Pose2 motion = between(update_odom_, scan.odom);
+      const Pose2 motion = between(update_odom_, odom_now);
       const double dt = std::hypot(motion.x, motion.y), dr = std::abs(motion.theta);
       const double st = params_.srr * dt + params_.srt * dr + params_.min_translation_sigma;
       const double sr = params_.str * dt + params_.stt * dr + params_.min_rotation_sigma;
@@ -269,17 +235,19 @@ PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
       pool_->run(particles_.size(), [&](std::size_t i) {
         Particle& p = particles_[i];
         rejected[i] = update_particle(p, i, points, information) ? 1 : 0;
-        if (!fixed_map_) integrate(p.map, p.pose, scan);
+        if (!fixed_map_) insert_scan(p.map, p.pose, scan, params_.beam_limits());
       });
       stats_.rejected_matches += static_cast<std::size_t>(std::count(rejected.begin(), rejected.end(), 1));
       ++stats_.updates;
-      update_odom_ = scan.odom;
+      update_odom_ = odom_now;
       travelled_ = turned_ = 0;
       updated = true;
       resample();
     }
   }
-  for (Particle& p : particles_) p.node = std::make_shared<const Node>(Node{p.pose, scan.odom, updated, p.node});
+  stats_.odometry_corrected = odometry_.corrected();
+  stats_.odometry_rejected = odometry_.rejected();
+  for (Particle& p : particles_) p.node = std::make_shared<const Node>(Node{p.pose, odometry_.pose(), updated, p.node});
   estimate.pose = particles_[best_index()].pose;
   estimate.covariance = covariance();
   estimate.updated = updated;

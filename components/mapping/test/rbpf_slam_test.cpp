@@ -107,8 +107,9 @@ TEST(RbpfSlam, EveryScanGetsAPoseAndOnlyMotionUpdates) {
   std::size_t updates = 0;
   for (std::size_t i = 1; i < 60; ++i) updates += slam.add_scan(run.scans[i]).updated ? 1 : 0;
   EXPECT_EQ(slam.trajectory().size(), 64u);
-  // 59 steps of 0.1 m with updates every 0.2 m: about 30.
-  EXPECT_GE(updates, 25u);
+  // 59 steps of 0.1 m with updates every 0.2 m: 30 if the steps (the laser odometry's) are a hair
+  // over 0.1 m, 20 if a hair under.
+  EXPECT_GE(updates, 19u);
   EXPECT_LE(updates, 31u);
 }
 

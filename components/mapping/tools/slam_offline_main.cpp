@@ -158,8 +158,8 @@ int main(int argc, char** argv) {
     rusage usage_now{};
     getrusage(RUSAGE_SELF, &usage_now);
     const SlamStats& stats = slam.stats();
-    std::printf("updates=%zu resamples=%zu rejected_matches=%zu particles=%d threads=%llu wall_s=%.2f peak_rss_mb=%.1f\n",
-                stats.updates, stats.resamples, stats.rejected_matches, params.particles, threads, wall,
+    std::printf("updates=%zu resamples=%zu rejected_matches=%zu odometry_corrected=%zu odometry_rejected=%zu particles=%d threads=%llu wall_s=%.2f peak_rss_mb=%.1f\n",
+                stats.updates, stats.resamples, stats.rejected_matches, stats.odometry_corrected, stats.odometry_rejected, params.particles, threads, wall,
                 usage_now.ru_maxrss / 1024.0);
     const double realtime = (last - first) / wall;
     if (!relations.empty()) {

@@ -3,9 +3,12 @@
 // Grisetti, Stachniss, Burgard, "Improved techniques for grid mapping with Rao-Blackwellized
 // particle filters", IEEE T-RO 23(1), 2007 (Gmapping).
 //
+// The motion input is the laser odometry (laser_odometry.hpp): the wheel odometry corrected by
+// matching every scan to a local map of the scans before it.
+//
 // Each particle is a trajectory and the map built along it. At an update (after the robot moved
 // `linear_update` or turned `angular_update` since the last one) every particle
-//   1. predicts its pose from the odometry since its last update;
+//   1. predicts its pose from the (laser) odometry since its last update;
 //   2. matches the scan to its own map from there (scan_matcher.hpp) to find the likelihood's mode;
 //   3. samples the likelihood times the motion model on a 3 × 3 × 3 grid around that mode
 //      (§III-B: τ(xⱼ) = p(z | m, xⱼ)·p(xⱼ | x', u)), fits a Gaussian to it (eqs. 13–14) and draws
@@ -28,6 +31,8 @@
 #include <string>
 #include <vector>
 
+#include "mavi/mapping/laser_odometry.hpp"
+#include "mavi/mapping/laser_scan.hpp"
 #include "mavi/mapping/occupancy_grid.hpp"
 #include "mavi/mapping/pose2.hpp"
 #include "mavi/mapping/scan_matcher.hpp"
@@ -66,18 +71,12 @@ struct SlamParams {
   double match_range_offset = 0.0;
   int max_match_points = 360;       // points used for matching (every k-th beam beyond that)
   MatcherParams matcher;
+  LaserOdometryParams odometry;     // the motion input; odometry.enabled = false: wheel odometry alone
+
+  BeamLimits beam_limits() const { return {min_range, usable_range, clear_on_no_return}; }
 
   // Throws std::invalid_argument naming the first parameter out of range.
   void validate() const;
-};
-
-// One laser scan with the odometry at its time.
-struct ScanInput {
-  double stamp = 0;
-  Pose2 odom;                 // robot pose in the odometry frame
-  Pose2 laser_offset;         // laser pose in the robot frame
-  double angle_min = 0, angle_increment = 0, max_range = 0;  // readings >= max_range: no return
-  std::vector<float> ranges;
 };
 
 struct PoseEstimate {
@@ -88,6 +87,7 @@ struct PoseEstimate {
 
 struct SlamStats {
   std::size_t scans = 0, updates = 0, resamples = 0, rejected_matches = 0;
+  std::size_t odometry_corrected = 0, odometry_rejected = 0;  // scans, see LaserOdometry
   double neff = 0;             // after the last update, as a share of N
 };
 
@@ -125,8 +125,6 @@ class RbpfSlam {
   // Returns whether the match was rejected (the proposal then sampled around the prediction).
   bool update_particle(Particle& p, std::size_t index, const std::vector<ScanPoint>& points,
                        const Eigen::Matrix3d& motion_information) const;
-  std::vector<ScanPoint> match_points(const ScanInput& scan) const;
-  void integrate(TiledMap& map, const Pose2& pose, const ScanInput& scan) const;
   void resample();
   std::size_t best_index() const;
   Eigen::Matrix3d covariance() const;
@@ -137,7 +135,8 @@ class RbpfSlam {
   std::unique_ptr<class ParallelFor> pool_;
   bool started_ = false, fixed_map_ = false;
   Pose2 initial_pose_;
-  Pose2 last_odom_, update_odom_;  // odometry at the last scan and at the last update
+  LaserOdometry odometry_;
+  Pose2 update_odom_;              // the laser odometry at the last update
   double travelled_ = 0, turned_ = 0;  // since the last update
   SlamStats stats_;
 };
