@@ -13,3 +13,6 @@ angular_update: 0.0
 # this the localization was 2-3 cm off beside the side doors, 1 cm with it (navigation_sim_test).
 # Localizing in a map the filter made itself, leave it at 0.
 match_range_offset: 0.025
+# Every scan is an update, matched to the map itself: the laser odometry (rbpf_slam.hpp) would
+# match it once more to a map of the last scans, and gives nothing the update does not.
+laser_odometry: false

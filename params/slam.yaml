@@ -5,3 +5,6 @@ resolution: 0.05
 particles: 30
 linear_update: 0.2
 angular_update: 0.2
+# The motion input: the wheel odometry corrected by matching each scan to the scans just before
+# it (laser_odometry.hpp); false: the wheel odometry alone.
+laser_odometry: true

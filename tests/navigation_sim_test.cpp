@@ -26,6 +26,7 @@
 #include "nav_msgs/msg/OccupancyGrid.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 #include "nav_msgs/msg/Path.hpp"
+#include "std_msgs/msg/Bool.hpp"
 #include "std_msgs/msg/String.hpp"
 
 namespace {
@@ -142,6 +143,17 @@ class SimulatedNavigation {
         "collision_monitor/state", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           note("monitor: " + m->data());
+        }));
+    // What stops a base that should move, for a failure's message.
+    subscriptions_.push_back(test.create_subscription<std_msgs::msg::Bool>(
+        "locomotion/stalled", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          note(std::string("locomotion: ") + (m->data() ? "stalled" : "not stalled"));
+        }));
+    subscriptions_.push_back(test.create_subscription<std_msgs::msg::Bool>(
+        "dcm/torque_enabled", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          note(std::string("dcm: torque ") + (m->data() ? "on" : "off"));
         }));
     subscriptions_.push_back(test.create_subscription<nav_msgs::msg::Path>(
         "plan", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::Path> m) {
