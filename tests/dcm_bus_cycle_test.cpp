@@ -282,6 +282,36 @@ TEST_F(BusCycleOnSimBus, OverheatingCutsTheTorqueOfThatServoAlone) {
   EXPECT_EQ(sim_value(1, "torque_enable"), 1) << "an arm joint's fault does not stop the wheels";
 }
 
+TEST_F(BusCycleOnSimBus, ALinkThatStillDropsRepliesIsNotTakenForAReset) {
+  // A servo that only lost the link, coming back on a link that still loses replies (a bus
+  // starved of time): a read of the settings check that gets no reply must not be taken for a
+  // reset, which would switch off the torque of a servo that was holding (a wheel, in the
+  // navigation test, when the planner took the CPU for 2 s).
+  start_cycle();
+  cycle->set_torque(true);
+  run(2);
+  pause();
+  sim::SimulatedDevice elbow = *bus.device(7);
+  bus.remove(7);
+  resume();
+  run(12);
+  ASSERT_EQ(status(7).state, DeviceStatus::State::kMissing);
+  sim::PtyBusServer::Faults lossy;
+  lossy.corrupt_fraction = 0.1;  // about three replies in four fail their CRC
+  lossy.seed = 11;
+  server->set_faults(lossy);
+  pause();
+  bus.add(elbow);
+  resume();
+  for (int i = 0; i < 200 && status(7).state != DeviceStatus::State::kOk; ++i) run(1);
+  server->set_faults({});
+  EXPECT_EQ(status(7).state, DeviceStatus::State::kOk);
+  EXPECT_TRUE(status(7).torque_on);
+  EXPECT_EQ(sim_value(7, "torque_enable"), 1);
+  EXPECT_FALSE(any_event("id 7 (elbow): answers again after a reset"));
+  EXPECT_TRUE(any_event("id 7 (elbow): answers again with its settings kept, torque still on"));
+}
+
 TEST_F(BusCycleOnSimBus, RepliesLaterThanTheTimeoutAreStaleAndTheDevicesComeBackWhenTheyAreOnTimeAgain) {
   pause();
   for (std::uint8_t id = 1; id <= 15; ++id) bus.device(id)->set_value("present_position", 1000 + 37 * id);

@@ -251,7 +251,7 @@ bool BusCycle::take_reply(DeviceStatus& d, const std::optional<Status>& reply, R
     if (++d.consecutive_timeouts >= options_.missing_after && d.state != DeviceStatus::State::kMissing) {
       d.state = DeviceStatus::State::kMissing;
       // Unknown from now on: nothing is written to it until it answers again, and then its
-      // settings tell whether it only lost the link or was reset (kept_settings()).
+      // settings tell whether it only lost the link or was reset (check_settings()).
       d.problem = "no reply for " + std::to_string(d.consecutive_timeouts) + " reads";
       d.next_probe = std::chrono::nanoseconds(0);
       report.events.push_back(device_name(d) + ": missing (" + d.problem + "), out of the cycle until it answers a ping");
@@ -326,23 +326,29 @@ void BusCycle::read_modules(std::chrono::nanoseconds now, CycleReport& report) {
   }
 }
 
-bool BusCycle::kept_settings(DeviceStatus& d) {
+BusCycle::Settings BusCycle::check_settings(DeviceStatus& d) {
   // A device that lost power or rebooted is back at its factory Return Delay Time (250), or at
-  // least with torque off; one that only lost the link still holds what start-up wrote.
+  // least with torque off; one that only lost the link still holds what start-up wrote. A read
+  // without a reply tells neither: on a link that is still failing (a bus starved of time, a
+  // loose connector) taking it for a reset would switch off a servo that was holding, so the
+  // device stays missing and is asked again at its next probe.
   const auto delay = transact_one(read(d.spec->id, mx106_address::kReturnDelayTime, 1), d.spec->id);
-  if (!delay || delay->error != ErrorNumber::kNone || delay->data.size() != 1 || delay->data[0] != options_.return_delay_units) {
-    return false;
+  if (!delay) return Settings::kNoAnswer;
+  if (delay->error != ErrorNumber::kNone || delay->data.size() != 1 || delay->data[0] != options_.return_delay_units) {
+    return Settings::kReset;
   }
-  if (!d.spec->is_servo()) return true;
+  if (!d.spec->is_servo()) return Settings::kKept;
   const auto mode = transact_one(read(d.spec->id, mx106_address::kOperatingMode, 1), d.spec->id);
+  if (!mode) return Settings::kNoAnswer;
   const auto torque = transact_one(read(d.spec->id, mx106_address::kTorqueEnable, 1), d.spec->id);
-  if (!mode || mode->data.size() != 1 || mode->data[0] != static_cast<std::uint8_t>(*d.spec->mode)) return false;
-  if (!torque || torque->data.size() != 1) return false;
+  if (!torque) return Settings::kNoAnswer;
+  if (mode->data.size() != 1 || mode->data[0] != static_cast<std::uint8_t>(*d.spec->mode)) return Settings::kReset;
+  if (torque->data.size() != 1) return Settings::kReset;
   const bool on = torque->data[0] == 1;
-  if (on && !torque_requested_) return false;  // torque nobody asked for: configure it (off) again
-  if (torque_requested_ && !on) return false;  // it dropped torque on its own: treat as a reset
+  if (on && !torque_requested_) return Settings::kReset;  // torque nobody asked for: configure it (off) again
+  if (torque_requested_ && !on) return Settings::kReset;  // it dropped torque on its own: treat as a reset
   d.torque_on = on;
-  return true;
+  return Settings::kKept;
 }
 
 void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) {
@@ -354,11 +360,14 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
     d.next_probe = now + options_.probe_period;
     const auto reply = transact_one(ping(d.spec->id), d.spec->id);
     if (!reply || reply->data.size() < 2) return;
-    if (get_le(reply->data, 0, 2) != d.spec->model->model_number) {
+    const bool right_model = get_le(reply->data, 0, 2) == d.spec->model->model_number;
+    const Settings settings = right_model ? check_settings(d) : Settings::kReset;
+    if (right_model && settings == Settings::kNoAnswer) return;  // asked again at the next probe
+    if (!right_model) {
       d.state = DeviceStatus::State::kWrongModel;
       d.problem = "answers with another model number than " + d.spec->model->name;
       report.events.push_back(device_name(d) + ": " + d.problem);
-    } else if (kept_settings(d)) {
+    } else if (settings == Settings::kKept) {
       // Only the link failed (a loose connector, a stalled adapter): the device kept its
       // configuration and its torque, and goes on where it was.
       d.state = DeviceStatus::State::kOk;

@@ -110,9 +110,12 @@ class BusCycle {
   // Writes one item by name; false (and the device's problem set) if the device did not accept it.
   bool write_item(DeviceStatus& d, const char* item, std::int64_t value);
   bool configure(DeviceStatus& d);
-  // A missing device that answers again: true if it still holds its configuration (and torque as
-  // requested), so only the link had failed.
-  bool kept_settings(DeviceStatus& d);
+  // A missing device that answers again: what it still holds (kKept: its configuration and
+  // torque as requested, so only the link had failed).
+  // kReset: factory settings, or torque it should not have; kNoAnswer: a read of the check got no
+  // reply, which tells neither.
+  enum class Settings { kKept, kReset, kNoAnswer };
+  Settings check_settings(DeviceStatus& d);
   void rebuild_plan();
   // After a stall longer than the Bus Watchdog the servos have stopped and refuse goals: clear and
   // arm their watchdogs again, so that the next goals are taken.
