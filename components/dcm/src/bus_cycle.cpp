@@ -363,6 +363,14 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
     const bool right_model = get_le(reply->data, 0, 2) == d.spec->model->model_number;
     const Settings settings = right_model ? check_settings(d) : Settings::kReset;
     if (right_model && settings == Settings::kNoAnswer) return;  // asked again at the next probe
+    // Another model, or a reset: only when the probe before found the same (see probe_verdict).
+    const int verdict = !right_model ? 1 : settings == Settings::kReset ? 2 : 0;
+    if (verdict != 0 && verdict != d.probe_verdict) {
+      d.probe_verdict = verdict;
+      d.next_probe = now;  // confirm at the next cycle
+      return;
+    }
+    d.probe_verdict = 0;
     if (!right_model) {
       d.state = DeviceStatus::State::kWrongModel;
       d.problem = "answers with another model number than " + d.spec->model->name;

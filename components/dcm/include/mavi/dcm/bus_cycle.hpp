@@ -68,6 +68,10 @@ struct DeviceStatus {
   std::chrono::nanoseconds health_read_at{0};
   std::string problem;  // what is wrong, in words; empty when all is well
   std::chrono::nanoseconds next_probe{0};  // missing devices: when to ping again
+  // Missing devices: what the last probe found (0 nothing yet, 1 another model, 2 a reset). A
+  // verdict is acted on when two probes in a row find it: on a bus that is losing replies a late
+  // one can answer the wrong question once.
+  int probe_verdict = 0;
 };
 
 const char* to_string(DeviceStatus::State state);
