@@ -64,7 +64,7 @@ mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
 
 # Navigation on the simulated robot: five goals through the flat's doors, and a box dropped on the
 # path (real time, a few minutes; the SLAM's localization and the planner keep both cores busy).
-mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 TIMEOUT 900
+mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 TIMEOUT 1800
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")

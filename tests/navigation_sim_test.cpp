@@ -116,7 +116,11 @@ class SimulatedNavigation {
                           resolve("mavi::Mapping", {{"map_file", (dir_ / "flat.yaml").string()}, {"slam_file", std::string("localization.yaml")},
                                                     {"initial_pose", start},
                                                     {"initial_spread", std::vector<double>{0.02, 0.02, 0.01}}}));
-    runtime.add_component("mavi::Navigator", "navigator", resolve("mavi::Navigator", {{"max_speed", 0.5}, {"lookahead", 0.25}}));
+    // The goal timeout is the test's (go_to's limit): how fast the base gets there is not what this
+    // test measures, and on this shared VM a door passed at the monitor's slow speed has taken
+    // over 150 s when the bus lost replies.
+    runtime.add_component("mavi::Navigator", "navigator",
+                          resolve("mavi::Navigator", {{"max_speed", 0.5}, {"lookahead", 0.25}, {"goal_timeout_s", 600.0}}));
     ComponentContext& test = runtime.create_context("test");
     subscriptions_.push_back(test.create_subscription<nav_msgs::msg::Odometry>(
         "sim/ground_truth", Qos::reliable(10), [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
@@ -327,7 +331,7 @@ TEST(NavigationSim, ReachesFiveGoalsInTheFlatAndKeepsTheMarginFromEveryWall) {
   const std::array<std::array<double, 3>, 5> goals{{{4.5, 10.5, M_PI / 2}, {10.0, 3.5, 0.0}, {16.0, 4.0, -M_PI / 2},
                                                     {15.0, 12.5, M_PI}, {10.5, 12.5, M_PI}}};
   for (std::size_t g = 0; g < goals.size(); ++g) {
-    const std::string final = robot.go_to(goals[g][0], goals[g][1], goals[g][2], 150s);
+    const std::string final = robot.go_to(goals[g][0], goals[g][1], goals[g][2], 300s);
     const auto at = robot.truth();
     ASSERT_EQ(final, "reached") << "goal " << g << " (" << goals[g][0] << ", " << goals[g][1] << "); the truth: (" << at[0] << ", "
                                 << at[1] << ", " << at[2] << "); " << robot.summary() << "\n"
@@ -345,7 +349,7 @@ TEST(NavigationSim, ABoxDroppedOnThePathMakesItStopPlanRoundAndArrive) {
   // x 4.5 … 4.9 from the northern wall down to y = 7.45: the planned line at y ≈ 7.25 is blocked,
   // the 0.90 m left beside the box is not.
   bool placed = false;
-  const std::string final = robot.go_to(8.0, 7.25, 0.0, 90s, [&](const std::array<double, 3>& at) {
+  const std::string final = robot.go_to(8.0, 7.25, 0.0, 180s, [&](const std::array<double, 3>& at) {
     if (!placed && at[0] > 2.5) {
       robot.place_box("crate", 4.5, 7.45, 4.9, 8.0);
       placed = true;
