@@ -364,13 +364,14 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
     const Settings settings = right_model ? check_settings(d) : Settings::kReset;
     if (right_model && settings == Settings::kNoAnswer) return;  // asked again at the next probe
     // Another model, or a reset: only when the probe before found the same (see probe_verdict).
-    const int verdict = !right_model ? 1 : settings == Settings::kReset ? 2 : 0;
-    if (verdict != 0 && verdict != d.probe_verdict) {
+    using Verdict = DeviceStatus::Verdict;
+    const Verdict verdict = !right_model ? Verdict::kAnotherModel : settings == Settings::kReset ? Verdict::kReset : Verdict::kNone;
+    if (verdict != Verdict::kNone && verdict != d.probe_verdict) {
       d.probe_verdict = verdict;
       d.next_probe = now;  // confirm at the next cycle
       return;
     }
-    d.probe_verdict = 0;
+    d.probe_verdict = Verdict::kNone;
     if (!right_model) {
       d.state = DeviceStatus::State::kWrongModel;
       d.problem = "answers with another model number than " + d.spec->model->name;

@@ -40,7 +40,7 @@ Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& po
     pose_ = anchor_pose_ = scan.odom;
     last_odom_ = anchor_odom_ = scan.odom;
     last_stamp_ = scan.stamp;
-    insert(scan);
+    if (params_.enabled) insert(scan);
     return pose_;
   }
   const bool odometry_moved = scan.odom.x != last_odom_.x || scan.odom.y != last_odom_.y || scan.odom.theta != last_odom_.theta;
@@ -76,8 +76,10 @@ Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& po
   last_step_ = between(pose_, next);
   last_dt_ = dt;
   pose_ = next;
+  // Off, the local map is never matched against: it is not kept either.
   const Pose2 moved = between(last_inserted_, pose_);
-  if (std::hypot(moved.x, moved.y) >= params_.insert_linear || std::abs(moved.theta) >= params_.insert_angular) insert(scan);
+  if (params_.enabled && (std::hypot(moved.x, moved.y) >= params_.insert_linear || std::abs(moved.theta) >= params_.insert_angular))
+    insert(scan);
   return pose_;
 }
 

@@ -68,10 +68,10 @@ struct DeviceStatus {
   std::chrono::nanoseconds health_read_at{0};
   std::string problem;  // what is wrong, in words; empty when all is well
   std::chrono::nanoseconds next_probe{0};  // missing devices: when to ping again
-  // Missing devices: what the last probe found (0 nothing yet, 1 another model, 2 a reset). A
-  // verdict is acted on when two probes in a row find it: on a bus that is losing replies a late
-  // one can answer the wrong question once.
-  int probe_verdict = 0;
+  // Missing devices: what the last probe found. A verdict is acted on when two probes in a row
+  // find it: on a bus that is losing replies a late one can answer the wrong question once.
+  enum class Verdict : std::uint8_t { kNone, kAnotherModel, kReset };
+  Verdict probe_verdict = Verdict::kNone;
 };
 
 const char* to_string(DeviceStatus::State state);
@@ -114,10 +114,9 @@ class BusCycle {
   // Writes one item by name; false (and the device's problem set) if the device did not accept it.
   bool write_item(DeviceStatus& d, const char* item, std::int64_t value);
   bool configure(DeviceStatus& d);
-  // A missing device that answers again: what it still holds (kKept: its configuration and
-  // torque as requested, so only the link had failed).
-  // kReset: factory settings, or torque it should not have; kNoAnswer: a read of the check got no
-  // reply, which tells neither.
+  // A missing device that answers again: what it still holds. kKept: its configuration and torque
+  // as requested (only the link had failed); kReset: factory settings, or torque it should not
+  // have; kNoAnswer: a read of the check got no reply, which tells neither.
   enum class Settings { kKept, kReset, kNoAnswer };
   Settings check_settings(DeviceStatus& d);
   void rebuild_plan();
