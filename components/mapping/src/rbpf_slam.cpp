@@ -216,15 +216,17 @@ PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
   } else {
     // The laser odometry matches the end points as they are, to a map of its own; the particles
     // match them with the range offset meant for their (possibly fixed) map.
+    const std::vector<ScanPoint> points =
+        scan_points(scan, params_.beam_limits(), params_.max_match_points, params_.match_range_offset);
     const Pose2 before = odometry_.pose();
-    const Pose2 odom_now = odometry_.add(scan, scan_points(scan, params_.beam_limits(), params_.max_match_points));
+    const Pose2 odom_now =
+        odometry_.add(scan, params_.match_range_offset == 0 || !params_.odometry.enabled
+                                ? points
+                                : scan_points(scan, params_.beam_limits(), params_.max_match_points));
     const Pose2 step = between(before, odom_now);
     travelled_ += std::hypot(step.x, step.y);
     turned_ += std::abs(step.theta);
     for (Particle& p : particles_) p.pose = compose(p.pose, step);
-
-    const std::vector<ScanPoint> points =
-        scan_points(scan, params_.beam_limits(), params_.max_match_points, params_.match_range_offset);
     if ((travelled_ >= params_.linear_update || turned_ >= params_.angular_update) && points.size() >= 10) {
       const Pose2 motion = between(update_odom_, odom_now);
       const double dt = std::hypot(motion.x, motion.y), dr = std::abs(motion.theta);
