@@ -19,6 +19,7 @@
 #include "mavi_msgs/msg/GripperCommand.hpp"
 #include "mavi_msgs/msg/GripperState.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
+#include "realtime_priorities.hpp"
 
 namespace {
 
@@ -45,9 +46,10 @@ class ArmSim : public ::testing::Test {
                                                         {"camera_rate_hz", 0.0},
                                                         {"lidar_link", std::string()},
                                                         {"status_period_s", 0.0},
+                                                        {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
                                                         {"gripper_objects", std::vector<double>{0.04, 0.0}},
                                                         {"seed", std::int64_t{5}}}));
-    runtime_->executor("control");
+    runtime_->executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
     runtime_->add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
     runtime_->add_component("mavi::Manipulator", "manipulator", resolve("mavi::Manipulator", {}), "control");
     ComponentContext& test = runtime_->create_context("test");

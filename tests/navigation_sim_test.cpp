@@ -26,6 +26,7 @@
 #include "nav_msgs/msg/OccupancyGrid.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 #include "nav_msgs/msg/Path.hpp"
+#include "realtime_priorities.hpp"
 #include "std_msgs/msg/Bool.hpp"
 #include "std_msgs/msg/String.hpp"
 
@@ -90,14 +91,6 @@ double clearance(const sim::OccupancyMap& world, double x, double y, double yaw,
 // 6 cm at worst) and the follower eat into that, and the monitor, on the sensors, holds the rest.
 constexpr double kHalfLength = 0.33, kHalfWidth = 0.30, kMargin = 0.05;
 
-// The bus and the control loop run real-time, as params/robot.yaml and sim.yaml run them: the
-// simulated devices above the DCM and locomotion, as their own processors would. Without them, any
-// other load on this shared 2-core machine starves the 1.5 ms reply window, the DCM takes whole
-// bursts of devices for missing and the base stops for seconds at a time (seen in CI: 1993 late
-// cycles of 24705; with two busy loops beside the test, the base never got through the first
-// door). Without the privilege this degrades to a warning.
-constexpr int kDevicePriority = 85, kControlPriority = 80;
-
 // The simulated robot with the whole navigation stack, and what the test sees of it.
 class SimulatedNavigation {
  public:
@@ -116,8 +109,8 @@ class SimulatedNavigation {
     runtime.add_component("mavi::Simulator", "sim",
                           resolve("mavi::Simulator", {{"link", link}, {"lidar_link", lidar_link}, {"start_pose", start},
                                                       {"camera_rate_hz", 0.0}, {"status_period_s", 0.0}, {"seed", std::int64_t{3}},
-                                                      {"realtime_priority", std::int64_t{kDevicePriority}}}));
-    runtime.executor("control", ThreadSettings{.realtime_priority = kControlPriority});
+                                                      {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
+    runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
     runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
     runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}), "control");
     runtime.add_component("mavi::Lidar", "lidar", resolve("mavi::Lidar", {{"port", lidar_link}}));

@@ -19,6 +19,7 @@
 #include "sensor_msgs/msg/Imu.hpp"
 #include "std_msgs/msg/Bool.hpp"
 #include "std_msgs/msg/Float64.hpp"
+#include "realtime_priorities.hpp"
 
 namespace {
 
@@ -45,8 +46,9 @@ TEST(PtruSim, HeadCommandsMoveTheSimulatedHeadAndTheHeadImuAgrees) {
                                                     {"camera_fov", 3.2},
                                                     {"lidar_link", std::string()},
                                                     {"status_period_s", 0.0},
+                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
                                                     {"seed", std::int64_t{3}}}));
-  runtime.executor("control");
+  runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
   runtime.add_component("mavi::Ptru", "ptru", resolve("mavi::Ptru", {}), "control");
   runtime.add_component("mavi::HeadsetView", "headset", resolve("mavi::HeadsetView", {{"view_width", 64}, {"view_height", 64}, {"rate_hz", 10.0}}));

@@ -12,6 +12,7 @@
 #include "mavi/runtime/runtime.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
+#include "realtime_priorities.hpp"
 
 namespace {
 
@@ -40,8 +41,9 @@ TEST(SimDrive, WheelCommandsMoveTheGroundTruthAsTheMecanumKinematicsSay) {
                                                     {"slip_linear", 0.0},
                                                     {"slip_yaw", 0.0},
                                                     {"lateral_efficiency", 1.0},
-                                                    {"status_period_s", 0.0}}));
-  runtime.executor("dcm");
+                                                    {"status_period_s", 0.0},
+                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
+  runtime.executor("dcm", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}, {"torque_on_start", true}}), "dcm");
   ComponentContext& test = runtime.create_context("test");
   std::mutex mutex;

@@ -15,6 +15,7 @@
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
+#include "realtime_priorities.hpp"
 
 namespace {
 
@@ -40,8 +41,9 @@ TEST(SquareOdometry, square_odometry_FusedEstimateStaysWithinTwoPercentAndBeatsT
                                                     {"camera_rate_hz", 0.0},
                                                     {"lidar_link", std::string()},
                                                     {"status_period_s", 0.0},
+                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
                                                     {"seed", std::int64_t{7}}}));
-  runtime.executor("control");
+  runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
   runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}), "control");
   ComponentContext& test = runtime.create_context("test");
@@ -165,8 +167,9 @@ TEST(SquareOdometry, DrivingIntoAWallIsAStallThatStopsTheBase) {
                                                     {"start_pose", std::vector<double>{1.0, 7.25, M_PI}},
                                                     {"camera_rate_hz", 0.0},
                                                     {"lidar_link", std::string()},
-                                                    {"status_period_s", 0.0}}));
-  runtime.executor("control");
+                                                    {"status_period_s", 0.0},
+                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
+  runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
   // The collision monitor would stop the base short of the wall (the ultrasonic sensors see it):
   // off, so that the wall is reached and the stall detection, the last line of defence, is tested.
