@@ -14,11 +14,13 @@
 // (latched, on change). Until the first scan it only has the ultrasonic sensors; a lidar that
 // then falls silent stops the base.
 //
-// Every cycle: the mux picks the active command; none (its source timed out: the link dropped)
-// or a stall means a target of zero, which the limiter reaches at the deceleration limits; the
-// wheel speeds follow from the inverse kinematics, all scaled together if one would exceed the
-// wheels' limit. Odometry integrates the measured wheel speeds (forward kinematics) with the yaw
-// rate fused from the body IMU, on every joint_states message.
+// Every cycle: the mux picks the active command; none (its source timed out: the link dropped),
+// a stall, or a wheel whose state has not come for wheel_state_timeout_s (the DCM lost it: the
+// other three would drive the base where nobody asked) means a target of zero, which the limiter
+// reaches at the deceleration limits; the wheel speeds follow from the inverse kinematics, all
+// scaled together if one would exceed the wheels' limit. Odometry integrates the measured wheel
+// speeds (forward kinematics) with the yaw rate fused from the body IMU, on every joint_states
+// message; a wheel left out of one is completed from the other three (complete_from_three).
 #include <cmath>
 #include <limits>
 
@@ -80,6 +82,8 @@ class LocomotionComponent : public Component {
   void cycle();
   void on_joint_states(const sensor_msgs::msg::JointState& m);
   void set_stalled(bool stalled, const std::string& why);
+  // The first wheel whose state is older than wheel_state_timeout_s, once any has come.
+  std::optional<int> missing_wheel(double now) const;
   Twist2D monitored(const Twist2D& target, double now);
   double now_s() const { return to_seconds(context().now().time_since_epoch()); }
 
@@ -97,6 +101,10 @@ class LocomotionComponent : public Component {
   WheelSpeeds commanded_{};
   std::array<double, 4> stall_s_{};
   bool stalled_ = false;
+  double wheel_state_timeout_s_;
+  std::array<double, 4> wheel_seen_s_{};  // when each wheel's state last came
+  bool wheels_reported_ = false;          // any has come (before the DCM is up, nothing to wait for)
+  std::optional<int> missing_reported_;
   double idle_since_s_ = 0;
   std::string active_source_ = "none";
   std::optional<double> last_joint_stamp_s_;
@@ -146,6 +154,9 @@ ComponentDescription LocomotionComponent::describe() {
       .declare("use_imu", true, {.description = "fuse the body IMU's yaw rate into the odometry"})
       .declare("stall_current_a", 3.5, {.unit = "A", .description = "a wheel drawing this much without turning is stalled", .min = 0.1, .max = 10})
       .declare("stall_time_s", 0.3, {.unit = "s", .description = "for this long", .min = 0.02, .max = 5})
+      .declare("wheel_state_timeout_s", 0.1,
+               {.unit = "s", .description = "a wheel whose state has not come this long (the DCM lost it) stops the base until it is back",
+                .min = 0.02, .max = 2})
       .declare("enable_torque", true, {.description = "ask the DCM for torque at start"})
       .declare("collision_monitor", true, {.description = "slow and stop commands that would reach an obstacle"})
       .declare("footprint", std::vector<double>{0.66, 0.60},
@@ -190,6 +201,7 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
       stamped_max_age_s_(params().get<double>("stamped_max_age_s")),
       stall_current_a_(params().get<double>("stall_current_a")),
       stall_time_s_(params().get<double>("stall_time_s")),
+      wheel_state_timeout_s_(params().get<double>("wheel_state_timeout_s")),
       monitor_enabled_(params().get<bool>("collision_monitor")),
       monitor_params_([&] {
         const auto f = params().get<std::vector<double>>("footprint");
@@ -348,11 +360,19 @@ void LocomotionComponent::set_stalled(bool stalled, const std::string& why) {
     context().diagnostics().set_status(Diagnostics::Level::kError, "stalled: " + why);
   } else {
     log().info("stall cleared");
-    context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
+    if (!missing_reported_) context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
   }
   auto flag = std::make_unique<std_msgs::msg::Bool>();
   flag->data(stalled);
   stalled_pub_->publish(std::move(flag));
+}
+
+std::optional<int> LocomotionComponent::missing_wheel(double now) const {
+  if (!wheels_reported_) return std::nullopt;
+  for (int k = 0; k < 4; ++k) {
+    if (now - wheel_seen_s_[static_cast<std::size_t>(k)] > wheel_state_timeout_s_) return k;
+  }
+  return std::nullopt;
 }
 
 void LocomotionComponent::cycle() {
@@ -373,6 +393,19 @@ void LocomotionComponent::cycle() {
   if (stalled_) {
     if (now - idle_since_s_ > 0.5) set_stalled(false, "");
     target = {};
+  }
+  const std::optional<int> missing = missing_wheel(now);
+  if (missing) target = {};
+  if (missing != missing_reported_) {
+    if (missing) {
+      const std::string why = str(kWheels[*missing], ": no state for more than ", wheel_state_timeout_s_, " s");
+      log().error(why + "; the base stops until all four wheels report");
+      context().diagnostics().set_status(Diagnostics::Level::kError, why);
+    } else {
+      log().info("all four wheels report again");
+      if (!stalled_) context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
+    }
+    missing_reported_ = missing;
   }
   Twist2D limited = limiter_.step(target, dt);
   WheelSpeeds wheels = inverse_kinematics(geometry_, limited);
@@ -437,12 +470,27 @@ void LocomotionComponent::on_joint_states(const sensor_msgs::msg::JointState& m)
   const double stamp_s = seconds(m.header().stamp());
   const double dt = last_joint_stamp_s_ ? std::clamp(stamp_s - *last_joint_stamp_s_, 0.0, 0.1) : 0.0;
   last_joint_stamp_s_ = stamp_s;
-  const bool complete = wheel[0] && wheel[1] && wheel[2] && wheel[3];
-  if (complete) {
-    last_wheel_twist_ = forward_kinematics(geometry_, {wheel[0]->first, wheel[1]->first, wheel[2]->first, wheel[3]->first});
+  int present = 0, absent = -1;
+  for (int k = 0; k < 4; ++k) {
+    if (wheel[static_cast<std::size_t>(k)]) {
+      wheel_seen_s_[static_cast<std::size_t>(k)] = now_s();
+      wheels_reported_ = true;
+      ++present;
+    } else {
+      absent = k;
+    }
+  }
+  const auto speed = [&](int k) { return wheel[static_cast<std::size_t>(k)] ? wheel[static_cast<std::size_t>(k)]->first : 0.0; };
+  const WheelSpeeds measured{speed(0), speed(1), speed(2), speed(3)};
+  if (present == 4) {
+    last_wheel_twist_ = forward_kinematics(geometry_, measured);
+  } else if (present == 3) {
+    // A wheel's reply was lost (the DCM leaves it out): the other three fix the twist. Counted.
+    last_wheel_twist_ = forward_kinematics(geometry_, complete_from_three(measured, absent));
+    ++partial_joint_states_;
   } else {
-    // A wheel's reply was lost this cycle (the DCM leaves it out): carry the last twist over the
-    // gap rather than lose the distance; counted.
+    // Two or more lost: carry the last twist over the gap rather than lose the distance (the base
+    // is stopped after wheel_state_timeout_s). Counted.
     ++partial_joint_states_;
   }
   Twist2D fused = last_wheel_twist_;

@@ -29,6 +29,23 @@ TEST(MecanumKinematics, InverseOfForwardIsTheIdentityOnConsistentWheels) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(back[i], w[i], 1e-12);
 }
 
+TEST(MecanumKinematics, ThreeWheelsGiveTheTwistWhicheverIsMissing) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> v(-1.0, 1.0), w(-2.0, 2.0);
+  for (int i = 0; i < 1000; ++i) {
+    const Twist2D t{v(rng), v(rng), w(rng)};
+    const WheelSpeeds wheels = inverse_kinematics(kMavi, t);
+    for (int missing = 0; missing < 4; ++missing) {
+      WheelSpeeds lost = wheels;
+      lost[static_cast<std::size_t>(missing)] = 1e3;  // what was read must not matter
+      const Twist2D back = forward_kinematics(kMavi, complete_from_three(lost, missing));
+      ASSERT_NEAR(back.vx, t.vx, 1e-9) << missing;
+      ASSERT_NEAR(back.vy, t.vy, 1e-9) << missing;
+      ASSERT_NEAR(back.wz, t.wz, 1e-9) << missing;
+    }
+  }
+}
+
 TEST(MecanumKinematics, TheBasicMotionsHaveTheExpectedWheelSigns) {
   const WheelSpeeds forward = inverse_kinematics(kMavi, {0.3, 0, 0});
   for (double x : forward) EXPECT_GT(x, 0);

@@ -11,6 +11,7 @@
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
+#include "sensor_msgs/msg/JointState.hpp"
 #include "sensor_msgs/msg/LaserScan.hpp"
 #include "std_msgs/msg/String.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
@@ -41,6 +42,7 @@ class LocomotionOnSimClock : public ::testing::Test {
           ++received;
         });
     scan = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
+    joints = ctx.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
     tf_static = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
     monitor_state = ctx.create_subscription<std_msgs::msg::String>(
         "collision_monitor/state", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) { monitor = m->data(); });
@@ -48,10 +50,25 @@ class LocomotionOnSimClock : public ::testing::Test {
   }
   void TearDown() override { runtime->stop(); }
   double t() const { return to_seconds(clock->now().time_since_epoch()); }
-  // Runs the clock to `until_s`, publishing `command` every 20 ms when given.
+  // Runs the clock to `until_s`, publishing `command` every 20 ms when given, and the states of
+  // the wheels in `reporting` every 10 ms (as the DCM would: each turning as last commanded).
   void run_until(double until_s, std::optional<geometry_msgs::msg::Twist> command = std::nullopt) {
     while (t() < until_s - 1e-9) {
       if (command && std::lround(t() * 1000) % 20 == 0) twist->publish(*command);
+      if (!reporting.empty() && std::lround(t() * 1000) % 10 == 0) {
+        sensor_msgs::msg::JointState m;
+        stamp(m.header(), clock->now(), "");
+        for (const auto& name : reporting) {
+          double velocity = 0;
+          for (std::size_t i = 0; i < last.name().size() && i < last.velocity().size(); ++i)
+            if (last.name()[i] == name) velocity = last.velocity()[i];
+          m.name().push_back(name);
+          m.velocity().push_back(velocity);
+          m.effort().push_back(0.5);
+          m.position().push_back(0);
+        }
+        joints->publish(m);
+      }
       clock->advance(1ms);
       runtime->spin_some();
     }
@@ -81,6 +98,8 @@ class LocomotionOnSimClock : public ::testing::Test {
   std::shared_ptr<Publisher<geometry_msgs::msg::TwistStamped>> stamped;
   std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> goals;
   std::shared_ptr<Publisher<sensor_msgs::msg::LaserScan>> scan;
+  std::shared_ptr<Publisher<sensor_msgs::msg::JointState>> joints;
+  std::vector<std::string> reporting;  // wheels whose states run_until publishes
   std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_static;
   std::shared_ptr<Subscription<std_msgs::msg::String>> monitor_state;
   std::string monitor;
@@ -100,6 +119,42 @@ TEST_F(LocomotionOnSimClock, WhenCommandsStopTheWheelsAreStillByTimeoutPlusOneDe
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(last.mode(), mavi_msgs::msg::JointCommand_Constants::MODE_VELOCITY);
   EXPECT_EQ(last.name().size(), 4u);
+}
+
+// The DCM lost a wheel (out of the cycle until it answers a ping): on three wheels the base would
+// go where nobody asked, so it stops; a reply lost now and then does not stop it.
+TEST_F(LocomotionOnSimClock, AWheelWhoseStateStopsComingStopsTheBaseUntilItIsBack) {
+  const std::vector<std::string> all{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  const auto forward = make(0.3, 0, 0);  // 3.9 rad/s on every wheel; 0.25 s to stop at 1.2 m/s²
+  reporting = all;
+  run_until(t() + 2.0, forward);
+  ASSERT_GT(fastest_wheel(), 3.5);
+  EXPECT_EQ(report().level, Diagnostics::Level::kOk);
+  // One wheel left out for 0.08 s, under the 0.1 s timeout: it drives on.
+  reporting = {all[1], all[2], all[3]};
+  run_until(t() + 0.08, forward);
+  reporting = all;
+  run_until(t() + 0.05, forward);
+  EXPECT_GT(fastest_wheel(), 3.5) << "a few lost replies do not stop the base";
+  EXPECT_EQ(report().level, Diagnostics::Level::kOk);
+  // Gone for good: stopped within the timeout and one deceleration, and it says which wheel.
+  reporting = {all[1], all[2], all[3]};
+  const double lost = t();
+  run_until(lost + 0.1 + 0.25 + 0.03, forward);
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  EXPECT_EQ(report().level, Diagnostics::Level::kError);
+  EXPECT_NE(report().message.find("front_left_wheel"), std::string::npos) << report().message;
+  run_until(t() + 1.0, forward);
+  EXPECT_EQ(fastest_wheel(), 0.0) << "still commanded, still one wheel short";
+  // The bus lost altogether (no joint_states at all): the same.
+  reporting.clear();
+  run_until(t() + 0.5, forward);
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  // All four back: it drives again, without a new command.
+  reporting = all;
+  run_until(t() + 1.0, forward);
+  EXPECT_GT(fastest_wheel(), 3.5);
+  EXPECT_EQ(report().level, Diagnostics::Level::kOk);
 }
 
 // The wall ahead at `distance` from base_link, as a 360-beam scan of a laser at base_link.

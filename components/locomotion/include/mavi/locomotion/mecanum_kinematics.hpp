@@ -47,6 +47,12 @@ struct MecanumGeometry {
 WheelSpeeds inverse_kinematics(const MecanumGeometry& g, const Twist2D& t);
 Twist2D forward_kinematics(const MecanumGeometry& g, const WheelSpeeds& w);
 
+// A wheel whose reading was lost, from the other three: its speed is the one that keeps the four
+// consistent, ω_FL + ω_FR = ω_RL + ω_RR (the left null space above). Three wheels fix the twist
+// (A without one row is still of rank 3), and the four-wheel forward kinematics of the completed
+// speeds is that twist. `missing` is the index (0 front-left … 3 rear-right).
+WheelSpeeds complete_from_three(const WheelSpeeds& w, int missing);
+
 // When a wheel would exceed `max_wheel_speed`, all four are scaled by the same factor, so the
 // direction of motion (and the ratio of translation to rotation) is kept. Returns the factor (≤ 1).
 double saturate(WheelSpeeds& w, double max_wheel_speed);
