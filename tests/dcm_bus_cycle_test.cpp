@@ -245,6 +245,36 @@ TEST_F(BusCycleOnSimBus, ADeviceThatOnlyLostTheLinkGoesOnAsItWas) {
   EXPECT_EQ(sim_value(7, "goal_position"), cycle->goals().by_name("elbow")->conversion.position_command(0.1)->raw);
 }
 
+TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
+  start_cycle();
+  cycle->set_torque(true);
+  const std::vector<std::string> names{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  const std::vector<double> speed{1.0, 1.0, 1.0, 1.0};
+  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  run(5);
+  EXPECT_TRUE(cycle->wheels_driven());
+  for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
+  pause();
+  sim::SimulatedDevice wheel = *bus.device(1);  // torque on, configured: it only loses the link
+  bus.remove(1);
+  resume();
+  run(12);
+  ASSERT_EQ(status(1).state, DeviceStatus::State::kMissing);
+  EXPECT_FALSE(cycle->wheels_driven());
+  cycle->goals().apply({1, names, {}, speed, {}}, now);  // the user drives on
+  run(3);
+  for (std::uint8_t id : {2, 3, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id) << ": three wheels must not drive";
+  pause();
+  bus.add(wheel);
+  resume();
+  run(15);  // the probe pings it every 100 ms
+  ASSERT_EQ(status(1).state, DeviceStatus::State::kOk);
+  EXPECT_TRUE(cycle->wheels_driven());
+  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  run(3);
+  for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
+}
+
 TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) {
   start_cycle();
   cycle->set_torque(true);
@@ -261,6 +291,10 @@ TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) 
   EXPECT_NE(status(3).problem.find("overload"), std::string::npos);
   EXPECT_FALSE(status(3).torque_on);
   EXPECT_EQ(sim_value(3, "torque_enable"), 0);
+  for (std::uint8_t id : {1, 2, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id);
+  EXPECT_FALSE(cycle->wheels_driven());
+  cycle->goals().apply({1, names, {}, speed, {}}, now);  // the user drives on: the three stay still
+  run(3);
   for (std::uint8_t id : {1, 2, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id);
   EXPECT_TRUE(status(3).fresh) << "a servo in fault still reports where it is";
   EXPECT_EQ(status(6).state, DeviceStatus::State::kOk);

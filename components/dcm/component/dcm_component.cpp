@@ -77,6 +77,8 @@ ComponentDescription DcmComponent::describe() {
       {Dir::kPublishes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each", "ultrasonic modules, n = 0..11"},
       {Dir::kPublishes, "dcm/forces", "mavi_msgs/msg/ForceReadings", "100 Hz", "force sensing module [N]"},
       {Dir::kPublishes, "dcm/torque_enabled", "std_msgs/msg/Bool", "on change", "latched: torque as last asked"},
+      {Dir::kPublishes, "dcm/wheels_driven", "std_msgs/msg/Bool", "on change",
+       "latched: every wheel there with torque on; while not, every wheel holds still"},
       {Dir::kPublishes, "diagnostics", "diagnostic_msgs/msg/DiagnosticArray", "1 Hz", "one status per bus device"},
       {Dir::kSubscribes, "joint_commands", "mavi_msgs/msg/JointCommand", "any", "goals by joint name, SI units"},
       {Dir::kSubscribes, "dcm/torque", "std_msgs/msg/Bool", "on command", "torque on (holding) / off"},
@@ -119,6 +121,7 @@ DcmComponent::DcmComponent(ComponentContext& context)
   }
   forces_ = context.create_publisher<mavi_msgs::msg::ForceReadings>("dcm/forces", Qos::sensor_data());
   torque_state_ = context.create_publisher<std_msgs::msg::Bool>("dcm/torque_enabled", Qos::latched(1));
+  wheels_driven_ = context.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
   diagnostics_ = context.create_publisher<diagnostic_msgs::msg::DiagnosticArray>("diagnostics", Qos::reliable(10));
   commands_ = context.create_subscription<mavi_msgs::msg::JointCommand>(
       "joint_commands", Qos::reliable(10), [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) { on_command(*m); });
@@ -169,6 +172,7 @@ void DcmComponent::on_start() {
   auto message = std::make_unique<std_msgs::msg::Bool>();
   message->data(false);
   torque_state_->publish(std::move(message));
+  publish_wheels_driven(false);
   next_connect_attempt_ = context().now();
   if (connect()) return;
   next_connect_attempt_ = context().now() + from_seconds(params().get<double>("reconnect_period_s"));
@@ -220,6 +224,7 @@ void DcmComponent::cycle() {
     utilization_sum_ += report.utilization;
     utilization_max_ = std::max(utilization_max_, report.utilization);
     publish_readings(now);
+    publish_wheels_driven(connection_->cycle.wheels_driven());
     if (now >= next_device_diagnostics_) {
       next_device_diagnostics_ = now + std::chrono::seconds(1);
       publish_device_diagnostics(now);
@@ -233,6 +238,7 @@ void DcmComponent::cycle() {
     // The adapter went away (unplugged, the simulator stopped): nothing is known any more.
     log().error(std::string("bus lost: ") + e.what() + "; reconnecting");
     connection_.reset();
+    publish_wheels_driven(false);
     context().diagnostics().set_status(Diagnostics::Level::kError, std::string("bus lost: ") + e.what());
     next_connect_attempt_ = now + from_seconds(params().get<double>("reconnect_period_s"));
   }
@@ -417,6 +423,20 @@ void DcmComponent::on_torque(bool on) {
   auto message = std::make_unique<std_msgs::msg::Bool>();
   message->data(on);
   torque_state_->publish(std::move(message));
+}
+
+void DcmComponent::publish_wheels_driven(bool driven) {
+  if (wheels_driven_published_ == driven) return;
+  // Why a wheel is not driven is in the events already logged (missing, fault, reset).
+  if (!driven && wheels_driven_published_.value_or(false)) {
+    log().warn("not every wheel is driven: every wheel holds still until all are");
+    wheels_lost_ = true;
+  }
+  if (driven && wheels_lost_) log().info("every wheel is driven again");
+  wheels_driven_published_ = driven;
+  auto message = std::make_unique<std_msgs::msg::Bool>();
+  message->data(driven);
+  wheels_driven_->publish(std::move(message));
 }
 
 static const RegisterComponent<DcmComponent> kRegistration{"mavi::Dcm"};

@@ -84,6 +84,10 @@ class DcmComponent : public Component {
   std::vector<std::shared_ptr<Publisher<sensor_msgs::msg::Range>>> ranges_;  // by ultrasonic index
   std::shared_ptr<Publisher<mavi_msgs::msg::ForceReadings>> forces_;
   std::shared_ptr<Publisher<std_msgs::msg::Bool>> torque_state_;
+  std::shared_ptr<Publisher<std_msgs::msg::Bool>> wheels_driven_;
+  std::optional<bool> wheels_driven_published_;
+  bool wheels_lost_ = false;  // driven once, then not
+  void publish_wheels_driven(bool driven);
   std::shared_ptr<Publisher<diagnostic_msgs::msg::DiagnosticArray>> diagnostics_;
   std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> commands_;
   std::shared_ptr<Subscription<std_msgs::msg::Bool>> torque_commands_;

@@ -215,6 +215,13 @@ void BusCycle::rebuild_plan() {
   plan_ = make_cycle_plan(layout_, present, options_.plan);
 }
 
+bool BusCycle::wheels_driven() const {
+  for (const auto& d : devices_) {
+    if (is_wheel(*d.spec) && !(d.state == DeviceStatus::State::kOk && d.torque_on)) return false;
+  }
+  return true;
+}
+
 void BusCycle::write_goals() {
   auto sync_write_of = [this](std::uint16_t address, std::uint16_t size, const std::vector<SyncWriteEntry>& entries) {
     if (!entries.empty()) master_.send(sync_write(address, size, entries));
@@ -223,6 +230,9 @@ void BusCycle::write_goals() {
     const DeviceStatus* d = device(g.spec->id);
     return d && d->state == DeviceStatus::State::kOk && d->torque_on;
   };
+  // Three wheels of four would drive the base where nobody asked: the others hold still (their
+  // goals are kept, and taken again once every wheel is back).
+  const bool all_wheels = wheels_driven();
   std::vector<SyncWriteEntry> profile, current, velocity, position;
   for (ServoGoal& g : goals_.servos()) {
     const DeviceStatus* d = device(g.spec->id);
@@ -232,7 +242,11 @@ void BusCycle::write_goals() {
     if (g.current_dirty && g.goal_current) current.push_back({g.spec->id, le_bytes(*g.goal_current, 2)});
     g.profile_dirty = g.current_dirty = false;
     if (!driven(g) || !g.goal) continue;
-    (g.velocity_joint() ? velocity : position).push_back({g.spec->id, le_bytes(*g.goal, 4)});
+    if (g.velocity_joint()) {
+      velocity.push_back({g.spec->id, le_bytes(all_wheels ? *g.goal : 0, 4)});
+    } else {
+      position.push_back({g.spec->id, le_bytes(*g.goal, 4)});
+    }
   }
   sync_write_of(mx106_address::kProfileVelocity, 4, profile);
   sync_write_of(mx106_address::kGoalCurrent, 2, current);
@@ -281,7 +295,7 @@ void BusCycle::fault(DeviceStatus& d, CycleReport& report) {
   d.problem = "hardware error: " + hardware_error_text(d.hardware_error) + "; torque off until it is rebooted";
   report.events.push_back(device_name(d) + ": " + d.problem);
   if (is_wheel(*d.spec)) {
-    // The base must not drive on with three wheels.
+    // The base must not drive on with three wheels (and write_goals() holds them while it lasts).
     for (ServoGoal& g : goals_.servos()) {
       if (g.velocity_joint()) g.goal = 0;
     }

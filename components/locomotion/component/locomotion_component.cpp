@@ -15,8 +15,9 @@
 // then falls silent stops the base.
 //
 // Every cycle: the mux picks the active command; none (its source timed out: the link dropped),
-// a stall, or a wheel whose state has not come for wheel_state_timeout_s (the DCM lost it: the
-// other three would drive the base where nobody asked) means a target of zero, which the limiter
+// a stall, or a wheel that is not driven (its state has not come for wheel_state_timeout_s, or
+// dcm/wheels_driven says false: the other three would drive the base where nobody asked, and the
+// DCM holds them still) means a target of zero, which the limiter
 // reaches at the deceleration limits; the wheel speeds follow from the inverse kinematics, all
 // scaled together if one would exceed the wheels' limit. Odometry integrates the measured wheel
 // speeds (forward kinematics) with the yaw rate fused from the body IMU, on every joint_states
@@ -84,6 +85,8 @@ class LocomotionComponent : public Component {
   void set_stalled(bool stalled, const std::string& why);
   // The first wheel whose state is older than wheel_state_timeout_s, once any has come.
   std::optional<int> missing_wheel(double now) const;
+  // Why the wheels hold the base still (empty: they do not).
+  std::string wheels_hold(double now) const;
   Twist2D monitored(const Twist2D& target, double now);
   double now_s() const { return to_seconds(context().now().time_since_epoch()); }
 
@@ -104,7 +107,9 @@ class LocomotionComponent : public Component {
   double wheel_state_timeout_s_;
   std::array<double, 4> wheel_seen_s_{};  // when each wheel's state last came
   bool wheels_reported_ = false;          // any has come (before the DCM is up, nothing to wait for)
-  std::optional<int> missing_reported_;
+  std::optional<bool> dcm_wheels_driven_;  // dcm/wheels_driven; none: no DCM says
+  std::string hold_reported_;
+  bool driven_once_ = false;  // the wheels have been driven: a hold from now on is a loss
   double idle_since_s_ = 0;
   std::string active_source_ = "none";
   std::optional<double> last_joint_stamp_s_;
@@ -130,6 +135,7 @@ class LocomotionComponent : public Component {
   std::vector<std::shared_ptr<Subscription<geometry_msgs::msg::Twist>>> twist_subs_;
   std::shared_ptr<Subscription<geometry_msgs::msg::TwistStamped>> stamped_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joints_sub_;
+  std::shared_ptr<Subscription<std_msgs::msg::Bool>> wheels_driven_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::Imu>> imu_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::LaserScan>> scan_sub_;
   std::shared_ptr<Subscription<tf2_msgs::msg::TFMessage>> tf_static_sub_;
@@ -173,6 +179,7 @@ ComponentDescription LocomotionComponent::describe() {
               {Dir::kSubscribes, "cmd_vel_stamped", "geometry_msgs/msg/TwistStamped", "any", "the default source, with an age check"},
               {Dir::kSubscribes, "cmd_vel/<source>", "geometry_msgs/msg/Twist", "any", "per named source"},
               {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the wheels"},
+              {Dir::kSubscribes, "dcm/wheels_driven", "std_msgs/msg/Bool", "latched", "false holds the base still"},
               {Dir::kSubscribes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "yaw rate"},
               {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "the collision monitor"},
               {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> the scan's frame"},
@@ -257,6 +264,8 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
         }
         command(default_source_, m->twist(), "cmd_vel_stamped");
       });
+  wheels_driven_sub_ = context.create_subscription<std_msgs::msg::Bool>(
+      "dcm/wheels_driven", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::Bool> m) { dcm_wheels_driven_ = m->data(); });
   joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
       "joint_states", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
   imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
@@ -360,7 +369,7 @@ void LocomotionComponent::set_stalled(bool stalled, const std::string& why) {
     context().diagnostics().set_status(Diagnostics::Level::kError, "stalled: " + why);
   } else {
     log().info("stall cleared");
-    if (!missing_reported_) context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
+    if (hold_reported_.empty()) context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
   }
   auto flag = std::make_unique<std_msgs::msg::Bool>();
   flag->data(stalled);
@@ -373,6 +382,14 @@ std::optional<int> LocomotionComponent::missing_wheel(double now) const {
     if (now - wheel_seen_s_[static_cast<std::size_t>(k)] > wheel_state_timeout_s_) return k;
   }
   return std::nullopt;
+}
+
+std::string LocomotionComponent::wheels_hold(double now) const {
+  if (const auto k = missing_wheel(now)) return str(kWheels[*k], ": no state for more than ", wheel_state_timeout_s_, " s");
+  if (dcm_wheels_driven_ && !*dcm_wheels_driven_) {
+    return "the DCM does not drive every wheel (torque off, or a wheel missing, in fault or back from a reset)";
+  }
+  return "";
 }
 
 void LocomotionComponent::cycle() {
@@ -394,19 +411,21 @@ void LocomotionComponent::cycle() {
     if (now - idle_since_s_ > 0.5) set_stalled(false, "");
     target = {};
   }
-  const std::optional<int> missing = missing_wheel(now);
-  if (missing) target = {};
-  if (missing != missing_reported_) {
-    if (missing) {
-      const std::string why = str(kWheels[*missing], ": no state for more than ", wheel_state_timeout_s_, " s");
-      log().error(why + "; the base stops until all four wheels report");
-      context().diagnostics().set_status(Diagnostics::Level::kError, why);
-    } else {
-      log().info("all four wheels report again");
+  const std::string hold = wheels_hold(now);
+  if (!hold.empty()) target = {};
+  if (hold != hold_reported_) {
+    if (hold.empty()) {
+      if (driven_once_) log().info("all four wheels are driven again");
       if (!stalled_) context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
+    } else if (driven_once_) {
+      log().error(hold + ": the base stops until all four wheels are back");
+      context().diagnostics().set_status(Diagnostics::Level::kError, hold);
+    } else {
+      log().info("the base waits: " + hold);  // start-up: torque not on yet
     }
-    missing_reported_ = missing;
+    hold_reported_ = hold;
   }
+  if (hold.empty() && (wheels_reported_ || dcm_wheels_driven_)) driven_once_ = true;
   Twist2D limited = limiter_.step(target, dt);
   WheelSpeeds wheels = inverse_kinematics(geometry_, limited);
   if (saturate(wheels, max_wheel_speed_) < 1.0) limiter_.set_current(forward_kinematics(geometry_, wheels));

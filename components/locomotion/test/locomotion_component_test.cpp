@@ -12,6 +12,7 @@
 #include "mavi/runtime/stamp.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
+#include "std_msgs/msg/Bool.hpp"
 #include "sensor_msgs/msg/LaserScan.hpp"
 #include "std_msgs/msg/String.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
@@ -43,6 +44,7 @@ class LocomotionOnSimClock : public ::testing::Test {
         });
     scan = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
     joints = ctx.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
+    wheels_driven = ctx.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
     tf_static = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
     monitor_state = ctx.create_subscription<std_msgs::msg::String>(
         "collision_monitor/state", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) { monitor = m->data(); });
@@ -99,6 +101,7 @@ class LocomotionOnSimClock : public ::testing::Test {
   std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> goals;
   std::shared_ptr<Publisher<sensor_msgs::msg::LaserScan>> scan;
   std::shared_ptr<Publisher<sensor_msgs::msg::JointState>> joints;
+  std::shared_ptr<Publisher<std_msgs::msg::Bool>> wheels_driven;
   std::vector<std::string> reporting;  // wheels whose states run_until publishes
   std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_static;
   std::shared_ptr<Subscription<std_msgs::msg::String>> monitor_state;
@@ -152,6 +155,37 @@ TEST_F(LocomotionOnSimClock, AWheelWhoseStateStopsComingStopsTheBaseUntilItIsBac
   EXPECT_EQ(fastest_wheel(), 0.0);
   // All four back: it drives again, without a new command.
   reporting = all;
+  run_until(t() + 1.0, forward);
+  EXPECT_GT(fastest_wheel(), 3.5);
+  EXPECT_EQ(report().level, Diagnostics::Level::kOk);
+}
+
+// The DCM says not every wheel is driven (one in fault, or back from a reset with its torque off):
+// it holds the others still, and the base's own ramp starts again from rest once all are back.
+TEST_F(LocomotionOnSimClock, TheBaseHoldsStillWhileTheDcmDoesNotDriveEveryWheel) {
+  reporting = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  const auto forward = make(0.3, 0, 0);
+  auto driven = [this](bool on) {
+    std_msgs::msg::Bool m;
+    m.data(on);
+    wheels_driven->publish(m);
+  };
+  driven(false);  // start-up: torque not on yet
+  run_until(t() + 0.5, forward);
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  EXPECT_EQ(report().level, Diagnostics::Level::kOk) << "waiting for torque is no fault";
+  driven(true);
+  run_until(t() + 1.5, forward);
+  ASSERT_GT(fastest_wheel(), 3.5);
+  driven(false);
+  run_until(t() + 0.25 + 0.03, forward);  // one deceleration from 0.3 m/s
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  EXPECT_EQ(report().level, Diagnostics::Level::kError);
+  EXPECT_NE(report().message.find("does not drive every wheel"), std::string::npos) << report().message;
+  driven(true);
+  run_until(t() + 0.05, forward);
+  EXPECT_GT(fastest_wheel(), 0.0);
+  EXPECT_LT(fastest_wheel(), 1.0) << "from rest, at the acceleration limit: not a jump back to speed";
   run_until(t() + 1.0, forward);
   EXPECT_GT(fastest_wheel(), 3.5);
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);

@@ -98,6 +98,10 @@ class BusCycle {
   // commanded. Returns a line per servo that could not be switched.
   std::vector<std::string> set_torque(bool on);
   bool torque_requested() const { return torque_requested_; }
+  // Every wheel (velocity-mode servo) is there with its torque on. While one is not (missing, in
+  // fault, back from a reset with torque off), every wheel's goal is zero: the base must not drive
+  // on three wheels. True for a layout without wheels.
+  bool wheels_driven() const;
 
   JointGoals& goals() { return goals_; }
   const std::vector<DeviceStatus>& devices() const { return devices_; }
