@@ -4,6 +4,8 @@
 // outputs), so any corrupted byte that got through would show; the wheels turn, and their
 // readings must stay continuous.
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -18,6 +20,7 @@
 #include "mavi/sim/pty_bus_server.hpp"
 #include "mavi_msgs/msg/ForceReadings.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
+#include "realtime_priorities.hpp"
 #include "sensor_msgs/msg/Imu.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
 #include "sensor_msgs/msg/Range.hpp"
@@ -63,15 +66,21 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
   sim::PtyBusServer server(bus, link);
   server.set_faults({.corrupt_fraction = 0.01, .extra_delay = 0us, .seed = 11});
   std::atomic<bool> stop{false};
-  std::thread serving([&] { server.run(stop); });
+  std::thread serving([&] {
+    sched_param param{};
+    param.sched_priority = mavi::testing::kDevicePriority;
+    pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);  // without the privilege: as it was
+    server.run(stop);
+  });
 
   RuntimeOptions options;
   options.enable_dds = false;
   options.diagnostics_period = Duration(0);
   auto runtime = std::make_unique<Runtime>(options);
   const auto& type = ComponentRegistry::instance().get("mavi::Dcm");
+  runtime->executor("dcm", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime->add_component("mavi::Dcm", "dcm",
-                         Parameters(type.description.parameters, {{"port", link}, {"torque_on_start", true}}, "test"));
+                         Parameters(type.description.parameters, {{"port", link}, {"torque_on_start", true}}, "test"), "dcm");
   ComponentContext& test = runtime->create_context("test");
 
   std::mutex mutex;
