@@ -17,9 +17,9 @@
 // Every cycle: the mux picks the active command; none (its source timed out: the link dropped),
 // a stall, or a wheel that is not driven (its state has not come for wheel_state_timeout_s, or
 // dcm/wheels_driven says false: the other three would drive the base where nobody asked, and the
-// DCM holds them still) means a target of zero, which the limiter
-// reaches at the deceleration limits; the wheel speeds follow from the inverse kinematics, all
-// scaled together if one would exceed the wheels' limit. Odometry integrates the measured wheel
+// DCM holds them still) means a target of zero, which the limiter reaches at the deceleration
+// limits; the wheel speeds follow from the inverse kinematics, all scaled together if one would
+// exceed the wheels' limit. Odometry integrates the measured wheel
 // speeds (forward kinematics) with the yaw rate fused from the body IMU, on every joint_states
 // message; a wheel left out of one is completed from the other three (complete_from_three).
 #include <cmath>
