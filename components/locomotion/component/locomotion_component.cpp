@@ -415,7 +415,7 @@ void LocomotionComponent::cycle() {
   if (!hold.empty()) target = {};
   if (hold != hold_reported_) {
     if (hold.empty()) {
-      if (driven_once_) log().info("all four wheels are driven again");
+      log().info(driven_once_ ? "all four wheels are driven again" : "all four wheels are driven: the base is ready");
       if (!stalled_) context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
     } else if (driven_once_) {
       log().error(hold + ": the base stops until all four wheels are back");
