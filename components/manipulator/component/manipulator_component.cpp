@@ -283,14 +283,21 @@ void ManipulatorComponent::on_joint_states(const sensor_msgs::msg::JointState& m
   const double now = now_s();
   const bool full = m.position().size() == m.name().size() && m.velocity().size() == m.name().size() && m.effort().size() == m.name().size();
   if (!full) return;  // the DCM always fills all three; anything else is not from it
-  measured_.stamp = m.header().stamp().sec() + m.header().stamp().nanosec() * 1e-9;
+  // The arm's reading is taken only when all six joints are in it: the DCM leaves out a joint
+  // whose reply was lost, and an old velocity under a new stamp would be an acceleration the arm
+  // never had (for the lift, 0.02 m/s² reads as 30 N at the tool).
+  std::size_t arm_joints = 0;
+  for (const auto& name : m.name()) arm_joints += joint_index_.count(name);
+  const bool whole_arm = arm_joints == joint_index_.size();
+  if (whole_arm) measured_.stamp = m.header().stamp().sec() + m.header().stamp().nanosec() * 1e-9;
   for (std::size_t i = 0; i < m.name().size(); ++i) {
     const auto it = joint_index_.find(m.name()[i]);
     if (it != joint_index_.end()) {
+      seen_[it->second] = now;
+      if (!whole_arm) continue;
       measured_.position[it->second] = m.position()[i];
       measured_.velocity[it->second] = m.velocity()[i];
       measured_.current[it->second] = m.effort()[i];
-      seen_[it->second] = now;
       continue;
     }
     for (auto& g : grippers_) {

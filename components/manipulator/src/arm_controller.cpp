@@ -141,7 +141,7 @@ void ArmController::stop(const std::string& why) {
   }
 }
 
-void ArmController::estimate_wrench() {
+double ArmController::estimate_wrench() {
   // Accelerations from the measured velocities over about 50 ms (the DCM's velocity counts are
   // coarse, 0.024 rad/s, so a shorter span would be mostly quantization). That difference is the
   // acceleration at the middle of the span, so the currents, velocities and positions are taken
@@ -149,7 +149,8 @@ void ArmController::estimate_wrench() {
   // (for the lift it is large: 0.02 m/s² is 30 N), at a cost of 25 ms of latency.
   const double stamp = measured_.stamp;
   if (!history_.empty() && stamp < history_.back().first - 0.5) history_.clear();  // the bus's clock restarted
-  if (!history_.empty() && stamp <= history_.back().first) return;  // no new reading this cycle: the estimate stands
+  if (!history_.empty() && stamp <= history_.back().first) return 0;  // no new reading this cycle: the estimate stands
+  const double since = history_.empty() ? 0 : stamp - history_.back().first;
   history_.emplace_back(stamp, measured_);
   while (history_.size() > 2 && stamp - history_[1].first >= 0.05) history_.pop_front();
   const auto& [t0, first] = history_.front();
@@ -160,6 +161,7 @@ void ArmController::estimate_wrench() {
   }
   const JointVector contact = contact_forces(arm_.statics, middle.position, middle.current, middle.velocity, acceleration);
   wrench_ = tool_wrench(arm_.geometry, middle.position, contact);
+  return since;
 }
 
 void ArmController::teleop_step(double dt) {
@@ -209,12 +211,18 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
     setpoint_ = m.position;  // start by holding where the arm is
     measured_once_ = true;
   }
-  estimate_wrench();
+  const double reading_dt = estimate_wrench();
   const double force = wrench_.force_norm();
   const bool moving = mode_ == Mode::kPlan || mode_ == Mode::kTeleop;
-  // Counted while moving only: a new goal away from a contact must be able to start.
+  // Counted while moving only: a new goal away from a contact must be able to start. Counted in
+  // the time of the readings over the threshold: when readings are lost (a bus that drops
+  // replies), one reading over it must not count for the whole gap.
   const bool over = moving && force > options_.collision_force_n;
-  over_threshold_s_ = over ? over_threshold_s_ + dt : 0.0;
+  if (!over) {
+    over_threshold_s_ = 0.0;
+  } else if (reading_dt > 0) {
+    over_threshold_s_ += std::min(reading_dt, 0.02);
+  }
   if (over && over_threshold_s_ >= options_.collision_time_s) {
     setpoint_ = m.position;  // hold where it is: pushing on into what it hit would only press harder
     end("aborted",

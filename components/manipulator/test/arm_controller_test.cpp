@@ -136,5 +136,36 @@ TEST(ArmController, APushOnTheToolAbortsTheMotionAndTheEstimatePointsAlongIt) {
   EXPECT_NEAR(w.force_norm(), std::hypot(15.0, 5.0), 1.0);
 }
 
+// The bus lost the readings after one taken during a knock (a bus that drops replies under load):
+// the estimate stands over the gap, but the gap is no evidence of a collision. Before, the 80 ms
+// without a reading counted as 80 ms over the threshold and aborted the move.
+TEST(ArmController, OneReadingOverTheThresholdDoesNotCountForTheGapAfterIt) {
+  ArmRun r;
+  r.steps(1);
+  std::array<std::optional<double>, 6> joints{};
+  joints[1] = -0.6;
+  ASSERT_FALSE(r.c.joint_goal(joints));
+  r.steps(30);
+  ASSERT_EQ(r.c.status().state, "moving");
+  r.plant.push.force = {0.0, 25.0, 0.0};
+  r.steps(3);  // the knock: its readings reach the estimate (which lags by half its 50 ms span)
+  MeasuredJoints knock = r.plant.measure();
+  knock.stamp = r.t;
+  for (int i = 0; i < 8; ++i) {  // the last reading, for 80 ms: nothing new came
+    const auto s = r.c.step(knock, r.t);
+    ASSERT_TRUE(s);
+    r.plant.follow(*s, 0.01);
+    r.t += 0.01;
+  }
+  EXPECT_GT(r.c.wrench().force_norm(), 15.0) << "the estimate stands over the gap";
+  r.plant.push.force = {0.0, 0.0, 0.0};
+  r.steps(20);
+  EXPECT_EQ(r.c.status().state, "moving") << r.c.status().reason;
+  // A push that the readings keep showing still stops it.
+  r.plant.push.force = {0.0, 15.0, -5.0};
+  r.steps(10);
+  EXPECT_EQ(r.c.status().result, "aborted");
+}
+
 }  // namespace
 }  // namespace mavi::manipulator

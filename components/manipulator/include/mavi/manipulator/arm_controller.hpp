@@ -86,7 +86,9 @@ class ArmController {
   void end(const std::string& result, const std::string& reason, Mode next);
   void begin(Mode mode, const std::string& goal);
   void set_reason(const std::string& reason);
-  void estimate_wrench();  // on the bus's stamps of measured_
+  // On the bus's stamps of measured_: the time since the reading before, 0 when there is no new
+  // reading (the estimate stands).
+  double estimate_wrench();
   void teleop_step(double dt);
   double scale(std::size_t j) const { return j == 0 ? 0.1 : 1.0; }  // the lift's metres against radians
 
