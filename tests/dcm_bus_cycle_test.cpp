@@ -59,6 +59,12 @@ class BusCycleOnSimBus : public ::testing::Test {
       std::this_thread::sleep_until(next);
     }
   }
+  // Every wheel asked to turn at 1 rad/s.
+  void drive_wheels() {
+    const std::vector<std::string> names{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+    const std::vector<double> speed{1.0, 1.0, 1.0, 1.0};
+    cycle->goals().apply({1, names, {}, speed, {}}, now);
+  }
   const DeviceStatus& status(std::uint8_t id) { return *cycle->device(id); }
   double joint_position(std::uint8_t id) {
     const DeviceStatus& d = status(id);
@@ -248,9 +254,7 @@ TEST_F(BusCycleOnSimBus, ADeviceThatOnlyLostTheLinkGoesOnAsItWas) {
 TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
   start_cycle();
   cycle->set_torque(true);
-  const std::vector<std::string> names{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
-  const std::vector<double> speed{1.0, 1.0, 1.0, 1.0};
-  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  drive_wheels();
   run(5);
   EXPECT_TRUE(cycle->wheels_driven());
   for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
@@ -261,7 +265,7 @@ TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
   run(12);
   ASSERT_EQ(status(1).state, DeviceStatus::State::kMissing);
   EXPECT_FALSE(cycle->wheels_driven());
-  cycle->goals().apply({1, names, {}, speed, {}}, now);  // the user drives on
+  drive_wheels();  // the user drives on
   run(3);
   for (std::uint8_t id : {2, 3, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id) << ": three wheels must not drive";
   pause();
@@ -270,7 +274,7 @@ TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
   run(15);  // the probe pings it every 100 ms
   ASSERT_EQ(status(1).state, DeviceStatus::State::kOk);
   EXPECT_TRUE(cycle->wheels_driven());
-  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  drive_wheels();
   run(3);
   for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
 }
@@ -278,9 +282,7 @@ TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
 TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) {
   start_cycle();
   cycle->set_torque(true);
-  const std::vector<std::string> names{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
-  const std::vector<double> speed{1.0, 1.0, 1.0, 1.0};
-  cycle->goals().apply({1, names, {}, speed, {}}, now);
+  drive_wheels();
   run(5);
   pause();
   bus.device(3)->raise_hardware_error(0x20);  // overload
@@ -293,7 +295,7 @@ TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) 
   EXPECT_EQ(sim_value(3, "torque_enable"), 0);
   for (std::uint8_t id : {1, 2, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id);
   EXPECT_FALSE(cycle->wheels_driven());
-  cycle->goals().apply({1, names, {}, speed, {}}, now);  // the user drives on: the three stay still
+  drive_wheels();  // the user drives on: the three stay still
   run(3);
   for (std::uint8_t id : {1, 2, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id);
   EXPECT_TRUE(status(3).fresh) << "a servo in fault still reports where it is";

@@ -39,6 +39,14 @@ struct ArmRun {
   ArmController c{kArm, ArmControllerOptions{}};
   Plant plant;
   double t = 0;
+  // A joint goal for the shoulder, 0.3 s into its swing.
+  void swing_the_shoulder() {
+    steps(1);
+    std::array<std::optional<double>, 6> joints{};
+    joints[1] = -0.6;
+    EXPECT_FALSE(c.joint_goal(joints));
+    steps(30);
+  }
   void steps(int n) {
     for (int i = 0; i < n; ++i) {
       MeasuredJoints m = plant.measure();
@@ -119,11 +127,7 @@ TEST(ArmController, ATwistPushedPastTheWorkspaceStopsAtItsBoundaryAndEndsWhenThe
 
 TEST(ArmController, APushOnTheToolAbortsTheMotionAndTheEstimatePointsAlongIt) {
   ArmRun r;
-  r.steps(1);
-  std::array<std::optional<double>, 6> joints{};
-  joints[1] = -0.6;
-  ASSERT_FALSE(r.c.joint_goal(joints));
-  r.steps(30);
+  r.swing_the_shoulder();
   ASSERT_EQ(r.c.status().state, "moving");
   r.plant.push.force = {0.0, 15.0, -5.0};
   r.steps(10);
@@ -141,11 +145,7 @@ TEST(ArmController, APushOnTheToolAbortsTheMotionAndTheEstimatePointsAlongIt) {
 // without a reading counted as 80 ms over the threshold and aborted the move.
 TEST(ArmController, OneReadingOverTheThresholdDoesNotCountForTheGapAfterIt) {
   ArmRun r;
-  r.steps(1);
-  std::array<std::optional<double>, 6> joints{};
-  joints[1] = -0.6;
-  ASSERT_FALSE(r.c.joint_goal(joints));
-  r.steps(30);
+  r.swing_the_shoulder();
   ASSERT_EQ(r.c.status().state, "moving");
   r.plant.push.force = {0.0, 25.0, 0.0};
   r.steps(3);  // the knock: its readings reach the estimate (which lags by half its 50 ms span)
