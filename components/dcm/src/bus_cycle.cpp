@@ -294,13 +294,8 @@ void BusCycle::fault(DeviceStatus& d, CycleReport& report) {
   if (status && status->data.size() == 1) d.hardware_error = status->data[0];
   d.problem = "hardware error: " + hardware_error_text(d.hardware_error) + "; torque off until it is rebooted";
   report.events.push_back(device_name(d) + ": " + d.problem);
-  if (is_wheel(*d.spec)) {
-    // The base must not drive on with three wheels (and write_goals() holds them while it lasts).
-    for (ServoGoal& g : goals_.servos()) {
-      if (g.velocity_joint()) g.goal = 0;
-    }
-    report.events.push_back("every wheel stopped: a wheel is in fault");
-  }
+  // The base must not drive on with three wheels: write_goals() holds the others still.
+  if (is_wheel(*d.spec)) report.events.push_back("every wheel stopped: a wheel is in fault");
 }
 
 void BusCycle::read_servo_states(CycleReport& report) {
