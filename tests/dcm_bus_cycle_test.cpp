@@ -279,6 +279,48 @@ TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
   for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
 }
 
+// A wheel and the elbow lose power while torque is on, and come back at factory settings. The
+// wheel is configured and holds zero speed with torque on, so the base can drive again; the elbow
+// stays off until asked.
+TEST_F(BusCycleOnSimBus, AWheelBackFromAResetGetsItsTorqueAtZeroSpeedAndAnArmJointWaits) {
+  start_cycle();
+  cycle->set_torque(true);
+  drive_wheels();
+  run(5);
+  pause();
+  sim::SimulatedDevice wheel = *bus.device(2), elbow = *bus.device(7);
+  bus.remove(2);
+  bus.remove(7);
+  resume();
+  run(12);
+  ASSERT_EQ(status(2).state, DeviceStatus::State::kMissing);
+  ASSERT_EQ(status(7).state, DeviceStatus::State::kMissing);
+  EXPECT_FALSE(cycle->wheels_driven());
+  for (sim::SimulatedDevice* d : {&wheel, &elbow}) {  // power lost: factory settings, torque off
+    d->set_value("return_delay_time", 250);
+    d->set_value("torque_enable", 0);
+  }
+  wheel.set_value("goal_velocity", 0);
+  pause();
+  bus.add(wheel);
+  bus.add(elbow);
+  resume();
+  run(25);  // each is pinged every 100 ms, and a reset is taken when two probes agree
+  ASSERT_EQ(status(2).state, DeviceStatus::State::kOk);
+  EXPECT_TRUE(status(2).torque_on);
+  EXPECT_EQ(sim_value(2, "torque_enable"), 1);
+  EXPECT_EQ(sim_value(2, "goal_velocity"), 0) << "held at zero speed, not at the last command";
+  EXPECT_TRUE(any_event("id 2 (front_right_wheel): answers again after a reset, configured, torque on again at zero speed"));
+  ASSERT_EQ(status(7).state, DeviceStatus::State::kOk);
+  EXPECT_FALSE(status(7).torque_on);
+  EXPECT_EQ(sim_value(7, "torque_enable"), 0);
+  EXPECT_TRUE(any_event("id 7 (elbow): answers again after a reset, configured, torque off until asked"));
+  EXPECT_TRUE(cycle->wheels_driven());
+  drive_wheels();
+  run(3);
+  for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
+}
+
 TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) {
   start_cycle();
   cycle->set_torque(true);

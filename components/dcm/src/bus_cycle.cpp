@@ -394,8 +394,15 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
       report.events.push_back(device_name(d) + ": answers again with its settings kept" +
                               (d.torque_on ? ", torque still on" : ""));
     } else if (configure(d)) {
-      report.events.push_back(device_name(d) + ": answers again after a reset, configured" +
-                              (d.spec->is_servo() ? ", torque off until asked" : ""));
+      // A wheel holds zero speed with its torque on: no motion, and the base, which held still
+      // while it was gone, can drive again. An arm or head joint stays off until asked: it may
+      // have sagged, and its controller's next goal, where it was, would pull it back at once.
+      std::string torque = d.spec->is_servo() ? ", torque off until asked" : "";
+      if (is_wheel(*d.spec) && torque_requested_) {
+        const std::string problem = hold_with_torque(d);
+        torque = problem.empty() ? ", torque on again at zero speed (a wheel)" : "; " + problem;
+      }
+      report.events.push_back(device_name(d) + ": answers again after a reset, configured" + torque);
     } else {
       report.events.push_back(device_name(d) + ": answers again, but configuration failed: " + d.problem);
     }
@@ -447,6 +454,24 @@ CycleReport BusCycle::run_cycle(std::chrono::nanoseconds now) {
   return report;
 }
 
+std::string BusCycle::hold_with_torque(DeviceStatus& d) {
+  ServoGoal& g = *goals_.by_id(d.spec->id);
+  // Hold where it is: the goal becomes the present position (read now, not from an old cycle).
+  const auto present = transact_one(read(d.spec->id, mx106_address::kPresentPosition, 4), d.spec->id);
+  if (!present || present->error != ErrorNumber::kNone || present->data.size() != 4) {
+    return device_name(d) + ": present position not read, torque stays off";
+  }
+  const std::int64_t here = static_cast<std::int32_t>(get_le(present->data, 0, 4));
+  const bool ok = g.velocity_joint() ? write_item(d, "goal_velocity", 0) : write_item(d, "goal_position", here);
+  if (!ok || !write_item(d, "torque_enable", 1) ||
+      (bus_watchdog_units() > 0 && !write_item(d, "bus_watchdog", bus_watchdog_units()))) {
+    return device_name(d) + ": " + d.problem + ", torque stays off";
+  }
+  g.goal = g.velocity_joint() ? 0 : here;
+  d.torque_on = true;
+  return "";
+}
+
 std::vector<std::string> BusCycle::set_torque(bool on) {
   std::vector<std::string> problems;
   torque_requested_ = on;
@@ -471,22 +496,7 @@ std::vector<std::string> BusCycle::set_torque(bool on) {
       problems.push_back(device_name(d) + ": " + to_string(d.state) + ", torque stays off");
       continue;
     }
-    ServoGoal& g = *goals_.by_id(d.spec->id);
-    // Hold where it is: the goal becomes the present position (read now, not from an old cycle).
-    const auto present = transact_one(read(d.spec->id, mx106_address::kPresentPosition, 4), d.spec->id);
-    if (!present || present->error != ErrorNumber::kNone || present->data.size() != 4) {
-      problems.push_back(device_name(d) + ": present position not read, torque stays off");
-      continue;
-    }
-    const std::int64_t here = static_cast<std::int32_t>(get_le(present->data, 0, 4));
-    const bool ok = g.velocity_joint() ? write_item(d, "goal_velocity", 0) : write_item(d, "goal_position", here);
-    if (!ok || !write_item(d, "torque_enable", 1) ||
-        (bus_watchdog_units() > 0 && !write_item(d, "bus_watchdog", bus_watchdog_units()))) {
-      problems.push_back(device_name(d) + ": " + d.problem + ", torque stays off");
-      continue;
-    }
-    g.goal = g.velocity_joint() ? 0 : here;
-    d.torque_on = true;
+    if (const std::string problem = hold_with_torque(d); !problem.empty()) problems.push_back(problem);
   }
   return problems;
 }

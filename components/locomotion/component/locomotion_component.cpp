@@ -387,7 +387,7 @@ std::optional<int> LocomotionComponent::missing_wheel(double now) const {
 std::string LocomotionComponent::wheels_hold(double now) const {
   if (const auto k = missing_wheel(now)) return str(kWheels[*k], ": no state for more than ", wheel_state_timeout_s_, " s");
   if (dcm_wheels_driven_ && !*dcm_wheels_driven_) {
-    return "the DCM does not drive every wheel (torque off, or a wheel missing, in fault or back from a reset)";
+    return "the DCM does not drive every wheel (torque off, or a wheel missing or in fault)";
   }
   return "";
 }

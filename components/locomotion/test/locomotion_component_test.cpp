@@ -160,8 +160,8 @@ TEST_F(LocomotionOnSimClock, AWheelWhoseStateStopsComingStopsTheBaseUntilItIsBac
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);
 }
 
-// The DCM says not every wheel is driven (one in fault, or back from a reset with its torque off):
-// it holds the others still, and the base's own ramp starts again from rest once all are back.
+// The DCM says not every wheel is driven (one in fault, or torque off): it holds the others
+// still, and the base's own ramp starts again from rest once all are back.
 TEST_F(LocomotionOnSimClock, TheBaseHoldsStillWhileTheDcmDoesNotDriveEveryWheel) {
   reporting = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
   const auto forward = make(0.3, 0, 0);

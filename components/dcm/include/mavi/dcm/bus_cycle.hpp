@@ -99,8 +99,8 @@ class BusCycle {
   std::vector<std::string> set_torque(bool on);
   bool torque_requested() const { return torque_requested_; }
   // Every wheel (velocity-mode servo) is there with its torque on. While one is not (missing, in
-  // fault, back from a reset with torque off), every wheel's goal is zero: the base must not drive
-  // on three wheels. True for a layout without wheels.
+  // fault, or without torque), every wheel's goal is zero: the base must not drive on three
+  // wheels. True for a layout without wheels.
   bool wheels_driven() const;
 
   JointGoals& goals() { return goals_; }
@@ -118,6 +118,8 @@ class BusCycle {
   // Writes one item by name; false (and the device's problem set) if the device did not accept it.
   bool write_item(DeviceStatus& d, const char* item, std::int64_t value);
   bool configure(DeviceStatus& d);
+  // Torque on, holding where it is (a wheel: zero speed); empty, or why the torque stays off.
+  std::string hold_with_torque(DeviceStatus& d);
   // A missing device that answers again: what it still holds. kKept: its configuration and torque
   // as requested (only the link had failed); kReset: factory settings, or torque it should not
   // have; kNoAnswer: a read of the check got no reply, which tells neither.
