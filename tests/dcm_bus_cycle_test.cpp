@@ -321,6 +321,35 @@ TEST_F(BusCycleOnSimBus, AWheelBackFromAResetGetsItsTorqueAtZeroSpeedAndAnArmJoi
   for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
 }
 
+// A wheel whose link was lost long enough for its Bus Watchdog to fire: it stopped and refuses
+// goals until the watchdog is cleared. Back with its settings kept, it must turn again, or the
+// base would drive on three wheels.
+TEST_F(BusCycleOnSimBus, AWheelWhoseBusWatchdogFiredWhileItWasMissingTurnsAgain) {
+  start_cycle();
+  cycle->set_torque(true);
+  drive_wheels();
+  run(5);
+  pause();
+  sim::SimulatedDevice wheel = *bus.device(2);
+  bus.remove(2);
+  resume();
+  run(12);
+  ASSERT_EQ(status(2).state, DeviceStatus::State::kMissing);
+  // What it did meanwhile, unheard: after 100 ms of silence its watchdog stopped it.
+  wheel.check_bus_watchdog(std::chrono::milliseconds(150));
+  ASSERT_TRUE(wheel.bus_watchdog_fired());
+  pause();
+  bus.add(wheel);
+  resume();
+  run(15);
+  ASSERT_EQ(status(2).state, DeviceStatus::State::kOk);
+  EXPECT_TRUE(any_event("id 2 (front_right_wheel): answers again with its settings kept, torque still on"));
+  drive_wheels();
+  run(3);
+  for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
+  EXPECT_GT(sim_value(2, "bus_watchdog"), 0) << "armed again";
+}
+
 TEST_F(BusCycleOnSimBus, AHardwareErrorCutsTorqueAndAWheelFaultStopsEveryWheel) {
   start_cycle();
   cycle->set_torque(true);

@@ -391,6 +391,17 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
       d.state = DeviceStatus::State::kOk;
       d.problem.clear();
       d.consecutive_timeouts = 0;
+      // Out of the cycle, it heard nothing from the DCM: its Bus Watchdog has fired, stopped it
+      // and makes it refuse every goal (silently: goals go by Sync Write) until cleared. A wheel
+      // left so would hold the base on three. Cleared and armed again as after a stalled cycle:
+      // by Sync Write, which waits for no reply (on a link that still loses replies, retried
+      // writes stall the cycle and starve the probes of the others).
+      if (d.spec->is_servo() && d.torque_on && bus_watchdog_units() > 0) {
+        const std::vector<SyncWriteEntry> clear{{d.spec->id, {0}}};
+        const std::vector<SyncWriteEntry> arm{{d.spec->id, {static_cast<std::uint8_t>(bus_watchdog_units())}}};
+        master_.send(sync_write(mx106_address::kBusWatchdog, 1, clear));
+        master_.send(sync_write(mx106_address::kBusWatchdog, 1, arm));
+      }
       report.events.push_back(device_name(d) + ": answers again with its settings kept" +
                               (d.torque_on ? ", torque still on" : ""));
     } else if (configure(d)) {
