@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# ccache, where installed (scripts/install-deps.sh does): a clean checkout rebuilds in a fraction
+# of the time when the sources are unchanged.
+find_program(MAVI_CCACHE ccache)
+if(MAVI_CCACHE)
+  # Paths taken relative to the checkout, so that two checkouts (a CI clone) share the cache.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+                                  ${MAVI_CCACHE})
+endif()
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
@@ -29,6 +37,10 @@ endforeach()
 
 enable_testing()
 include(GoogleTest)
+
+# The tree stays formatted (.clang-format): a test of its own, so that `make test` fails on a file
+# that is not.
+add_test(NAME FormatCheck COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
 
 # Warnings for our own code only (generated message code is compiled without them).
 set(MAVI_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

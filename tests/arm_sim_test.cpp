@@ -18,8 +18,8 @@
 #include "mavi_msgs/msg/ArmStatus.hpp"
 #include "mavi_msgs/msg/GripperCommand.hpp"
 #include "mavi_msgs/msg/GripperState.hpp"
-#include "sensor_msgs/msg/JointState.hpp"
 #include "realtime_priorities.hpp"
+#include "sensor_msgs/msg/JointState.hpp"
 
 namespace {
 
@@ -41,32 +41,39 @@ class ArmSim : public ::testing::Test {
     options.diagnostics_period = Duration(0);
     runtime_ = std::make_unique<Runtime>(options);
     const std::string link = "/tmp/mavi_arm_" + std::to_string(getpid());
-    runtime_->add_component("mavi::Simulator", "sim",
-                            resolve("mavi::Simulator", {{"link", link},
-                                                        {"camera_rate_hz", 0.0},
-                                                        {"lidar_link", std::string()},
-                                                        {"status_period_s", 0.0},
-                                                        {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
-                                                        {"gripper_objects", std::vector<double>{0.04, 0.0}},
-                                                        {"seed", std::int64_t{5}}}));
-    runtime_->executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
+    runtime_->add_component(
+        "mavi::Simulator", "sim",
+        resolve("mavi::Simulator",
+                {{"link", link},
+                 {"camera_rate_hz", 0.0},
+                 {"lidar_link", std::string()},
+                 {"status_period_s", 0.0},
+                 {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
+                 {"gripper_objects", std::vector<double>{0.04, 0.0}},
+                 {"seed", std::int64_t{5}}}));
+    runtime_->executor("control",
+                       ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
     runtime_->add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
-    runtime_->add_component("mavi::Manipulator", "manipulator", resolve("mavi::Manipulator", {}), "control");
+    runtime_->add_component("mavi::Manipulator", "manipulator", resolve("mavi::Manipulator", {}),
+                            "control");
     ComponentContext& test = runtime_->create_context("test");
-    status_sub_ = test.create_subscription<mavi_msgs::msg::ArmStatus>("arm/status", Qos::latched(1),
-                                                                      [this](std::shared_ptr<const mavi_msgs::msg::ArmStatus> m) {
-                                                                        std::lock_guard<std::mutex> lock(mutex_);
-                                                                        status_ = *m;
-                                                                      });
+    status_sub_ = test.create_subscription<mavi_msgs::msg::ArmStatus>(
+        "arm/status", Qos::latched(1), [this](std::shared_ptr<const mavi_msgs::msg::ArmStatus> m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          status_ = *m;
+        });
     wrench_sub_ = test.create_subscription<geometry_msgs::msg::WrenchStamped>(
-        "arm/wrench", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::WrenchStamped> m) {
+        "arm/wrench", Qos::reliable(10),
+        [this](std::shared_ptr<const geometry_msgs::msg::WrenchStamped> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           wrench_ = *m;
           const auto& f = m->wrench().force();
-          if (recording_) largest_wrench_ = std::max(largest_wrench_, std::hypot(f.x(), f.y(), f.z()));
+          if (recording_)
+            largest_wrench_ = std::max(largest_wrench_, std::hypot(f.x(), f.y(), f.z()));
         });
     truth_sub_ = test.create_subscription<sensor_msgs::msg::JointState>(
-        "sim/arm_joints", Qos::reliable(10), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+        "sim/arm_joints", Qos::reliable(10),
+        [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           JointVector q{};
           for (std::size_t j = 0; j < 6; ++j) q[j] = m->position()[j];
@@ -75,23 +82,35 @@ class ArmSim : public ::testing::Test {
           if (recording_) track_.push_back(q);
         });
     gripper_sub_ = test.create_subscription<mavi_msgs::msg::GripperState>(
-        "gripper/state", Qos::latched(1), [this](std::shared_ptr<const mavi_msgs::msg::GripperState> m) {
+        "gripper/state", Qos::latched(1),
+        [this](std::shared_ptr<const mavi_msgs::msg::GripperState> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           gripper_ = *m;
         });
     base_gripper_sub_ = test.create_subscription<mavi_msgs::msg::GripperState>(
-        "base_gripper/state", Qos::latched(1), [this](std::shared_ptr<const mavi_msgs::msg::GripperState> m) {
+        "base_gripper/state", Qos::latched(1),
+        [this](std::shared_ptr<const mavi_msgs::msg::GripperState> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           base_gripper_ = *m;
         });
-    pose_goal_ = test.create_publisher<geometry_msgs::msg::PoseStamped>("arm/pose_goal", Qos::reliable(10));
-    joint_goal_ = test.create_publisher<sensor_msgs::msg::JointState>("arm/joint_goal", Qos::reliable(10));
-    push_ = test.create_publisher<geometry_msgs::msg::WrenchStamped>("sim/tool_push", Qos::reliable(10));
-    gripper_cmd_ = test.create_publisher<mavi_msgs::msg::GripperCommand>("gripper/command", Qos::reliable(10));
-    base_gripper_cmd_ = test.create_publisher<mavi_msgs::msg::GripperCommand>("base_gripper/command", Qos::reliable(10));
+    pose_goal_ =
+        test.create_publisher<geometry_msgs::msg::PoseStamped>("arm/pose_goal", Qos::reliable(10));
+    joint_goal_ =
+        test.create_publisher<sensor_msgs::msg::JointState>("arm/joint_goal", Qos::reliable(10));
+    push_ = test.create_publisher<geometry_msgs::msg::WrenchStamped>("sim/tool_push",
+                                                                     Qos::reliable(10));
+    gripper_cmd_ =
+        test.create_publisher<mavi_msgs::msg::GripperCommand>("gripper/command", Qos::reliable(10));
+    base_gripper_cmd_ = test.create_publisher<mavi_msgs::msg::GripperCommand>(
+        "base_gripper/command", Qos::reliable(10));
     runtime_->start();
     // Start-up: the DCM scans and configures the bus, torque comes on, joint_states flow.
-    ASSERT_TRUE(wait_for([this] { return truth_count_ > 0 && status_.header().stamp().sec() + status_.header().stamp().nanosec() > 0; }, 5s));
+    ASSERT_TRUE(wait_for(
+        [this] {
+          return truth_count_ > 0 &&
+                 status_.header().stamp().sec() + status_.header().stamp().nanosec() > 0;
+        },
+        5s));
     std::this_thread::sleep_for(1500ms);
   }
   void TearDown() override { runtime_->stop(); }
@@ -109,7 +128,8 @@ class ArmSim : public ::testing::Test {
     return false;
   }
   // Waits for the goal after `goal_before` to end; returns its status.
-  mavi_msgs::msg::ArmStatus wait_for_result(std::uint32_t goal_before, std::chrono::milliseconds limit) {
+  mavi_msgs::msg::ArmStatus wait_for_result(std::uint32_t goal_before,
+                                            std::chrono::milliseconds limit) {
     wait_for([&] { return status_.goal_id() > goal_before && status_.state() != "moving"; }, limit);
     std::lock_guard<std::mutex> lock(mutex_);
     return status_;
@@ -216,8 +236,10 @@ TEST_F(ArmSim, ACartesianMoveKeepsTheToolWithinFiveMillimetresOfTheLine) {
     const double ox = px - along * lx / len, oy = py - along * ly / len, oz = pz - along * lz / len;
     worst = std::max(worst, std::sqrt(ox * ox + oy * oy + oz * oz));
   }
-  std::printf("tool's largest deviation from the line: %.2f mm over %zu samples; largest wrench estimate %.1f N\n", worst * 1000,
-              track_.size(), largest_wrench_);
+  std::printf(
+      "tool's largest deviation from the line: %.2f mm over %zu samples; largest wrench estimate "
+      "%.1f N\n",
+      worst * 1000, track_.size(), largest_wrench_);
   EXPECT_LE(worst, 0.005);
   const ArmPose end = forward_kinematics(kArm.geometry, truth_);
   EXPECT_NEAR(end.x, goal.x, 0.002);
@@ -229,11 +251,14 @@ TEST_F(ArmSim, APushOnTheToolStopsTheArmAndTheWrenchPointsAlongThePush) {
   bend_the_arm();
   const auto before = goal_id();
   joint_goal({"shoulder"}, {-0.8});  // a long swing
-  ASSERT_TRUE(wait_for([&] { return status_.goal_id() > before && status_.state() == "moving"; }, 2s));
+  ASSERT_TRUE(
+      wait_for([&] { return status_.goal_id() > before && status_.state() == "moving"; }, 2s));
   std::this_thread::sleep_for(400ms);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    EXPECT_LT(std::hypot(wrench_.wrench().force().x(), wrench_.wrench().force().y(), wrench_.wrench().force().z()), 5.0)
+    EXPECT_LT(std::hypot(wrench_.wrench().force().x(), wrench_.wrench().force().y(),
+                         wrench_.wrench().force().z()),
+              5.0)
         << "moving freely is no contact";
   }
   // Something in the way: a push down and to the side, growing at 40 N/s (as the arm presses
@@ -266,8 +291,10 @@ TEST_F(ArmSim, APushOnTheToolStopsTheArmAndTheWrenchPointsAlongThePush) {
   const auto& w = wrench_.wrench().force();
   const double norm = std::hypot(w.x(), w.y(), w.z());
   const double cosine = (w.x() * d[0] + w.y() * d[1] + w.z() * d[2]) / norm;
-  std::printf("wrench estimate (%.1f, %.1f, %.1f) N for a push of %.1f N along (%.2f, %.2f, %.2f): cos %.3f\n", w.x(), w.y(), w.z(), f, d[0],
-              d[1], d[2], cosine);
+  std::printf(
+      "wrench estimate (%.1f, %.1f, %.1f) N for a push of %.1f N along (%.2f, %.2f, %.2f): cos "
+      "%.3f\n",
+      w.x(), w.y(), w.z(), f, d[0], d[1], d[2], cosine);
   EXPECT_GT(cosine, 0.9);
   EXPECT_NEAR(norm, f, 0.3 * f);
 }
@@ -278,14 +305,24 @@ TEST_F(ArmSim, TheGripperClosingOnAnObjectReportsAGraspAndTheEmptyOneClosesFully
   close->max_force(15.0);
   gripper_cmd_->publish(std::make_unique<mavi_msgs::msg::GripperCommand>(*close));
   base_gripper_cmd_->publish(std::move(close));
-  ASSERT_TRUE(wait_for([&] { return gripper_.state() != "moving" && gripper_.state() != "idle" && gripper_.state() != ""; }, 5s));
-  ASSERT_TRUE(wait_for([&] { return base_gripper_.state() != "moving" && base_gripper_.state() != "idle" && base_gripper_.state() != ""; }, 5s));
+  ASSERT_TRUE(wait_for(
+      [&] {
+        return gripper_.state() != "moving" && gripper_.state() != "idle" && gripper_.state() != "";
+      },
+      5s));
+  ASSERT_TRUE(wait_for(
+      [&] {
+        return base_gripper_.state() != "moving" && base_gripper_.state() != "idle" &&
+               base_gripper_.state() != "";
+      },
+      5s));
   std::lock_guard<std::mutex> lock(mutex_);
   EXPECT_EQ(gripper_.state(), "grasped");
   EXPECT_TRUE(gripper_.grasped());
   EXPECT_NEAR(gripper_.object_width(), 0.04, 0.003);
   EXPECT_NEAR(gripper_.force(), 15.0, 5.0);
-  std::printf("grasped an object of %.1f mm with %.1f N\n", gripper_.object_width() * 1000, gripper_.force());
+  std::printf("grasped an object of %.1f mm with %.1f N\n", gripper_.object_width() * 1000,
+              gripper_.force());
   EXPECT_EQ(base_gripper_.state(), "reached");
   EXPECT_FALSE(base_gripper_.grasped());
   EXPECT_LT(base_gripper_.width(), 0.002);

@@ -61,7 +61,8 @@ class BusCycleOnSimBus : public ::testing::Test {
   }
   // Every wheel asked to turn at 1 rad/s.
   void drive_wheels() {
-    const std::vector<std::string> names{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+    const std::vector<std::string> names{"front_left_wheel", "front_right_wheel", "rear_left_wheel",
+                                         "rear_right_wheel"};
     const std::vector<double> speed{1.0, 1.0, 1.0, 1.0};
     cycle->goals().apply({1, names, {}, speed, {}}, now);
   }
@@ -69,7 +70,8 @@ class BusCycleOnSimBus : public ::testing::Test {
   double joint_position(std::uint8_t id) {
     const DeviceStatus& d = status(id);
     EXPECT_TRUE(d.fresh);
-    return dcm::JointConversion(*d.spec).position(static_cast<std::int32_t>(dcm::get_le(d.data, 6, 4)));
+    return dcm::JointConversion(*d.spec).position(
+        static_cast<std::int32_t>(dcm::get_le(d.data, 6, 4)));
   }
   std::int64_t sim_value(std::uint8_t id, const char* item) {
     pause();
@@ -101,11 +103,13 @@ class BusCycleOnSimBus : public ::testing::Test {
 
 TEST_F(BusCycleOnSimBus, StartUpConfiguresEveryDeviceFromTheLayout) {
   pause();
-  for (const auto& d : layout.devices) bus.device(d.id)->set_value("return_delay_time", 250);  // factory value
+  for (const auto& d : layout.devices)
+    bus.device(d.id)->set_value("return_delay_time", 250);  // factory value
   resume();
   dcm::BusCycle& c = start_cycle();
   EXPECT_TRUE(report.events.empty()) << report.events.front();
-  for (const auto& d : c.devices()) EXPECT_EQ(d.state, DeviceStatus::State::kOk) << d.spec->role << ": " << d.problem;
+  for (const auto& d : c.devices())
+    EXPECT_EQ(d.state, DeviceStatus::State::kOk) << d.spec->role << ": " << d.problem;
   pause();
   for (const auto& spec : layout.devices) {
     sim::SimulatedDevice& device = *bus.device(spec.id);
@@ -113,7 +117,8 @@ TEST_F(BusCycleOnSimBus, StartUpConfiguresEveryDeviceFromTheLayout) {
     EXPECT_EQ(device.value("torque_enable"), 0) << spec.role;
     if (!spec.is_servo()) continue;
     EXPECT_EQ(device.value("operating_mode"), static_cast<int>(*spec.mode)) << spec.role;
-    const auto limit = std::llabs(dcm::JointConversion(spec).velocity_command(spec.max_velocity)->raw);
+    const auto limit =
+        std::llabs(dcm::JointConversion(spec).velocity_command(spec.max_velocity)->raw);
     EXPECT_EQ(device.value("velocity_limit"), limit) << spec.role;
   }
   // The head's tilt: ±0.8 rad about the encoder centre.
@@ -169,7 +174,7 @@ TEST_F(BusCycleOnSimBus, WheelsStopWhenTheirCommandsStop) {
   run(10);
   EXPECT_GT(sim_value(1, "goal_velocity"), 0);
   EXPECT_LT(sim_value(2, "goal_velocity"), 0);  // mirrored
-  run(15);  // 250 ms without a command
+  run(15);                                      // 250 ms without a command
   EXPECT_EQ(sim_value(1, "goal_velocity"), 0);
   EXPECT_EQ(sim_value(2, "goal_velocity"), 0);
   EXPECT_TRUE(any_event("watchdog"));
@@ -189,7 +194,8 @@ TEST_F(BusCycleOnSimBus, ServosStopByThemselvesWhenTheDcmFallsSilentAndResumeWhe
   EXPECT_EQ(sim_value(1, "goal_velocity"), 0);
   EXPECT_EQ(sim_value(1, "bus_watchdog"), -1);
   now += 300ms;
-  cycle->goals().apply({1, names, {}, speed, {}}, now + options.period);  // the user is still driving
+  cycle->goals().apply({1, names, {}, speed, {}},
+                       now + options.period);  // the user is still driving
   run(3);
   EXPECT_TRUE(any_event("bus watchdogs stopped them"));
   EXPECT_EQ(sim_value(1, "bus_watchdog"), 5);
@@ -212,7 +218,8 @@ TEST_F(BusCycleOnSimBus, AMissingDeviceLeavesTheCycleAndRejoinsWhenItAnswers) {
   run(5);
   EXPECT_TRUE(status(6).fresh);
   EXPECT_TRUE(status(8).fresh);
-  EXPECT_LE(master->stats().timeouts - timeouts, 1u) << "a missing device must not cost a timeout every cycle";
+  EXPECT_LE(master->stats().timeouts - timeouts, 1u)
+      << "a missing device must not cost a timeout every cycle";
   pause();
   elbow.set_value("return_delay_time", 250);  // it lost power: factory settings again
   bus.add(elbow);
@@ -248,7 +255,8 @@ TEST_F(BusCycleOnSimBus, ADeviceThatOnlyLostTheLinkGoesOnAsItWas) {
   const std::vector<double> goal{0.1};
   cycle->goals().apply({0, names, goal, {}, {}}, now);
   run(3);
-  EXPECT_EQ(sim_value(7, "goal_position"), cycle->goals().by_name("elbow")->conversion.position_command(0.1)->raw);
+  EXPECT_EQ(sim_value(7, "goal_position"),
+            cycle->goals().by_name("elbow")->conversion.position_command(0.1)->raw);
 }
 
 TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
@@ -267,7 +275,8 @@ TEST_F(BusCycleOnSimBus, AMissingWheelHoldsTheOtherWheelsStillUntilItIsBack) {
   EXPECT_FALSE(cycle->wheels_driven());
   drive_wheels();  // the user drives on
   run(3);
-  for (std::uint8_t id : {2, 3, 4}) EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id) << ": three wheels must not drive";
+  for (std::uint8_t id : {2, 3, 4})
+    EXPECT_EQ(sim_value(id, "goal_velocity"), 0) << int(id) << ": three wheels must not drive";
   pause();
   bus.add(wheel);
   resume();
@@ -310,11 +319,14 @@ TEST_F(BusCycleOnSimBus, AWheelBackFromAResetGetsItsTorqueAtZeroSpeedAndAnArmJoi
   EXPECT_TRUE(status(2).torque_on);
   EXPECT_EQ(sim_value(2, "torque_enable"), 1);
   EXPECT_EQ(sim_value(2, "goal_velocity"), 0) << "held at zero speed, not at the last command";
-  EXPECT_TRUE(any_event("id 2 (front_right_wheel): answers again after a reset, configured, torque on again at zero speed"));
+  EXPECT_TRUE(
+      any_event("id 2 (front_right_wheel): answers again after a reset, configured, torque on "
+                "again at zero speed"));
   ASSERT_EQ(status(7).state, DeviceStatus::State::kOk);
   EXPECT_FALSE(status(7).torque_on);
   EXPECT_EQ(sim_value(7, "torque_enable"), 0);
-  EXPECT_TRUE(any_event("id 7 (elbow): answers again after a reset, configured, torque off until asked"));
+  EXPECT_TRUE(
+      any_event("id 7 (elbow): answers again after a reset, configured, torque off until asked"));
   EXPECT_TRUE(cycle->wheels_driven());
   drive_wheels();
   run(3);
@@ -343,7 +355,8 @@ TEST_F(BusCycleOnSimBus, AWheelWhoseBusWatchdogFiredWhileItWasMissingTurnsAgain)
   resume();
   run(15);
   ASSERT_EQ(status(2).state, DeviceStatus::State::kOk);
-  EXPECT_TRUE(any_event("id 2 (front_right_wheel): answers again with its settings kept, torque still on"));
+  EXPECT_TRUE(
+      any_event("id 2 (front_right_wheel): answers again with its settings kept, torque still on"));
   drive_wheels();
   run(3);
   for (std::uint8_t id : {1, 2, 3, 4}) EXPECT_NE(sim_value(id, "goal_velocity"), 0) << int(id);
@@ -419,20 +432,24 @@ TEST_F(BusCycleOnSimBus, ALinkThatStillDropsRepliesIsNotTakenForAReset) {
   EXPECT_TRUE(any_event("id 7 (elbow): answers again with its settings kept, torque still on"));
 }
 
-TEST_F(BusCycleOnSimBus, RepliesLaterThanTheTimeoutAreStaleAndTheDevicesComeBackWhenTheyAreOnTimeAgain) {
+TEST_F(BusCycleOnSimBus,
+       RepliesLaterThanTheTimeoutAreStaleAndTheDevicesComeBackWhenTheyAreOnTimeAgain) {
   pause();
-  for (std::uint8_t id = 1; id <= 15; ++id) bus.device(id)->set_value("present_position", 1000 + 37 * id);
+  for (std::uint8_t id = 1; id <= 15; ++id)
+    bus.device(id)->set_value("present_position", 1000 + 37 * id);
   resume();
   start_cycle();
   run(3);
   for (std::uint8_t id = 1; id <= 15; ++id) ASSERT_TRUE(status(id).fresh) << int(id);
   // Every reply now arrives 5 ms after the master has given up on it.
   sim::PtyBusServer::Faults late;
-  late.extra_delay = std::chrono::duration_cast<std::chrono::microseconds>(options.reply_timeout) + 5ms;
+  late.extra_delay =
+      std::chrono::duration_cast<std::chrono::microseconds>(options.reply_timeout) + 5ms;
   server->set_faults(late);
   run(15);
   for (std::uint8_t id = 1; id <= 15; ++id) {
-    EXPECT_FALSE(status(id).fresh) << int(id) << ": a late reply must not count, nor the last value be repeated";
+    EXPECT_FALSE(status(id).fresh)
+        << int(id) << ": a late reply must not count, nor the last value be repeated";
   }
   EXPECT_GT(master->stats().timeouts, 15u);
   server->set_faults({});
@@ -444,8 +461,10 @@ TEST_F(BusCycleOnSimBus, RepliesLaterThanTheTimeoutAreStaleAndTheDevicesComeBack
     if (all) break;
   }
   for (std::uint8_t id = 1; id <= 15; ++id) {
-    ASSERT_TRUE(status(id).fresh) << int(id) << " state " << static_cast<int>(status(id).state) << ": " << status(id).problem;
-    EXPECT_EQ(dcm::get_le(status(id).data, 6, 4), 1000u + 37 * id) << "a late reply was taken for a later read's";
+    ASSERT_TRUE(status(id).fresh) << int(id) << " state " << static_cast<int>(status(id).state)
+                                  << ": " << status(id).problem;
+    EXPECT_EQ(dcm::get_le(status(id).data, 6, 4), 1000u + 37 * id)
+        << "a late reply was taken for a later read's";
   }
 }
 
@@ -458,13 +477,15 @@ TEST_F(BusCycleOnSimBus, AnotherModelAtALayoutIdIsLeftAlone) {
   EXPECT_EQ(status(14).state, DeviceStatus::State::kWrongModel);
   run(3);
   EXPECT_FALSE(status(14).fresh);
-  EXPECT_EQ(std::count(cycle->plan().state_servos.begin(), cycle->plan().state_servos.end(), 14), 0);
+  EXPECT_EQ(std::count(cycle->plan().state_servos.begin(), cycle->plan().state_servos.end(), 14),
+            0);
 }
 
 TEST_F(BusCycleOnSimBus, CorruptedRepliesAreStaleNeverRepeated) {
   // Every servo at rest at a position of its own: any value that is not that one was corrupted.
   pause();
-  for (std::uint8_t id = 1; id <= 15; ++id) bus.device(id)->set_value("present_position", 1000 + 37 * id);
+  for (std::uint8_t id = 1; id <= 15; ++id)
+    bus.device(id)->set_value("present_position", 1000 + 37 * id);
   resume();
   start_cycle();
   sim::PtyBusServer::Faults faults;
@@ -489,7 +510,8 @@ TEST_F(BusCycleOnSimBus, CorruptedRepliesAreStaleNeverRepeated) {
   EXPECT_GT(stale, 50u) << "2 % of the bytes corrupted must cost some replies";
   EXPECT_GT(fresh, 1500u);  // a 21-byte reply survives 2 % corruption about 65 % of the time
   EXPECT_GT(master->stats().crc_errors, 0u);
-  for (std::uint8_t id = 1; id <= 15; ++id) EXPECT_EQ(status(id).state, DeviceStatus::State::kOk) << int(id);
+  for (std::uint8_t id = 1; id <= 15; ++id)
+    EXPECT_EQ(status(id).state, DeviceStatus::State::kOk) << int(id);
 }
 
 // Every instruction of Protocol 2.0, sent by the DCM's master through the pty and answered by the
@@ -507,7 +529,7 @@ TEST_F(BusCycleOnSimBus, EveryInstructionThroughThePty) {
     dcm::put_le(out, v, n);
     return out;
   };
-    EXPECT_EQ(dcm::get_le(one(dcm::ping(6), 6).data, 0, 2), 321u);
+  EXPECT_EQ(dcm::get_le(one(dcm::ping(6), 6).data, 0, 2), 321u);
   EXPECT_EQ(one(dcm::write(6, 116, le(1500, 4)), 6).error, dcm::ErrorNumber::kNone);
   EXPECT_EQ(dcm::get_le(one(dcm::read(6, 116, 4), 6).data, 0, 4), 1500u);
   EXPECT_EQ(one(dcm::reg_write(6, 116, le(1600, 4)), 6).error, dcm::ErrorNumber::kNone);
@@ -519,10 +541,12 @@ TEST_F(BusCycleOnSimBus, EveryInstructionThroughThePty) {
   EXPECT_EQ(one(dcm::write(6, 64, le(2, 1)), 6).error, dcm::ErrorNumber::kDataRange);
   EXPECT_EQ(one(dcm::write(6, 117, le(0, 1)), 6).error, dcm::ErrorNumber::kDataLength);  // mid-item
   EXPECT_EQ(one(dcm::write(6, 104, le(2000, 4)), 6).error, dcm::ErrorNumber::kDataRange);
-  one(dcm::write(6, 11, le(1, 1)), 6);                                                    // velocity mode
-  EXPECT_EQ(one(dcm::write(6, 104, le(500, 4)), 6).error, dcm::ErrorNumber::kDataLimit);  // > velocity limit 210
+  one(dcm::write(6, 11, le(1, 1)), 6);  // velocity mode
+  EXPECT_EQ(one(dcm::write(6, 104, le(500, 4)), 6).error,
+            dcm::ErrorNumber::kDataLimit);  // > velocity limit 210
   one(dcm::write(6, 64, le(1, 1)), 6);
-  EXPECT_EQ(one(dcm::write(6, 11, le(3, 1)), 6).error, dcm::ErrorNumber::kAccess);  // EEPROM, torque on
+  EXPECT_EQ(one(dcm::write(6, 11, le(3, 1)), 6).error,
+            dcm::ErrorNumber::kAccess);  // EEPROM, torque on
   one(dcm::write(6, 64, le(0, 1)), 6);
   const std::vector<dcm::SyncWriteEntry> sw{{6, le(3, 1)}, {7, le(1, 1)}};
   master->send(dcm::sync_write(11, 1, sw));
@@ -544,7 +568,8 @@ TEST_F(BusCycleOnSimBus, EveryInstructionThroughThePty) {
   EXPECT_EQ(one(dcm::reboot(6), 6).error, dcm::ErrorNumber::kNone);
   EXPECT_EQ(one(dcm::read(6, 65, 1), 6).data[0], 0);  // RAM cleared by the reboot
   const std::uint8_t broadcast[] = {dcm::kBroadcastId};
-  EXPECT_EQ(master->transact(dcm::write(dcm::kBroadcastId, 65, le(1, 1)), broadcast, 20ms).front(), std::nullopt);  // never answered
+  EXPECT_EQ(master->transact(dcm::write(dcm::kBroadcastId, 65, le(1, 1)), broadcast, 20ms).front(),
+            std::nullopt);  // never answered
   EXPECT_EQ(one(dcm::read(7, 65, 1), 7).data[0], 1);
 }
 

@@ -32,7 +32,8 @@ using namespace mavi;
 
 const std::string kLayoutFile = std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml";
 
-// Counts for the joints at rest: each its own, all within every joint's limits (torque on holds them).
+// Counts for the joints at rest: each its own, all within every joint's limits (torque on holds
+// them).
 std::int64_t rest_position(std::uint8_t id) { return 2048 + 19 * id; }
 
 double to_time(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
@@ -44,7 +45,8 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
     sim::SimulatedDevice& d = *bus.device(spec.id);
     if (spec.is_servo()) d.set_value("present_position", rest_position(spec.id));
   }
-  // Body IMU yawed by 30°, head IMU rolled by 10° (quaternions in 2^-14), fixed rates and accelerations.
+  // Body IMU yawed by 30°, head IMU rolled by 10° (quaternions in 2^-14), fixed rates and
+  // accelerations.
   auto set_imu = [&](std::uint8_t id, double w, double x, double z, int gyro) {
     sim::SimulatedDevice& d = *bus.device(id);
     d.set_value("quaternion_w", std::lround(w * 16384));
@@ -59,8 +61,11 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
   };
   set_imu(20, std::cos(M_PI / 12), 0, std::sin(M_PI / 12), 16);
   set_imu(21, std::cos(M_PI / 36), std::sin(M_PI / 36), 0, -48);
-  for (int i = 0; i < 12; ++i) bus.device(static_cast<std::uint8_t>(30 + i))->set_value("distance_mm", i == 5 ? 0 : 400 + 150 * i);
-  for (int c = 0; c < 8; ++c) bus.device(50)->set_value("force_" + std::to_string(c), 250 * c - 900);
+  for (int i = 0; i < 12; ++i)
+    bus.device(static_cast<std::uint8_t>(30 + i))
+        ->set_value("distance_mm", i == 5 ? 0 : 400 + 150 * i);
+  for (int c = 0; c < 8; ++c)
+    bus.device(50)->set_value("force_" + std::to_string(c), 250 * c - 900);
 
   const std::string link = "/tmp/mavi_dcm_integration_" + std::to_string(getpid());
   sim::PtyBusServer server(bus, link);
@@ -79,8 +84,10 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
   auto runtime = std::make_unique<Runtime>(options);
   const auto& type = ComponentRegistry::instance().get("mavi::Dcm");
   runtime->executor("dcm", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
-  runtime->add_component("mavi::Dcm", "dcm",
-                         Parameters(type.description.parameters, {{"port", link}, {"torque_on_start", true}}, "test"), "dcm");
+  runtime->add_component(
+      "mavi::Dcm", "dcm",
+      Parameters(type.description.parameters, {{"port", link}, {"torque_on_start", true}}, "test"),
+      "dcm");
   ComponentContext& test = runtime->create_context("test");
 
   std::mutex mutex;
@@ -89,11 +96,13 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
     std::lock_guard<std::mutex> lock(mutex);
     if (failures.size() < 20) failures.push_back(std::move(what));
   };
-  std::size_t joint_messages = 0, partial_messages = 0, imu_messages = 0, range_messages = 0, force_messages = 0;
+  std::size_t joint_messages = 0, partial_messages = 0, imu_messages = 0, range_messages = 0,
+              force_messages = 0;
   std::map<std::string, std::pair<double, double>> last_wheel;  // joint -> (time, position)
-  const double wheel_speed = 2.0;  // rad/s
+  const double wheel_speed = 2.0;                               // rad/s
   auto joints = test.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::reliable(1000), [&](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+      "joint_states", Qos::reliable(1000),
+      [&](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
         ++joint_messages;
         if (m->name().size() < 15) ++partial_messages;
         const double t = to_time(m->header().stamp());
@@ -101,17 +110,22 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
           const dcm::DeviceSpec& spec = *layout.by_role(m->name()[i]);
           const dcm::JointConversion conversion(spec);
           const double q = m->position()[i], v = m->velocity()[i], current = m->effort()[i];
-          if (!std::isfinite(q) || !std::isfinite(v) || !std::isfinite(current)) fail(spec.role + ": not finite");
-          if (std::fabs(current) > 2047 * 0.00336 + 1e-9) fail(spec.role + ": current " + std::to_string(current));
+          if (!std::isfinite(q) || !std::isfinite(v) || !std::isfinite(current))
+            fail(spec.role + ": not finite");
+          if (std::fabs(current) > 2047 * 0.00336 + 1e-9)
+            fail(spec.role + ": current " + std::to_string(current));
           if (*spec.mode != dcm::OperatingMode::kVelocity) {
-            if (q != conversion.position(rest_position(spec.id))) fail(spec.role + ": position " + std::to_string(q));
+            if (q != conversion.position(rest_position(spec.id)))
+              fail(spec.role + ": position " + std::to_string(q));
             if (v != 0.0) fail(spec.role + ": velocity " + std::to_string(v));
             continue;
           }
-          if (std::fabs(v) > wheel_speed + 0.03) fail(spec.role + ": velocity " + std::to_string(v));
+          if (std::fabs(v) > wheel_speed + 0.03)
+            fail(spec.role + ": velocity " + std::to_string(v));
           auto& [t0, q0] = last_wheel[spec.role];
           if (t0 > 0 && std::fabs(q - q0) > (wheel_speed + 0.03) * (t - t0) + 0.02) {
-            fail(spec.role + ": jumped by " + std::to_string(q - q0) + " rad in " + std::to_string(t - t0) + " s");
+            fail(spec.role + ": jumped by " + std::to_string(q - q0) + " rad in " +
+                 std::to_string(t - t0) + " s");
           }
           t0 = t;
           q0 = q;
@@ -123,11 +137,15 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
     return *dcm::decode_imu(std::span(reply.params).subspan(1));
   };
   const dcm::ImuReading body = expected_imu(20), head = expected_imu(21);
-  auto imu_matches = [&](const sensor_msgs::msg::Imu& m, const dcm::ImuReading& r, const std::string& which) {
+  auto imu_matches = [&](const sensor_msgs::msg::Imu& m, const dcm::ImuReading& r,
+                         const std::string& which) {
     ++imu_messages;
-    const bool same = m.orientation().w() == r.orientation_wxyz[0] && m.orientation().x() == r.orientation_wxyz[1] &&
-                      m.orientation().y() == r.orientation_wxyz[2] && m.orientation().z() == r.orientation_wxyz[3] &&
-                      m.angular_velocity().x() == r.angular_velocity[0] && m.angular_velocity().y() == r.angular_velocity[1] &&
+    const bool same = m.orientation().w() == r.orientation_wxyz[0] &&
+                      m.orientation().x() == r.orientation_wxyz[1] &&
+                      m.orientation().y() == r.orientation_wxyz[2] &&
+                      m.orientation().z() == r.orientation_wxyz[3] &&
+                      m.angular_velocity().x() == r.angular_velocity[0] &&
+                      m.angular_velocity().y() == r.angular_velocity[1] &&
                       m.angular_velocity().z() == r.angular_velocity[2] &&
                       m.linear_acceleration().x() == r.linear_acceleration[0] &&
                       m.linear_acceleration().y() == r.linear_acceleration[1] &&
@@ -135,27 +153,36 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
     if (!same) fail(which + ": a reading that is not the module's");
   };
   auto body_imu = test.create_subscription<sensor_msgs::msg::Imu>(
-      "imu/body", Qos::reliable(1000), [&](std::shared_ptr<const sensor_msgs::msg::Imu> m) { imu_matches(*m, body, "imu/body"); });
+      "imu/body", Qos::reliable(1000),
+      [&](std::shared_ptr<const sensor_msgs::msg::Imu> m) { imu_matches(*m, body, "imu/body"); });
   auto head_imu = test.create_subscription<sensor_msgs::msg::Imu>(
-      "imu/head", Qos::reliable(1000), [&](std::shared_ptr<const sensor_msgs::msg::Imu> m) { imu_matches(*m, head, "imu/head"); });
+      "imu/head", Qos::reliable(1000),
+      [&](std::shared_ptr<const sensor_msgs::msg::Imu> m) { imu_matches(*m, head, "imu/head"); });
   std::vector<std::shared_ptr<Subscription<sensor_msgs::msg::Range>>> ranges;
   for (int i = 0; i < 12; ++i) {
-    const float expected = i == 5 ? std::numeric_limits<float>::infinity() : static_cast<float>((400 + 150 * i) / 1000.0);
+    const float expected = i == 5 ? std::numeric_limits<float>::infinity()
+                                  : static_cast<float>((400 + 150 * i) / 1000.0);
     ranges.push_back(test.create_subscription<sensor_msgs::msg::Range>(
-        "range/ultrasonic_" + std::to_string(i), Qos::reliable(1000), [&, i, expected](std::shared_ptr<const sensor_msgs::msg::Range> m) {
+        "range/ultrasonic_" + std::to_string(i), Qos::reliable(1000),
+        [&, i, expected](std::shared_ptr<const sensor_msgs::msg::Range> m) {
           ++range_messages;
-          if (m->range() != expected) fail("ultrasonic_" + std::to_string(i) + ": " + std::to_string(m->range()));
-          if (m->header().frame_id() != "ultrasonic_" + std::to_string(i)) fail("ultrasonic frame " + m->header().frame_id());
+          if (m->range() != expected)
+            fail("ultrasonic_" + std::to_string(i) + ": " + std::to_string(m->range()));
+          if (m->header().frame_id() != "ultrasonic_" + std::to_string(i))
+            fail("ultrasonic frame " + m->header().frame_id());
         }));
   }
   auto forces = test.create_subscription<mavi_msgs::msg::ForceReadings>(
-      "dcm/forces", Qos::reliable(1000), [&](std::shared_ptr<const mavi_msgs::msg::ForceReadings> m) {
+      "dcm/forces", Qos::reliable(1000),
+      [&](std::shared_ptr<const mavi_msgs::msg::ForceReadings> m) {
         ++force_messages;
         for (int c = 0; c < 8; ++c) {
-          if (m->force()[c] != (250 * c - 900) / 100.0) fail("force " + std::to_string(c) + ": " + std::to_string(m->force()[c]));
+          if (m->force()[c] != (250 * c - 900) / 100.0)
+            fail("force " + std::to_string(c) + ": " + std::to_string(m->force()[c]));
         }
       });
-  auto commands = test.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
+  auto commands =
+      test.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
   test.create_timer(20ms, [&] {
     mavi_msgs::msg::JointCommand c;
     c.mode(mavi_msgs::msg::JointCommand_Constants::MODE_VELOCITY);
@@ -190,9 +217,11 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
   EXPECT_EQ(report.level, Diagnostics::Level::kOk) << report.message;
   // The wheels did turn, at the commanded speed.
   EXPECT_EQ(last_wheel.size(), 4u);
-  std::cout << "joint_states=" << joint_messages << " partial=" << partial_messages << " imu=" << imu_messages
-            << " ranges=" << range_messages << " forces=" << force_messages << " crc_errors=" << report.values.at("crc_errors")
-            << " timeouts=" << report.values.at("timeouts") << " missed_cycles=" << report.values.at("missed_cycles")
+  std::cout << "joint_states=" << joint_messages << " partial=" << partial_messages
+            << " imu=" << imu_messages << " ranges=" << range_messages
+            << " forces=" << force_messages << " crc_errors=" << report.values.at("crc_errors")
+            << " timeouts=" << report.values.at("timeouts")
+            << " missed_cycles=" << report.values.at("missed_cycles")
             << " late_cycles=" << report.values.at("late_cycles")
             << " p99_cycle_us=" << report.values.at("cycle_p99_us") << "\n";
 }

@@ -22,13 +22,15 @@ Parameters resolve(const std::string& type, const std::map<std::string, Paramete
 }  // namespace
 
 DcmOnSimBus::DcmOnSimBus(const DcmOnSimBusOptions& options)
-    : link_(options.link.empty() ? "/tmp/mavi_bus_" + std::to_string(getpid()) : options.link), runtime_(in_process()) {
+    : link_(options.link.empty() ? "/tmp/mavi_bus_" + std::to_string(getpid()) : options.link),
+      runtime_(in_process()) {
   auto sim = options.sim_parameters;
   sim["link"] = link_;
   sim["corrupt_fraction"] = options.corrupt_fraction;
   sim["seed"] = static_cast<std::int64_t>(options.seed);
   sim["realtime_priority"] = static_cast<std::int64_t>(options.sim_realtime_priority);
-  if (!sim.count("world")) sim["world"] = std::string();  // the bus alone: nothing drives into walls
+  if (!sim.count("world"))
+    sim["world"] = std::string();  // the bus alone: nothing drives into walls
   runtime_.add_component("mavi::Simulator", "sim", resolve("mavi::Simulator", sim));
   auto dcm = options.dcm_parameters;
   dcm["port"] = link_;

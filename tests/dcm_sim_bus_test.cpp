@@ -19,7 +19,8 @@ class DcmOnSimBus : public ::testing::Test {
     layout = dcm::load_bus_layout(std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml");
     for (const auto& spec : layout.devices) {
       sim::SimulatedDevice device(*spec.model, spec.id);
-      if (spec.is_servo()) device.set_value("goal_position", 1000 + spec.id);  // a value to recognise
+      if (spec.is_servo())
+        device.set_value("goal_position", 1000 + spec.id);  // a value to recognise
       bus.add(std::move(device));
     }
   }
@@ -65,7 +66,8 @@ TEST_F(DcmOnSimBus, AMissingServoIsReportedAndItsDataIsNeverInvented) {
   const auto report = dcm::scan_bus(master, layout, 5ms);
   EXPECT_EQ(report.missing, (std::vector<std::uint8_t>{7}));
   const auto ids = servo_ids();
-  const auto replies = master.transact(dcm::sync_read(dcm::mx106_address::kGoalPosition, 4, ids), ids, 5ms);
+  const auto replies =
+      master.transact(dcm::sync_read(dcm::mx106_address::kGoalPosition, 4, ids), ids, 5ms);
   ASSERT_EQ(replies.size(), ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (ids[i] == 7) {
@@ -89,7 +91,8 @@ TEST_F(DcmOnSimBus, CorruptedRepliesAreDroppedNeverPassedOn) {
   const auto ids = servo_ids();
   std::size_t received = 0, missing = 0;
   for (int cycle = 0; cycle < 100; ++cycle) {
-    const auto replies = master.transact(dcm::sync_read(dcm::mx106_address::kGoalPosition, 4, ids), ids, 10ms);
+    const auto replies =
+        master.transact(dcm::sync_read(dcm::mx106_address::kGoalPosition, 4, ids), ids, 10ms);
     for (std::size_t i = 0; i < ids.size(); ++i) {
       if (!replies[i]) {
         ++missing;
@@ -97,7 +100,8 @@ TEST_F(DcmOnSimBus, CorruptedRepliesAreDroppedNeverPassedOn) {
       }
       ++received;
       ASSERT_EQ(replies[i]->data.size(), 4u);
-      ASSERT_EQ(dcm::get_le(replies[i]->data, 0, 4), 1000u + ids[i]) << "a corrupted value got through";
+      ASSERT_EQ(dcm::get_le(replies[i]->data, 0, 4), 1000u + ids[i])
+          << "a corrupted value got through";
     }
   }
   EXPECT_GT(missing, 0u) << "the corruption did hit replies";

@@ -22,7 +22,8 @@ const std::string kFlat = std::string(MAVI_SOURCE_DIR) + "/params/worlds/flat.ya
 
 float range_at(const sensor_msgs::msg::LaserScan& s, double angle) {
   const auto i = static_cast<long>(std::lround((angle - s.angle_min()) / s.angle_increment()));
-  return s.ranges()[static_cast<std::size_t>(((i % static_cast<long>(s.ranges().size())) + s.ranges().size()) % s.ranges().size())];
+  return s.ranges()[static_cast<std::size_t>(
+      ((i % static_cast<long>(s.ranges().size())) + s.ranges().size()) % s.ranges().size())];
 }
 
 class LidarOnEmulator : public ::testing::Test {
@@ -33,15 +34,20 @@ class LidarOnEmulator : public ::testing::Test {
     sim::RplidarOptions o;
     o.dropout = 0;  // every bin of the known walls is checked
     o.glancing_dropout = 0;
-    emulator = std::make_unique<sim::RplidarEmulator>(*map, [] { return sim::Pose2{1.0, 7.25, 0.0}; }, sim::LidarMount{0.15, 0, 0},
-                                                      o, link);
+    emulator = std::make_unique<sim::RplidarEmulator>(
+        *map,
+        [] {
+          return sim::Pose2{1.0, 7.25, 0.0};
+        },
+        sim::LidarMount{0.15, 0, 0}, o, link);
     serving = std::thread([this] { emulator->run(stop); });
     RuntimeOptions options;
     options.enable_dds = false;
     options.diagnostics_period = Duration(0);
     runtime = std::make_unique<Runtime>(options);
     const auto& type = ComponentRegistry::instance().get("mavi::Lidar");
-    runtime->add_component("mavi::Lidar", "lidar", Parameters(type.description.parameters, {{"port", link}}, "test"));
+    runtime->add_component("mavi::Lidar", "lidar",
+                           Parameters(type.description.parameters, {{"port", link}}, "test"));
     sub = runtime->create_context("test").create_subscription<sensor_msgs::msg::LaserScan>(
         "scan", Qos::reliable(100), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
           std::lock_guard<std::mutex> lock(mutex);

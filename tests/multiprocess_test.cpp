@@ -57,7 +57,8 @@ Result finish(Child c) {
   Result r;
   char buffer[4096];
   ssize_t n;
-  while ((n = read(c.out_fd, buffer, sizeof buffer)) > 0) r.output.append(buffer, static_cast<std::size_t>(n));
+  while ((n = read(c.out_fd, buffer, sizeof buffer)) > 0)
+    r.output.append(buffer, static_cast<std::size_t>(n));
   close(c.out_fd);
   int status = 0;
   waitpid(c.pid, &status, 0);
@@ -68,7 +69,8 @@ Result finish(Child c) {
 Result run(const std::vector<std::string>& args) { return finish(start(args)); }
 
 // The Listener's closing line, as a map: received, first, last, duplicates, out_of_order, gaps.
-std::map<std::string, long long> listener_summary(const std::string& output, const std::string& name) {
+std::map<std::string, long long> listener_summary(const std::string& output,
+                                                  const std::string& name) {
   std::map<std::string, long long> out;
   std::istringstream lines(output);
   std::string line;
@@ -90,8 +92,9 @@ class MultiProcess : public ::testing::Test {
  protected:
   void SetUp() override {
     domain_ = mavi::testing::claim_test_domain();
-    dir_ = fs::temp_directory_path() / ("mavi_mp_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("mavi_mp_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -99,15 +102,26 @@ class MultiProcess : public ::testing::Test {
   std::string launch(const std::string& talker_params, const std::string& listener_params,
                      const std::string& header = "") {
     const fs::path path = dir_ / "launch.yaml";
-    std::ofstream(path) << header << "hosts:\n"
+    std::ofstream(path) << header
+                        << "hosts:\n"
                            "  robot:\n    processes:\n      robot_main:\n        components:\n"
-                           "          - {type: mavi::Talker, name: talker, parameters: {" << talker_params << "}}\n"
+                           "          - {type: mavi::Talker, name: talker, parameters: {"
+                        << talker_params
+                        << "}}\n"
                            "  client:\n    processes:\n      client_main:\n        components:\n"
-                           "          - {type: mavi::Listener, name: listener, parameters: {" << listener_params << "}}\n";
+                           "          - {type: mavi::Listener, name: listener, parameters: {"
+                        << listener_params << "}}\n";
     return path.string();
   }
   std::vector<std::string> host(const std::string& file, const std::string& h, double seconds) {
-    return {file, "--host", h, "--domain", std::to_string(domain_), "--duration", std::to_string(seconds), "--stats"};
+    return {file,
+            "--host",
+            h,
+            "--domain",
+            std::to_string(domain_),
+            "--duration",
+            std::to_string(seconds),
+            "--stats"};
   }
 
   // The listener (host client) first, then, `gap` later, the talker (host robot) until it ends.
@@ -129,7 +143,8 @@ class MultiProcess : public ::testing::Test {
 };
 
 TEST_F(MultiProcess, DeliversInOrderWithoutLossOrDuplicatesOnceMatched) {
-  const std::string file = launch("rate_hz: 100, depth: 100, log_every: 0", "depth: 100, log_every: 0");
+  const std::string file =
+      launch("rate_hz: 100, depth: 100, log_every: 0", "depth: 100, log_every: 0");
   const auto [talker, l] = listener_then_talker(file, 4.0, 2.5, 500ms);
   ASSERT_EQ(talker.exit_code, 0) << talker.output;
   ASSERT_EQ(l.exit_code, 0) << l.output;
@@ -142,11 +157,16 @@ TEST_F(MultiProcess, DeliversInOrderWithoutLossOrDuplicatesOnceMatched) {
   EXPECT_EQ(s.at("received"), s.at("last") - s.at("first") + 1);
   // The talker's --stats line, and the listener's, count the same topic.
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(talker.output, m, std::regex(R"(topic=chatter type=std_msgs/msg/String published=(\d+) received=0 hz=([\d.]+))")))
+  ASSERT_TRUE(std::regex_search(
+      talker.output, m,
+      std::regex(
+          R"(topic=chatter type=std_msgs/msg/String published=(\d+) received=0 hz=([\d.]+))")))
       << talker.output;
   EXPECT_EQ(std::stoll(m[1]), s.at("last"));
   EXPECT_NEAR(std::stod(m[2]), 100.0, 15.0);
-  ASSERT_TRUE(std::regex_search(l.output, m, std::regex(R"(topic=chatter type=std_msgs/msg/String published=0 received=(\d+))")));
+  ASSERT_TRUE(std::regex_search(
+      l.output, m,
+      std::regex(R"(topic=chatter type=std_msgs/msg/String published=0 received=(\d+))")));
   EXPECT_EQ(std::stoll(m[1]), s.at("received"));
 }
 
@@ -180,8 +200,8 @@ TEST_F(MultiProcess, TransientLocalGivesALateListenerTheLastDepthMessages) {
 }
 
 TEST_F(MultiProcess, AVolatileLateListenerGetsNothingOld) {
-  const std::string file = launch("rate_hz: 100, count: 20, depth: 5, durability: transient_local",
-                                  "depth: 5");
+  const std::string file =
+      launch("rate_hz: 100, count: 20, depth: 5, durability: transient_local", "depth: 5");
   Child talker = start(host(file, "robot", 3.0));
   std::this_thread::sleep_for(1500ms);
   const Result l = run(host(file, "client", 1.0));
@@ -203,8 +223,9 @@ TEST_F(MultiProcess, DiscoversThroughADiscoveryServer) {
     _exit(127);
   }
   std::this_thread::sleep_for(500ms);
-  const std::string file = launch("rate_hz: 50, depth: 100, log_every: 0", "depth: 100, log_every: 0",
-                                  "discovery: {mode: server, server: 127.0.0.1:" + std::to_string(port) + "}\n");
+  const std::string file =
+      launch("rate_hz: 50, depth: 100, log_every: 0", "depth: 100, log_every: 0",
+             "discovery: {mode: server, server: 127.0.0.1:" + std::to_string(port) + "}\n");
   const auto [talker, l] = listener_then_talker(file, 4.0, 3.0, 300ms);
   kill(server, SIGTERM);
   waitpid(server, nullptr, 0);
@@ -217,8 +238,9 @@ TEST_F(MultiProcess, DiscoversThroughADiscoveryServer) {
 }
 
 TEST_F(MultiProcess, DiscoversThroughAStaticPeerList) {
-  const std::string file = launch("rate_hz: 50, depth: 100, log_every: 0", "depth: 100, log_every: 0",
-                                  "discovery: {mode: static_peers, peers: [127.0.0.1]}\n");
+  const std::string file =
+      launch("rate_hz: 50, depth: 100, log_every: 0", "depth: 100, log_every: 0",
+             "discovery: {mode: static_peers, peers: [127.0.0.1]}\n");
   const auto [talker, l] = listener_then_talker(file, 3.5, 2.5, 300ms);
   ASSERT_EQ(talker.exit_code, 0) << talker.output;
   const auto s = listener_summary(l.output, "listener");
@@ -228,12 +250,14 @@ TEST_F(MultiProcess, DiscoversThroughAStaticPeerList) {
 
 TEST_F(MultiProcess, AllInOneRunsStandaloneProcessesAsChildren) {
   const fs::path path = dir_ / "all.yaml";
-  std::ofstream(path) << "hosts:\n"
-                         "  robot:\n    processes:\n      robot_main:\n        components:\n"
-                         "          - {type: mavi::Talker, name: talker, parameters: {rate_hz: 50, topic: t}}\n"
-                         "          - {type: mavi::Listener, name: near, parameters: {topic: t, log_every: 0}}\n"
-                         "  client:\n    processes:\n      client_main:\n        standalone: true\n        components:\n"
-                         "          - {type: mavi::Listener, name: far, parameters: {topic: t, log_every: 0}}\n";
+  std::ofstream(path)
+      << "hosts:\n"
+         "  robot:\n    processes:\n      robot_main:\n        components:\n"
+         "          - {type: mavi::Talker, name: talker, parameters: {rate_hz: 50, topic: t}}\n"
+         "          - {type: mavi::Listener, name: near, parameters: {topic: t, log_every: 0}}\n"
+         "  client:\n    processes:\n      client_main:\n        standalone: true\n        "
+         "components:\n"
+         "          - {type: mavi::Listener, name: far, parameters: {topic: t, log_every: 0}}\n";
   const Result r = run({path.string(), "--domain", std::to_string(domain_), "--duration", "3"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto near = listener_summary(r.output, "near");
@@ -269,7 +293,8 @@ class BringupErrors : public MultiProcess {
 TEST_F(BringupErrors, ATypoInAParameterNamesFileLineKeyAndKnownKeys) {
   const Result r = run_yaml(
       "hosts:\n  robot:\n    processes:\n      p:\n        components:\n"
-      "          - type: mavi::Talker\n            name: t\n            parameters:\n              rate_hzz: 5\n");
+      "          - type: mavi::Talker\n            name: t\n            parameters:\n              "
+      "rate_hzz: 5\n");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("bad.yaml:9"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("unknown parameter 'rate_hzz'"), std::string::npos) << r.output;
@@ -322,11 +347,13 @@ TEST_F(BringupErrors, BadDiscoverySettingsDuplicateKeysAndEmptyNamesAreLaunchErr
   r = run_yaml("domain: 1\ndomain: 2\n" + body);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("given twice"), std::string::npos) << r.output;
-  r = run_yaml("hosts:\n  robot:\n    processes:\n      p:\n        components:\n"
-               "          - {type: mavi::Talker, name: ''}\n");
+  r = run_yaml(
+      "hosts:\n  robot:\n    processes:\n      p:\n        components:\n"
+      "          - {type: mavi::Talker, name: ''}\n");
   EXPECT_EQ(r.exit_code, 2);
-  r = run_yaml("hosts:\n  robot:\n    processes:\n      p:\n        components:\n"
-               "          - {type: mavi::Talker, name: t, parameters: {topic: 'bad topic'}}\n");
+  r = run_yaml(
+      "hosts:\n  robot:\n    processes:\n      p:\n        components:\n"
+      "          - {type: mavi::Talker, name: t, parameters: {topic: 'bad topic'}}\n");
   EXPECT_EQ(r.exit_code, 2) << "a component that cannot be built is a configuration error";
   EXPECT_NE(r.output.find("topic name 'bad topic'"), std::string::npos) << r.output;
 }
@@ -334,10 +361,12 @@ TEST_F(BringupErrors, BadDiscoverySettingsDuplicateKeysAndEmptyNamesAreLaunchErr
 TEST_F(MultiProcess, ALaunchOfOnlyStandaloneProcessesRunsForItsDuration) {
   const fs::path path = dir_ / "standalone.yaml";
   std::ofstream(path) << "hosts:\n  robot:\n    processes:\n      only:\n        standalone: true\n"
-                         "        components:\n          - {type: mavi::Talker, name: t, parameters: {rate_hz: 10}}\n";
+                         "        components:\n          - {type: mavi::Talker, name: t, "
+                         "parameters: {rate_hz: 10}}\n";
   const auto start_time = std::chrono::steady_clock::now();
   const Result r = run({path.string(), "--domain", std::to_string(domain_), "--duration", "2"});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GT(seconds, 1.8);
   EXPECT_NE(r.output.find("publishing 'hello 15'"), std::string::npos) << r.output;
@@ -354,8 +383,10 @@ TEST_F(BringupErrors, BadCommandLinesAreUsageErrors) {
 TEST_F(BringupErrors, DescribePrintsParametersAndTopics) {
   const Result r = run({"--describe", "mavi::Talker"});
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.output.find("rate_hz = 2  (double in [0.01, 10000] Hz)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("publishes  <topic> [std_msgs/msg/String]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rate_hz = 2  (double in [0.01, 10000] Hz)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("publishes  <topic> [std_msgs/msg/String]"), std::string::npos)
+      << r.output;
   EXPECT_EQ(run({"--describe", "mavi::Nope"}).exit_code, 2);
 }
 

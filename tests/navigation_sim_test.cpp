@@ -52,33 +52,42 @@ mapping::OccupancyGrid grid_of(const sim::OccupancyMap& world) {
   for (int y = 0; y < g.height; ++y)
     for (int x = 0; x < g.width; ++x) {
       const auto c = world.cell(x, y);
-      g.data[static_cast<std::size_t>(y) * g.width + x] = c == sim::OccupancyMap::Cell::kFree ? 0 : c == sim::OccupancyMap::Cell::kOccupied ? 100 : -1;
+      g.data[static_cast<std::size_t>(y) * g.width + x] = c == sim::OccupancyMap::Cell::kFree ? 0
+                                                          : c == sim::OccupancyMap::Cell::kOccupied
+                                                              ? 100
+                                                              : -1;
     }
   return g;
 }
 
 // Distance from the body (a rectangle of half sizes hl × hw at the pose) to the nearest blocked
 // cell (its square) of the world.
-double clearance(const sim::OccupancyMap& world, double x, double y, double yaw, double hl, double hw) {
+double clearance(const sim::OccupancyMap& world, double x, double y, double yaw, double hl,
+                 double hw) {
   const double r = world.resolution(), c = std::cos(yaw), s = std::sin(yaw);
   double best = 1e9;
   const int reach = static_cast<int>(std::ceil((std::hypot(hl, hw) + 0.3) / r));
-  const int cx = static_cast<int>(std::floor((x - world.origin_x()) / r)), cy = static_cast<int>(std::floor((y - world.origin_y()) / r));
+  const int cx = static_cast<int>(std::floor((x - world.origin_x()) / r)),
+            cy = static_cast<int>(std::floor((y - world.origin_y()) / r));
   for (int iy = cy - reach; iy <= cy + reach; ++iy)
     for (int ix = cx - reach; ix <= cx + reach; ++ix) {
-      if (ix >= 0 && iy >= 0 && ix < world.width() && iy < world.height() && world.cell(ix, iy) == sim::OccupancyMap::Cell::kFree) continue;
+      if (ix >= 0 && iy >= 0 && ix < world.width() && iy < world.height() &&
+          world.cell(ix, iy) == sim::OccupancyMap::Cell::kFree)
+        continue;
       // The cell's square against the body: the nearest of its corners and of the body's corners.
       const double x0 = world.origin_x() + ix * r, y0 = world.origin_y() + iy * r;
       double d = 1e9;
       for (double qx : {x0, x0 + r})
         for (double qy : {y0, y0 + r}) {  // a cell corner in the body's frame
           const double bx = c * (qx - x) + s * (qy - y), by = -s * (qx - x) + c * (qy - y);
-          d = std::min(d, std::hypot(std::max(std::abs(bx) - hl, 0.0), std::max(std::abs(by) - hw, 0.0)));
+          d = std::min(
+              d, std::hypot(std::max(std::abs(bx) - hl, 0.0), std::max(std::abs(by) - hw, 0.0)));
         }
       for (double bx : {-hl, hl})
         for (double by : {-hw, hw}) {  // a body corner against the square
           const double wx = x + c * bx - s * by, wy = y + s * bx + c * by;
-          d = std::min(d, std::hypot(std::max({x0 - wx, 0.0, wx - x0 - r}), std::max({y0 - wy, 0.0, wy - y0 - r})));
+          d = std::min(d, std::hypot(std::max({x0 - wx, 0.0, wx - x0 - r}),
+                                     std::max({y0 - wy, 0.0, wy - y0 - r})));
         }
       best = std::min(best, d);
     }
@@ -106,58 +115,79 @@ class SimulatedNavigation {
     runtime_ = std::make_unique<Runtime>(options);
     Runtime& runtime = *runtime_;
     const std::string link = (dir_ / "bus").string(), lidar_link = (dir_ / "lidar").string();
-    runtime.add_component("mavi::Simulator", "sim",
-                          resolve("mavi::Simulator", {{"link", link}, {"lidar_link", lidar_link}, {"start_pose", start},
-                                                      {"camera_rate_hz", 0.0}, {"status_period_s", 0.0}, {"seed", std::int64_t{3}},
-                                                      {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
-    runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
+    runtime.add_component(
+        "mavi::Simulator", "sim",
+        resolve("mavi::Simulator",
+                {{"link", link},
+                 {"lidar_link", lidar_link},
+                 {"start_pose", start},
+                 {"camera_rate_hz", 0.0},
+                 {"status_period_s", 0.0},
+                 {"seed", std::int64_t{3}},
+                 {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
+    runtime.executor("control",
+                     ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
     runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
-    runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}), "control");
+    runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}),
+                          "control");
     runtime.add_component("mavi::Lidar", "lidar", resolve("mavi::Lidar", {{"port", lidar_link}}));
-    runtime.add_component("mavi::Mapping", "mapping",
-                          resolve("mavi::Mapping", {{"map_file", (dir_ / "flat.yaml").string()}, {"slam_file", std::string("localization.yaml")},
-                                                    {"initial_pose", start},
-                                                    {"initial_spread", std::vector<double>{0.02, 0.02, 0.01}}}));
+    runtime.add_component(
+        "mavi::Mapping", "mapping",
+        resolve("mavi::Mapping", {{"map_file", (dir_ / "flat.yaml").string()},
+                                  {"slam_file", std::string("localization.yaml")},
+                                  {"initial_pose", start},
+                                  {"initial_spread", std::vector<double>{0.02, 0.02, 0.01}}}));
     // The goal timeout is the test's (go_to's limit): how fast the base gets there is not what this
     // test measures, and on this shared VM a door passed at the monitor's slow speed has taken
     // over 150 s when the bus lost replies.
-    runtime.add_component("mavi::Navigator", "navigator",
-                          resolve("mavi::Navigator", {{"max_speed", 0.5}, {"lookahead", 0.25}, {"goal_timeout_s", 600.0}}));
+    runtime.add_component(
+        "mavi::Navigator", "navigator",
+        resolve("mavi::Navigator",
+                {{"max_speed", 0.5}, {"lookahead", 0.25}, {"goal_timeout_s", 600.0}}));
     ComponentContext& test = runtime.create_context("test");
     subscriptions_.push_back(test.create_subscription<nav_msgs::msg::Odometry>(
-        "sim/ground_truth", Qos::reliable(10), [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
+        "sim/ground_truth", Qos::reliable(10),
+        [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
           const auto& q = m->pose().pose().orientation();
           std::lock_guard<std::mutex> lock(mutex_);
-          truth_.push_back({m->pose().pose().position().x(), m->pose().pose().position().y(), 2 * std::atan2(q.z(), q.w())});
+          truth_.push_back({m->pose().pose().position().x(), m->pose().pose().position().y(),
+                            2 * std::atan2(q.z(), q.w())});
           truth_stamps_.push_back(seconds_of(m->header().stamp()));
         }));
-    subscriptions_.push_back(test.create_subscription<geometry_msgs::msg::PoseWithCovarianceStamped>(
-        "pose", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::PoseWithCovarianceStamped> m) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          const auto& q = m->pose().pose().orientation();
-          estimates_.push_back({seconds_of(m->header().stamp()), m->pose().pose().position().x(), m->pose().pose().position().y(),
-                                2 * std::atan2(q.z(), q.w())});
-        }));
+    subscriptions_.push_back(
+        test.create_subscription<geometry_msgs::msg::PoseWithCovarianceStamped>(
+            "pose", Qos::reliable(10),
+            [this](std::shared_ptr<const geometry_msgs::msg::PoseWithCovarianceStamped> m) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              const auto& q = m->pose().pose().orientation();
+              estimates_.push_back({seconds_of(m->header().stamp()),
+                                    m->pose().pose().position().x(),
+                                    m->pose().pose().position().y(), 2 * std::atan2(q.z(), q.w())});
+            }));
     subscriptions_.push_back(test.create_subscription<std_msgs::msg::String>(
-        "navigation/status", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) {
+        "navigation/status", Qos::latched(1),
+        [this](std::shared_ptr<const std_msgs::msg::String> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           status_ = m->data();
           statuses_.push_back(status_);
           note("navigation: " + status_);
         }));
     subscriptions_.push_back(test.create_subscription<std_msgs::msg::String>(
-        "collision_monitor/state", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) {
+        "collision_monitor/state", Qos::latched(1),
+        [this](std::shared_ptr<const std_msgs::msg::String> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           note("monitor: " + m->data());
         }));
     // What stops a base that should move, for a failure's message.
     subscriptions_.push_back(test.create_subscription<std_msgs::msg::Bool>(
-        "locomotion/stalled", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        "locomotion/stalled", Qos::latched(1),
+        [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           note(std::string("locomotion: ") + (m->data() ? "stalled" : "not stalled"));
         }));
     subscriptions_.push_back(test.create_subscription<std_msgs::msg::Bool>(
-        "dcm/torque_enabled", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        "dcm/torque_enabled", Qos::latched(1),
+        [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
           std::lock_guard<std::mutex> lock(mutex_);
           note(std::string("dcm: torque ") + (m->data() ? "on" : "off"));
         }));
@@ -165,13 +195,17 @@ class SimulatedNavigation {
         "plan", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::Path> m) {
           std::vector<std::array<double, 3>> plan;
           for (const auto& p : m->poses())
-            plan.push_back({p.pose().position().x(), p.pose().position().y(), 2 * std::atan2(p.pose().orientation().z(), p.pose().orientation().w())});
+            plan.push_back(
+                {p.pose().position().x(), p.pose().position().y(),
+                 2 * std::atan2(p.pose().orientation().z(), p.pose().orientation().w())});
           std::lock_guard<std::mutex> lock(mutex_);
           plans_.push_back(std::move(plan));
         }));
     map_pub_ = test.create_publisher<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1));
-    goal_pub_ = test.create_publisher<geometry_msgs::msg::PoseStamped>("goal_pose", Qos::reliable(10));
-    obstacle_pub_ = test.create_publisher<mavi_msgs::msg::SimObstacle>("sim/obstacle", Qos::reliable(10));
+    goal_pub_ =
+        test.create_publisher<geometry_msgs::msg::PoseStamped>("goal_pose", Qos::reliable(10));
+    obstacle_pub_ =
+        test.create_publisher<mavi_msgs::msg::SimObstacle>("sim/obstacle", Qos::reliable(10));
     runtime.start();
     nav_msgs::msg::OccupancyGrid m;
     m.header().frame_id("map");
@@ -183,7 +217,8 @@ class SimulatedNavigation {
     m.info().origin().orientation().w(1);
     m.data(grid.data);
     map_pub_->publish(m);
-    std::this_thread::sleep_for(2s);  // the DCM starts, the lidar spins up, the localization settles
+    std::this_thread::sleep_for(
+        2s);  // the DCM starts, the lidar spins up, the localization settles
   }
   ~SimulatedNavigation() {
     write_trace();
@@ -228,8 +263,10 @@ class SimulatedNavigation {
     const double r = world_.resolution();
     for (int iy = 0; iy < world_.height(); ++iy)
       for (int ix = 0; ix < world_.width(); ++ix) {
-        const double cx = world_.origin_x() + (ix + 0.5) * r, cy = world_.origin_y() + (iy + 0.5) * r;
-        if (cx >= min_x && cx <= max_x && cy >= min_y && cy <= max_y) world_.set(ix, iy, sim::OccupancyMap::Cell::kOccupied);
+        const double cx = world_.origin_x() + (ix + 0.5) * r,
+                     cy = world_.origin_y() + (iy + 0.5) * r;
+        if (cx >= min_x && cx <= max_x && cy >= min_y && cy <= max_y)
+          world_.set(ix, iy, sim::OccupancyMap::Cell::kOccupied);
       }
   }
 
@@ -246,7 +283,8 @@ class SimulatedNavigation {
     std::lock_guard<std::mutex> lock(mutex_);
     double worst = 1e9;
     for (std::size_t i = 0; i < truth_.size(); i += 5)
-      worst = std::min(worst, clearance(world_, truth_[i][0], truth_[i][1], truth_[i][2], kHalfLength, kHalfWidth));
+      worst = std::min(worst, clearance(world_, truth_[i][0], truth_[i][1], truth_[i][2],
+                                        kHalfLength, kHalfWidth));
     return worst;
   }
   // How far the localization's pose was from the truth at its stamp: mean and largest, m.
@@ -268,30 +306,35 @@ class SimulatedNavigation {
     const double closest = closest_approach();
     const auto [mean_error, worst_error] = localization_error();
     char text[160];
-    std::snprintf(text, sizeof text, "closest approach %.3f m; localization error mean %.3f m, largest %.3f m", closest, mean_error,
-                  worst_error);
+    std::snprintf(text, sizeof text,
+                  "closest approach %.3f m; localization error mean %.3f m, largest %.3f m",
+                  closest, mean_error, worst_error);
     return text;
   }
-  // With MAVI_NAV_TRACE=<prefix> set, writes <prefix><test name>_truth.csv (x y yaw stamp at 100 Hz),
-  // <prefix>estimates.csv (stamp x y yaw of the localization) and <prefix>plans.csv (plan number,
-  // x y yaw): to look at a run.
+  // With MAVI_NAV_TRACE=<prefix> set, writes <prefix><test name>_truth.csv (x y yaw stamp at 100
+  // Hz), <prefix>estimates.csv (stamp x y yaw of the localization) and <prefix>plans.csv (plan
+  // number, x y yaw): to look at a run.
   void write_trace() {
     const char* trace = std::getenv("MAVI_NAV_TRACE");
     if (!trace) return;
-    const std::string prefix = std::string(trace) + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_";
+    const std::string prefix =
+        std::string(trace) + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_";
     std::lock_guard<std::mutex> lock(mutex_);
     if (FILE* f = std::fopen((prefix + "truth.csv").c_str(), "w")) {
       for (std::size_t i = 0; i < truth_.size(); ++i)
-        std::fprintf(f, "%.4f %.4f %.4f %.3f\n", truth_[i][0], truth_[i][1], truth_[i][2], truth_stamps_[i]);
+        std::fprintf(f, "%.4f %.4f %.4f %.3f\n", truth_[i][0], truth_[i][1], truth_[i][2],
+                     truth_stamps_[i]);
       std::fclose(f);
     }
     if (FILE* f = std::fopen((prefix + "estimates.csv").c_str(), "w")) {
-      for (const auto& e : estimates_) std::fprintf(f, "%.4f %.4f %.4f %.4f\n", e[0], e[1], e[2], e[3]);
+      for (const auto& e : estimates_)
+        std::fprintf(f, "%.4f %.4f %.4f %.4f\n", e[0], e[1], e[2], e[3]);
       std::fclose(f);
     }
     if (FILE* f = std::fopen((prefix + "plans.csv").c_str(), "w")) {
       for (std::size_t i = 0; i < plans_.size(); ++i)
-        for (const auto& t : plans_[i]) std::fprintf(f, "%zu %.4f %.4f %.4f\n", i, t[0], t[1], t[2]);
+        for (const auto& t : plans_[i])
+          std::fprintf(f, "%zu %.4f %.4f %.4f\n", i, t[0], t[1], t[2]);
       std::fclose(f);
     }
   }
@@ -299,14 +342,17 @@ class SimulatedNavigation {
   std::string recent_events() {
     std::lock_guard<std::mutex> lock(mutex_);
     std::string out;
-    for (std::size_t i = events_.size() > 30 ? events_.size() - 30 : 0; i < events_.size(); ++i) out += "  " + events_[i] + "\n";
+    for (std::size_t i = events_.size() > 30 ? events_.size() - 30 : 0; i < events_.size(); ++i)
+      out += "  " + events_[i] + "\n";
     return out;
   }
 
  private:
   void note(const std::string& what) {  // with mutex_ held
     char where[80] = "(no truth yet)";
-    if (!truth_.empty()) std::snprintf(where, sizeof where, "at (%.3f, %.3f, %.3f)", truth_.back()[0], truth_.back()[1], truth_.back()[2]);
+    if (!truth_.empty())
+      std::snprintf(where, sizeof where, "at (%.3f, %.3f, %.3f)", truth_.back()[0],
+                    truth_.back()[1], truth_.back()[2]);
     events_.push_back(std::string(where) + " " + what);
   }
 
@@ -330,13 +376,17 @@ TEST(NavigationSim, ReachesFiveGoalsInTheFlatAndKeepsTheMarginFromEveryWall) {
   SimulatedNavigation robot({1.0, 7.25, 0.0});
   // Through the corridor's doors: the north-west room, the bathroom, the study, the kitchen,
   // and through the door between the two northern rooms.
-  const std::array<std::array<double, 3>, 5> goals{{{4.5, 10.5, M_PI / 2}, {10.0, 3.5, 0.0}, {16.0, 4.0, -M_PI / 2},
-                                                    {15.0, 12.5, M_PI}, {10.5, 12.5, M_PI}}};
+  const std::array<std::array<double, 3>, 5> goals{{{4.5, 10.5, M_PI / 2},
+                                                    {10.0, 3.5, 0.0},
+                                                    {16.0, 4.0, -M_PI / 2},
+                                                    {15.0, 12.5, M_PI},
+                                                    {10.5, 12.5, M_PI}}};
   for (std::size_t g = 0; g < goals.size(); ++g) {
     const std::string final = robot.go_to(goals[g][0], goals[g][1], goals[g][2], 300s);
     const auto at = robot.truth();
-    ASSERT_EQ(final, "reached") << "goal " << g << " (" << goals[g][0] << ", " << goals[g][1] << "); the truth: (" << at[0] << ", "
-                                << at[1] << ", " << at[2] << "); " << robot.summary() << "\n"
+    ASSERT_EQ(final, "reached") << "goal " << g << " (" << goals[g][0] << ", " << goals[g][1]
+                                << "); the truth: (" << at[0] << ", " << at[1] << ", " << at[2]
+                                << "); " << robot.summary() << "\n"
                                 << robot.recent_events();
     EXPECT_NEAR(at[0], goals[g][0], 0.15) << "goal " << g;
     EXPECT_NEAR(at[1], goals[g][1], 0.15) << "goal " << g;
@@ -359,7 +409,8 @@ TEST(NavigationSim, ABoxDroppedOnThePathMakesItStopPlanRoundAndArrive) {
   });
   const auto at = robot.truth();
   ASSERT_TRUE(placed);
-  ASSERT_EQ(final, "reached") << "the truth: (" << at[0] << ", " << at[1] << ", " << at[2] << "); " << robot.summary() << "\n"
+  ASSERT_EQ(final, "reached") << "the truth: (" << at[0] << ", " << at[1] << ", " << at[2] << "); "
+                              << robot.summary() << "\n"
                               << robot.recent_events();
   EXPECT_NEAR(at[0], 8.0, 0.15);
   EXPECT_NEAR(at[1], 7.25, 0.15);

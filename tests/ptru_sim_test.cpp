@@ -15,11 +15,11 @@
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi_msgs/msg/PtruState.hpp"
+#include "realtime_priorities.hpp"
 #include "sensor_msgs/msg/Image.hpp"
 #include "sensor_msgs/msg/Imu.hpp"
 #include "std_msgs/msg/Bool.hpp"
 #include "std_msgs/msg/Float64.hpp"
-#include "realtime_priorities.hpp"
 
 namespace {
 
@@ -46,40 +46,49 @@ TEST(PtruSim, HeadCommandsMoveTheSimulatedHeadAndTheHeadImuAgrees) {
                                                     {"camera_fov", 3.2},
                                                     {"lidar_link", std::string()},
                                                     {"status_period_s", 0.0},
-                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
+                                                    {"realtime_priority",
+                                                     std::int64_t{mavi::testing::kDevicePriority}},
                                                     {"seed", std::int64_t{3}}}));
   runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
   runtime.add_component("mavi::Ptru", "ptru", resolve("mavi::Ptru", {}), "control");
-  runtime.add_component("mavi::HeadsetView", "headset", resolve("mavi::HeadsetView", {{"view_width", 64}, {"view_height", 64}, {"rate_hz", 10.0}}));
+  runtime.add_component(
+      "mavi::HeadsetView", "headset",
+      resolve("mavi::HeadsetView", {{"view_width", 64}, {"view_height", 64}, {"rate_hz", 10.0}}));
   ComponentContext& test = runtime.create_context("test");
   std::mutex mutex;
   std::optional<Quat> imu;
   std::uint64_t views = 0;
   std::optional<double> downlink;
   std::optional<mavi_msgs::msg::PtruState> state;
-  auto imu_sub = test.create_subscription<sensor_msgs::msg::Imu>("imu/head", Qos::sensor_data(), [&](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    imu = Quat{m->orientation().w(), m->orientation().x(), m->orientation().y(), m->orientation().z()};
-  });
-  auto view_sub = test.create_subscription<sensor_msgs::msg::Image>("headset/left/image_raw", Qos::sensor_data(),
-                                                                    [&](std::shared_ptr<const sensor_msgs::msg::Image>) {
-                                                                      std::lock_guard<std::mutex> lock(mutex);
-                                                                      ++views;
-                                                                    });
-  auto downlink_sub = test.create_subscription<std_msgs::msg::Float64>("headset/downlink_latency", Qos::reliable(5),
-                                                                       [&](std::shared_ptr<const std_msgs::msg::Float64> m) {
-                                                                         std::lock_guard<std::mutex> lock(mutex);
-                                                                         downlink = m->data();
-                                                                       });
-  auto state_sub = test.create_subscription<mavi_msgs::msg::PtruState>("ptru/state", Qos::sensor_data(),
-                                                                       [&](std::shared_ptr<const mavi_msgs::msg::PtruState> m) {
-                                                                         std::lock_guard<std::mutex> lock(mutex);
-                                                                         state = *m;
-                                                                       });
-  auto hmd = test.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation", Qos::sensor_data());
+  auto imu_sub = test.create_subscription<sensor_msgs::msg::Imu>(
+      "imu/head", Qos::sensor_data(), [&](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        imu = Quat{m->orientation().w(), m->orientation().x(), m->orientation().y(),
+                   m->orientation().z()};
+      });
+  auto view_sub = test.create_subscription<sensor_msgs::msg::Image>(
+      "headset/left/image_raw", Qos::sensor_data(),
+      [&](std::shared_ptr<const sensor_msgs::msg::Image>) {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++views;
+      });
+  auto downlink_sub = test.create_subscription<std_msgs::msg::Float64>(
+      "headset/downlink_latency", Qos::reliable(5),
+      [&](std::shared_ptr<const std_msgs::msg::Float64> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        downlink = m->data();
+      });
+  auto state_sub = test.create_subscription<mavi_msgs::msg::PtruState>(
+      "ptru/state", Qos::sensor_data(), [&](std::shared_ptr<const mavi_msgs::msg::PtruState> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        state = *m;
+      });
+  auto hmd = test.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation",
+                                                                          Qos::sensor_data());
   runtime.start();
-  std::this_thread::sleep_for(1500ms);  // the DCM's start-up; torque comes on with the first joint goals' dcm/torque
+  std::this_thread::sleep_for(
+      1500ms);  // the DCM's start-up; torque comes on with the first joint goals' dcm/torque
   auto torque = test.create_publisher<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10));
   {
     auto on = std::make_unique<std_msgs::msg::Bool>();
@@ -103,11 +112,13 @@ TEST(PtruSim, HeadCommandsMoveTheSimulatedHeadAndTheHeadImuAgrees) {
     std::lock_guard<std::mutex> lock(mutex);
     ASSERT_TRUE(imu);
     ASSERT_TRUE(state);
-    // The body faces east (yaw 0) at the start, so the head IMU's orientation is the head's in base_link,
-    // up to the BNO055's slowly wandering heading.
+    // The body faces east (yaw 0) at the start, so the head IMU's orientation is the head's in
+    // base_link, up to the BNO055's slowly wandering heading.
     const double imu_error = angle_between(*imu, q) * 180 / M_PI;
-    std::printf("head (%.2f, %.2f, %.2f) rad: the head IMU is %.2f deg from the request, ptru/state %.2f deg\n", a.pan, a.tilt, a.roll, imu_error,
-                state->view_error() * 180 / M_PI);
+    std::printf(
+        "head (%.2f, %.2f, %.2f) rad: the head IMU is %.2f deg from the request, ptru/state %.2f "
+        "deg\n",
+        a.pan, a.tilt, a.roll, imu_error, state->view_error() * 180 / M_PI);
     EXPECT_LT(imu_error, 2.0);
     EXPECT_NEAR(state->pan(), a.pan, 0.01);
     EXPECT_NEAR(state->tilt(), a.tilt, 0.01);

@@ -35,27 +35,31 @@ TEST(SimDrive, WheelCommandsMoveTheGroundTruthAsTheMecanumKinematicsSay) {
   options.diagnostics_period = Duration(0);
   Runtime runtime(options);
   const std::string link = "/tmp/mavi_sim_drive_" + std::to_string(getpid());
-  runtime.add_component("mavi::Simulator", "sim",
-                        resolve("mavi::Simulator", {{"link", link},
-                                                    {"start_pose", std::vector<double>{5.0, 9.8, 0.0}},  // the living room
-                                                    {"slip_linear", 0.0},
-                                                    {"slip_yaw", 0.0},
-                                                    {"lateral_efficiency", 1.0},
-                                                    {"status_period_s", 0.0},
-                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
+  runtime.add_component(
+      "mavi::Simulator", "sim",
+      resolve("mavi::Simulator",
+              {{"link", link},
+               {"start_pose", std::vector<double>{5.0, 9.8, 0.0}},  // the living room
+               {"slip_linear", 0.0},
+               {"slip_yaw", 0.0},
+               {"lateral_efficiency", 1.0},
+               {"status_period_s", 0.0},
+               {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
   runtime.executor("dcm", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
-  runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}, {"torque_on_start", true}}), "dcm");
+  runtime.add_component("mavi::Dcm", "dcm",
+                        resolve("mavi::Dcm", {{"port", link}, {"torque_on_start", true}}), "dcm");
   ComponentContext& test = runtime.create_context("test");
   std::mutex mutex;
   nav_msgs::msg::Odometry truth;
   bool have_truth = false;
-  auto sub = test.create_subscription<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10),
-                                                               [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
-                                                                 std::lock_guard<std::mutex> lock(mutex);
-                                                                 truth = *m;
-                                                                 have_truth = true;
-                                                               });
-  auto commands = test.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
+  auto sub = test.create_subscription<nav_msgs::msg::Odometry>(
+      "sim/ground_truth", Qos::reliable(10), [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        truth = *m;
+        have_truth = true;
+      });
+  auto commands =
+      test.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
   std::array<double, 4> wheels{};  // front-left, front-right, rear-left, rear-right, rad/s
   test.create_timer(20ms, [&] {
     mavi_msgs::msg::JointCommand c;
@@ -98,7 +102,8 @@ TEST(SimDrive, WheelCommandsMoveTheGroundTruthAsTheMecanumKinematicsSay) {
   EXPECT_NEAR(left.twist().twist().linear().y(), kRadius * w, 0.02 * kRadius * w);
   const auto turn = drive({-2, 2, -2, 2});
   EXPECT_NEAR(turn.twist().twist().linear().x(), 0.0, 1e-3);
-  EXPECT_NEAR(turn.twist().twist().angular().z(), kRadius * w / kLxPlusLy, 0.02 * kRadius * w / kLxPlusLy);
+  EXPECT_NEAR(turn.twist().twist().angular().z(), kRadius * w / kLxPlusLy,
+              0.02 * kRadius * w / kLxPlusLy);
   const auto end = current();
   runtime.stop();
   // It went forward, then left, then turned counter-clockwise, and stopped in between.

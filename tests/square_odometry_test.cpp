@@ -10,12 +10,12 @@
 #include <thread>
 
 #include "geometry_msgs/msg/Twist.hpp"
-#include "mavi_msgs/msg/JointCommand.hpp"
-#include "std_msgs/msg/Bool.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
+#include "mavi_msgs/msg/JointCommand.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 #include "realtime_priorities.hpp"
+#include "std_msgs/msg/Bool.hpp"
 
 namespace {
 
@@ -35,24 +35,28 @@ TEST(SquareOdometry, square_odometry_FusedEstimateStaysWithinTwoPercentAndBeatsT
   // The study, facing east: the square and the strafe keep 0.45 m (the footprint's half diagonal,
   // which a quarter turn sweeps) from the desk, the bookshelf and the walls.
   const double x0 = 14.0, y0 = 3.0;
-  runtime.add_component("mavi::Simulator", "sim",
-                        resolve("mavi::Simulator", {{"link", link},
-                                                    {"start_pose", std::vector<double>{x0, y0, 0.0}},
-                                                    {"camera_rate_hz", 0.0},
-                                                    {"lidar_link", std::string()},
-                                                    {"status_period_s", 0.0},
-                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
-                                                    {"seed", std::int64_t{7}}}));
+  runtime.add_component(
+      "mavi::Simulator", "sim",
+      resolve("mavi::Simulator",
+              {{"link", link},
+               {"start_pose", std::vector<double>{x0, y0, 0.0}},
+               {"camera_rate_hz", 0.0},
+               {"lidar_link", std::string()},
+               {"status_period_s", 0.0},
+               {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
+               {"seed", std::int64_t{7}}}));
   runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
-  runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}), "control");
+  runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}),
+                        "control");
   ComponentContext& test = runtime.create_context("test");
   std::mutex mutex;
   nav_msgs::msg::Odometry odom, truth;
-  auto odom_sub = test.create_subscription<nav_msgs::msg::Odometry>("odom", Qos::reliable(10), [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    odom = *m;
-  });
+  auto odom_sub = test.create_subscription<nav_msgs::msg::Odometry>(
+      "odom", Qos::reliable(10), [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        odom = *m;
+      });
   auto truth_sub = test.create_subscription<nav_msgs::msg::Odometry>(
       "sim/ground_truth", Qos::reliable(10), [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -89,14 +93,18 @@ TEST(SquareOdometry, square_odometry_FusedEstimateStaysWithinTwoPercentAndBeatsT
       std::lock_guard<std::mutex> lock(mutex);
       o = odom;
     }
-    const double x = o.pose().pose().position().x(), y = o.pose().pose().position().y(), yaw = yaw_of(o);
-    const double speed = std::hypot(o.twist().twist().linear().x(), o.twist().twist().linear().y()) + std::fabs(o.twist().twist().angular().z());
+    const double x = o.pose().pose().position().x(), y = o.pose().pose().position().y(),
+                 yaw = yaw_of(o);
+    const double speed =
+        std::hypot(o.twist().twist().linear().x(), o.twist().twist().linear().y()) +
+        std::fabs(o.twist().twist().angular().z());
     if (move >= plan.size()) {
       done = true;
       return;
     }
     if (move_started < 0) {
-      move_started = now, start_x = x, start_y = y, start_yaw = last_yaw = yaw, turned = 0, released = false;
+      move_started = now, start_x = x, start_y = y, start_yaw = last_yaw = yaw, turned = 0,
+      released = false;
     }
     turned += std::remainder(yaw - last_yaw, 2 * M_PI);
     last_yaw = yaw;
@@ -106,7 +114,8 @@ TEST(SquareOdometry, square_odometry_FusedEstimateStaysWithinTwoPercentAndBeatsT
     if (m.kind == Kind::kWait) {
       finished = now - move_started >= m.amount;
     } else {
-      const double progress = m.kind == Kind::kTurn ? std::fabs(turned) : std::hypot(x - start_x, y - start_y);
+      const double progress =
+          m.kind == Kind::kTurn ? std::fabs(turned) : std::hypot(x - start_x, y - start_y);
       const double stopping = m.kind == Kind::kTurn ? 1.0 * 1.0 / (2 * 3.0) : 0.4 * 0.4 / (2 * 1.2);
       if (!released && progress < m.amount - stopping) {
         if (m.kind == Kind::kForward) t.linear().x(0.4);
@@ -140,12 +149,15 @@ TEST(SquareOdometry, square_odometry_FusedEstimateStaysWithinTwoPercentAndBeatsT
   // odom starts at the robot's start pose, facing along map's x: the true pose in odom is the
   // true pose less the start.
   const double tx = g.pose().pose().position().x() - x0, ty = g.pose().pose().position().y() - y0;
-  const double fused_error = std::hypot(o.pose().pose().position().x() - tx, o.pose().pose().position().y() - ty);
-  const double wheels_error = std::hypot(std::stod(report.values.at("wheels_only_x")) - tx, std::stod(report.values.at("wheels_only_y")) - ty);
+  const double fused_error =
+      std::hypot(o.pose().pose().position().x() - tx, o.pose().pose().position().y() - ty);
+  const double wheels_error = std::hypot(std::stod(report.values.at("wheels_only_x")) - tx,
+                                         std::stod(report.values.at("wheels_only_y")) - ty);
   const double distance = std::stod(report.values.at("distance_m"));
-  std::cout << "square_odometry: travelled " << distance << " m; final error fused " << fused_error << " m ("
-            << 100 * fused_error / distance << " %), wheels alone " << wheels_error << " m (" << 100 * wheels_error / distance
-            << " %); truth at (" << tx << ", " << ty << ") in odom\n";
+  std::cout << "square_odometry: travelled " << distance << " m; final error fused " << fused_error
+            << " m (" << 100 * fused_error / distance << " %), wheels alone " << wheels_error
+            << " m (" << 100 * wheels_error / distance << " %); truth at (" << tx << ", " << ty
+            << ") in odom\n";
   EXPECT_GT(distance, 9.0);
   EXPECT_LE(fused_error, 0.02 * distance);
   EXPECT_LT(fused_error, wheels_error);
@@ -162,31 +174,36 @@ TEST(SquareOdometry, DrivingIntoAWallIsAStallThatStopsTheBase) {
   Runtime runtime(options);
   const std::string link = "/tmp/mavi_stall_" + std::to_string(getpid());
   // The west end of the corridor, facing the flat's west wall 0.6 m ahead of the bumper.
-  runtime.add_component("mavi::Simulator", "sim",
-                        resolve("mavi::Simulator", {{"link", link},
-                                                    {"start_pose", std::vector<double>{1.0, 7.25, M_PI}},
-                                                    {"camera_rate_hz", 0.0},
-                                                    {"lidar_link", std::string()},
-                                                    {"status_period_s", 0.0},
-                                                    {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
+  runtime.add_component(
+      "mavi::Simulator", "sim",
+      resolve("mavi::Simulator",
+              {{"link", link},
+               {"start_pose", std::vector<double>{1.0, 7.25, M_PI}},
+               {"camera_rate_hz", 0.0},
+               {"lidar_link", std::string()},
+               {"status_period_s", 0.0},
+               {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
   runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
   runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
   // The collision monitor would stop the base short of the wall (the ultrasonic sensors see it):
   // off, so that the wall is reached and the stall detection, the last line of defence, is tested.
-  runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {{"collision_monitor", false}}), "control");
+  runtime.add_component("mavi::Locomotion", "locomotion",
+                        resolve("mavi::Locomotion", {{"collision_monitor", false}}), "control");
   ComponentContext& test = runtime.create_context("test");
   std::atomic<bool> stalled{false};
   std::atomic<int> collisions{0};
-  auto flag = test.create_subscription<std_msgs::msg::Bool>("locomotion/stalled", Qos::latched(1),
-                                                            [&](std::shared_ptr<const std_msgs::msg::Bool> m) { stalled = m->data(); });
-  auto truth = test.create_subscription<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10),
-                                                                 [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
-                                                                   if (m->pose().pose().position().x() < 0.7) ++collisions;
-                                                                 });
+  auto flag = test.create_subscription<std_msgs::msg::Bool>(
+      "locomotion/stalled", Qos::latched(1),
+      [&](std::shared_ptr<const std_msgs::msg::Bool> m) { stalled = m->data(); });
+  auto truth = test.create_subscription<nav_msgs::msg::Odometry>(
+      "sim/ground_truth", Qos::reliable(10), [&](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
+        if (m->pose().pose().position().x() < 0.7) ++collisions;
+      });
   std::vector<double> wheel_goals;
   std::mutex mutex;
   auto goals = test.create_subscription<mavi_msgs::msg::JointCommand>(
-      "joint_commands", Qos::reliable(100), [&](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) {
+      "joint_commands", Qos::reliable(100),
+      [&](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) {
         std::lock_guard<std::mutex> lock(mutex);
         wheel_goals = m->velocity();
       });

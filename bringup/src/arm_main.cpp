@@ -35,7 +35,8 @@ void on_signal(int) { g_stop = true; }
 
 int usage(const std::string& why) {
   std::cerr << "mavi_arm: " << why
-            << "\nusage: mavi_arm pose X Y Z [PITCH YAW ROLL] | joints NAME=VALUE ... | gripper|base_gripper open|close|width W "
+            << "\nusage: mavi_arm pose X Y Z [PITCH YAW ROLL] | joints NAME=VALUE ... | "
+               "gripper|base_gripper open|close|width W "
                "[--force N] | stop   [--domain N] [--timeout S]\n";
   return 2;
 }
@@ -59,7 +60,8 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) return usage("missing value after " + arg);
       const auto v = number(argv[++i]);
       if (!v) return usage(arg + ": '" + argv[i] + "' is not a finite number");
-      if (arg == "--domain" && (*v < 0 || *v > 232 || *v != std::floor(*v))) return usage("--domain: 0..232");
+      if (arg == "--domain" && (*v < 0 || *v > 232 || *v != std::floor(*v)))
+        return usage("--domain: 0..232");
       if (arg == "--timeout" && (*v <= 0 || *v > 3600)) return usage("--timeout: (0, 3600] s");
       if (arg == "--force" && (*v < 0)) return usage("--force: >= 0 N");
       if (arg == "--domain") domain = static_cast<int>(*v);
@@ -72,14 +74,16 @@ int main(int argc, char** argv) {
   if (words.empty()) return usage("what to do?");
   const std::string what = words[0];
   const bool gripper = what == "gripper" || what == "base_gripper";
-  if (what != "pose" && what != "joints" && what != "stop" && !gripper) return usage("unknown command '" + what + "'");
+  if (what != "pose" && what != "joints" && what != "stop" && !gripper)
+    return usage("unknown command '" + what + "'");
 
   // Everything checked before anything is sent.
   geometry_msgs::msg::PoseStamped pose;
   sensor_msgs::msg::JointState joints;
   mavi_msgs::msg::GripperCommand grip;
   if (what == "pose") {
-    if (words.size() != 4 && words.size() != 7) return usage("pose needs X Y Z, or X Y Z PITCH YAW ROLL");
+    if (words.size() != 4 && words.size() != 7)
+      return usage("pose needs X Y Z, or X Y Z PITCH YAW ROLL");
     std::vector<double> v;
     for (std::size_t i = 1; i < words.size(); ++i) {
       const auto x = number(words[i]);
@@ -92,7 +96,8 @@ int main(int argc, char** argv) {
     pose.pose().position().y(v[1]);
     pose.pose().position().z(v[2]);
     // R = Rz(yaw) Ry(−pitch) Rx(roll), as arm/pose_goal reads it (positive pitch lifts the tool).
-    const double cy = std::cos(v[4] / 2), sy = std::sin(v[4] / 2), cp = std::cos(-v[3] / 2), sp = std::sin(-v[3] / 2);
+    const double cy = std::cos(v[4] / 2), sy = std::sin(v[4] / 2), cp = std::cos(-v[3] / 2),
+                 sp = std::sin(-v[3] / 2);
     const double cr = std::cos(v[5] / 2), sr = std::sin(v[5] / 2);
     pose.pose().orientation().w(cy * cp * cr + sy * sp * sr);
     pose.pose().orientation().x(cy * cp * sr - sy * sp * cr);
@@ -133,25 +138,29 @@ int main(int argc, char** argv) {
   std::optional<mavi_msgs::msg::ArmStatus> status;
   std::optional<mavi_msgs::msg::GripperState> grip_state;
   std::uint64_t status_count = 0, grip_count = 0;
-  auto status_sub = ctx.create_subscription<mavi_msgs::msg::ArmStatus>("arm/status", mavi::Qos::latched(1),
-                                                                        [&](std::shared_ptr<const mavi_msgs::msg::ArmStatus> m) {
-                                                                          std::lock_guard<std::mutex> lock(mutex);
-                                                                          status = *m;
-                                                                          ++status_count;
-                                                                        });
+  auto status_sub = ctx.create_subscription<mavi_msgs::msg::ArmStatus>(
+      "arm/status", mavi::Qos::latched(1), [&](std::shared_ptr<const mavi_msgs::msg::ArmStatus> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        status = *m;
+        ++status_count;
+      });
   std::shared_ptr<mavi::Subscription<mavi_msgs::msg::GripperState>> grip_sub;
   if (gripper) {
-    grip_sub = ctx.create_subscription<mavi_msgs::msg::GripperState>(what + "/state", mavi::Qos::latched(1),
-                                                                     [&](std::shared_ptr<const mavi_msgs::msg::GripperState> m) {
-                                                                       std::lock_guard<std::mutex> lock(mutex);
-                                                                       grip_state = *m;
-                                                                       ++grip_count;
-                                                                     });
+    grip_sub = ctx.create_subscription<mavi_msgs::msg::GripperState>(
+        what + "/state", mavi::Qos::latched(1),
+        [&](std::shared_ptr<const mavi_msgs::msg::GripperState> m) {
+          std::lock_guard<std::mutex> lock(mutex);
+          grip_state = *m;
+          ++grip_count;
+        });
   }
-  auto pose_pub = ctx.create_publisher<geometry_msgs::msg::PoseStamped>("arm/pose_goal", mavi::Qos::reliable(10));
-  auto joint_pub = ctx.create_publisher<sensor_msgs::msg::JointState>("arm/joint_goal", mavi::Qos::reliable(10));
+  auto pose_pub = ctx.create_publisher<geometry_msgs::msg::PoseStamped>("arm/pose_goal",
+                                                                        mavi::Qos::reliable(10));
+  auto joint_pub =
+      ctx.create_publisher<sensor_msgs::msg::JointState>("arm/joint_goal", mavi::Qos::reliable(10));
   auto stop_pub = ctx.create_publisher<std_msgs::msg::Bool>("arm/stop", mavi::Qos::reliable(10));
-  auto grip_pub = ctx.create_publisher<mavi_msgs::msg::GripperCommand>(what + "/command", mavi::Qos::reliable(10));
+  auto grip_pub = ctx.create_publisher<mavi_msgs::msg::GripperCommand>(what + "/command",
+                                                                       mavi::Qos::reliable(10));
   runtime.start();
   auto finish = [&](int code) {
     runtime.stop();
@@ -160,7 +169,9 @@ int main(int argc, char** argv) {
 
   // The manipulator's latched status tells that it is there, and which goal it is on.
   const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   std::uint32_t goal_before = 0;
   for (;;) {
     {
@@ -171,7 +182,8 @@ int main(int argc, char** argv) {
       }
     }
     if (g_stop || elapsed() > 5) {
-      std::cerr << "mavi_arm: no manipulator on domain " << domain << " (nothing on arm/status within 5 s)" << std::endl;
+      std::cerr << "mavi_arm: no manipulator on domain " << domain
+                << " (nothing on arm/status within 5 s)" << std::endl;
       return finish(1);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -204,14 +216,20 @@ int main(int argc, char** argv) {
       if (grip_count == seen_grip) continue;
       saw_moving |= grip_state->state() == "moving";
       if (!saw_moving || grip_state->state() == "moving") continue;
-      std::printf("mavi_arm: %s %s, width %.1f mm%s\n", what.c_str(), grip_state->state().c_str(), grip_state->width() * 1000,
-                  grip_state->grasped() ? (", holding an object of " + std::to_string(grip_state->object_width() * 1000) + " mm").c_str() : "");
+      std::printf("mavi_arm: %s %s, width %.1f mm%s\n", what.c_str(), grip_state->state().c_str(),
+                  grip_state->width() * 1000,
+                  grip_state->grasped()
+                      ? (", holding an object of " +
+                         std::to_string(grip_state->object_width() * 1000) + " mm")
+                            .c_str()
+                      : "");
       return finish(grip_state->state() == "reached" || grip_state->state() == "grasped" ? 0 : 1);
     }
     if (status_count == seen_status) continue;
     const auto& s = *status;
     if (what == "stop" || (s.goal_id() == goal_before && s.result() == "rejected")) {
-      std::printf("mavi_arm: %s %s%s\n", what.c_str(), what == "stop" ? s.state().c_str() : "rejected",
+      std::printf("mavi_arm: %s %s%s\n", what.c_str(),
+                  what == "stop" ? s.state().c_str() : "rejected",
                   s.reason().empty() ? "" : (": " + s.reason()).c_str());
       return finish(what == "stop" ? 0 : 1);
     }
@@ -223,7 +241,8 @@ int main(int argc, char** argv) {
       }
       continue;
     }
-    std::printf("mavi_arm: goal %u %s%s\n", s.goal_id(), s.result().c_str(), s.reason().empty() ? "" : (": " + s.reason()).c_str());
+    std::printf("mavi_arm: goal %u %s%s\n", s.goal_id(), s.result().c_str(),
+                s.reason().empty() ? "" : (": " + s.reason()).c_str());
     return finish(s.result() == "reached" ? 0 : 1);
   }
   std::cerr << "mavi_arm: no result within " << timeout << " s" << std::endl;

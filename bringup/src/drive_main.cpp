@@ -24,7 +24,8 @@ void on_signal(int) { g_stop = true; }
 
 int usage(const std::string& why) {
   std::cerr << "mavi_drive: " << why
-            << "\nusage: mavi_drive [--vx m/s] [--vy m/s] [--wz rad/s] [--seconds S] [--topic cmd_vel] [--domain N]\n";
+            << "\nusage: mavi_drive [--vx m/s] [--vy m/s] [--wz rad/s] [--seconds S] [--topic "
+               "cmd_vel] [--domain N]\n";
   return 2;
 }
 
@@ -69,9 +70,10 @@ int main(int argc, char** argv) {
   auto& ctx = runtime.create_context("drive");
   auto publisher = ctx.create_publisher<geometry_msgs::msg::Twist>(topic, mavi::Qos::reliable(10));
   runtime.start();
-  std::cout << "mavi_drive: vx=" << vx << " vy=" << vy << " wz=" << wz << " for " << seconds << " s on " << topic
-            << " (domain " << domain << ")" << std::endl;
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let discovery match the controller
+  std::cout << "mavi_drive: vx=" << vx << " vy=" << vy << " wz=" << wz << " for " << seconds
+            << " s on " << topic << " (domain " << domain << ")" << std::endl;
+  std::this_thread::sleep_for(
+      std::chrono::milliseconds(500));  // let discovery match the controller
   auto twist = [&](double x, double y, double z) {
     geometry_msgs::msg::Twist t;
     t.linear().x(x);

@@ -27,7 +27,8 @@ std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
 int usage(const std::string& why) {
-  std::cerr << "mavi_goal: " << why << "\nusage: mavi_goal X Y [YAW] [--domain N] [--timeout S]   (map frame: m, m, rad)\n";
+  std::cerr << "mavi_goal: " << why
+            << "\nusage: mavi_goal X Y [YAW] [--domain N] [--timeout S]   (map frame: m, m, rad)\n";
   return 2;
 }
 
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) return usage("missing value after " + arg);
       const auto v = number(argv[++i]);
       if (arg == "--domain") {
-        if (!v || *v < 0 || *v > 232 || *v != std::floor(*v)) return usage("--domain wants an integer in [0, 232]");
+        if (!v || *v < 0 || *v > 232 || *v != std::floor(*v))
+          return usage("--domain wants an integer in [0, 232]");
         domain = static_cast<int>(*v);
       } else {
         if (!v || *v <= 0 || *v > 86400) return usage("--timeout wants seconds in (0, 86400]");
@@ -76,19 +78,24 @@ int main(int argc, char** argv) {
   std::mutex mutex;
   std::vector<std::string> statuses;  // as they come
   auto status_sub = ctx.create_subscription<std_msgs::msg::String>(
-      "navigation/status", mavi::Qos::latched(1), [&](std::shared_ptr<const std_msgs::msg::String> m) {
+      "navigation/status", mavi::Qos::latched(1),
+      [&](std::shared_ptr<const std_msgs::msg::String> m) {
         std::lock_guard<std::mutex> lock(mutex);
         statuses.push_back(m->data());
       });
-  auto goal_pub = ctx.create_publisher<geometry_msgs::msg::PoseStamped>("goal_pose", mavi::Qos::reliable(10));
-  auto cancel_pub = ctx.create_publisher<std_msgs::msg::Bool>("navigation/cancel", mavi::Qos::reliable(10));
+  auto goal_pub =
+      ctx.create_publisher<geometry_msgs::msg::PoseStamped>("goal_pose", mavi::Qos::reliable(10));
+  auto cancel_pub =
+      ctx.create_publisher<std_msgs::msg::Bool>("navigation/cancel", mavi::Qos::reliable(10));
   runtime.start();
   auto finish = [&](int code) {
     runtime.stop();
     return code;
   };
   const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
 
   // The navigator's latched status tells that it is there.
   std::size_t seen = 0;
@@ -101,7 +108,8 @@ int main(int argc, char** argv) {
       }
     }
     if (g_stop || elapsed() > 5) {
-      std::cerr << "mavi_goal: no navigator on domain " << domain << " (nothing on navigation/status within 5 s)" << std::endl;
+      std::cerr << "mavi_goal: no navigator on domain " << domain
+                << " (nothing on navigation/status within 5 s)" << std::endl;
       return finish(1);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -114,7 +122,8 @@ int main(int argc, char** argv) {
   goal->pose().orientation().w(std::cos(yaw / 2));
   goal->pose().orientation().z(std::sin(yaw / 2));
   goal_pub->publish(std::move(goal));
-  std::printf("mavi_goal: goal (%.2f, %.2f, %.2f) sent (domain %d)\n", pose[0], pose[1], yaw, domain);
+  std::printf("mavi_goal: goal (%.2f, %.2f, %.2f) sent (domain %d)\n", pose[0], pose[1], yaw,
+              domain);
   std::fflush(stdout);
   while (elapsed() < timeout) {
     if (g_stop) {

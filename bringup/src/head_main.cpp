@@ -32,7 +32,8 @@ void on_signal(int) { g_stop = true; }
 
 int usage(const std::string& why) {
   std::cerr << "mavi_head: " << why
-            << "\nusage: mavi_head (--pan-deg P [--tilt-deg T] [--roll-deg R] | --trace FILE) [--seconds S] [--snapshot PATH] [--domain N]\n";
+            << "\nusage: mavi_head (--pan-deg P [--tilt-deg T] [--roll-deg R] | --trace FILE) "
+               "[--seconds S] [--snapshot PATH] [--domain N]\n";
   return 2;
 }
 
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
     }
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v)) return usage(arg + ": '" + value + "' is not a finite number");
+    if (*end != '\0' || !std::isfinite(v))
+      return usage(arg + ": '" + value + "' is not a finite number");
     if (arg == "--pan-deg") {
       pan = v * M_PI / 180, pose = true;
     } else if (arg == "--tilt-deg") {
@@ -94,24 +96,31 @@ int main(int argc, char** argv) {
   options.clock = std::make_shared<mavi::SystemClock>();
   mavi::Runtime runtime(options);
   auto& ctx = runtime.create_context("head_cli");
-  auto hmd = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation", mavi::Qos::sensor_data());
-  auto snap = ctx.create_publisher<std_msgs::msg::String>("headset/snapshot", mavi::Qos::reliable(5));
+  auto hmd = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation",
+                                                                         mavi::Qos::sensor_data());
+  auto snap =
+      ctx.create_publisher<std_msgs::msg::String>("headset/snapshot", mavi::Qos::reliable(5));
   std::mutex mutex;
   std::optional<mavi_msgs::msg::PtruState> state;
-  auto state_sub = ctx.create_subscription<mavi_msgs::msg::PtruState>("ptru/state", mavi::Qos::sensor_data(),
-                                                                       [&](std::shared_ptr<const mavi_msgs::msg::PtruState> m) {
-                                                                         std::lock_guard<std::mutex> lock(mutex);
-                                                                         state = *m;
-                                                                       });
+  auto state_sub = ctx.create_subscription<mavi_msgs::msg::PtruState>(
+      "ptru/state", mavi::Qos::sensor_data(),
+      [&](std::shared_ptr<const mavi_msgs::msg::PtruState> m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        state = *m;
+      });
   runtime.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
   const Quat target = orientation_of({pan, tilt, roll});
   const auto started = std::chrono::steady_clock::now();
   double next_print = 1.0;
   for (;;) {
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double t =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (g_stop || t > seconds) break;
-    const Quat q = trace.empty() ? target : orientation_at(trace, trace.front().t + std::fmod(t, trace.back().t - trace.front().t));
+    const Quat q = trace.empty()
+                       ? target
+                       : orientation_at(trace, trace.front().t +
+                                                   std::fmod(t, trace.back().t - trace.front().t));
     auto m = std::make_unique<geometry_msgs::msg::QuaternionStamped>();
     mavi::stamp(m->header(), ctx.now(), "base_link");
     m->quaternion().w(q.w);
@@ -123,9 +132,12 @@ int main(int argc, char** argv) {
       next_print += 1.0;
       std::lock_guard<std::mutex> lock(mutex);
       if (state) {
-        std::printf("mavi_head: head pan %.1f tilt %.1f roll %.1f deg, %.1f deg from the HMD, latency %.0f ms (servo %.0f, downlink %.0f)\n",
-                    state->pan() * 180 / M_PI, state->tilt() * 180 / M_PI, state->roll() * 180 / M_PI, state->view_error() * 180 / M_PI,
-                    state->latency() * 1000, state->servo_latency() * 1000, state->downlink_latency() * 1000);
+        std::printf(
+            "mavi_head: head pan %.1f tilt %.1f roll %.1f deg, %.1f deg from the HMD, latency %.0f "
+            "ms (servo %.0f, downlink %.0f)\n",
+            state->pan() * 180 / M_PI, state->tilt() * 180 / M_PI, state->roll() * 180 / M_PI,
+            state->view_error() * 180 / M_PI, state->latency() * 1000,
+            state->servo_latency() * 1000, state->downlink_latency() * 1000);
       } else {
         std::printf("mavi_head: no ptru/state yet (is mavi::Ptru running on domain %d?)\n", domain);
       }

@@ -53,7 +53,8 @@ class Reader {
       v = node.as<int>();
     } catch (const YAML::Exception&) {
       fail(node, what + " = '" + (node.IsScalar() ? node.Scalar() : "?") +
-                     "' is not an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+                     "' is not an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "]");
     }
     if (v < lo || v > hi) {
       fail(node, what + " = " + std::to_string(v) + " is out of range [" + std::to_string(lo) +
@@ -111,12 +112,15 @@ DiscoveryConfig read_discovery(const Reader& r, const YAML::Node& node) {
       } catch (const std::exception&) {
       }
     }
-    if (colon == std::string::npos || inet_pton(AF_INET, d.server.substr(0, colon).c_str(), &address) != 1 ||
-        port < 1 || port > 65535) {
-      r.fail(node["server"], "discovery.server = '" + d.server + "' is not <IPv4 address>:<port 1-65535>");
+    if (colon == std::string::npos ||
+        inet_pton(AF_INET, d.server.substr(0, colon).c_str(), &address) != 1 || port < 1 ||
+        port > 65535) {
+      r.fail(node["server"],
+             "discovery.server = '" + d.server + "' is not <IPv4 address>:<port 1-65535>");
     }
   } else {
-    r.fail(node["mode"], "discovery.mode = '" + mode + "' (allowed: multicast, static_peers, server)");
+    r.fail(node["mode"],
+           "discovery.mode = '" + mode + "' (allowed: multicast, static_peers, server)");
   }
   return d;
 }
@@ -126,7 +130,8 @@ ThreadSpec read_thread(const Reader& r, const std::string& name, const YAML::Nod
   t.name = name;
   if (node.IsNull()) return t;
   r.only_keys(node, "thread '" + name + "'", {"realtime_priority", "cpu", "lock_memory"});
-  if (node["realtime_priority"]) t.settings.realtime_priority = r.integer(node["realtime_priority"], "realtime_priority", 0, 99);
+  if (node["realtime_priority"])
+    t.settings.realtime_priority = r.integer(node["realtime_priority"], "realtime_priority", 0, 99);
   if (node["cpu"]) t.settings.cpu = r.integer(node["cpu"], "cpu", -1, 1023);
   if (node["lock_memory"]) t.settings.lock_memory = r.boolean(node["lock_memory"], "lock_memory");
   return t;
@@ -153,8 +158,9 @@ ComponentSpec read_component(const Reader& r, const YAML::Node& node, const Proc
     const bool declared = std::any_of(process.threads.begin(), process.threads.end(),
                                       [&](const ThreadSpec& t) { return t.name == c.thread; });
     if (!declared) {
-      r.fail(node["thread"], "thread '" + c.thread + "' is not declared in the threads of process '" +
-                                 process.name + "'");
+      r.fail(node["thread"], "thread '" + c.thread +
+                                 "' is not declared in the threads of process '" + process.name +
+                                 "'");
     }
   }
   // File values first, inline values on top: the launch file has the last word.
@@ -166,8 +172,8 @@ ComponentSpec read_component(const Reader& r, const YAML::Node& node, const Proc
     values = load_parameter_file(type->description.parameters, file.string()).values();
   }
   if (node["parameters"]) {
-    const Parameters inline_values = load_parameters(
-        type->description.parameters, node["parameters"], r.path());
+    const Parameters inline_values =
+        load_parameters(type->description.parameters, node["parameters"], r.path());
     for (const auto& entry : node["parameters"]) {
       const std::string key = entry.first.Scalar();
       values[key] = inline_values.values().at(key);
@@ -181,7 +187,8 @@ ComponentSpec read_component(const Reader& r, const YAML::Node& node, const Proc
 
 LaunchSpec load_launch_file(const std::string& path) {
   YAML::Node root;
-  if (!std::filesystem::is_regular_file(path)) throw LaunchError(path + ": cannot open launch file");
+  if (!std::filesystem::is_regular_file(path))
+    throw LaunchError(path + ": cannot open launch file");
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -192,7 +199,8 @@ LaunchSpec load_launch_file(const std::string& path) {
     throw LaunchError(path + ": " + e.what());
   }
   Reader r(path);
-  if (!root.IsMap()) throw LaunchError(path + ": a launch file is a map (domain, discovery, qos, hosts)");
+  if (!root.IsMap())
+    throw LaunchError(path + ": a launch file is a map (domain, discovery, qos, hosts)");
   r.only_keys(root, "the launch file", {"domain", "clock", "discovery", "qos", "hosts"});
 
   LaunchSpec spec;
@@ -221,18 +229,22 @@ LaunchSpec load_launch_file(const std::string& path) {
     spec.hosts.push_back(host);
     r.only_keys(host_entry.second, "host '" + host + "'", {"processes"});
     const YAML::Node processes = host_entry.second["processes"];
-    if (!processes || !processes.IsMap()) r.fail(host_entry.second, "host '" + host + "' needs processes: {...}");
+    if (!processes || !processes.IsMap())
+      r.fail(host_entry.second, "host '" + host + "' needs processes: {...}");
     for (const auto& process_entry : processes) {
       ProcessSpec p;
       p.host = host;
       p.name = process_entry.first.Scalar();
-      if (!process_names.insert(p.name).second) r.fail(process_entry.first, "process '" + p.name + "' defined twice");
+      if (!process_names.insert(p.name).second)
+        r.fail(process_entry.first, "process '" + p.name + "' defined twice");
       const YAML::Node& body = process_entry.second;
       r.only_keys(body, "process '" + p.name + "'", {"standalone", "threads", "components"});
       if (body["standalone"]) p.standalone = r.boolean(body["standalone"], "standalone");
       if (body["threads"]) {
-        if (!body["threads"].IsMap()) r.fail(body["threads"], "threads must be a map of name: {settings}");
-        for (const auto& t : body["threads"]) p.threads.push_back(read_thread(r, t.first.Scalar(), t.second));
+        if (!body["threads"].IsMap())
+          r.fail(body["threads"], "threads must be a map of name: {settings}");
+        for (const auto& t : body["threads"])
+          p.threads.push_back(read_thread(r, t.first.Scalar(), t.second));
       }
       if (!body["components"] || !body["components"].IsSequence()) {
         r.fail(body, "process '" + p.name + "' needs components: [...]");

@@ -4,9 +4,9 @@
 //
 //   domain: 0
 //   clock: steady                    # steady | system
-//   discovery: {mode: multicast}     # multicast | static_peers (peers: [ip, ...]) | server (server: ip:port)
-//   qos: {chatter: {depth: 20}}      # per-topic overrides (see mavi/runtime/qos.hpp)
-//   hosts:
+//   discovery: {mode: multicast}     # multicast | static_peers (peers: [ip, ...]) | server
+//   (server: ip:port) qos: {chatter: {depth: 20}}      # per-topic overrides (see
+//   mavi/runtime/qos.hpp) hosts:
 //     robot:
 //       processes:
 //         robot_main:

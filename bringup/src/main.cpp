@@ -42,7 +42,8 @@ struct CommandLine {
 };
 
 const char* const kUsage =
-    "usage: mavi_bringup <launch.yaml> [--host NAME] [--process NAME] [--domain N] [--duration S] [--stats]\n"
+    "usage: mavi_bringup <launch.yaml> [--host NAME] [--process NAME] [--domain N] [--duration S] "
+    "[--stats]\n"
     "       mavi_bringup --describe <type>\n"
     "       mavi_bringup --list\n";
 
@@ -80,7 +81,8 @@ CommandLine parse(int argc, char** argv) {
       try {
         std::size_t used = 0;
         cl.duration_s = std::stod(text, &used);
-        if (used != text.size() || !(*cl.duration_s > 0) || *cl.duration_s > 1e7) throw std::exception();
+        if (used != text.size() || !(*cl.duration_s > 0) || *cl.duration_s > 1e7)
+          throw std::exception();
       } catch (const std::exception&) {
         usage_error("--duration = '" + text + "' is not a positive number of seconds");
       }
@@ -100,8 +102,9 @@ CommandLine parse(int argc, char** argv) {
 
 // Starts `mavi_bringup <launch> --host H --process P ...` as a child process.
 pid_t spawn_child(const CommandLine& cl, int domain, const ProcessSpec& p) {
-  std::vector<std::string> args = {"/proc/self/exe", cl.launch_file, "--host", p.host,
-                                   "--process", p.name, "--domain", std::to_string(domain)};
+  std::vector<std::string> args = {"/proc/self/exe", cl.launch_file,        "--host",
+                                   p.host,           "--process",           p.name,
+                                   "--domain",       std::to_string(domain)};
   if (cl.duration_s) args.insert(args.end(), {"--duration", std::to_string(*cl.duration_s)});
   if (cl.stats) args.push_back("--stats");
   std::vector<char*> argv;
@@ -175,13 +178,15 @@ int main(int argc, char** argv) {
     if (!known_host) {
       std::string hosts;
       for (const auto& h : launch.hosts) hosts += (hosts.empty() ? "" : ", ") + h;
-      usage_error("host '" + *cl.host + "' is not in " + cl.launch_file + " (hosts: " + hosts + ")");
+      usage_error("host '" + *cl.host + "' is not in " + cl.launch_file + " (hosts: " + hosts +
+                  ")");
     }
     for (const auto& p : launch.processes) {
       if (p.host != *cl.host || (cl.process && p.name != *cl.process)) continue;
       (here.empty() ? here : children).push_back(&p);
     }
-    if (here.empty()) usage_error("no process '" + cl.process.value_or("") + "' on host '" + *cl.host + "'");
+    if (here.empty())
+      usage_error("no process '" + cl.process.value_or("") + "' on host '" + *cl.host + "'");
   } else {
     if (cl.process) usage_error("--process needs --host");
     for (const auto& p : launch.processes) (p.standalone ? children : here).push_back(&p);
@@ -204,7 +209,8 @@ int main(int argc, char** argv) {
   options.domain = domain;
   options.duration_s = cl.duration_s;
   options.stats = cl.stats;
-  options.process_label = here.empty() ? "bringup" : (cl.host ? here.front()->name : std::string("all"));
+  options.process_label =
+      here.empty() ? "bringup" : (cl.host ? here.front()->name : std::string("all"));
   int code = 0;
   if (here.empty()) {
     mavi::bringup::wait_for_stop(cl.duration_s, pids);  // only standalone processes: supervise

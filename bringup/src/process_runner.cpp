@@ -28,7 +28,8 @@ sigset_t stop_signals() {
 bool a_child_exited(const std::vector<int>& children) {
   for (int pid : children) {
     siginfo_t info{};
-    if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid) {
+    if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+        info.si_pid == pid) {
       return true;
     }
   }
@@ -51,7 +52,8 @@ int wait_for_stop(std::optional<double> duration_s, const std::vector<int>& chil
     if (duration_s) {
       timespec now{};
       clock_gettime(CLOCK_MONOTONIC, &now);
-      const double left = *duration_s - ((now.tv_sec - start.tv_sec) + (now.tv_nsec - start.tv_nsec) * 1e-9);
+      const double left =
+          *duration_s - ((now.tv_sec - start.tv_sec) + (now.tv_nsec - start.tv_nsec) * 1e-9);
       if (left <= 0) return 0;
       const double step = std::min(left, 1.0);
       timeout.tv_sec = static_cast<time_t>(step);
@@ -79,9 +81,11 @@ int run_processes(const LaunchSpec& launch, const std::vector<const ProcessSpec*
     built = std::make_unique<Runtime>(runtime_options);
     for (const ProcessSpec* process : processes) {
       // Thread names are the launch file's, per process: "control" in two processes is two threads.
-      for (const ThreadSpec& t : process->threads) built->executor(process->name + "/" + t.name, t.settings);
+      for (const ThreadSpec& t : process->threads)
+        built->executor(process->name + "/" + t.name, t.settings);
       for (const ComponentSpec& c : process->components) {
-        built->add_component(c.type, c.name, c.parameters, c.thread.empty() ? "" : process->name + "/" + c.thread);
+        built->add_component(c.type, c.name, c.parameters,
+                             c.thread.empty() ? "" : process->name + "/" + c.thread);
         ++count;
       }
     }
@@ -91,8 +95,9 @@ int run_processes(const LaunchSpec& launch, const std::vector<const ProcessSpec*
   }
   Runtime& runtime = *built;
   runtime.start();
-  log.info(str("running ", count, " components on DDS domain ", options.domain,
-               options.duration_s ? str(" for ", *options.duration_s, " s") : std::string(" until Ctrl-C")));
+  log.info(str(
+      "running ", count, " components on DDS domain ", options.domain,
+      options.duration_s ? str(" for ", *options.duration_s, " s") : std::string(" until Ctrl-C")));
 
   const int sig = wait_for_stop(options.duration_s, children);
   if (sig > 0) log.info(str("signal ", sig, ": stopping"));

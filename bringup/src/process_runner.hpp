@@ -12,7 +12,7 @@ struct RunOptions {
   int domain = 0;
   std::optional<double> duration_s;  // none: until SIGINT/SIGTERM
   bool stats = false;
-  std::string process_label;         // for logs and the DDS participant name
+  std::string process_label;  // for logs and the DDS participant name
 };
 
 // Blocks SIGINT, SIGTERM and SIGCHLD in the calling thread; call before any thread exists so that

@@ -4,7 +4,8 @@
 // with 1 Mbps line timing, torque on, while a driver commands every joint at 100 Hz (wheels in
 // velocity, arm, grippers and head in position), so that every cycle writes every goal. Prints
 // the layout's computed budget and, last:
-//   cycle_hz=<x> p50_cycle_us=<x> p99_cycle_us=<x> bus_utilization=<0..1> missed_cycles=<n> crc_errors=<n>
+//   cycle_hz=<x> p50_cycle_us=<x> p99_cycle_us=<x> bus_utilization=<0..1> missed_cycles=<n>
+//   crc_errors=<n>
 // cycle times are wall times of the DCM's cycle callback (bus work and publishing); bus_utilization
 // is the mean share of the line the cycles used (bytes × 10 bits / baud + return delays);
 // missed_cycles counts periods in which no cycle ran, late_cycles (the line before) cycles that
@@ -23,7 +24,8 @@
 namespace {
 
 int usage(const std::string& why) {
-  std::cerr << "mavi_bench_dcm: " << why << "\nusage: mavi_bench_dcm [--seconds S] [--corrupt FRACTION] [--no-realtime]\n";
+  std::cerr << "mavi_bench_dcm: " << why
+            << "\nusage: mavi_bench_dcm [--seconds S] [--corrupt FRACTION] [--no-realtime]\n";
   return 2;
 }
 
@@ -64,10 +66,12 @@ int main(int argc, char** argv) {
   options.dcm_realtime_priority = realtime ? 80 : 0;
   options.sim_realtime_priority = realtime ? 85 : 0;
   testing::DcmOnSimBus rig(options);
-  auto commands = rig.driver().create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
+  auto commands = rig.driver().create_publisher<mavi_msgs::msg::JointCommand>("joint_commands",
+                                                                              Qos::reliable(10));
   std::uint64_t joint_states = 0;
   auto states = rig.driver().create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(), [&](std::shared_ptr<const sensor_msgs::msg::JointState>) { ++joint_states; });
+      "joint_states", Qos::sensor_data(),
+      [&](std::shared_ptr<const sensor_msgs::msg::JointState>) { ++joint_states; });
   const Time t0 = rig.driver().now();
   rig.driver().create_timer(std::chrono::milliseconds(10), [&] {
     const double t = to_seconds(rig.driver().now() - t0);
@@ -79,25 +83,32 @@ int main(int argc, char** argv) {
     commands->publish(std::move(wheels));
     mavi_msgs::msg::JointCommand arm;
     arm.mode(mavi_msgs::msg::JointCommand_Constants::MODE_POSITION);
-    arm.name({"lift", "shoulder", "elbow", "wrist_yaw", "wrist_pitch", "wrist_roll", "gripper", "base_gripper", "ptru_pan",
-              "ptru_tilt", "ptru_roll"});
+    arm.name({"lift", "shoulder", "elbow", "wrist_yaw", "wrist_pitch", "wrist_roll", "gripper",
+              "base_gripper", "ptru_pan", "ptru_tilt", "ptru_roll"});
     const double s = std::sin(0.5 * t);
-    arm.position({0.3 + 0.01 * s, s, -s, 0.5 * s, 0.5 * s, s, 0.6 + 0.4 * s, 0.6 - 0.4 * s, s, 0.5 * s, 0.3 * s});
+    arm.position({0.3 + 0.01 * s, s, -s, 0.5 * s, 0.5 * s, s, 0.6 + 0.4 * s, 0.6 - 0.4 * s, s,
+                  0.5 * s, 0.3 * s});
     commands->publish(std::move(arm));
   });
   rig.start();
-  std::printf("mavi_bench_dcm: %.0f s, corrupt %.4f, %s, full MAVI layout on %s\n", seconds, corrupt,
-              realtime ? "SCHED_FIFO 80 (dcm) / 85 (devices)" : "default scheduler", rig.link().c_str());
+  std::printf("mavi_bench_dcm: %.0f s, corrupt %.4f, %s, full MAVI layout on %s\n", seconds,
+              corrupt, realtime ? "SCHED_FIFO 80 (dcm) / 85 (devices)" : "default scheduler",
+              rig.link().c_str());
   std::fflush(stdout);
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   rig.stop();
   const auto r = rig.dcm_report();
-  std::printf("joint_states=%llu rejected_command_entries=%.0f timeouts=%.0f late_cycles=%.0f cycle_max_us=%.0f "
-              "bus_utilization_max=%.3f\n",
-              static_cast<unsigned long long>(joint_states), value(r, "rejected_command_entries"), value(r, "timeouts"),
-              value(r, "late_cycles"), value(r, "cycle_max_us"), value(r, "bus_utilization_max"));
-  std::printf("cycle_hz=%.2f p50_cycle_us=%.0f p99_cycle_us=%.0f bus_utilization=%.3f missed_cycles=%.0f crc_errors=%.0f\n",
-              value(r, "cycle_hz"), value(r, "cycle_p50_us"), value(r, "cycle_p99_us"), value(r, "bus_utilization_mean"),
-              value(r, "missed_cycles"), value(r, "crc_errors"));
+  std::printf(
+      "joint_states=%llu rejected_command_entries=%.0f timeouts=%.0f late_cycles=%.0f "
+      "cycle_max_us=%.0f "
+      "bus_utilization_max=%.3f\n",
+      static_cast<unsigned long long>(joint_states), value(r, "rejected_command_entries"),
+      value(r, "timeouts"), value(r, "late_cycles"), value(r, "cycle_max_us"),
+      value(r, "bus_utilization_max"));
+  std::printf(
+      "cycle_hz=%.2f p50_cycle_us=%.0f p99_cycle_us=%.0f bus_utilization=%.3f missed_cycles=%.0f "
+      "crc_errors=%.0f\n",
+      value(r, "cycle_hz"), value(r, "cycle_p50_us"), value(r, "cycle_p99_us"),
+      value(r, "bus_utilization_mean"), value(r, "missed_cycles"), value(r, "crc_errors"));
   return 0;
 }

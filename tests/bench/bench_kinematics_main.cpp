@@ -17,7 +17,9 @@ template <class F>
 double ns_per_call(F&& f, int calls) {
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < calls; ++i) f(i);
-  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() / calls;
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start)
+             .count() /
+         calls;
 }
 
 volatile double g_sink;  // keeps the optimizer from dropping the work
@@ -44,7 +46,11 @@ int main() {
       kCalls);
   std::printf("name=mecanum_ik_saturate ns_per_call=%.1f\n", saturation);
   Odometry odom;
-  const double odometry = ns_per_call([&](int i) { odom.update({0.3, 0.1, 0.2 + 1e-9 * i}, 0.01); }, kCalls / 10);
+  const double odometry = ns_per_call(
+      [&](int i) {
+        odom.update({0.3, 0.1, 0.2 + 1e-9 * i}, 0.01);
+      },
+      kCalls / 10);
   g_sink = odom.pose().x;
   std::printf("name=odometry_update ns_per_call=%.1f\n", odometry);
 
@@ -59,7 +65,8 @@ int main() {
   for (int i = 0; i < 10000; ++i) {
     arm::JointVector q;
     for (int j = 0; j < 6; ++j) {
-      std::uniform_real_distribution<double> d(limits.lower[static_cast<std::size_t>(j)] * 0.8, limits.upper[static_cast<std::size_t>(j)] * 0.8);
+      std::uniform_real_distribution<double> d(limits.lower[static_cast<std::size_t>(j)] * 0.8,
+                                               limits.upper[static_cast<std::size_t>(j)] * 0.8);
       q[static_cast<std::size_t>(j)] = d(rng);
     }
     joints.push_back(q);
@@ -68,12 +75,18 @@ int main() {
   const int n = static_cast<int>(poses.size());
   const double ik = ns_per_call(
       [&](int i) {
-        const auto r = arm::inverse_kinematics(geometry, limits, poses[static_cast<std::size_t>(i % n)], joints[static_cast<std::size_t>(i % n)]);
+        const auto r =
+            arm::inverse_kinematics(geometry, limits, poses[static_cast<std::size_t>(i % n)],
+                                    joints[static_cast<std::size_t>(i % n)]);
         g_sink = r.ok() ? (*r.joints)[1] : 0.0;
       },
       1'000'000);
   std::printf("name=arm_analytic_ik ns_per_call=%.1f\n", ik);
-  const double fk = ns_per_call([&](int i) { g_sink = arm::forward_kinematics(geometry, joints[static_cast<std::size_t>(i % n)]).x; }, 1'000'000);
+  const double fk = ns_per_call(
+      [&](int i) {
+        g_sink = arm::forward_kinematics(geometry, joints[static_cast<std::size_t>(i % n)]).x;
+      },
+      1'000'000);
   std::printf("name=arm_fk ns_per_call=%.1f\n", fk);
   // Two starts: near the answer (teleoperation: the last joints, 0.1 off each), and the arm's home
   // pose (a goal from nowhere).
@@ -91,8 +104,11 @@ int main() {
           g_sink = r.joints[1];
         },
         n);
-    std::printf("name=arm_numeric_dls_ik_%s ns_per_call=%.1f iterations_mean=%.2f converged=%d/%d analytic_speedup=%.1f\n",
-                from_home ? "from_home" : "near_start", numeric, static_cast<double>(iterations) / n, converged, n, numeric / ik);
+    std::printf(
+        "name=arm_numeric_dls_ik_%s ns_per_call=%.1f iterations_mean=%.2f converged=%d/%d "
+        "analytic_speedup=%.1f\n",
+        from_home ? "from_home" : "near_start", numeric, static_cast<double>(iterations) / n,
+        converged, n, numeric / ik);
   }
   return 0;
 }

@@ -47,16 +47,20 @@ int main(int argc, char** argv) {
     const double pan = -1.0 + 2.0 * i / pairs;
     renderer.render(head_pose(3.0, 9.5, 0.3, {0.05, 0, 1.3}, pan, 0.1, 0.0), left, right);
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / pairs;
-  std::printf("camera=%s width=%d height=%d pairs=%d render_ms_per_pair=%.2f\n", fisheye ? "fisheye" : "pinhole", camera.width,
-              camera.height, pairs, ms);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
+      pairs;
+  std::printf("camera=%s width=%d height=%d pairs=%d render_ms_per_pair=%.2f\n",
+              fisheye ? "fisheye" : "pinhole", camera.width, camera.height, pairs, ms);
   if (!png.empty()) {
     cv::Mat side(camera.height, 2 * camera.width, CV_8UC3);
     for (int v = 0; v < camera.height; ++v) {
       for (int u = 0; u < camera.width; ++u) {
         for (int k = 0; k < 3; ++k) {
-          side.at<cv::Vec3b>(v, u)[2 - k] = left.data[(static_cast<std::size_t>(v) * camera.width + u) * 3 + k];
-          side.at<cv::Vec3b>(v, u + camera.width)[2 - k] = right.data[(static_cast<std::size_t>(v) * camera.width + u) * 3 + k];
+          side.at<cv::Vec3b>(v, u)[2 - k] =
+              left.data[(static_cast<std::size_t>(v) * camera.width + u) * 3 + k];
+          side.at<cv::Vec3b>(v, u + camera.width)[2 - k] =
+              right.data[(static_cast<std::size_t>(v) * camera.width + u) * 3 + k];
         }
       }
     }

@@ -1,6 +1,7 @@
 // mavi_bench_timer: period jitter of a runtime timer at 100 Hz on the steady clock, measured by the
 // timer itself (|actual period − 10 ms|). Prints:
-//   timer_hz=100 seconds=<s> fired=<n> jitter_p50_us=<x> jitter_p99_us=<y> jitter_max_us=<z> overruns=<n>
+//   timer_hz=100 seconds=<s> fired=<n> jitter_p50_us=<x> jitter_p99_us=<y> jitter_max_us=<z>
+//   overruns=<n>
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
@@ -16,8 +17,10 @@ int main(int argc, char** argv) {
   executor.stop();
   const mavi::TimerStats s = timer->stats();
   auto us = [](mavi::Duration d) { return std::chrono::duration<double, std::micro>(d).count(); };
-  std::printf("timer_hz=100 seconds=%.0f fired=%llu jitter_p50_us=%.1f jitter_p99_us=%.1f jitter_max_us=%.1f overruns=%llu\n",
-              seconds, static_cast<unsigned long long>(s.fired), us(s.jitter_p50), us(s.jitter_p99),
-              us(s.jitter_max), static_cast<unsigned long long>(s.overruns));
+  std::printf(
+      "timer_hz=100 seconds=%.0f fired=%llu jitter_p50_us=%.1f jitter_p99_us=%.1f "
+      "jitter_max_us=%.1f overruns=%llu\n",
+      seconds, static_cast<unsigned long long>(s.fired), us(s.jitter_p50), us(s.jitter_p99),
+      us(s.jitter_max), static_cast<unsigned long long>(s.overruns));
   return 0;
 }

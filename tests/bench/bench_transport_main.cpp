@@ -16,14 +16,19 @@
 
 int main(int argc, char** argv) {
   std::string only, echo;
-  int domain = 231;  // above the test domains (mavi/runtime/testing/test_domain.hpp); + 1 for raw_dds
+  int domain =
+      231;  // above the test domains (mavi/runtime/testing/test_domain.hpp); + 1 for raw_dds
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
-    if (key == "--only") only = argv[i + 1];
-    else if (key == "--echo") echo = argv[i + 1];
-    else if (key == "--domain") domain = std::atoi(argv[i + 1]);
+    if (key == "--only")
+      only = argv[i + 1];
+    else if (key == "--echo")
+      echo = argv[i + 1];
+    else if (key == "--domain")
+      domain = std::atoi(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: mavi_bench_transport [--only intra|inter|raw_dds] [--domain N]\n");
+      std::fprintf(stderr,
+                   "usage: mavi_bench_transport [--only intra|inter|raw_dds] [--domain N]\n");
       return 2;
     }
   }
@@ -32,7 +37,8 @@ int main(int argc, char** argv) {
     sigemptyset(&set);
     sigaddset(&set, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &set, nullptr);  // before any thread: sigwait in the echo loop
-    return echo == "raw_dds" ? mavi::bench::run_raw_dds_echo(domain) : mavi::bench::run_runtime_echo(domain);
+    return echo == "raw_dds" ? mavi::bench::run_raw_dds_echo(domain)
+                             : mavi::bench::run_runtime_echo(domain);
   }
   if (only.empty() || only == "intra") mavi::bench::run_intra();
   if (only.empty() || only == "inter") mavi::bench::run_inter(domain);

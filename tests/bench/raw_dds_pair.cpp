@@ -27,7 +27,8 @@ using namespace std::chrono_literals;
 
 class Endpoints {
  public:
-  Endpoints(int domain, const char* out_topic, const char* in_topic, dds::DataReaderListener* listener) {
+  Endpoints(int domain, const char* out_topic, const char* in_topic,
+            dds::DataReaderListener* listener) {
     participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
         domain, dds::PARTICIPANT_QOS_DEFAULT);
     dds::TypeSupport type(new mavi_msgs::msg::BenchPayloadPubSubType());
@@ -44,8 +45,10 @@ class Endpoints {
     rq.durability().kind = dds::VOLATILE_DURABILITY_QOS;
     rq.history().kind = dds::KEEP_LAST_HISTORY_QOS;
     rq.history().depth = 1;
-    writer_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT)->create_datawriter(out, wq);
-    reader_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT)->create_datareader(in, rq, listener);
+    writer_ =
+        participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT)->create_datawriter(out, wq);
+    reader_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT)
+                  ->create_datareader(in, rq, listener);
   }
   ~Endpoints() {
     participant_->delete_contained_entities();

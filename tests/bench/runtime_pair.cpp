@@ -85,11 +85,12 @@ void run_inter(int domain) {
     auto& ctx = runtime.create_context("pub");
     auto publisher = ctx.create_publisher<Payload>("bench_data", kQos);
     AckWaiter waiter;
-    auto sub = ctx.create_subscription<Payload>("bench_ack", kQos, [&](std::shared_ptr<const Payload> p) {
-      waiter.ack(p->seq(), p->send_time_ns());
-    });
+    auto sub = ctx.create_subscription<Payload>(
+        "bench_ack", kQos,
+        [&](std::shared_ptr<const Payload> p) { waiter.ack(p->seq(), p->send_time_ns()); });
     runtime.start();
-    for (int i = 0; i < 1000 && publisher->subscriber_count() == 0; ++i) std::this_thread::sleep_for(10ms);
+    for (int i = 0; i < 1000 && publisher->subscriber_count() == 0; ++i)
+      std::this_thread::sleep_for(10ms);
     std::this_thread::sleep_for(200ms);  // let the ack topic match too
     for (const Case& c : cases()) {
       run_case("inter", c, [&](std::size_t bytes, std::uint64_t seq) {
@@ -107,13 +108,14 @@ int run_runtime_echo(int domain) {
   Runtime runtime(options("bench_echo", domain, true));
   auto& ctx = runtime.create_context("echo");
   auto ack = ctx.create_publisher<Payload>("bench_ack", kQos);
-  auto sub = ctx.create_subscription<Payload>("bench_data", kQos, [&](std::shared_ptr<const Payload> p) {
-    const std::int64_t latency = monotonic_ns() - p->send_time_ns();
-    auto a = std::make_unique<Payload>();
-    a->seq(p->seq());
-    a->send_time_ns(latency);
-    ack->publish(std::move(a));
-  });
+  auto sub =
+      ctx.create_subscription<Payload>("bench_data", kQos, [&](std::shared_ptr<const Payload> p) {
+        const std::int64_t latency = monotonic_ns() - p->send_time_ns();
+        auto a = std::make_unique<Payload>();
+        a->seq(p->seq());
+        a->send_time_ns(latency);
+        ack->publish(std::move(a));
+      });
   runtime.start();
   sigset_t set;
   sigemptyset(&set);

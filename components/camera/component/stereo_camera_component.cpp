@@ -18,25 +18,48 @@ class StereoCameraComponent : public Component {
  public:
   static ComponentDescription describe() {
     ComponentDescription d;
-    d.summary = "stereo pair from two cameras, or one side-by-side camera or video file, via OpenCV VideoCapture";
-    d.parameters.declare("left", "0", {.description = "device index or video file; alone: side-by-side pairs"})
-        .declare("right", "", {.description = "device index or video file of the right camera (empty: side by side)"})
+    d.summary =
+        "stereo pair from two cameras, or one side-by-side camera or video file, via OpenCV "
+        "VideoCapture";
+    d.parameters
+        .declare("left", "0",
+                 {.description = "device index or video file; alone: side-by-side pairs"})
+        .declare(
+            "right", "",
+            {.description = "device index or video file of the right camera (empty: side by side)"})
         .declare("loop", true, {.description = "start a video file again at its end"})
-        .declare("rate_hz", 30.0, {.unit = "Hz", .description = "frames per second to grab", .min = 1, .max = 120})
-        .declare("horizontal_fov", 1.2, {.unit = "rad", .description = "of each camera, for camera_info", .min = 0.1, .max = 3.5})
+        .declare("rate_hz", 30.0,
+                 {.unit = "Hz", .description = "frames per second to grab", .min = 1, .max = 120})
+        .declare("horizontal_fov", 1.2,
+                 {.unit = "rad",
+                  .description = "of each camera, for camera_info",
+                  .min = 0.1,
+                  .max = 3.5})
         .declare("fisheye", false, {.description = "equidistant lenses (else pinhole)"})
-        .declare("baseline", 0.06, {.unit = "m", .description = "distance between the cameras", .min = 0.01, .max = 1})
+        .declare(
+            "baseline", 0.06,
+            {.unit = "m", .description = "distance between the cameras", .min = 0.01, .max = 1})
         .declare("prefix", "stereo", {.description = "topic prefix"})
         .declare("frame", "stereo", {.description = "frame prefix (<frame>_left_optical)"})
-        .declare("jpeg_quality", 80, {.description = "JPEG <prefix>/*/image_raw/compressed for links off the robot (0: none)", .min = 0, .max = 100})
-        .declare("capture_orientation", true, {.description = "stamp each pair with the head's orientation from the PTRU's joint_states"});
-    d.topics = {{TopicDescription::Direction::kPublishes, "<prefix>/left/image_raw", "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
-                {TopicDescription::Direction::kPublishes, "<prefix>/right/image_raw", "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
-                {TopicDescription::Direction::kPublishes, "<prefix>/{left,right}/camera_info", "sensor_msgs/msg/CameraInfo",
-                 "rate_hz", "intrinsics, baseline"},
-                {TopicDescription::Direction::kPublishes, "<prefix>/capture_orientation", "geometry_msgs/msg/QuaternionStamped", "rate_hz",
-                 "the head at capture, base_link"},
-                {TopicDescription::Direction::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "ptru_pan, ptru_tilt, ptru_roll"}};
+        .declare("jpeg_quality", 80,
+                 {.description =
+                      "JPEG <prefix>/*/image_raw/compressed for links off the robot (0: none)",
+                  .min = 0,
+                  .max = 100})
+        .declare("capture_orientation", true,
+                 {.description =
+                      "stamp each pair with the head's orientation from the PTRU's joint_states"});
+    d.topics = {
+        {TopicDescription::Direction::kPublishes, "<prefix>/left/image_raw",
+         "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
+        {TopicDescription::Direction::kPublishes, "<prefix>/right/image_raw",
+         "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
+        {TopicDescription::Direction::kPublishes, "<prefix>/{left,right}/camera_info",
+         "sensor_msgs/msg/CameraInfo", "rate_hz", "intrinsics, baseline"},
+        {TopicDescription::Direction::kPublishes, "<prefix>/capture_orientation",
+         "geometry_msgs/msg/QuaternionStamped", "rate_hz", "the head at capture, base_link"},
+        {TopicDescription::Direction::kSubscribes, "joint_states", "sensor_msgs/msg/JointState",
+         "100 Hz", "ptru_pan, ptru_tilt, ptru_roll"}};
     return d;
   }
 
@@ -45,12 +68,13 @@ class StereoCameraComponent : public Component {
     intrinsics_.fisheye = params().get<bool>("fisheye");
     intrinsics_.baseline_m = params().get<double>("baseline");
     fov_ = fov;
-    publisher_ = std::make_unique<StereoPublisher>(context, params().get<std::string>("prefix"), params().get<std::string>("frame"),
-                                                   intrinsics_);
+    publisher_ = std::make_unique<StereoPublisher>(context, params().get<std::string>("prefix"),
+                                                   params().get<std::string>("frame"), intrinsics_);
     publisher_->set_jpeg_quality(params().get<int>("jpeg_quality"));
     if (params().get<bool>("capture_orientation")) {
       joints_ = context.create_subscription<sensor_msgs::msg::JointState>(
-          "joint_states", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+          "joint_states", Qos::sensor_data(),
+          [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
             static const char* const kJoints[3] = {"ptru_pan", "ptru_tilt", "ptru_roll"};
             std::array<std::optional<double>, 3> a;
             for (std::size_t i = 0; i < m->name().size() && i < m->position().size(); ++i) {
@@ -72,7 +96,8 @@ class StereoCameraComponent : public Component {
   // of the robot starts without it.
   bool open() {
     try {
-      source_ = std::make_unique<VideoCaptureSource>(params().get<std::string>("left"), params().get<std::string>("right"),
+      source_ = std::make_unique<VideoCaptureSource>(params().get<std::string>("left"),
+                                                     params().get<std::string>("right"),
                                                      params().get<bool>("loop"));
     } catch (const std::exception& e) {
       if (!reported_) log().error(std::string(e.what()) + "; retrying every second");
@@ -91,7 +116,8 @@ class StereoCameraComponent : public Component {
     Frame left, right;
     if (!source_->grab(left, right)) {
       log().error("no frame from " + source_->describe() + "; reopening");
-      context().diagnostics().set_status(Diagnostics::Level::kError, "no frame from " + source_->describe());
+      context().diagnostics().set_status(Diagnostics::Level::kError,
+                                         "no frame from " + source_->describe());
       source_.reset();
       next_open_ = context().now() + std::chrono::seconds(1);
       return;
@@ -101,7 +127,8 @@ class StereoCameraComponent : public Component {
     if (left.width != width_) {
       // The focal length follows from the frame width and the field of view.
       width_ = left.width;
-      intrinsics_.focal_px = intrinsics_.fisheye ? (width_ / 2.0) / (fov_ / 2) : (width_ / 2.0) / std::tan(fov_ / 2);
+      intrinsics_.focal_px =
+          intrinsics_.fisheye ? (width_ / 2.0) / (fov_ / 2) : (width_ / 2.0) / std::tan(fov_ / 2);
       publisher_->set_intrinsics(intrinsics_);
     }
     // Only a reading of all three joints within the last 50 ms says where the head is.

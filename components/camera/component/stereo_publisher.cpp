@@ -7,16 +7,23 @@
 
 namespace mavi::camera {
 
-StereoPublisher::StereoPublisher(ComponentContext& context, const std::string& prefix, const std::string& frame,
-                                 StereoIntrinsics intrinsics)
+StereoPublisher::StereoPublisher(ComponentContext& context, const std::string& prefix,
+                                 const std::string& frame, StereoIntrinsics intrinsics)
     : frame_(frame), intrinsics_(intrinsics) {
-  left_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/left/image_raw", Qos::sensor_data());
-  right_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/right/image_raw", Qos::sensor_data());
-  left_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/left/camera_info", Qos::sensor_data());
-  right_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/right/camera_info", Qos::sensor_data());
-  left_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(prefix + "/left/image_raw/compressed", Qos::sensor_data());
-  right_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(prefix + "/right/image_raw/compressed", Qos::sensor_data());
-  capture_ = context.create_publisher<geometry_msgs::msg::QuaternionStamped>(prefix + "/capture_orientation", Qos::sensor_data());
+  left_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/left/image_raw",
+                                                            Qos::sensor_data());
+  right_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/right/image_raw",
+                                                             Qos::sensor_data());
+  left_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/left/camera_info",
+                                                                      Qos::sensor_data());
+  right_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(
+      prefix + "/right/camera_info", Qos::sensor_data());
+  left_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(
+      prefix + "/left/image_raw/compressed", Qos::sensor_data());
+  right_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(
+      prefix + "/right/image_raw/compressed", Qos::sensor_data());
+  capture_ = context.create_publisher<geometry_msgs::msg::QuaternionStamped>(
+      prefix + "/capture_orientation", Qos::sensor_data());
 }
 
 void StereoPublisher::publish(Frame&& left, Frame&& right, Time t, const std::array<double, 4>& q) {
@@ -30,7 +37,8 @@ void StereoPublisher::publish(Frame&& left, Frame&& right, Time t, const std::ar
   publish(std::move(left), std::move(right), t);
 }
 
-std::unique_ptr<sensor_msgs::msg::CameraInfo> StereoPublisher::info(const Frame& f, bool right, Time t) const {
+std::unique_ptr<sensor_msgs::msg::CameraInfo> StereoPublisher::info(const Frame& f, bool right,
+                                                                    Time t) const {
   auto m = std::make_unique<sensor_msgs::msg::CameraInfo>();
   stamp(m->header(), t, frame_ + (right ? "_right_optical" : "_left_optical"));
   m->width(static_cast<std::uint32_t>(f.width));

@@ -21,7 +21,8 @@ struct VideoCaptureSource::Impl {
 namespace {
 
 bool open(cv::VideoCapture& capture, const std::string& name) {
-  const bool device = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isdigit(c); });
+  const bool device = !name.empty() && std::all_of(name.begin(), name.end(),
+                                                   [](unsigned char c) { return std::isdigit(c); });
   return device ? capture.open(std::stoi(name)) : capture.open(name);
 }
 
@@ -34,7 +35,8 @@ void to_frame(const cv::Mat& bgr, cv::Mat& rgb, Frame& out) {
 
 }  // namespace
 
-VideoCaptureSource::VideoCaptureSource(const std::string& left, const std::string& right, bool loop) : impl_(std::make_unique<Impl>()) {
+VideoCaptureSource::VideoCaptureSource(const std::string& left, const std::string& right, bool loop)
+    : impl_(std::make_unique<Impl>()) {
   // OpenCV's own warnings for a camera that is not there would repeat at every retry; the
   // exception below says it once, in our words.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
@@ -43,7 +45,8 @@ VideoCaptureSource::VideoCaptureSource(const std::string& left, const std::strin
   impl_->loop = loop;
   impl_->files = !left.empty() && !std::isdigit(static_cast<unsigned char>(left[0]));
   if (!open(impl_->left, left)) throw std::runtime_error("cannot open video source '" + left + "'");
-  if (!right.empty() && !open(impl_->right, right)) throw std::runtime_error("cannot open video source '" + right + "'");
+  if (!right.empty() && !open(impl_->right, right))
+    throw std::runtime_error("cannot open video source '" + right + "'");
 }
 
 VideoCaptureSource::~VideoCaptureSource() = default;

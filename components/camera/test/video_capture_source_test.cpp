@@ -12,14 +12,17 @@ namespace mavi::camera {
 namespace {
 
 TEST(VideoCaptureSource, SplitsSideBySidePairsAndLoops) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("mavi_pairs_" + std::to_string(getpid()) + ".avi")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("mavi_pairs_" + std::to_string(getpid()) + ".avi"))
+          .string();
   {
-    cv::VideoWriter writer(path, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, cv::Size(320, 120));
+    cv::VideoWriter writer(path, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                           30, cv::Size(320, 120));
     ASSERT_TRUE(writer.isOpened());
     for (int i = 0; i < 3; ++i) {
       cv::Mat frame(120, 320, CV_8UC3);
-      frame(cv::Rect(0, 0, 160, 120)).setTo(cv::Scalar(255, 0, 0));     // left half blue (BGR)
-      frame(cv::Rect(160, 0, 160, 120)).setTo(cv::Scalar(0, 0, 255));   // right half red
+      frame(cv::Rect(0, 0, 160, 120)).setTo(cv::Scalar(255, 0, 0));    // left half blue (BGR)
+      frame(cv::Rect(160, 0, 160, 120)).setTo(cv::Scalar(0, 0, 255));  // right half red
       writer.write(frame);
     }
   }
@@ -30,7 +33,7 @@ TEST(VideoCaptureSource, SplitsSideBySidePairsAndLoops) {
     ASSERT_EQ(left.width, 160);
     ASSERT_EQ(right.height, 120);
     const std::size_t centre = (60u * 160 + 80) * 3;
-    EXPECT_GT(left.rgb[centre + 2], 200);   // blue, as RGB
+    EXPECT_GT(left.rgb[centre + 2], 200);  // blue, as RGB
     EXPECT_LT(left.rgb[centre + 0], 50);
     EXPECT_GT(right.rgb[centre + 0], 200);  // red
     EXPECT_LT(right.rgb[centre + 2], 50);

@@ -16,7 +16,8 @@ std::vector<std::uint8_t> status_stream(std::size_t bytes) {
   while (stream.size() < bytes) {
     std::vector<std::uint8_t> data(10);
     for (auto& b : data) b = static_cast<std::uint8_t>(rng());
-    mavi::dcm::encode_into(mavi::dcm::make_status(static_cast<std::uint8_t>(1 + rng() % 20), 0, data), stream);
+    mavi::dcm::encode_into(
+        mavi::dcm::make_status(static_cast<std::uint8_t>(1 + rng() % 20), 0, data), stream);
   }
   return stream;
 }

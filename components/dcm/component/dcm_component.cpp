@@ -39,49 +39,93 @@ std::int64_t s16(const std::vector<std::uint8_t>& data, std::size_t offset) {
 }
 
 // Channels of the force module, in the order of its table (SENSOR_MODULES.md).
-const char* const kForceChannels[8] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel",
-                                       "lift", "shoulder", "elbow", "gripper"};
+const char* const kForceChannels[8] = {"front_left_wheel",
+                                       "front_right_wheel",
+                                       "rear_left_wheel",
+                                       "rear_right_wheel",
+                                       "lift",
+                                       "shoulder",
+                                       "elbow",
+                                       "gripper"};
 
 }  // namespace
 
 ComponentDescription DcmComponent::describe() {
   ComponentDescription d;
-  d.summary = "Device Communication Manager: drives MAVI's Dynamixel bus (servos and sensor modules) at 100 Hz";
+  d.summary =
+      "Device Communication Manager: drives MAVI's Dynamixel bus (servos and sensor modules) at "
+      "100 Hz";
   d.parameters
-      .declare("bus_file", "robot_bus.yaml", {.description = "bus layout (params/ is searched after the working directory)"})
+      .declare("bus_file", "robot_bus.yaml",
+               {.description = "bus layout (params/ is searched after the working directory)"})
       .declare("port", "/tmp/mavi_bus",
-               {.description = "serial port: the USB-TTL adapter (/dev/ttyUSB0) or the simulated bus's link"})
-      .declare("rate_hz", 100.0, {.unit = "Hz", .description = "bus cycle rate", .min = 1, .max = 1000})
+               {.description =
+                    "serial port: the USB-TTL adapter (/dev/ttyUSB0) or the simulated bus's link"})
+      .declare("rate_hz", 100.0,
+               {.unit = "Hz", .description = "bus cycle rate", .min = 1, .max = 1000})
       .declare("reply_timeout_us", 1500,
-               {.unit = "us", .description = "wait for each reply (add the adapter's latency timer)", .min = 100, .max = 100000})
+               {.unit = "us",
+                .description = "wait for each reply (add the adapter's latency timer)",
+                .min = 100,
+                .max = 100000})
       .declare("return_delay_us", 0,
-               {.unit = "us", .description = "Return Delay Time written to every device (2 us steps)", .min = 0, .max = 508})
-      .declare("ultrasonic_per_cycle", 3, {.description = "ultrasonic modules read per cycle, in turn", .min = 0, .max = 12})
+               {.unit = "us",
+                .description = "Return Delay Time written to every device (2 us steps)",
+                .min = 0,
+                .max = 508})
+      .declare("ultrasonic_per_cycle", 3,
+               {.description = "ultrasonic modules read per cycle, in turn", .min = 0, .max = 12})
       .declare("command_timeout_s", 0.2,
-               {.unit = "s", .description = "wheels stop when no velocity command came for this long", .min = 0.01, .max = 10})
-      .declare("bus_watchdog_ms", 100,
-               {.unit = "ms", .description = "servos stop by themselves when the DCM is silent this long (20 ms steps, 0: off)",
-                .min = 0, .max = 2540})
-      .declare("missing_after", 10, {.description = "consecutive timeouts before a device is missing", .min = 1, .max = 1000})
-      .declare("probe_period_s", 1.0, {.unit = "s", .description = "ping a missing device this often", .min = 0.01, .max = 60})
-      .declare("reconnect_period_s", 1.0, {.unit = "s", .description = "retry a serial port that is gone", .min = 0.1, .max = 60})
-      .declare("torque_on_start", false, {.description = "switch torque on after start-up (holding where each joint is)"})
-      .declare("ultrasonic_field_of_view", 0.52, {.unit = "rad", .description = "cone of the ultrasonic sensors", .min = 0.01, .max = 3.1})
-      .declare("ultrasonic_min_range", 0.02, {.unit = "m", .description = "closest distance measured", .min = 0, .max = 1})
-      .declare("ultrasonic_max_range", 5.0, {.unit = "m", .description = "farthest distance measured", .min = 0.1, .max = 20});
+               {.unit = "s",
+                .description = "wheels stop when no velocity command came for this long",
+                .min = 0.01,
+                .max = 10})
+      .declare(
+          "bus_watchdog_ms", 100,
+          {.unit = "ms",
+           .description =
+               "servos stop by themselves when the DCM is silent this long (20 ms steps, 0: off)",
+           .min = 0,
+           .max = 2540})
+      .declare(
+          "missing_after", 10,
+          {.description = "consecutive timeouts before a device is missing", .min = 1, .max = 1000})
+      .declare(
+          "probe_period_s", 1.0,
+          {.unit = "s", .description = "ping a missing device this often", .min = 0.01, .max = 60})
+      .declare(
+          "reconnect_period_s", 1.0,
+          {.unit = "s", .description = "retry a serial port that is gone", .min = 0.1, .max = 60})
+      .declare("torque_on_start", false,
+               {.description = "switch torque on after start-up (holding where each joint is)"})
+      .declare(
+          "ultrasonic_field_of_view", 0.52,
+          {.unit = "rad", .description = "cone of the ultrasonic sensors", .min = 0.01, .max = 3.1})
+      .declare("ultrasonic_min_range", 0.02,
+               {.unit = "m", .description = "closest distance measured", .min = 0, .max = 1})
+      .declare("ultrasonic_max_range", 5.0,
+               {.unit = "m", .description = "farthest distance measured", .min = 0.1, .max = 20});
   using Dir = TopicDescription::Direction;
   d.topics = {
-      {Dir::kPublishes, "joint_states", "sensor_msgs/msg/JointState", "rate_hz", "joints with fresh data; effort = motor current [A], signed as the joint (positive drives it positive)"},
+      {Dir::kPublishes, "joint_states", "sensor_msgs/msg/JointState", "rate_hz",
+       "joints with fresh data; effort = motor current [A], signed as the joint (positive drives "
+       "it positive)"},
       {Dir::kPublishes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "body IMU module (BNO055)"},
       {Dir::kPublishes, "imu/head", "sensor_msgs/msg/Imu", "100 Hz", "head IMU module (BNO055)"},
-      {Dir::kPublishes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each", "ultrasonic modules, n = 0..11"},
-      {Dir::kPublishes, "dcm/forces", "mavi_msgs/msg/ForceReadings", "100 Hz", "force sensing module [N]"},
-      {Dir::kPublishes, "dcm/torque_enabled", "std_msgs/msg/Bool", "on change", "latched: torque as last asked"},
+      {Dir::kPublishes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each",
+       "ultrasonic modules, n = 0..11"},
+      {Dir::kPublishes, "dcm/forces", "mavi_msgs/msg/ForceReadings", "100 Hz",
+       "force sensing module [N]"},
+      {Dir::kPublishes, "dcm/torque_enabled", "std_msgs/msg/Bool", "on change",
+       "latched: torque as last asked"},
       {Dir::kPublishes, "dcm/wheels_driven", "std_msgs/msg/Bool", "on change",
        "latched: every wheel there with torque on; while not, every wheel holds still"},
-      {Dir::kPublishes, "diagnostics", "diagnostic_msgs/msg/DiagnosticArray", "1 Hz", "one status per bus device"},
-      {Dir::kSubscribes, "joint_commands", "mavi_msgs/msg/JointCommand", "any", "goals by joint name, SI units"},
-      {Dir::kSubscribes, "dcm/torque", "std_msgs/msg/Bool", "on command", "torque on (holding) / off"},
+      {Dir::kPublishes, "diagnostics", "diagnostic_msgs/msg/DiagnosticArray", "1 Hz",
+       "one status per bus device"},
+      {Dir::kSubscribes, "joint_commands", "mavi_msgs/msg/JointCommand", "any",
+       "goals by joint name, SI units"},
+      {Dir::kSubscribes, "dcm/torque", "std_msgs/msg/Bool", "on command",
+       "torque on (holding) / off"},
   };
   return d;
 }
@@ -92,9 +136,12 @@ DcmComponent::DcmComponent(ComponentContext& context)
       port_path_(params().get<std::string>("port")),
       torque_on_start_(params().get<bool>("torque_on_start")) {
   options_.period = from_seconds(1.0 / params().get<double>("rate_hz"));
-  options_.reply_timeout = std::chrono::microseconds(params().get<std::int64_t>("reply_timeout_us"));
-  options_.return_delay_units = static_cast<std::uint8_t>(params().get<std::int64_t>("return_delay_us") / 2);
-  options_.plan.ultrasonic_per_cycle = static_cast<std::size_t>(params().get<std::int64_t>("ultrasonic_per_cycle"));
+  options_.reply_timeout =
+      std::chrono::microseconds(params().get<std::int64_t>("reply_timeout_us"));
+  options_.return_delay_units =
+      static_cast<std::uint8_t>(params().get<std::int64_t>("return_delay_us") / 2);
+  options_.plan.ultrasonic_per_cycle =
+      static_cast<std::size_t>(params().get<std::int64_t>("ultrasonic_per_cycle"));
   options_.command_timeout = from_seconds(params().get<double>("command_timeout_s"));
   options_.missing_after = params().get<int>("missing_after");
   options_.bus_watchdog = std::chrono::milliseconds(params().get<std::int64_t>("bus_watchdog_ms"));
@@ -102,31 +149,41 @@ DcmComponent::DcmComponent(ComponentContext& context)
   last_counter_.resize(layout_.devices.size());
   // What the 100 Hz publishing needs per device, worked out once.
   for (const DeviceSpec& spec : layout_.devices) {
-    conversions_.push_back(spec.is_servo() ? std::optional<JointConversion>(JointConversion(spec)) : std::nullopt);
-    range_index_.push_back(spec.role.rfind("ultrasonic_", 0) == 0 ? std::stoi(spec.role.substr(11)) : -1);
+    conversions_.push_back(spec.is_servo() ? std::optional<JointConversion>(JointConversion(spec))
+                                           : std::nullopt);
+    range_index_.push_back(spec.role.rfind("ultrasonic_", 0) == 0 ? std::stoi(spec.role.substr(11))
+                                                                  : -1);
   }
   ultrasonic_fov_ = params().get<double>("ultrasonic_field_of_view");
   ultrasonic_min_ = params().get<double>("ultrasonic_min_range");
   ultrasonic_max_ = params().get<double>("ultrasonic_max_range");
 
-  joint_states_ = context.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
+  joint_states_ =
+      context.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
   body_imu_ = context.create_publisher<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data());
   head_imu_ = context.create_publisher<sensor_msgs::msg::Imu>("imu/head", Qos::sensor_data());
   for (const DeviceSpec& spec : layout_.devices) {
     if (spec.role.rfind("ultrasonic_", 0) == 0) {
       const auto index = static_cast<std::size_t>(std::stoi(spec.role.substr(11)));
       if (ranges_.size() <= index) ranges_.resize(index + 1);
-      ranges_[index] = context.create_publisher<sensor_msgs::msg::Range>("range/" + spec.role, Qos::sensor_data());
+      ranges_[index] = context.create_publisher<sensor_msgs::msg::Range>("range/" + spec.role,
+                                                                         Qos::sensor_data());
     }
   }
-  forces_ = context.create_publisher<mavi_msgs::msg::ForceReadings>("dcm/forces", Qos::sensor_data());
-  torque_state_ = context.create_publisher<std_msgs::msg::Bool>("dcm/torque_enabled", Qos::latched(1));
-  wheels_driven_ = context.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
-  diagnostics_ = context.create_publisher<diagnostic_msgs::msg::DiagnosticArray>("diagnostics", Qos::reliable(10));
+  forces_ =
+      context.create_publisher<mavi_msgs::msg::ForceReadings>("dcm/forces", Qos::sensor_data());
+  torque_state_ =
+      context.create_publisher<std_msgs::msg::Bool>("dcm/torque_enabled", Qos::latched(1));
+  wheels_driven_ =
+      context.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
+  diagnostics_ = context.create_publisher<diagnostic_msgs::msg::DiagnosticArray>("diagnostics",
+                                                                                 Qos::reliable(10));
   commands_ = context.create_subscription<mavi_msgs::msg::JointCommand>(
-      "joint_commands", Qos::reliable(10), [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) { on_command(*m); });
+      "joint_commands", Qos::reliable(10),
+      [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) { on_command(*m); });
   torque_commands_ = context.create_subscription<std_msgs::msg::Bool>(
-      "dcm/torque", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) { on_torque(m->data()); });
+      "dcm/torque", Qos::reliable(10),
+      [this](std::shared_ptr<const std_msgs::msg::Bool> m) { on_torque(m->data()); });
   timer_ = context.create_timer(options_.period, [this] { cycle(); });
 }
 
@@ -142,16 +199,17 @@ bool DcmComponent::connect() {
   } catch (const SerialError& e) {
     if (!reported_port_problem_) log().error(std::string(e.what()) + "; retrying");
     reported_port_problem_ = true;
-    context().diagnostics().set_status(Diagnostics::Level::kError, std::string("serial port: ") + e.what());
+    context().diagnostics().set_status(Diagnostics::Level::kError,
+                                       std::string("serial port: ") + e.what());
     return false;
   }
   reported_port_problem_ = false;
   BusCycle& bus = connection_->cycle;
   const BusBudget& budget = bus.full_layout_budget();
-  const std::string figures = std::to_string(budget.bytes_to_devices + budget.bytes_from_devices) + " bytes, " +
-                              format(to_seconds(budget.line_time) * 1e3, 2) + " ms of the " +
-                              format(to_seconds(options_.period) * 1e3, 2) + " ms period (utilization " +
-                              format(budget.utilization, 2) + ")";
+  const std::string figures = std::to_string(budget.bytes_to_devices + budget.bytes_from_devices) +
+                              " bytes, " + format(to_seconds(budget.line_time) * 1e3, 2) +
+                              " ms of the " + format(to_seconds(options_.period) * 1e3, 2) +
+                              " ms period (utilization " + format(budget.utilization, 2) + ")";
   if (budget.utilization > 1.0) {
     log().warn("the bus layout does not fit the period: the worst cycle needs " + figures +
                "; lower rate_hz or ultrasonic_per_cycle, or raise the baud rate");
@@ -162,8 +220,8 @@ bool DcmComponent::connect() {
   log_events(report.events, true);
   std::size_t ok = 0;
   for (const auto& d : bus.devices()) ok += d.state == DeviceStatus::State::kOk;
-  log().info("opened " + port_path_ + ": " + std::to_string(ok) + " of " + std::to_string(layout_.devices.size()) +
-             " devices ready; torque off");
+  log().info("opened " + port_path_ + ": " + std::to_string(ok) + " of " +
+             std::to_string(layout_.devices.size()) + " devices ready; torque off");
   if (torque_on_start_ || torque_wanted_) on_torque(true);
   return true;
 }
@@ -175,7 +233,8 @@ void DcmComponent::on_start() {
   publish_wheels_driven(false);
   next_connect_attempt_ = context().now();
   if (connect()) return;
-  next_connect_attempt_ = context().now() + from_seconds(params().get<double>("reconnect_period_s"));
+  next_connect_attempt_ =
+      context().now() + from_seconds(params().get<double>("reconnect_period_s"));
 }
 
 void DcmComponent::on_stop() {
@@ -184,9 +243,12 @@ void DcmComponent::on_stop() {
   try {
     connection_->cycle.set_torque(false);
     const TimerStats timer = timer_->stats();
-    log().info(str("torque off; ", cycles_, " cycles, ", timer.skipped, " missed, ", timer.overruns, " late, cycle p99 ", format(to_seconds(cycle_durations_.percentile(99)) * 1e6, 0), " us, timer jitter p99 ",
-                   format(to_seconds(timer.jitter_p99) * 1e6, 0), " us max ", format(to_seconds(timer.jitter_max) * 1e6, 0),
-                   " us, mean bus utilization ", format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3)));
+    log().info(
+        str("torque off; ", cycles_, " cycles, ", timer.skipped, " missed, ", timer.overruns,
+            " late, cycle p99 ", format(to_seconds(cycle_durations_.percentile(99)) * 1e6, 0),
+            " us, timer jitter p99 ", format(to_seconds(timer.jitter_p99) * 1e6, 0), " us max ",
+            format(to_seconds(timer.jitter_max) * 1e6, 0), " us, mean bus utilization ",
+            format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3)));
   } catch (const SerialError& e) {
     log().error(std::string("torque off at shutdown failed: ") + e.what());
   }
@@ -207,7 +269,8 @@ void DcmComponent::cycle() {
     // the descriptor held is a dead one. Open the port afresh.
     const auto& devices = connection_->cycle.devices();
     const bool silent = std::all_of(devices.begin(), devices.end(), [](const DeviceStatus& d) {
-      return d.state == DeviceStatus::State::kMissing || d.state == DeviceStatus::State::kWrongModel;
+      return d.state == DeviceStatus::State::kMissing ||
+             d.state == DeviceStatus::State::kWrongModel;
     });
     if (!silent) {
       silent_since_.reset();
@@ -239,7 +302,8 @@ void DcmComponent::cycle() {
     log().error(std::string("bus lost: ") + e.what() + "; reconnecting");
     connection_.reset();
     publish_wheels_driven(false);
-    context().diagnostics().set_status(Diagnostics::Level::kError, std::string("bus lost: ") + e.what());
+    context().diagnostics().set_status(Diagnostics::Level::kError,
+                                       std::string("bus lost: ") + e.what());
     next_connect_attempt_ = now + from_seconds(params().get<double>("reconnect_period_s"));
   }
 }
@@ -258,7 +322,8 @@ void DcmComponent::publish_readings(Time now) {
       joints->name().push_back(spec.role);
       joints->position().push_back(conversion.position(s32(d.data, 6)));
       joints->velocity().push_back(conversion.velocity(s32(d.data, 2)));
-      joints->effort().push_back(spec.direction * JointConversion::current_a(s16(d.data, 0)));  // signed as the joint
+      joints->effort().push_back(
+          spec.direction * JointConversion::current_a(s16(d.data, 0)));  // signed as the joint
       continue;
     }
     // Modules: only a new sample is published (the counter tells; the module samples at its
@@ -370,8 +435,8 @@ void DcmComponent::update_component_diagnostics() {
       faults += d.state == DeviceStatus::State::kFault;
     }
     if (missing + faults > 0) {
-      diag.set_status(Diagnostics::Level::kError,
-                      std::to_string(missing) + " devices missing, " + std::to_string(faults) + " in fault");
+      diag.set_status(Diagnostics::Level::kError, std::to_string(missing) + " devices missing, " +
+                                                      std::to_string(faults) + " in fault");
     } else {
       diag.set_status(Diagnostics::Level::kOk, "all devices answer");
     }
@@ -379,7 +444,9 @@ void DcmComponent::update_component_diagnostics() {
     diag.set_value("timeouts", static_cast<double>(stats.timeouts));
     diag.set_value("crc_errors", static_cast<double>(stats.crc_errors));
   }
-  const double span = first_cycle_ && last_cycle_ ? std::chrono::duration<double>(*last_cycle_ - *first_cycle_).count() : 0;
+  const double span = first_cycle_ && last_cycle_
+                          ? std::chrono::duration<double>(*last_cycle_ - *first_cycle_).count()
+                          : 0;
   diag.set_value("cycles", static_cast<double>(cycles_));
   diag.set_value("cycle_hz", span > 0 ? static_cast<double>(cycles_ - 1) / span : 0.0);
   diag.set_value("cycle_p50_us", to_seconds(cycle_durations_.percentile(50)) * 1e6);
@@ -387,7 +454,8 @@ void DcmComponent::update_component_diagnostics() {
   diag.set_value("cycle_max_us", to_seconds(cycle_durations_.max()) * 1e6);
   diag.set_value("missed_cycles", static_cast<double>(timer.skipped));
   diag.set_value("late_cycles", static_cast<double>(timer.overruns));
-  diag.set_value("bus_utilization_mean", cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0.0);
+  diag.set_value("bus_utilization_mean",
+                 cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0.0);
   diag.set_value("bus_utilization_max", utilization_max_);
   diag.set_value("rejected_command_entries", static_cast<double>(rejected_commands_));
 }
@@ -395,13 +463,15 @@ void DcmComponent::update_component_diagnostics() {
 void DcmComponent::on_command(const mavi_msgs::msg::JointCommand& command) {
   if (!connection_) {
     // Said once per outage, not at the commands' 100 Hz.
-    if (!reported_dropped_commands_) log().warn("joint commands ignored while the bus is not connected");
+    if (!reported_dropped_commands_)
+      log().warn("joint commands ignored while the bus is not connected");
     reported_dropped_commands_ = true;
     ++rejected_commands_;
     return;
   }
   reported_dropped_commands_ = false;
-  const JointCommandView view{command.mode(), command.name(), command.position(), command.velocity(), command.effort()};
+  const JointCommandView view{command.mode(), command.name(), command.position(),
+                              command.velocity(), command.effort()};
   const auto outcome = connection_->cycle.goals().apply(view, context().now().time_since_epoch());
   rejected_commands_ += outcome.rejected;
   for (const auto& p : outcome.problems) log().warn(p);
@@ -410,7 +480,8 @@ void DcmComponent::on_command(const mavi_msgs::msg::JointCommand& command) {
 void DcmComponent::on_torque(bool on) {
   torque_wanted_ = on;
   if (!connection_) {
-    log().warn(std::string("torque ") + (on ? "on" : "off") + " asked while the bus is not connected: done once it is");
+    log().warn(std::string("torque ") + (on ? "on" : "off") +
+               " asked while the bus is not connected: done once it is");
     return;
   }
   try {

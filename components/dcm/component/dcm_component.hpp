@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include "diagnostic_msgs/msg/DiagnosticArray.hpp"
 #include "mavi/dcm/bus_cycle.hpp"
 #include "mavi/dcm/bus_layout.hpp"
 #include "mavi/dcm/bus_master.hpp"
@@ -26,7 +27,6 @@
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/latency_stats.hpp"
 #include "mavi/runtime/registry.hpp"
-#include "diagnostic_msgs/msg/DiagnosticArray.hpp"
 #include "mavi_msgs/msg/ForceReadings.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "sensor_msgs/msg/Imu.hpp"

@@ -8,12 +8,15 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-std::string device_name(const DeviceStatus& d) { return "id " + std::to_string(d.spec->id) + " (" + d.spec->role + ")"; }
+std::string device_name(const DeviceStatus& d) {
+  return "id " + std::to_string(d.spec->id) + " (" + d.spec->role + ")";
+}
 
 // Hardware Error Status bits of the MX-106(2.0).
 std::string hardware_error_text(std::uint8_t bits) {
-  static const char* const kNames[8] = {"input voltage", "bit 1", "overheating", "motor encoder",
-                                        "electrical shock", "overload", "bit 6", "bit 7"};
+  static const char* const kNames[8] = {
+      "input voltage",    "bit 1",    "overheating", "motor encoder",
+      "electrical shock", "overload", "bit 6",       "bit 7"};
   std::string text;
   for (int b = 0; b < 8; ++b) {
     if (bits & (1u << b)) text += (text.empty() ? "" : ", ") + std::string(kNames[b]);
@@ -27,17 +30,24 @@ std::vector<std::uint8_t> le_bytes(std::int64_t value, std::size_t size) {
   return out;
 }
 
-bool is_wheel(const DeviceSpec& spec) { return spec.is_servo() && *spec.mode == OperatingMode::kVelocity; }
+bool is_wheel(const DeviceSpec& spec) {
+  return spec.is_servo() && *spec.mode == OperatingMode::kVelocity;
+}
 
 }  // namespace
 
 const char* to_string(DeviceStatus::State state) {
   switch (state) {
-    case DeviceStatus::State::kOk: return "ok";
-    case DeviceStatus::State::kMissing: return "missing";
-    case DeviceStatus::State::kWrongModel: return "wrong model";
-    case DeviceStatus::State::kFault: return "fault";
-    case DeviceStatus::State::kMisconfigured: return "not configured";
+    case DeviceStatus::State::kOk:
+      return "ok";
+    case DeviceStatus::State::kMissing:
+      return "missing";
+    case DeviceStatus::State::kWrongModel:
+      return "wrong model";
+    case DeviceStatus::State::kFault:
+      return "fault";
+    case DeviceStatus::State::kMisconfigured:
+      return "not configured";
   }
   return "?";
 }
@@ -49,8 +59,8 @@ BusCycle::BusCycle(BusMaster& master, const BusLayout& layout, BusCycleOptions o
     devices_.push_back(DeviceStatus{.spec = &spec});
     all.push_back(spec.id);
   }
-  full_budget_ = cycle_budget(make_cycle_plan(layout, all, options.plan), layout, layout.baud, options.return_delay_units,
-                              options.period);
+  full_budget_ = cycle_budget(make_cycle_plan(layout, all, options.plan), layout, layout.baud,
+                              options.return_delay_units, options.period);
 }
 
 DeviceStatus* BusCycle::status_of(std::uint8_t id) {
@@ -75,13 +85,16 @@ std::optional<Status> BusCycle::transact_one(const Packet& packet, std::uint8_t 
   // reply for a ping's would make a servo of the right model look like another model.
   std::size_t expected = 0;  // a write's status has no data
   if (packet.instruction == static_cast<std::uint8_t>(Instruction::kPing)) expected = 3;
-  if (packet.instruction == static_cast<std::uint8_t>(Instruction::kRead) && packet.params.size() == 4) {
+  if (packet.instruction == static_cast<std::uint8_t>(Instruction::kRead) &&
+      packet.params.size() == 4) {
     expected = get_le(packet.params, 2, 2);
   }
   const std::uint8_t ids[] = {id};
   for (int attempt = 0; attempt < options_.attempts; ++attempt) {
     auto reply = master_.transact(packet, ids, options_.reply_timeout).front();
-    if (reply && (reply->data.size() == expected || (reply->error != ErrorNumber::kNone && reply->data.empty()))) return reply;
+    if (reply && (reply->data.size() == expected ||
+                  (reply->error != ErrorNumber::kNone && reply->data.empty())))
+      return reply;
   }
   return std::nullopt;
 }
@@ -99,7 +112,8 @@ bool BusCycle::write_item(DeviceStatus& d, const char* item, std::int64_t value)
     return false;
   }
   if (reply->error != ErrorNumber::kNone) {
-    d.problem = std::string(item) + " = " + std::to_string(value) + " refused: " + to_string(reply->error);
+    d.problem =
+        std::string(item) + " = " + std::to_string(value) + " refused: " + to_string(reply->error);
     return false;
   }
   return true;
@@ -111,13 +125,16 @@ bool BusCycle::configure(DeviceStatus& d) {
   // Status return level 2 first, so that every write below is answered (a device left at 0 or 1
   // answers nothing to this one either, which is why its reply is not required).
   transact_one(write(s.id, mx106_address::kStatusReturnLevel, le_bytes(2, 1)), s.id);
-  bool ok = write_item(d, "torque_enable", 0) && write_item(d, "return_delay_time", options_.return_delay_units);
+  bool ok = write_item(d, "torque_enable", 0) &&
+            write_item(d, "return_delay_time", options_.return_delay_units);
   if (ok && s.is_servo()) {
-    ok = write_item(d, "operating_mode", static_cast<std::int64_t>(*s.mode)) && write_item(d, "bus_watchdog", 0);
+    ok = write_item(d, "operating_mode", static_cast<std::int64_t>(*s.mode)) &&
+         write_item(d, "bus_watchdog", 0);
     const JointConversion conversion(s);
     std::int64_t velocity_limit = kMaxVelocityUnits;
     if (ok && s.max_velocity > 0) {
-      velocity_limit = std::clamp<std::int64_t>(std::llabs(conversion.velocity_command(s.max_velocity)->raw), 1, kMaxVelocityUnits);
+      velocity_limit = std::clamp<std::int64_t>(
+          std::llabs(conversion.velocity_command(s.max_velocity)->raw), 1, kMaxVelocityUnits);
       ok = write_item(d, "velocity_limit", velocity_limit);
     }
     if (ok && *s.mode == OperatingMode::kPosition && s.min && s.max) {
@@ -127,11 +144,14 @@ bool BusCycle::configure(DeviceStatus& d) {
            write_item(d, "max_position_limit", std::clamp<std::int64_t>(std::max(a, b), 0, 4095));
     }
     // A move never faster than the joint's limit, unless a command asks for slower.
-    if (ok && *s.mode != OperatingMode::kVelocity) ok = write_item(d, "profile_velocity", velocity_limit);
+    if (ok && *s.mode != OperatingMode::kVelocity)
+      ok = write_item(d, "profile_velocity", velocity_limit);
     // The current cap: in current-based position mode the Goal Current limits the torque (0 after a
     // reset would leave the joint limp), so it starts at the joint's ceiling; commands lower it.
     std::int64_t current_limit = kMaxCurrentUnits;
-    if (s.max_current > 0) current_limit = std::clamp<std::int64_t>(std::llround(s.max_current / kAmpsPerCurrentUnit), 1, kMaxCurrentUnits);
+    if (s.max_current > 0)
+      current_limit = std::clamp<std::int64_t>(std::llround(s.max_current / kAmpsPerCurrentUnit), 1,
+                                               kMaxCurrentUnits);
     if (ok) ok = write_item(d, "current_limit", current_limit);
     const bool current_based = *s.mode == OperatingMode::kCurrentBasedPosition;
     if (ok && current_based) ok = write_item(d, "goal_current", current_limit);
@@ -149,7 +169,8 @@ bool BusCycle::configure(DeviceStatus& d) {
   }
   // A device that already reports a hardware error (it keeps it until rebooted) is in fault.
   const auto status = transact_one(read(s.id, mx106_address::kHardwareErrorStatus, 1), s.id);
-  if (status && status->error == ErrorNumber::kNone && status->data.size() == 1 && status->data[0] != 0) {
+  if (status && status->error == ErrorNumber::kNone && status->data.size() == 1 &&
+      status->data[0] != 0) {
     d.hardware_error = status->data[0];
     d.state = DeviceStatus::State::kFault;
     d.problem = "hardware error: " + hardware_error_text(d.hardware_error);
@@ -199,9 +220,10 @@ void BusCycle::rearm_bus_watchdogs(CycleReport& report, std::chrono::nanoseconds
   if (clear.empty()) return;
   master_.send(sync_write(mx106_address::kBusWatchdog, 1, clear));
   master_.send(sync_write(mx106_address::kBusWatchdog, 1, arm));
-  report.events.push_back("the cycle stalled for " +
-                          std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(stalled).count()) +
-                          " ms: the servos' bus watchdogs stopped them; armed again, goals resume");
+  report.events.push_back(
+      "the cycle stalled for " +
+      std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(stalled).count()) +
+      " ms: the servos' bus watchdogs stopped them; armed again, goals resume");
 }
 
 void BusCycle::rebuild_plan() {
@@ -223,7 +245,8 @@ bool BusCycle::wheels_driven() const {
 }
 
 void BusCycle::write_goals() {
-  auto sync_write_of = [this](std::uint16_t address, std::uint16_t size, const std::vector<SyncWriteEntry>& entries) {
+  auto sync_write_of = [this](std::uint16_t address, std::uint16_t size,
+                              const std::vector<SyncWriteEntry>& entries) {
     if (!entries.empty()) master_.send(sync_write(address, size, entries));
   };
   auto driven = [this](const ServoGoal& g) {
@@ -238,8 +261,10 @@ void BusCycle::write_goals() {
     const DeviceStatus* d = device(g.spec->id);
     if (!d || d->state != DeviceStatus::State::kOk) continue;
     // Limits of a move (RAM items) are written when a command changed them, torque on or off.
-    if (g.profile_dirty && g.profile_velocity) profile.push_back({g.spec->id, le_bytes(*g.profile_velocity, 4)});
-    if (g.current_dirty && g.goal_current) current.push_back({g.spec->id, le_bytes(*g.goal_current, 2)});
+    if (g.profile_dirty && g.profile_velocity)
+      profile.push_back({g.spec->id, le_bytes(*g.profile_velocity, 4)});
+    if (g.current_dirty && g.goal_current)
+      current.push_back({g.spec->id, le_bytes(*g.goal_current, 2)});
     g.profile_dirty = g.current_dirty = false;
     if (!driven(g) || !g.goal) continue;
     if (g.velocity_joint()) {
@@ -254,7 +279,8 @@ void BusCycle::write_goals() {
   sync_write_of(mx106_address::kGoalPosition, 4, position);
 }
 
-bool BusCycle::take_reply(DeviceStatus& d, const std::optional<Status>& reply, ReplyFault why_none, CycleReport& report) {
+bool BusCycle::take_reply(DeviceStatus& d, const std::optional<Status>& reply, ReplyFault why_none,
+                          CycleReport& report) {
   if (!reply) {
     if (why_none == ReplyFault::kCrc) {
       ++d.crc_errors;  // the device is there: a corrupted reply is not a missing device
@@ -262,13 +288,15 @@ bool BusCycle::take_reply(DeviceStatus& d, const std::optional<Status>& reply, R
       return false;
     }
     ++d.timeouts;
-    if (++d.consecutive_timeouts >= options_.missing_after && d.state != DeviceStatus::State::kMissing) {
+    if (++d.consecutive_timeouts >= options_.missing_after &&
+        d.state != DeviceStatus::State::kMissing) {
       d.state = DeviceStatus::State::kMissing;
       // Unknown from now on: nothing is written to it until it answers again, and then its
       // settings tell whether it only lost the link or was reset (check_settings()).
       d.problem = "no reply for " + std::to_string(d.consecutive_timeouts) + " reads";
       d.next_probe = std::chrono::nanoseconds(0);
-      report.events.push_back(device_name(d) + ": missing (" + d.problem + "), out of the cycle until it answers a ping");
+      report.events.push_back(device_name(d) + ": missing (" + d.problem +
+                              "), out of the cycle until it answers a ping");
     }
     return false;
   }
@@ -290,9 +318,11 @@ void BusCycle::fault(DeviceStatus& d, CycleReport& report) {
     write_item(d, "torque_enable", 0);
     d.torque_on = false;
   }
-  const auto status = transact_one(read(d.spec->id, mx106_address::kHardwareErrorStatus, 1), d.spec->id);
+  const auto status =
+      transact_one(read(d.spec->id, mx106_address::kHardwareErrorStatus, 1), d.spec->id);
   if (status && status->data.size() == 1) d.hardware_error = status->data[0];
-  d.problem = "hardware error: " + hardware_error_text(d.hardware_error) + "; torque off until it is rebooted";
+  d.problem = "hardware error: " + hardware_error_text(d.hardware_error) +
+              "; torque off until it is rebooted";
   report.events.push_back(device_name(d) + ": " + d.problem);
   // The base must not drive on with three wheels: write_goals() holds the others still.
   if (is_wheel(*d.spec)) report.events.push_back("every wheel stopped: a wheel is in fault");
@@ -301,12 +331,14 @@ void BusCycle::fault(DeviceStatus& d, CycleReport& report) {
 void BusCycle::read_servo_states(CycleReport& report) {
   const auto& ids = plan_.state_servos;
   if (ids.empty()) return;
-  const auto replies = master_.transact(sync_read(cycle_span::kServoStateAddress, cycle_span::kServoStateLength, ids),
-                                        ids, options_.reply_timeout);
+  const auto replies = master_.transact(
+      sync_read(cycle_span::kServoStateAddress, cycle_span::kServoStateLength, ids), ids,
+      options_.reply_timeout);
   const auto faults = master_.last_faults();
   for (std::size_t i = 0; i < ids.size(); ++i) {
     DeviceStatus& d = *status_of(ids[i]);
-    if (take_reply(d, replies[i], faults[i], report) && replies[i]->data.size() == cycle_span::kServoStateLength) {
+    if (take_reply(d, replies[i], faults[i], report) &&
+        replies[i]->data.size() == cycle_span::kServoStateLength) {
       d.data = replies[i]->data;
       d.fresh = true;
     }
@@ -322,7 +354,9 @@ void BusCycle::read_modules(std::chrono::nanoseconds now, CycleReport& report) {
   const auto faults = master_.last_faults();
   for (std::size_t i = 0; i < entries.size(); ++i) {
     DeviceStatus& d = *status_of(ids[i]);
-    if (!take_reply(d, replies[i], faults[i], report) || replies[i]->data.size() != entries[i].length) continue;
+    if (!take_reply(d, replies[i], faults[i], report) ||
+        replies[i]->data.size() != entries[i].length)
+      continue;
     const auto& data = replies[i]->data;
     if (d.spec->is_servo()) {
       d.voltage_v = get_le(data, 0, 2) * 0.1;
@@ -343,7 +377,8 @@ BusCycle::Settings BusCycle::check_settings(DeviceStatus& d) {
   // device stays missing and is asked again at its next probe.
   const auto delay = transact_one(read(d.spec->id, mx106_address::kReturnDelayTime, 1), d.spec->id);
   if (!delay) return Settings::kNoAnswer;
-  if (delay->error != ErrorNumber::kNone || delay->data.size() != 1 || delay->data[0] != options_.return_delay_units) {
+  if (delay->error != ErrorNumber::kNone || delay->data.size() != 1 ||
+      delay->data[0] != options_.return_delay_units) {
     return Settings::kReset;
   }
   if (!d.spec->is_servo()) return Settings::kKept;
@@ -351,11 +386,14 @@ BusCycle::Settings BusCycle::check_settings(DeviceStatus& d) {
   if (!mode) return Settings::kNoAnswer;
   const auto torque = transact_one(read(d.spec->id, mx106_address::kTorqueEnable, 1), d.spec->id);
   if (!torque) return Settings::kNoAnswer;
-  if (mode->data.size() != 1 || mode->data[0] != static_cast<std::uint8_t>(*d.spec->mode)) return Settings::kReset;
+  if (mode->data.size() != 1 || mode->data[0] != static_cast<std::uint8_t>(*d.spec->mode))
+    return Settings::kReset;
   if (torque->data.size() != 1) return Settings::kReset;
   const bool on = torque->data[0] == 1;
-  if (on && !torque_requested_) return Settings::kReset;  // torque nobody asked for: configure it (off) again
-  if (torque_requested_ && !on) return Settings::kReset;  // it dropped torque on its own: treat as a reset
+  if (on && !torque_requested_)
+    return Settings::kReset;  // torque nobody asked for: configure it (off) again
+  if (torque_requested_ && !on)
+    return Settings::kReset;  // it dropped torque on its own: treat as a reset
   d.torque_on = on;
   return Settings::kKept;
 }
@@ -374,7 +412,9 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
     if (right_model && settings == Settings::kNoAnswer) return;  // asked again at the next probe
     // Another model, or a reset: only when the probe before found the same (see probe_verdict).
     using Verdict = DeviceStatus::Verdict;
-    const Verdict verdict = !right_model ? Verdict::kAnotherModel : settings == Settings::kReset ? Verdict::kReset : Verdict::kNone;
+    const Verdict verdict = !right_model                   ? Verdict::kAnotherModel
+                            : settings == Settings::kReset ? Verdict::kReset
+                                                           : Verdict::kNone;
     if (verdict != Verdict::kNone && verdict != d.probe_verdict) {
       d.probe_verdict = verdict;
       d.next_probe = now;  // confirm at the next cycle
@@ -398,7 +438,8 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
       // writes stall the cycle and starve the probes of the others).
       if (d.spec->is_servo() && d.torque_on && bus_watchdog_units() > 0) {
         const std::vector<SyncWriteEntry> clear{{d.spec->id, {0}}};
-        const std::vector<SyncWriteEntry> arm{{d.spec->id, {static_cast<std::uint8_t>(bus_watchdog_units())}}};
+        const std::vector<SyncWriteEntry> arm{
+            {d.spec->id, {static_cast<std::uint8_t>(bus_watchdog_units())}}};
         master_.send(sync_write(mx106_address::kBusWatchdog, 1, clear));
         master_.send(sync_write(mx106_address::kBusWatchdog, 1, arm));
       }
@@ -413,9 +454,11 @@ void BusCycle::probe_missing(std::chrono::nanoseconds now, CycleReport& report) 
         const std::string problem = hold_with_torque(d);
         torque = problem.empty() ? ", torque on again at zero speed (a wheel)" : "; " + problem;
       }
-      report.events.push_back(device_name(d) + ": answers again after a reset, configured" + torque);
+      report.events.push_back(device_name(d) + ": answers again after a reset, configured" +
+                              torque);
     } else {
-      report.events.push_back(device_name(d) + ": answers again, but configuration failed: " + d.problem);
+      report.events.push_back(device_name(d) +
+                              ": answers again, but configuration failed: " + d.problem);
     }
     rebuild_plan();
     return;
@@ -432,7 +475,9 @@ CycleReport BusCycle::run_cycle(std::chrono::nanoseconds now) {
     std::string names;
     for (const auto& n : stopped) names += (names.empty() ? "" : ", ") + n;
     report.events.push_back("watchdog: no command for " +
-                            std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(options_.command_timeout).count()) +
+                            std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                               options_.command_timeout)
+                                               .count()) +
                             " ms, stopped " + names);
   }
   const auto states_before = [this] {
@@ -459,8 +504,10 @@ CycleReport BusCycle::run_cycle(std::chrono::nanoseconds now) {
   report.bytes_to_devices = after.bytes_sent - before.bytes_sent;
   report.bytes_from_devices = after.bytes_received - before.bytes_received;
   report.line_time = line_time(report.bytes_to_devices + report.bytes_from_devices, layout_.baud) +
-                     std::chrono::microseconds(2 * options_.return_delay_units) * static_cast<std::int64_t>(report.replies);
-  report.utilization = static_cast<double>(report.line_time.count()) / static_cast<double>(options_.period.count());
+                     std::chrono::microseconds(2 * options_.return_delay_units) *
+                         static_cast<std::int64_t>(report.replies);
+  report.utilization =
+      static_cast<double>(report.line_time.count()) / static_cast<double>(options_.period.count());
   report.duration = SteadyClock::now() - started;
   return report;
 }
@@ -468,12 +515,14 @@ CycleReport BusCycle::run_cycle(std::chrono::nanoseconds now) {
 std::string BusCycle::hold_with_torque(DeviceStatus& d) {
   ServoGoal& g = *goals_.by_id(d.spec->id);
   // Hold where it is: the goal becomes the present position (read now, not from an old cycle).
-  const auto present = transact_one(read(d.spec->id, mx106_address::kPresentPosition, 4), d.spec->id);
+  const auto present =
+      transact_one(read(d.spec->id, mx106_address::kPresentPosition, 4), d.spec->id);
   if (!present || present->error != ErrorNumber::kNone || present->data.size() != 4) {
     return device_name(d) + ": present position not read, torque stays off";
   }
   const std::int64_t here = static_cast<std::int32_t>(get_le(present->data, 0, 4));
-  const bool ok = g.velocity_joint() ? write_item(d, "goal_velocity", 0) : write_item(d, "goal_position", here);
+  const bool ok =
+      g.velocity_joint() ? write_item(d, "goal_velocity", 0) : write_item(d, "goal_position", here);
   if (!ok || !write_item(d, "torque_enable", 1) ||
       (bus_watchdog_units() > 0 && !write_item(d, "bus_watchdog", bus_watchdog_units()))) {
     return device_name(d) + ": " + d.problem + ", torque stays off";
@@ -490,7 +539,8 @@ std::vector<std::string> BusCycle::set_torque(bool on) {
     // Off for everyone at once, answered or not: one Sync Write reaches them all.
     std::vector<SyncWriteEntry> entries;
     for (auto& d : devices_) {
-      if (d.spec->is_servo() && d.state != DeviceStatus::State::kMissing && d.state != DeviceStatus::State::kWrongModel) {
+      if (d.spec->is_servo() && d.state != DeviceStatus::State::kMissing &&
+          d.state != DeviceStatus::State::kWrongModel) {
         entries.push_back({d.spec->id, {0}});
         d.torque_on = false;
       }
@@ -507,7 +557,8 @@ std::vector<std::string> BusCycle::set_torque(bool on) {
       problems.push_back(device_name(d) + ": " + to_string(d.state) + ", torque stays off");
       continue;
     }
-    if (const std::string problem = hold_with_torque(d); !problem.empty()) problems.push_back(problem);
+    if (const std::string problem = hold_with_torque(d); !problem.empty())
+      problems.push_back(problem);
   }
   return problems;
 }

@@ -25,10 +25,21 @@ const DeviceSpec* BusLayout::by_role(const std::string& role) const {
 }
 
 const std::vector<std::string>& servo_roles() {
-  static const std::vector<std::string> roles = {
-      "front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel", "lift",
-      "shoulder",         "elbow",             "wrist_yaw",       "wrist_pitch",      "wrist_roll",
-      "gripper",          "base_gripper",      "ptru_pan",        "ptru_tilt",        "ptru_roll"};
+  static const std::vector<std::string> roles = {"front_left_wheel",
+                                                 "front_right_wheel",
+                                                 "rear_left_wheel",
+                                                 "rear_right_wheel",
+                                                 "lift",
+                                                 "shoulder",
+                                                 "elbow",
+                                                 "wrist_yaw",
+                                                 "wrist_pitch",
+                                                 "wrist_roll",
+                                                 "gripper",
+                                                 "base_gripper",
+                                                 "ptru_pan",
+                                                 "ptru_tilt",
+                                                 "ptru_roll"};
   return roles;
 }
 
@@ -60,7 +71,8 @@ class Reader {
  public:
   explicit Reader(std::string path) : path_(std::move(path)) {}
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
-    throw BusLayoutError(path_ + (n.Mark().line >= 0 ? ":" + std::to_string(n.Mark().line + 1) : "") + ": " + what);
+    throw BusLayoutError(
+        path_ + (n.Mark().line >= 0 ? ":" + std::to_string(n.Mark().line + 1) : "") + ": " + what);
   }
   template <class T>
   T get(const YAML::Node& n, const std::string& key, const std::string& what) const {
@@ -91,19 +103,24 @@ OperatingMode parse_mode(const Reader& r, const YAML::Node& n) {
   const std::string name = r.get<std::string>(n, "mode", "a mode name");
   auto it = modes.find(name);
   if (it == modes.end()) {
-    r.fail(n, "mode '" + name + "' (allowed: current, velocity, position, extended_position, current_based_position, pwm)");
+    r.fail(n, "mode '" + name +
+                  "' (allowed: current, velocity, position, extended_position, "
+                  "current_based_position, pwm)");
   }
   return it->second;
 }
 
 DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
-  static const std::set<std::string> keys = {"id",   "model", "role", "mode", "direction", "offset",
-                                             "gear_ratio", "lead_m_per_rev", "min", "max", "max_velocity", "max_current"};
+  static const std::set<std::string> keys = {
+      "id",         "model",          "role", "mode", "direction",    "offset",
+      "gear_ratio", "lead_m_per_rev", "min",  "max",  "max_velocity", "max_current"};
   if (!n.IsMap()) r.fail(n, "a device is a map {id, model, role, ...}");
   std::set<std::string> seen;
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
-    if (!keys.count(key)) r.fail(kv.first, "unknown key '" + key + "' (allowed: " + join({keys.begin(), keys.end()}) + ")");
+    if (!keys.count(key))
+      r.fail(kv.first,
+             "unknown key '" + key + "' (allowed: " + join({keys.begin(), keys.end()}) + ")");
     if (!seen.insert(key).second) r.fail(kv.first, "key '" + key + "' given twice");
   }
   for (const char* required : {"id", "model", "role"}) {
@@ -115,23 +132,30 @@ DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
   d.id = static_cast<std::uint8_t>(id);
   const std::string model = r.get<std::string>(n["model"], "model", "a model name");
   d.model = find_model(model);
-  if (!d.model) r.fail(n["model"], "unknown model '" + model + "' (known: " + join(model_names()) + ")");
+  if (!d.model)
+    r.fail(n["model"], "unknown model '" + model + "' (known: " + join(model_names()) + ")");
   d.role = r.get<std::string>(n["role"], "role", "a role name");
   const auto& servos = servo_roles();
   const auto& sensors = sensor_roles();
   const bool servo = std::find(servos.begin(), servos.end(), d.role) != servos.end();
   const bool sensor = std::find(sensors.begin(), sensors.end(), d.role) != sensors.end();
-  if (!servo && !sensor) r.fail(n["role"], "unknown role '" + d.role + "' (known: " + join(servos) + ", " + join(sensors) + ")");
+  if (!servo && !sensor)
+    r.fail(n["role"],
+           "unknown role '" + d.role + "' (known: " + join(servos) + ", " + join(sensors) + ")");
   if (sensor) {
     if (model != model_for_sensor(d.role)) {
-      r.fail(n["model"], "role " + d.role + " needs a " + model_for_sensor(d.role) + ", not a " + model);
+      r.fail(n["model"],
+             "role " + d.role + " needs a " + model_for_sensor(d.role) + ", not a " + model);
     }
-    for (const char* servo_key : {"mode", "direction", "offset", "gear_ratio", "lead_m_per_rev", "min", "max", "max_velocity", "max_current"}) {
-      if (n[servo_key]) r.fail(n[servo_key], std::string(servo_key) + " is for servos, not for " + d.role);
+    for (const char* servo_key : {"mode", "direction", "offset", "gear_ratio", "lead_m_per_rev",
+                                  "min", "max", "max_velocity", "max_current"}) {
+      if (n[servo_key])
+        r.fail(n[servo_key], std::string(servo_key) + " is for servos, not for " + d.role);
     }
     return d;
   }
-  if (d.model != &mx106()) r.fail(n["model"], "role " + d.role + " needs a servo (" + mx106().name + "), not a " + model);
+  if (d.model != &mx106())
+    r.fail(n["model"], "role " + d.role + " needs a servo (" + mx106().name + "), not a " + model);
   if (!n["mode"]) r.fail(n, "servo " + d.role + " without mode");
   d.mode = parse_mode(r, n["mode"]);
   if (n["direction"]) {
@@ -155,28 +179,35 @@ DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
     if (d.max_velocity < 0) r.fail(n["max_velocity"], "max_velocity must be >= 0");
     // The servo's own ceiling: Velocity Limit 1023 × 0.229 rpm at the motor. A layout asking for
     // more would be silently capped by the servo; say so here instead.
-    const double motor_rad_s = d.max_velocity * d.gear_ratio * (d.is_linear() ? 2 * M_PI / d.lead_m_per_rev : 1.0);
+    const double motor_rad_s =
+        d.max_velocity * d.gear_ratio * (d.is_linear() ? 2 * M_PI / d.lead_m_per_rev : 1.0);
     const double ceiling = 1023 * 0.229 * 2 * M_PI / 60;
     if (motor_rad_s > ceiling) {
-      r.fail(n["max_velocity"], "max_velocity " + std::to_string(d.max_velocity) + " needs " + std::to_string(motor_rad_s) +
-                                    " rad/s at the motor, beyond the MX-106's " + std::to_string(ceiling) + " rad/s");
+      r.fail(n["max_velocity"], "max_velocity " + std::to_string(d.max_velocity) + " needs " +
+                                    std::to_string(motor_rad_s) +
+                                    " rad/s at the motor, beyond the MX-106's " +
+                                    std::to_string(ceiling) + " rad/s");
     }
   }
   if (n["max_current"]) {
     d.max_current = r.number(n["max_current"], "max_current");
     // The MX-106's Current Limit tops out at 2047 × 3.36 mA.
-    if (!(d.max_current > 0 && d.max_current <= 2047 * 0.00336)) r.fail(n["max_current"], "max_current must be in (0, 6.88] A");
+    if (!(d.max_current > 0 && d.max_current <= 2047 * 0.00336))
+      r.fail(n["max_current"], "max_current must be in (0, 6.88] A");
   }
-  const bool positional = *d.mode == OperatingMode::kPosition || *d.mode == OperatingMode::kExtendedPosition ||
+  const bool positional = *d.mode == OperatingMode::kPosition ||
+                          *d.mode == OperatingMode::kExtendedPosition ||
                           *d.mode == OperatingMode::kCurrentBasedPosition;
-  if (positional && !(d.min && d.max)) r.fail(n, "position-controlled " + d.role + " needs min and max");
+  if (positional && !(d.min && d.max))
+    r.fail(n, "position-controlled " + d.role + " needs min and max");
   return d;
 }
 
 }  // namespace
 
 BusLayout load_bus_layout(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw BusLayoutError(path + ": cannot open bus layout");
+  if (!std::filesystem::is_regular_file(path))
+    throw BusLayoutError(path + ": cannot open bus layout");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -194,7 +225,8 @@ BusLayout load_bus_layout(const std::string& path) {
   BusLayout layout;
   if (root["baud"]) {
     const long baud = r.get<long>(root["baud"], "baud", "an integer");
-    if (baud < 9600 || baud > 4'500'000) r.fail(root["baud"], "baud " + std::to_string(baud) + " outside [9600, 4500000]");
+    if (baud < 9600 || baud > 4'500'000)
+      r.fail(root["baud"], "baud " + std::to_string(baud) + " outside [9600, 4500000]");
     layout.baud = static_cast<std::uint32_t>(baud);
   }
   if (const YAML::Node base = root["base"]) {
@@ -206,7 +238,8 @@ BusLayout load_bus_layout(const std::string& path) {
       }
     }
     BaseGeometry g;
-    for (auto [key, value] : {std::pair{"wheel_radius", &g.wheel_radius}, std::pair{"lx", &g.lx}, std::pair{"ly", &g.ly}}) {
+    for (auto [key, value] : {std::pair{"wheel_radius", &g.wheel_radius}, std::pair{"lx", &g.lx},
+                              std::pair{"ly", &g.ly}}) {
       if (!base[key]) r.fail(base, std::string("base needs ") + key);
       *value = r.number(base[key], key);
       if (!(*value > 0 && *value < 2)) r.fail(base[key], std::string(key) + " must be in (0, 2) m");

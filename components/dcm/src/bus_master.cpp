@@ -19,8 +19,9 @@ void BusMaster::send(const Packet& instruction) {
   line_free_ = std::max(line_free_, Clock::now()) + line_time(wire_.size(), port_.baud());
 }
 
-std::vector<std::optional<Status>> BusMaster::transact(const Packet& instruction, std::span<const std::uint8_t> expected,
-                                                        std::chrono::microseconds timeout) {
+std::vector<std::optional<Status>> BusMaster::transact(const Packet& instruction,
+                                                       std::span<const std::uint8_t> expected,
+                                                       std::chrono::microseconds timeout) {
   ++stats_.transactions;
   // A late reply to an earlier instruction must not be taken for this one's.
   port_.flush_input();

@@ -57,8 +57,8 @@ const DeviceModel& mx106() {
           {"position_p_gain", 84, 2, true, false, false, 0, 16383, 850},
           {"feedforward_2nd_gain", 88, 2, true, false, false, 0, 16383, 0},
           {"feedforward_1st_gain", 90, 2, true, false, false, 0, 16383, 0},
-          // Bus Watchdog, 20 ms units: reads -1 once it fired (the servo stopped because nobody spoke to
-          // it for that long); writes take 0..127, and 0 clears the error.
+          // Bus Watchdog, 20 ms units: reads -1 once it fired (the servo stopped because nobody
+          // spoke to it for that long); writes take 0..127, and 0 clears the error.
           {"bus_watchdog", 98, 1, true, false, true, 0, 127, 0},
           {"goal_pwm", 100, 2, true, false, true, -885, 885, 0},
           {"goal_current", 102, 2, true, false, true, -2047, 2047, 0},
@@ -100,7 +100,8 @@ std::vector<ControlItem> module_header(std::uint16_t model_number) {
       {"id", 7, 1, true, true, false, 0, 252, 1},
       {"baud_rate", 8, 1, true, true, false, 0, 7, 3},
       {"return_delay_time", 9, 1, true, true, false, 0, 254, 0},
-      {"torque_enable", 64, 1, true, false, false, 0, 1, 0},  // here: "measuring"; EEPROM lock as on servos
+      {"torque_enable", 64, 1, true, false, false, 0, 1,
+       0},  // here: "measuring"; EEPROM lock as on servos
       {"status_return_level", 68, 1, true, false, false, 0, 2, 2},
       {"hardware_error_status", 70, 1, false, false, false, 0, 255, 0},
   };
@@ -140,11 +141,12 @@ const DeviceModel& imu_module() {
 }
 
 const DeviceModel& ultrasonic_module() {
-  static const DeviceModel model = module_model(0x4D02, "MAVI-US", 136,
-                                                {
-                                                    {"distance_mm", 128, 2, false, false, false, 0, 65535, 0},  // 0: no echo
-                                                    {"sample_counter", 130, 2, false, false, false, 0, 65535, 0},
-                                                });
+  static const DeviceModel model =
+      module_model(0x4D02, "MAVI-US", 136,
+                   {
+                       {"distance_mm", 128, 2, false, false, false, 0, 65535, 0},  // 0: no echo
+                       {"sample_counter", 130, 2, false, false, false, 0, 65535, 0},
+                   });
   return model;
 }
 
@@ -153,8 +155,8 @@ const DeviceModel& force_module() {
     // Eight strain-gauge channels (four wheels, lift, shoulder, elbow, gripper) in 0.01 N.
     std::vector<ControlItem> outputs;
     for (int c = 0; c < 8; ++c) {
-      outputs.push_back({"force_" + std::to_string(c), static_cast<std::uint16_t>(128 + 2 * c), 2, false, false, true,
-                         -32768, 32767, 0});
+      outputs.push_back({"force_" + std::to_string(c), static_cast<std::uint16_t>(128 + 2 * c), 2,
+                         false, false, true, -32768, 32767, 0});
     }
     outputs.push_back({"sample_counter", 144, 2, false, false, false, 0, 65535, 0});
     return module_model(0x4D03, "MAVI-FORCE", 148, outputs);

@@ -12,7 +12,8 @@ constexpr std::array<std::uint16_t, 256> make_table() {
   for (unsigned i = 0; i < 256; ++i) {
     std::uint16_t r = static_cast<std::uint16_t>(i << 8);
     for (int bit = 0; bit < 8; ++bit) {
-      r = (r & 0x8000) ? static_cast<std::uint16_t>((r << 1) ^ 0x8005) : static_cast<std::uint16_t>(r << 1);
+      r = (r & 0x8000) ? static_cast<std::uint16_t>((r << 1) ^ 0x8005)
+                       : static_cast<std::uint16_t>(r << 1);
     }
     table[i] = r;
   }

@@ -94,7 +94,8 @@ void PacketDecoder::parse() {
     }
     if (!found) {
       // Up to 3 trailing bytes may be the start of a header still arriving: keep them.
-      const std::size_t keep_from = size >= kHeaderBytes - 1 ? std::max(begin_, size - (kHeaderBytes - 1)) : begin_;
+      const std::size_t keep_from =
+          size >= kHeaderBytes - 1 ? std::max(begin_, size - (kHeaderBytes - 1)) : begin_;
       stats_.garbage_bytes += keep_from - begin_;
       begin_ = keep_from;
       return;
@@ -111,7 +112,8 @@ void PacketDecoder::parse() {
     }
     const std::size_t total = kPrefixBytes + length;
     if (size - i < total) return;  // wait for the rest
-    const std::uint16_t expected = static_cast<std::uint16_t>(data[i + total - 2] | (data[i + total - 1] << 8));
+    const std::uint16_t expected =
+        static_cast<std::uint16_t>(data[i + total - 2] | (data[i + total - 1] << 8));
     if (crc16(std::span<const std::uint8_t>(data + i, total - 2)) != expected) {
       ++stats_.crc_errors;
       if (crc_failures_.size() < 64) crc_failures_.push_back({id, stats_.packets});

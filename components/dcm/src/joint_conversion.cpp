@@ -26,14 +26,16 @@ JointConversion::JointConversion(const DeviceSpec& servo) : spec_(servo) {
 
 double JointConversion::counts_per_unit_position() const {
   // Output turns per unit: 1/(2π) per rad, or 1/lead per metre; motor turns = output · gear.
-  const double output_turns_per_unit = spec_.is_linear() ? 1.0 / spec_.lead_m_per_rev : 1.0 / (2.0 * std::numbers::pi);
+  const double output_turns_per_unit =
+      spec_.is_linear() ? 1.0 / spec_.lead_m_per_rev : 1.0 / (2.0 * std::numbers::pi);
   return spec_.direction * output_turns_per_unit * spec_.gear_ratio * kCountsPerTurn;
 }
 
 double JointConversion::units_per_unit_velocity() const {
   // rad/s of the output -> rad/s of the motor -> 0.229 rpm units; m/s via the lead first.
-  const double motor_rad_s_per_unit = spec_.is_linear() ? 2.0 * std::numbers::pi / spec_.lead_m_per_rev * spec_.gear_ratio
-                                                        : spec_.gear_ratio;
+  const double motor_rad_s_per_unit =
+      spec_.is_linear() ? 2.0 * std::numbers::pi / spec_.lead_m_per_rev * spec_.gear_ratio
+                        : spec_.gear_ratio;
   return spec_.direction * motor_rad_s_per_unit / kRadPerSecPerUnit;
 }
 
@@ -53,8 +55,9 @@ std::optional<CheckedCommand> JointConversion::position_command(double q) const 
   if (spec_.max && target > *spec_.max) target = *spec_.max;
   if (target != q) {
     c.clamped = true;
-    c.problem = spec_.role + ": position " + describe(q) + " beyond [" + describe(spec_.min.value_or(-INFINITY)) +
-                ", " + describe(spec_.max.value_or(INFINITY)) + "], clamped";
+    c.problem = spec_.role + ": position " + describe(q) + " beyond [" +
+                describe(spec_.min.value_or(-INFINITY)) + ", " +
+                describe(spec_.max.value_or(INFINITY)) + "], clamped";
   }
   c.raw = std::llround((target - spec_.offset) * counts_per_unit_position());
   return c;
@@ -67,7 +70,8 @@ std::optional<CheckedCommand> JointConversion::velocity_command(double qdot) con
   if (spec_.max_velocity > 0) target = std::clamp(target, -spec_.max_velocity, spec_.max_velocity);
   if (target != qdot) {
     c.clamped = true;
-    c.problem = spec_.role + ": velocity " + describe(qdot) + " beyond ±" + describe(spec_.max_velocity) + ", clamped";
+    c.problem = spec_.role + ": velocity " + describe(qdot) + " beyond ±" +
+                describe(spec_.max_velocity) + ", clamped";
   }
   c.raw = std::llround(target * units_per_unit_velocity());
   return c;

@@ -42,20 +42,25 @@ JointGoals::Outcome JointGoals::apply(const JointCommandView& c, std::chrono::na
     out.problems.push_back("command rejected: " + std::move(why));
     return out;
   };
-  if (c.mode != static_cast<std::uint8_t>(CommandMode::kPosition) && c.mode != static_cast<std::uint8_t>(CommandMode::kVelocity)) {
+  if (c.mode != static_cast<std::uint8_t>(CommandMode::kPosition) &&
+      c.mode != static_cast<std::uint8_t>(CommandMode::kVelocity)) {
     return reject_all("unknown mode " + std::to_string(c.mode) + " (0 position, 1 velocity)");
   }
   const bool position_mode = c.mode == static_cast<std::uint8_t>(CommandMode::kPosition);
   const std::size_t n = c.names.size();
   auto sized = [n](std::span<const double> values) { return values.empty() || values.size() == n; };
   if (position_mode && c.positions.size() != n) {
-    return reject_all(std::to_string(c.positions.size()) + " positions for " + std::to_string(n) + " names");
+    return reject_all(std::to_string(c.positions.size()) + " positions for " + std::to_string(n) +
+                      " names");
   }
   if (!position_mode && c.velocities.size() != n) {
-    return reject_all(std::to_string(c.velocities.size()) + " velocities for " + std::to_string(n) + " names");
+    return reject_all(std::to_string(c.velocities.size()) + " velocities for " + std::to_string(n) +
+                      " names");
   }
   if (!sized(c.velocities) || !sized(c.efforts) || (!position_mode && !c.positions.empty())) {
-    return reject_all("velocity/effort arrays must be empty or one value per name; position must be empty in velocity mode");
+    return reject_all(
+        "velocity/effort arrays must be empty or one value per name; position must be empty in "
+        "velocity mode");
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -74,8 +79,8 @@ JointGoals::Outcome JointGoals::apply(const JointCommandView& c, std::chrono::na
       continue;
     }
     if (servo->velocity_joint() == position_mode) {
-      reject(std::string("is a ") + (position_mode ? "velocity" : "position") + " joint, the command is in " +
-             (position_mode ? "position" : "velocity") + " mode");
+      reject(std::string("is a ") + (position_mode ? "velocity" : "position") +
+             " joint, the command is in " + (position_mode ? "position" : "velocity") + " mode");
       continue;
     }
     bool clamped = false;
@@ -116,19 +121,24 @@ JointGoals::Outcome JointGoals::apply(const JointCommandView& c, std::chrono::na
         // The servo's Current Limit, as configured from the layout: the servo would refuse a Goal
         // Current beyond it, so it is clamped to it here (and reported). Compared before rounding,
         // so that no value can overflow the conversion.
-        const std::int64_t ceiling = servo->spec->max_current > 0
-                                         ? std::clamp<std::int64_t>(std::llround(servo->spec->max_current / kAmpsPerCurrentUnit), 1, kMaxCurrentUnits)
-                                         : kMaxCurrentUnits;
+        const std::int64_t ceiling =
+            servo->spec->max_current > 0
+                ? std::clamp<std::int64_t>(
+                      std::llround(servo->spec->max_current / kAmpsPerCurrentUnit), 1,
+                      kMaxCurrentUnits)
+                : kMaxCurrentUnits;
         if (amps < 0.5 * kAmpsPerCurrentUnit) {
           reject("current limit " + number(amps) + " A rounds to 0: the joint would go limp");
           continue;
         }
-        auto units = amps > static_cast<double>(ceiling) * kAmpsPerCurrentUnit ? ceiling + 1
-                                                                                : static_cast<std::int64_t>(std::llround(amps / kAmpsPerCurrentUnit));
+        auto units = amps > static_cast<double>(ceiling) * kAmpsPerCurrentUnit
+                         ? ceiling + 1
+                         : static_cast<std::int64_t>(std::llround(amps / kAmpsPerCurrentUnit));
         if (units > ceiling) {
           clamped = true;
           out.problems.push_back(name + ": current limit " + number(amps) + " A beyond " +
-                                 number(static_cast<double>(ceiling) * kAmpsPerCurrentUnit) + " A, clamped");
+                                 number(static_cast<double>(ceiling) * kAmpsPerCurrentUnit) +
+                                 " A, clamped");
           units = ceiling;
         }
         current = units;
@@ -153,7 +163,8 @@ JointGoals::Outcome JointGoals::apply(const JointCommandView& c, std::chrono::na
       std::int64_t raw = goal->raw;
       if (std::llabs(raw) > kMaxVelocityUnits) {
         clamped = true;
-        out.problems.push_back(name + ": velocity " + number(c.velocities[i]) + " beyond the servo's limit, clamped");
+        out.problems.push_back(name + ": velocity " + number(c.velocities[i]) +
+                               " beyond the servo's limit, clamped");
         raw = std::clamp(raw, -kMaxVelocityUnits, kMaxVelocityUnits);
       }
       servo->goal = raw;
@@ -166,7 +177,8 @@ JointGoals::Outcome JointGoals::apply(const JointCommandView& c, std::chrono::na
   return out;
 }
 
-std::vector<std::string> JointGoals::enforce_watchdog(std::chrono::nanoseconds now, std::chrono::nanoseconds timeout) {
+std::vector<std::string> JointGoals::enforce_watchdog(std::chrono::nanoseconds now,
+                                                      std::chrono::nanoseconds timeout) {
   std::vector<std::string> stopped;
   for (auto& s : servos_) {
     if (!s.velocity_joint() || s.watchdog_stopped || !s.goal || *s.goal == 0) continue;

@@ -7,13 +7,15 @@
 namespace mavi::dcm {
 
 void put_le(std::vector<std::uint8_t>& out, std::uint32_t value, std::size_t bytes) {
-  for (std::size_t i = 0; i < bytes; ++i) out.push_back(static_cast<std::uint8_t>(value >> (8 * i)));
+  for (std::size_t i = 0; i < bytes; ++i)
+    out.push_back(static_cast<std::uint8_t>(value >> (8 * i)));
 }
 
 std::uint32_t get_le(std::span<const std::uint8_t> in, std::size_t offset, std::size_t bytes) {
   if (offset + bytes > in.size() || bytes > 4) throw std::out_of_range("get_le beyond the data");
   std::uint32_t v = 0;
-  for (std::size_t i = 0; i < bytes; ++i) v |= static_cast<std::uint32_t>(in[offset + i]) << (8 * i);
+  for (std::size_t i = 0; i < bytes; ++i)
+    v |= static_cast<std::uint32_t>(in[offset + i]) << (8 * i);
   return v;
 }
 
@@ -29,7 +31,8 @@ void encode_into(const Packet& packet, std::vector<std::uint8_t>& out) {
   auto push = [&](std::uint8_t b) {
     out.push_back(b);
     const std::size_t n = out.size();
-    if (n - body >= 3 && out[n - 3] == 0xFF && out[n - 2] == 0xFF && out[n - 1] == 0xFD) out.push_back(0xFD);
+    if (n - body >= 3 && out[n - 3] == 0xFF && out[n - 2] == 0xFF && out[n - 1] == 0xFD)
+      out.push_back(0xFD);
   };
   push(packet.instruction);
   for (const std::uint8_t b : packet.params) push(b);
@@ -41,7 +44,8 @@ void encode_into(const Packet& packet, std::vector<std::uint8_t>& out) {
   }
   out[start + 5] = static_cast<std::uint8_t>(length & 0xFF);
   out[start + 6] = static_cast<std::uint8_t>(length >> 8);
-  const std::uint16_t crc = crc16(std::span<const std::uint8_t>(out.data() + start, out.size() - start));
+  const std::uint16_t crc =
+      crc16(std::span<const std::uint8_t>(out.data() + start, out.size() - start));
   out.push_back(static_cast<std::uint8_t>(crc & 0xFF));
   out.push_back(static_cast<std::uint8_t>(crc >> 8));
 }
@@ -55,9 +59,12 @@ std::vector<std::uint8_t> encode(const Packet& packet) {
 
 namespace {
 
-Packet instruction(std::uint8_t id, Instruction i) { return Packet{id, static_cast<std::uint8_t>(i), {}}; }
+Packet instruction(std::uint8_t id, Instruction i) {
+  return Packet{id, static_cast<std::uint8_t>(i), {}};
+}
 
-Packet addressed(std::uint8_t id, Instruction i, std::uint16_t address, std::span<const std::uint8_t> data) {
+Packet addressed(std::uint8_t id, Instruction i, std::uint16_t address,
+                 std::span<const std::uint8_t> data) {
   Packet p = instruction(id, i);
   put_le(p.params, address, 2);
   p.params.insert(p.params.end(), data.begin(), data.end());
@@ -107,14 +114,16 @@ Packet sync_read(std::uint16_t address, std::uint16_t length, std::span<const st
   return p;
 }
 
-Packet sync_write(std::uint16_t address, std::uint16_t length, std::span<const SyncWriteEntry> entries) {
+Packet sync_write(std::uint16_t address, std::uint16_t length,
+                  std::span<const SyncWriteEntry> entries) {
   Packet p = instruction(kBroadcastId, Instruction::kSyncWrite);
   put_le(p.params, address, 2);
   put_le(p.params, length, 2);
   for (const auto& e : entries) {
     if (e.data.size() != length) {
-      throw std::invalid_argument("sync_write: " + std::to_string(e.data.size()) + " bytes for ID " +
-                                  std::to_string(e.id) + ", expected " + std::to_string(length));
+      throw std::invalid_argument("sync_write: " + std::to_string(e.data.size()) +
+                                  " bytes for ID " + std::to_string(e.id) + ", expected " +
+                                  std::to_string(length));
     }
     p.params.push_back(e.id);
     p.params.insert(p.params.end(), e.data.begin(), e.data.end());
@@ -151,7 +160,8 @@ Packet make_status(std::uint8_t id, std::uint8_t error_byte, std::span<const std
 }
 
 std::optional<Status> parse_status(const Packet& packet) {
-  if (packet.instruction != static_cast<std::uint8_t>(Instruction::kStatus) || packet.params.empty()) {
+  if (packet.instruction != static_cast<std::uint8_t>(Instruction::kStatus) ||
+      packet.params.empty()) {
     return std::nullopt;
   }
   Status s;

@@ -26,13 +26,16 @@ std::optional<ImuReading> decode_imu(std::span<const std::uint8_t> block) {
   if (!(norm > 0.9 && norm < 1.1)) return std::nullopt;
   for (int i = 0; i < 4; ++i) r.orientation_wxyz[i] = q[i] / norm;
   for (int i = 0; i < 3; ++i) r.angular_velocity[i] = s16(block, 8 + 2 * i) / 16.0 * kDegToRad;
-  for (int i = 0; i < 3; ++i) r.linear_acceleration_without_gravity[i] = s16(block, 14 + 2 * i) / 100.0;
+  for (int i = 0; i < 3; ++i)
+    r.linear_acceleration_without_gravity[i] = s16(block, 14 + 2 * i) / 100.0;
   // Gravity in the sensor frame: the world's up axis (0, 0, g) rotated into the sensor frame,
   // g_s = R(q)ᵀ · (0, 0, g); its components are g · (third row of R) = g · (2(xz − wy),
   // 2(yz + wx), 1 − 2(x² + y²)). An accelerometer at rest reads +g upwards (REP 145).
   const auto [w, x, y, z] = r.orientation_wxyz;
-  const double gs[3] = {2 * (x * z - w * y) * kGravity, 2 * (y * z + w * x) * kGravity, (1 - 2 * (x * x + y * y)) * kGravity};
-  for (int i = 0; i < 3; ++i) r.linear_acceleration[i] = r.linear_acceleration_without_gravity[i] + gs[i];
+  const double gs[3] = {2 * (x * z - w * y) * kGravity, 2 * (y * z + w * x) * kGravity,
+                        (1 - 2 * (x * x + y * y)) * kGravity};
+  for (int i = 0; i < 3; ++i)
+    r.linear_acceleration[i] = r.linear_acceleration_without_gravity[i] + gs[i];
   r.calibration = block[20];
   r.sample_counter = static_cast<std::uint16_t>(get_le(block, 22, 2));
   return r;

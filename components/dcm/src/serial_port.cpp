@@ -26,7 +26,8 @@ SerialPort::SerialPort(const std::string& path, std::uint32_t baud) : path_(path
   try {
     if (!isatty(fd_)) throw SerialError(path + ": not a serial port (tty)");
     if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      if (errno == EWOULDBLOCK) throw SerialError(path + ": serial port is in use by another process");
+      if (errno == EWOULDBLOCK)
+        throw SerialError(path + ": serial port is in use by another process");
       fail(path, "flock", errno);
     }
     if (ioctl(fd_, TIOCEXCL) != 0) fail(path, "TIOCEXCL", errno);
@@ -51,7 +52,8 @@ void SerialPort::set_baud(std::uint32_t baud) {
   termios2 tio{};
   if (ioctl(fd_, TCGETS2, &tio) != 0) fail(path_, "TCGETS2", errno);
   // Raw 8N1: no line discipline, no flow control, no translation, reads return what is there.
-  tio.c_iflag &= ~static_cast<tcflag_t>(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL | IXON | IXOFF | IXANY);
+  tio.c_iflag &= ~static_cast<tcflag_t>(IGNBRK | BRKINT | PARMRK | ISTRIP | INLCR | IGNCR | ICRNL |
+                                        IXON | IXOFF | IXANY);
   tio.c_oflag &= ~static_cast<tcflag_t>(OPOST);
   tio.c_lflag &= ~static_cast<tcflag_t>(ECHO | ECHONL | ICANON | ISIG | IEXTEN);
   tio.c_cflag &= ~static_cast<tcflag_t>(CSIZE | PARENB | CSTOPB | CRTSCTS | CBAUD);
@@ -60,7 +62,8 @@ void SerialPort::set_baud(std::uint32_t baud) {
   tio.c_ospeed = baud;
   tio.c_cc[VMIN] = 0;
   tio.c_cc[VTIME] = 0;
-  if (ioctl(fd_, TCSETS2, &tio) != 0) fail(path_, "cannot set " + std::to_string(baud) + " baud", errno);
+  if (ioctl(fd_, TCSETS2, &tio) != 0)
+    fail(path_, "cannot set " + std::to_string(baud) + " baud", errno);
   baud_ = baud;
 }
 
@@ -79,17 +82,20 @@ void SerialPort::write_all(std::span<const std::uint8_t> bytes) {
   }
 }
 
-std::size_t SerialPort::read_some(std::span<std::uint8_t> buffer, std::chrono::microseconds timeout) {
+std::size_t SerialPort::read_some(std::span<std::uint8_t> buffer,
+                                  std::chrono::microseconds timeout) {
   if (buffer.empty()) return 0;
   pollfd p{fd_, POLLIN, 0};
-  const timespec ts{static_cast<time_t>(timeout.count() / 1'000'000), static_cast<long>(timeout.count() % 1'000'000) * 1000};
+  const timespec ts{static_cast<time_t>(timeout.count() / 1'000'000),
+                    static_cast<long>(timeout.count() % 1'000'000) * 1000};
   const int ready = ppoll(&p, 1, &ts, nullptr);
   if (ready < 0) {
     if (errno == EINTR) return 0;
     fail(path_, "poll", errno);
   }
   if (ready == 0) return 0;
-  if (p.revents & (POLLERR | POLLNVAL)) throw SerialError(path_ + ": serial port error (device gone?)");
+  if (p.revents & (POLLERR | POLLNVAL))
+    throw SerialError(path_ + ": serial port error (device gone?)");
   if ((p.revents & POLLHUP) && !(p.revents & POLLIN)) {
     // The other end is closed (a pty whose master went away): nothing can arrive. Wait out the
     // timeout instead of returning at once, so a polling loop does not spin.

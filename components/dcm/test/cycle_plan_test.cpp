@@ -7,7 +7,9 @@
 namespace mavi::dcm {
 namespace {
 
-BusLayout robot() { return load_bus_layout(std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml"); }
+BusLayout robot() {
+  return load_bus_layout(std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml");
+}
 
 std::vector<std::uint8_t> every_id(const BusLayout& layout) {
   std::vector<std::uint8_t> ids;
@@ -37,12 +39,13 @@ TEST(CyclePlan, EveryUltrasonicIsReadOnceEveryFourCyclesAndEveryServosHealthInTu
   }
   for (std::uint8_t id = 30; id <= 41; ++id) EXPECT_EQ(reads[id], 15) << int(id);  // 60 cycles / 4
   for (std::uint8_t id : {20, 21, 50}) EXPECT_EQ(reads[id], 60) << int(id);
-  for (std::uint8_t id = 1; id <= 15; ++id) EXPECT_EQ(health[id], 4) << int(id);  // 60 cycles / 15 servos
+  for (std::uint8_t id = 1; id <= 15; ++id)
+    EXPECT_EQ(health[id], 4) << int(id);  // 60 cycles / 15 servos
 }
 
 // The target: the whole layout at 100 Hz within 0.7 of a 1 Mbps line. Counted by hand:
-// Sync Write velocity 14 + 4·5 = 34 B, Sync Write position 14 + 11·5 = 69 B, Sync Read 14 + 15 = 29 B
-// and 15 replies of 21 B = 315 B, Bulk Read of 7 entries 10 + 35 = 45 B and replies 2·35 + 29 +
+// Sync Write velocity 14 + 4·5 = 34 B, Sync Write position 14 + 11·5 = 69 B, Sync Read 14 + 15 = 29
+// B and 15 replies of 21 B = 315 B, Bulk Read of 7 entries 10 + 35 = 45 B and replies 2·35 + 29 +
 // 3·15 + 14 = 158 B: 650 B = 6.5 ms of the 10 ms period.
 TEST(CyclePlan, TheFullLayoutFitsWithinSeventyPercentOfTheLine) {
   const BusLayout layout = robot();

@@ -36,7 +36,8 @@ TEST(PacketDecoder, DecodesPacketsFedOneByteAtATime) {
 
 TEST(PacketDecoder, SkipsGarbageBeforeAndBetweenPackets) {
   PacketDecoder d;
-  d.feed(cat({Bytes{0x00, 0xFF, 0x12, 0xFF, 0xFF}, encode(kA), Bytes{0xFD, 0x00, 0x42}, encode(kB)}));
+  d.feed(
+      cat({Bytes{0x00, 0xFF, 0x12, 0xFF, 0xFF}, encode(kA), Bytes{0xFD, 0x00, 0x42}, encode(kB)}));
   EXPECT_EQ(drain(d), (std::vector<Packet>{kA, kB}));
   EXPECT_EQ(d.stats().garbage_bytes, 8u);
 }
@@ -116,7 +117,8 @@ TEST(PacketDecoder, RecoversEveryIntactPacketFromANoisyStream) {
   for (int i = 0; i < 2000; ++i) {
     Bytes data(static_cast<std::size_t>(rng() % 40));
     for (auto& b : data) b = (rng() % 4 == 0) ? 0xFF : static_cast<std::uint8_t>(byte(rng));
-    const Packet p = write(static_cast<std::uint8_t>(rng() % 253), static_cast<std::uint16_t>(rng() % 700), data);
+    const Packet p = write(static_cast<std::uint8_t>(rng() % 253),
+                           static_cast<std::uint16_t>(rng() % 700), data);
     Bytes wire = encode(p);
     if (rng() % 100 == 0) {
       wire[4 + rng() % (wire.size() - 4)] ^= static_cast<std::uint8_t>(1 + rng() % 255);
@@ -124,7 +126,8 @@ TEST(PacketDecoder, RecoversEveryIntactPacketFromANoisyStream) {
       intact.push_back(p);
     }
     stream.insert(stream.end(), wire.begin(), wire.end());
-    for (int g = static_cast<int>(rng() % 4); g > 0; --g) stream.push_back(static_cast<std::uint8_t>(byte(rng)));
+    for (int g = static_cast<int>(rng() % 4); g > 0; --g)
+      stream.push_back(static_cast<std::uint8_t>(byte(rng)));
   }
   PacketDecoder d;
   for (std::size_t i = 0; i < stream.size();) {

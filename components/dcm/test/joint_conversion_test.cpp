@@ -47,7 +47,8 @@ TEST(JointConversion, EncoderCentreIsJointZeroWithAMinusPiOffset) {
   EXPECT_EQ(c.position_command(0.0)->raw, 2048);
   const JointConversion mirrored(rotary(-1, std::numbers::pi));
   EXPECT_NEAR(mirrored.position(2048), 0.0, 1e-12);
-  EXPECT_EQ(mirrored.position_command(0.1)->raw, 2048 - std::llround(0.1 * 4096 / (2 * std::numbers::pi)));
+  EXPECT_EQ(mirrored.position_command(0.1)->raw,
+            2048 - std::llround(0.1 * 4096 / (2 * std::numbers::pi)));
 }
 
 TEST(JointConversion, TheLiftIsLinear) {

@@ -15,15 +15,17 @@ class JointGoalsTest : public ::testing::Test {
   BusLayout layout = load_bus_layout(std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml");
   JointGoals goals{layout};
 
-  JointGoals::Outcome position(std::vector<std::string> names, std::vector<double> q, std::vector<double> v = {},
-                               std::vector<double> e = {}, std::chrono::nanoseconds now = {}) {
+  JointGoals::Outcome position(std::vector<std::string> names, std::vector<double> q,
+                               std::vector<double> v = {}, std::vector<double> e = {},
+                               std::chrono::nanoseconds now = {}) {
     names_ = std::move(names);
     q_ = std::move(q);
     v_ = std::move(v);
     e_ = std::move(e);
     return goals.apply({0, names_, q_, v_, e_}, now);
   }
-  JointGoals::Outcome velocity(std::vector<std::string> names, std::vector<double> v, std::chrono::nanoseconds now = {}) {
+  JointGoals::Outcome velocity(std::vector<std::string> names, std::vector<double> v,
+                               std::chrono::nanoseconds now = {}) {
     names_ = std::move(names);
     v_ = std::move(v);
     q_.clear();
@@ -52,7 +54,8 @@ TEST_F(JointGoalsTest, AMirroredWheelTurnsTheOtherWay) {
 TEST_F(JointGoalsTest, NanInfAndUnknownNamesNeverReachAServo) {
   position({"elbow"}, {0.5});
   const auto before = goals.by_name("elbow")->goal;
-  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()}) {
     const auto out = position({"elbow"}, {bad});
     EXPECT_EQ(out.rejected, 1u);
     EXPECT_EQ(goals.by_name("elbow")->goal, before);
@@ -72,10 +75,12 @@ TEST_F(JointGoalsTest, BeyondTheLimitsIsClampedAndReported) {
   EXPECT_EQ(out.clamped, 1u);
   ASSERT_EQ(out.problems.size(), 1u);
   EXPECT_NE(out.problems[0].find("clamped"), std::string::npos);
-  EXPECT_EQ(goals.by_name("ptru_tilt")->goal, goals.by_name("ptru_tilt")->conversion.position_command(0.8)->raw);
+  EXPECT_EQ(goals.by_name("ptru_tilt")->goal,
+            goals.by_name("ptru_tilt")->conversion.position_command(0.8)->raw);
   const auto fast = velocity({"rear_left_wheel"}, {50.0});  // limit 5 rad/s
   EXPECT_EQ(fast.clamped, 1u);
-  EXPECT_EQ(goals.by_name("rear_left_wheel")->goal, goals.by_name("rear_left_wheel")->conversion.velocity_command(5.0)->raw);
+  EXPECT_EQ(goals.by_name("rear_left_wheel")->goal,
+            goals.by_name("rear_left_wheel")->conversion.velocity_command(5.0)->raw);
 }
 
 TEST_F(JointGoalsTest, TheModeFamilyMustMatchTheJoint) {
@@ -89,9 +94,9 @@ TEST_F(JointGoalsTest, TheModeFamilyMustMatchTheJoint) {
 }
 
 TEST_F(JointGoalsTest, MalformedCommandsAreRejectedWhole) {
-  EXPECT_EQ(position({"elbow", "shoulder"}, {0.1}).rejected, 2u);                 // a position missing
-  EXPECT_EQ(position({"elbow", "elbow"}, {0.1, 0.2}).rejected, 2u);              // named twice
-  EXPECT_EQ(position({"elbow", "shoulder"}, {0.1, 0.2}, {1.0}).rejected, 2u);    // speed limits short
+  EXPECT_EQ(position({"elbow", "shoulder"}, {0.1}).rejected, 2u);              // a position missing
+  EXPECT_EQ(position({"elbow", "elbow"}, {0.1, 0.2}).rejected, 2u);            // named twice
+  EXPECT_EQ(position({"elbow", "shoulder"}, {0.1, 0.2}, {1.0}).rejected, 2u);  // speed limits short
   EXPECT_FALSE(goals.by_name("elbow")->goal);
 }
 
@@ -124,9 +129,12 @@ TEST_F(JointGoalsTest, TheWatchdogStopsWheelsWhoseCommandsStopped) {
   EXPECT_EQ(stopped, std::vector<std::string>{"front_left_wheel"});
   EXPECT_EQ(goals.by_name("front_left_wheel")->goal, 0);
   EXPECT_NE(goals.by_name("rear_left_wheel")->goal, 0);
-  EXPECT_EQ(goals.by_name("elbow")->goal, goals.by_name("elbow")->conversion.position_command(0.3)->raw);  // holds
-  EXPECT_EQ(goals.enforce_watchdog(milliseconds(400), milliseconds(200)), std::vector<std::string>{"rear_left_wheel"});
-  EXPECT_TRUE(goals.enforce_watchdog(milliseconds(900), milliseconds(200)).empty());  // reported once
+  EXPECT_EQ(goals.by_name("elbow")->goal,
+            goals.by_name("elbow")->conversion.position_command(0.3)->raw);  // holds
+  EXPECT_EQ(goals.enforce_watchdog(milliseconds(400), milliseconds(200)),
+            std::vector<std::string>{"rear_left_wheel"});
+  EXPECT_TRUE(
+      goals.enforce_watchdog(milliseconds(900), milliseconds(200)).empty());  // reported once
 }
 
 }  // namespace

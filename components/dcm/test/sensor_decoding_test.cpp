@@ -8,8 +8,9 @@
 namespace mavi::dcm {
 namespace {
 
-std::vector<std::uint8_t> imu_block(std::array<int, 4> q, std::array<int, 3> gyro, std::array<int, 3> acc,
-                                    std::uint8_t calibration, std::uint16_t counter) {
+std::vector<std::uint8_t> imu_block(std::array<int, 4> q, std::array<int, 3> gyro,
+                                    std::array<int, 3> acc, std::uint8_t calibration,
+                                    std::uint16_t counter) {
   std::vector<std::uint8_t> b;
   for (int v : q) put_le(b, static_cast<std::uint16_t>(v), 2);
   for (int v : gyro) put_le(b, static_cast<std::uint16_t>(v), 2);
@@ -35,7 +36,7 @@ TEST(SensorDecoding, BnoUnitsBecomeSi) {
   const int c = static_cast<int>(std::lround(16384 * std::sqrt(0.5)));
   const auto r = decode_imu(imu_block({c, c, 0, 0}, {16, -32, 160}, {100, -250, 0}, 0x00, 65535));
   ASSERT_TRUE(r);
-  EXPECT_NEAR(r->angular_velocity[0], 1.0 * M_PI / 180, 1e-12);   // 16 / 16 °/s
+  EXPECT_NEAR(r->angular_velocity[0], 1.0 * M_PI / 180, 1e-12);  // 16 / 16 °/s
   EXPECT_NEAR(r->angular_velocity[1], -2.0 * M_PI / 180, 1e-12);
   EXPECT_NEAR(r->angular_velocity[2], 10.0 * M_PI / 180, 1e-12);
   EXPECT_NEAR(r->linear_acceleration_without_gravity[0], 1.0, 1e-12);
@@ -47,7 +48,8 @@ TEST(SensorDecoding, BnoUnitsBecomeSi) {
 
 TEST(SensorDecoding, AWrongBlockIsNoMeasurement) {
   EXPECT_FALSE(decode_imu(std::vector<std::uint8_t>(23)));
-  EXPECT_FALSE(decode_imu(imu_block({0, 0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0, 0)));  // no fused orientation
+  EXPECT_FALSE(
+      decode_imu(imu_block({0, 0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0, 0)));  // no fused orientation
   EXPECT_FALSE(decode_range(std::vector<std::uint8_t>(3)));
   EXPECT_FALSE(decode_force(std::vector<std::uint8_t>(20)));
 }

@@ -41,7 +41,8 @@ TEST(SerialPort, OpensAPtyAt1MbpsAndMovesBytesBothWays) {
   const std::uint8_t in[] = {0x55, 0x0D, 0x0A, 0x03};
   ASSERT_EQ(write(pty.master, in, sizeof in), 4);
   std::size_t total = 0;
-  for (int i = 0; i < 10 && total < 4; ++i) total += port.read_some(std::span(got + total, sizeof got - total), 100ms);
+  for (int i = 0; i < 10 && total < 4; ++i)
+    total += port.read_some(std::span(got + total, sizeof got - total), 100ms);
   ASSERT_EQ(total, 4u);
   EXPECT_EQ(std::vector<std::uint8_t>(got, got + 4), std::vector<std::uint8_t>(in, in + 4));
 }

@@ -13,8 +13,13 @@ ComponentDescription Listener::describe() {
       .declare("durability", "volatile",
                {.description = "transient_local also receives what was published before it joined",
                 .choices = {"volatile", "transient_local"}})
-      .declare("log_every", 1, {.description = "log one message in N (0: none)", .min = 0, .max = 1e9})
-      .declare("work_s", 0.0, {.unit = "s", .description = "time spent per message (sleeps), to play a slow subscriber", .min = 0, .max = 10});
+      .declare("log_every", 1,
+               {.description = "log one message in N (0: none)", .min = 0, .max = 1e9})
+      .declare("work_s", 0.0,
+               {.unit = "s",
+                .description = "time spent per message (sleeps), to play a slow subscriber",
+                .min = 0,
+                .max = 10});
   d.topics.push_back({TopicDescription::Direction::kSubscribes, "<topic>", "std_msgs/msg/String",
                       "as published", ""});
   return d;
@@ -61,11 +66,12 @@ void Listener::on_message(const std_msgs::msg::String& message) {
 }
 
 void Listener::on_stop() {
-  std::printf("listener=%s received=%llu first=%lld last=%lld duplicates=%llu out_of_order=%llu gaps=%llu\n",
-              name().c_str(), static_cast<unsigned long long>(received_),
-              static_cast<long long>(first_), static_cast<long long>(last_),
-              static_cast<unsigned long long>(duplicates_),
-              static_cast<unsigned long long>(out_of_order_), static_cast<unsigned long long>(gaps_));
+  std::printf(
+      "listener=%s received=%llu first=%lld last=%lld duplicates=%llu out_of_order=%llu "
+      "gaps=%llu\n",
+      name().c_str(), static_cast<unsigned long long>(received_), static_cast<long long>(first_),
+      static_cast<long long>(last_), static_cast<unsigned long long>(duplicates_),
+      static_cast<unsigned long long>(out_of_order_), static_cast<unsigned long long>(gaps_));
   std::fflush(stdout);
 }
 

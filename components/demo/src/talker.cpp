@@ -6,10 +6,13 @@ ComponentDescription Talker::describe() {
   ComponentDescription d;
   d.summary = "publishes numbered greetings, to show the runtime at work";
   d.parameters.declare("topic", "chatter", {.description = "topic to publish on"})
-      .declare("rate_hz", 2.0, {.unit = "Hz", .description = "publishing rate", .min = 0.01, .max = 10000})
+      .declare("rate_hz", 2.0,
+               {.unit = "Hz", .description = "publishing rate", .min = 0.01, .max = 10000})
       .declare("prefix", "hello", {.description = "text before the sequence number"})
-      .declare("log_every", 1, {.description = "log one message in N (0: none)", .min = 0, .max = 1e9})
-      .declare("count", 0, {.description = "stop after this many messages (0: never)", .min = 0, .max = 1e12})
+      .declare("log_every", 1,
+               {.description = "log one message in N (0: none)", .min = 0, .max = 1e9})
+      .declare("count", 0,
+               {.description = "stop after this many messages (0: never)", .min = 0, .max = 1e12})
       .declare("depth", 10, {.description = "history depth (KEEP_LAST)", .min = 1, .max = 10000})
       .declare("durability", "volatile",
                {.description = "transient_local keeps the last `depth` messages for late joiners",
@@ -26,7 +29,8 @@ Talker::Talker(ComponentContext& context)
       log_every_(params().get<std::int64_t>("log_every")) {
   Qos qos = Qos::reliable(params().get<int>("depth"));
   if (params().get<std::string>("durability") == "transient_local") qos.transient_local();
-  publisher_ = context.create_publisher<std_msgs::msg::String>(params().get<std::string>("topic"), qos);
+  publisher_ =
+      context.create_publisher<std_msgs::msg::String>(params().get<std::string>("topic"), qos);
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { tick(); });
 }
 

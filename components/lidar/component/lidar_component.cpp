@@ -9,18 +9,31 @@ namespace mavi::lidar {
 ComponentDescription LidarComponent::describe() {
   ComponentDescription d;
   d.summary = "RPLIDAR A2 driver: serial protocol, checked samples, whole revolutions on `scan`";
-  d.parameters.declare("port", "/tmp/mavi_lidar", {.description = "serial port: the lidar's USB adapter or the simulator's link"})
-      .declare("baud", 115200, {.description = "line rate (the A2M8: 115200)", .min = 9600, .max = 4000000})
+  d.parameters
+      .declare("port", "/tmp/mavi_lidar",
+               {.description = "serial port: the lidar's USB adapter or the simulator's link"})
+      .declare("baud", 115200,
+               {.description = "line rate (the A2M8: 115200)", .min = 9600, .max = 4000000})
       .declare("frame_id", "laser", {.description = "frame of the scans"})
       .declare("mount", std::vector<double>{0.15, 0.0, 0.30, 0.0},
                {.unit = "m, m, m, rad", .description = "x, y, z, yaw of the laser in base_link"})
-      .declare("beams", 200, {.description = "bins of a revolution (2000 samples/s at 10 Hz: 200)", .min = 8, .max = 8192})
-      .declare("range_min", 0.15, {.unit = "m", .description = "closest valid range", .min = 0, .max = 1})
-      .declare("range_max", 12.0, {.unit = "m", .description = "farthest valid range", .min = 1, .max = 100})
-      .declare("data_timeout_s", 1.0, {.unit = "s", .description = "no valid sample this long: restart", .min = 0.1, .max = 60})
-      .declare("poll_hz", 200.0, {.unit = "Hz", .description = "how often the port is read", .min = 10, .max = 2000});
-  d.topics = {{TopicDescription::Direction::kPublishes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "one revolution"},
-              {TopicDescription::Direction::kPublishes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> laser"}};
+      .declare("beams", 200,
+               {.description = "bins of a revolution (2000 samples/s at 10 Hz: 200)",
+                .min = 8,
+                .max = 8192})
+      .declare("range_min", 0.15,
+               {.unit = "m", .description = "closest valid range", .min = 0, .max = 1})
+      .declare("range_max", 12.0,
+               {.unit = "m", .description = "farthest valid range", .min = 1, .max = 100})
+      .declare(
+          "data_timeout_s", 1.0,
+          {.unit = "s", .description = "no valid sample this long: restart", .min = 0.1, .max = 60})
+      .declare("poll_hz", 200.0,
+               {.unit = "Hz", .description = "how often the port is read", .min = 10, .max = 2000});
+  d.topics = {{TopicDescription::Direction::kPublishes, "scan", "sensor_msgs/msg/LaserScan",
+               "10 Hz", "one revolution"},
+              {TopicDescription::Direction::kPublishes, "tf_static", "tf2_msgs/msg/TFMessage",
+               "latched", "base_link -> laser"}};
   return d;
 }
 
@@ -30,8 +43,10 @@ LidarComponent::LidarComponent(ComponentContext& context)
       baud_(static_cast<std::uint32_t>(params().get<std::int64_t>("baud"))),
       frame_id_(params().get<std::string>("frame_id")),
       data_timeout_s_(params().get<double>("data_timeout_s")),
-      assembler_(ScanOptions{params().get<int>("beams"), params().get<double>("range_min"), params().get<double>("range_max"), 5.0}) {
-  if (params().get<std::vector<double>>("mount").size() != 4) throw std::invalid_argument("mount: [x, y, z, yaw]");
+      assembler_(ScanOptions{params().get<int>("beams"), params().get<double>("range_min"),
+                             params().get<double>("range_max"), 5.0}) {
+  if (params().get<std::vector<double>>("mount").size() != 4)
+    throw std::invalid_argument("mount: [x, y, z, yaw]");
   scans_ = context.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
   tf_static_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(1));
   context.create_timer(from_seconds(1.0 / params().get<double>("poll_hz")), [this] { poll(); });
@@ -54,8 +69,9 @@ void LidarComponent::on_start() {
 }
 
 void LidarComponent::on_stop() {
-  log().info(str(revolutions_, " revolutions, ", restarts_, " restarts, ", samples_.rejected_bytes(), " bytes and ",
-                 assembler_.rejected_samples(), " samples rejected"));
+  log().info(str(revolutions_, " revolutions, ", restarts_, " restarts, ",
+                 samples_.rejected_bytes(), " bytes and ", assembler_.rejected_samples(),
+                 " samples rejected"));
   if (port_) {
     try {
       send(Command::kStop);  // leave the device quiet, as the next driver expects it
@@ -66,11 +82,16 @@ void LidarComponent::on_stop() {
 
 const char* LidarComponent::name_of(State s) {
   switch (s) {
-    case State::kDisconnected: return "disconnected";
-    case State::kAwaitHealth: return "checking health";
-    case State::kAwaitInfo: return "reading device info";
-    case State::kAwaitScan: return "starting the scan";
-    case State::kScanning: return "scanning";
+    case State::kDisconnected:
+      return "disconnected";
+    case State::kAwaitHealth:
+      return "checking health";
+    case State::kAwaitInfo:
+      return "reading device info";
+    case State::kAwaitScan:
+      return "starting the scan";
+    case State::kScanning:
+      return "scanning";
   }
   return "?";
 }
@@ -96,7 +117,8 @@ void LidarComponent::restart(const std::string& why) {
   update_diagnostics();
 }
 
-std::optional<std::vector<std::uint8_t>> LidarComponent::take_response(std::uint8_t type, std::size_t length) {
+std::optional<std::vector<std::uint8_t>> LidarComponent::take_response(std::uint8_t type,
+                                                                       std::size_t length) {
   for (std::size_t i = 0; i + 7 <= pending_.size(); ++i) {
     const std::span<const std::uint8_t, 7> head(pending_.data() + i, 7);
     const auto d = decode_descriptor(head);
@@ -104,7 +126,8 @@ std::optional<std::vector<std::uint8_t>> LidarComponent::take_response(std::uint
     if (pending_.size() < i + 7 + length) return std::nullopt;  // the data is still coming
     std::vector<std::uint8_t> data(pending_.begin() + static_cast<std::ptrdiff_t>(i + 7),
                                    pending_.begin() + static_cast<std::ptrdiff_t>(i + 7 + length));
-    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(i + 7 + length));
+    pending_.erase(pending_.begin(),
+                   pending_.begin() + static_cast<std::ptrdiff_t>(i + 7 + length));
     return data;
   }
   return std::nullopt;
@@ -137,7 +160,8 @@ void LidarComponent::poll() {
         samples_.feed(std::span(buffer, n));
       } else {
         pending_.insert(pending_.end(), buffer, buffer + n);
-        if (pending_.size() > 4096) pending_.erase(pending_.begin(), pending_.end() - 1024);  // a banner, garbage
+        if (pending_.size() > 4096)
+          pending_.erase(pending_.begin(), pending_.end() - 1024);  // a banner, garbage
       }
     }
     const double in_state = to_seconds(now - state_since_);
@@ -146,14 +170,17 @@ void LidarComponent::poll() {
         if (auto data = take_response(kTypeHealth, 3)) {
           const auto health = decode_health(*data);
           if (!health || health->status == 2) {
-            log().error("the lidar reports an error (code " + std::to_string(health ? health->error_code : 0) + "): resetting it");
+            log().error("the lidar reports an error (code " +
+                        std::to_string(health ? health->error_code : 0) + "): resetting it");
             ++health_resets_;
             send(Command::kReset);
-            state_since_ = now + std::chrono::seconds(1);  // the device reboots; ask again after that
+            state_since_ =
+                now + std::chrono::seconds(1);  // the device reboots; ask again after that
             pending_.clear();
             break;
           }
-          if (health->status == 1) log().warn("the lidar reports a warning, code " + std::to_string(health->error_code));
+          if (health->status == 1)
+            log().warn("the lidar reports a warning, code " + std::to_string(health->error_code));
           send(Command::kGetInfo);
           state_ = State::kAwaitInfo;
           state_since_ = now;
@@ -164,9 +191,10 @@ void LidarComponent::poll() {
       case State::kAwaitInfo:
         if (auto data = take_response(kTypeInfo, 20)) {
           if (const auto info = decode_info(*data)) {
-            device_ = "model " + std::to_string(info->model) + ", firmware " + std::to_string(info->firmware_major) + "." +
-                      std::to_string(info->firmware_minor) + ", hardware " + std::to_string(info->hardware) + ", serial " +
-                      info->serial_hex();
+            device_ = "model " + std::to_string(info->model) + ", firmware " +
+                      std::to_string(info->firmware_major) + "." +
+                      std::to_string(info->firmware_minor) + ", hardware " +
+                      std::to_string(info->hardware) + ", serial " + info->serial_hex();
             log().info("lidar: " + device_);
           }
           send(Command::kScan);
@@ -180,7 +208,8 @@ void LidarComponent::poll() {
         // The descriptor of a scan announces 5-byte samples in multiple-response mode; what
         // follows it is the first samples.
         for (std::size_t i = 0; i + 7 <= pending_.size(); ++i) {
-          const auto d = decode_descriptor(std::span<const std::uint8_t, 7>(pending_.data() + i, 7));
+          const auto d =
+              decode_descriptor(std::span<const std::uint8_t, 7>(pending_.data() + i, 7));
           if (d && d->type == kTypeScan && d->length == 5 && d->mode == 1) {
             samples_.feed(std::span(pending_).subspan(i + 7));
             pending_.clear();
@@ -196,7 +225,8 @@ void LidarComponent::poll() {
       case State::kScanning:
         while (auto sample = samples_.next()) {
           last_sample_ = now;
-          if (auto scan = assembler_.add(*sample, to_seconds(now.time_since_epoch()))) publish(*scan);
+          if (auto scan = assembler_.add(*sample, to_seconds(now.time_since_epoch())))
+            publish(*scan);
         }
         if (to_seconds(now - last_sample_) > data_timeout_s_) {
           restart("no valid sample for " + std::to_string(data_timeout_s_) + " s");
@@ -220,7 +250,8 @@ void LidarComponent::publish(const Scan& scan) {
   // The stamp is the revolution's first sample (ROS convention), measured back from now.
   stamp(m->header(), context().now() - from_seconds(scan.scan_time), frame_id_);
   m->angle_min(static_cast<float>(scan.angle_min));
-  m->angle_max(static_cast<float>(scan.angle_min + scan.angle_increment * (scan.ranges.size() - 1)));
+  m->angle_max(
+      static_cast<float>(scan.angle_min + scan.angle_increment * (scan.ranges.size() - 1)));
   m->angle_increment(static_cast<float>(scan.angle_increment));
   m->time_increment(static_cast<float>(scan.time_increment));
   m->scan_time(static_cast<float>(scan.scan_time));
@@ -234,7 +265,8 @@ void LidarComponent::publish(const Scan& scan) {
 
 void LidarComponent::update_diagnostics() {
   Diagnostics& d = context().diagnostics();
-  d.set_status(state_ == State::kScanning ? Diagnostics::Level::kOk : Diagnostics::Level::kWarn, name_of(state_));
+  d.set_status(state_ == State::kScanning ? Diagnostics::Level::kOk : Diagnostics::Level::kWarn,
+               name_of(state_));
   d.set_value("revolutions", static_cast<double>(revolutions_));
   d.set_value("restarts", static_cast<double>(restarts_));
   d.set_value("health_resets", static_cast<double>(health_resets_));

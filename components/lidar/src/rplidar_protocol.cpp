@@ -4,7 +4,8 @@
 
 namespace mavi::lidar {
 
-std::vector<std::uint8_t> encode_request(std::uint8_t command, std::span<const std::uint8_t> payload) {
+std::vector<std::uint8_t> encode_request(std::uint8_t command,
+                                         std::span<const std::uint8_t> payload) {
   std::vector<std::uint8_t> out{kSync, command};
   if (command < 0x80) return out;
   out.push_back(static_cast<std::uint8_t>(payload.size()));
@@ -40,7 +41,9 @@ void RequestDecoder::feed(std::span<const std::uint8_t> bytes) {
       ++skipped_;
       continue;
     }
-    ready_.push_back({command, std::vector<std::uint8_t>(buffer_.begin() + 3, buffer_.begin() + 3 + static_cast<std::ptrdiff_t>(size))});
+    ready_.push_back({command, std::vector<std::uint8_t>(
+                                   buffer_.begin() + 3,
+                                   buffer_.begin() + 3 + static_cast<std::ptrdiff_t>(size))});
     buffer_.erase(buffer_.begin(), buffer_.begin() + 4 + static_cast<std::ptrdiff_t>(size));
   }
 }
@@ -54,19 +57,26 @@ std::optional<Request> RequestDecoder::next() {
 
 std::array<std::uint8_t, 7> encode_descriptor(const Descriptor& d) {
   const std::uint32_t word = (d.length & 0x3FFFFFFF) | (static_cast<std::uint32_t>(d.mode) << 30);
-  return {kSync, kSync2, static_cast<std::uint8_t>(word), static_cast<std::uint8_t>(word >> 8),
-          static_cast<std::uint8_t>(word >> 16), static_cast<std::uint8_t>(word >> 24), d.type};
+  return {kSync,
+          kSync2,
+          static_cast<std::uint8_t>(word),
+          static_cast<std::uint8_t>(word >> 8),
+          static_cast<std::uint8_t>(word >> 16),
+          static_cast<std::uint8_t>(word >> 24),
+          d.type};
 }
 
 std::optional<Descriptor> decode_descriptor(std::span<const std::uint8_t, 7> b) {
   if (b[0] != kSync || b[1] != kSync2) return std::nullopt;
-  const std::uint32_t word = b[2] | (b[3] << 8) | (b[4] << 16) | (static_cast<std::uint32_t>(b[5]) << 24);
+  const std::uint32_t word =
+      b[2] | (b[3] << 8) | (b[4] << 16) | (static_cast<std::uint32_t>(b[5]) << 24);
   return Descriptor{word & 0x3FFFFFFF, static_cast<std::uint8_t>(word >> 30), b[6]};
 }
 
 std::array<std::uint8_t, 5> encode_sample(const Sample& s) {
   const std::uint8_t flags = s.start ? 0x01 : 0x02;
-  return {static_cast<std::uint8_t>((s.quality & 0x3F) << 2 | flags), static_cast<std::uint8_t>((s.angle_q6 & 0x7F) << 1 | 1),
+  return {static_cast<std::uint8_t>((s.quality & 0x3F) << 2 | flags),
+          static_cast<std::uint8_t>((s.angle_q6 & 0x7F) << 1 | 1),
           static_cast<std::uint8_t>(s.angle_q6 >> 7), static_cast<std::uint8_t>(s.distance_q2),
           static_cast<std::uint8_t>(s.distance_q2 >> 8)};
 }
@@ -94,13 +104,15 @@ std::string DeviceInfo::serial_hex() const {
 }
 
 std::vector<std::uint8_t> encode(const DeviceInfo& info) {
-  std::vector<std::uint8_t> out{info.model, info.firmware_minor, info.firmware_major, info.hardware};
+  std::vector<std::uint8_t> out{info.model, info.firmware_minor, info.firmware_major,
+                                info.hardware};
   out.insert(out.end(), info.serial.begin(), info.serial.end());
   return out;
 }
 
 std::vector<std::uint8_t> encode(const Health& h) {
-  return {h.status, static_cast<std::uint8_t>(h.error_code), static_cast<std::uint8_t>(h.error_code >> 8)};
+  return {h.status, static_cast<std::uint8_t>(h.error_code),
+          static_cast<std::uint8_t>(h.error_code >> 8)};
 }
 
 std::vector<std::uint8_t> encode(const SampleRate& r) {
@@ -122,20 +134,25 @@ std::optional<Health> decode_health(std::span<const std::uint8_t> d) {
 
 std::optional<SampleRate> decode_sample_rate(std::span<const std::uint8_t> d) {
   if (d.size() != 4) return std::nullopt;
-  return SampleRate{static_cast<std::uint16_t>(d[0] | (d[1] << 8)), static_cast<std::uint16_t>(d[2] | (d[3] << 8))};
+  return SampleRate{static_cast<std::uint16_t>(d[0] | (d[1] << 8)),
+                    static_cast<std::uint16_t>(d[2] | (d[3] << 8))};
 }
 
-void SampleStream::feed(std::span<const std::uint8_t> bytes) { buffer_.insert(buffer_.end(), bytes.begin(), bytes.end()); }
+void SampleStream::feed(std::span<const std::uint8_t> bytes) {
+  buffer_.insert(buffer_.end(), bytes.begin(), bytes.end());
+}
 
 std::optional<Sample> SampleStream::at(std::size_t offset) const {
-  const std::array<std::uint8_t, 5> candidate{buffer_[offset], buffer_[offset + 1], buffer_[offset + 2], buffer_[offset + 3],
+  const std::array<std::uint8_t, 5> candidate{buffer_[offset], buffer_[offset + 1],
+                                              buffer_[offset + 2], buffer_[offset + 3],
                                               buffer_[offset + 4]};
   return decode_sample(candidate);
 }
 
 std::optional<Sample> SampleStream::next() {
   while (buffer_.size() >= 5) {
-    if (!aligned_ && buffer_.size() < 15) return std::nullopt;  // wait for the two windows that confirm
+    if (!aligned_ && buffer_.size() < 15)
+      return std::nullopt;  // wait for the two windows that confirm
     auto s = at(0);
     if (s && !aligned_ && !(at(5) && at(10))) s.reset();
     if (s) {

@@ -17,7 +17,8 @@ void ScanAssembler::begin(double now_s) {
   current_ = {};
   current_.angle_min = -M_PI;
   current_.angle_increment = 2 * M_PI / options_.beams;
-  current_.ranges.assign(static_cast<std::size_t>(options_.beams), std::numeric_limits<float>::infinity());
+  current_.ranges.assign(static_cast<std::size_t>(options_.beams),
+                         std::numeric_limits<float>::infinity());
   current_.intensities.assign(static_cast<std::size_t>(options_.beams), 0.0f);
   started_s_ = now_s;
   assembling_ = true;
@@ -37,7 +38,8 @@ void ScanAssembler::commit(const Sample& s) {
   const double d = s.distance_m();
   if (s.distance_q2 == 0 || d < options_.range_min || d > options_.range_max) return;
   // Bin i holds the beam at angle_min + i · increment: the nearest bin centre.
-  const double theta = std::remainder(-s.angle_deg() * M_PI / 180.0, 2 * M_PI);  // counter-clockwise
+  const double theta =
+      std::remainder(-s.angle_deg() * M_PI / 180.0, 2 * M_PI);  // counter-clockwise
   auto bin = static_cast<int>(std::lround((theta - current_.angle_min) / current_.angle_increment));
   bin = ((bin % options_.beams) + options_.beams) % options_.beams;
   float& range = current_.ranges[static_cast<std::size_t>(bin)];
@@ -58,7 +60,8 @@ std::optional<Scan> ScanAssembler::add(const Sample& s, double now_s) {
   if (s.start || wrapped) {
     // A new revolution starts near 0° right after the last one came round to near 360°; a start
     // flag anywhere else is not the device's.
-    if (assembling_ && (angle > options_.max_step_deg || last_angle < 360.0 - 2 * options_.max_step_deg)) {
+    if (assembling_ &&
+        (angle > options_.max_step_deg || last_angle < 360.0 - 2 * options_.max_step_deg)) {
       ++rejected_;
       return std::nullopt;
     }
@@ -66,7 +69,8 @@ std::optional<Scan> ScanAssembler::add(const Sample& s, double now_s) {
       if (!held_.empty()) commit(held_.front());
       if (current_.samples * 2 >= static_cast<std::size_t>(options_.beams)) {
         current_.scan_time = now_s - started_s_;
-        current_.time_increment = current_.samples > 0 ? current_.scan_time / static_cast<double>(current_.samples) : 0;
+        current_.time_increment =
+            current_.samples > 0 ? current_.scan_time / static_cast<double>(current_.samples) : 0;
         finished = std::move(current_);
       }
     }
@@ -84,7 +88,10 @@ std::optional<Scan> ScanAssembler::add(const Sample& s, double now_s) {
   for (const Sample& c : held_) {
     if (!follows(c.angle_deg(), angle)) continue;
     const double step = angle - c.angle_deg();
-    const double error = steps_seen_ < 10 ? 0 : std::fabs(step - expected_step_deg_ * std::round(step / expected_step_deg_));
+    const double error =
+        steps_seen_ < 10
+            ? 0
+            : std::fabs(step - expected_step_deg_ * std::round(step / expected_step_deg_));
     if (error < best_error) {
       best = &c;
       best_error = error;

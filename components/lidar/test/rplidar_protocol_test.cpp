@@ -12,7 +12,8 @@ TEST(RplidarProtocol, RequestsAsTheProtocolDocumentWritesThem) {
   EXPECT_EQ(encode_request(0x25), (std::vector<std::uint8_t>{0xA5, 0x25}));  // STOP
   // A command with a payload: EXPRESS_SCAN (0x82) with 5 zero bytes, checksum = XOR of all before.
   const std::uint8_t payload[5] = {0, 0, 0, 0, 0};
-  EXPECT_EQ(encode_request(0x82, payload), (std::vector<std::uint8_t>{0xA5, 0x82, 0x05, 0, 0, 0, 0, 0, 0x22}));
+  EXPECT_EQ(encode_request(0x82, payload),
+            (std::vector<std::uint8_t>{0xA5, 0x82, 0x05, 0, 0, 0, 0, 0, 0x22}));
 }
 
 TEST(RplidarProtocol, TheDeviceSideFindsRequestsInNoise) {
@@ -36,9 +37,11 @@ TEST(RplidarProtocol, TheDeviceSideFindsRequestsInNoise) {
 
 TEST(RplidarProtocol, DescriptorsOfTheResponses) {
   const auto scan = encode_descriptor({5, 1, kTypeScan});
-  EXPECT_EQ(std::vector<std::uint8_t>(scan.begin(), scan.end()), (std::vector<std::uint8_t>{0xA5, 0x5A, 0x05, 0x00, 0x00, 0x40, 0x81}));
+  EXPECT_EQ(std::vector<std::uint8_t>(scan.begin(), scan.end()),
+            (std::vector<std::uint8_t>{0xA5, 0x5A, 0x05, 0x00, 0x00, 0x40, 0x81}));
   const auto info = encode_descriptor({20, 0, kTypeInfo});
-  EXPECT_EQ(std::vector<std::uint8_t>(info.begin(), info.end()), (std::vector<std::uint8_t>{0xA5, 0x5A, 0x14, 0x00, 0x00, 0x00, 0x04}));
+  EXPECT_EQ(std::vector<std::uint8_t>(info.begin(), info.end()),
+            (std::vector<std::uint8_t>{0xA5, 0x5A, 0x14, 0x00, 0x00, 0x00, 0x04}));
   const auto d = decode_descriptor(scan);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->length, 5u);
@@ -49,7 +52,8 @@ TEST(RplidarProtocol, DescriptorsOfTheResponses) {
 }
 
 TEST(RplidarProtocol, SamplesRoundTripAndCarryTheirChecks) {
-  const Sample s{true, 47, static_cast<std::uint16_t>(123.5 * 64), static_cast<std::uint16_t>(2500 * 4)};
+  const Sample s{true, 47, static_cast<std::uint16_t>(123.5 * 64),
+                 static_cast<std::uint16_t>(2500 * 4)};
   const auto bytes = encode_sample(s);
   EXPECT_EQ(bytes[0] & 0x03, 0x01);  // S = 1, !S = 0
   EXPECT_EQ(bytes[1] & 0x01, 0x01);  // C = 1

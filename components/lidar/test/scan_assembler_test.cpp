@@ -12,7 +12,8 @@ namespace {
 std::vector<Sample> revolution(double range_m) {
   std::vector<Sample> out;
   for (int i = 0; i < 200; ++i) {
-    Sample s{i == 0, 47, static_cast<std::uint16_t>(std::lround(i * 1.8 * 64)), static_cast<std::uint16_t>(range_m * 4000)};
+    Sample s{i == 0, 47, static_cast<std::uint16_t>(std::lround(i * 1.8 * 64)),
+             static_cast<std::uint16_t>(range_m * 4000)};
     if (i == 50) s.distance_q2 = 0;
     out.push_back(s);
   }
@@ -53,10 +54,13 @@ TEST(ScanAssembler, ClockwiseDeviceAnglesBecomeCounterClockwiseRosAngles) {
       if (auto done = a.add(s, t += 0.0005)) scan = done;
     }
   }
-  for (int i = 0; i < 200 && !scan; ++i) scan = a.add({i == 0, 47, static_cast<std::uint16_t>(std::lround(i * 1.8 * 64)), 0}, t += 0.0005);
+  for (int i = 0; i < 200 && !scan; ++i)
+    scan =
+        a.add({i == 0, 47, static_cast<std::uint16_t>(std::lround(i * 1.8 * 64)), 0}, t += 0.0005);
   ASSERT_TRUE(scan);
   // ROS: −90° is to the right. angle_min −π, 200 bins of 1.8°: −90° is bin 50.
-  const int bin = static_cast<int>(std::lround((-M_PI / 2 - scan->angle_min) / scan->angle_increment));
+  const int bin =
+      static_cast<int>(std::lround((-M_PI / 2 - scan->angle_min) / scan->angle_increment));
   EXPECT_FLOAT_EQ(scan->ranges[static_cast<std::size_t>(bin)], 1.0f);
   int finite = 0;
   for (float r : scan->ranges) finite += std::isfinite(r);
@@ -88,7 +92,8 @@ TEST(ScanAssembler, StraySamplesAndStartFlagsAreRejected) {
       if (auto scan = a.add(s, t += 0.0005)) scans.push_back(*scan);
       if (r >= 1 && rng() % 20 == 0) {
         // Garbage that passed the protocol's checks: any angle, any range, sometimes a start flag.
-        Sample junk{rng() % 4 == 0, 10, static_cast<std::uint16_t>(rng() % (360 * 64)), static_cast<std::uint16_t>(rng() % 40000)};
+        Sample junk{rng() % 4 == 0, 10, static_cast<std::uint16_t>(rng() % (360 * 64)),
+                    static_cast<std::uint16_t>(rng() % 40000)};
         if (auto scan = a.add(junk, t)) scans.push_back(*scan);
       }
     }

@@ -52,7 +52,8 @@
 namespace mavi::locomotion {
 namespace {
 
-constexpr const char* kWheels[4] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+constexpr const char* kWheels[4] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel",
+                                    "rear_right_wheel"};
 
 double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
 
@@ -61,12 +62,14 @@ std::vector<CommandSource> sources_from(const Parameters& p) {
   const auto priorities = p.get<std::vector<std::int64_t>>("source_priorities");
   const auto timeouts = p.get<std::vector<double>>("source_timeouts_s");
   if (names.size() != priorities.size() || names.size() != timeouts.size()) {
-    throw std::invalid_argument("sources, source_priorities and source_timeouts_s need one entry per source (got " +
-                                std::to_string(names.size()) + ", " + std::to_string(priorities.size()) + ", " +
-                                std::to_string(timeouts.size()) + ")");
+    throw std::invalid_argument(
+        "sources, source_priorities and source_timeouts_s need one entry per source (got " +
+        std::to_string(names.size()) + ", " + std::to_string(priorities.size()) + ", " +
+        std::to_string(timeouts.size()) + ")");
   }
   std::vector<CommandSource> out;
-  for (std::size_t i = 0; i < names.size(); ++i) out.push_back({names[i], static_cast<int>(priorities[i]), timeouts[i]});
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out.push_back({names[i], static_cast<int>(priorities[i]), timeouts[i]});
   return out;
 }
 
@@ -106,7 +109,7 @@ class LocomotionComponent : public Component {
   bool stalled_ = false;
   double wheel_state_timeout_s_;
   std::array<double, 4> wheel_seen_s_{};  // when each wheel's state last came
-  bool wheels_reported_ = false;          // any has come (before the DCM is up, nothing to wait for)
+  bool wheels_reported_ = false;  // any has come (before the DCM is up, nothing to wait for)
   std::optional<bool> dcm_wheels_driven_;  // dcm/wheels_driven; none: no DCM says
   std::string hold_reported_;
   bool driven_once_ = false;  // the wheels have been driven: a hold from now on is a loss
@@ -145,51 +148,103 @@ class LocomotionComponent : public Component {
 
 ComponentDescription LocomotionComponent::describe() {
   ComponentDescription d;
-  d.summary = "holonomic base: command mux, limits, watchdog, Mecanum kinematics, odometry fused with the IMU";
-  d.parameters.declare("bus_file", "robot_bus.yaml", {.description = "bus layout: base geometry and the wheels' limits"})
-      .declare("rate_hz", 100.0, {.unit = "Hz", .description = "control and odometry rate", .min = 10, .max = 1000})
-      .declare("sources", std::vector<std::string>{"safety", "teleop", "navigation"}, {.description = "command sources, on cmd_vel/<name>"})
-      .declare("source_priorities", std::vector<std::int64_t>{100, 50, 10}, {.description = "higher wins", .min = 0, .max = 1000})
+  d.summary =
+      "holonomic base: command mux, limits, watchdog, Mecanum kinematics, odometry fused with the "
+      "IMU";
+  d.parameters
+      .declare("bus_file", "robot_bus.yaml",
+               {.description = "bus layout: base geometry and the wheels' limits"})
+      .declare("rate_hz", 100.0,
+               {.unit = "Hz", .description = "control and odometry rate", .min = 10, .max = 1000})
+      .declare("sources", std::vector<std::string>{"safety", "teleop", "navigation"},
+               {.description = "command sources, on cmd_vel/<name>"})
+      .declare("source_priorities", std::vector<std::int64_t>{100, 50, 10},
+               {.description = "higher wins", .min = 0, .max = 1000})
       .declare("source_timeouts_s", std::vector<double>{0.2, 0.2, 0.5},
-               {.unit = "s", .description = "a source's command counts this long", .min = 0.01, .max = 10})
-      .declare("default_source", "teleop", {.description = "the source cmd_vel and cmd_vel_stamped feed"})
-      .declare("stamped_max_age_s", 0.5, {.unit = "s", .description = "older TwistStamped commands are dropped", .min = 0.01, .max = 10})
-      .declare("max_velocity", std::vector<double>{0.5, 0.4, 1.5}, {.unit = "m/s, m/s, rad/s", .description = "x, y, yaw", .min = 0, .max = 5})
-      .declare("max_acceleration", std::vector<double>{0.6, 0.6, 2.0}, {.unit = "per s", .description = "x, y, yaw", .min = 0.01, .max = 20})
-      .declare("max_deceleration", std::vector<double>{1.2, 1.2, 3.0}, {.unit = "per s", .description = "x, y, yaw", .min = 0.01, .max = 40})
+               {.unit = "s",
+                .description = "a source's command counts this long",
+                .min = 0.01,
+                .max = 10})
+      .declare("default_source", "teleop",
+               {.description = "the source cmd_vel and cmd_vel_stamped feed"})
+      .declare("stamped_max_age_s", 0.5,
+               {.unit = "s",
+                .description = "older TwistStamped commands are dropped",
+                .min = 0.01,
+                .max = 10})
+      .declare("max_velocity", std::vector<double>{0.5, 0.4, 1.5},
+               {.unit = "m/s, m/s, rad/s", .description = "x, y, yaw", .min = 0, .max = 5})
+      .declare("max_acceleration", std::vector<double>{0.6, 0.6, 2.0},
+               {.unit = "per s", .description = "x, y, yaw", .min = 0.01, .max = 20})
+      .declare("max_deceleration", std::vector<double>{1.2, 1.2, 3.0},
+               {.unit = "per s", .description = "x, y, yaw", .min = 0.01, .max = 40})
       .declare("use_imu", true, {.description = "fuse the body IMU's yaw rate into the odometry"})
-      .declare("stall_current_a", 3.5, {.unit = "A", .description = "a wheel drawing this much without turning is stalled", .min = 0.1, .max = 10})
-      .declare("stall_time_s", 0.3, {.unit = "s", .description = "for this long", .min = 0.02, .max = 5})
+      .declare("stall_current_a", 3.5,
+               {.unit = "A",
+                .description = "a wheel drawing this much without turning is stalled",
+                .min = 0.1,
+                .max = 10})
+      .declare("stall_time_s", 0.3,
+               {.unit = "s", .description = "for this long", .min = 0.02, .max = 5})
       .declare("wheel_state_timeout_s", 0.1,
-               {.unit = "s", .description = "a wheel whose state has not come this long (the DCM lost it) stops the base until it is back",
-                .min = 0.02, .max = 2})
+               {.unit = "s",
+                .description = "a wheel whose state has not come this long (the DCM lost it) stops "
+                               "the base until it is back",
+                .min = 0.02,
+                .max = 2})
       .declare("enable_torque", true, {.description = "ask the DCM for torque at start"})
-      .declare("collision_monitor", true, {.description = "slow and stop commands that would reach an obstacle"})
+      .declare("collision_monitor", true,
+               {.description = "slow and stop commands that would reach an obstacle"})
       .declare("footprint", std::vector<double>{0.66, 0.60},
-               {.unit = "m", .description = "length, width of the base about base_link (the simulated body's)", .min = 0.05, .max = 3})
-      .declare("monitor_stop_margin", 0.05, {.unit = "m", .description = "around the footprint: contact", .min = 0, .max = 1})
+               {.unit = "m",
+                .description = "length, width of the base about base_link (the simulated body's)",
+                .min = 0.05,
+                .max = 3})
+      .declare("monitor_stop_margin", 0.05,
+               {.unit = "m", .description = "around the footprint: contact", .min = 0, .max = 1})
       .declare("monitor_slow_margin", 0.15,
-               {.unit = "m", .description = "around the footprint: slow to monitor_slow_factor (0.30 slowed the base in the whole of the flat's corridor)", .min = 0, .max = 3})
-      .declare("monitor_slow_factor", 0.4, {.description = "speed share near obstacles", .min = 0.01, .max = 1})
+               {.unit = "m",
+                .description = "around the footprint: slow to monitor_slow_factor (0.30 slowed the "
+                               "base in the whole of the flat's corridor)",
+                .min = 0,
+                .max = 3})
+      .declare("monitor_slow_factor", 0.4,
+               {.description = "speed share near obstacles", .min = 0.01, .max = 1})
       .declare("monitor_horizon_s", 0.5,
-               {.unit = "s", .description = "time to contact kept when approaching (about the time to stop: 0.5 m/s at 1.2 m/s^2)", .min = 0.1, .max = 10})
-      .declare("scan_timeout_s", 0.5, {.unit = "s", .description = "a lidar silent this long stops the base", .min = 0.05, .max = 10});
+               {.unit = "s",
+                .description = "time to contact kept when approaching (about the time to stop: 0.5 "
+                               "m/s at 1.2 m/s^2)",
+                .min = 0.1,
+                .max = 10})
+      .declare("scan_timeout_s", 0.5,
+               {.unit = "s",
+                .description = "a lidar silent this long stops the base",
+                .min = 0.05,
+                .max = 10});
   using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "cmd_vel", "geometry_msgs/msg/Twist", "any", "the default source"},
-              {Dir::kSubscribes, "cmd_vel_stamped", "geometry_msgs/msg/TwistStamped", "any", "the default source, with an age check"},
-              {Dir::kSubscribes, "cmd_vel/<source>", "geometry_msgs/msg/Twist", "any", "per named source"},
-              {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the wheels"},
-              {Dir::kSubscribes, "dcm/wheels_driven", "std_msgs/msg/Bool", "latched", "false holds the base still"},
-              {Dir::kSubscribes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "yaw rate"},
-              {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "the collision monitor"},
-              {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> the scan's frame"},
-              {Dir::kSubscribes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each", "the collision monitor"},
-              {Dir::kPublishes, "collision_monitor/state", "std_msgs/msg/String", "on change", "latched: free, or why it slows or stops"},
-              {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz", "wheel velocity goals"},
-              {Dir::kPublishes, "odom", "nav_msgs/msg/Odometry", "rate_hz", "odom -> base_link"},
-              {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "rate_hz", "odom -> base_link"},
-              {Dir::kPublishes, "locomotion/active_source", "std_msgs/msg/String", "on change", "latched"},
-              {Dir::kPublishes, "locomotion/stalled", "std_msgs/msg/Bool", "on change", "latched: the base is stopped by a stall"}};
+  d.topics = {
+      {Dir::kSubscribes, "cmd_vel", "geometry_msgs/msg/Twist", "any", "the default source"},
+      {Dir::kSubscribes, "cmd_vel_stamped", "geometry_msgs/msg/TwistStamped", "any",
+       "the default source, with an age check"},
+      {Dir::kSubscribes, "cmd_vel/<source>", "geometry_msgs/msg/Twist", "any", "per named source"},
+      {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the wheels"},
+      {Dir::kSubscribes, "dcm/wheels_driven", "std_msgs/msg/Bool", "latched",
+       "false holds the base still"},
+      {Dir::kSubscribes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "yaw rate"},
+      {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "the collision monitor"},
+      {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched",
+       "base_link -> the scan's frame"},
+      {Dir::kSubscribes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each",
+       "the collision monitor"},
+      {Dir::kPublishes, "collision_monitor/state", "std_msgs/msg/String", "on change",
+       "latched: free, or why it slows or stops"},
+      {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz",
+       "wheel velocity goals"},
+      {Dir::kPublishes, "odom", "nav_msgs/msg/Odometry", "rate_hz", "odom -> base_link"},
+      {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "rate_hz", "odom -> base_link"},
+      {Dir::kPublishes, "locomotion/active_source", "std_msgs/msg/String", "on change", "latched"},
+      {Dir::kPublishes, "locomotion/stalled", "std_msgs/msg/Bool", "on change",
+       "latched: the base is stopped by a stall"}};
   return d;
 }
 
@@ -200,8 +255,10 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
         const auto v = params().get<std::vector<double>>("max_velocity");
         const auto a = params().get<std::vector<double>>("max_acceleration");
         const auto d = params().get<std::vector<double>>("max_deceleration");
-        if (v.size() != 3 || a.size() != 3 || d.size() != 3) throw std::invalid_argument("max_velocity/acceleration/deceleration: [x, y, yaw]");
-        return std::array<AxisLimits, 3>{AxisLimits{v[0], a[0], d[0]}, AxisLimits{v[1], a[1], d[1]}, AxisLimits{v[2], a[2], d[2]}};
+        if (v.size() != 3 || a.size() != 3 || d.size() != 3)
+          throw std::invalid_argument("max_velocity/acceleration/deceleration: [x, y, yaw]");
+        return std::array<AxisLimits, 3>{AxisLimits{v[0], a[0], d[0]}, AxisLimits{v[1], a[1], d[1]},
+                                         AxisLimits{v[2], a[2], d[2]}};
       }()),
       use_imu_(params().get<bool>("use_imu")),
       default_source_(params().get<std::string>("default_source")),
@@ -222,13 +279,18 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
         m.validate();
         return m;
       }()),
-      sensors_([&] {
-        planner::ObstacleSensorParams o;
-        o.scan_timeout_s = params().get<double>("scan_timeout_s");
-        return o;
-      }(), monitor_params_) {
-  const dcm::BusLayout layout = dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
-  if (!layout.base) throw std::invalid_argument("the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
+      sensors_(
+          [&] {
+            planner::ObstacleSensorParams o;
+            o.scan_timeout_s = params().get<double>("scan_timeout_s");
+            return o;
+          }(),
+          monitor_params_) {
+  const dcm::BusLayout layout =
+      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
+  if (!layout.base)
+    throw std::invalid_argument(
+        "the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
   geometry_ = {layout.base->wheel_radius, layout.base->lx, layout.base->ly};
   for (const char* wheel : kWheels) {
     const dcm::DeviceSpec* spec = layout.by_role(wheel);
@@ -237,65 +299,87 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
   }
   bool known = false;
   for (const auto& s : mux_.sources()) known |= s.name == default_source_;
-  if (!known) throw std::invalid_argument("default_source '" + default_source_ + "' is not one of sources");
+  if (!known)
+    throw std::invalid_argument("default_source '" + default_source_ + "' is not one of sources");
 
-  wheel_commands_ = context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
+  wheel_commands_ =
+      context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
   odom_ = context.create_publisher<nav_msgs::msg::Odometry>("odom", Qos::reliable(10));
   tf_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
-  active_ = context.create_publisher<std_msgs::msg::String>("locomotion/active_source", Qos::latched(1));
-  stalled_pub_ = context.create_publisher<std_msgs::msg::Bool>("locomotion/stalled", Qos::latched(1));
+  active_ =
+      context.create_publisher<std_msgs::msg::String>("locomotion/active_source", Qos::latched(1));
+  stalled_pub_ =
+      context.create_publisher<std_msgs::msg::Bool>("locomotion/stalled", Qos::latched(1));
   torque_ = context.create_publisher<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10));
   twist_subs_.push_back(context.create_subscription<geometry_msgs::msg::Twist>(
-      "cmd_vel", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) { command(default_source_, *m, "cmd_vel"); }));
+      "cmd_vel", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
+        command(default_source_, *m, "cmd_vel");
+      }));
   for (const auto& s : mux_.sources()) {
     const std::string name = s.name;
     twist_subs_.push_back(context.create_subscription<geometry_msgs::msg::Twist>(
         "cmd_vel/" + name, Qos::reliable(10),
-        [this, name](std::shared_ptr<const geometry_msgs::msg::Twist> m) { command(name, *m, "cmd_vel/<source>"); }));
+        [this, name](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
+          command(name, *m, "cmd_vel/<source>");
+        }));
   }
   stamped_sub_ = context.create_subscription<geometry_msgs::msg::TwistStamped>(
-      "cmd_vel_stamped", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
+      "cmd_vel_stamped", Qos::reliable(10),
+      [this](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
         const double age = now_s() - seconds(m->header().stamp());
         if (!(age <= stamped_max_age_s_)) {
           ++rejected_stale_;
-          this->context().diagnostics().set_value("stale_stamped_commands", static_cast<double>(rejected_stale_));
-          log().warn("cmd_vel_stamped rejected: " + std::to_string(age) + " s old (max " + std::to_string(stamped_max_age_s_) + ")");
+          this->context().diagnostics().set_value("stale_stamped_commands",
+                                                  static_cast<double>(rejected_stale_));
+          log().warn("cmd_vel_stamped rejected: " + std::to_string(age) + " s old (max " +
+                     std::to_string(stamped_max_age_s_) + ")");
           return;
         }
         command(default_source_, m->twist(), "cmd_vel_stamped");
       });
   wheels_driven_sub_ = context.create_subscription<std_msgs::msg::Bool>(
-      "dcm/wheels_driven", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::Bool> m) { dcm_wheels_driven_ = m->data(); });
+      "dcm/wheels_driven", Qos::latched(1),
+      [this](std::shared_ptr<const std_msgs::msg::Bool> m) { dcm_wheels_driven_ = m->data(); });
   joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
-  imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
-    const Twist2D wheels = last_wheel_twist_;
-    const bool still = std::fabs(wheels.vx) < 1e-3 && std::fabs(wheels.vy) < 1e-3 && std::fabs(wheels.wz) < 1e-3 &&
-                       std::fabs(limiter_.current().vx) + std::fabs(limiter_.current().vy) + std::fabs(limiter_.current().wz) == 0;
-    fusion_.gyro(m->angular_velocity().z(), still, now_s());
-  });
+      "joint_states", Qos::sensor_data(),
+      [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
+  imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>(
+      "imu/body", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
+        const Twist2D wheels = last_wheel_twist_;
+        const bool still = std::fabs(wheels.vx) < 1e-3 && std::fabs(wheels.vy) < 1e-3 &&
+                           std::fabs(wheels.wz) < 1e-3 &&
+                           std::fabs(limiter_.current().vx) + std::fabs(limiter_.current().vy) +
+                                   std::fabs(limiter_.current().wz) ==
+                               0;
+        fusion_.gyro(m->angular_velocity().z(), still, now_s());
+      });
   if (monitor_enabled_) {
-    monitor_pub_ = context.create_publisher<std_msgs::msg::String>("collision_monitor/state", Qos::latched(1));
+    monitor_pub_ =
+        context.create_publisher<std_msgs::msg::String>("collision_monitor/state", Qos::latched(1));
     tf_static_sub_ = context.create_subscription<tf2_msgs::msg::TFMessage>(
         "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
           for (const auto& t : m->transforms()) {
             if (t.header().frame_id() != "base_link") continue;
             const auto& q = t.transform().rotation();
-            const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
-            laser_mount_ = std::array<double, 3>{t.transform().translation().x(), t.transform().translation().y(), yaw};
+            const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()),
+                                          1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+            laser_mount_ = std::array<double, 3>{t.transform().translation().x(),
+                                                 t.transform().translation().y(), yaw};
             laser_frame_ = t.child_frame_id();
           }
         });
     scan_sub_ = context.create_subscription<sensor_msgs::msg::LaserScan>(
         "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
-          if (!laser_mount_ || m->header().frame_id() != laser_frame_) return;  // where it looks from is unknown
+          if (!laser_mount_ || m->header().frame_id() != laser_frame_)
+            return;  // where it looks from is unknown
           const auto& mount = *laser_mount_;
-          sensors_.add_scan(now_s(), m->ranges(), m->angle_min(), m->angle_increment(), m->range_min(), m->range_max(), mount[0],
-                            mount[1], mount[2]);
+          sensors_.add_scan(now_s(), m->ranges(), m->angle_min(), m->angle_increment(),
+                            m->range_min(), m->range_max(), mount[0], mount[1], mount[2]);
         });
     for (int n = 0; n < 12; ++n) {
       range_subs_.push_back(context.create_subscription<sensor_msgs::msg::Range>(
-          "range/ultrasonic_" + std::to_string(n), Qos::sensor_data(), [this, n](std::shared_ptr<const sensor_msgs::msg::Range> m) {
+          "range/ultrasonic_" + std::to_string(n), Qos::sensor_data(),
+          [this, n](std::shared_ptr<const sensor_msgs::msg::Range> m) {
             sensors_.add_range(now_s(), n, m->range(), m->field_of_view(), m->min_range());
           }));
     }
@@ -311,11 +395,13 @@ Twist2D LocomotionComponent::monitored(const Twist2D& target, double now) {
     r.scale = 0;
     r.reason = "stop: no scan for more than the scan timeout: the base is blind";
   } else {
-    r = planner::monitor_command(monitor_params_, sensors_.points(now), {target.vx, target.vy, target.wz});
+    r = planner::monitor_command(monitor_params_, sensors_.points(now),
+                                 {target.vx, target.vy, target.wz});
   }
   // Reported on a change of action, and while it lasts once a second (the reason changes with
   // every cycle's distance).
-  if (r.action != monitor_action_ || (r.action != planner::MonitorResult::Action::kFree && now - monitor_published_s_ >= 1.0)) {
+  if (r.action != monitor_action_ ||
+      (r.action != planner::MonitorResult::Action::kFree && now - monitor_published_s_ >= 1.0)) {
     if (r.action == planner::MonitorResult::Action::kStop && monitor_action_ != r.action) {
       ++monitor_stops_;
       // Against a wall the sensors' noise flips stop and slow every few cycles: one line in 2 s.
@@ -330,7 +416,9 @@ Twist2D LocomotionComponent::monitored(const Twist2D& target, double now) {
     m->data(r.action == planner::MonitorResult::Action::kFree ? "free" : r.reason);
     monitor_pub_->publish(std::move(m));
   }
-  return r.action == planner::MonitorResult::Action::kStop ? Twist2D{} : Twist2D{r.command.vx, r.command.vy, r.command.wz};
+  return r.action == planner::MonitorResult::Action::kStop
+             ? Twist2D{}
+             : Twist2D{r.command.vx, r.command.vy, r.command.wz};
 }
 
 void LocomotionComponent::on_start() {
@@ -353,7 +441,8 @@ void LocomotionComponent::on_start() {
   last_cycle_s_ = now_s();
 }
 
-void LocomotionComponent::command(const std::string& source, const geometry_msgs::msg::Twist& t, const char* topic) {
+void LocomotionComponent::command(const std::string& source, const geometry_msgs::msg::Twist& t,
+                                  const char* topic) {
   const Twist2D c{t.linear().x(), t.linear().y(), t.angular().z()};
   if (mux_.submit(source, c, now_s()) == CommandMux::Result::kNotFinite) {
     log().warn(std::string(topic) + ": a command with NaN or Inf rejected");
@@ -385,7 +474,8 @@ std::optional<int> LocomotionComponent::missing_wheel(double now) const {
 }
 
 std::string LocomotionComponent::wheels_hold(double now) const {
-  if (const auto k = missing_wheel(now)) return str(kWheels[*k], ": no state for more than ", wheel_state_timeout_s_, " s");
+  if (const auto k = missing_wheel(now))
+    return str(kWheels[*k], ": no state for more than ", wheel_state_timeout_s_, " s");
   if (dcm_wheels_driven_ && !*dcm_wheels_driven_) {
     return "the DCM does not drive every wheel (torque off, or a wheel missing or in fault)";
   }
@@ -415,7 +505,8 @@ void LocomotionComponent::cycle() {
   if (!hold.empty()) target = {};
   if (hold != hold_reported_) {
     if (hold.empty()) {
-      log().info(driven_once_ ? "all four wheels are driven again" : "all four wheels are driven: the base is ready");
+      log().info(driven_once_ ? "all four wheels are driven again"
+                              : "all four wheels are driven: the base is ready");
       if (!stalled_) context().diagnostics().set_status(Diagnostics::Level::kOk, "ok");
     } else if (driven_once_) {
       log().error(hold + ": the base stops until all four wheels are back");
@@ -428,7 +519,8 @@ void LocomotionComponent::cycle() {
   if (hold.empty() && (wheels_reported_ || dcm_wheels_driven_)) driven_once_ = true;
   Twist2D limited = limiter_.step(target, dt);
   WheelSpeeds wheels = inverse_kinematics(geometry_, limited);
-  if (saturate(wheels, max_wheel_speed_) < 1.0) limiter_.set_current(forward_kinematics(geometry_, wheels));
+  if (saturate(wheels, max_wheel_speed_) < 1.0)
+    limiter_.set_current(forward_kinematics(geometry_, wheels));
   commanded_ = wheels;
   auto c = std::make_unique<mavi_msgs::msg::JointCommand>();
   c->mode(mavi_msgs::msg::JointCommand_Constants::MODE_VELOCITY);
@@ -452,7 +544,8 @@ void LocomotionComponent::cycle() {
   pc[14] = pc[21] = pc[28] = 1e6;  // z, roll, pitch: not estimated
   odom->twist().twist().linear().x(last_wheel_twist_.vx);
   odom->twist().twist().linear().y(last_wheel_twist_.vy);
-  odom->twist().twist().angular().z(use_imu_ ? fusion_.rate(last_wheel_twist_.wz, now) : last_wheel_twist_.wz);
+  odom->twist().twist().angular().z(use_imu_ ? fusion_.rate(last_wheel_twist_.wz, now)
+                                             : last_wheel_twist_.wz);
   odom_->publish(std::move(odom));
   auto tf = std::make_unique<tf2_msgs::msg::TFMessage>();
   geometry_msgs::msg::TransformStamped t;
@@ -487,7 +580,8 @@ void LocomotionComponent::on_joint_states(const sensor_msgs::msg::JointState& m)
     }
   }
   const double stamp_s = seconds(m.header().stamp());
-  const double dt = last_joint_stamp_s_ ? std::clamp(stamp_s - *last_joint_stamp_s_, 0.0, 0.1) : 0.0;
+  const double dt =
+      last_joint_stamp_s_ ? std::clamp(stamp_s - *last_joint_stamp_s_, 0.0, 0.1) : 0.0;
   last_joint_stamp_s_ = stamp_s;
   int present = 0, absent = -1;
   for (int k = 0; k < 4; ++k) {
@@ -499,7 +593,9 @@ void LocomotionComponent::on_joint_states(const sensor_msgs::msg::JointState& m)
       absent = k;
     }
   }
-  const auto speed = [&](int k) { return wheel[static_cast<std::size_t>(k)] ? wheel[static_cast<std::size_t>(k)]->first : 0.0; };
+  const auto speed = [&](int k) {
+    return wheel[static_cast<std::size_t>(k)] ? wheel[static_cast<std::size_t>(k)]->first : 0.0;
+  };
   const WheelSpeeds measured{speed(0), speed(1), speed(2), speed(3)};
   if (present == 4) {
     last_wheel_twist_ = forward_kinematics(geometry_, measured);
@@ -522,10 +618,13 @@ void LocomotionComponent::on_joint_states(const sensor_msgs::msg::JointState& m)
   for (int k = 0; k < 4; ++k) {
     const auto& w = wheel[static_cast<std::size_t>(k)];
     if (!w) continue;
-    const bool stuck = std::fabs(w->second) > stall_current_a_ && std::fabs(commanded_[static_cast<std::size_t>(k)]) > 0.1;
-    stall_s_[static_cast<std::size_t>(k)] = stuck ? stall_s_[static_cast<std::size_t>(k)] + dt : 0.0;
+    const bool stuck = std::fabs(w->second) > stall_current_a_ &&
+                       std::fabs(commanded_[static_cast<std::size_t>(k)]) > 0.1;
+    stall_s_[static_cast<std::size_t>(k)] =
+        stuck ? stall_s_[static_cast<std::size_t>(k)] + dt : 0.0;
     if (stall_s_[static_cast<std::size_t>(k)] > stall_time_s_) {
-      set_stalled(true, std::string(kWheels[k]) + " draws " + std::to_string(w->second) + " A without turning");
+      set_stalled(true, std::string(kWheels[k]) + " draws " + std::to_string(w->second) +
+                            " A without turning");
     }
   }
 }

@@ -5,11 +5,14 @@
 
 namespace mavi::locomotion {
 
-CommandMux::CommandMux(std::vector<CommandSource> sources) : sources_(std::move(sources)), last_(sources_.size()) {
+CommandMux::CommandMux(std::vector<CommandSource> sources)
+    : sources_(std::move(sources)), last_(sources_.size()) {
   for (std::size_t i = 0; i < sources_.size(); ++i) {
-    if (!(sources_[i].timeout_s > 0)) throw std::invalid_argument("command source '" + sources_[i].name + "': timeout must be > 0");
+    if (!(sources_[i].timeout_s > 0))
+      throw std::invalid_argument("command source '" + sources_[i].name + "': timeout must be > 0");
     for (std::size_t j = 0; j < i; ++j) {
-      if (sources_[i].name == sources_[j].name) throw std::invalid_argument("command source '" + sources_[i].name + "' twice");
+      if (sources_[i].name == sources_[j].name)
+        throw std::invalid_argument("command source '" + sources_[i].name + "' twice");
     }
   }
 }

@@ -8,7 +8,8 @@ namespace {
 
 double approach(double current, double target, const AxisLimits& l, double dt) {
   // Speeding up: same sign and growing; anything else slows down first.
-  const bool speeding_up = current * target > 0 ? std::fabs(target) > std::fabs(current) : current == 0;
+  const bool speeding_up =
+      current * target > 0 ? std::fabs(target) > std::fabs(current) : current == 0;
   const double rate = speeding_up ? l.max_acceleration : l.max_deceleration;
   const double step = rate * dt;
   if (std::fabs(target - current) <= step) return target;
@@ -26,7 +27,8 @@ Twist2D VelocityLimiter::within_speed_limits(const Twist2D& t) const {
   const double v[3] = {t.vx, t.vy, t.wz};
   for (int i = 0; i < 3; ++i) {
     if (std::fabs(v[i]) > limits_[static_cast<std::size_t>(i)].max_velocity) {
-      factor = std::min(factor, limits_[static_cast<std::size_t>(i)].max_velocity / std::fabs(v[i]));
+      factor =
+          std::min(factor, limits_[static_cast<std::size_t>(i)].max_velocity / std::fabs(v[i]));
     }
   }
   return {t.vx * factor, t.vy * factor, t.wz * factor};

@@ -11,7 +11,9 @@ void YawRateFusion::gyro(double wz, bool standstill, double now_s) {
   last_gyro_s_ = now_s;
 }
 
-bool YawRateFusion::gyro_fresh(double now_s) const { return last_gyro_ && now_s - last_gyro_s_ <= options_.stale_after_s; }
+bool YawRateFusion::gyro_fresh(double now_s) const {
+  return last_gyro_ && now_s - last_gyro_s_ <= options_.stale_after_s;
+}
 
 double YawRateFusion::rate(double wheel_wz, double now_s) const {
   if (!gyro_fresh(now_s)) return wheel_wz;

@@ -25,7 +25,8 @@ TEST(CommandMux, NonFiniteCommandsAndUnknownSourcesAreRejected) {
   CommandMux mux({{"teleop", 50, 0.2}});
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(mux.submit("teleop", {nan, 0, 0}, 0.0), CommandMux::Result::kNotFinite);
-  EXPECT_EQ(mux.submit("teleop", {0, std::numeric_limits<double>::infinity(), 0}, 0.0), CommandMux::Result::kNotFinite);
+  EXPECT_EQ(mux.submit("teleop", {0, std::numeric_limits<double>::infinity(), 0}, 0.0),
+            CommandMux::Result::kNotFinite);
   EXPECT_EQ(mux.submit("joystick", {0.1, 0, 0}, 0.0), CommandMux::Result::kUnknownSource);
   EXPECT_FALSE(mux.active(0.01));
   EXPECT_EQ(mux.rejected(), 3u);
@@ -33,13 +34,15 @@ TEST(CommandMux, NonFiniteCommandsAndUnknownSourcesAreRejected) {
 }
 
 TEST(VelocityLimiter, RampsUpAndDownWithinItsLimits) {
-  VelocityLimiter l({AxisLimits{0.5, 0.5, 1.0}, AxisLimits{0.5, 0.5, 1.0}, AxisLimits{1.0, 1.0, 2.0}});
+  VelocityLimiter l(
+      {AxisLimits{0.5, 0.5, 1.0}, AxisLimits{0.5, 0.5, 1.0}, AxisLimits{1.0, 1.0, 2.0}});
   for (int i = 0; i < 10; ++i) l.step({10.0, 0, 0}, 0.1);  // a huge command: clamped, then ramped
   EXPECT_NEAR(l.current().vx, 0.5, 1e-12);
   l.step({0, 0, 0}, 0.1);
-  EXPECT_NEAR(l.current().vx, 0.4, 1e-12);  // decelerates at 1.0
+  EXPECT_NEAR(l.current().vx, 0.4, 1e-12);                // decelerates at 1.0
   for (int i = 0; i < 4; ++i) l.step({-0.5, 0, 0}, 0.1);  // 0.4 down to 0 at 1.0/s
-  EXPECT_NEAR(l.current().vx, 0.0, 1e-12) << "through zero only at the deceleration rate, stopping there";
+  EXPECT_NEAR(l.current().vx, 0.0, 1e-12)
+      << "through zero only at the deceleration rate, stopping there";
   l.step({-0.5, 0, 0}, 0.1);
   EXPECT_NEAR(l.current().vx, -0.05, 1e-12);  // then accelerating the other way
   EXPECT_DOUBLE_EQ(l.longest_stop_s(), 0.5);

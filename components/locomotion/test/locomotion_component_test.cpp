@@ -12,8 +12,8 @@
 #include "mavi/runtime/stamp.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
-#include "std_msgs/msg/Bool.hpp"
 #include "sensor_msgs/msg/LaserScan.hpp"
+#include "std_msgs/msg/Bool.hpp"
 #include "std_msgs/msg/String.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
 
@@ -31,14 +31,17 @@ class LocomotionOnSimClock : public ::testing::Test {
     options.clock = clock;
     runtime = std::make_unique<Runtime>(options);
     const auto& type = ComponentRegistry::instance().get("mavi::Locomotion");
-    runtime->add_component("mavi::Locomotion", "locomotion",
-                           Parameters(type.description.parameters, {{"enable_torque", false}}, "test"));
+    runtime->add_component(
+        "mavi::Locomotion", "locomotion",
+        Parameters(type.description.parameters, {{"enable_torque", false}}, "test"));
     auto& ctx = runtime->create_context("test");
     twist = ctx.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", Qos::reliable(10));
     safety = ctx.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/safety", Qos::reliable(10));
-    stamped = ctx.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel_stamped", Qos::reliable(10));
+    stamped = ctx.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel_stamped",
+                                                                     Qos::reliable(10));
     goals = ctx.create_subscription<mavi_msgs::msg::JointCommand>(
-        "joint_commands", Qos::reliable(100), [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) {
+        "joint_commands", Qos::reliable(100),
+        [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) {
           last = *m;
           ++received;
         });
@@ -47,7 +50,8 @@ class LocomotionOnSimClock : public ::testing::Test {
     wheels_driven = ctx.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
     tf_static = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
     monitor_state = ctx.create_subscription<std_msgs::msg::String>(
-        "collision_monitor/state", Qos::latched(1), [this](std::shared_ptr<const std_msgs::msg::String> m) { monitor = m->data(); });
+        "collision_monitor/state", Qos::latched(1),
+        [this](std::shared_ptr<const std_msgs::msg::String> m) { monitor = m->data(); });
     runtime->start(false);
   }
   void TearDown() override { runtime->stop(); }
@@ -127,7 +131,8 @@ TEST_F(LocomotionOnSimClock, WhenCommandsStopTheWheelsAreStillByTimeoutPlusOneDe
 // The DCM lost a wheel (out of the cycle until it answers a ping): on three wheels the base would
 // go where nobody asked, so it stops; a reply lost now and then does not stop it.
 TEST_F(LocomotionOnSimClock, AWheelWhoseStateStopsComingStopsTheBaseUntilItIsBack) {
-  const std::vector<std::string> all{"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  const std::vector<std::string> all{"front_left_wheel", "front_right_wheel", "rear_left_wheel",
+                                     "rear_right_wheel"};
   const auto forward = make(0.3, 0, 0);  // 3.9 rad/s on every wheel; 0.25 s to stop at 1.2 m/s²
   reporting = all;
   run_until(t() + 2.0, forward);
@@ -181,11 +186,13 @@ TEST_F(LocomotionOnSimClock, TheBaseHoldsStillWhileTheDcmDoesNotDriveEveryWheel)
   run_until(t() + 0.25 + 0.03, forward);  // one deceleration from 0.3 m/s
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(report().level, Diagnostics::Level::kError);
-  EXPECT_NE(report().message.find("does not drive every wheel"), std::string::npos) << report().message;
+  EXPECT_NE(report().message.find("does not drive every wheel"), std::string::npos)
+      << report().message;
   driven(true);
   run_until(t() + 0.05, forward);
   EXPECT_GT(fastest_wheel(), 0.0);
-  EXPECT_LT(fastest_wheel(), 1.0) << "from rest, at the acceleration limit: not a jump back to speed";
+  EXPECT_LT(fastest_wheel(), 1.0)
+      << "from rest, at the acceleration limit: not a jump back to speed";
   run_until(t() + 1.0, forward);
   EXPECT_GT(fastest_wheel(), 3.5);
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);
@@ -202,8 +209,9 @@ sensor_msgs::msg::LaserScan wall_scan(double distance, Time now) {
   std::vector<float> r(360);
   for (int i = 0; i < 360; ++i) {
     const double a = -M_PI + i * 2 * M_PI / 360;
-    r[static_cast<std::size_t>(i)] = std::cos(a) > 0.05 ? static_cast<float>(std::min(distance / std::cos(a), 12.0))
-                                                        : std::numeric_limits<float>::infinity();
+    r[static_cast<std::size_t>(i)] =
+        std::cos(a) > 0.05 ? static_cast<float>(std::min(distance / std::cos(a), 12.0))
+                           : std::numeric_limits<float>::infinity();
   }
   m.ranges(r);
   return m;
@@ -218,7 +226,8 @@ TEST_F(LocomotionOnSimClock, TheCollisionMonitorStopsATeleopCommandDrivingIntoAW
   mount.transforms().push_back(laser);
   tf_static->publish(mount);
   runtime->spin_some();
-  auto run_with_wall = [&](double until, double distance, const geometry_msgs::msg::Twist& command) {
+  auto run_with_wall = [&](double until, double distance,
+                           const geometry_msgs::msg::Twist& command) {
     while (t() < until - 1e-9) {
       if (std::lround(t() * 1000) % 100 == 0) scan->publish(wall_scan(distance, clock->now()));
       if (std::lround(t() * 1000) % 20 == 0) twist->publish(command);
@@ -255,7 +264,8 @@ TEST_F(LocomotionOnSimClock, NanIsRejectedAndHugeValuesAreLimitedWithTheirDirect
   // still diagonal, at 45°.
   EXPECT_NEAR(fastest_wheel(), 5.0, 1e-9);
   const auto& w = last.velocity();
-  const double vx = 0.076 * (w[0] + w[1] + w[2] + w[3]) / 4, vy = 0.076 * (-w[0] + w[1] + w[2] - w[3]) / 4;
+  const double vx = 0.076 * (w[0] + w[1] + w[2] + w[3]) / 4,
+               vy = 0.076 * (-w[0] + w[1] + w[2] - w[3]) / 4;
   EXPECT_NEAR(vy / vx, 1.0, 1e-6) << "the direction of motion is kept";
 }
 

@@ -23,7 +23,7 @@ TEST(Odometry, SidewaysAndTurningAtOnceIsIntegratedExactly) {
   // vy with ω: the base slides along a circle of radius vy/ω, centred ahead or behind it.
   Odometry odom;
   odom.update({0.0, 0.4, 0.4}, M_PI / 0.4);  // half a turn in one step
-  EXPECT_NEAR(odom.pose().x, -2.0, 1e-12);  // diameter 2 m, to the rear
+  EXPECT_NEAR(odom.pose().x, -2.0, 1e-12);   // diameter 2 m, to the rear
   EXPECT_NEAR(odom.pose().y, 0.0, 1e-12);
   EXPECT_NEAR(std::fabs(odom.pose().yaw), M_PI, 1e-12);
 }

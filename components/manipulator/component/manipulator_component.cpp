@@ -42,25 +42,33 @@ bool in_base_link(const std::string& frame) { return frame.empty() || frame == "
 // The arm description, checked against the bus layout the DCM drives: the joints must exist, run
 // in current-based position mode (the compliance needs the Goal Current), and the arm's limits
 // must lie within the layout's (else the DCM would clamp the setpoints and the path would bend).
-void check_against_layout(const ArmDescription& arm, const dcm::BusLayout& layout, const std::vector<double>& current_limits) {
-  auto check = [&](const std::string& role, std::optional<std::pair<double, double>> limits, std::optional<double> current) {
+void check_against_layout(const ArmDescription& arm, const dcm::BusLayout& layout,
+                          const std::vector<double>& current_limits) {
+  auto check = [&](const std::string& role, std::optional<std::pair<double, double>> limits,
+                   std::optional<double> current) {
     const dcm::DeviceSpec* spec = layout.by_role(role);
-    if (!spec || !spec->is_servo()) throw std::invalid_argument("arm joint '" + role + "' is not a servo of the bus layout");
+    if (!spec || !spec->is_servo())
+      throw std::invalid_argument("arm joint '" + role + "' is not a servo of the bus layout");
     if (*spec->mode != dcm::OperatingMode::kCurrentBasedPosition) {
-      throw std::invalid_argument("arm joint '" + role + "' must run in current_based_position mode (the bus layout says otherwise)");
+      throw std::invalid_argument(
+          "arm joint '" + role +
+          "' must run in current_based_position mode (the bus layout says otherwise)");
     }
     if (limits && (limits->first < *spec->min - 1e-9 || limits->second > *spec->max + 1e-9)) {
-      throw std::invalid_argument("arm joint '" + role + "': arm.yaml limits [" + std::to_string(limits->first) + ", " +
-                                  std::to_string(limits->second) + "] reach beyond the bus layout's [" + std::to_string(*spec->min) +
-                                  ", " + std::to_string(*spec->max) + "]");
+      throw std::invalid_argument(
+          "arm joint '" + role + "': arm.yaml limits [" + std::to_string(limits->first) + ", " +
+          std::to_string(limits->second) + "] reach beyond the bus layout's [" +
+          std::to_string(*spec->min) + ", " + std::to_string(*spec->max) + "]");
     }
     if (current && spec->max_current > 0 && *current > spec->max_current + 1e-9) {
-      throw std::invalid_argument("current_limit_a " + std::to_string(*current) + " A for " + role + " is beyond its max_current " +
+      throw std::invalid_argument("current_limit_a " + std::to_string(*current) + " A for " + role +
+                                  " is beyond its max_current " +
                                   std::to_string(spec->max_current) + " A in the bus layout");
     }
   };
   for (std::size_t j = 0; j < 6; ++j) {
-    check(arm.joint_names[j], std::pair{arm.limits.lower[j], arm.limits.upper[j]}, current_limits[j]);
+    check(arm.joint_names[j], std::pair{arm.limits.lower[j], arm.limits.upper[j]},
+          current_limits[j]);
   }
   for (const auto& g : arm.grippers) check(g.role, std::nullopt, std::nullopt);
 }
@@ -115,92 +123,163 @@ class ManipulatorComponent : public Component {
 
 ComponentDescription ManipulatorComponent::describe() {
   ComponentDescription d;
-  d.summary = "the arm: straight-line pose goals, joint goals, twist teleoperation, compliance and wrench estimate; the grippers";
-  d.parameters.declare("arm_file", "arm.yaml", {.description = "the arm: mount, links, joints, statics, grippers"})
-      .declare("bus_file", "robot_bus.yaml", {.description = "bus layout, checked against the arm's joints"})
-      .declare("rate_hz", 100.0, {.unit = "Hz", .description = "control rate", .min = 10, .max = 1000})
+  d.summary =
+      "the arm: straight-line pose goals, joint goals, twist teleoperation, compliance and wrench "
+      "estimate; the grippers";
+  d.parameters
+      .declare("arm_file", "arm.yaml",
+               {.description = "the arm: mount, links, joints, statics, grippers"})
+      .declare("bus_file", "robot_bus.yaml",
+               {.description = "bus layout, checked against the arm's joints"})
+      .declare("rate_hz", 100.0,
+               {.unit = "Hz", .description = "control rate", .min = 10, .max = 1000})
       // The lift's lead screw multiplies its torque into ~470 N/A. It needs 0.06 A for the arm's
       // weight and 0.27 A for its friction at full speed, and more for the rotor's acceleration
       // at a start; a cap of 1.5 A leaves that headroom (a lower one saturates at every start and
       // corrupts the force estimate) and stops the screw from pushing with more than ~550 N.
       .declare("current_limit_a", std::vector<double>{1.5, 3.0, 3.0, 2.5, 2.5, 2.0},
-               {.unit = "A", .description = "Goal Current per arm joint (lift, θ1..θ5): the compliance", .min = 0.05, .max = 6.8})
+               {.unit = "A",
+                .description = "Goal Current per arm joint (lift, θ1..θ5): the compliance",
+                .min = 0.05,
+                .max = 6.8})
       .declare("collision_force_n", 15.0,
-               {.unit = "N", .description = "an estimated force at the tool above this stops a motion (the lift's lead screw reads up to ~12 N of its own while moving)", .min = 1, .max = 500})
-      .declare("collision_time_s", 0.05, {.unit = "s", .description = "for this long", .min = 0, .max = 1})
-      .declare("twist_timeout_s", 0.2, {.unit = "s", .description = "teleoperation ends this long after the last twist", .min = 0.02, .max = 5})
-      .declare("max_linear_speed", 0.2, {.unit = "m/s", .description = "of a teleop twist, capped as a whole", .min = 0.001, .max = 2})
-      .declare("max_angular_speed", 1.0, {.unit = "rad/s", .description = "of a teleop twist", .min = 0.001, .max = 10})
-      .declare("servo_lag_s", 0.125,
-               {.unit = "s", .description = "1/Kp of the servos' position loop: the velocity feedforward along a plan (0: none)", .min = 0, .max = 1})
-      .declare("joint_state_timeout_s", 0.1, {.unit = "s", .description = "an arm joint silent this long stops a motion", .min = 0.02, .max = 5})
-      .declare("gripper_default_force_n", 20.0, {.unit = "N", .description = "squeeze when a command gives 0", .min = 0.5, .max = 200})
+               {.unit = "N",
+                .description = "an estimated force at the tool above this stops a motion (the "
+                               "lift's lead screw reads up to ~12 N of its own while moving)",
+                .min = 1,
+                .max = 500})
+      .declare("collision_time_s", 0.05,
+               {.unit = "s", .description = "for this long", .min = 0, .max = 1})
+      .declare("twist_timeout_s", 0.2,
+               {.unit = "s",
+                .description = "teleoperation ends this long after the last twist",
+                .min = 0.02,
+                .max = 5})
+      .declare("max_linear_speed", 0.2,
+               {.unit = "m/s",
+                .description = "of a teleop twist, capped as a whole",
+                .min = 0.001,
+                .max = 2})
+      .declare("max_angular_speed", 1.0,
+               {.unit = "rad/s", .description = "of a teleop twist", .min = 0.001, .max = 10})
+      .declare(
+          "servo_lag_s", 0.125,
+          {.unit = "s",
+           .description =
+               "1/Kp of the servos' position loop: the velocity feedforward along a plan (0: none)",
+           .min = 0,
+           .max = 1})
+      .declare("joint_state_timeout_s", 0.1,
+               {.unit = "s",
+                .description = "an arm joint silent this long stops a motion",
+                .min = 0.02,
+                .max = 5})
+      .declare(
+          "gripper_default_force_n", 20.0,
+          {.unit = "N", .description = "squeeze when a command gives 0", .min = 0.5, .max = 200})
       .declare("gripper_max_force_n", 40.0,
-               {.unit = "N", .description = "the most a command may ask for (within each gripper's max_current)", .min = 0.5, .max = 200})
+               {.unit = "N",
+                .description = "the most a command may ask for (within each gripper's max_current)",
+                .min = 0.5,
+                .max = 200})
       .declare("enable_torque", true, {.description = "ask the DCM for torque at start"});
   using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "arm/pose_goal", "geometry_msgs/msg/PoseStamped", "any", "base_link: a straight-line move of the tool"},
-              {Dir::kSubscribes, "arm/joint_goal", "sensor_msgs/msg/JointState", "any", "names and positions of arm joints"},
-              {Dir::kSubscribes, "arm/twist", "geometry_msgs/msg/TwistStamped", "100 Hz", "base_link: teleoperation of the tool"},
+  d.topics = {{Dir::kSubscribes, "arm/pose_goal", "geometry_msgs/msg/PoseStamped", "any",
+               "base_link: a straight-line move of the tool"},
+              {Dir::kSubscribes, "arm/joint_goal", "sensor_msgs/msg/JointState", "any",
+               "names and positions of arm joints"},
+              {Dir::kSubscribes, "arm/twist", "geometry_msgs/msg/TwistStamped", "100 Hz",
+               "base_link: teleoperation of the tool"},
               {Dir::kSubscribes, "arm/stop", "std_msgs/msg/Bool", "any", "true: hold here"},
-              {Dir::kSubscribes, "<gripper>/command", "mavi_msgs/msg/GripperCommand", "any", "gripper and base_gripper"},
-              {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the arm's joints and the grippers"},
-              {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz", "position goals with current limits"},
-              {Dir::kPublishes, "arm/wrench", "geometry_msgs/msg/WrenchStamped", "rate_hz", "estimated, at the tool point, base_link axes"},
-              {Dir::kPublishes, "arm/tool_pose", "geometry_msgs/msg/PoseStamped", "rate_hz", "measured, base_link"},
-              {Dir::kPublishes, "arm/status", "mavi_msgs/msg/ArmStatus", "on change, 10 Hz moving", "latched"},
-              {Dir::kPublishes, "<gripper>/state", "mavi_msgs/msg/GripperState", "on change, 10 Hz", "latched"}};
+              {Dir::kSubscribes, "<gripper>/command", "mavi_msgs/msg/GripperCommand", "any",
+               "gripper and base_gripper"},
+              {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz",
+               "the arm's joints and the grippers"},
+              {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz",
+               "position goals with current limits"},
+              {Dir::kPublishes, "arm/wrench", "geometry_msgs/msg/WrenchStamped", "rate_hz",
+               "estimated, at the tool point, base_link axes"},
+              {Dir::kPublishes, "arm/tool_pose", "geometry_msgs/msg/PoseStamped", "rate_hz",
+               "measured, base_link"},
+              {Dir::kPublishes, "arm/status", "mavi_msgs/msg/ArmStatus", "on change, 10 Hz moving",
+               "latched"},
+              {Dir::kPublishes, "<gripper>/state", "mavi_msgs/msg/GripperState", "on change, 10 Hz",
+               "latched"}};
   return d;
 }
 
 ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
     : Component(context),
-      arm_(load_arm_description(find_params_file(params().get<std::string>("arm_file"), "arm_file"))),
-      controller_(arm_,
-                  ArmControllerOptions{.collision_force_n = params().get<double>("collision_force_n"),
-                                       .collision_time_s = params().get<double>("collision_time_s"),
-                                       .twist_timeout_s = params().get<double>("twist_timeout_s"),
-                                       .max_linear_speed = params().get<double>("max_linear_speed"),
-                                       .max_angular_speed = params().get<double>("max_angular_speed"),
-                                       .servo_lag_s = params().get<double>("servo_lag_s")}),
+      arm_(load_arm_description(
+          find_params_file(params().get<std::string>("arm_file"), "arm_file"))),
+      controller_(
+          arm_, ArmControllerOptions{.collision_force_n = params().get<double>("collision_force_n"),
+                                     .collision_time_s = params().get<double>("collision_time_s"),
+                                     .twist_timeout_s = params().get<double>("twist_timeout_s"),
+                                     .max_linear_speed = params().get<double>("max_linear_speed"),
+                                     .max_angular_speed = params().get<double>("max_angular_speed"),
+                                     .servo_lag_s = params().get<double>("servo_lag_s")}),
       current_limits_(params().get<std::vector<double>>("current_limit_a")),
       joint_timeout_s_(params().get<double>("joint_state_timeout_s")) {
-  if (current_limits_.size() != 6) throw std::invalid_argument("current_limit_a needs 6 values: lift, θ1, θ2, θ3, θ4, θ5");
-  check_against_layout(arm_, dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file")), current_limits_);
-  tenth_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(params().get<double>("rate_hz") / 10)));
+  if (current_limits_.size() != 6)
+    throw std::invalid_argument("current_limit_a needs 6 values: lift, θ1, θ2, θ3, θ4, θ5");
+  check_against_layout(
+      arm_,
+      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file")),
+      current_limits_);
+  tenth_ = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::lround(params().get<double>("rate_hz") / 10)));
   for (std::size_t j = 0; j < 6; ++j) joint_index_[arm_.joint_names[j]] = j;
 
-  commands_ = context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
+  commands_ =
+      context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
   status_ = context.create_publisher<mavi_msgs::msg::ArmStatus>("arm/status", Qos::latched(1));
-  wrench_ = context.create_publisher<geometry_msgs::msg::WrenchStamped>("arm/wrench", Qos::sensor_data());
-  tool_pose_ = context.create_publisher<geometry_msgs::msg::PoseStamped>("arm/tool_pose", Qos::sensor_data());
+  wrench_ =
+      context.create_publisher<geometry_msgs::msg::WrenchStamped>("arm/wrench", Qos::sensor_data());
+  tool_pose_ = context.create_publisher<geometry_msgs::msg::PoseStamped>("arm/tool_pose",
+                                                                         Qos::sensor_data());
   torque_ = context.create_publisher<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10));
 
   GripperTuning tuning;
   tuning.default_force_n = params().get<double>("gripper_default_force_n");
   tuning.max_force_n = params().get<double>("gripper_max_force_n");
-  if (tuning.default_force_n > tuning.max_force_n) throw std::invalid_argument("gripper_default_force_n is beyond gripper_max_force_n");
-  const dcm::BusLayout layout = dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
+  if (tuning.default_force_n > tuning.max_force_n)
+    throw std::invalid_argument("gripper_default_force_n is beyond gripper_max_force_n");
+  const dcm::BusLayout layout =
+      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
   for (const GripperSpec& spec : arm_.grippers) {
     // The most a command may ask must be within what the servo's Current Limit can give.
-    const double amps = tuning.max_force_n * spec.metres_per_rad() / arm_.statics.torque_constant_nm_per_a;
+    const double amps =
+        tuning.max_force_n * spec.metres_per_rad() / arm_.statics.torque_constant_nm_per_a;
     const dcm::DeviceSpec* device = layout.by_role(spec.role);
     if (device && device->max_current > 0 && amps > device->max_current + 1e-9) {
-      throw std::invalid_argument("gripper_max_force_n " + std::to_string(tuning.max_force_n) + " N needs " + std::to_string(amps) + " A on " +
-                                  spec.role + ", beyond its max_current " + std::to_string(device->max_current) + " A in the bus layout");
+      throw std::invalid_argument("gripper_max_force_n " + std::to_string(tuning.max_force_n) +
+                                  " N needs " + std::to_string(amps) + " A on " + spec.role +
+                                  ", beyond its max_current " +
+                                  std::to_string(device->max_current) + " A in the bus layout");
     }
-    auto g = std::make_unique<Gripper>(Gripper{GripperController(spec, arm_.statics, tuning), false, "", std::nullopt, nullptr, nullptr});
+    auto g = std::make_unique<Gripper>(Gripper{GripperController(spec, arm_.statics, tuning), false,
+                                               "", std::nullopt, nullptr, nullptr});
     Gripper* raw = g.get();
-    g->state = context.create_publisher<mavi_msgs::msg::GripperState>(spec.role + "/state", Qos::latched(1));
+    g->state = context.create_publisher<mavi_msgs::msg::GripperState>(spec.role + "/state",
+                                                                      Qos::latched(1));
     g->commands = context.create_subscription<mavi_msgs::msg::GripperCommand>(
-        spec.role + "/command", Qos::reliable(10), [this, raw](std::shared_ptr<const mavi_msgs::msg::GripperCommand> m) {
+        spec.role + "/command", Qos::reliable(10),
+        [this, raw](std::shared_ptr<const mavi_msgs::msg::GripperCommand> m) {
           GripperAction action;
           switch (m->action()) {
-            case mavi_msgs::msg::GripperCommand_Constants::OPEN: action = GripperAction::kOpen; break;
-            case mavi_msgs::msg::GripperCommand_Constants::CLOSE: action = GripperAction::kClose; break;
-            case mavi_msgs::msg::GripperCommand_Constants::MOVE: action = GripperAction::kMove; break;
+            case mavi_msgs::msg::GripperCommand_Constants::OPEN:
+              action = GripperAction::kOpen;
+              break;
+            case mavi_msgs::msg::GripperCommand_Constants::CLOSE:
+              action = GripperAction::kClose;
+              break;
+            case mavi_msgs::msg::GripperCommand_Constants::MOVE:
+              action = GripperAction::kMove;
+              break;
             default:
-              log().warn(raw->controller.spec().role + "/command: unknown action " + std::to_string(m->action()) + " refused");
+              log().warn(raw->controller.spec().role + "/command: unknown action " +
+                         std::to_string(m->action()) + " refused");
               return;
           }
           if (const auto why = raw->controller.command(action, m->width(), m->max_force())) {
@@ -214,24 +293,30 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
   }
 
   joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
+      "joint_states", Qos::sensor_data(),
+      [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
   pose_sub_ = context.create_subscription<geometry_msgs::msg::PoseStamped>(
-      "arm/pose_goal", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) {
+      "arm/pose_goal", Qos::reliable(10),
+      [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) {
         if (!in_base_link(m->header().frame_id())) {
-          refused("arm/pose_goal", "frame '" + m->header().frame_id() + "': pose goals are in base_link");
+          refused("arm/pose_goal",
+                  "frame '" + m->header().frame_id() + "': pose goals are in base_link");
           return;
         }
         const auto& p = m->pose();
-        const auto pose = arm_pose_from_base(arm_.mount, {p.position().x(), p.position().y(), p.position().z()},
-                                             {p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z()});
+        const auto pose = arm_pose_from_base(
+            arm_.mount, {p.position().x(), p.position().y(), p.position().z()},
+            {p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z()});
         if (!pose) {
-          refused("arm/pose_goal", std::string("the pose has NaN or Inf, or its quaternion is not of unit length"));
+          refused("arm/pose_goal",
+                  std::string("the pose has NaN or Inf, or its quaternion is not of unit length"));
           return;
         }
         refused("arm/pose_goal", controller_.pose_goal(*pose));
       });
   joint_goal_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "arm/joint_goal", Qos::reliable(10), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+      "arm/joint_goal", Qos::reliable(10),
+      [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
         if (m->name().size() != m->position().size() || m->name().empty()) {
           refused("arm/joint_goal", std::string("needs one position per name"));
           return;
@@ -248,25 +333,31 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
         refused("arm/joint_goal", controller_.joint_goal(goal));
       });
   twist_sub_ = context.create_subscription<geometry_msgs::msg::TwistStamped>(
-      "arm/twist", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
+      "arm/twist", Qos::reliable(10),
+      [this](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
         if (!in_base_link(m->header().frame_id())) {
           refused("arm/twist", "frame '" + m->header().frame_id() + "': twists are in base_link");
           return;
         }
         const auto& t = m->twist();
-        refused("arm/twist", controller_.twist(to_arm_frame(arm_.mount, {t.linear().x(), t.linear().y(), t.linear().z()}),
-                                               to_arm_frame(arm_.mount, {t.angular().x(), t.angular().y(), t.angular().z()}), now_s()));
+        refused("arm/twist",
+                controller_.twist(
+                    to_arm_frame(arm_.mount, {t.linear().x(), t.linear().y(), t.linear().z()}),
+                    to_arm_frame(arm_.mount, {t.angular().x(), t.angular().y(), t.angular().z()}),
+                    now_s()));
       });
-  stop_sub_ = context.create_subscription<std_msgs::msg::Bool>("arm/stop", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
-    if (m->data()) controller_.stop("stop requested");
-  });
+  stop_sub_ = context.create_subscription<std_msgs::msg::Bool>(
+      "arm/stop", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        if (m->data()) controller_.stop("stop requested");
+      });
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { cycle(); });
 }
 
 void ManipulatorComponent::refused(const char* topic, const std::optional<std::string>& why) {
   if (!why) return;
   // A refused goal leaves a running one alone: the status says why, and so does the log.
-  if (controller_.status().result != "rejected" || controller_.status().reason != *why) controller_.refuse(*why);
+  if (controller_.status().result != "rejected" || controller_.status().reason != *why)
+    controller_.refuse(*why);
   log().warn(std::string(topic) + " refused: " + *why);
 }
 
@@ -281,7 +372,8 @@ void ManipulatorComponent::on_start() {
 
 void ManipulatorComponent::on_joint_states(const sensor_msgs::msg::JointState& m) {
   const double now = now_s();
-  const bool full = m.position().size() == m.name().size() && m.velocity().size() == m.name().size() && m.effort().size() == m.name().size();
+  const bool full = m.position().size() == m.name().size() &&
+                    m.velocity().size() == m.name().size() && m.effort().size() == m.name().size();
   if (!full) return;  // the DCM always fills all three; anything else is not from it
   // The arm's reading is taken only when all six joints are in it: the DCM leaves out a joint
   // whose reply was lost, and an old velocity under a new stamp would be an acceleration the arm
@@ -302,7 +394,8 @@ void ManipulatorComponent::on_joint_states(const sensor_msgs::msg::JointState& m
     }
     for (auto& g : grippers_) {
       if (g->controller.spec().role == m.name()[i]) {
-        g->controller.update(m.position()[i], m.velocity()[i], m.effort()[i], g->last_seen ? std::clamp(now - *g->last_seen, 0.0, 0.1) : 0.0);
+        g->controller.update(m.position()[i], m.velocity()[i], m.effort()[i],
+                             g->last_seen ? std::clamp(now - *g->last_seen, 0.0, 0.1) : 0.0);
         g->last_seen = now;
       }
     }
@@ -316,7 +409,8 @@ void ManipulatorComponent::cycle() {
   bool waiting = false;  // for the DCM's first joint_states: nothing to say yet
   for (std::size_t j = 0; j < 6; ++j) {
     if (!seen_[j]) waiting = true;
-    if (!seen_[j] || now - *seen_[j] > joint_timeout_s_) silent += (silent.empty() ? "" : ", ") + arm_.joint_names[j];
+    if (!seen_[j] || now - *seen_[j] > joint_timeout_s_)
+      silent += (silent.empty() ? "" : ", ") + arm_.joint_names[j];
   }
   auto command = std::make_unique<mavi_msgs::msg::JointCommand>();
   stamp(command->header(), context().now(), "");
@@ -361,7 +455,8 @@ void ManipulatorComponent::cycle() {
     // The DCM holds the last goals; a motion must not go on blind. The last goal sent led the plan
     // by the servos' lag: hold at the setpoint itself instead.
     controller_.stop("no joint data from " + silent);
-    log().warn("no joint data from " + silent + " for " + std::to_string(joint_timeout_s_) + " s: the arm holds");
+    log().warn("no joint data from " + silent + " for " + std::to_string(joint_timeout_s_) +
+               " s: the arm holds");
     if (controller_.started()) {
       for (std::size_t j = 0; j < 6; ++j) {
         command->name().push_back(arm_.joint_names[j]);
@@ -381,14 +476,18 @@ void ManipulatorComponent::cycle() {
     if (state != g->last_state || cycles_ % tenth_ == 0) publish_gripper(*g);
   }
   if (!command->name().empty()) commands_->publish(std::move(command));
-  if (controller_.status_version() != published_version_ || (controller_.status().state != "idle" && cycles_ % tenth_ == 0)) publish_status();
+  if (controller_.status_version() != published_version_ ||
+      (controller_.status().state != "idle" && cycles_ % tenth_ == 0))
+    publish_status();
 }
 
 void ManipulatorComponent::publish_status() {
   const ArmStatusView& s = controller_.status();
   // Refusals are logged where they are refused; here the ends of goals that ran.
-  if (controller_.status_version() != published_version_ && !s.result.empty() && s.result != "rejected") {
-    const std::string line = "goal " + std::to_string(s.goal_id) + " (" + s.goal + "): " + s.result + (s.reason.empty() ? "" : ": " + s.reason);
+  if (controller_.status_version() != published_version_ && !s.result.empty() &&
+      s.result != "rejected") {
+    const std::string line = "goal " + std::to_string(s.goal_id) + " (" + s.goal +
+                             "): " + s.result + (s.reason.empty() ? "" : ": " + s.reason);
     if (s.result == "reached" || s.result == "stopped") {
       log().info(line);
     } else {
@@ -406,7 +505,8 @@ void ManipulatorComponent::publish_status() {
   m->reason(s.reason);
   status_->publish(std::move(m));
   context().diagnostics().set_value("state", s.state);
-  context().diagnostics().set_value("last_result", s.result + (s.reason.empty() ? "" : ": " + s.reason));
+  context().diagnostics().set_value("last_result",
+                                    s.result + (s.reason.empty() ? "" : ": " + s.reason));
 }
 
 void ManipulatorComponent::publish_gripper(Gripper& g) {

@@ -13,16 +13,20 @@ std::string fixed(double v, int digits = 3) {
   return buf;
 }
 
-bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
 
 }  // namespace
 
-ArmController::ArmController(ArmDescription arm, ArmControllerOptions options) : arm_(std::move(arm)), options_(options) {}
+ArmController::ArmController(ArmDescription arm, ArmControllerOptions options)
+    : arm_(std::move(arm)), options_(options) {}
 
 void ArmController::begin(Mode mode, const std::string& goal) {
   if (mode_ == Mode::kPlan || mode_ == Mode::kTeleop) {
     status_.result = "aborted";
-    status_.reason = "goal " + std::to_string(status_.goal_id) + " preempted by a new " + goal + " goal";
+    status_.reason =
+        "goal " + std::to_string(status_.goal_id) + " preempted by a new " + goal + " goal";
   } else {
     status_.result.clear();
     status_.reason.clear();
@@ -66,12 +70,14 @@ std::optional<std::string> ArmController::pose_goal(const ArmPose& goal) {
   // Say what is wrong with the goal itself before what is wrong with the way there.
   const IkResult at_goal = inverse_kinematics(arm_.geometry, arm_.limits, goal, setpoint_);
   if (!at_goal.ok()) {
-    refuse(std::string("goal ") + to_string(at_goal.error) + (at_goal.detail.empty() ? "" : ": " + at_goal.detail));
+    refuse(std::string("goal ") + to_string(at_goal.error) +
+           (at_goal.detail.empty() ? "" : ": " + at_goal.detail));
     return status_.reason;
   }
   PlanResult r = plan_straight_line(arm_.geometry, arm_.limits, arm_.motion, setpoint_, goal);
   if (!r.ok()) {
-    refuse(std::string("no straight line to the goal: ") + to_string(r.error) + (r.detail.empty() ? "" : ", " + r.detail));
+    refuse(std::string("no straight line to the goal: ") + to_string(r.error) +
+           (r.detail.empty() ? "" : ", " + r.detail));
     return status_.reason;
   }
   plan_ = std::move(*r.plan);
@@ -80,7 +86,8 @@ std::optional<std::string> ArmController::pose_goal(const ArmPose& goal) {
   return std::nullopt;
 }
 
-std::optional<std::string> ArmController::joint_goal(const std::array<std::optional<double>, 6>& goal) {
+std::optional<std::string> ArmController::joint_goal(
+    const std::array<std::optional<double>, 6>& goal) {
   if (!measured_once_) {
     refuse("no joint states yet");
     return status_.reason;
@@ -106,7 +113,8 @@ std::optional<std::string> ArmController::joint_goal(const std::array<std::optio
   return std::nullopt;
 }
 
-std::optional<std::string> ArmController::twist(const Vec3& linear, const Vec3& angular, double now) {
+std::optional<std::string> ArmController::twist(const Vec3& linear, const Vec3& angular,
+                                                double now) {
   if (!finite(linear) || !finite(angular)) {
     refuse("a twist with NaN or Inf");
     return status_.reason;
@@ -117,8 +125,10 @@ std::optional<std::string> ArmController::twist(const Vec3& linear, const Vec3& 
   }
   // Capped as a whole, so that the direction the user pushes is kept.
   const double v = std::sqrt(linear[0] * linear[0] + linear[1] * linear[1] + linear[2] * linear[2]);
-  const double w = std::sqrt(angular[0] * angular[0] + angular[1] * angular[1] + angular[2] * angular[2]);
-  const double k = std::min({1.0, v > 0 ? options_.max_linear_speed / v : 1.0, w > 0 ? options_.max_angular_speed / w : 1.0});
+  const double w =
+      std::sqrt(angular[0] * angular[0] + angular[1] * angular[1] + angular[2] * angular[2]);
+  const double k = std::min({1.0, v > 0 ? options_.max_linear_speed / v : 1.0,
+                             w > 0 ? options_.max_angular_speed / w : 1.0});
   for (int i = 0; i < 3; ++i) {
     twist_linear_[static_cast<std::size_t>(i)] = k * linear[static_cast<std::size_t>(i)];
     twist_angular_[static_cast<std::size_t>(i)] = k * angular[static_cast<std::size_t>(i)];
@@ -148,8 +158,10 @@ double ArmController::estimate_wrench() {
   // from there as well: aligned, the rotor-inertia term cancels the currents of a start or a stop
   // (for the lift it is large: 0.02 m/s² is 30 N), at a cost of 25 ms of latency.
   const double stamp = measured_.stamp;
-  if (!history_.empty() && stamp < history_.back().first - 0.5) history_.clear();  // the bus's clock restarted
-  if (!history_.empty() && stamp <= history_.back().first) return 0;  // no new reading this cycle: the estimate stands
+  if (!history_.empty() && stamp < history_.back().first - 0.5)
+    history_.clear();  // the bus's clock restarted
+  if (!history_.empty() && stamp <= history_.back().first)
+    return 0;  // no new reading this cycle: the estimate stands
   const double since = history_.empty() ? 0 : stamp - history_.back().first;
   history_.emplace_back(stamp, measured_);
   while (history_.size() > 2 && stamp - history_[1].first >= 0.05) history_.pop_front();
@@ -157,9 +169,11 @@ double ArmController::estimate_wrench() {
   const MeasuredJoints& middle = history_[history_.size() / 2].second;
   JointVector acceleration{};
   if (stamp - t0 > 0.015) {
-    for (std::size_t j = 0; j < 6; ++j) acceleration[j] = (measured_.velocity[j] - first.velocity[j]) / (stamp - t0);
+    for (std::size_t j = 0; j < 6; ++j)
+      acceleration[j] = (measured_.velocity[j] - first.velocity[j]) / (stamp - t0);
   }
-  const JointVector contact = contact_forces(arm_.statics, middle.position, middle.current, middle.velocity, acceleration);
+  const JointVector contact =
+      contact_forces(arm_.statics, middle.position, middle.current, middle.velocity, acceleration);
   wrench_ = tool_wrench(arm_.geometry, middle.position, contact);
   return since;
 }
@@ -178,12 +192,15 @@ void ArmController::teleop_step(double dt) {
   wanted.yaw = wrap_angle(wanted.yaw + rates->yaw * dt);
   wanted.roll = wrap_angle(wanted.roll + rates->roll * dt);
   const ArmPose inside = nearest_reachable(arm_.geometry, arm_.limits, wanted);
-  const bool pulled_back = std::hypot(inside.x - wanted.x, inside.y - wanted.y) + std::fabs(inside.z - wanted.z) > 1e-9;
+  const bool pulled_back =
+      std::hypot(inside.x - wanted.x, inside.y - wanted.y) + std::fabs(inside.z - wanted.z) > 1e-9;
   // On the setpoint's elbow branch: teleoperation never flips the elbow; where that branch does not
   // reach, the arm stops at the boundary.
-  const IkResult ik = inverse_kinematics(arm_.geometry, arm_.limits, inside, branch_for(arm_.geometry, arm_.limits, setpoint_, inside));
+  const IkResult ik = inverse_kinematics(arm_.geometry, arm_.limits, inside,
+                                         branch_for(arm_.geometry, arm_.limits, setpoint_, inside));
   if (!ik.ok()) {
-    set_reason(std::string("at the workspace boundary: ") + to_string(ik.error) + (ik.detail.empty() ? "" : ", " + ik.detail));
+    set_reason(std::string("at the workspace boundary: ") + to_string(ik.error) +
+               (ik.detail.empty() ? "" : ", " + ik.detail));
     return;
   }
   // No joint faster than its limit: the step is shortened as a whole.
@@ -224,10 +241,12 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
     over_threshold_s_ += std::min(reading_dt, 0.02);
   }
   if (over && over_threshold_s_ >= options_.collision_time_s) {
-    setpoint_ = m.position;  // hold where it is: pushing on into what it hit would only press harder
+    setpoint_ =
+        m.position;  // hold where it is: pushing on into what it hit would only press harder
     end("aborted",
-        "collision: " + fixed(force, 1) + " N at the tool, towards (" + fixed(wrench_.force[0] / force, 2) + ", " +
-            fixed(wrench_.force[1] / force, 2) + ", " + fixed(wrench_.force[2] / force, 2) + ") in the arm frame",
+        "collision: " + fixed(force, 1) + " N at the tool, towards (" +
+            fixed(wrench_.force[0] / force, 2) + ", " + fixed(wrench_.force[1] / force, 2) + ", " +
+            fixed(wrench_.force[2] / force, 2) + ") in the arm frame",
         Mode::kHolding);
     return setpoint_;
   }
@@ -241,14 +260,17 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
     if (options_.servo_lag_s > 0 && t < plan_.duration) {
       const JointVector ahead = plan_.at(t + 0.01);
       for (std::size_t j = 0; j < 6; ++j) {
-        goal[j] = std::clamp(setpoint_[j] + options_.servo_lag_s * (ahead[j] - setpoint_[j]) / 0.01, arm_.limits.lower[j], arm_.limits.upper[j]);
+        goal[j] = std::clamp(setpoint_[j] + options_.servo_lag_s * (ahead[j] - setpoint_[j]) / 0.01,
+                             arm_.limits.lower[j], arm_.limits.upper[j]);
       }
     }
     for (std::size_t j = 0; j < 6; ++j) {
       const double lag = std::fabs(m.position[j] - setpoint_[j]);
       if (lag > options_.tracking_limit * scale(j)) {
         setpoint_ = m.position;
-        end("aborted", arm_.joint_names[j] + " lags its setpoint by " + fixed(lag) + (j == 0 ? " m" : " rad"), Mode::kHolding);
+        end("aborted",
+            arm_.joint_names[j] + " lags its setpoint by " + fixed(lag) + (j == 0 ? " m" : " rad"),
+            Mode::kHolding);
         return setpoint_;
       }
     }
@@ -263,7 +285,8 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
         end("reached", "", Mode::kIdle);
       } else if (t > plan_.duration + options_.settle_time_s) {
         end("aborted",
-            "did not settle: " + arm_.joint_names[worst_joint] + " is " + fixed(worst * scale(worst_joint)) + " from its goal",
+            "did not settle: " + arm_.joint_names[worst_joint] + " is " +
+                fixed(worst * scale(worst_joint)) + " from its goal",
             Mode::kIdle);
       }
     }
@@ -271,9 +294,12 @@ std::optional<JointVector> ArmController::step(const MeasuredJoints& m, double n
   } else if (mode_ == Mode::kTeleop) {
     for (std::size_t j = 0; j < 6; ++j) {
       const double lag = std::fabs(m.position[j] - setpoint_[j]);
-      if (lag > options_.tracking_limit * scale(j)) {  // blocked or limp: the target must not run away
+      if (lag >
+          options_.tracking_limit * scale(j)) {  // blocked or limp: the target must not run away
         setpoint_ = m.position;
-        end("aborted", arm_.joint_names[j] + " lags its setpoint by " + fixed(lag) + (j == 0 ? " m" : " rad"), Mode::kHolding);
+        end("aborted",
+            arm_.joint_names[j] + " lags its setpoint by " + fixed(lag) + (j == 0 ? " m" : " rad"),
+            Mode::kHolding);
         return setpoint_;
       }
     }

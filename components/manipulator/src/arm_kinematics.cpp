@@ -10,20 +10,25 @@ namespace {
 constexpr double kSingularRadius = 1e-6;  // m: the wrist this close to the first axis
 
 bool finite(const ArmPose& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.pitch) && std::isfinite(p.yaw) &&
-         std::isfinite(p.roll);
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.pitch) &&
+         std::isfinite(p.yaw) && std::isfinite(p.roll);
 }
 
-const char* const kJointNames[6] = {"lift", "shoulder", "elbow", "wrist_yaw", "wrist_pitch", "wrist_roll"};
+const char* const kJointNames[6] = {"lift",      "shoulder",    "elbow",
+                                    "wrist_yaw", "wrist_pitch", "wrist_roll"};
 
 }  // namespace
 
 const char* to_string(IkError e) {
   switch (e) {
-    case IkError::kNotFinite: return "not finite";
-    case IkError::kOutOfReach: return "out of reach";
-    case IkError::kSingular: return "singular (wrist over the shoulder axis)";
-    case IkError::kJointLimit: return "beyond a joint limit";
+    case IkError::kNotFinite:
+      return "not finite";
+    case IkError::kOutOfReach:
+      return "out of reach";
+    case IkError::kSingular:
+      return "singular (wrist over the shoulder axis)";
+    case IkError::kJointLimit:
+      return "beyond a joint limit";
   }
   return "?";
 }
@@ -67,7 +72,8 @@ Triangle triangle(const ArmGeometry& g, const JointLimits& limits, const ArmPose
   }
   const double L = g.l4 + g.l5;
   t.pitch = p.pitch, t.roll = p.roll, t.yaw = p.yaw;
-  const double sp = std::sin(p.pitch), cp = std::cos(p.pitch), sy = std::sin(p.yaw), cy = std::cos(p.yaw);
+  const double sp = std::sin(p.pitch), cp = std::cos(p.pitch), sy = std::sin(p.yaw),
+               cy = std::cos(p.yaw);
   t.d0 = p.z - g.l0 - L * sp;
   const double reach = g.l3 + L * cp;
   const double wx = p.x - reach * cy, wy = p.y - reach * sy;
@@ -80,20 +86,22 @@ Triangle triangle(const ArmGeometry& g, const JointLimits& limits, const ArmPose
   if (rho > g.l1 + g.l2 || rho < std::fabs(g.l1 - g.l2)) {
     t.error = IkError::kOutOfReach;
     if (explain) {
-      t.detail = "the wrist is " + std::to_string(rho) + " m from the shoulder axis, the arm reaches [" +
-                 std::to_string(std::fabs(g.l1 - g.l2)) + ", " + std::to_string(g.l1 + g.l2) + "] m";
+      t.detail =
+          "the wrist is " + std::to_string(rho) + " m from the shoulder axis, the arm reaches [" +
+          std::to_string(std::fabs(g.l1 - g.l2)) + ", " + std::to_string(g.l1 + g.l2) + "] m";
     }
     return t;
   }
   if (t.d0 < limits.lower[0] || t.d0 > limits.upper[0]) {
     t.error = IkError::kOutOfReach;
     if (explain) {
-      t.detail = "the lift would be at " + std::to_string(t.d0) + " m, it travels [" + std::to_string(limits.lower[0]) + ", " +
-                 std::to_string(limits.upper[0]) + "] m";
+      t.detail = "the lift would be at " + std::to_string(t.d0) + " m, it travels [" +
+                 std::to_string(limits.lower[0]) + ", " + std::to_string(limits.upper[0]) + "] m";
     }
     return t;
   }
-  t.elbow = std::acos(std::clamp((rho2 - g.l1 * g.l1 - g.l2 * g.l2) / (2 * g.l1 * g.l2), -1.0, 1.0));
+  t.elbow =
+      std::acos(std::clamp((rho2 - g.l1 * g.l1 - g.l2 * g.l2) / (2 * g.l1 * g.l2), -1.0, 1.0));
   t.beta = std::acos(std::clamp((rho2 + g.l1 * g.l1 - g.l2 * g.l2) / (2 * g.l1 * rho), -1.0, 1.0));
   t.alpha = std::atan2(wy, wx);
   return t;
@@ -107,15 +115,20 @@ IkResult branch_of(const Triangle& t, const JointLimits& limits, Branch branch, 
     return r;
   }
   const bool positive = branch == Branch::kElbowPositive;
-  JointVector q{t.d0, wrap_angle(positive ? t.alpha - t.beta : t.alpha + t.beta), positive ? t.elbow : -t.elbow, 0, t.pitch, t.roll};
+  JointVector q{t.d0,
+                wrap_angle(positive ? t.alpha - t.beta : t.alpha + t.beta),
+                positive ? t.elbow : -t.elbow,
+                0,
+                t.pitch,
+                t.roll};
   q[3] = wrap_angle(t.yaw - q[1] - q[2]);
   for (int j = 1; j < 6; ++j) {
     const auto k = static_cast<std::size_t>(j);
     if (q[k] < limits.lower[k] || q[k] > limits.upper[k]) {
       r.error = IkError::kJointLimit;
       if (explain) {
-        r.detail = std::string(kJointNames[j]) + " at " + std::to_string(q[k]) + " rad, beyond [" + std::to_string(limits.lower[k]) +
-                   ", " + std::to_string(limits.upper[k]) + "]";
+        r.detail = std::string(kJointNames[j]) + " at " + std::to_string(q[k]) + " rad, beyond [" +
+                   std::to_string(limits.lower[k]) + ", " + std::to_string(limits.upper[k]) + "]";
       }
       return r;
     }
@@ -124,17 +137,20 @@ IkResult branch_of(const Triangle& t, const JointLimits& limits, Branch branch, 
   return r;
 }
 
-IkResult solve(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p, Branch branch, bool explain) {
+IkResult solve(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p, Branch branch,
+               bool explain) {
   return branch_of(triangle(g, limits, p, explain), limits, branch, explain);
 }
 
 }  // namespace
 
-IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p, Branch branch) {
+IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p,
+                            Branch branch) {
   return solve(g, limits, p, branch, true);
 }
 
-IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p, const JointVector& current) {
+IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p,
+                            const JointVector& current) {
   const Triangle t = triangle(g, limits, p, false);
   IkResult a = branch_of(t, limits, Branch::kElbowPositive, false);
   IkResult b = branch_of(t, limits, Branch::kElbowNegative, false);
@@ -144,7 +160,10 @@ IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, con
   auto distance = [&](const JointVector& q) {
     double d = 0;
     for (int j = 0; j < 6; ++j) {
-      const double e = j == 0 ? q[0] - current[0] : wrap_angle(q[static_cast<std::size_t>(j)] - current[static_cast<std::size_t>(j)]);
+      const double e =
+          j == 0
+              ? q[0] - current[0]
+              : wrap_angle(q[static_cast<std::size_t>(j)] - current[static_cast<std::size_t>(j)]);
       d += e * e;
     }
     return d;
@@ -153,7 +172,8 @@ IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, con
 }
 
 bool reachable(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p) {
-  return solve(g, limits, p, Branch::kElbowPositive, false).ok() || solve(g, limits, p, Branch::kElbowNegative, false).ok();
+  return solve(g, limits, p, Branch::kElbowPositive, false).ok() ||
+         solve(g, limits, p, Branch::kElbowNegative, false).ok();
 }
 
 ArmPose nearest_reachable(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p) {
@@ -175,7 +195,8 @@ ArmPose nearest_reachable(const ArmGeometry& g, const JointLimits& limits, const
   }
   out.x = wx + cx;
   out.y = wy + cy;
-  const double d0 = std::clamp(p.z - g.l0 - L * std::sin(p.pitch), limits.lower[0], limits.upper[0]);
+  const double d0 =
+      std::clamp(p.z - g.l0 - L * std::sin(p.pitch), limits.lower[0], limits.upper[0]);
   out.z = g.l0 + d0 + L * std::sin(p.pitch);
   return out;
 }

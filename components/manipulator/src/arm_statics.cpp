@@ -5,7 +5,9 @@
 
 namespace mavi::manipulator {
 
-double Wrench::force_norm() const { return std::sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2]); }
+double Wrench::force_norm() const {
+  return std::sqrt(force[0] * force[0] + force[1] * force[1] + force[2] * force[2]);
+}
 
 JointVector gravity_forces(const ArmStatics& s, const JointVector& q) {
   JointVector t{};
@@ -24,20 +26,22 @@ double motor_rate(const ArmStatics& s, std::size_t j, double joint_rate) {
   return j == 0 ? joint_rate * 2 * M_PI / s.lift_lead_m_per_rev : joint_rate;
 }
 
-JointVector motor_forces(const ArmStatics& s, const JointVector& currents, const JointVector& velocities,
-                         const JointVector& accelerations) {
+JointVector motor_forces(const ArmStatics& s, const JointVector& currents,
+                         const JointVector& velocities, const JointVector& accelerations) {
   JointVector t{};
   for (std::size_t j = 0; j < 6; ++j) {
-    const double drive = currents[j] - s.motor_viscous_a_per_rad_s * motor_rate(s, j, velocities[j]) -
+    const double drive = currents[j] -
+                         s.motor_viscous_a_per_rad_s * motor_rate(s, j, velocities[j]) -
                          s.motor_inertia_a_per_rad_s2 * motor_rate(s, j, accelerations[j]);
     t[j] = drive / amps_per_unit_force(s, j);
   }
   return t;
 }
 
-JointVector contact_forces(const ArmStatics& s, const JointVector& q, const JointVector& currents, const JointVector& velocities,
-                           const JointVector& accelerations) {
-  const JointVector m = motor_forces(s, currents, velocities, accelerations), g = gravity_forces(s, q);
+JointVector contact_forces(const ArmStatics& s, const JointVector& q, const JointVector& currents,
+                           const JointVector& velocities, const JointVector& accelerations) {
+  const JointVector m = motor_forces(s, currents, velocities, accelerations),
+                    g = gravity_forces(s, q);
   JointVector c{};
   for (std::size_t j = 0; j < 6; ++j) c[j] = -m[j] - g[j];
   return c;
@@ -48,7 +52,8 @@ Eigen::Matrix<double, 6, 6> jacobian_matrix(const ArmGeometry& g, const JointVec
   const Jacobian J = geometric_jacobian(g, q);
   Eigen::Matrix<double, 6, 6> m;
   for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) m(r, c) = J[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+    for (int c = 0; c < 6; ++c)
+      m(r, c) = J[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
   }
   return m;
 }
@@ -58,8 +63,11 @@ Wrench tool_wrench(const ArmGeometry& g, const JointVector& q, const JointVector
   const Eigen::Matrix<double, 6, 6> J = jacobian_matrix(g, q);
   Eigen::Matrix<double, 6, 1> tau;
   for (int j = 0; j < 6; ++j) tau(j) = contact[static_cast<std::size_t>(j)];
-  constexpr double kDamping = 0.01;  // λ: 1 % beside the smallest J Jᵀ entries here (0.01–1) away from singularities, and a cap of 1/(2λ) on the gain next to one
-  const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity();
+  constexpr double kDamping =
+      0.01;  // λ: 1 % beside the smallest J Jᵀ entries here (0.01–1) away from singularities, and a
+             // cap of 1/(2λ) on the gain next to one
+  const Eigen::Matrix<double, 6, 6> A =
+      J * J.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity();
   const Eigen::Matrix<double, 6, 1> w = A.ldlt().solve(J * tau);
   Wrench out;
   for (int i = 0; i < 3; ++i) {

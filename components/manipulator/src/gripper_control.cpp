@@ -5,34 +5,49 @@
 
 namespace mavi::manipulator {
 
-GripperController::GripperController(GripperSpec spec, const ArmStatics& statics, GripperTuning tuning)
+GripperController::GripperController(GripperSpec spec, const ArmStatics& statics,
+                                     GripperTuning tuning)
     : spec_(std::move(spec)), statics_(statics), tuning_(tuning), goal_(spec_.open_position) {}
 
 const char* GripperController::to_string(State s) {
   switch (s) {
-    case State::kIdle: return "idle";
-    case State::kMoving: return "moving";
-    case State::kReached: return "reached";
-    case State::kGrasped: return "grasped";
-    case State::kBlocked: return "blocked";
+    case State::kIdle:
+      return "idle";
+    case State::kMoving:
+      return "moving";
+    case State::kReached:
+      return "reached";
+    case State::kGrasped:
+      return "grasped";
+    case State::kBlocked:
+      return "blocked";
   }
   return "?";
 }
 
-std::optional<std::string> GripperController::command(GripperAction action, double width, double max_force_n) {
+std::optional<std::string> GripperController::command(GripperAction action, double width,
+                                                      double max_force_n) {
   if (!std::isfinite(max_force_n) || max_force_n < 0) return "max_force is not a finite value >= 0";
   const double force = max_force_n == 0 ? tuning_.default_force_n : max_force_n;
-  if (force < 0.5) return "max_force " + std::to_string(force) + " N is too weak to move the fingers (at least 0.5 N)";
+  if (force < 0.5)
+    return "max_force " + std::to_string(force) +
+           " N is too weak to move the fingers (at least 0.5 N)";
   if (force > tuning_.max_force_n) {
-    return "max_force " + std::to_string(force) + " N beyond the gripper's " + std::to_string(tuning_.max_force_n) + " N";
+    return "max_force " + std::to_string(force) + " N beyond the gripper's " +
+           std::to_string(tuning_.max_force_n) + " N";
   }
   double goal = 0;
   switch (action) {
-    case GripperAction::kOpen: goal = spec_.open_position; break;
-    case GripperAction::kClose: goal = spec_.closed_position; break;
+    case GripperAction::kOpen:
+      goal = spec_.open_position;
+      break;
+    case GripperAction::kClose:
+      goal = spec_.closed_position;
+      break;
     case GripperAction::kMove:
       if (!std::isfinite(width) || width < 0 || width > spec_.max_width + 1e-9) {
-        return "width " + std::to_string(width) + " m outside [0, " + std::to_string(spec_.max_width) + "]";
+        return "width " + std::to_string(width) + " m outside [0, " +
+               std::to_string(spec_.max_width) + "]";
       }
       goal = spec_.position(width);
       break;
@@ -70,7 +85,9 @@ void GripperController::update(double position, double velocity, double current,
     return;
   }
   // Give the servo time to start before a standstill means anything.
-  still_s_ = std::fabs(velocity) < tuning_.stall_speed && moving_s_ > tuning_.stall_time_s ? still_s_ + dt : 0.0;
+  still_s_ = std::fabs(velocity) < tuning_.stall_speed && moving_s_ > tuning_.stall_time_s
+                 ? still_s_ + dt
+                 : 0.0;
   if (still_s_ < tuning_.stall_time_s || std::fabs(error) <= tuning_.tolerance) return;
   const bool closing = (spec_.closed_position - spec_.open_position) * error > 0;
   if (closing) {

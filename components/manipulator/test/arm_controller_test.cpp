@@ -22,7 +22,8 @@ struct Plant {
     m.velocity = v;
     const JointVector g = gravity_forces(kArm.statics, q), c = joint_forces(kArm.geometry, q, push);
     for (std::size_t j = 0; j < 6; ++j) {
-      m.current[j] = -(g[j] + c[j]) * amps_per_unit_force(kArm.statics, j) + 0.05 * motor_rate(kArm.statics, j, v[j]);
+      m.current[j] = -(g[j] + c[j]) * amps_per_unit_force(kArm.statics, j) +
+                     0.05 * motor_rate(kArm.statics, j, v[j]);
     }
     return m;
   }
@@ -74,8 +75,10 @@ TEST(ArmController, APoseGoalIsReachedAlongAStraightLine) {
     const ArmPose p = r.c.measured_pose();
     // Distance from the segment start → goal.
     const double dx = goal.x - start.x, dy = goal.y - start.y;
-    const double s = std::clamp(((p.x - start.x) * dx + (p.y - start.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-    worst = std::max(worst, std::hypot(p.x - start.x - s * dx, p.y - start.y - s * dy) + std::fabs(p.z - start.z));
+    const double s =
+        std::clamp(((p.x - start.x) * dx + (p.y - start.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    worst = std::max(worst, std::hypot(p.x - start.x - s * dx, p.y - start.y - s * dy) +
+                                std::fabs(p.z - start.z));
   }
   EXPECT_EQ(r.c.status().result, "reached") << r.c.status().reason;
   EXPECT_EQ(r.c.status().progress, 1.0);
@@ -117,7 +120,8 @@ TEST(ArmController, ATwistPushedPastTheWorkspaceStopsAtItsBoundaryAndEndsWhenThe
     r.steps(1);
   }
   EXPECT_EQ(r.c.status().state, "teleop");
-  EXPECT_NE(r.c.status().reason.find("workspace boundary"), std::string::npos) << r.c.status().reason;
+  EXPECT_NE(r.c.status().reason.find("workspace boundary"), std::string::npos)
+      << r.c.status().reason;
   for (double q : r.plant.q) EXPECT_TRUE(std::isfinite(q));
   EXPECT_TRUE(reachable(kArm.geometry, kArm.limits, r.c.measured_pose()));
   r.steps(30);  // no twist for 0.3 s
@@ -135,7 +139,8 @@ TEST(ArmController, APushOnTheToolAbortsTheMotionAndTheEstimatePointsAlongIt) {
   EXPECT_EQ(r.c.status().result, "aborted");
   EXPECT_NE(r.c.status().reason.find("collision"), std::string::npos) << r.c.status().reason;
   const Wrench& w = r.c.wrench();
-  const double cosine = (w.force[1] * 15.0 - w.force[2] * 5.0) / (w.force_norm() * std::hypot(15.0, 5.0));
+  const double cosine =
+      (w.force[1] * 15.0 - w.force[2] * 5.0) / (w.force_norm() * std::hypot(15.0, 5.0));
   EXPECT_GT(cosine, 0.99);
   EXPECT_NEAR(w.force_norm(), std::hypot(15.0, 5.0), 1.0);
 }

@@ -37,11 +37,17 @@ TEST(ArmDescription, TheShippedArmLoads) {
 }
 
 TEST(ArmDescription, MistakesAreNamedWithTheirLine) {
-  EXPECT_NE(error_of("l3: 0.10", "l33: 0.10").find("unknown key 'l33' in geometry"), std::string::npos);
-  EXPECT_NE(error_of("lift_efficiency: 0.4", "lift_efficiency: 1.4").find("lift_efficiency must be <= 1"), std::string::npos);
+  EXPECT_NE(error_of("l3: 0.10", "l33: 0.10").find("unknown key 'l33' in geometry"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("lift_efficiency: 0.4", "lift_efficiency: 1.4").find("lift_efficiency must be <= 1"),
+      std::string::npos);
   EXPECT_NE(error_of("l1: 0.30", "l1: .nan").find("geometry.l1 is not finite"), std::string::npos);
-  EXPECT_NE(error_of("  lower: [0.0,", "  lower: [0.7,").find("joints.lower must be below"), std::string::npos);
-  EXPECT_NE(error_of("max_velocity: [0.007,", "max_velocity: [0.007, 1.0,").find("must list 6 values"), std::string::npos);
+  EXPECT_NE(error_of("  lower: [0.0,", "  lower: [0.7,").find("joints.lower must be below"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("max_velocity: [0.007,", "max_velocity: [0.007, 1.0,").find("must list 6 values"),
+      std::string::npos);
   const std::string e = error_of("wrist_com_m: 0.09", "wrist_com: 0.09");
   EXPECT_NE(e.find("arm_test.yaml:"), std::string::npos) << e;
   EXPECT_THROW(load_arm_description("/nonexistent/arm.yaml"), ArmDescriptionError);

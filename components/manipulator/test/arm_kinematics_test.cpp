@@ -16,7 +16,8 @@ const JointLimits kLimits;
 JointVector random_joints(std::mt19937& rng) {
   JointVector q;
   for (int j = 0; j < 6; ++j) {
-    std::uniform_real_distribution<double> d(kLimits.lower[static_cast<std::size_t>(j)], kLimits.upper[static_cast<std::size_t>(j)]);
+    std::uniform_real_distribution<double> d(kLimits.lower[static_cast<std::size_t>(j)],
+                                             kLimits.upper[static_cast<std::size_t>(j)]);
     q[static_cast<std::size_t>(j)] = d(rng);
   }
   return q;
@@ -55,10 +56,14 @@ TEST(ArmKinematics, InverseOfForwardGivesTheJointsBackOnTheirBranch) {
   std::mt19937 rng(2);
   for (int i = 0; i < 100000; ++i) {
     const JointVector q = random_joints(rng);
-    const IkResult r = inverse_kinematics(kArm, kLimits, forward_kinematics(kArm, q), q[2] >= 0 ? Branch::kElbowPositive : Branch::kElbowNegative);
+    const IkResult r =
+        inverse_kinematics(kArm, kLimits, forward_kinematics(kArm, q),
+                           q[2] >= 0 ? Branch::kElbowPositive : Branch::kElbowNegative);
     ASSERT_TRUE(r.ok()) << to_string(r.error) << ": " << r.detail;
     for (int j = 0; j < 6; ++j) {
-      const double e = j == 0 ? (*r.joints)[0] - q[0] : wrap_angle((*r.joints)[static_cast<std::size_t>(j)] - q[static_cast<std::size_t>(j)]);
+      const double e = j == 0 ? (*r.joints)[0] - q[0]
+                              : wrap_angle((*r.joints)[static_cast<std::size_t>(j)] -
+                                           q[static_cast<std::size_t>(j)]);
       ASSERT_NEAR(e, 0, 1e-9) << "joint " << j;
     }
   }
@@ -77,15 +82,24 @@ TEST(ArmKinematics, TheBranchNearestTheCurrentJointsIsChosen) {
 
 TEST(ArmKinematics, EveryFailureIsTypedAndNothingIsNaN) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {nan, 0, 0.8, 0, 0, 0}, Branch::kElbowPositive).error, IkError::kNotFinite);
-  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {0.5, 0, 0.8, 0, std::numeric_limits<double>::infinity(), 0}, Branch::kElbowPositive).error,
+  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {nan, 0, 0.8, 0, 0, 0}, Branch::kElbowPositive).error,
             IkError::kNotFinite);
-  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {3.0, 0, 0.8, 0, 0, 0}, Branch::kElbowPositive).error, IkError::kOutOfReach);
-  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {0.5, 0, 3.0, 0, 0, 0}, Branch::kElbowPositive).error, IkError::kOutOfReach);  // lift
+  EXPECT_EQ(inverse_kinematics(kArm, kLimits,
+                               {0.5, 0, 0.8, 0, std::numeric_limits<double>::infinity(), 0},
+                               Branch::kElbowPositive)
+                .error,
+            IkError::kNotFinite);
+  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {3.0, 0, 0.8, 0, 0, 0}, Branch::kElbowPositive).error,
+            IkError::kOutOfReach);
+  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {0.5, 0, 3.0, 0, 0, 0}, Branch::kElbowPositive).error,
+            IkError::kOutOfReach);  // lift
   // The wrist joint exactly over the shoulder axis: heading along x, the tool l3 + L ahead of it.
   const double reach = kArm.l3 + kArm.l4 + kArm.l5;
-  EXPECT_EQ(inverse_kinematics(kArm, kLimits, {reach, 0, 0.8, 0, 0, 0}, Branch::kElbowPositive).error, IkError::kSingular);
-  const IkResult pitch = inverse_kinematics(kArm, kLimits, {0.5, 0.1, 0.8, 2.0, 0, 0}, Branch::kElbowPositive);
+  EXPECT_EQ(
+      inverse_kinematics(kArm, kLimits, {reach, 0, 0.8, 0, 0, 0}, Branch::kElbowPositive).error,
+      IkError::kSingular);
+  const IkResult pitch =
+      inverse_kinematics(kArm, kLimits, {0.5, 0.1, 0.8, 2.0, 0, 0}, Branch::kElbowPositive);
   EXPECT_EQ(pitch.error, IkError::kJointLimit);
   EXPECT_NE(pitch.detail.find("wrist_pitch"), std::string::npos);
   EXPECT_FALSE(reachable(kArm, kLimits, {3.0, 0, 0.8, 0, 0, 0}));

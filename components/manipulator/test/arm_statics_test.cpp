@@ -14,7 +14,8 @@ const ArmDescription kArm = load_arm_description(std::string(MAVI_SOURCE_DIR) + 
 JointVector random_joints(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   JointVector q;
-  for (std::size_t j = 0; j < 6; ++j) q[j] = kArm.limits.lower[j] + u(rng) * (kArm.limits.upper[j] - kArm.limits.lower[j]);
+  for (std::size_t j = 0; j < 6; ++j)
+    q[j] = kArm.limits.lower[j] + u(rng) * (kArm.limits.upper[j] - kArm.limits.lower[j]);
   q[2] = (u(rng) < 0.5 ? -1 : 1) * (0.6 + 1.6 * u(rng));
   q[4] = -1.0 + 2.0 * u(rng);
   return q;
@@ -34,7 +35,8 @@ TEST(ArmStatics, AWrenchAtTheToolIsRecoveredFromTheJointForcesItCauses) {
       err += std::pow(back.force[k] - w.force[k], 2);
       size += std::pow(w.force[k], 2);
     }
-    ASSERT_LT(std::sqrt(err), 0.05 * std::sqrt(size) + 0.05) << "at " << i;  // the damping's bias, a few %
+    ASSERT_LT(std::sqrt(err), 0.05 * std::sqrt(size) + 0.05)
+        << "at " << i;  // the damping's bias, a few %
   }
 }
 
@@ -57,9 +59,11 @@ TEST(ArmStatics, FrictionAndRotorInertiaAreTakenOutOfTheLiftCurrent) {
   const JointVector q{0.3, 0.4, 1.2, -0.5, 0.0, 0.0};
   const double rate = 2 * M_PI / 0.008;
   JointVector currents{};
-  currents[0] = 3.0 * kGravity * amps_per_unit_force(kArm.statics, 0) + 0.05 * 0.007 * rate + 0.004 * 0.01 * rate;
+  currents[0] = 3.0 * kGravity * amps_per_unit_force(kArm.statics, 0) + 0.05 * 0.007 * rate +
+                0.004 * 0.01 * rate;
   currents[4] = 0.6 * kGravity * 0.09 / 1.5;
-  const JointVector c = contact_forces(kArm.statics, q, currents, {0.007, 0, 0, 0, 0, 0}, {0.01, 0, 0, 0, 0, 0});
+  const JointVector c =
+      contact_forces(kArm.statics, q, currents, {0.007, 0, 0, 0, 0, 0}, {0.01, 0, 0, 0, 0, 0});
   for (double v : c) EXPECT_NEAR(v, 0.0, 1e-9);
 }
 

@@ -11,15 +11,18 @@ const ArmGeometry kArm;
 const JointLimits kLimits;
 const JointMotionLimits kMotion;
 
-void expect_on_the_line_within_limits(const JointVector& start, const ArmPose& goal, double acceleration_margin = 1.5) {
+void expect_on_the_line_within_limits(const JointVector& start, const ArmPose& goal,
+                                      double acceleration_margin = 1.5) {
   const ArmPose from = forward_kinematics(kArm, start);
   const PlanResult r = plan_straight_line(kArm, kLimits, kMotion, start, goal);
   ASSERT_TRUE(r.ok()) << r.detail;
   const CartesianPlan& plan = *r.plan;
   ASSERT_GT(plan.duration, 0);
-  // Sampled at the controller's 100 Hz: on the line within 0.5 mm (the joints are interpolated between
-  // samples 5 mm apart, which cuts a corner where they turn fast), joints within their limits.
-  const double lx = goal.x - from.x, ly = goal.y - from.y, lz = goal.z - from.z, len = std::sqrt(lx * lx + ly * ly + lz * lz);
+  // Sampled at the controller's 100 Hz: on the line within 0.5 mm (the joints are interpolated
+  // between samples 5 mm apart, which cuts a corner where they turn fast), joints within their
+  // limits.
+  const double lx = goal.x - from.x, ly = goal.y - from.y, lz = goal.z - from.z,
+               len = std::sqrt(lx * lx + ly * ly + lz * lz);
   JointVector previous = plan.at(0);
   double previous_speed[6] = {};
   for (double t = 0.01; t <= plan.duration + 1e-9; t += 0.01) {
@@ -32,8 +35,11 @@ void expect_on_the_line_within_limits(const JointVector& start, const ArmPose& g
     for (int j = 0; j < 6; ++j) {
       const auto k = static_cast<std::size_t>(j);
       const double speed = (q[k] - previous[k]) / 0.01;
-      ASSERT_LE(std::fabs(speed), kMotion.max_velocity[k] * 1.02) << "joint " << j << " at t = " << t;
-      ASSERT_LE(std::fabs(speed - previous_speed[j]) / 0.01, kMotion.max_acceleration[k] * acceleration_margin) << "joint " << j << " at t = " << t;
+      ASSERT_LE(std::fabs(speed), kMotion.max_velocity[k] * 1.02)
+          << "joint " << j << " at t = " << t;
+      ASSERT_LE(std::fabs(speed - previous_speed[j]) / 0.01,
+                kMotion.max_acceleration[k] * acceleration_margin)
+          << "joint " << j << " at t = " << t;
       previous_speed[j] = speed;
     }
     previous = q;
@@ -47,7 +53,8 @@ void expect_on_the_line_within_limits(const JointVector& start, const ArmPose& g
 TEST(CartesianPath, TheToolFollowsTheStraightLineWithinTheJointLimits) {
   const JointVector start{0.3, 0.4, 1.0, -0.5, 0.2, 0.1};
   const ArmPose from = forward_kinematics(kArm, start);
-  expect_on_the_line_within_limits(start, {from.x + 0.10, from.y - 0.12, from.z + 0.05, 0.0, from.yaw + 0.3, 0.0});
+  expect_on_the_line_within_limits(
+      start, {from.x + 0.10, from.y - 0.12, from.z + 0.05, 0.0, from.yaw + 0.3, 0.0});
 }
 
 TEST(CartesianPath, OutOfTheStretchedArmItSlowsOnlyWhereThePathNeedsIt) {
@@ -84,20 +91,24 @@ TEST(CartesianPath, AJointMoveKeepsEveryJointWithinItsLimits) {
   JointVector previous = r.plan->at(0);
   for (double t = 0.01; t <= r.plan->duration + 1e-9; t += 0.01) {
     const JointVector q = r.plan->at(t);
-    for (std::size_t j = 0; j < 6; ++j) ASSERT_LE(std::fabs(q[j] - previous[j]) / 0.01, kMotion.max_velocity[j] * 1.02) << j;
+    for (std::size_t j = 0; j < 6; ++j)
+      ASSERT_LE(std::fabs(q[j] - previous[j]) / 0.01, kMotion.max_velocity[j] * 1.02) << j;
     previous = q;
   }
   for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(r.plan->at(r.plan->duration)[j], goal[j], 1e-12);
-  EXPECT_EQ(plan_joint_move(kLimits, kMotion, start, {0.1, 3.0, 0, 0, 0, 0}).error, IkError::kJointLimit);
+  EXPECT_EQ(plan_joint_move(kLimits, kMotion, start, {0.1, 3.0, 0, 0, 0, 0}).error,
+            IkError::kJointLimit);
 }
 
 TEST(CartesianPath, AGoalThatCannotBeReachedFailsBeforeAnythingMoves) {
   const JointVector start{0.3, 0.4, 1.0, -0.5, 0.2, 0.1};
-  const PlanResult far = plan_straight_line(kArm, kLimits, kMotion, start, {2.0, 0.0, 0.8, 0, 0, 0});
+  const PlanResult far =
+      plan_straight_line(kArm, kLimits, kMotion, start, {2.0, 0.0, 0.8, 0, 0, 0});
   EXPECT_FALSE(far.ok());
   EXPECT_EQ(far.error, IkError::kOutOfReach);
   EXPECT_NE(far.detail.find("% of the line"), std::string::npos);
-  const PlanResult nan = plan_straight_line(kArm, kLimits, kMotion, start, {std::nan(""), 0, 0.8, 0, 0, 0});
+  const PlanResult nan =
+      plan_straight_line(kArm, kLimits, kMotion, start, {std::nan(""), 0, 0.8, 0, 0, 0});
   EXPECT_EQ(nan.error, IkError::kNotFinite);
 }
 

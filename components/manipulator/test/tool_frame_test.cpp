@@ -33,7 +33,8 @@ TEST(ToolFrame, TheToolAxisPointsAlongYawAndUpWithPitch) {
   Vec3 position;
   Quat q;
   base_from_arm_pose({0, 0, 0, 0}, {0, 0, 0, M_PI / 6, M_PI / 2, 0}, position, q);
-  const double x = 1 - 2 * (q.y * q.y + q.z * q.z), y = 2 * (q.x * q.y + q.w * q.z), z = 2 * (q.x * q.z - q.w * q.y);
+  const double x = 1 - 2 * (q.y * q.y + q.z * q.z), y = 2 * (q.x * q.y + q.w * q.z),
+               z = 2 * (q.x * q.z - q.w * q.y);
   EXPECT_NEAR(x, 0.0, 1e-12);
   EXPECT_NEAR(y, std::cos(M_PI / 6), 1e-12);
   EXPECT_NEAR(z, 0.5, 1e-12);
@@ -58,8 +59,9 @@ TEST(ToolFrame, AngleRatesMatchTheOrientationsDerivative) {
   const double dt = 1e-6, n = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   const double h = std::sin(n * dt / 2) / n;
   const Quat d{std::cos(n * dt / 2), w[0] * h, w[1] * h, w[2] * h};
-  const Quat turned{d.w * q.w - d.x * q.x - d.y * q.y - d.z * q.z, d.w * q.x + d.x * q.w + d.y * q.z - d.z * q.y,
-                    d.w * q.y - d.x * q.z + d.y * q.w + d.z * q.x, d.w * q.z + d.x * q.y - d.y * q.x + d.z * q.w};
+  const Quat turned{
+      d.w * q.w - d.x * q.x - d.y * q.y - d.z * q.z, d.w * q.x + d.x * q.w + d.y * q.z - d.z * q.y,
+      d.w * q.y - d.x * q.z + d.y * q.w + d.z * q.x, d.w * q.z + d.x * q.y - d.y * q.x + d.z * q.w};
   const auto after = arm_pose_from_base({0, 0, 0, 0}, position, turned);
   ASSERT_TRUE(after);
   EXPECT_NEAR((after->pitch - p.pitch) / dt, rates->pitch, 1e-4);

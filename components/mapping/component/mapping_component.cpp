@@ -56,7 +56,8 @@ SlamParams load_slam_params(const std::string& path) {
   if (!root.IsMap()) throw std::invalid_argument(path + ": expected a mapping of SLAM parameters");
   for (const auto& kv : root) {
     const std::string name = kv.first.as<std::string>();
-    if (!kv.second.IsScalar()) throw std::invalid_argument(path + ": '" + name + "' is not a number");
+    if (!kv.second.IsScalar())
+      throw std::invalid_argument(path + ": '" + name + "' is not a number");
     try {
       set_slam_param(p, name, kv.second.as<std::string>());
     } catch (const std::invalid_argument& e) {
@@ -72,17 +73,21 @@ class PoseHistory {
  public:
   void add(double t, const Pose2& p) {
     if (!poses_.empty() && t <= poses_.back().first) {
-      if (t < poses_.back().first - 1.0) poses_.clear();  // time went back (a restarted clock)
-      else return;
+      if (t < poses_.back().first - 1.0)
+        poses_.clear();  // time went back (a restarted clock)
+      else
+        return;
     }
     poses_.emplace_back(t, p);
     while (poses_.size() > 2 && poses_.front().first < t - 5.0) poses_.pop_front();
   }
   // Interpolated at t; extrapolation of up to `slack` s past the newest is the newest pose.
   std::optional<Pose2> at(double t, double slack) const {
-    if (poses_.empty() || t < poses_.front().first || t > poses_.back().first + slack) return std::nullopt;
+    if (poses_.empty() || t < poses_.front().first || t > poses_.back().first + slack)
+      return std::nullopt;
     if (t >= poses_.back().first) return poses_.back().second;
-    auto hi = std::lower_bound(poses_.begin(), poses_.end(), t, [](const auto& e, double v) { return e.first < v; });
+    auto hi = std::lower_bound(poses_.begin(), poses_.end(), t,
+                               [](const auto& e, double v) { return e.first < v; });
     if (hi == poses_.begin()) return hi->second;
     auto lo = std::prev(hi);
     const double f = (t - lo->first) / (hi->first - lo->first);
@@ -158,34 +163,55 @@ class MappingComponent : public Component {
 
 ComponentDescription MappingComponent::describe() {
   ComponentDescription d;
-  d.summary = "laser SLAM (Rao-Blackwellized particle filter, improved proposal) or localization in a saved map";
-  d.parameters.declare("slam_file", "slam.yaml", {.description = "the filter's parameters (names as mavi_slam_offline --set)"})
+  d.summary =
+      "laser SLAM (Rao-Blackwellized particle filter, improved proposal) or localization in a "
+      "saved map";
+  d.parameters
+      .declare("slam_file", "slam.yaml",
+               {.description = "the filter's parameters (names as mavi_slam_offline --set)"})
       .declare("seed", 1, {.description = "the filter's random seed", .min = 0, .max = 1000000000})
       .declare("threads", 2, {.description = "threads over the particles", .min = 1, .max = 16})
-      .declare("map_file", "", {.description = "a map_server YAML: localize in it instead of mapping"})
+      .declare("map_file", "",
+               {.description = "a map_server YAML: localize in it instead of mapping"})
       .declare("initial_pose", std::vector<double>{0.0, 0.0, 0.0},
                {.unit = "m, m, rad", .description = "the robot's pose in map at the first scan"})
       .declare("initial_spread", std::vector<double>{0.1, 0.1, 0.05},
-               {.unit = "m, m, rad", .description = "localization: standard deviations around initial_pose"})
-      .declare("map_period_s", 2.0, {.unit = "s", .description = "the map is published at most this often", .min = 1.0, .max = 600})
-      .declare("odom_slack_s", 0.15, {.unit = "s", .description = "a scan this much newer than the odometry still uses its newest pose", .min = 0, .max = 2})
-      .declare("use_imu", false, {.description = "turn between scans from imu/body's yaw rate, not the odometry's"})
-      .declare("save_map_on_exit", "", {.description = "a map_server YAML path written when the component stops"});
+               {.unit = "m, m, rad",
+                .description = "localization: standard deviations around initial_pose"})
+      .declare("map_period_s", 2.0,
+               {.unit = "s",
+                .description = "the map is published at most this often",
+                .min = 1.0,
+                .max = 600})
+      .declare(
+          "odom_slack_s", 0.15,
+          {.unit = "s",
+           .description = "a scan this much newer than the odometry still uses its newest pose",
+           .min = 0,
+           .max = 2})
+      .declare("use_imu", false,
+               {.description = "turn between scans from imu/body's yaw rate, not the odometry's"})
+      .declare("save_map_on_exit", "",
+               {.description = "a map_server YAML path written when the component stops"});
   using Dir = TopicDescription::Direction;
   d.topics = {{Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "the lidar"},
               {Dir::kSubscribes, "odom", "nav_msgs/msg/Odometry", "100 Hz", "odom -> base_link"},
-              {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> the scan's frame"},
+              {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched",
+               "base_link -> the scan's frame"},
               {Dir::kSubscribes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "with use_imu"},
-              {Dir::kSubscribes, "map/save", "std_msgs/msg/String", "on demand", "writes the map to that YAML path"},
+              {Dir::kSubscribes, "map/save", "std_msgs/msg/String", "on demand",
+               "writes the map to that YAML path"},
               {Dir::kPublishes, "map", "nav_msgs/msg/OccupancyGrid", "<= 1 Hz", "latched"},
               {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "per scan", "map -> odom"},
-              {Dir::kPublishes, "pose", "geometry_msgs/msg/PoseWithCovarianceStamped", "per scan", "base_link in map"}};
+              {Dir::kPublishes, "pose", "geometry_msgs/msg/PoseWithCovarianceStamped", "per scan",
+               "base_link in map"}};
   return d;
 }
 
 MappingComponent::MappingComponent(ComponentContext& context)
     : Component(context),
-      slam_params_(load_slam_params(find_params_file(params().get<std::string>("slam_file"), "slam_file"))),
+      slam_params_(
+          load_slam_params(find_params_file(params().get<std::string>("slam_file"), "slam_file"))),
       map_file_(params().get<std::string>("map_file")),
       save_on_exit_(params().get<std::string>("save_map_on_exit")),
       map_period_s_(params().get<double>("map_period_s")),
@@ -195,7 +221,8 @@ MappingComponent::MappingComponent(ComponentContext& context)
   const auto spread = params().get<std::vector<double>>("initial_spread");
   if (initial.size() != 3) throw std::invalid_argument("initial_pose: [x, y, yaw]");
   if (spread.size() != 3) throw std::invalid_argument("initial_spread: [x, y, yaw]");
-  slam_ = std::make_unique<RbpfSlam>(slam_params_, static_cast<std::uint64_t>(params().get<std::int64_t>("seed")),
+  slam_ = std::make_unique<RbpfSlam>(slam_params_,
+                                     static_cast<std::uint64_t>(params().get<std::int64_t>("seed")),
                                      params().get<int>("threads"));
   const Pose2 start{initial[0], initial[1], initial[2]};
   if (!map_file_.empty()) {
@@ -207,9 +234,11 @@ MappingComponent::MappingComponent(ComponentContext& context)
 
   map_pub_ = context.create_publisher<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1));
   tf_pub_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
-  pose_pub_ = context.create_publisher<geometry_msgs::msg::PoseWithCovarianceStamped>("pose", Qos::reliable(10));
+  pose_pub_ = context.create_publisher<geometry_msgs::msg::PoseWithCovarianceStamped>(
+      "pose", Qos::reliable(10));
   scan_sub_ = context.create_subscription<sensor_msgs::msg::LaserScan>(
-      "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) { on_scan(*m); });
+      "scan", Qos::sensor_data(),
+      [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) { on_scan(*m); });
   odom_sub_ = context.create_subscription<nav_msgs::msg::Odometry>(
       "odom", Qos::reliable(50), [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
         const auto& p = m->pose().pose();
@@ -220,29 +249,36 @@ MappingComponent::MappingComponent(ComponentContext& context)
       "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         for (const auto& t : m->transforms()) {
           if (t.header().frame_id() != "base_link") continue;
-          const Pose2 mount{t.transform().translation().x(), t.transform().translation().y(), yaw_of(t.transform().rotation())};
+          const Pose2 mount{t.transform().translation().x(), t.transform().translation().y(),
+                            yaw_of(t.transform().rotation())};
           if (!is_finite(mount)) continue;
-          if (!laser_mount_) log().info("laser '" + t.child_frame_id() + "' at " + std::to_string(mount.x) + ", " + std::to_string(mount.y) + " in base_link");
+          if (!laser_mount_)
+            log().info("laser '" + t.child_frame_id() + "' at " + std::to_string(mount.x) + ", " +
+                       std::to_string(mount.y) + " in base_link");
           laser_frame_ = t.child_frame_id();
           laser_mount_ = mount;
         }
       });
   if (use_imu_) {
-    imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
-      const double t = seconds(m->header().stamp()), w = m->angular_velocity().z();
-      if (!std::isfinite(w)) return;
-      if (last_imu_t_ && t > *last_imu_t_ && t - *last_imu_t_ < 0.5) imu_yaw_ += w * (t - *last_imu_t_);
-      last_imu_t_ = t;
-      imu_yaw_history_.add(t, Pose2{0, 0, imu_yaw_});
-    });
+    imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>(
+        "imu/body", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
+          const double t = seconds(m->header().stamp()), w = m->angular_velocity().z();
+          if (!std::isfinite(w)) return;
+          if (last_imu_t_ && t > *last_imu_t_ && t - *last_imu_t_ < 0.5)
+            imu_yaw_ += w * (t - *last_imu_t_);
+          last_imu_t_ = t;
+          imu_yaw_history_.add(t, Pose2{0, 0, imu_yaw_});
+        });
   }
-  save_sub_ = context.create_subscription<std_msgs::msg::String>("map/save", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::String> m) {
-    std::lock_guard lock(mutex_);
-    save_requests_.push_back(m->data());
-    wake_.notify_one();
-  });
+  save_sub_ = context.create_subscription<std_msgs::msg::String>(
+      "map/save", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::String> m) {
+        std::lock_guard lock(mutex_);
+        save_requests_.push_back(m->data());
+        wake_.notify_one();
+      });
   log().info(std::string(map_file_.empty() ? "mapping" : "localizing in " + map_file_) + " with " +
-             std::to_string(slam_params_.particles) + " particles at " + std::to_string(slam_params_.resolution) + " m");
+             std::to_string(slam_params_.particles) + " particles at " +
+             std::to_string(slam_params_.resolution) + " m");
 }
 
 MappingComponent::~MappingComponent() { on_stop(); }
@@ -261,30 +297,37 @@ void MappingComponent::on_stop() {
   if (worker_.joinable()) {
     worker_.join();
     if (!save_on_exit_.empty()) save_map(save_on_exit_);
-    log().info(str(processed_scans_.load(), " scans, ", slam_->stats().updates, " updates, ", slam_->stats().resamples, " resamples, ",
-                   dropped_scans_.load(), " dropped while busy, worst update ", worst_update_ms_, " ms"));
+    log().info(str(processed_scans_.load(), " scans, ", slam_->stats().updates, " updates, ",
+                   slam_->stats().resamples, " resamples, ", dropped_scans_.load(),
+                   " dropped while busy, worst update ", worst_update_ms_, " ms"));
   }
 }
 
 void MappingComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
   if (!laser_mount_) {
-    if (skipped_no_mount_++ % 50 == 0) log().warn("scan skipped: no base_link -> " + m.header().frame_id() + " on tf_static yet");
+    if (skipped_no_mount_++ % 50 == 0)
+      log().warn("scan skipped: no base_link -> " + m.header().frame_id() + " on tf_static yet");
     return;
   }
   if (m.header().frame_id() != laser_frame_) {
-    if (rejected_scans_++ % 50 == 0) log().warn("scan in frame '" + m.header().frame_id() + "', the mount is for '" + laser_frame_ + "': skipped");
+    if (rejected_scans_++ % 50 == 0)
+      log().warn("scan in frame '" + m.header().frame_id() + "', the mount is for '" +
+                 laser_frame_ + "': skipped");
     return;
   }
   // The scan's time: the middle of its revolution, not its stamp (the first beam, as ROS has it).
   // The beams span scan_time; matched as a whole, the scan tells where the base was halfway
   // through, and the odometry taken at the stamp lagged by half a revolution: 2.5 cm at 0.5 m/s,
   // 0.05 rad at 1 rad/s, in every correction of map -> odom.
-  const double half = std::isfinite(m.scan_time()) && m.scan_time() > 0 && m.scan_time() < 1 ? 0.5 * m.scan_time() : 0.0;
+  const double half = std::isfinite(m.scan_time()) && m.scan_time() > 0 && m.scan_time() < 1
+                          ? 0.5 * m.scan_time()
+                          : 0.0;
   const double t = seconds(m.header().stamp()) + half;
   const std::optional<Pose2> odom = odom_history_.at(t, odom_slack_s_);
   if (!odom) {
     if (skipped_no_odom_++ % 50 == 0) log().warn("scan skipped: no odometry at its stamp");
-    context().diagnostics().set_value("scans_without_odometry", static_cast<double>(skipped_no_odom_));
+    context().diagnostics().set_value("scans_without_odometry",
+                                      static_cast<double>(skipped_no_odom_));
     return;
   }
   // The odometry the filter sees: the locomotion's, with its turn between scans replaced by the
@@ -300,7 +343,9 @@ void MappingComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
 
   Job job;
   const auto& first = m.header().stamp();
-  write_time(job.stamp, Time(std::chrono::seconds(first.sec()) + std::chrono::nanoseconds(first.nanosec())) + from_seconds(half));
+  write_time(job.stamp,
+             Time(std::chrono::seconds(first.sec()) + std::chrono::nanoseconds(first.nanosec())) +
+                 from_seconds(half));
   job.scan.stamp = t;
   job.scan.odom = fused_odom_;
   job.odom = *odom;
@@ -342,7 +387,8 @@ void MappingComponent::process(Job& job) {
     return;
   }
   ++processed_scans_;
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   worst_update_ms_ = std::max(worst_update_ms_, ms);
 
   // map -> odom = (map -> base_link) ⊕ (odom -> base_link)⁻¹, with the locomotion's own odometry
@@ -371,7 +417,8 @@ void MappingComponent::process(Job& job) {
   auto& c = pose->pose().covariance();  // 6 × 6 row-major over x, y, z, roll, pitch, yaw
   const int index[3] = {0, 1, 5};
   for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) c[static_cast<std::size_t>(6 * index[r] + index[k])] = estimate.covariance(r, k);
+    for (int k = 0; k < 3; ++k)
+      c[static_cast<std::size_t>(6 * index[r] + index[k])] = estimate.covariance(r, k);
   c[14] = c[21] = c[28] = 1e6;  // z, roll, pitch: not estimated
   pose_pub_->publish(std::move(pose));
 

@@ -18,7 +18,8 @@ constexpr long long kMaxBeams = 1 << 16;
 
 // The PARAMs that give the front laser's maximum range (CARMEN's robot and laser modules name
 // it differently); the first one present wins.
-constexpr std::string_view kFrontMaxRangeParams[] = {"robot_front_laser_max", "laser_front_laser_max_range"};
+constexpr std::string_view kFrontMaxRangeParams[] = {"robot_front_laser_max",
+                                                     "laser_front_laser_max_range"};
 // CARMEN's robot module: the front laser's distance ahead of the robot's centre (m).
 constexpr std::string_view kFrontOffsetParam = "robot_frontlaser_offset";
 
@@ -54,7 +55,8 @@ class Fields {
       : name_(name), line_(line), tokens_(tokens) {}
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(name_ + ":" + std::to_string(line_) + ": " + std::string(tokens_[0]) + ": " + what);
+    throw std::runtime_error(name_ + ":" + std::to_string(line_) + ": " + std::string(tokens_[0]) +
+                             ": " + what);
   }
 
   std::size_t size() const { return tokens_.size(); }
@@ -63,7 +65,8 @@ class Fields {
 
   void expect_size(std::size_t expected, const char* layout) const {
     if (tokens_.size() != expected)
-      fail("expected " + std::to_string(expected) + " fields (" + layout + "), got " + std::to_string(tokens_.size()));
+      fail("expected " + std::to_string(expected) + " fields (" + layout + "), got " +
+           std::to_string(tokens_.size()));
   }
 
   // Any number, infinities and NaN included (a range of "nan" is a missing return, not an error).
@@ -93,9 +96,11 @@ class Fields {
   std::size_t count(const char* what) {
     long long v = 0;
     const std::string_view s = next(what);
-    if (!parse_whole(s, v)) fail(std::string(what) + " is not an integer: '" + std::string(s) + "'");
+    if (!parse_whole(s, v))
+      fail(std::string(what) + " is not an integer: '" + std::string(s) + "'");
     if (v < 0 || v > kMaxBeams)
-      fail(std::string(what) + " " + std::to_string(v) + " is out of [0, " + std::to_string(kMaxBeams) + "]");
+      fail(std::string(what) + " " + std::to_string(v) + " is out of [0, " +
+           std::to_string(kMaxBeams) + "]");
     return static_cast<std::size_t>(v);
   }
 
@@ -143,7 +148,9 @@ LaserReading read_flaser(Fields& f, std::size_t line) {
   // 179.5°). Gmapping differs for even counts (symmetric about 0 with no centre beam, which no
   // (angle_min, increment) describes); CARMEN wrote these logs, so CARMEN's reading is used.
   r.angle_min = -M_PI / 2;
-  r.angle_increment = n < 2 ? 0.0 : (n % 2 == 1 ? M_PI / static_cast<double>(n - 1) : M_PI / static_cast<double>(n));
+  r.angle_increment =
+      n < 2 ? 0.0
+            : (n % 2 == 1 ? M_PI / static_cast<double>(n - 1) : M_PI / static_cast<double>(n));
   // x y theta is the laser's pose in the odometry frame, so its pose in the robot frame is
   // what the odometry pose sees of it.
   r.laser_offset = between(r.odom, laser);
@@ -166,13 +173,15 @@ LaserReading read_robotlaser1(Fields& f, std::size_t line) {
   const std::size_t n = f.count("beam count");
   read_ranges(f, n, r.ranges);
   const std::size_t m = f.count("remission count");
-  f.expect_size(1 + 7 + 1 + n + 1 + m + 6 + 5 + 3,
-                "ROBOTLASER1 type start fov res max acc mode n ranges m remissions laser_pose robot_pose "
-                "tv rv forward_safety side_safety turn_axis ipc_ts host logger_ts");
+  f.expect_size(
+      1 + 7 + 1 + n + 1 + m + 6 + 5 + 3,
+      "ROBOTLASER1 type start fov res max acc mode n ranges m remissions laser_pose robot_pose "
+      "tv rv forward_safety side_safety turn_axis ipc_ts host logger_ts");
   for (std::size_t i = 0; i < m; ++i) f.number("remission");
   const Pose2 laser = f.pose("laser pose");
   r.odom = f.pose("robot pose");
-  for (const char* what : {"tv", "rv", "forward_safety", "side_safety", "turn_axis"}) f.number(what);
+  for (const char* what : {"tv", "rv", "forward_safety", "side_safety", "turn_axis"})
+    f.number(what);
   r.stamp = trailer(f);
   r.laser_offset = between(r.odom, laser);
   return r;
@@ -189,7 +198,9 @@ void read_odom(Fields& f) {
 // hold spaces, so the value is everything between the name and the trailer. An ipc_ts is taken
 // off only when a value remains after it.
 void read_param(Fields& f, std::map<std::string, std::string>& params) {
-  if (f.size() < 5) f.fail("expected at least 5 fields (PARAM name value [ipc_ts] host logger_ts), got " + std::to_string(f.size()));
+  if (f.size() < 5)
+    f.fail("expected at least 5 fields (PARAM name value [ipc_ts] host logger_ts), got " +
+           std::to_string(f.size()));
   f.seek(f.size() - 1);
   f.finite("logger_ts");
   std::size_t end = f.size() - 2;  // past the value: the host, or the ipc_ts before it
@@ -198,10 +209,13 @@ void read_param(Fields& f, std::map<std::string, std::string>& params) {
   for (std::size_t i = 3; i < end; ++i) (value += ' ') += f.at(i);
   const std::string name(f.at(1));
   // The values this reader acts on are checked here, where the line number is known.
-  const bool used = name == kFrontOffsetParam || name == kFrontMaxRangeParams[0] || name == kFrontMaxRangeParams[1];
+  const bool used = name == kFrontOffsetParam || name == kFrontMaxRangeParams[0] ||
+                    name == kFrontMaxRangeParams[1];
   double v = 0;
-  if (used && (!parse_whole(std::string_view(value), v) || !std::isfinite(v) || (name != kFrontOffsetParam && !(v > 0))))
-    f.fail(name + " is not a " + (name == kFrontOffsetParam ? "number" : "positive number") + ": '" + value + "'");
+  if (used && (!parse_whole(std::string_view(value), v) || !std::isfinite(v) ||
+               (name != kFrontOffsetParam && !(v > 0))))
+    f.fail(name + " is not a " + (name == kFrontOffsetParam ? "number" : "positive number") +
+           ": '" + value + "'");
   params[name] = value;
 }
 
@@ -255,7 +269,8 @@ CarmenLog parse_buffer(std::string_view text, const std::string& name) {
     LaserReading& r = log.scans[i];
     r.max_range = max_range;
     const Pose2& o = r.laser_offset;
-    if (has_offset && (std::abs(o.x - offset) > 1e-3 || std::abs(o.y) > 1e-3 || std::abs(o.theta) > 1e-4))
+    if (has_offset &&
+        (std::abs(o.x - offset) > 1e-3 || std::abs(o.y) > 1e-3 || std::abs(o.theta) > 1e-4))
       ++log.offset_mismatches;
   }
   return log;
@@ -276,7 +291,8 @@ CarmenLog read_carmen_log(const std::string& path) {
   // One read of the whole file: the lines are then cut out of it in place.
   std::string text(static_cast<std::size_t>(in.tellg()), '\0');
   in.seekg(0);
-  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) throw std::runtime_error(path + ": read error");
+  if (!in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    throw std::runtime_error(path + ": read error");
   return parse_buffer(text, path);
 }
 

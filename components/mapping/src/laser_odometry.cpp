@@ -13,13 +13,19 @@ void LaserOdometryParams::validate() const {
   };
   require(submap_scans >= 2 && submap_scans <= 10000, "odometry_submap_scans (2 … 10000)");
   require(std::isfinite(insert_linear) && insert_linear >= 0, "odometry_insert_linear (>= 0 m)");
-  require(std::isfinite(insert_angular) && insert_angular >= 0, "odometry_insert_angular (>= 0 rad)");
+  require(std::isfinite(insert_angular) && insert_angular >= 0,
+          "odometry_insert_angular (>= 0 rad)");
   require(std::isfinite(min_gain) && min_gain >= 0 && min_gain < 1, "odometry_min_gain (0 … 1)");
 }
 
-LaserOdometry::LaserOdometry(const LaserOdometryParams& params, const MatcherParams& matcher, double resolution,
-                             const BeamLimits& limits)
-    : params_(params), matcher_(matcher), resolution_(resolution), limits_(limits), older_(resolution), newer_(resolution) {
+LaserOdometry::LaserOdometry(const LaserOdometryParams& params, const MatcherParams& matcher,
+                             double resolution, const BeamLimits& limits)
+    : params_(params),
+      matcher_(matcher),
+      resolution_(resolution),
+      limits_(limits),
+      older_(resolution),
+      newer_(resolution) {
   params_.validate();
 }
 
@@ -43,7 +49,8 @@ Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& po
     if (params_.enabled) insert(scan);
     return pose_;
   }
-  const bool odometry_moved = scan.odom.x != last_odom_.x || scan.odom.y != last_odom_.y || scan.odom.theta != last_odom_.theta;
+  const bool odometry_moved = scan.odom.x != last_odom_.x || scan.odom.y != last_odom_.y ||
+                              scan.odom.theta != last_odom_.theta;
   const double dt = scan.stamp - last_stamp_;
   last_odom_ = scan.odom;
   last_stamp_ = scan.stamp;
@@ -53,7 +60,8 @@ Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& po
   if (params_.enabled && points.size() >= 10) {
     // Logs whose stamps step back (Intel's) get the last step unscaled.
     const double f = dt > 0 && last_dt_ > 0 ? std::clamp(dt / last_dt_, 0.0, 3.0) : 1.0;
-    const Pose2 constant_velocity = compose(pose_, Pose2{f * last_step_.x, f * last_step_.y, f * last_step_.theta});
+    const Pose2 constant_velocity =
+        compose(pose_, Pose2{f * last_step_.x, f * last_step_.y, f * last_step_.theta});
     MatchResult match = match_scan(older_, points, predicted, matcher_);
     const MatchResult other = match_scan(older_, points, constant_velocity, matcher_);
     if (is_finite(other.pose) && (!is_finite(match.pose) || other.cost < match.cost)) match = other;
@@ -78,7 +86,8 @@ Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& po
   pose_ = next;
   // Off, the local map is never matched against: it is not kept either.
   const Pose2 moved = between(last_inserted_, pose_);
-  if (params_.enabled && (std::hypot(moved.x, moved.y) >= params_.insert_linear || std::abs(moved.theta) >= params_.insert_angular))
+  if (params_.enabled && (std::hypot(moved.x, moved.y) >= params_.insert_linear ||
+                          std::abs(moved.theta) >= params_.insert_angular))
     insert(scan);
   return pose_;
 }

@@ -6,23 +6,28 @@
 
 namespace mavi::mapping {
 
-std::vector<ScanPoint> scan_points(const ScanInput& scan, const BeamLimits& limits, int max_points, double range_offset) {
+std::vector<ScanPoint> scan_points(const ScanInput& scan, const BeamLimits& limits, int max_points,
+                                   double range_offset) {
   std::vector<ScanPoint> points;
   const std::size_t limit = static_cast<std::size_t>(std::max(max_points, 1));
   const std::size_t stride = std::max<std::size_t>(1, (scan.ranges.size() + limit - 1) / limit);
   points.reserve(scan.ranges.size() / stride + 1);
   for (std::size_t i = 0; i < scan.ranges.size(); i += stride) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r <= limits.min_range || r >= scan.max_range || r > limits.usable_range) continue;
+    if (!std::isfinite(r) || r <= limits.min_range || r >= scan.max_range ||
+        r > limits.usable_range)
+      continue;
     const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     const double matched = r + range_offset;
-    const Pose2 end = compose(scan.laser_offset, Pose2{matched * std::cos(a), matched * std::sin(a), 0});
+    const Pose2 end =
+        compose(scan.laser_offset, Pose2{matched * std::cos(a), matched * std::sin(a), 0});
     points.push_back({end.x, end.y});
   }
   return points;
 }
 
-void insert_scan(TiledMap& map, const Pose2& pose, const ScanInput& scan, const BeamLimits& limits) {
+void insert_scan(TiledMap& map, const Pose2& pose, const ScanInput& scan,
+                 const BeamLimits& limits) {
   const Pose2 laser = compose(pose, scan.laser_offset);
   const double c = std::cos(laser.theta), s = std::sin(laser.theta);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {

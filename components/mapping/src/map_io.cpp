@@ -297,11 +297,16 @@ PgmImage read_pgm(const fs::path& path, const std::string& ctx) {
 
 std::string node_kind(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -361,8 +366,9 @@ MapYaml parse_map_yaml(const std::string& yaml_path, const std::string& ctx) {
   }
   for (std::string_view k : kRequiredKeys) {
     if (!seen.contains(k)) {
-      fail(key_ctx(ctx, k) + ": missing required key (required: image, resolution, origin, "
-                             "negate, occupied_thresh, free_thresh; optional: mode)");
+      fail(key_ctx(ctx, k) +
+           ": missing required key (required: image, resolution, origin, "
+           "negate, occupied_thresh, free_thresh; optional: mode)");
     }
   }
 
@@ -416,8 +422,9 @@ MapYaml parse_map_yaml(const std::string& yaml_path, const std::string& ctx) {
     (key == "occupied_thresh" ? y.occupied_thresh : y.free_thresh) = v;
   }
   if (y.free_thresh >= y.occupied_thresh) {
-    fail(ctx + ": keys 'free_thresh' (" + doc["free_thresh"].Scalar() + ") and 'occupied_thresh' (" +
-         doc["occupied_thresh"].Scalar() + "): free_thresh must be less than occupied_thresh");
+    fail(ctx + ": keys 'free_thresh' (" + doc["free_thresh"].Scalar() +
+         ") and 'occupied_thresh' (" + doc["occupied_thresh"].Scalar() +
+         "): free_thresh must be less than occupied_thresh");
   }
 
   if (seen.contains("mode")) {
@@ -475,8 +482,9 @@ void save_map(const OccupancyGrid& grid, const std::string& yaml_path,
   const std::string ctx = "save_map: " + yaml_path;
   const fs::path yaml_file(yaml_path);
   if (!has_yaml_extension(yaml_file) || yaml_file.stem().empty()) {
-    fail(ctx + ": the map file name must end in \".yaml\" or \".yml\" (the image is written next "
-               "to it as <stem>.pgm)");
+    fail(ctx +
+         ": the map file name must end in \".yaml\" or \".yml\" (the image is written next "
+         "to it as <stem>.pgm)");
   }
 
   if (grid.width < 1 || grid.height < 1 || grid.width > kMaxMapDimension ||
@@ -488,8 +496,8 @@ void save_map(const OccupancyGrid& grid, const std::string& yaml_path,
   const std::size_t w = static_cast<std::size_t>(grid.width);
   const std::size_t h = static_cast<std::size_t>(grid.height);
   if (grid.data.size() != w * h) {
-    fail(ctx + ": grid data has " + std::to_string(grid.data.size()) + " cells, but width*height = " +
-         std::to_string(w * h));
+    fail(ctx + ": grid data has " + std::to_string(grid.data.size()) +
+         " cells, but width*height = " + std::to_string(w * h));
   }
   if (!std::isfinite(grid.resolution) || grid.resolution <= 0) {
     fail(ctx + ": resolution must be finite and > 0 (got " + std::to_string(grid.resolution) + ")");
@@ -508,8 +516,8 @@ void save_map(const OccupancyGrid& grid, const std::string& yaml_path,
          "], or the saved free/unknown pixels (254/205) would not load back as free/unknown");
   }
   if (!(o.occupied_thresh >= p_unknown && o.occupied_thresh < 1.0)) {
-    fail(ctx + ": occupied_thresh " + format_double(o.occupied_thresh) + " must be in [50/255, 1) = [" +
-         format_double(p_unknown) +
+    fail(ctx + ": occupied_thresh " + format_double(o.occupied_thresh) +
+         " must be in [50/255, 1) = [" + format_double(p_unknown) +
          ", 1), or the saved unknown/occupied pixels (205/0) would not load back as such");
   }
   if (o.free_thresh >= o.occupied_thresh) {

@@ -12,7 +12,8 @@ ParallelFor::ParallelFor(int threads) {
   for (int i = 1; i < std::max(threads, 1); ++i) {
     workers_.emplace_back([this, i] {
       // Named, or top -H shows it under the process's name, as if the main thread were busy.
-      pthread_setname_np(pthread_self(), ("parallel_for_" + std::to_string(i)).substr(0, 15).c_str());
+      pthread_setname_np(pthread_self(),
+                         ("parallel_for_" + std::to_string(i)).substr(0, 15).c_str());
       work(static_cast<std::size_t>(i));
     });
   }

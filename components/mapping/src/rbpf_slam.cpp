@@ -15,8 +15,8 @@ namespace mavi::mapping {
 // A particle's trajectory as a chain of nodes, one per scan, shared between the particles that
 // descend from it: resampling copies a pointer, not a path.
 struct RbpfSlam::Node {
-  Pose2 pose;   // robot in the map frame
-  Pose2 odom;   // the laser odometry at the scan
+  Pose2 pose;  // robot in the map frame
+  Pose2 odom;  // the laser odometry at the scan
   bool updated = false;
   std::shared_ptr<const Node> parent;
 
@@ -40,23 +40,32 @@ void SlamParams::validate() const {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("SLAM parameter out of range: ") + what);
   };
-  require(std::isfinite(resolution) && resolution >= 0.005 && resolution <= 1.0, "resolution (0.005 … 1 m)");
+  require(std::isfinite(resolution) && resolution >= 0.005 && resolution <= 1.0,
+          "resolution (0.005 … 1 m)");
   require(particles >= 1 && particles <= 10000, "particles (1 … 10000)");
   require(std::isfinite(linear_update) && linear_update >= 0, "linear_update (>= 0 m)");
   require(std::isfinite(angular_update) && angular_update >= 0, "angular_update (>= 0 rad)");
   require(std::isfinite(min_range) && min_range >= 0, "min_range (>= 0 m)");
-  require(std::isfinite(usable_range) && usable_range > min_range && usable_range <= 200, "usable_range (> min_range, <= 200 m)");
+  require(std::isfinite(usable_range) && usable_range > min_range && usable_range <= 200,
+          "usable_range (> min_range, <= 200 m)");
   require(std::isfinite(likelihood_sigma) && likelihood_sigma > 0, "likelihood_sigma (> 0)");
   require(std::isfinite(likelihood_gain) && likelihood_gain >= 1, "likelihood_gain (>= 1)");
-  for (double s : {srr, srt, str, stt}) require(std::isfinite(s) && s >= 0 && s <= 10, "srr/srt/str/stt (0 … 10)");
-  require(std::isfinite(min_translation_sigma) && min_translation_sigma > 0, "min_translation_sigma (> 0 m)");
-  require(std::isfinite(min_rotation_sigma) && min_rotation_sigma > 0, "min_rotation_sigma (> 0 rad)");
-  require(std::isfinite(match_range_offset) && std::abs(match_range_offset) <= 0.5, "match_range_offset (|offset| <= 0.5 m)");
-  require(std::isfinite(resample_threshold) && resample_threshold >= 0 && resample_threshold <= 1, "resample_threshold (0 … 1)");
-  require(std::isfinite(occupied_above) && occupied_above > 0 && occupied_above < 1, "occupied_above (0 … 1)");
+  for (double s : {srr, srt, str, stt})
+    require(std::isfinite(s) && s >= 0 && s <= 10, "srr/srt/str/stt (0 … 10)");
+  require(std::isfinite(min_translation_sigma) && min_translation_sigma > 0,
+          "min_translation_sigma (> 0 m)");
+  require(std::isfinite(min_rotation_sigma) && min_rotation_sigma > 0,
+          "min_rotation_sigma (> 0 rad)");
+  require(std::isfinite(match_range_offset) && std::abs(match_range_offset) <= 0.5,
+          "match_range_offset (|offset| <= 0.5 m)");
+  require(std::isfinite(resample_threshold) && resample_threshold >= 0 && resample_threshold <= 1,
+          "resample_threshold (0 … 1)");
+  require(std::isfinite(occupied_above) && occupied_above > 0 && occupied_above < 1,
+          "occupied_above (0 … 1)");
   require(max_match_points >= 10, "max_match_points (>= 10)");
   odometry.validate();
-  for (int it : matcher.iterations_per_level) require(it >= 0 && it <= 100, "matcher iterations (0 … 100)");
+  for (int it : matcher.iterations_per_level)
+    require(it >= 0 && it <= 100, "matcher iterations (0 … 100)");
 }
 
 namespace {
@@ -78,10 +87,14 @@ void check_scan(const ScanInput& scan) {
   if (!is_finite(scan.odom) || !is_finite(scan.laser_offset))
     throw std::invalid_argument("scan rejected: odometry or laser pose is not finite");
   if (scan.ranges.empty()) throw std::invalid_argument("scan rejected: no beams");
-  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) || scan.angle_increment == 0 ||
-      std::abs(scan.angle_increment) * static_cast<double>(scan.ranges.size() - 1) > 2 * M_PI + 1e-6)
-    throw std::invalid_argument("scan rejected: its angles are not finite or cover more than a turn");
-  if (!(scan.max_range > 0)) throw std::invalid_argument("scan rejected: max_range is not positive");
+  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) ||
+      scan.angle_increment == 0 ||
+      std::abs(scan.angle_increment) * static_cast<double>(scan.ranges.size() - 1) >
+          2 * M_PI + 1e-6)
+    throw std::invalid_argument(
+        "scan rejected: its angles are not finite or cover more than a turn");
+  if (!(scan.max_range > 0))
+    throw std::invalid_argument("scan rejected: max_range is not positive");
 }
 
 }  // namespace
@@ -89,21 +102,26 @@ void check_scan(const ScanInput& scan) {
 RbpfSlam::RbpfSlam(const SlamParams& params, std::uint64_t seed, int threads)
     : params_(params),
       seed_(seed),
-      odometry_((params.validate(), params.odometry), params.matcher, params.resolution, params.beam_limits()) {
+      odometry_((params.validate(), params.odometry), params.matcher, params.resolution,
+                params.beam_limits()) {
   if (threads < 1) throw std::invalid_argument("SLAM threads must be >= 1");
   pool_ = std::make_unique<ParallelFor>(threads);
-  particles_.resize(static_cast<std::size_t>(params_.particles), Particle{TiledMap(params_.resolution), {}, 0, {}, {}});
+  particles_.resize(static_cast<std::size_t>(params_.particles),
+                    Particle{TiledMap(params_.resolution), {}, 0, {}, {}});
 }
 
 RbpfSlam::~RbpfSlam() = default;
 
-void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2& initial, const Eigen::Vector3d& initial_std) {
-  if (grid.width <= 0 || grid.height <= 0 || grid.data.size() != static_cast<std::size_t>(grid.width) * grid.height)
+void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2& initial,
+                           const Eigen::Vector3d& initial_std) {
+  if (grid.width <= 0 || grid.height <= 0 ||
+      grid.data.size() != static_cast<std::size_t>(grid.width) * grid.height)
     throw std::invalid_argument("localization map is empty or its size does not match its cells");
   if (std::abs(grid.resolution - params_.resolution) > 1e-9)
     throw std::invalid_argument("localization map resolution " + std::to_string(grid.resolution) +
                                 " differs from the filter's " + std::to_string(params_.resolution));
-  if (std::abs(grid.origin_yaw) > 1e-9) throw std::invalid_argument("localization map: a rotated origin is not supported");
+  if (std::abs(grid.origin_yaw) > 1e-9)
+    throw std::invalid_argument("localization map: a rotated origin is not supported");
   if (!is_finite(initial) || !initial_std.allFinite() || (initial_std.array() < 0).any())
     throw std::invalid_argument("localization: the initial pose or its spread is not finite");
   TiledMap map(params_.resolution);
@@ -127,7 +145,8 @@ void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2& initial, cons
   initial_pose_ = initial;
   fixed_map_ = true;
   started_ = false;
-  odometry_ = LaserOdometry(params_.odometry, params_.matcher, params_.resolution, params_.beam_limits());
+  odometry_ =
+      LaserOdometry(params_.odometry, params_.matcher, params_.resolution, params_.beam_limits());
 }
 
 bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector<ScanPoint>& points,
@@ -137,7 +156,8 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
   // The mode of likelihood × motion prior; the information is isotropic in translation, so it
   // is the same in the world's axes as in the prediction's.
   MatchPrior prior{predicted, motion_information, s2};
-  const MatchResult match = match_scan(p.map, points, predicted, params_.matcher, params_.prior_in_match ? &prior : nullptr);
+  const MatchResult match = match_scan(p.map, points, predicted, params_.matcher,
+                                       params_.prior_in_match ? &prior : nullptr);
   // A match that ran off (not finite, or further than 5 σ of the motion model) is not trusted:
   // the proposal is then sampled around the prediction, where the motion model weighs in.
   Pose2 centre = match.pose;
@@ -155,7 +175,8 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
   auto spacing = [](double variance, double lo, double hi) {
     return std::isfinite(variance) ? std::clamp(std::sqrt(std::max(variance, 0.0)), lo, hi) : hi;
   };
-  const Eigen::Vector3d step(spacing(obs_cov(0, 0), 0.25 * res, 2 * res), spacing(obs_cov(1, 1), 0.25 * res, 2 * res),
+  const Eigen::Vector3d step(spacing(obs_cov(0, 0), 0.25 * res, 2 * res),
+                             spacing(obs_cov(1, 1), 0.25 * res, 2 * res),
                              spacing(obs_cov(2, 2), 0.0017, 0.035));
   double log_tau[27];
   Eigen::Vector3d offsets[27];
@@ -164,7 +185,8 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
     for (int ky = -1; ky <= 1; ++ky)
       for (int kt = -1; kt <= 1; ++kt, ++n) {
         offsets[n] = Eigen::Vector3d(kx * step.x(), ky * step.y(), kt * step.z());
-        const Pose2 x{centre.x + offsets[n].x(), centre.y + offsets[n].y(), wrap_angle(centre.theta + offsets[n].z())};
+        const Pose2 x{centre.x + offsets[n].x(), centre.y + offsets[n].y(),
+                      wrap_angle(centre.theta + offsets[n].z())};
         const Eigen::Vector3d e = as_vector(between(predicted, x));
         log_tau[n] = -scan_cost(p.map, points, x) / (2 * s2) - 0.5 * e.dot(motion_information * e);
       }
@@ -203,7 +225,8 @@ PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
   bool updated = false;
   if (!started_) {
     started_ = true;
-    update_odom_ = odometry_.add(scan, scan_points(scan, params_.beam_limits(), params_.max_match_points));
+    update_odom_ =
+        odometry_.add(scan, scan_points(scan, params_.beam_limits(), params_.max_match_points));
     travelled_ = turned_ = 0;
     for (Particle& p : particles_) {
       if (!fixed_map_) {
@@ -216,30 +239,33 @@ PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
   } else {
     // The laser odometry matches the end points as they are, to a map of its own; the particles
     // match them with the range offset meant for their (possibly fixed) map.
-    const std::vector<ScanPoint> points =
-        scan_points(scan, params_.beam_limits(), params_.max_match_points, params_.match_range_offset);
+    const std::vector<ScanPoint> points = scan_points(
+        scan, params_.beam_limits(), params_.max_match_points, params_.match_range_offset);
     const Pose2 before = odometry_.pose();
-    const Pose2 odom_now =
-        odometry_.add(scan, params_.match_range_offset == 0 || !params_.odometry.enabled
-                                ? points
-                                : scan_points(scan, params_.beam_limits(), params_.max_match_points));
+    const Pose2 odom_now = odometry_.add(
+        scan, params_.match_range_offset == 0 || !params_.odometry.enabled
+                  ? points
+                  : scan_points(scan, params_.beam_limits(), params_.max_match_points));
     const Pose2 step = between(before, odom_now);
     travelled_ += std::hypot(step.x, step.y);
     turned_ += std::abs(step.theta);
     for (Particle& p : particles_) p.pose = compose(p.pose, step);
-    if ((travelled_ >= params_.linear_update || turned_ >= params_.angular_update) && points.size() >= 10) {
+    if ((travelled_ >= params_.linear_update || turned_ >= params_.angular_update) &&
+        points.size() >= 10) {
       const Pose2 motion = between(update_odom_, odom_now);
       const double dt = std::hypot(motion.x, motion.y), dr = std::abs(motion.theta);
       const double st = params_.srr * dt + params_.srt * dr + params_.min_translation_sigma;
       const double sr = params_.str * dt + params_.stt * dr + params_.min_rotation_sigma;
-      const Eigen::Matrix3d information = Eigen::Vector3d(1 / (st * st), 1 / (st * st), 1 / (sr * sr)).asDiagonal();
+      const Eigen::Matrix3d information =
+          Eigen::Vector3d(1 / (st * st), 1 / (st * st), 1 / (sr * sr)).asDiagonal();
       std::vector<char> rejected(particles_.size(), 0);
       pool_->run(particles_.size(), [&](std::size_t i) {
         Particle& p = particles_[i];
         rejected[i] = update_particle(p, i, points, information) ? 1 : 0;
         if (!fixed_map_) insert_scan(p.map, p.pose, scan, params_.beam_limits());
       });
-      stats_.rejected_matches += static_cast<std::size_t>(std::count(rejected.begin(), rejected.end(), 1));
+      stats_.rejected_matches +=
+          static_cast<std::size_t>(std::count(rejected.begin(), rejected.end(), 1));
       ++stats_.updates;
       update_odom_ = odom_now;
       travelled_ = turned_ = 0;
@@ -249,7 +275,8 @@ PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
   }
   stats_.odometry_corrected = odometry_.corrected();
   stats_.odometry_rejected = odometry_.rejected();
-  for (Particle& p : particles_) p.node = std::make_shared<const Node>(Node{p.pose, odometry_.pose(), updated, p.node});
+  for (Particle& p : particles_)
+    p.node = std::make_shared<const Node>(Node{p.pose, odometry_.pose(), updated, p.node});
   estimate.pose = particles_[best_index()].pose;
   estimate.covariance = covariance();
   estimate.updated = updated;
@@ -306,7 +333,8 @@ Eigen::Matrix3d RbpfSlam::covariance() const {
   std::vector<std::pair<double, Eigen::Vector3d>> d;
   for (const Particle& p : particles_) {
     const double w = std::exp(p.log_weight - max_log);
-    const Eigen::Vector3d e(p.pose.x - ref.x, p.pose.y - ref.y, wrap_angle(p.pose.theta - ref.theta));
+    const Eigen::Vector3d e(p.pose.x - ref.x, p.pose.y - ref.y,
+                            wrap_angle(p.pose.theta - ref.theta));
     d.emplace_back(w, e);
     sum += w;
     mean += w * e;
@@ -319,7 +347,8 @@ Eigen::Matrix3d RbpfSlam::covariance() const {
 
 std::vector<Pose2> RbpfSlam::trajectory() const {
   std::vector<const Node*> chain;
-  for (const Node* n = particles_.empty() ? nullptr : particles_[best_index()].node.get(); n != nullptr; n = n->parent.get())
+  for (const Node* n = particles_.empty() ? nullptr : particles_[best_index()].node.get();
+       n != nullptr; n = n->parent.get())
     chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   std::vector<Pose2> poses(chain.size());
@@ -342,7 +371,8 @@ std::vector<Pose2> RbpfSlam::trajectory() const {
     }
     const double total = progress.back();
     for (std::size_t i = a + 1; i < b; ++i) {
-      const double f = total > 0 ? progress[i - a] / total : static_cast<double>(i - a) / static_cast<double>(b - a);
+      const double f = total > 0 ? progress[i - a] / total
+                                 : static_cast<double>(i - a) / static_cast<double>(b - a);
       const Pose2 partial{f * t.x, f * t.y, f * t.theta};
       poses[i] = compose(partial, chain[i]->pose);
     }
@@ -351,7 +381,9 @@ std::vector<Pose2> RbpfSlam::trajectory() const {
   return poses;
 }
 
-OccupancyGrid RbpfSlam::map() const { return particles_[best_index()].map.to_grid(params_.occupied_above); }
+OccupancyGrid RbpfSlam::map() const {
+  return particles_[best_index()].map.to_grid(params_.occupied_above);
+}
 
 const TiledMap& RbpfSlam::best_map() const { return particles_[best_index()].map; }
 

@@ -47,7 +47,8 @@ class StampIndex {
     for (std::size_t i = 0; i < trajectory.size(); ++i) {
       const StampedPose& p = trajectory[i];
       if (!std::isfinite(p.stamp) || !is_finite(p.pose))
-        throw std::runtime_error("relation_error: trajectory pose " + std::to_string(i) + " is not finite");
+        throw std::runtime_error("relation_error: trajectory pose " + std::to_string(i) +
+                                 " is not finite");
       sorted_.emplace_back(p.stamp, i);
     }
     // Sorting the pairs puts equal stamps in trajectory order, so the first one wins a tie.
@@ -58,7 +59,8 @@ class StampIndex {
   std::size_t nearest(double t, double tolerance) const {
     static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
     if (!std::isfinite(t)) return npos;
-    const auto after = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair{t, std::size_t{0}});
+    const auto after =
+        std::lower_bound(sorted_.begin(), sorted_.end(), std::pair{t, std::size_t{0}});
     std::size_t best = npos;
     double best_d = tolerance;
     if (after != sorted_.end() && after->first - t <= best_d) {
@@ -70,7 +72,8 @@ class StampIndex {
       auto before = std::prev(after);
       const double d = t - before->first;
       if (d < best_d || (best == npos && d <= best_d)) {
-        const auto first = std::lower_bound(sorted_.begin(), before, std::pair{before->first, std::size_t{0}});
+        const auto first =
+            std::lower_bound(sorted_.begin(), before, std::pair{before->first, std::size_t{0}});
         best = first->second;
       }
     }
@@ -114,15 +117,16 @@ std::vector<Relation> read_relations(const std::string& path) {
     if (n != 8) fail("expected 8 fields (t1 t2 x y z roll pitch yaw), got " + std::to_string(n));
     for (const double x : f)
       if (!std::isfinite(x)) fail("a field is not finite");
-    if (f[4] != 0 || f[5] != 0 || f[6] != 0) fail("z, roll and pitch must be 0 for a planar relation");
+    if (f[4] != 0 || f[5] != 0 || f[6] != 0)
+      fail("z, roll and pitch must be 0 for a planar relation");
     relations.push_back({f[0], f[1], {f[2], f[3], wrap_angle(f[7])}});
   }
   if (in.bad()) throw std::runtime_error(path + ": read error");
   return relations;
 }
 
-RelationError relation_error(const std::vector<StampedPose>& trajectory, const std::vector<Relation>& relations,
-                             double tolerance) {
+RelationError relation_error(const std::vector<StampedPose>& trajectory,
+                             const std::vector<Relation>& relations, double tolerance) {
   if (!(tolerance >= 0)) throw std::runtime_error("relation_error: the tolerance must be >= 0");
   const StampIndex index(trajectory);
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();

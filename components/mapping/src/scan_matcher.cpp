@@ -21,19 +21,21 @@ double interpolate(const TiledMap& map, int level, double x, double y, double& g
   return (1 - b) * ((1 - a) * m00 + a * m10) + b * ((1 - a) * m01 + a * m11);
 }
 
-double cost_at(const TiledMap& map, int level, const std::vector<ScanPoint>& points, const Pose2& pose) {
+double cost_at(const TiledMap& map, int level, const std::vector<ScanPoint>& points,
+               const Pose2& pose) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   double cost = 0, gx, gy;
   for (const ScanPoint& p : points) {
-    const double r = 1.0 - interpolate(map, level, pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y, gx, gy);
+    const double r = 1.0 - interpolate(map, level, pose.x + c * p.x - s * p.y,
+                                       pose.y + s * p.x + c * p.y, gx, gy);
     cost += r * r;
   }
   return cost;
 }
 
 // JᵀJ and Jᵀr at a pose.
-double normal_equations(const TiledMap& map, int level, const std::vector<ScanPoint>& points, const Pose2& pose,
-                        Eigen::Matrix3d& jtj, Eigen::Vector3d& jtr) {
+double normal_equations(const TiledMap& map, int level, const std::vector<ScanPoint>& points,
+                        const Pose2& pose, Eigen::Matrix3d& jtj, Eigen::Vector3d& jtr) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   jtj.setZero();
   jtr.setZero();
@@ -56,10 +58,11 @@ double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, cons
   return cost_at(map, 0, points, pose);
 }
 
-MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& guess,
-                       const MatcherParams& params, const MatchPrior* prior) {
+MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points,
+                       const Pose2& guess, const MatcherParams& params, const MatchPrior* prior) {
   auto prior_offset = [&](const Pose2& x) {
-    return Eigen::Vector3d(x.x - prior->mean.x, x.y - prior->mean.y, wrap_angle(x.theta - prior->mean.theta));
+    return Eigen::Vector3d(x.x - prior->mean.x, x.y - prior->mean.y,
+                           wrap_angle(x.theta - prior->mean.theta));
   };
   auto prior_cost = [&](const Pose2& x) {
     if (prior == nullptr) return 0.0;
@@ -88,7 +91,8 @@ MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points
       a.diagonal() += lambda * a.diagonal() + Eigen::Vector3d::Constant(1e-9);
       const Eigen::Vector3d step = a.ldlt().solve(-b);
       if (!step.allFinite()) break;
-      const Pose2 trial{result.pose.x + step.x(), result.pose.y + step.y(), wrap_angle(result.pose.theta + step.z())};
+      const Pose2 trial{result.pose.x + step.x(), result.pose.y + step.y(),
+                        wrap_angle(result.pose.theta + step.z())};
       const double trial_total = cost_at(map, level, points, trial) + prior_cost(trial);
       if (trial_total < total) {
         result.pose = trial;

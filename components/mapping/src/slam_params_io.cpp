@@ -31,12 +31,17 @@ const std::map<std::string, Setter>& setters() {
       {"occupied_above", [](SlamParams& p, double v) { p.occupied_above = v; }},
       {"prior_in_match", [](SlamParams& p, double v) { p.prior_in_match = v != 0; }},
       {"match_range_offset", [](SlamParams& p, double v) { p.match_range_offset = v; }},
-      {"max_match_points", [](SlamParams& p, double v) { p.max_match_points = static_cast<int>(v); }},
-      {"matcher_iterations_fine", [](SlamParams& p, double v) { p.matcher.iterations_per_level[0] = static_cast<int>(v); }},
-      {"matcher_iterations_medium", [](SlamParams& p, double v) { p.matcher.iterations_per_level[1] = static_cast<int>(v); }},
-      {"matcher_iterations_coarse", [](SlamParams& p, double v) { p.matcher.iterations_per_level[2] = static_cast<int>(v); }},
+      {"max_match_points",
+       [](SlamParams& p, double v) { p.max_match_points = static_cast<int>(v); }},
+      {"matcher_iterations_fine",
+       [](SlamParams& p, double v) { p.matcher.iterations_per_level[0] = static_cast<int>(v); }},
+      {"matcher_iterations_medium",
+       [](SlamParams& p, double v) { p.matcher.iterations_per_level[1] = static_cast<int>(v); }},
+      {"matcher_iterations_coarse",
+       [](SlamParams& p, double v) { p.matcher.iterations_per_level[2] = static_cast<int>(v); }},
       {"laser_odometry", [](SlamParams& p, double v) { p.odometry.enabled = v != 0; }},
-      {"odometry_submap_scans", [](SlamParams& p, double v) { p.odometry.submap_scans = static_cast<int>(v); }},
+      {"odometry_submap_scans",
+       [](SlamParams& p, double v) { p.odometry.submap_scans = static_cast<int>(v); }},
       {"odometry_insert_linear", [](SlamParams& p, double v) { p.odometry.insert_linear = v; }},
       {"odometry_insert_angular", [](SlamParams& p, double v) { p.odometry.insert_angular = v; }},
       {"odometry_min_gain", [](SlamParams& p, double v) { p.odometry.min_gain = v; }},
@@ -44,10 +49,15 @@ const std::map<std::string, Setter>& setters() {
   return table;
 }
 
-const std::map<std::string, bool> kIntegral = {{"particles", true}, {"max_match_points", true},
-                                               {"matcher_iterations_fine", true}, {"matcher_iterations_medium", true},
-                                               {"matcher_iterations_coarse", true}, {"clear_on_no_return", true}, {"prior_in_match", true},
-                                               {"laser_odometry", true}, {"odometry_submap_scans", true}};
+const std::map<std::string, bool> kIntegral = {{"particles", true},
+                                               {"max_match_points", true},
+                                               {"matcher_iterations_fine", true},
+                                               {"matcher_iterations_medium", true},
+                                               {"matcher_iterations_coarse", true},
+                                               {"clear_on_no_return", true},
+                                               {"prior_in_match", true},
+                                               {"laser_odometry", true},
+                                               {"odometry_submap_scans", true}};
 
 }  // namespace
 
@@ -62,7 +72,9 @@ void set_slam_param(SlamParams& params, const std::string& name, const std::stri
     throw std::invalid_argument("unknown SLAM parameter '" + name + "' (known: " + known + ")");
   }
   std::string text = value;
-  if ((name == "clear_on_no_return" || name == "prior_in_match" || name == "laser_odometry") && (text == "true" || text == "false")) text.assign(1, text == "true" ? '1' : '0');
+  if ((name == "clear_on_no_return" || name == "prior_in_match" || name == "laser_odometry") &&
+      (text == "true" || text == "false"))
+    text.assign(1, text == "true" ? '1' : '0');
   double v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))

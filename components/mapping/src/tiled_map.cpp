@@ -19,7 +19,8 @@ void MapTile::refresh_levels() {
   for (int y = 0; y < n2; ++y)
     for (int x = 0; x < n2; ++x) {
       const int i = 2 * y * n1 + 2 * x;
-      level2[y * n2 + x] = std::max(std::max(level1[i], level1[i + 1]), std::max(level1[i + n1], level1[i + n1 + 1]));
+      level2[y * n2 + x] = std::max(std::max(level1[i], level1[i + 1]),
+                                    std::max(level1[i + n1], level1[i + n1 + 1]));
     }
   dirty = false;
 }
@@ -96,8 +97,10 @@ void TiledMap::touch(int ix, int iy, bool hit) {
 }
 
 void TiledMap::add_beam(double sx, double sy, double ex, double ey, bool hit) {
-  const int x0 = static_cast<int>(std::floor(sx / resolution_)), y0 = static_cast<int>(std::floor(sy / resolution_));
-  const int x1 = static_cast<int>(std::floor(ex / resolution_)), y1 = static_cast<int>(std::floor(ey / resolution_));
+  const int x0 = static_cast<int>(std::floor(sx / resolution_)),
+            y0 = static_cast<int>(std::floor(sy / resolution_));
+  const int x1 = static_cast<int>(std::floor(ex / resolution_)),
+            y1 = static_cast<int>(std::floor(ey / resolution_));
   // Bresenham's line from the sensor's cell to the end's, the end excluded; the tile in use is
   // kept so that the common case, the next cell in the same tile, costs no lookup.
   const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
@@ -136,7 +139,8 @@ void TiledMap::set_cell(int ix, int iy, int hits, int visits) {
 OccupancyGrid TiledMap::to_grid(double occupied_above) const {
   OccupancyGrid grid;
   grid.resolution = resolution_;
-  int min_tx = std::numeric_limits<int>::max(), min_ty = min_tx, max_tx = std::numeric_limits<int>::min(), max_ty = max_tx;
+  int min_tx = std::numeric_limits<int>::max(), min_ty = min_tx,
+      max_tx = std::numeric_limits<int>::min(), max_ty = max_tx;
   for (int y = 0; y < nty_; ++y)
     for (int x = 0; x < ntx_; ++x)
       if (tiles_[static_cast<std::size_t>(y) * ntx_ + x]) {
@@ -166,12 +170,14 @@ OccupancyGrid TiledMap::to_grid(double occupied_above) const {
 }
 
 std::size_t TiledMap::tile_count() const {
-  return static_cast<std::size_t>(std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+  return static_cast<std::size_t>(
+      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
 }
 
 std::size_t TiledMap::unique_tile_count() const {
-  return static_cast<std::size_t>(
-      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr && t.use_count() == 1; }));
+  return static_cast<std::size_t>(std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) {
+    return t != nullptr && t.use_count() == 1;
+  }));
 }
 
 }  // namespace mavi::mapping

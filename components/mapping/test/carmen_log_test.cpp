@@ -24,8 +24,8 @@ std::string flaser(int n, const Pose2& odom, double stamp) {
   s << "FLASER " << n;
   for (int i = 0; i < n; ++i) s << ' ' << 1.0 + 0.01 * i;
   const Pose2 laser = compose(odom, {0.2, 0, 0});
-  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.theta << ' ' << odom.x << ' ' << odom.y << ' ' << odom.theta
-    << ' ' << stamp << " nohost " << stamp - 1000 << '\n';
+  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.theta << ' ' << odom.x << ' ' << odom.y
+    << ' ' << odom.theta << ' ' << stamp << " nohost " << stamp - 1000 << '\n';
   return s.str();
 }
 
@@ -39,8 +39,8 @@ std::string robotlaser1(int n, int m, const Pose2& robot, double stamp) {
   s << ' ' << m;
   for (int i = 0; i < m; ++i) s << " 0.5";
   const Pose2 laser = compose(robot, {0.1, 0.05, 0.1});
-  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.theta << ' ' << robot.x << ' ' << robot.y << ' ' << robot.theta
-    << " 0.3 0.1 0.5 0.2 0.0 " << stamp << " host " << stamp - 1000 << '\n';
+  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.theta << ' ' << robot.x << ' ' << robot.y
+    << ' ' << robot.theta << " 0.3 0.1 0.5 0.2 0.0 " << stamp << " host " << stamp - 1000 << '\n';
   return s.str();
 }
 
@@ -106,9 +106,10 @@ TEST(CarmenLog, RobotLaser1TakesItsAnglesRangeAndLaserPoseFromTheLine) {
 }
 
 TEST(CarmenLog, MixedBeamCountsAndMessagesInFileOrder) {
-  const std::string text = flaser(180, {}, 10) + "ODOM 0 0 0 0 0 0 10.5 host 0.5\n" + flaser(361, {}, 11) +
-                           robotlaser1(7, 0, {}, 12) + "SYNC tag 12.1 host 2.1\n" + robotlaser1(2, 2, {}, 13) +
-                           "\n   \n" + "RLASER 2 1 1 0 0 0 0 0 0 13.5 host 3.5\n" + "NMEAGGA 1 2 3\n" +
+  const std::string text = flaser(180, {}, 10) + "ODOM 0 0 0 0 0 0 10.5 host 0.5\n" +
+                           flaser(361, {}, 11) + robotlaser1(7, 0, {}, 12) +
+                           "SYNC tag 12.1 host 2.1\n" + robotlaser1(2, 2, {}, 13) + "\n   \n" +
+                           "RLASER 2 1 1 0 0 0 0 0 0 13.5 host 3.5\n" + "NMEAGGA 1 2 3\n" +
                            "SOMETHINGNEW 1 2 3\n" + "TRUEPOS 0 0 0 0 0 0 14 host 4\n" +
                            "ODOM 1 0 0 0 0 0 14.5 host 4.5\n";
   const auto log = parse(text);
@@ -125,7 +126,8 @@ TEST(CarmenLog, MixedBeamCountsAndMessagesInFileOrder) {
 }
 
 TEST(CarmenLog, TimestampsThatStepBackAreKeptInFileOrder) {
-  const auto log = parse(flaser(180, {}, 577.998) + flaser(180, {}, 577.100) + flaser(180, {}, 578.2));
+  const auto log =
+      parse(flaser(180, {}, 577.998) + flaser(180, {}, 577.100) + flaser(180, {}, 578.2));
   ASSERT_EQ(log.scans.size(), 3u);
   EXPECT_DOUBLE_EQ(log.scans[0].stamp, 577.998);
   EXPECT_DOUBLE_EQ(log.scans[1].stamp, 577.100);
@@ -145,12 +147,13 @@ TEST(CarmenLog, ParamsAreKeptAndSetTheFrontLasersRange) {
   ASSERT_EQ(log.scans.size(), 2u);
   EXPECT_DOUBLE_EQ(log.scans[0].max_range, 50.0);
   EXPECT_DOUBLE_EQ(log.scans[1].max_range, 30.0);  // ROBOTLASER1 says its own
-  EXPECT_EQ(log.offset_mismatches, 0u);            // the FLASER laser is 0.2 m ahead, as the PARAM says
+  EXPECT_EQ(log.offset_mismatches, 0u);  // the FLASER laser is 0.2 m ahead, as the PARAM says
   EXPECT_EQ(log.skipped_lines, 0u);
 }
 
 TEST(CarmenLog, AFrontLaserOffsetThatDisagreesWithTheLinesIsCounted) {
-  const auto log = parse("PARAM robot_frontlaser_offset 0.0 nohost 0\n" + flaser(180, {}, 1) + flaser(180, {}, 2));
+  const auto log = parse("PARAM robot_frontlaser_offset 0.0 nohost 0\n" + flaser(180, {}, 1) +
+                         flaser(180, {}, 2));
   EXPECT_EQ(log.offset_mismatches, 2u);
   expect_pose(log.scans[0].laser_offset, 0.2, 0, 0);  // the lines' poses are kept
 }
@@ -196,30 +199,30 @@ TEST(CarmenLog, MalformedLinesThrowWithTheirLineNumber) {
   const std::string rl_head = "ROBOTLASER1 0 -1.57 3.14 0.01 30 0.01 0 ";
   const std::string rl_tail = " 0 0 0 0 0 0 0 0 0 0 0 5 host 1";
   const std::string cases[] = {
-      "FLASER 3" + ranges(2) + tail,                   // one range short
-      "FLASER 3" + ranges(4) + tail,                   // one range too many
-      "FLASER",                                        // no beam count
-      "FLASER -1" + tail,                              // negative count
-      "FLASER 99999999999" + ranges(3) + tail,         // huge count
-      "FLASER 2.5" + ranges(2) + tail,                 // count not an integer
-      "FLASER 3 1.5 x 1.5" + tail,                     // range not a number
+      "FLASER 3" + ranges(2) + tail,                       // one range short
+      "FLASER 3" + ranges(4) + tail,                       // one range too many
+      "FLASER",                                            // no beam count
+      "FLASER -1" + tail,                                  // negative count
+      "FLASER 99999999999" + ranges(3) + tail,             // huge count
+      "FLASER 2.5" + ranges(2) + tail,                     // count not an integer
+      "FLASER 3 1.5 x 1.5" + tail,                         // range not a number
       "FLASER 3" + ranges(3) + " 0 nan 0 0 0 0 5 host 1",  // NaN laser pose
       "FLASER 3" + ranges(3) + " 0 0 0 0 0 inf 5 host 1",  // infinite odometry
       "FLASER 3" + ranges(3) + " 0 0 0 0 0 0 nan host 1",  // NaN stamp
       "FLASER 3" + ranges(3) + " 0 0 0 0 0 0 5 host x",    // logger_ts not a number
-      "ROBOTLASER1 0 -1.57 3.14",                      // cut short
-      rl_head + "3" + ranges(3) + " 2 0.5" + rl_tail,  // one remission short
-      rl_head + "3" + ranges(3) + " -2" + rl_tail,     // negative remission count
-      rl_head + "3" + ranges(3) + " 0" + " 0 0 nan" + rl_tail.substr(6),  // NaN laser pose
+      "ROBOTLASER1 0 -1.57 3.14",                          // cut short
+      rl_head + "3" + ranges(3) + " 2 0.5" + rl_tail,      // one remission short
+      rl_head + "3" + ranges(3) + " -2" + rl_tail,         // negative remission count
+      rl_head + "3" + ranges(3) + " 0" + " 0 0 nan" + rl_tail.substr(6),       // NaN laser pose
       "ROBOTLASER1 0 nan 3.14 0.01 30 0.01 0 3" + ranges(3) + " 0" + rl_tail,  // NaN start angle
-      "ODOM 0 0 0 0 0 0 2 host",                       // too few
-      "ODOM 0 0 0 0 0 0 2 host 1 7",                   // too many
-      "ODOM 0 zero 0 0 0 0 2 host 1",                  // not a number
-      "ODOM 0 0 nan 0 0 0 2 host 1",                   // NaN pose
-      "PARAM name host 1",                             // no value
-      "PARAM name value host x",                       // logger_ts not a number
-      "PARAM robot_front_laser_max fifty host 1",      // a used PARAM that is not a number
-      "PARAM robot_front_laser_max -5 host 1",         // a maximum range must be positive
+      "ODOM 0 0 0 0 0 0 2 host",                                               // too few
+      "ODOM 0 0 0 0 0 0 2 host 1 7",                                           // too many
+      "ODOM 0 zero 0 0 0 0 2 host 1",                                          // not a number
+      "ODOM 0 0 nan 0 0 0 2 host 1",                                           // NaN pose
+      "PARAM name host 1",                                                     // no value
+      "PARAM name value host x",                   // logger_ts not a number
+      "PARAM robot_front_laser_max fifty host 1",  // a used PARAM that is not a number
+      "PARAM robot_front_laser_max -5 host 1",     // a maximum range must be positive
   };
   for (const std::string& bad : cases) {
     const std::string what = error_of(bad);

@@ -31,11 +31,14 @@ SyntheticRun exact_run(const std::vector<Pose2>& path) {
 
 std::vector<Pose2> run_odometry(const SyntheticRun& run, LaserOdometry& odometry) {
   std::vector<Pose2> poses;
-  for (const ScanInput& s : run.scans) poses.push_back(odometry.add(s, scan_points(s, BeamLimits{}, 360)));
+  for (const ScanInput& s : run.scans)
+    poses.push_back(odometry.add(s, scan_points(s, BeamLimits{}, 360)));
   return poses;
 }
 
-double heading_error(const Pose2& a, const Pose2& b) { return std::abs(wrap_angle(a.theta - b.theta)); }
+double heading_error(const Pose2& a, const Pose2& b) {
+  return std::abs(wrap_angle(a.theta - b.theta));
+}
 
 }  // namespace
 
@@ -87,7 +90,8 @@ TEST(LaserOdometry, OffOrWithTooFewPointsTheOdometryIsTakenAsItIs) {
   off.enabled = false;
   LaserOdometry plain(off, MatcherParams{}, 0.05, BeamLimits{});
   const std::vector<Pose2> poses = run_odometry(run, plain);
-  for (std::size_t i = 0; i < path.size(); ++i) EXPECT_NEAR(poses[i].theta, run.scans[i].odom.theta, 1e-9);
+  for (std::size_t i = 0; i < path.size(); ++i)
+    EXPECT_NEAR(poses[i].theta, run.scans[i].odom.theta, 1e-9);
 
   LaserOdometry odometry(LaserOdometryParams{}, MatcherParams{}, 0.05, BeamLimits{});
   odometry.add(run.scans[0], scan_points(run.scans[0], BeamLimits{}, 360));

@@ -31,9 +31,8 @@ class MapIoTest : public ::testing::Test {
   void SetUp() override {
     std::random_device rd;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("mavi_map_io_test_" + std::string(info->name()) + "_" + std::to_string(rd()) +
-            std::to_string(rd()));
+    dir_ = fs::temp_directory_path() / ("mavi_map_io_test_" + std::string(info->name()) + "_" +
+                                        std::to_string(rd()) + std::to_string(rd()));
     fs::create_directories(dir_);
   }
   void TearDown() override {
@@ -58,8 +57,8 @@ class MapIoTest : public ::testing::Test {
 
   // A P5 image from raw bytes (row 0 = top).
   static std::string p5(int w, int h, const std::vector<std::uint8_t>& px, int maxval = 255) {
-    std::string s = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n" +
-                    std::to_string(maxval) + "\n";
+    std::string s =
+        "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n" + std::to_string(maxval) + "\n";
     s.append(px.begin(), px.end());
     return s;
   }
@@ -81,7 +80,8 @@ void expect_error(const std::function<void()>& fn, std::initializer_list<std::st
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();
     for (const std::string& n : needles) {
-      EXPECT_NE(msg.find(n), std::string::npos) << "message \"" << msg << "\" lacks \"" << n << "\"";
+      EXPECT_NE(msg.find(n), std::string::npos)
+          << "message \"" << msg << "\" lacks \"" << n << "\"";
     }
     return;
   } catch (...) {
@@ -171,7 +171,8 @@ TEST_F(MapIoTest, SaveThresholdsLikeMapSaver) {
   save_map(g, path("map.yaml"));
   EXPECT_EQ(pixels_of(read(path("map.pgm")), 7),
             (std::vector<std::uint8_t>{205, 254, 254, 205, 205, 0, 0}));
-  EXPECT_EQ(load_map(path("map.yaml")).data, (std::vector<std::int8_t>{-1, 0, 0, -1, -1, 100, 100}));
+  EXPECT_EQ(load_map(path("map.yaml")).data,
+            (std::vector<std::int8_t>{-1, 0, 0, -1, -1, 100, 100}));
 
   // Other thresholds are written to the YAML and used for classification.
   save_map(g, path("other.yaml"), {.occupied_thresh = 0.5, .free_thresh = 0.1, .negate = false});
@@ -239,20 +240,23 @@ TEST_F(MapIoTest, TrinaryBoundariesAreStrictLikeMapServer) {
   // p = (255 - v) / 255; with occupied 0.6 and free 0.2: v = 102 → p = 0.6 (not > 0.6) → -1;
   // v = 204 → p = 0.2 (not < 0.2) → -1; v = 101 → 100; v = 205 → 0.
   write("map.pgm", p5(4, 1, {102, 204, 101, 205}));
-  write_yaml("", "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.6\n"
-                 "free_thresh: 0.2\n");
+  write_yaml("",
+             "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.6\n"
+             "free_thresh: 0.2\n");
   EXPECT_EQ(load_map(path("map.yaml")).data, (std::vector<std::int8_t>{-1, -1, 100, 0}));
 }
 
 TEST_F(MapIoTest, NegateInvertsInterpretation) {
   write("map.pgm", p5(3, 1, {0, 255, 205}));
-  write_yaml("", "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\noccupied_thresh: 0.65\n"
-                 "free_thresh: 0.196\n");
+  write_yaml("",
+             "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\noccupied_thresh: 0.65\n"
+             "free_thresh: 0.196\n");
   // negate: p = v / 255 → 0 free, 255 occupied, 205 (p = 0.80) occupied.
   EXPECT_EQ(load_map(path("map.yaml")).data, (std::vector<std::int8_t>{0, 100, 100}));
 
-  write_yaml("", "resolution: 0.1\norigin: [0, 0, 0]\nnegate: true\noccupied_thresh: 0.65\n"
-                 "free_thresh: 0.196\n");
+  write_yaml("",
+             "resolution: 0.1\norigin: [0, 0, 0]\nnegate: true\noccupied_thresh: 0.65\n"
+             "free_thresh: 0.196\n");
   EXPECT_EQ(load_map(path("map.yaml")).data, (std::vector<std::int8_t>{0, 100, 100}));
 }
 
@@ -270,8 +274,9 @@ TEST_F(MapIoTest, ScaleModeMapsInBetweenLinearly) {
   // v = 204 → p = 0.2 → 0 (boundary, rint(0)); v = 51 → p = 0.8 → 100 (boundary, ratio 1);
   // v = 0 → 100 (occupied); v = 255 → 0 (free).
   write("map.pgm", p5(6, 1, {153, 102, 204, 51, 0, 255}));
-  write_yaml("mode: scale\n", "resolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
-                              "occupied_thresh: 0.8\nfree_thresh: 0.2\n");
+  write_yaml("mode: scale\n",
+             "resolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+             "occupied_thresh: 0.8\nfree_thresh: 0.2\n");
   EXPECT_EQ(load_map(path("map.yaml")).data, (std::vector<std::int8_t>{33, 67, 0, 100, 100, 0}));
 }
 
@@ -335,9 +340,9 @@ TEST_F(MapIoTest, UnknownKeyListsKnownKeys) {
   const std::string yaml = write("map.yaml",
                                  "image: map.pgm\nresolutoin: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
                                  "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
-  expect_error([&] { load_map(yaml); },
-               {yaml, "'resolutoin'", "unknown", "image, resolution, origin, negate, "
-                                                 "occupied_thresh, free_thresh, mode"});
+  expect_error([&] { load_map(yaml); }, {yaml, "'resolutoin'", "unknown",
+                                         "image, resolution, origin, negate, "
+                                         "occupied_thresh, free_thresh, mode"});
 }
 
 TEST_F(MapIoTest, DuplicateKey) {
@@ -388,14 +393,15 @@ TEST_F(MapIoTest, BadResolution) {
   const char* bodies[] = {"0", "-0.05", ".nan", ".inf", "abc", "[1]", ""};
   for (const char* value : bodies) {
     SCOPED_TRACE(value);
-    const std::string yaml = write("map.yaml", std::string("image: map.pgm\nresolution: ") +
-                                                   value + "\norigin: [0, 0, 0]\nnegate: 0\n"
+    const std::string yaml = write("map.yaml", std::string("image: map.pgm\nresolution: ") + value +
+                                                   "\norigin: [0, 0, 0]\nnegate: 0\n"
                                                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
     expect_error([&] { load_map(yaml); }, {yaml, "'resolution'"});
   }
-  const std::string nan = write("map.yaml", std::string("image: map.pgm\nresolution: .nan\n"
-                                                        "origin: [0, 0, 0]\nnegate: 0\n"
-                                                        "occupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  const std::string nan =
+      write("map.yaml", std::string("image: map.pgm\nresolution: .nan\n"
+                                    "origin: [0, 0, 0]\nnegate: 0\n"
+                                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n"));
   expect_error([&] { load_map(nan); }, {"'resolution'", "NaN"});
 }
 
@@ -436,26 +442,30 @@ TEST_F(MapIoTest, ThresholdsOutOfRange) {
 
 TEST_F(MapIoTest, BadOrigin) {
   write("map.pgm", p5(1, 1, {0}));
-  const char* origins[] = {"[0, 0]", "[0, 0, 0, 0]", "3", "{x: 1}", "[0, .nan, 0]", "[0, a, 0]",
+  const char* origins[] = {"[0, 0]",      "[0, 0, 0, 0]", "3",
+                           "{x: 1}",      "[0, .nan, 0]", "[0, a, 0]",
                            "[0, [1], 0]", "[.inf, 0, 0]", ""};
   for (const char* origin : origins) {
     SCOPED_TRACE(origin);
     const std::string yaml = write("map.yaml", std::string("image: map.pgm\nresolution: 1\n"
                                                            "origin: ") +
-                                                   origin + "\nnegate: 0\n"
+                                                   origin +
+                                                   "\nnegate: 0\n"
                                                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
     expect_error([&] { load_map(yaml); }, {yaml, "'origin'"});
   }
-  const std::string yaml = write("map.yaml", std::string("image: map.pgm\nresolution: 1\n"
-                                                         "origin: [1, 2]\nnegate: 0\n"
-                                                         "occupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  const std::string yaml =
+      write("map.yaml", std::string("image: map.pgm\nresolution: 1\n"
+                                    "origin: [1, 2]\nnegate: 0\n"
+                                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n"));
   expect_error([&] { load_map(yaml); }, {"3 numbers", "2 elements"});
 }
 
 TEST_F(MapIoTest, BadNegateAndMode) {
   write("map.pgm", p5(1, 1, {0}));
-  const std::string body = "image: map.pgm\nresolution: 1\norigin: [0, 0, 0]\n"
-                           "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const std::string body =
+      "image: map.pgm\nresolution: 1\norigin: [0, 0, 0]\n"
+      "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
   for (const char* negate : {"2", "maybe", "[0]", "0.5"}) {
     SCOPED_TRACE(negate);
     const std::string yaml = write("map.yaml", body + "negate: " + negate + "\n");

@@ -39,24 +39,29 @@ class MappingComponentTest : public ::testing::Test {
     options.diagnostics_period = Duration(0);
     runtime = std::make_unique<Runtime>(options);
     const auto& type = ComponentRegistry::instance().get("mavi::Mapping");
-    runtime->add_component("mavi::Mapping", "mapping", Parameters(type.description.parameters, values, "test"));
+    runtime->add_component("mavi::Mapping", "mapping",
+                           Parameters(type.description.parameters, values, "test"));
     auto& ctx = runtime->create_context("test");
     scans = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
     odom = ctx.create_publisher<nav_msgs::msg::Odometry>("odom", Qos::reliable(50));
     tf_static = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
     poses = ctx.create_subscription<geometry_msgs::msg::PoseWithCovarianceStamped>(
-        "pose", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::PoseWithCovarianceStamped> m) {
+        "pose", Qos::reliable(10),
+        [this](std::shared_ptr<const geometry_msgs::msg::PoseWithCovarianceStamped> m) {
           last_pose = *m;
           ++pose_count;
         });
-    tf = ctx.create_subscription<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
-      for (const auto& t : m->transforms())
-        if (t.header().frame_id() == "map" && t.child_frame_id() == "odom") last_map_to_odom = t;
-    });
-    maps = ctx.create_subscription<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::OccupancyGrid> m) {
-      last_map = *m;
-      ++map_count;
-    });
+    tf = ctx.create_subscription<tf2_msgs::msg::TFMessage>(
+        "tf", Qos::reliable(100), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+          for (const auto& t : m->transforms())
+            if (t.header().frame_id() == "map" && t.child_frame_id() == "odom")
+              last_map_to_odom = t;
+        });
+    maps = ctx.create_subscription<nav_msgs::msg::OccupancyGrid>(
+        "map", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::OccupancyGrid> m) {
+          last_map = *m;
+          ++map_count;
+        });
     runtime->start(false);
     tf2_msgs::msg::TFMessage mount;
     geometry_msgs::msg::TransformStamped t;
@@ -114,9 +119,11 @@ class MappingComponentTest : public ::testing::Test {
 };
 
 TEST_F(MappingComponentTest, MapsTheLoopWorldAndPublishesPoseTransformAndMap) {
-  const testing::SyntheticRun run = testing::simulate(testing::loop_world(), testing::loop_path(), 5);
+  const testing::SyntheticRun run =
+      testing::simulate(testing::loop_world(), testing::loop_path(), 5);
   const Pose2 first = run.truth.front();
-  start({{"initial_pose", std::vector<double>{first.x, first.y, first.theta}}, {"map_period_s", 1.0}});
+  start({{"initial_pose", std::vector<double>{first.x, first.y, first.theta}},
+         {"map_period_s", 1.0}});
   const std::size_t n = 260;  // along the first long side, round the corner and up the next
   for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(feed(run.scans[i])) << "no pose for scan " << i;
   const Pose2 truth = run.truth[n - 1];
@@ -130,16 +137,20 @@ TEST_F(MappingComponentTest, MapsTheLoopWorldAndPublishesPoseTransformAndMap) {
   // map -> odom ⊕ odom -> base_link is the pose in map.
   ASSERT_TRUE(last_map_to_odom.has_value());
   const auto& tr = last_map_to_odom->transform();
-  const Pose2 chained = compose(Pose2{tr.translation().x(), tr.translation().y(), yaw_of(tr.rotation())}, run.scans[n - 1].odom);
+  const Pose2 chained =
+      compose(Pose2{tr.translation().x(), tr.translation().y(), yaw_of(tr.rotation())},
+              run.scans[n - 1].odom);
   EXPECT_NEAR(chained.x, p.position().x(), 1e-6);
   EXPECT_NEAR(chained.y, p.position().y(), 1e-6);
   // The map: published (stamps span 26 s: at most one a second) with walls and free space.
-  for (int k = 0; k < 100 && map_count == 0; ++k) runtime->spin_some(), std::this_thread::sleep_for(1ms);
+  for (int k = 0; k < 100 && map_count == 0; ++k)
+    runtime->spin_some(), std::this_thread::sleep_for(1ms);
   ASSERT_GE(map_count, 2u);
   EXPECT_LE(map_count, 27u);
   EXPECT_EQ(last_map.header().frame_id(), "map");
   EXPECT_FLOAT_EQ(last_map.info().resolution(), 0.05f);
-  ASSERT_EQ(last_map.data().size(), static_cast<std::size_t>(last_map.info().width()) * last_map.info().height());
+  ASSERT_EQ(last_map.data().size(),
+            static_cast<std::size_t>(last_map.info().width()) * last_map.info().height());
   std::size_t occupied = 0, free = 0;
   for (std::int8_t v : last_map.data()) occupied += v == 100, free += v == 0;
   EXPECT_GT(occupied, 500u);
@@ -147,7 +158,8 @@ TEST_F(MappingComponentTest, MapsTheLoopWorldAndPublishesPoseTransformAndMap) {
 }
 
 TEST_F(MappingComponentTest, ScansWithoutOdometryOrInAnotherFrameOrBrokenAreSkipped) {
-  const testing::SyntheticRun run = testing::simulate(testing::loop_world(), testing::loop_path(), 5);
+  const testing::SyntheticRun run =
+      testing::simulate(testing::loop_world(), testing::loop_path(), 5);
   start({});
   ASSERT_TRUE(feed(run.scans[0]));
   EXPECT_FALSE(feed(run.scans[1], "camera")) << "a scan in a frame without a mount was used";
@@ -159,7 +171,8 @@ TEST_F(MappingComponentTest, ScansWithoutOdometryOrInAnotherFrameOrBrokenAreSkip
 }
 
 TEST(MappingComponentParams, AMisspeltSlamParameterIsAnError) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mavi_slam_params_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("mavi_slam_params_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "slam.yaml";
   std::ofstream(file) << "particles: 10\nlinear_updte: 0.3\n";
@@ -168,7 +181,9 @@ TEST(MappingComponentParams, AMisspeltSlamParameterIsAnError) {
   Runtime runtime(options);
   const auto& type = ComponentRegistry::instance().get("mavi::Mapping");
   try {
-    runtime.add_component("mavi::Mapping", "mapping", Parameters(type.description.parameters, {{"slam_file", file.string()}}, "test"));
+    runtime.add_component(
+        "mavi::Mapping", "mapping",
+        Parameters(type.description.parameters, {{"slam_file", file.string()}}, "test"));
     FAIL() << "the misspelt name was accepted";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("linear_updte"), std::string::npos) << e.what();

@@ -14,7 +14,8 @@ using namespace mavi::mapping::testing;
 
 namespace {
 
-std::vector<Pose2> run_slam(const SyntheticRun& run, std::uint64_t seed, int threads, const SlamParams& params = {}) {
+std::vector<Pose2> run_slam(const SyntheticRun& run, std::uint64_t seed, int threads,
+                            const SlamParams& params = {}) {
   RbpfSlam slam(params, seed, threads);
   slam.set_initial_pose(run.truth.front());
   for (const ScanInput& s : run.scans) slam.add_scan(s);
@@ -29,7 +30,8 @@ TEST(RbpfSlam, ClosesTheLoopOfTheSyntheticWorldAndItsMapMatchesTheWalls) {
   const auto world = loop_world();
   const SyntheticRun run = simulate(world, loop_path(), 7);
   // The odometry really is off: by the end it is far from the truth.
-  const Pose2 odom_end = compose(run.truth.front(), between(run.scans.front().odom, run.scans.back().odom));
+  const Pose2 odom_end =
+      compose(run.truth.front(), between(run.scans.front().odom, run.scans.back().odom));
   ASSERT_GT(position_error(odom_end, run.truth.back()), 0.5);
 
   SlamParams params;
@@ -42,7 +44,8 @@ TEST(RbpfSlam, ClosesTheLoopOfTheSyntheticWorldAndItsMapMatchesTheWalls) {
   double worst = 0, worst_heading = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     worst = std::max(worst, position_error(poses[i], run.truth[i]));
-    worst_heading = std::max(worst_heading, std::abs(wrap_angle(poses[i].theta - run.truth[i].theta)));
+    worst_heading =
+        std::max(worst_heading, std::abs(wrap_angle(poses[i].theta - run.truth[i].theta)));
   }
   EXPECT_LT(worst, 0.10);
   EXPECT_LT(worst_heading, 1.5 * M_PI / 180);
@@ -73,7 +76,8 @@ TEST(RbpfSlam, ClosesTheLoopOfTheSyntheticWorldAndItsMapMatchesTheWalls) {
   ASSERT_GT(checked, 500);
   EXPECT_GT(static_cast<double>(occupied) / checked, 0.97) << occupied << " of " << checked;
   // The inside of the corridor is free.
-  const int cx = static_cast<int>((10 - grid.origin_x) / grid.resolution), cy = static_cast<int>((1.5 - grid.origin_y) / grid.resolution);
+  const int cx = static_cast<int>((10 - grid.origin_x) / grid.resolution),
+            cy = static_cast<int>((1.5 - grid.origin_y) / grid.resolution);
   EXPECT_EQ(grid.at(cx, cy), 0);
 }
 
@@ -84,7 +88,8 @@ TEST(RbpfSlam, ARunRepeatsForItsSeedWhateverTheThreadCount) {
   part.truth.resize(250);
   SlamParams params;
   params.particles = 8;
-  const auto one = run_slam(part, 5, 1, params), two = run_slam(part, 5, 2, params), again = run_slam(part, 5, 2, params);
+  const auto one = run_slam(part, 5, 1, params), two = run_slam(part, 5, 2, params),
+             again = run_slam(part, 5, 2, params);
   const auto other = run_slam(part, 6, 2, params);
   ASSERT_EQ(one.size(), two.size());
   bool differs = false;
@@ -103,7 +108,8 @@ TEST(RbpfSlam, EveryScanGetsAPoseAndOnlyMotionUpdates) {
   params.particles = 4;
   RbpfSlam slam(params, 1, 1);
   slam.set_initial_pose(run.truth.front());
-  for (int k = 0; k < 5; ++k) EXPECT_EQ(slam.add_scan(run.scans.front()).updated, k == 0);  // standing still
+  for (int k = 0; k < 5; ++k)
+    EXPECT_EQ(slam.add_scan(run.scans.front()).updated, k == 0);  // standing still
   std::size_t updates = 0;
   for (std::size_t i = 1; i < 60; ++i) updates += slam.add_scan(run.scans[i]).updated ? 1 : 0;
   EXPECT_EQ(slam.trajectory().size(), 64u);
@@ -153,11 +159,13 @@ TEST(RbpfSlam, ABeamWithoutAReturnClearsAsFarAsTheSensorReachesWhenAsked) {
     slam.add_scan(scan);
     const TiledMap& map = slam.best_map();
     const auto cell = [&](double x, double y) {
-      return map.counts(static_cast<int>(std::floor(x / params.resolution)), static_cast<int>(std::floor(y / params.resolution)));
+      return map.counts(static_cast<int>(std::floor(x / params.resolution)),
+                        static_cast<int>(std::floor(y / params.resolution)));
     };
     EXPECT_EQ(cell(19.0, 20.01).first, 0) << "the wall's beam crosses free cells";
     EXPECT_GT(cell(19.0, 20.01).second, 0);
-    EXPECT_EQ(cell(25.0, 20.01).second > 0, clear) << "straight ahead, 5 m: seen only when no return clears";
+    EXPECT_EQ(cell(25.0, 20.01).second > 0, clear)
+        << "straight ahead, 5 m: seen only when no return clears";
     EXPECT_EQ(cell(25.0, 20.01).first, 0) << "no return is never a hit";
     EXPECT_EQ(cell(33.0, 20.01).second, 0) << "beyond the lidar's 12 m nothing is known";
   }
@@ -176,7 +184,8 @@ TEST(RbpfSlam, LocalizesInAFixedMap) {
 
   RbpfSlam localizer(params, 4, 2);
   const Pose2 start = run.truth[300];
-  localizer.localize_in(map, Pose2{start.x + 0.15, start.y - 0.1, start.theta + 0.05}, Eigen::Vector3d(0.1, 0.1, 0.05));
+  localizer.localize_in(map, Pose2{start.x + 0.15, start.y - 0.1, start.theta + 0.05},
+                        Eigen::Vector3d(0.1, 0.1, 0.05));
   EXPECT_TRUE(localizer.localizing());
   PoseEstimate e;
   for (std::size_t i = 300; i < 500; ++i) e = localizer.add_scan(run.scans[i]);
@@ -200,8 +209,11 @@ TEST(RbpfSlam, InAMapOfSolidCellsTheRangeOffsetTakesOutTheHalfCellPull) {
   grid.width = 160;
   grid.height = 40;
   grid.data.assign(static_cast<std::size_t>(grid.width * grid.height), 0);
-  for (int ix = 0; ix < grid.width; ++ix) grid.data[static_cast<std::size_t>(ix)] = grid.data[static_cast<std::size_t>(39 * grid.width + ix)] = 100;
-  for (int iy = 0; iy < grid.height; ++iy) grid.data[static_cast<std::size_t>(iy * grid.width)] = 100;
+  for (int ix = 0; ix < grid.width; ++ix)
+    grid.data[static_cast<std::size_t>(ix)] =
+        grid.data[static_cast<std::size_t>(39 * grid.width + ix)] = 100;
+  for (int iy = 0; iy < grid.height; ++iy)
+    grid.data[static_cast<std::size_t>(iy * grid.width)] = 100;
   std::vector<Segment> surfaces;
   surfaces.push_back({0.05, 0.05, 100, 0.05});
   surfaces.push_back({0.05, 1.95, 100, 1.95});
@@ -212,8 +224,10 @@ TEST(RbpfSlam, InAMapOfSolidCellsTheRangeOffsetTakesOutTheHalfCellPull) {
   scan.angle_increment = 2 * M_PI / 360;
   scan.max_range = 12.0;
   for (int i = 0; i < 360; ++i) {
-    const double r = cast(surfaces, truth.x, truth.y, scan.angle_min + i * scan.angle_increment, scan.max_range);
-    scan.ranges.push_back(r < scan.max_range ? static_cast<float>(r) : std::numeric_limits<float>::infinity());
+    const double r =
+        cast(surfaces, truth.x, truth.y, scan.angle_min + i * scan.angle_increment, scan.max_range);
+    scan.ranges.push_back(r < scan.max_range ? static_cast<float>(r)
+                                             : std::numeric_limits<float>::infinity());
   }
   double error[2];
   for (const double offset : {0.0, 0.025}) {
@@ -236,18 +250,21 @@ TEST(RbpfSlam, InAMapOfSolidCellsTheRangeOffsetTakesOutTheHalfCellPull) {
 
 TEST(RbpfSlam, TheIntelLogsFirstSixHundredScansStayWithinTheirRelations) {
   const CarmenLog log = read_carmen_log(MAVI_SOURCE_DIR "/tests/data/intel_first600.clf");
-  const std::vector<Relation> relations = read_relations(MAVI_SOURCE_DIR "/tests/data/intel_first600.relations");
+  const std::vector<Relation> relations =
+      read_relations(MAVI_SOURCE_DIR "/tests/data/intel_first600.relations");
   ASSERT_EQ(log.scans.size(), 600u);
   RbpfSlam slam(SlamParams{}, 1, 2);
   for (const LaserReading& r : log.scans)
-    slam.add_scan(ScanInput{r.stamp, r.odom, r.laser_offset, r.angle_min, r.angle_increment, r.max_range, r.ranges});
+    slam.add_scan(ScanInput{r.stamp, r.odom, r.laser_offset, r.angle_min, r.angle_increment,
+                            r.max_range, r.ranges});
   const std::vector<Pose2> poses = slam.trajectory();
   std::vector<StampedPose> trajectory, odometry;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     trajectory.push_back({log.scans[i].stamp, poses[i]});
     odometry.push_back({log.scans[i].stamp, log.scans[i].odom});
   }
-  const RelationError e = relation_error(trajectory, relations), raw = relation_error(odometry, relations);
+  const RelationError e = relation_error(trajectory, relations),
+                      raw = relation_error(odometry, relations);
   EXPECT_EQ(e.unmatched, 0u);
   EXPECT_GE(e.used, 40u);
   // Measured: 0.018 m, against 0.009 m for the odometry, which is good over this first slice
@@ -269,7 +286,8 @@ TEST(SlamParamsIo, NamesAreCheckedAndValuesMustBeNumbers) {
     FAIL() << "a misspelt name was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("particels"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos);  // the known names are listed
+    EXPECT_NE(std::string(e.what()).find("particles"),
+              std::string::npos);  // the known names are listed
   }
   EXPECT_THROW(set_slam_param(p, "particles", "12.5"), std::invalid_argument);
   EXPECT_THROW(set_slam_param(p, "resolution", "abc"), std::invalid_argument);

@@ -27,7 +27,8 @@ TEST(RelationMetric, AnIdentityTrajectoryAgainstZeroMotionsHasNoError) {
 }
 
 TEST(RelationMetric, ATrajectoryThatAgreesWithItsRelationsHasNoError) {
-  const std::vector<StampedPose> trajectory{{0, {1, 2, 0.3}}, {1, {4, -1, 2.9}}, {2, {-3, 0.5, -2.0}}};
+  const std::vector<StampedPose> trajectory{
+      {0, {1, 2, 0.3}}, {1, {4, -1, 2.9}}, {2, {-3, 0.5, -2.0}}};
   std::vector<Relation> relations;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -54,7 +55,8 @@ TEST(RelationMetric, AKnownRotationAndTranslationError) {
   //     = (1.7, −3.4, −π/2 + 0.3), so δ = x_i⁻¹ ⊕ x_j = (1.3, 2.4, π/2 + 0.3).
   // δ* = (1, 2, π/2): e = δ*⁻¹ ⊕ δ has translation R(−π/2)·((1.3, 2.4) − (1, 2)) =
   // R(−π/2)·(0.3, 0.4) = (0.4, −0.3), |e_t| = 0.5 m, and rotation 0.3 rad = 17.188733853924695°.
-  const std::vector<StampedPose> trajectory{{10, {3, -1, M_PI}}, {11, {1.7, -3.4, -M_PI / 2 + 0.3}}};
+  const std::vector<StampedPose> trajectory{{10, {3, -1, M_PI}},
+                                            {11, {1.7, -3.4, -M_PI / 2 + 0.3}}};
   const auto e = relation_error(trajectory, {{10, 11, {1, 2, M_PI / 2}}});
   EXPECT_NEAR(e.trans_mean_m, 0.5, 1e-12);
   EXPECT_NEAR(e.rot_mean_deg, 0.3 * kDeg, 1e-10);
@@ -106,7 +108,8 @@ TEST(RelationMetric, TheToleranceIsRespected) {
 
 TEST(RelationMetric, TheNearestStampWinsNotTheFirstWithinTolerance) {
   // Intel logs scans about 1 ms apart: the relation's stamp must pick its own scan.
-  const std::vector<StampedPose> trajectory{{0, {}}, {1.0, {5, 0, 0}}, {1.0008, {1, 0, 0}}, {0.9993, {7, 0, 0}}};
+  const std::vector<StampedPose> trajectory{
+      {0, {}}, {1.0, {5, 0, 0}}, {1.0008, {1, 0, 0}}, {0.9993, {7, 0, 0}}};
   const auto e = relation_error(trajectory, {{0, 1.0007, {1, 0, 0}}}, 1e-3);
   EXPECT_EQ(e.used, 1u);
   EXPECT_NEAR(e.trans_mean_m, 0, 1e-12);
@@ -115,9 +118,11 @@ TEST(RelationMetric, TheNearestStampWinsNotTheFirstWithinTolerance) {
 }
 
 TEST(RelationMetric, AnUnsortedTrajectoryScoresAsASortedOne) {
-  const std::vector<StampedPose> sorted{{1, {0, 0, 0}}, {2, {1, 0, 0.1}}, {3, {2, 0.5, 0.3}}, {4, {2.5, 1.5, 1.0}}};
+  const std::vector<StampedPose> sorted{
+      {1, {0, 0, 0}}, {2, {1, 0, 0.1}}, {3, {2, 0.5, 0.3}}, {4, {2.5, 1.5, 1.0}}};
   const std::vector<StampedPose> shuffled{sorted[2], sorted[0], sorted[3], sorted[1]};
-  const std::vector<Relation> relations{{1, 2, {1.1, 0, 0.1}}, {2, 3, {1, 0.3, 0.25}}, {3, 4, {1, 1, 0.6}}, {1, 4, {2.5, 1.4, 1.1}}};
+  const std::vector<Relation> relations{
+      {1, 2, {1.1, 0, 0.1}}, {2, 3, {1, 0.3, 0.25}}, {3, 4, {1, 1, 0.6}}, {1, 4, {2.5, 1.4, 1.1}}};
   const auto a = relation_error(sorted, relations), b = relation_error(shuffled, relations);
   EXPECT_EQ(b.used, 4u);
   EXPECT_GT(a.trans_mean_m, 0.01);
@@ -146,11 +151,12 @@ std::string write_file(const std::string& name, const std::string& text) {
 }
 
 TEST(RelationMetric, ReadsRelations) {
-  const auto path = write_file("ok.relations",
-                               "# t1 t2 x y z roll pitch yaw\n"
-                               "976052905.167303 976052911.885496 -0.056990 -0.128430 0.000000 0.000000 0.000000 -1.682210\n"
-                               "\n"
-                               "1134864645.90321 1134864646.32420 0.31293 0.02935 0.00000  0.00000 0.00000 0.24198\r\n");
+  const auto path = write_file(
+      "ok.relations",
+      "# t1 t2 x y z roll pitch yaw\n"
+      "976052905.167303 976052911.885496 -0.056990 -0.128430 0.000000 0.000000 0.000000 -1.682210\n"
+      "\n"
+      "1134864645.90321 1134864646.32420 0.31293 0.02935 0.00000  0.00000 0.00000 0.24198\r\n");
   const auto relations = read_relations(path);
   ASSERT_EQ(relations.size(), 2u);
   EXPECT_DOUBLE_EQ(relations[0].t1, 976052905.167303);
@@ -164,8 +170,9 @@ TEST(RelationMetric, ReadsRelations) {
 
 TEST(RelationMetric, MalformedRelationsThrowWithTheirLineNumber) {
   const std::string good = "1 2 0 0 0 0 0 0\n";
-  for (const std::string bad : {"1 2 0 0 0 0 0", "1 2 0 0 0 0 0 0 9", "1 2 x 0 0 0 0 0", "1 2 0 0 0.5 0 0 0",
-                                "1 2 0 0 0 0.1 0 0", "nan 2 0 0 0 0 0 0", "1 2 0 inf 0 0 0 0"}) {
+  for (const std::string bad :
+       {"1 2 0 0 0 0 0", "1 2 0 0 0 0 0 0 9", "1 2 x 0 0 0 0 0", "1 2 0 0 0.5 0 0 0",
+        "1 2 0 0 0 0.1 0 0", "nan 2 0 0 0 0 0 0", "1 2 0 inf 0 0 0 0"}) {
     const auto path = write_file("bad.relations", good + "# comment\n" + bad + "\n" + good);
     try {
       read_relations(path);
@@ -179,8 +186,8 @@ TEST(RelationMetric, MalformedRelationsThrowWithTheirLineNumber) {
 
 #ifdef MAVI_DATA_DIR
 // The README's "Raw odometry" row: the FLASER odometry poses scored as they are.
-void expect_raw_odometry(const std::string& log_name, double trans_mean, double trans_std, double rot_mean,
-                         double rot_std, double rot_tolerance) {
+void expect_raw_odometry(const std::string& log_name, double trans_mean, double trans_std,
+                         double rot_mean, double rot_std, double rot_tolerance) {
   const std::string base = std::string(MAVI_DATA_DIR "/slam/") + log_name;
   const auto log = read_carmen_log(base + ".clf");
   const auto relations = read_relations(base + ".relations");

@@ -49,7 +49,8 @@ TEST(ScanMatcher, FindsThePoseFromTenCentimetresAndFiveDegreesOff) {
   const TiledMap map = world_map(world, 0.05);
   const Pose2 truth{2.3, 1.9, 0.2};
   const auto points = scan_from(world, truth);
-  for (const Pose2& off : {Pose2{0.1, 0, 0}, Pose2{0, -0.1, 0}, Pose2{0.07, 0.07, 0.087}, Pose2{-0.05, 0.08, -0.087}}) {
+  for (const Pose2& off : {Pose2{0.1, 0, 0}, Pose2{0, -0.1, 0}, Pose2{0.07, 0.07, 0.087},
+                           Pose2{-0.05, 0.08, -0.087}}) {
     const Pose2 guess{truth.x + off.x, truth.y + off.y, truth.theta + off.theta};
     const MatchResult m = match_scan(map, points, guess);
     EXPECT_NEAR(m.pose.x, truth.x, 0.015) << off.x << " " << off.y << " " << off.theta;
@@ -72,6 +73,7 @@ TEST(ScanMatcher, APriorHoldsTheUnconstrainedDirection) {
   const auto points = scan_from(wall, Pose2{0, 0, 0});
   MatchPrior prior{Pose2{0.3, 0, 0}, Eigen::Vector3d(1e4, 1e4, 1e4).asDiagonal(), 0.01};
   const MatchResult m = match_scan(map, points, Pose2{0.3, 0.05, 0}, {}, &prior);
-  EXPECT_NEAR(m.pose.x, 0.3, 0.02);    // held by the prior
-  EXPECT_NEAR(m.pose.y, 0.0, 0.02);    // found by the scan from 5 cm off, to within the wall's quantization
+  EXPECT_NEAR(m.pose.x, 0.3, 0.02);  // held by the prior
+  EXPECT_NEAR(m.pose.y, 0.0,
+              0.02);  // found by the scan from 5 cm off, to within the wall's quantization
 }

@@ -28,8 +28,10 @@ inline std::vector<Segment> loop_world() {
   add_box(w, 0, 0, 20, 12);
   add_box(w, 3, 3, 17, 9);
   // Pillars along the corridor and alcoves in the block's walls.
-  for (double x : {5.0, 9.5, 14.0}) add_box(w, x, 0.6, x + 0.4, 1.0), add_box(w, x + 1, 11.0, x + 1.4, 11.4);
-  for (double y : {4.5, 7.5}) add_box(w, 0.6, y, 1.0, y + 0.4), add_box(w, 19.0, y - 1, 19.4, y - 0.6);
+  for (double x : {5.0, 9.5, 14.0})
+    add_box(w, x, 0.6, x + 0.4, 1.0), add_box(w, x + 1, 11.0, x + 1.4, 11.4);
+  for (double y : {4.5, 7.5})
+    add_box(w, 0.6, y, 1.0, y + 0.4), add_box(w, 19.0, y - 1, 19.4, y - 0.6);
   add_box(w, 6, 3, 7, 3.5);
   add_box(w, 12, 8.5, 13.5, 9);
   add_box(w, 3, 5, 3.5, 6);
@@ -37,7 +39,8 @@ inline std::vector<Segment> loop_world() {
   return w;
 }
 
-inline double cast(const std::vector<Segment>& world, double ox, double oy, double angle, double max_range) {
+inline double cast(const std::vector<Segment>& world, double ox, double oy, double angle,
+                   double max_range) {
   const double dx = std::cos(angle), dy = std::sin(angle);
   double best = max_range;
   for (const Segment& s : world) {
@@ -56,10 +59,12 @@ inline double cast(const std::vector<Segment>& world, double ox, double oy, doub
 // the corners.
 inline std::vector<Pose2> loop_path() {
   std::vector<Pose2> path;
-  const double corners[][2] = {{1.5, 1.5}, {18.5, 1.5}, {18.5, 10.5}, {1.5, 10.5}, {1.5, 1.5}, {18.5, 1.5}};
+  const double corners[][2] = {{1.5, 1.5},  {18.5, 1.5}, {18.5, 10.5},
+                               {1.5, 10.5}, {1.5, 1.5},  {18.5, 1.5}};
   double heading = 0;
   for (int leg = 0; leg < 5; ++leg) {
-    const double ax = corners[leg][0], ay = corners[leg][1], bx = corners[leg + 1][0], by = corners[leg + 1][1];
+    const double ax = corners[leg][0], ay = corners[leg][1], bx = corners[leg + 1][0],
+                 by = corners[leg + 1][1];
     const double target = std::atan2(by - ay, bx - ax);
     while (std::abs(wrap_angle(target - heading)) > 1e-9) {
       const double turn = std::clamp(wrap_angle(target - heading), -0.1, 0.1);
@@ -80,7 +85,8 @@ struct SyntheticRun {
   std::vector<Pose2> truth;
 };
 
-inline SyntheticRun simulate(const std::vector<Segment>& world, const std::vector<Pose2>& path, unsigned seed) {
+inline SyntheticRun simulate(const std::vector<Segment>& world, const std::vector<Pose2>& path,
+                             unsigned seed) {
   SyntheticRun run;
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal;
@@ -100,7 +106,8 @@ inline SyntheticRun simulate(const std::vector<Segment>& world, const std::vecto
     scan.angle_increment = 2 * M_PI / 360;
     scan.max_range = 12;
     for (int b = 0; b < 360; ++b) {
-      const double r = cast(world, path[i].x, path[i].y, path[i].theta + scan.angle_min + b * scan.angle_increment, 12);
+      const double r = cast(world, path[i].x, path[i].y,
+                            path[i].theta + scan.angle_min + b * scan.angle_increment, 12);
       scan.ranges.push_back(static_cast<float>(r >= 12 ? 12 : r + 0.01 * normal(rng)));
     }
     run.scans.push_back(std::move(scan));

@@ -58,7 +58,8 @@ TEST(TiledMap, TheGridShowsOccupiedFreeAndUnknown) {
   map.finish_update();
   const OccupancyGrid grid = map.to_grid(0.25);
   ASSERT_GT(grid.width, 0);
-  const int ox = static_cast<int>(std::lround(-grid.origin_x / 0.1)), oy = static_cast<int>(std::lround(-grid.origin_y / 0.1));
+  const int ox = static_cast<int>(std::lround(-grid.origin_x / 0.1)),
+            oy = static_cast<int>(std::lround(-grid.origin_y / 0.1));
   EXPECT_EQ(grid.at(ox + 10, oy), 100);
   EXPECT_EQ(grid.at(ox + 5, oy), 0);
   EXPECT_EQ(grid.at(ox + 5, oy + 5), -1);

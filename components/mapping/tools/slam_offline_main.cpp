@@ -24,9 +24,12 @@ namespace {
 
 int usage(const std::string& why) {
   std::cerr << "mavi_slam_offline: " << why
-            << "\nusage: mavi_slam_offline --log <file.clf> [--relations <file>] [--particles N] [--seed S]"
-               " [--threads T] [--map-out map.png] [--traj-out traj.txt] [--set name=value]... [--draw-trajectory] [--quiet]\n"
-               "--set changes a SLAM parameter for experiments; the defaults are the ones measured in README.\n";
+            << "\nusage: mavi_slam_offline --log <file.clf> [--relations <file>] [--particles N] "
+               "[--seed S]"
+               " [--threads T] [--map-out map.png] [--traj-out traj.txt] [--set name=value]... "
+               "[--draw-trajectory] [--quiet]\n"
+               "--set changes a SLAM parameter for experiments; the defaults are the ones measured "
+               "in README.\n";
   return 2;
 }
 
@@ -37,7 +40,8 @@ bool parse_unsigned(const std::string& text, unsigned long long& out) {
   return *end == '\0';
 }
 
-void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_drawn, const std::string& path) {
+void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_drawn,
+                   const std::string& path) {
   // map_server's colours: occupied black, free white, unknown grey; the image's top row is the
   // map's highest y.
   cv::Mat image(grid.height, grid.width, CV_8UC1);
@@ -56,7 +60,8 @@ void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_dra
     };
     for (std::size_t i = 1; i < path_drawn.size(); ++i) {
       const double f = static_cast<double>(i) / static_cast<double>(path_drawn.size());
-      cv::line(colour, pixel(path_drawn[i - 1]), pixel(path_drawn[i]), cv::Scalar(255 * (1 - f), 0, 255 * f), 1, cv::LINE_AA);
+      cv::line(colour, pixel(path_drawn[i - 1]), pixel(path_drawn[i]),
+               cv::Scalar(255 * (1 - f), 0, 255 * f), 1, cv::LINE_AA);
     }
     image = colour;
   }
@@ -65,8 +70,8 @@ void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_dra
 
 void progress(std::size_t done, std::size_t total) {
   const int width = 40, filled = static_cast<int>(width * done / std::max<std::size_t>(total, 1));
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu scans", filled, "########################################",
-               width - filled, "", done, total);
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu scans", filled,
+               "########################################", width - filled, "", done, total);
   if (done == total) std::fputc('\n', stderr);
 }
 
@@ -75,7 +80,8 @@ void progress(std::size_t done, std::size_t total) {
 int main(int argc, char** argv) {
   std::string log_path, relations_path, map_out, traj_out;
   SlamParams params;
-  unsigned long long seed = 1, threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
+  unsigned long long seed = 1,
+                     threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
   bool quiet = false, draw_trajectory = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -87,17 +93,24 @@ int main(int argc, char** argv) {
     if (i + 1 >= argc) return usage("missing value after " + arg);
     const std::string value = argv[++i];
     unsigned long long n = 0;
-    if (arg == "--log") log_path = value;
-    else if (arg == "--relations") relations_path = value;
-    else if (arg == "--map-out") map_out = value;
-    else if (arg == "--traj-out") traj_out = value;
+    if (arg == "--log")
+      log_path = value;
+    else if (arg == "--relations")
+      relations_path = value;
+    else if (arg == "--map-out")
+      map_out = value;
+    else if (arg == "--traj-out")
+      traj_out = value;
     else if (arg == "--particles") {
-      if (!parse_unsigned(value, n) || n < 1 || n > 10000) return usage("--particles: '" + value + "' is not 1 … 10000");
+      if (!parse_unsigned(value, n) || n < 1 || n > 10000)
+        return usage("--particles: '" + value + "' is not 1 … 10000");
       params.particles = static_cast<int>(n);
     } else if (arg == "--seed") {
-      if (!parse_unsigned(value, seed)) return usage("--seed: '" + value + "' is not a number >= 0");
+      if (!parse_unsigned(value, seed))
+        return usage("--seed: '" + value + "' is not a number >= 0");
     } else if (arg == "--threads") {
-      if (!parse_unsigned(value, threads) || threads < 1 || threads > 64) return usage("--threads: '" + value + "' is not 1 … 64");
+      if (!parse_unsigned(value, threads) || threads < 1 || threads > 64)
+        return usage("--threads: '" + value + "' is not 1 … 64");
     } else if (arg == "--set") {
       const auto eq = value.find('=');
       if (eq == std::string::npos) return usage("--set: '" + value + "' is not name=value");
@@ -142,31 +155,41 @@ int main(int argc, char** argv) {
       if (bar && (i % 100 == 0 || i + 1 == total)) progress(i + 1, total);
     }
     const std::vector<Pose2> poses = slam.trajectory();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::vector<StampedPose> trajectory;
     trajectory.reserve(poses.size());
-    for (std::size_t i = 0; i < poses.size() && i < total; ++i) trajectory.push_back({log.scans[i].stamp, poses[i]});
+    for (std::size_t i = 0; i < poses.size() && i < total; ++i)
+      trajectory.push_back({log.scans[i].stamp, poses[i]});
     if (!traj_out.empty()) {
       std::ofstream out(traj_out);
       if (!out) throw std::runtime_error(traj_out + ": cannot write the trajectory");
       out.precision(17);
-      for (const StampedPose& p : trajectory) out << p.stamp << ' ' << p.pose.x << ' ' << p.pose.y << ' ' << p.pose.theta << '\n';
+      for (const StampedPose& p : trajectory)
+        out << p.stamp << ' ' << p.pose.x << ' ' << p.pose.y << ' ' << p.pose.theta << '\n';
     }
-    if (!map_out.empty()) write_map_png(slam.map(), draw_trajectory ? poses : std::vector<Pose2>{}, map_out);
+    if (!map_out.empty())
+      write_map_png(slam.map(), draw_trajectory ? poses : std::vector<Pose2>{}, map_out);
 
     rusage usage_now{};
     getrusage(RUSAGE_SELF, &usage_now);
     const SlamStats& stats = slam.stats();
-    std::printf("updates=%zu resamples=%zu rejected_matches=%zu odometry_corrected=%zu odometry_rejected=%zu particles=%d threads=%llu wall_s=%.2f peak_rss_mb=%.1f\n",
-                stats.updates, stats.resamples, stats.rejected_matches, stats.odometry_corrected, stats.odometry_rejected, params.particles, threads, wall,
-                usage_now.ru_maxrss / 1024.0);
+    std::printf(
+        "updates=%zu resamples=%zu rejected_matches=%zu odometry_corrected=%zu "
+        "odometry_rejected=%zu particles=%d threads=%llu wall_s=%.2f peak_rss_mb=%.1f\n",
+        stats.updates, stats.resamples, stats.rejected_matches, stats.odometry_corrected,
+        stats.odometry_rejected, params.particles, threads, wall, usage_now.ru_maxrss / 1024.0);
     const double realtime = (last - first) / wall;
     if (!relations.empty()) {
       const RelationError e = relation_error(trajectory, relations);
-      if (e.unmatched > 0) std::fprintf(stderr, "%zu of %zu relations matched no laser stamp\n", e.unmatched, relations.size());
-      std::printf("trans_mean_m=%.4f trans_std_m=%.4f rot_mean_deg=%.3f rot_std_deg=%.3f realtime_factor=%.1f scans=%zu\n",
-                  e.trans_mean_m, e.trans_std_m, e.rot_mean_deg, e.rot_std_deg, realtime, total);
+      if (e.unmatched > 0)
+        std::fprintf(stderr, "%zu of %zu relations matched no laser stamp\n", e.unmatched,
+                     relations.size());
+      std::printf(
+          "trans_mean_m=%.4f trans_std_m=%.4f rot_mean_deg=%.3f rot_std_deg=%.3f "
+          "realtime_factor=%.1f scans=%zu\n",
+          e.trans_mean_m, e.trans_std_m, e.rot_mean_deg, e.rot_std_deg, realtime, total);
     } else {
       std::printf("realtime_factor=%.1f scans=%zu\n", realtime, total);
     }

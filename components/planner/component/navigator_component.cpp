@@ -48,10 +48,13 @@ double yaw_of(const geometry_msgs::msg::Quaternion& q) {
 
 Pose2D compose(const Pose2D& a, const Pose2D& b) {
   const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, std::remainder(a.yaw + b.yaw, 2 * M_PI)};
+  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y,
+          std::remainder(a.yaw + b.yaw, 2 * M_PI)};
 }
 
-bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+bool finite(const Pose2D& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
+}
 
 // The margin of a plan out of a tight spot: the collision monitor's stop margin.
 constexpr double kTightMargin = 0.05;
@@ -87,15 +90,16 @@ class NavigatorComponent : public Component {
   PlannerParams planner_params_;
   HeadingParams heading_params_;
   std::string planner_name_;
-  double time_budget_s_, goal_timeout_s_, blocked_lookahead_m_, rate_hz_, stuck_timeout_s_, max_speed_, tight_speed_;
+  double time_budget_s_, goal_timeout_s_, blocked_lookahead_m_, rate_hz_, stuck_timeout_s_,
+      max_speed_, tight_speed_;
   double best_distance_ = 1e18, progress_s_ = 0;  // the least distance to the goal so far, and when
   int max_replans_;
   std::uint64_t seed_;
   PathFollower follower_;
 
   // Executor side.
-  std::optional<mapping::OccupancyGrid> map_;   // as received
-  mapping::OccupancyGrid goal_map_;             // the map plus what blocked this goal's paths
+  std::optional<mapping::OccupancyGrid> map_;  // as received
+  mapping::OccupancyGrid goal_map_;            // the map plus what blocked this goal's paths
   std::optional<Pose2D> map_to_odom_, odom_to_base_;
   std::optional<Pose2D> laser_mount_;
   std::string laser_frame_;
@@ -132,43 +136,94 @@ class NavigatorComponent : public Component {
 
 ComponentDescription NavigatorComponent::describe() {
   ComponentDescription d;
-  d.summary = "goal_pose to wheels: OMPL planning on the map, path following, replanning around new obstacles";
-  d.parameters.declare("planner", "rrtstar", {.description = "OMPL planner", .choices = {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"}})
-      .declare("time_budget_s", 2.0, {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
+  d.summary =
+      "goal_pose to wheels: OMPL planning on the map, path following, replanning around new "
+      "obstacles";
+  d.parameters
+      .declare("planner", "rrtstar",
+               {.description = "OMPL planner",
+                .choices = {"rrtstar", "informed_rrtstar", "bitstar", "prmstar"}})
+      .declare("time_budget_s", 2.0,
+               {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
       .declare("seed", 1, {.description = "planning seed", .min = 0, .max = 1000000000})
-      .declare("footprint", std::vector<double>{0.66, 0.60}, {.unit = "m", .description = "length, width of the base", .min = 0.05, .max = 3})
+      .declare("footprint", std::vector<double>{0.66, 0.60},
+               {.unit = "m", .description = "length, width of the base", .min = 0.05, .max = 3})
       .declare("safety_margin", 0.09,
-               {.unit = "m", .description = "kept between the footprint and obstacles (more than the collision monitor's stop margin, 0.05)", .min = 0, .max = 1})
-      .declare("preferred_gap", 0.3, {.unit = "m", .description = "no cost beyond this gap to obstacles", .min = 0.01, .max = 3})
-      .declare("turn_weight", 1.0, {.unit = "m/rad", .description = "what a radian of turning costs the planner: a base that turns little", .min = 0.01, .max = 10})
+               {.unit = "m",
+                .description = "kept between the footprint and obstacles (more than the collision "
+                               "monitor's stop margin, 0.05)",
+                .min = 0,
+                .max = 1})
+      .declare("preferred_gap", 0.3,
+               {.unit = "m",
+                .description = "no cost beyond this gap to obstacles",
+                .min = 0.01,
+                .max = 3})
+      .declare(
+          "turn_weight", 1.0,
+          {.unit = "m/rad",
+           .description = "what a radian of turning costs the planner: a base that turns little",
+           .min = 0.01,
+           .max = 10})
       .declare("clearance_weight", 10.0,
-               {.description = "the planner's objective: path length + this x the cost of passing near obstacles (planning_map.hpp)", .min = 0, .max = 1000})
+               {.description = "the planner's objective: path length + this x the cost of passing "
+                               "near obstacles (planning_map.hpp)",
+                .min = 0,
+                .max = 1000})
       .declare("heading_clearance_weight", 1.0,
-               {.description = "how much the headings of a plan favour clearance over turning (steady_headings.hpp)", .min = 0, .max = 1000})
+               {.description = "how much the headings of a plan favour clearance over turning "
+                               "(steady_headings.hpp)",
+                .min = 0,
+                .max = 1000})
       .declare("unknown_is_obstacle", true, {.description = "plan only through known free space"})
       .declare("rate_hz", 20.0, {.unit = "Hz", .description = "control rate", .min = 1, .max = 100})
-      .declare("max_speed", 0.4, {.unit = "m/s", .description = "path following", .min = 0.01, .max = 2})
-      .declare("max_yaw_rate", 1.0, {.unit = "rad/s", .description = "path following", .min = 0.01, .max = 5})
-      .declare("max_acceleration", 0.5, {.unit = "m/s^2", .description = "path following", .min = 0.01, .max = 5})
+      .declare("max_speed", 0.4,
+               {.unit = "m/s", .description = "path following", .min = 0.01, .max = 2})
+      .declare("max_yaw_rate", 1.0,
+               {.unit = "rad/s", .description = "path following", .min = 0.01, .max = 5})
+      .declare("max_acceleration", 0.5,
+               {.unit = "m/s^2", .description = "path following", .min = 0.01, .max = 5})
       .declare("tight_speed", 0.15,
-               {.unit = "m/s", .description = "speed where the plan passes at the safety margin (a door), rising to max_speed 0.2 m further out",
-                .min = 0.01, .max = 2})
-      .declare("lookahead", 0.5, {.unit = "m", .description = "pure pursuit look-ahead", .min = 0.05, .max = 5})
-      .declare("goal_tolerance", std::vector<double>{0.08, 0.08}, {.unit = "m, rad", .description = "position, heading", .min = 0.001, .max = 3})
-      .declare("goal_timeout_s", 180.0, {.unit = "s", .description = "give up on a goal after this long", .min = 1, .max = 3600})
-      .declare("max_replans", 5, {.description = "plans in a row that find nothing before giving up", .min = 1, .max = 100})
-      .declare("stuck_timeout_s", 10.0, {.unit = "s", .description = "no progress this long (the collision monitor holding the base): plan again", .min = 1, .max = 600})
-      .declare("blocked_lookahead_m", 2.0, {.unit = "m", .description = "how far ahead a blocked path counts", .min = 0.1, .max = 20});
+               {.unit = "m/s",
+                .description = "speed where the plan passes at the safety margin (a door), rising "
+                               "to max_speed 0.2 m further out",
+                .min = 0.01,
+                .max = 2})
+      .declare("lookahead", 0.5,
+               {.unit = "m", .description = "pure pursuit look-ahead", .min = 0.05, .max = 5})
+      .declare("goal_tolerance", std::vector<double>{0.08, 0.08},
+               {.unit = "m, rad", .description = "position, heading", .min = 0.001, .max = 3})
+      .declare(
+          "goal_timeout_s", 180.0,
+          {.unit = "s", .description = "give up on a goal after this long", .min = 1, .max = 3600})
+      .declare("max_replans", 5,
+               {.description = "plans in a row that find nothing before giving up",
+                .min = 1,
+                .max = 100})
+      .declare("stuck_timeout_s", 10.0,
+               {.unit = "s",
+                .description =
+                    "no progress this long (the collision monitor holding the base): plan again",
+                .min = 1,
+                .max = 600})
+      .declare("blocked_lookahead_m", 2.0,
+               {.unit = "m",
+                .description = "how far ahead a blocked path counts",
+                .min = 0.1,
+                .max = 20});
   using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "goal_pose", "geometry_msgs/msg/PoseStamped", "on demand", "in map"},
-              {Dir::kSubscribes, "navigation/cancel", "std_msgs/msg/Bool", "on demand", "true cancels"},
-              {Dir::kSubscribes, "map", "nav_msgs/msg/OccupancyGrid", "latched", "the map"},
-              {Dir::kSubscribes, "tf", "tf2_msgs/msg/TFMessage", "100 Hz", "map -> odom, odom -> base_link"},
-              {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> laser"},
-              {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "blocked paths"},
-              {Dir::kPublishes, "plan", "nav_msgs/msg/Path", "per plan", "latched"},
-              {Dir::kPublishes, "navigation/status", "std_msgs/msg/String", "on change", "latched"},
-              {Dir::kPublishes, "cmd_vel/navigation", "geometry_msgs/msg/Twist", "rate_hz", "while following"}};
+  d.topics = {
+      {Dir::kSubscribes, "goal_pose", "geometry_msgs/msg/PoseStamped", "on demand", "in map"},
+      {Dir::kSubscribes, "navigation/cancel", "std_msgs/msg/Bool", "on demand", "true cancels"},
+      {Dir::kSubscribes, "map", "nav_msgs/msg/OccupancyGrid", "latched", "the map"},
+      {Dir::kSubscribes, "tf", "tf2_msgs/msg/TFMessage", "100 Hz",
+       "map -> odom, odom -> base_link"},
+      {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> laser"},
+      {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "blocked paths"},
+      {Dir::kPublishes, "plan", "nav_msgs/msg/Path", "per plan", "latched"},
+      {Dir::kPublishes, "navigation/status", "std_msgs/msg/String", "on change", "latched"},
+      {Dir::kPublishes, "cmd_vel/navigation", "geometry_msgs/msg/Twist", "rate_hz",
+       "while following"}};
   return d;
 }
 
@@ -211,10 +266,13 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
   heading_params_.clearance_weight = params().get<double>("heading_clearance_weight");
 
   plan_pub_ = context.create_publisher<nav_msgs::msg::Path>("plan", Qos::latched(1));
-  status_pub_ = context.create_publisher<std_msgs::msg::String>("navigation/status", Qos::latched(1));
-  cmd_pub_ = context.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/navigation", Qos::reliable(10));
+  status_pub_ =
+      context.create_publisher<std_msgs::msg::String>("navigation/status", Qos::latched(1));
+  cmd_pub_ =
+      context.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/navigation", Qos::reliable(10));
   subscriptions_.push_back(context.create_subscription<geometry_msgs::msg::PoseStamped>(
-      "goal_pose", Qos::reliable(10), [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) { on_goal(*m); }));
+      "goal_pose", Qos::reliable(10),
+      [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) { on_goal(*m); }));
   subscriptions_.push_back(context.create_subscription<std_msgs::msg::Bool>(
       "navigation/cancel", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
         if (m->data() && state_ != State::kIdle) finish("cancelled");
@@ -229,7 +287,8 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
         g.width = static_cast<int>(m->info().width());
         g.height = static_cast<int>(m->info().height());
         g.data = m->data();
-        if (g.width <= 0 || g.height <= 0 || g.data.size() != static_cast<std::size_t>(g.width) * g.height || !(g.resolution > 0)) {
+        if (g.width <= 0 || g.height <= 0 ||
+            g.data.size() != static_cast<std::size_t>(g.width) * g.height || !(g.resolution > 0)) {
           log().warn("map rejected: its size does not match its cells");
           return;
         }
@@ -238,17 +297,20 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
   subscriptions_.push_back(context.create_subscription<tf2_msgs::msg::TFMessage>(
       "tf", Qos::reliable(100), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         for (const auto& t : m->transforms()) {
-          const Pose2D p{t.transform().translation().x(), t.transform().translation().y(), yaw_of(t.transform().rotation())};
+          const Pose2D p{t.transform().translation().x(), t.transform().translation().y(),
+                         yaw_of(t.transform().rotation())};
           if (!finite(p)) continue;
           if (t.header().frame_id() == "map" && t.child_frame_id() == "odom") map_to_odom_ = p;
-          if (t.header().frame_id() == "odom" && t.child_frame_id() == "base_link") odom_to_base_ = p;
+          if (t.header().frame_id() == "odom" && t.child_frame_id() == "base_link")
+            odom_to_base_ = p;
         }
       }));
   subscriptions_.push_back(context.create_subscription<tf2_msgs::msg::TFMessage>(
       "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         for (const auto& t : m->transforms())
           if (t.header().frame_id() == "base_link") {
-            laser_mount_ = Pose2D{t.transform().translation().x(), t.transform().translation().y(), yaw_of(t.transform().rotation())};
+            laser_mount_ = Pose2D{t.transform().translation().x(), t.transform().translation().y(),
+                                  yaw_of(t.transform().rotation())};
             laser_frame_ = t.child_frame_id();
           }
       }));
@@ -259,8 +321,9 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
         for (std::size_t i = 0; i < m->ranges().size(); ++i) {
           const double r = m->ranges()[i];
           if (!std::isfinite(r) || r < m->range_min() || r > m->range_max()) continue;
-          const Pose2D p = compose(*laser_mount_, Pose2D{r * std::cos(m->angle_min() + i * m->angle_increment()),
-                                                         r * std::sin(m->angle_min() + i * m->angle_increment()), 0});
+          const Pose2D p = compose(
+              *laser_mount_, Pose2D{r * std::cos(m->angle_min() + i * m->angle_increment()),
+                                    r * std::sin(m->angle_min() + i * m->angle_increment()), 0});
           scan_points_.emplace_back(p.x, p.y);
         }
         scan_time_ = now_s();
@@ -289,8 +352,10 @@ void NavigatorComponent::on_stop() {
 void NavigatorComponent::set_status(const std::string& status, bool always) {
   if (status == status_ && !always) return;
   status_ = status;
-  if (status.rfind("failed", 0) == 0) log().warn("navigation " + status);
-  else log().info("navigation: " + status);
+  if (status.rfind("failed", 0) == 0)
+    log().warn("navigation " + status);
+  else
+    log().info("navigation: " + status);
   auto m = std::make_unique<std_msgs::msg::String>();
   m->data(status);
   status_pub_->publish(std::move(m));
@@ -302,7 +367,8 @@ std::optional<Pose2D> NavigatorComponent::robot_pose() const {
 }
 
 void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
-  const Pose2D goal{m.pose().position().x(), m.pose().position().y(), yaw_of(m.pose().orientation())};
+  const Pose2D goal{m.pose().position().x(), m.pose().position().y(),
+                    yaw_of(m.pose().orientation())};
   if (m.header().frame_id() != "map") {
     set_status("failed: goal in frame '" + m.header().frame_id() + "', not map", true);
     return;
@@ -313,7 +379,9 @@ void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
   }
   const auto pose = robot_pose();
   if (!map_ || !pose) {
-    set_status(std::string("failed: ") + (!map_ ? "no map yet" : "no pose yet (map -> odom -> base_link)"), true);
+    set_status(
+        std::string("failed: ") + (!map_ ? "no map yet" : "no pose yet (map -> odom -> base_link)"),
+        true);
     return;
   }
   goal_ = goal;
@@ -332,11 +400,14 @@ void NavigatorComponent::request_plan(const Pose2D& start) {
   if (std::abs(goal_map_.origin_yaw) < 1e-9) {
     const double c = std::cos(start.yaw), s = std::sin(start.yaw), r = goal_map_.resolution;
     const double grow = map_params_.footprint.margin_m + r;
-    const double hl = map_params_.footprint.length_m / 2 + grow, hw = map_params_.footprint.width_m / 2 + grow;
+    const double hl = map_params_.footprint.length_m / 2 + grow,
+                 hw = map_params_.footprint.width_m / 2 + grow;
     for (double bx = -hl; bx <= hl; bx += r / 2)
       for (double by = -hw; by <= hw; by += r / 2) {
-        const int ix = static_cast<int>(std::floor((start.x + c * bx - s * by - goal_map_.origin_x) / r));
-        const int iy = static_cast<int>(std::floor((start.y + s * bx + c * by - goal_map_.origin_y) / r));
+        const int ix =
+            static_cast<int>(std::floor((start.x + c * bx - s * by - goal_map_.origin_x) / r));
+        const int iy =
+            static_cast<int>(std::floor((start.y + s * bx + c * by - goal_map_.origin_y) / r));
         if (ix < 0 || iy < 0 || ix >= goal_map_.width || iy >= goal_map_.height) continue;
         std::int8_t& cell = goal_map_.data[static_cast<std::size_t>(iy) * goal_map_.width + ix];
         if (cell < 0) cell = 0;
@@ -381,7 +452,8 @@ void NavigatorComponent::plan_worker() {
     }
     PlanResult r = plan(*job.map, job.request, planner_params_);
     std::shared_ptr<const PlanningMap> used = job.map;
-    if (r.status == PlanStatus::kStartInCollision && map_params_.footprint.margin_m > kTightMargin) {
+    if (r.status == PlanStatus::kStartInCollision &&
+        map_params_.footprint.margin_m > kTightMargin) {
       // The base stands closer to something than the planning margin (it was held in a door,
       // a person came close): out of there with the collision monitor's margin only.
       PlanningMapParams tight = map_params_;
@@ -397,7 +469,8 @@ void NavigatorComponent::plan_worker() {
       const double margin = used->params().footprint.margin_m;
       for (const Pose2D& p : r.path) {
         const double g = footprint_clearance(*used, used->to_grid(p));
-        limits.push_back(tight_speed_ + (max_speed_ - tight_speed_) * std::clamp((g - margin) / 0.2, 0.0, 1.0));
+        limits.push_back(tight_speed_ +
+                         (max_speed_ - tight_speed_) * std::clamp((g - margin) / 0.2, 0.0, 1.0));
       }
     }
     std::lock_guard lock(mutex_);
@@ -429,7 +502,8 @@ void NavigatorComponent::publish_cmd(const Twist2& t) {
   cmd_pub_->publish(std::move(m));
 }
 
-bool NavigatorComponent::path_blocked(const Pose2D& robot, std::vector<std::pair<double, double>>& hits) const {
+bool NavigatorComponent::path_blocked(const Pose2D& robot,
+                                      std::vector<std::pair<double, double>>& hits) const {
   if (now_s() - scan_time_ > 0.5 || !follower_.active()) return false;
   // The scan's returns in map, against the footprint (grown by the margin) at the path's poses
   // ahead, every 10 cm; a return the base is about to touch anyway (within 0.1 m of it now) is the
@@ -445,8 +519,10 @@ bool NavigatorComponent::path_blocked(const Pose2D& robot, std::vector<std::pair
   for (std::size_t i = start; i + 1 < path.size() && s < blocked_lookahead_m_; ++i) {
     const double len = std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
     for (double f = 0; f < len; f += 0.1)
-      ahead.push_back({path[i].x + f / len * (path[i + 1].x - path[i].x), path[i].y + f / len * (path[i + 1].y - path[i].y),
-                       path[i].yaw + f / len * std::remainder(path[i + 1].yaw - path[i].yaw, 2 * M_PI)});
+      ahead.push_back(
+          {path[i].x + f / len * (path[i + 1].x - path[i].x),
+           path[i].y + f / len * (path[i + 1].y - path[i].y),
+           path[i].yaw + f / len * std::remainder(path[i + 1].yaw - path[i].yaw, 2 * M_PI)});
     s += len;
   }
   const double hl = map_params_.footprint.length_m / 2 + map_params_.footprint.margin_m;
@@ -496,12 +572,14 @@ void NavigatorComponent::cycle() {
     std::vector<double> limits;
     {
       std::lock_guard lock(mutex_);
-      if (result_ && result_id_ == job_id_) r = std::move(result_), result_.reset(), limits = std::move(result_limits_);
+      if (result_ && result_id_ == job_id_)
+        r = std::move(result_), result_.reset(), limits = std::move(result_limits_);
     }
     if (!r) return;
     if (r->status != PlanStatus::kOk) {
       // The start or the path may clear (a person walking away): try again, up to max_replans.
-      if (++failed_plans_ >= max_replans_ || r->status == PlanStatus::kInvalidInput || r->status == PlanStatus::kGoalInCollision) {
+      if (++failed_plans_ >= max_replans_ || r->status == PlanStatus::kInvalidInput ||
+          r->status == PlanStatus::kGoalInCollision) {
         finish(std::string("failed: ") + to_string(r->status) + ": " + r->message);
       } else if (pose) {
         request_plan(*pose);
@@ -521,7 +599,8 @@ void NavigatorComponent::cycle() {
       path->poses().push_back(ps);
     }
     plan_pub_->publish(std::move(path));
-    log().info("plan: " + std::to_string(r->length_m) + " m in " + std::to_string(r->planning_ms) + " ms");
+    log().info("plan: " + std::to_string(r->length_m) + " m in " + std::to_string(r->planning_ms) +
+               " ms");
     follower_.set_path(r->path, std::move(limits));
     best_distance_ = 1e18;
     progress_s_ = now;
@@ -536,17 +615,22 @@ void NavigatorComponent::cycle() {
   }
   std::vector<std::pair<double, double>> hits;
   if (path_blocked(*pose, hits)) {
-    // Something new is on the path: stop, put it in this goal's map (a cell per return), plan again.
+    // Something new is on the path: stop, put it in this goal's map (a cell per return), plan
+    // again.
     for (const auto& [x, y] : hits) {
-      const double gx = x - goal_map_.origin_x, gy = y - goal_map_.origin_y;  // origin_yaw 0 (map_server)
-      const int ix = static_cast<int>(std::floor(gx / goal_map_.resolution)), iy = static_cast<int>(std::floor(gy / goal_map_.resolution));
+      const double gx = x - goal_map_.origin_x,
+                   gy = y - goal_map_.origin_y;  // origin_yaw 0 (map_server)
+      const int ix = static_cast<int>(std::floor(gx / goal_map_.resolution)),
+                iy = static_cast<int>(std::floor(gy / goal_map_.resolution));
       if (ix >= 0 && iy >= 0 && ix < goal_map_.width && iy < goal_map_.height)
         goal_map_.data[static_cast<std::size_t>(iy) * goal_map_.width + ix] = 100;
     }
     ++replans_;
     double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
-    for (const auto& [x, y] : hits) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-    log().info(str("path blocked by ", hits.size(), " scan returns in [", x0, ", ", y0, "] .. [", x1, ", ", y1, "]: replanning"));
+    for (const auto& [x, y] : hits)
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    log().info(str("path blocked by ", hits.size(), " scan returns in [", x0, ", ", y0, "] .. [",
+                   x1, ", ", y1, "]: replanning"));
     request_plan(*pose);
     return;
   }
@@ -555,12 +639,14 @@ void NavigatorComponent::cycle() {
     finish("reached");
     return;
   }
-  if (out.distance_to_goal < best_distance_ - 0.05) best_distance_ = out.distance_to_goal, progress_s_ = now;
+  if (out.distance_to_goal < best_distance_ - 0.05)
+    best_distance_ = out.distance_to_goal, progress_s_ = now;
   if (now - progress_s_ > stuck_timeout_s_) {
     // Held (by the collision monitor, by something the scan shows but the path check does not
     // count): another plan from here, which counts against max_replans.
     if (++stuck_replans_ >= max_replans_) {
-      finish("failed: no progress for " + std::to_string(static_cast<int>(stuck_timeout_s_)) + " s, " + std::to_string(stuck_replans_) + " times");
+      finish("failed: no progress for " + std::to_string(static_cast<int>(stuck_timeout_s_)) +
+             " s, " + std::to_string(stuck_replans_) + " times");
       return;
     }
     ++replans_;

@@ -8,7 +8,8 @@ namespace mavi::planner::detail {
 
 namespace ob = ompl::base;
 
-ClearanceObjective::ClearanceObjective(const ob::SpaceInformationPtr& si, const PlanningMap& map, double weight)
+ClearanceObjective::ClearanceObjective(const ob::SpaceInformationPtr& si, const PlanningMap& map,
+                                       double weight)
     : ob::PathLengthOptimizationObjective(si), map_(map), weight_(weight) {
   setCostToGoHeuristic(&ob::goalRegionCostToGo);
 }
@@ -28,9 +29,10 @@ ob::Cost ClearanceObjective::motionCostHeuristic(const ob::State* s1, const ob::
 
 namespace mavi::planner::detail {
 
-ob::InformedSamplerPtr ClearanceObjective::allocInformedStateSampler(const ob::ProblemDefinitionPtr& problem,
-                                                                     unsigned int max_calls) const {
-  ob::InformedSamplerPtr informed = ob::PathLengthOptimizationObjective::allocInformedStateSampler(problem, max_calls);
+ob::InformedSamplerPtr ClearanceObjective::allocInformedStateSampler(
+    const ob::ProblemDefinitionPtr& problem, unsigned int max_calls) const {
+  ob::InformedSamplerPtr informed =
+      ob::PathLengthOptimizationObjective::allocInformedStateSampler(problem, max_calls);
   if (!guide_ || guide_->route.empty()) return informed;
   return std::make_shared<GuidedInformedSampler>(problem, max_calls, informed, guide_);
 }

@@ -15,13 +15,16 @@ namespace mavi::planner::detail {
 
 class ClearanceObjective : public ompl::base::PathLengthOptimizationObjective {
  public:
-  ClearanceObjective(const ompl::base::SpaceInformationPtr& si, const PlanningMap& map, double weight);
-  ompl::base::Cost motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  ClearanceObjective(const ompl::base::SpaceInformationPtr& si, const PlanningMap& map,
+                     double weight);
+  ompl::base::Cost motionCost(const ompl::base::State* s1,
+                              const ompl::base::State* s2) const override;
   // The length alone: the cheapest a motion between the two could be.
-  ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1,
+                                       const ompl::base::State* s2) const override;
   // The path-length informed sampler, wrapped in the guided one when a guide is set.
-  ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr& problem,
-                                                           unsigned int max_calls) const override;
+  ompl::base::InformedSamplerPtr allocInformedStateSampler(
+      const ompl::base::ProblemDefinitionPtr& problem, unsigned int max_calls) const override;
   void set_guide(std::shared_ptr<const Guide> guide) { guide_ = std::move(guide); }
 
  private:

@@ -12,18 +12,25 @@ void CollisionMonitorParams::validate() const {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("collision monitor: ") + what);
   };
-  require(std::isfinite(half_length) && half_length > 0 && std::isfinite(half_width) && half_width > 0, "footprint must be positive");
+  require(
+      std::isfinite(half_length) && half_length > 0 && std::isfinite(half_width) && half_width > 0,
+      "footprint must be positive");
   require(std::isfinite(stop_margin) && stop_margin >= 0, "stop_margin must be >= 0");
-  require(std::isfinite(slow_margin) && slow_margin >= stop_margin, "slow_margin must be >= stop_margin");
-  require(std::isfinite(slow_factor) && slow_factor > 0 && slow_factor <= 1, "slow_factor must be in (0, 1]");
-  require(std::isfinite(horizon_s) && horizon_s > 0 && horizon_s <= 10, "horizon_s must be in (0, 10]");
-  require(std::isfinite(min_scale) && min_scale >= 0 && min_scale < 1, "min_scale must be in [0, 1)");
+  require(std::isfinite(slow_margin) && slow_margin >= stop_margin,
+          "slow_margin must be >= stop_margin");
+  require(std::isfinite(slow_factor) && slow_factor > 0 && slow_factor <= 1,
+          "slow_factor must be in (0, 1]");
+  require(std::isfinite(horizon_s) && horizon_s > 0 && horizon_s <= 10,
+          "horizon_s must be in (0, 10]");
+  require(std::isfinite(min_scale) && min_scale >= 0 && min_scale < 1,
+          "min_scale must be in [0, 1)");
 }
 
 double footprint_distance(const CollisionMonitorParams& p, double margin, double x, double y) {
   // Distance to a box of half sizes (a, b): outside, the length of the excess; inside, minus the
   // distance to the nearest side.
-  const double dx = std::abs(x) - (p.half_length + margin), dy = std::abs(y) - (p.half_width + margin);
+  const double dx = std::abs(x) - (p.half_length + margin),
+               dy = std::abs(y) - (p.half_width + margin);
   const double outside = std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
   return outside > 0 ? outside : std::max(dx, dy);
 }
@@ -51,15 +58,16 @@ void point_at(const Twist2& c, double t, double qx, double qy, double& x, double
 
 std::string describe(const char* what, const ObstaclePoint& p, double distance) {
   char text[160];
-  std::snprintf(text, sizeof text, "%s: obstacle at (%.2f, %.2f) m from %s, %.2f m from the footprint", what, p.x, p.y,
+  std::snprintf(text, sizeof text,
+                "%s: obstacle at (%.2f, %.2f) m from %s, %.2f m from the footprint", what, p.x, p.y,
                 p.source, std::max(distance, 0.0));
   return text;
 }
 
 }  // namespace
 
-MonitorResult monitor_command(const CollisionMonitorParams& params, const std::vector<ObstaclePoint>& points,
-                              const Twist2& command) {
+MonitorResult monitor_command(const CollisionMonitorParams& params,
+                              const std::vector<ObstaclePoint>& points, const Twist2& command) {
   MonitorResult result;
   result.command = command;
   if (!std::isfinite(command.vx) || !std::isfinite(command.vy) || !std::isfinite(command.wz)) {
@@ -87,7 +95,8 @@ MonitorResult monitor_command(const CollisionMonitorParams& params, const std::v
   }
 
   // The step: the footprint's corners move at most 1 cm per step.
-  const double corner = std::hypot(params.half_length + params.slow_margin, params.half_width + params.slow_margin);
+  const double corner =
+      std::hypot(params.half_length + params.slow_margin, params.half_width + params.slow_margin);
   const double speed = std::hypot(command.vx, command.vy) + std::abs(command.wz) * corner;
   const double dt = std::min(0.05, 0.01 / speed);
   const int steps = static_cast<int>(std::ceil(params.horizon_s / dt));
@@ -104,7 +113,8 @@ MonitorResult monitor_command(const CollisionMonitorParams& params, const std::v
     }
     if (after > before) {
       result.scale = std::min(scale, params.slow_factor);
-      result.command = {command.vx * result.scale, command.vy * result.scale, command.wz * result.scale};
+      result.command = {command.vx * result.scale, command.vy * result.scale,
+                        command.wz * result.scale};
       result.action = MonitorResult::Action::kSlow;
       result.reason = describe("slow, moving away", *nearest_point, nearest);
       return result;

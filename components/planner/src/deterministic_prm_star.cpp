@@ -21,10 +21,12 @@ ob::PlannerStatus DeterministicPrmStar::solve(const ob::PlannerTerminationCondit
   checkValidity();
   auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
   if (!goal) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-  while (const ob::State* st = pis_.nextStart()) startM_.push_back(addMilestone(si_->cloneState(st)));
+  while (const ob::State* st = pis_.nextStart())
+    startM_.push_back(addMilestone(si_->cloneState(st)));
   if (startM_.empty()) return ob::PlannerStatus::INVALID_START;
   if (goalM_.empty()) {
-    if (const ob::State* st = pis_.nextGoal(ptc)) goalM_.push_back(addMilestone(si_->cloneState(st)));
+    if (const ob::State* st = pis_.nextGoal(ptc))
+      goalM_.push_back(addMilestone(si_->cloneState(st)));
   }
   if (goalM_.empty()) return ob::PlannerStatus::INVALID_GOAL;
 

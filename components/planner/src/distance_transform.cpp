@@ -42,8 +42,8 @@ void envelope_1d(const double* f, double* d, int n, int* v, double* z) {
 
 }  // namespace
 
-std::vector<float> euclidean_distance_transform(const std::vector<std::uint8_t>& obstacle, int width,
-                                                int height) {
+std::vector<float> euclidean_distance_transform(const std::vector<std::uint8_t>& obstacle,
+                                                int width, int height) {
   if (width <= 0 || height <= 0 || obstacle.size() != std::size_t(width) * std::size_t(height))
     throw std::invalid_argument("euclidean_distance_transform: the grid is not width × height");
   const std::size_t cells = obstacle.size();

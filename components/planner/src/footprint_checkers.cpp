@@ -21,7 +21,8 @@ void set_state(ob::State* state, const Pose2D& p) {
   s->setYaw(yaw >= M_PI ? yaw - 2 * M_PI : yaw);
 }
 
-FootprintValidityChecker::FootprintValidityChecker(const ob::SpaceInformationPtr& si, const PlanningMap& map)
+FootprintValidityChecker::FootprintValidityChecker(const ob::SpaceInformationPtr& si,
+                                                   const PlanningMap& map)
     : ob::StateValidityChecker(si), map_(map) {
   specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::APPROXIMATE;
 }
@@ -36,7 +37,8 @@ double FootprintValidityChecker::clearance(const ob::State* state) const {
   return map_.clearance(p.x, p.y) - map_.params().footprint.inscribed_radius();
 }
 
-FootprintMotionValidator::FootprintMotionValidator(const ob::SpaceInformationPtr& si, const PlanningMap& map)
+FootprintMotionValidator::FootprintMotionValidator(const ob::SpaceInformationPtr& si,
+                                                   const PlanningMap& map)
     : ob::MotionValidator(si), map_(map) {}
 
 bool FootprintMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {

@@ -17,7 +17,8 @@ constexpr int kHeadings = 16;  // over [0, π): a rectangle looks the same turne
 // Which cells are passable, decided lazily: A* looks at a fraction of a large map.
 class Passable {
  public:
-  Passable(const PlanningMap& map) : map_(map), state_(std::size_t(map.width()) * map.height(), kUnknown) {}
+  Passable(const PlanningMap& map)
+      : map_(map), state_(std::size_t(map.width()) * map.height(), kUnknown) {}
 
   void force(int ix, int iy) { state_[index(ix, iy)] = kYes; }
 
@@ -44,7 +45,8 @@ class Passable {
 
 // Whether the segment a → b (grid frame, m) crosses passable cells only: every cell it enters,
 // and both cells beside a lattice point it passes exactly (Amanatides & Woo 1987).
-bool line_of_sight(const PlanningMap& map, Passable& passable, double ax, double ay, double bx, double by) {
+bool line_of_sight(const PlanningMap& map, Passable& passable, double ax, double ay, double bx,
+                   double by) {
   const double res = map.resolution();
   const double x0 = ax / res, y0 = ay / res, x1 = bx / res, y1 = by / res;
   int ix = int(std::floor(x0)), iy = int(std::floor(y0));
@@ -72,11 +74,13 @@ bool line_of_sight(const PlanningMap& map, Passable& passable, double ax, double
 
 }  // namespace
 
-ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, const Pose2D& goal_map) {
+ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map,
+                               const Pose2D& goal_map) {
   const auto t0 = std::chrono::steady_clock::now();
   ReferenceResult result;
   const auto finish = [&] {
-    result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    result.ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return result;
   };
   const Pose2D start = map.to_grid(start_map), goal = map.to_grid(goal_map);
@@ -85,7 +89,8 @@ ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, 
   const int w = map.width(), h = map.height();
   const double res = map.resolution();
   const auto cell = [&](double v, int n) { return std::min(int(v / res), n - 1); };
-  const int sx = cell(start.x, w), sy = cell(start.y, h), gx = cell(goal.x, w), gy = cell(goal.y, h);
+  const int sx = cell(start.x, w), sy = cell(start.y, h), gx = cell(goal.x, w),
+            gy = cell(goal.y, h);
   Passable passable(map);
   passable.force(sx, sy);
   passable.force(gx, gy);
@@ -95,7 +100,9 @@ ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, 
   // that one sees it — checked lazily, when the cell is expanded, once per expansion instead of
   // once per neighbour. The Euclidean distance is the heuristic (consistent for any-angle moves).
   const std::size_t cells = std::size_t(w) * h;
-  const auto centre = [&](std::int32_t i) { return std::pair<double, double>{(i % w + 0.5) * res, (i / w + 0.5) * res}; };
+  const auto centre = [&](std::int32_t i) {
+    return std::pair<double, double>{(i % w + 0.5) * res, (i / w + 0.5) * res};
+  };
   const auto distance = [&](std::int32_t a, std::int32_t b) {
     return res * std::hypot(double(a % w - b % w), double(a / w - b / w));
   };
@@ -133,7 +140,8 @@ ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, 
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           std::int32_t j;
-          if ((dx != 0 || dy != 0) && step(i, dx, dy, j) && closed[j] && g[j] + distance(j, i) < g[i]) {
+          if ((dx != 0 || dy != 0) && step(i, dx, dy, j) && closed[j] &&
+              g[j] + distance(j, i) < g[i]) {
             g[i] = g[j] + distance(j, i);
             parent[i] = j;
           }
@@ -174,7 +182,8 @@ ReferenceResult grid_reference(const PlanningMap& map, const Pose2D& start_map, 
   while (from + 1 < chain.size()) {
     std::size_t to = from + 1;
     while (to + 1 < chain.size() &&
-           line_of_sight(map, passable, chain[from].first, chain[from].second, chain[to + 1].first, chain[to + 1].second))
+           line_of_sight(map, passable, chain[from].first, chain[from].second, chain[to + 1].first,
+                         chain[to + 1].second))
       ++to;
     path.push_back({chain[to].first, chain[to].second, start.yaw});
     from = to;

@@ -12,7 +12,9 @@ GuideRoute::GuideRoute(std::vector<std::pair<double, double>> points) : points_(
   cumulative_.reserve(points_.size());
   double s = 0;
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    if (i > 0) s += std::hypot(points_[i].first - points_[i - 1].first, points_[i].second - points_[i - 1].second);
+    if (i > 0)
+      s += std::hypot(points_[i].first - points_[i - 1].first,
+                      points_[i].second - points_[i - 1].second);
     cumulative_.push_back(s);
   }
 }
@@ -21,15 +23,16 @@ std::pair<double, double> GuideRoute::at(double s) const {
   if (points_.empty()) return {0, 0};
   if (s <= 0 || points_.size() == 1) return points_.front();
   if (s >= length()) return points_.back();
-  const std::size_t i = std::size_t(std::upper_bound(cumulative_.begin(), cumulative_.end(), s) - cumulative_.begin());
+  const std::size_t i = std::size_t(std::upper_bound(cumulative_.begin(), cumulative_.end(), s) -
+                                    cumulative_.begin());
   const double span = cumulative_[i] - cumulative_[i - 1];
   const double t = span > 0 ? (s - cumulative_[i - 1]) / span : 0;
   return {points_[i - 1].first + t * (points_[i].first - points_[i - 1].first),
           points_[i - 1].second + t * (points_[i].second - points_[i - 1].second)};
 }
 
-GuideRoute guide_route(const PlanningMap& map, double start_x, double start_y, double goal_x, double goal_y,
-                       double block_m) {
+GuideRoute guide_route(const PlanningMap& map, double start_x, double start_y, double goal_x,
+                       double goal_y, double block_m) {
   if (!map.contains(start_x, start_y) || !map.contains(goal_x, goal_y) || !(block_m > 0)) return {};
   const double res = map.resolution();
   const int k = std::max(1, int(std::lround(block_m / res)));
@@ -64,7 +67,9 @@ GuideRoute guide_route(const PlanningMap& map, double start_x, double start_y, d
   };
   const int s = block_of(start_x, start_y), g = block_of(goal_x, goal_y);
   passable[s] = passable[g] = 1;
-  const auto open_at = [&](int bx, int by) { return bx >= 0 && by >= 0 && bx < bw && by < bh && passable[by * bw + bx]; };
+  const auto open_at = [&](int bx, int by) {
+    return bx >= 0 && by >= 0 && bx < bw && by < bh && passable[by * bw + bx];
+  };
 
   const int gx = g % bw, gy = g / bw;
   const auto octile = [&](int bx, int by) {

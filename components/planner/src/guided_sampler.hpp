@@ -17,7 +17,7 @@
 namespace mavi::planner::detail {
 
 struct Guide {
-  GuideRoute route;      // grid frame
+  GuideRoute route;  // grid frame
   double probability = 0;
   double spread_m = 1;
 };
@@ -26,8 +26,10 @@ class GuidedStateSampler : public ompl::base::StateSampler {
  public:
   GuidedStateSampler(const ompl::base::StateSpace* space, std::shared_ptr<const Guide> guide);
   void sampleUniform(ompl::base::State* state) override;
-  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
-  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stddev) override;
+  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near,
+                         double distance) override;
+  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean,
+                      double stddev) override;
 
  private:
   std::shared_ptr<const Guide> guide_;
@@ -37,12 +39,17 @@ class GuidedStateSampler : public ompl::base::StateSampler {
 class GuidedInformedSampler : public ompl::base::InformedSampler {
  public:
   GuidedInformedSampler(const ompl::base::ProblemDefinitionPtr& problem, unsigned max_calls,
-                        ompl::base::InformedSamplerPtr informed, std::shared_ptr<const Guide> guide);
+                        ompl::base::InformedSamplerPtr informed,
+                        std::shared_ptr<const Guide> guide);
   bool sampleUniform(ompl::base::State* state, const ompl::base::Cost& max_cost) override;
-  bool sampleUniform(ompl::base::State* state, const ompl::base::Cost& min_cost, const ompl::base::Cost& max_cost) override;
+  bool sampleUniform(ompl::base::State* state, const ompl::base::Cost& min_cost,
+                     const ompl::base::Cost& max_cost) override;
   bool hasInformedMeasure() const override { return informed_->hasInformedMeasure(); }
-  double getInformedMeasure(const ompl::base::Cost& current) const override { return informed_->getInformedMeasure(current); }
-  double getInformedMeasure(const ompl::base::Cost& min_cost, const ompl::base::Cost& max_cost) const override {
+  double getInformedMeasure(const ompl::base::Cost& current) const override {
+    return informed_->getInformedMeasure(current);
+  }
+  double getInformedMeasure(const ompl::base::Cost& min_cost,
+                            const ompl::base::Cost& max_cost) const override {
     return informed_->getInformedMeasure(min_cost, max_cost);
   }
 

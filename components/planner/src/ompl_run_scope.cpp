@@ -23,7 +23,8 @@ std::uint32_t ompl_seed(std::uint64_t seed) {
   return folded != 0 ? folded : 1;  // OMPL refuses 0
 }
 
-void OmplRunScope::Filter::log(const std::string& text, ompl::msg::LogLevel level, const char* filename, int line) {
+void OmplRunScope::Filter::log(const std::string& text, ompl::msg::LogLevel level,
+                               const char* filename, int line) {
   if (level < ompl::msg::LOG_WARN || !next) return;
   if (text.find("Random number generation already started") != std::string::npos) return;
   next->log(text, level, filename, line);

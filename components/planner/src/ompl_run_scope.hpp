@@ -21,7 +21,8 @@ class OmplRunScope {
   class Filter : public ompl::msg::OutputHandler {
    public:
     ompl::msg::OutputHandler* next = nullptr;
-    void log(const std::string& text, ompl::msg::LogLevel level, const char* filename, int line) override;
+    void log(const std::string& text, ompl::msg::LogLevel level, const char* filename,
+             int line) override;
   };
 
   std::unique_lock<std::mutex> lock_;

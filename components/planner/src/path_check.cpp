@@ -10,11 +10,11 @@ namespace {
 // is several times slower in glibc; these are the hot paths.
 double norm(double x, double y) { return std::sqrt(x * x + y * y); }
 
-
 }  // namespace
 
 Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t) {
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrap(a.yaw + t * std::remainder(b.yaw - a.yaw, 2 * M_PI))};
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
+          wrap(a.yaw + t * std::remainder(b.yaw - a.yaw, 2 * M_PI))};
 }
 
 int motion_steps(const PlanningMap& map, const Pose2D& a, const Pose2D& b) {

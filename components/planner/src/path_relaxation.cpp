@@ -7,15 +7,20 @@
 
 namespace mavi::planner::detail {
 
-void relax_path(const PlanningMap& map, std::vector<Pose2D>& path, double weight, double spacing_m, unsigned max_sweeps) {
+void relax_path(const PlanningMap& map, std::vector<Pose2D>& path, double weight, double spacing_m,
+                unsigned max_sweeps) {
   if (path.size() < 2) return;
   std::vector<Pose2D> dense{path.front()};
   for (std::size_t i = 1; i < path.size(); ++i) {
     const double d = std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
     const int pieces = std::max(1, int(std::ceil(d / spacing_m)));
-    for (int k = 1; k <= pieces; ++k) dense.push_back(k == pieces ? path[i] : interpolate(path[i - 1], path[i], double(k) / pieces));
+    for (int k = 1; k <= pieces; ++k)
+      dense.push_back(k == pieces ? path[i]
+                                  : interpolate(path[i - 1], path[i], double(k) / pieces));
   }
-  const auto cost = [&](const Pose2D& a, const Pose2D& b) { return motion_cost(map, a, b, weight); };
+  const auto cost = [&](const Pose2D& a, const Pose2D& b) {
+    return motion_cost(map, a, b, weight);
+  };
 
   for (const double step : {0.2, 0.1, 0.05}) {
     if (weight <= 0) break;  // without the cost, sideways only lengthens
@@ -27,9 +32,12 @@ void relax_path(const PlanningMap& map, std::vector<Pose2D>& path, double weight
         if (d <= 0) continue;
         const double before = cost(prev, dense[i]) + cost(dense[i], next);
         for (const double side : {1.0, -1.0}) {
-          const Pose2D c{dense[i].x - side * step * dy / d, dense[i].y + side * step * dx / d, dense[i].yaw};
+          const Pose2D c{dense[i].x - side * step * dy / d, dense[i].y + side * step * dx / d,
+                         dense[i].yaw};
           if (cost(prev, c) + cost(c, next) >= before - 1e-9) continue;
-          if (!map.valid(c.x, c.y, c.yaw) || !motion_valid(map, prev, c) || !motion_valid(map, c, next)) continue;
+          if (!map.valid(c.x, c.y, c.yaw) || !motion_valid(map, prev, c) ||
+              !motion_valid(map, c, next))
+            continue;
           dense[i] = c;
           moved = true;
           break;
@@ -55,7 +63,8 @@ void relax_path(const PlanningMap& map, std::vector<Pose2D>& path, double weight
       c.yaw = std::remainder(dense.front().yaw + turn * along[i] / along.back(), 2 * M_PI);
       if (std::abs(std::remainder(c.yaw - dense[i].yaw, 2 * M_PI)) < 1e-9) continue;
       const Pose2D &prev = dense[i - 1], &next = dense[i + 1];
-      if (!map.valid(c.x, c.y, c.yaw) || !motion_valid(map, prev, c) || !motion_valid(map, c, next)) continue;
+      if (!map.valid(c.x, c.y, c.yaw) || !motion_valid(map, prev, c) || !motion_valid(map, c, next))
+        continue;
       dense[i] = c;
       turned = true;
     }
@@ -65,8 +74,9 @@ void relax_path(const PlanningMap& map, std::vector<Pose2D>& path, double weight
   std::vector<Pose2D> kept{dense.front()};
   for (std::size_t i = 1; i + 1 < dense.size(); ++i) {
     const Pose2D& a = kept.back();
-    const bool redundant = cost(a, dense[i + 1]) <= cost(a, dense[i]) + cost(dense[i], dense[i + 1]) + 1e-9 &&
-                           motion_valid(map, a, dense[i + 1]);
+    const bool redundant =
+        cost(a, dense[i + 1]) <= cost(a, dense[i]) + cost(dense[i], dense[i + 1]) + 1e-9 &&
+        motion_valid(map, a, dense[i + 1]);
     if (!redundant) kept.push_back(dense[i]);
   }
   kept.push_back(dense.back());

@@ -15,7 +15,7 @@
 
 namespace mavi::planner::detail {
 
-void relax_path(const PlanningMap& map, std::vector<Pose2D>& path, double weight, double spacing_m = 0.5,
-                unsigned max_sweeps = 8);
+void relax_path(const PlanningMap& map, std::vector<Pose2D>& path, double weight,
+                double spacing_m = 0.5, unsigned max_sweeps = 8);
 
 }  // namespace mavi::planner::detail

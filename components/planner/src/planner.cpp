@@ -32,11 +32,16 @@ namespace og = ompl::geometric;
 
 const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kStartInCollision: return "start_in_collision";
-    case PlanStatus::kGoalInCollision: return "goal_in_collision";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kInvalidInput: return "invalid_input";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kStartInCollision:
+      return "start_in_collision";
+    case PlanStatus::kGoalInCollision:
+      return "goal_in_collision";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "invalid_input";
 }
@@ -53,19 +58,26 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+bool finite(const Pose2D& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
+}
 
 // Empty if the parameters make sense, else what is wrong.
 std::string check(const PlannerParams& p) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  if (!std::isfinite(p.clearance_weight) || p.clearance_weight < 0) return "clearance_weight must be finite and >= 0";
-  if (!std::isfinite(p.turn_weight) || p.turn_weight <= 0) return "turn_weight must be finite and > 0";
+  if (!std::isfinite(p.clearance_weight) || p.clearance_weight < 0)
+    return "clearance_weight must be finite and >= 0";
+  if (!std::isfinite(p.turn_weight) || p.turn_weight <= 0)
+    return "turn_weight must be finite and > 0";
   if (!positive(p.range_m)) return "range_m must be finite and > 0";
   if (!(p.goal_bias >= 0 && p.goal_bias <= 1)) return "goal_bias must be in [0, 1]";
   if (p.bitstar_samples_per_batch == 0) return "bitstar_samples_per_batch must be > 0";
-  if (!std::isfinite(p.extra_iterations_factor) || p.extra_iterations_factor < 0) return "extra_iterations_factor must be >= 0";
-  if (!(p.guide_probability >= 0 && p.guide_probability <= 1)) return "guide_probability must be in [0, 1]";
-  if (!positive(p.guide_spread_m) || !positive(p.guide_block_m)) return "guide_spread_m and guide_block_m must be > 0";
+  if (!std::isfinite(p.extra_iterations_factor) || p.extra_iterations_factor < 0)
+    return "extra_iterations_factor must be >= 0";
+  if (!(p.guide_probability >= 0 && p.guide_probability <= 1))
+    return "guide_probability must be in [0, 1]";
+  if (!positive(p.guide_spread_m) || !positive(p.guide_block_m))
+    return "guide_spread_m and guide_block_m must be > 0";
   return {};
 }
 
@@ -75,7 +87,8 @@ std::string where(const Pose2D& p) {
   return text;
 }
 
-ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si, const PlannerParams& params) {
+ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si,
+                            const PlannerParams& params) {
   if (name == "rrtstar" || name == "informed_rrtstar") {
     std::shared_ptr<og::RRTstar> p = name == "rrtstar" ? std::make_shared<og::RRTstar>(si)
                                                        : std::make_shared<og::InformedRRTstar>(si);
@@ -108,13 +121,16 @@ std::vector<Pose2D> to_poses(og::PathGeometric& path) {  // getStates() is not c
 // and the shortcuts only cheaper ones (the simplifier is given the objective). Not
 // PathSimplifier::perturbPath: in OMPL 1.5 it extrapolates past its sample, which can leave an
 // SO(2) angle out of bounds and trip an assertion. Returns {smoothed, relaxed}.
-std::vector<std::vector<Pose2D>> simplified(const PlanningMap& map, const ob::SpaceInformationPtr& si,
-                                            const ob::ProblemDefinitionPtr& pdef, const ob::OptimizationObjectivePtr& objective,
+std::vector<std::vector<Pose2D>> simplified(const PlanningMap& map,
+                                            const ob::SpaceInformationPtr& si,
+                                            const ob::ProblemDefinitionPtr& pdef,
+                                            const ob::OptimizationObjectivePtr& objective,
                                             og::PathGeometric path, const PlannerParams& params) {
   og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
   for (unsigned pass = 0; pass < params.simplify_passes; ++pass) {
     bool changed = simplifier.reduceVertices(path);
-    changed |= simplifier.shortcutPath(path, params.shortcut_attempts, params.shortcut_attempts / 2);
+    changed |=
+        simplifier.shortcutPath(path, params.shortcut_attempts, params.shortcut_attempts / 2);
     changed |= simplifier.collapseCloseVertices(path);
     if (!changed) break;
   }
@@ -154,19 +170,25 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
                                                  "' (rrtstar, informed_rrtstar, bitstar, prmstar)");
   const Pose2D start = map.to_grid(request.start), goal = map.to_grid(request.goal);
   if (!map.contains(start.x, start.y))
-    return finish(PlanStatus::kInvalidInput, "the start " + where(request.start) + " is outside the map");
+    return finish(PlanStatus::kInvalidInput,
+                  "the start " + where(request.start) + " is outside the map");
   if (!map.contains(goal.x, goal.y))
-    return finish(PlanStatus::kInvalidInput, "the goal " + where(request.goal) + " is outside the map");
+    return finish(PlanStatus::kInvalidInput,
+                  "the goal " + where(request.goal) + " is outside the map");
   if (!map.valid(start.x, start.y, start.yaw))
-    return finish(PlanStatus::kStartInCollision, "the footprint at the start " + where(request.start) +
-                                                      " is closer than the margin to an obstacle");
+    return finish(PlanStatus::kStartInCollision, "the footprint at the start " +
+                                                     where(request.start) +
+                                                     " is closer than the margin to an obstacle");
   const double res = map.resolution();
-  if (map.unknown(std::min(int(goal.x / res), map.width() - 1), std::min(int(goal.y / res), map.height() - 1)))
-    return finish(PlanStatus::kGoalInCollision, "the goal " + where(request.goal) + " is in unknown space");
+  if (map.unknown(std::min(int(goal.x / res), map.width() - 1),
+                  std::min(int(goal.y / res), map.height() - 1)))
+    return finish(PlanStatus::kGoalInCollision,
+                  "the goal " + where(request.goal) + " is in unknown space");
   if (!map.valid(goal.x, goal.y, goal.yaw))
     return finish(PlanStatus::kGoalInCollision, "the footprint at the goal " + where(request.goal) +
-                                                     " is closer than the margin to an obstacle");
-  if (std::hypot(goal.x - start.x, goal.y - start.y) < 1e-9 && std::abs(std::remainder(goal.yaw - start.yaw, 2 * M_PI)) < 1e-9) {
+                                                    " is closer than the margin to an obstacle");
+  if (std::hypot(goal.x - start.x, goal.y - start.y) < 1e-9 &&
+      std::abs(std::remainder(goal.yaw - start.yaw, 2 * M_PI)) < 1e-9) {
     result.path = {request.start, request.goal};
     return finish(PlanStatus::kOk, "start and goal coincide");
   }
@@ -191,8 +213,9 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
     guide->route = guide_route(map, start.x, start.y, goal.x, goal.y, params.guide_block_m);
     guide->probability = params.guide_probability;
     guide->spread_m = params.guide_spread_m;
-    space->setStateSamplerAllocator(
-        [guide](const ob::StateSpace* s) { return std::make_shared<detail::GuidedStateSampler>(s, guide); });
+    space->setStateSamplerAllocator([guide](const ob::StateSpace* s) {
+      return std::make_shared<detail::GuidedStateSampler>(s, guide);
+    });
   }
   si->setup();
 
@@ -208,14 +231,17 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
   // The stop rule (planner.hpp): a count of termination-condition looks, which the planners take
   // once per iteration, deterministic given the seed.
   std::uint64_t looks = 0, first_solution_at = 0;
-  pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
-    if (first_solution_at == 0) first_solution_at = looks;
-  });
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(request.time_budget_s));
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
+        if (first_solution_at == 0) first_solution_at = looks;
+      });
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(request.time_budget_s));
   const ob::PlannerTerminationCondition ptc([&] {
     ++looks;
     if (first_solution_at != 0) {
-      const double extra = std::max<double>(params.min_extra_iterations, params.extra_iterations_factor * double(first_solution_at));
+      const double extra = std::max<double>(
+          params.min_extra_iterations, params.extra_iterations_factor * double(first_solution_at));
       if (double(looks - first_solution_at) >= extra) return true;
     }
     if (Clock::now() >= deadline) return result.budget_cut = true;
@@ -231,7 +257,8 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
   result.iterations = looks;
   result.first_solution_iteration = first_solution_at;
   if (solved != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
-    return finish(PlanStatus::kNoPath, "no path found within the time budget (" + std::string(solved.asString()) + ")");
+    return finish(PlanStatus::kNoPath,
+                  "no path found within the time budget (" + std::string(solved.asString()) + ")");
 
   // The candidates, best first: simplified and smoothed, simplified and relaxed, as found. The
   // first that passes the final check is the result.
@@ -248,10 +275,14 @@ PlanResult plan(const PlanningMap& map, const PlanRequest& request, const Planne
   for (std::size_t i = 0; i < candidates.size() && poses.empty(); ++i) {
     // The ends exactly as asked (the planners end within machine epsilon of the goal state).
     candidates[i].front() = start, candidates[i].back() = goal;
-    if (path_valid(map, candidates[i])) poses = std::move(candidates[i]);
-    else how += i + 1 < candidates.size() ? "; a simplified path failed the final check" : "";
+    if (path_valid(map, candidates[i]))
+      poses = std::move(candidates[i]);
+    else
+      how += i + 1 < candidates.size() ? "; a simplified path failed the final check" : "";
   }
-  if (poses.empty()) return finish(PlanStatus::kNoPath, "the planner's path failed the final check at map resolution");
+  if (poses.empty())
+    return finish(PlanStatus::kNoPath,
+                  "the planner's path failed the final check at map resolution");
   for (Pose2D& p : poses) p = map.to_map(p);
   result.path = std::move(poses);
   result.length_m = path_length(result.path);

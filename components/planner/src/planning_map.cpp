@@ -13,7 +13,6 @@ namespace {
 // is several times slower in glibc; these are the hot paths.
 double norm(double x, double y) { return std::sqrt(x * x + y * y); }
 
-
 }  // namespace
 
 PlanningMap::PlanningMap(const mapping::OccupancyGrid& grid, const PlanningMapParams& params)
@@ -29,12 +28,14 @@ PlanningMap::PlanningMap(const mapping::OccupancyGrid& grid, const PlanningMapPa
     throw std::invalid_argument("PlanningMap: the grid's data is not width × height");
   if (!std::isfinite(grid.resolution) || grid.resolution <= 0)
     throw std::invalid_argument("PlanningMap: the resolution must be finite and > 0");
-  if (!std::isfinite(grid.origin_x) || !std::isfinite(grid.origin_y) || !std::isfinite(grid.origin_yaw))
+  if (!std::isfinite(grid.origin_x) || !std::isfinite(grid.origin_y) ||
+      !std::isfinite(grid.origin_yaw))
     throw std::invalid_argument("PlanningMap: the origin must be finite");
   const Footprint& fp = params.footprint;
-  if (!(fp.length_m > 0) || !(fp.width_m > 0) || !(fp.margin_m >= 0) || !std::isfinite(fp.length_m) ||
-      !std::isfinite(fp.width_m) || !std::isfinite(fp.margin_m))
-    throw std::invalid_argument("PlanningMap: the footprint needs finite sides > 0 and a margin >= 0");
+  if (!(fp.length_m > 0) || !(fp.width_m > 0) || !(fp.margin_m >= 0) ||
+      !std::isfinite(fp.length_m) || !std::isfinite(fp.width_m) || !std::isfinite(fp.margin_m))
+    throw std::invalid_argument(
+        "PlanningMap: the footprint needs finite sides > 0 and a margin >= 0");
   if (!(params.preferred_gap_m > 0) || !std::isfinite(params.preferred_gap_m))
     throw std::invalid_argument("PlanningMap: preferred_gap_m must be finite and > 0");
 
@@ -142,10 +143,12 @@ double PlanningMap::clearance(double x, double y) const {
   // every point of the grid has its four neighbours in the padded arrays.
   const double u = std::clamp(x / resolution_ - 0.5, -1.0, double(width_));
   const double v = std::clamp(y / resolution_ - 0.5, -1.0, double(height_));
-  const int i0 = std::min(int(std::floor(u)), width_ - 1), j0 = std::min(int(std::floor(v)), height_ - 1);
+  const int i0 = std::min(int(std::floor(u)), width_ - 1),
+            j0 = std::min(int(std::floor(v)), height_ - 1);
   const double a = u - i0, b = v - j0;
   const double d00 = distance_[padded_index(i0, j0)], d10 = distance_[padded_index(i0 + 1, j0)];
-  const double d01 = distance_[padded_index(i0, j0 + 1)], d11 = distance_[padded_index(i0 + 1, j0 + 1)];
+  const double d01 = distance_[padded_index(i0, j0 + 1)],
+               d11 = distance_[padded_index(i0 + 1, j0 + 1)];
   const double e = (1 - b) * ((1 - a) * d00 + a * d10) + b * ((1 - a) * d01 + a * d11);
   return std::max(e - rho_, 0.0);
 }
@@ -163,7 +166,8 @@ double cost_of_gap(double gap, double g) {
 
 double PlanningMap::cost(double x, double y) const {
   if (!contains(x, y)) return 1;
-  const int ix = std::min(int(x / resolution_), width_ - 1), iy = std::min(int(y / resolution_), height_ - 1);
+  const int ix = std::min(int(x / resolution_), width_ - 1),
+            iy = std::min(int(y / resolution_), height_ - 1);
   return cost_of_gap(distance_[padded_index(ix, iy)] - rho_ - r_in_, params_.preferred_gap_m);
 }
 
@@ -182,7 +186,8 @@ double PlanningMap::cost_integral(double x0, double y0, double x1, double y1) co
       s += ds;
       continue;
     }
-    const int ix = std::min(int(mx / resolution_), width_ - 1), iy = std::min(int(my / resolution_), height_ - 1);
+    const int ix = std::min(int(mx / resolution_), width_ - 1),
+              iy = std::min(int(my / resolution_), height_ - 1);
     const double gap = distance_[padded_index(ix, iy)] - rho_ - r_in_;
     const double free = gap - g - 2 * rho_;  // no cost within this of the midpoint
     if (free > 0) {

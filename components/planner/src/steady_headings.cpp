@@ -33,7 +33,9 @@ double footprint_clearance(const PlanningMap& map, const Pose2D& g) {
   const int nl = std::max(1, static_cast<int>(std::ceil(f.length_m / 0.06)));
   const int nw = std::max(1, static_cast<int>(std::ceil(f.width_m / 0.06)));
   double least = kInfinite;
-  auto at = [&](double bx, double by) { least = std::min(least, map.clearance(g.x + c * bx - s * by, g.y + s * bx + c * by)); };
+  auto at = [&](double bx, double by) {
+    least = std::min(least, map.clearance(g.x + c * bx - s * by, g.y + s * bx + c * by));
+  };
   for (int i = 0; i <= nl; ++i) {
     const double bx = -hl + f.length_m * i / nl;
     at(bx, -hw);
@@ -47,7 +49,8 @@ double footprint_clearance(const PlanningMap& map, const Pose2D& g) {
   return least;
 }
 
-std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Pose2D>& path, const HeadingParams& params) {
+std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Pose2D>& path,
+                                    const HeadingParams& params) {
   if (path.size() < 2) return path;
   // The plan's positions every 5 cm (at most; the plan's own vertices kept).
   std::vector<Pose2D> at{path.front()};
@@ -106,7 +109,9 @@ std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Po
         // (A turn on the way costs 1 % more than at the goal: equal plans hold the heading.)
         const double total = before + 1.01 * params.turn_weight * std::abs(d) * kBin + c;
         if (!(total < best[i * kHeadings + k])) continue;
-        if (!(open[i] && open[i - 1]) && !motion_valid(map, grid(i - 1, heading(j)), grid(i, heading(k)))) continue;
+        if (!(open[i] && open[i - 1]) &&
+            !motion_valid(map, grid(i - 1, heading(j)), grid(i, heading(k))))
+          continue;
         best[i * kHeadings + k] = total;
         from[i * kHeadings + k] = j;
       }
@@ -122,7 +127,8 @@ std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Po
     const double gap = wrap(goal.yaw - heading(k));
     const Pose2D spot_from = grid(n - 1, heading(k)), spot_to = map.to_grid(goal);
     const double total = reached + params.turn_weight * std::abs(gap);
-    if (total < least && (std::abs(gap) < 1e-9 || motion_valid(map, spot_from, spot_to))) least = total, last = k;
+    if (total < least && (std::abs(gap) < 1e-9 || motion_valid(map, spot_from, spot_to)))
+      least = total, last = k;
   }
   if (last < 0) return path;
   std::vector<Pose2D> out(n);

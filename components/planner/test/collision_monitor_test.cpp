@@ -67,7 +67,8 @@ TEST(CollisionMonitor, AtTheStopZoneItStopsButLetsTheBaseBackAway) {
   EXPECT_EQ(forward.command.vx, 0.0);
   EXPECT_NE(forward.reason.find("stop"), std::string::npos);
   const MonitorResult sideways = monitor_command(p, wall_ahead(0.25), {0.1, 0.3, 0});
-  EXPECT_EQ(sideways.action, MonitorResult::Action::kStop) << "sliding along while still closing in";
+  EXPECT_EQ(sideways.action, MonitorResult::Action::kStop)
+      << "sliding along while still closing in";
   const MonitorResult back = monitor_command(p, wall_ahead(0.25), {-0.3, 0, 0});
   EXPECT_EQ(back.action, MonitorResult::Action::kSlow);
   EXPECT_LT(back.command.vx, 0.0);
@@ -128,14 +129,16 @@ TEST(ObstacleSensors, ScansAndRangesBecomePointsInBaseLinkAndExpire) {
   CollisionMonitorParams footprint = square_footprint();
   ObstacleSensors sensors({}, footprint);
   // The laser 0.15 m ahead, turned to look left; a return at 1 m straight ahead of it.
-  sensors.add_scan(10.0, {1.0f, std::numeric_limits<float>::infinity(), 0.05f}, 0.0, 0.1, 0.15, 12.0, 0.15, 0.0, M_PI / 2);
+  sensors.add_scan(10.0, {1.0f, std::numeric_limits<float>::infinity(), 0.05f}, 0.0, 0.1, 0.15,
+                   12.0, 0.15, 0.0, M_PI / 2);
   auto points = sensors.points(10.1);
   ASSERT_EQ(points.size(), 1u);  // inf and below range_min dropped
   EXPECT_NEAR(points[0].x, 0.15, 1e-9);
   EXPECT_NEAR(points[0].y, 1.0, 1e-9);
   // Ultrasonic 3 looks left (90°), mounted 0.3 m out: an echo at 0.5 m is 0.8 m to the left.
   sensors.add_range(10.0, 3, 0.5, 0.52, 0.02);
-  sensors.add_range(10.0, 6, std::numeric_limits<double>::infinity(), 0.52, 0.02);  // nothing in range
+  sensors.add_range(10.0, 6, std::numeric_limits<double>::infinity(), 0.52,
+                    0.02);  // nothing in range
   points = sensors.points(10.1);
   ASSERT_EQ(points.size(), 4u);
   EXPECT_NEAR(points[2].x, 0.0, 1e-9);

@@ -31,7 +31,8 @@ TEST(DistanceTransform, NoObstacleIsInfinitelyFar) {
 }
 
 TEST(DistanceTransform, RejectsAMismatchedGrid) {
-  EXPECT_THROW(euclidean_distance_transform(std::vector<std::uint8_t>(5, 0), 2, 3), std::invalid_argument);
+  EXPECT_THROW(euclidean_distance_transform(std::vector<std::uint8_t>(5, 0), 2, 3),
+               std::invalid_argument);
 }
 
 }  // namespace

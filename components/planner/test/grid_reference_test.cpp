@@ -37,13 +37,15 @@ TEST(GridReference, WithinTwoPercentOfTheShortestPathAroundADisc) {
 }
 
 TEST(GridReference, NothingThroughAClosedWall) {
-  const ReferenceResult r = grid_reference(PlanningMap(test::doorway_map(0.42)), {1.0, 1.5, 0}, {3.0, 1.5, 0});
+  const ReferenceResult r =
+      grid_reference(PlanningMap(test::doorway_map(0.42)), {1.0, 1.5, 0}, {3.0, 1.5, 0});
   EXPECT_FALSE(r.found);
   EXPECT_TRUE(r.path.empty());
 }
 
 TEST(GridReference, ThroughADoorwaySquareOn) {
-  const ReferenceResult r = grid_reference(PlanningMap(test::doorway_map(0.62)), {1.0, 1.51, 0}, {3.0, 1.51, 0});
+  const ReferenceResult r =
+      grid_reference(PlanningMap(test::doorway_map(0.62)), {1.0, 1.51, 0}, {3.0, 1.51, 0});
   ASSERT_TRUE(r.found);
   EXPECT_NEAR(r.length_m, 2.0, 0.02);
 }

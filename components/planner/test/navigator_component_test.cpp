@@ -36,7 +36,8 @@ double cast(const std::vector<Box>& boxes, double ox, double oy, double a, doubl
   for (const Box& b : boxes) {
     double t0 = 0, t1 = max_range;
     for (int axis = 0; axis < 2; ++axis) {
-      const double o = axis == 0 ? ox : oy, d = axis == 0 ? dx : dy, lo = axis == 0 ? b.x0 : b.y0, hi = axis == 0 ? b.x1 : b.y1;
+      const double o = axis == 0 ? ox : oy, d = axis == 0 ? dx : dy, lo = axis == 0 ? b.x0 : b.y0,
+                   hi = axis == 0 ? b.x1 : b.y1;
       if (std::abs(d) < 1e-12) {
         if (o < lo || o > hi) t0 = max_range + 1;
         continue;
@@ -59,20 +60,25 @@ class NavigatorTest : public ::testing::Test {
     options.clock = clock;
     runtime = std::make_unique<Runtime>(options);
     const auto& type = ComponentRegistry::instance().get("mavi::Navigator");
-    runtime->add_component("mavi::Navigator", "navigator", Parameters(type.description.parameters, {}, "test"));
+    runtime->add_component("mavi::Navigator", "navigator",
+                           Parameters(type.description.parameters, {}, "test"));
     auto& ctx = runtime->create_context("test");
     map_pub = ctx.create_publisher<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1));
-    goal_pub = ctx.create_publisher<geometry_msgs::msg::PoseStamped>("goal_pose", Qos::reliable(10));
+    goal_pub =
+        ctx.create_publisher<geometry_msgs::msg::PoseStamped>("goal_pose", Qos::reliable(10));
     tf_pub = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
     tf_static_pub = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
     scan_pub = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
-    cmd_sub = ctx.create_subscription<geometry_msgs::msg::Twist>("cmd_vel/navigation", Qos::reliable(10),
-                                                                 [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) { cmd = *m; });
-    status_sub = ctx.create_subscription<std_msgs::msg::String>("navigation/status", Qos::latched(1),
-                                                               [this](std::shared_ptr<const std_msgs::msg::String> m) {
-                                                                 if (statuses.empty() || statuses.back() != m->data()) statuses.push_back(m->data());
-                                                               });
-    plan_sub = ctx.create_subscription<nav_msgs::msg::Path>("plan", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::Path>) { ++plans; });
+    cmd_sub = ctx.create_subscription<geometry_msgs::msg::Twist>(
+        "cmd_vel/navigation", Qos::reliable(10),
+        [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) { cmd = *m; });
+    status_sub = ctx.create_subscription<std_msgs::msg::String>(
+        "navigation/status", Qos::latched(1),
+        [this](std::shared_ptr<const std_msgs::msg::String> m) {
+          if (statuses.empty() || statuses.back() != m->data()) statuses.push_back(m->data());
+        });
+    plan_sub = ctx.create_subscription<nav_msgs::msg::Path>(
+        "plan", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::Path>) { ++plans; });
     runtime->start(false);
     // A 10 m × 6 m room, walls 0.1 m thick, at 0.05 m.
     walls = {{0, 0, 10, 0.1}, {0, 5.9, 10, 6}, {0, 0, 0.1, 6}, {9.9, 0, 10, 6}};
@@ -101,8 +107,10 @@ class NavigatorTest : public ::testing::Test {
     for (int cy = 0; cy < 120; ++cy)
       for (int cx = 0; cx < 200; ++cx) {
         std::int8_t& c = cells[static_cast<std::size_t>(cy) * 200 + cx];
-        if (cx < 2 || cy < 2 || cx >= 198 || cy >= 118) c = 100;
-        else if (unknown && unknown((cx + 0.5) * 0.05, (cy + 0.5) * 0.05)) c = -1;
+        if (cx < 2 || cy < 2 || cx >= 198 || cy >= 118)
+          c = 100;
+        else if (unknown && unknown((cx + 0.5) * 0.05, (cy + 0.5) * 0.05))
+          c = -1;
       }
     m.data(cells);
     map_pub->publish(m);
@@ -133,7 +141,9 @@ class NavigatorTest : public ::testing::Test {
     std::vector<Box> all = walls;
     all.insert(all.end(), obstacles.begin(), obstacles.end());
     std::vector<float> r(360);
-    for (int i = 0; i < 360; ++i) r[static_cast<std::size_t>(i)] = static_cast<float>(cast(all, x, y, yaw - M_PI + i * 2 * M_PI / 360, 12.0));
+    for (int i = 0; i < 360; ++i)
+      r[static_cast<std::size_t>(i)] =
+          static_cast<float>(cast(all, x, y, yaw - M_PI + i * 2 * M_PI / 360, 12.0));
     s.ranges(r);
     scan_pub->publish(s);
   }
@@ -160,7 +170,9 @@ class NavigatorTest : public ::testing::Test {
       x += (c * cmd.linear().x() - s * cmd.linear().y()) * dt;
       y += (s * cmd.linear().x() + c * cmd.linear().y()) * dt;
       yaw += cmd.angular().z() * dt;
-      for (const Box& b : obstacles) min_box_gap = std::min(min_box_gap, std::hypot(std::max({b.x0 - x, 0.0, x - b.x1}), std::max({b.y0 - y, 0.0, y - b.y1})));
+      for (const Box& b : obstacles)
+        min_box_gap = std::min(min_box_gap, std::hypot(std::max({b.x0 - x, 0.0, x - b.x1}),
+                                                       std::max({b.y0 - y, 0.0, y - b.y1})));
       publish_tf();
       if (k % 10 == 0) publish_scan();
       runtime->spin_some();
@@ -186,7 +198,10 @@ class NavigatorTest : public ::testing::Test {
 
 TEST_F(NavigatorTest, PlansFollowsAndReachesAGoal) {
   send_goal(8.0, 2.0, M_PI / 2);
-  ASSERT_TRUE(run(60, [&] { return !statuses.empty() && (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0); }));
+  ASSERT_TRUE(run(60, [&] {
+    return !statuses.empty() &&
+           (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0);
+  }));
   EXPECT_EQ(statuses.back(), "reached");
   EXPECT_NEAR(x, 8.0, 0.1);
   EXPECT_NEAR(y, 2.0, 0.1);
@@ -199,7 +214,10 @@ TEST_F(NavigatorTest, ABoxOnThePathStopsTheBaseAndTheNewPlanGoesRoundIt) {
   send_goal(8.5, 3.0, 0.0);
   ASSERT_TRUE(run(30, [&] { return x > 2.5; })) << "never got going";
   obstacles.push_back({4.6, 2.6, 5.4, 3.4});  // across the straight line to the goal
-  ASSERT_TRUE(run(90, [&] { return !statuses.empty() && (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0); }));
+  ASSERT_TRUE(run(90, [&] {
+    return !statuses.empty() &&
+           (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0);
+  }));
   EXPECT_EQ(statuses.back(), "reached");
   EXPECT_GE(plans, 2) << "no replanning";
   EXPECT_GT(min_box_gap, 0.30) << "the base centre came within its half-width of the box";
@@ -224,10 +242,14 @@ TEST_F(NavigatorTest, GoalsThatCannotBeReachedFailWithTheirReason) {
 TEST_F(NavigatorTest, TheFloorUnderTheBaseCountsAsFreeInAMapThatHasNotSeenIt) {
   // A SLAM map at the start: the cells under the base and round it unknown (its lidar is on top),
   // the rest of the room known free. Unknown counts as an obstacle; the base must still get out.
-  publish_room([&](double cx, double cy) { return std::abs(cx - x) < 0.5 && std::abs(cy - y) < 0.45; });
+  publish_room(
+      [&](double cx, double cy) { return std::abs(cx - x) < 0.5 && std::abs(cy - y) < 0.45; });
   runtime->spin_some();
   send_goal(6.0, 3.0, 0.0);
-  ASSERT_TRUE(run(60, [&] { return !statuses.empty() && (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0); }));
+  ASSERT_TRUE(run(60, [&] {
+    return !statuses.empty() &&
+           (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0);
+  }));
   EXPECT_EQ(statuses.back(), "reached");
   EXPECT_NEAR(x, 6.0, 0.1);
 }

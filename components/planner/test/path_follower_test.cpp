@@ -30,7 +30,8 @@ FollowRun follow(PathFollower& f, Pose2D start, double seconds) {
     }
     run.max_cross_track = std::max(run.max_cross_track, o.cross_track);
     run.max_speed = std::max(run.max_speed, std::hypot(o.command.vx, o.command.vy));
-    run.max_accel = std::max(run.max_accel, std::hypot(o.command.vx - last.vx, o.command.vy - last.vy) / dt);
+    run.max_accel =
+        std::max(run.max_accel, std::hypot(o.command.vx - last.vx, o.command.vy - last.vy) / dt);
     last = o.command;
     const double c = std::cos(run.pose.yaw), s = std::sin(run.pose.yaw);
     run.pose.x += (c * o.command.vx - s * o.command.vy) * dt;
@@ -92,7 +93,8 @@ TEST(PathFollower, SlowsDownTowardsTheGoal) {
 
 TEST(PathFollower, BadInputGivesNoMotion) {
   PathFollower f(FollowerParams{});
-  EXPECT_THROW(f.set_path({{0, std::numeric_limits<double>::quiet_NaN(), 0}}), std::invalid_argument);
+  EXPECT_THROW(f.set_path({{0, std::numeric_limits<double>::quiet_NaN(), 0}}),
+               std::invalid_argument);
   f.set_path({{0, 0, 0}, {1, 0, 0}});
   const FollowerOutput o = f.step({std::numeric_limits<double>::quiet_NaN(), 0, 0}, 0.02);
   EXPECT_EQ(o.command.vx, 0.0);
@@ -111,7 +113,8 @@ TEST(PathFollower, FeedbackOnTheOffsetCutsTheCornerLessThanPurePursuit) {
   const FollowRun a = follow(plain, {0, 0, 0}, 40), b = follow(tracked, {0, 0, 0}, 40);
   ASSERT_TRUE(a.reached);
   ASSERT_TRUE(b.reached);
-  EXPECT_LT(b.max_cross_track, 0.6 * a.max_cross_track) << a.max_cross_track << " against " << b.max_cross_track;
+  EXPECT_LT(b.max_cross_track, 0.6 * a.max_cross_track)
+      << a.max_cross_track << " against " << b.max_cross_track;
 }
 
 TEST(PathFollower, ThePathsSpeedLimitsHoldTheBaseWhereTheyAreLow) {

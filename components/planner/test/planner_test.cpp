@@ -27,7 +27,8 @@ PlanRequest request(Pose2D start, Pose2D goal, const char* planner = "rrtstar", 
 // Valid at resolution: path_valid (every motion checked at the map's resolution, as the planner
 // does), and — the guarantee path_check.hpp states for the instants in between — every pose
 // 0.01 m of footprint sweep apart valid with the margin less half a cell.
-void expect_valid(const mapping::OccupancyGrid& grid, const PlanningMap& map, const std::vector<Pose2D>& path) {
+void expect_valid(const mapping::OccupancyGrid& grid, const PlanningMap& map,
+                  const std::vector<Pose2D>& path) {
   ASSERT_FALSE(path.empty());
   std::vector<Pose2D> in_grid;
   for (const Pose2D& p : path) in_grid.push_back(map.to_grid(p));
@@ -38,16 +39,19 @@ void expect_valid(const mapping::OccupancyGrid& grid, const PlanningMap& map, co
   const double r_c = map.params().footprint.circumscribed_radius();
   for (std::size_t i = 1; i < in_grid.size(); ++i) {
     const Pose2D a = in_grid[i - 1], b = in_grid[i];
-    const double sweep = std::hypot(b.x - a.x, b.y - a.y) + r_c * std::abs(std::remainder(b.yaw - a.yaw, 2 * M_PI));
+    const double sweep =
+        std::hypot(b.x - a.x, b.y - a.y) + r_c * std::abs(std::remainder(b.yaw - a.yaw, 2 * M_PI));
     const int fine = std::max(1, int(std::ceil(sweep / 0.01)));
     for (int k = 0; k <= fine; ++k) {
       const Pose2D p = interpolate(a, b, double(k) / fine);
-      ASSERT_TRUE(lenient.valid(p.x, p.y, p.yaw)) << "segment " << i << " at t = " << double(k) / fine;
+      ASSERT_TRUE(lenient.valid(p.x, p.y, p.yaw))
+          << "segment " << i << " at t = " << double(k) / fine;
     }
   }
 }
 
-void expect_ok(const PlanResult& r, const PlanRequest& q, const mapping::OccupancyGrid& grid, const PlanningMap& map) {
+void expect_ok(const PlanResult& r, const PlanRequest& q, const mapping::OccupancyGrid& grid,
+               const PlanningMap& map) {
   ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_NEAR(r.path.front().x, q.start.x, 1e-9);
@@ -64,9 +68,10 @@ void expect_ok(const PlanResult& r, const PlanRequest& q, const mapping::Occupan
 TEST(PlannerFailures, InvalidInput) {
   const PlanningMap map(test::corridor_map());
   const Pose2D a{1, 2, 0}, b{12, 2, 0};
-  for (const PlanRequest& q : {request({NAN, 2, 0}, b), request(a, {12, 2, INFINITY}), request(a, b, "rrt"),
-                               request(a, b, "rrtstar", 0), request(a, b, "rrtstar", NAN),
-                               request({-1, 2, 0}, b), request(a, {12, 7, 0})}) {
+  for (const PlanRequest& q :
+       {request({NAN, 2, 0}, b), request(a, {12, 2, INFINITY}), request(a, b, "rrt"),
+        request(a, b, "rrtstar", 0), request(a, b, "rrtstar", NAN), request({-1, 2, 0}, b),
+        request(a, {12, 7, 0})}) {
     const PlanResult r = plan(map, q);
     EXPECT_EQ(r.status, PlanStatus::kInvalidInput) << r.message;
     EXPECT_TRUE(r.path.empty());
@@ -89,8 +94,10 @@ TEST(PlannerFailures, GoalInCollisionOrUnknown) {
   mapping::OccupancyGrid grid = test::corridor_map();
   floor_plan::fill(grid, 10, 1.0, 14, 3.0, -1);  // the corridor's far end unexplored
   const PlanningMap map(grid);
-  EXPECT_EQ(plan(map, request({1, 2, 0}, {6, 0.95, 0})).status, PlanStatus::kGoalInCollision);  // in the wall
-  EXPECT_EQ(plan(map, request({1, 2, 0}, {12, 2, 0})).status, PlanStatus::kGoalInCollision);    // unknown
+  EXPECT_EQ(plan(map, request({1, 2, 0}, {6, 0.95, 0})).status,
+            PlanStatus::kGoalInCollision);  // in the wall
+  EXPECT_EQ(plan(map, request({1, 2, 0}, {12, 2, 0})).status,
+            PlanStatus::kGoalInCollision);  // unknown
   // Also where unknown space is not an obstacle: a goal there is still refused.
   PlanningMapParams open;
   open.unknown_is_obstacle = false;
@@ -228,11 +235,13 @@ TEST(Planner, TheCostKeepsThePathAwayFromTheWalls) {
   const PlanResult with_cost = plan(map, q), without = plan(map, q, shortest);
   expect_ok(with_cost, q, grid, map);
   expect_ok(without, q, grid, map);
-  const double c_with = mean_clearance(map, with_cost.path), c_without = mean_clearance(map, without.path);
+  const double c_with = mean_clearance(map, with_cost.path),
+               c_without = mean_clearance(map, without.path);
   RecordProperty("mean_clearance_with_cost_m", std::to_string(c_with));
   RecordProperty("mean_clearance_without_m", std::to_string(c_without));
-  std::printf("corridor: mean clearance %.3f m with the cost, %.3f m without; length %.3f m vs %.3f m\n", c_with,
-              c_without, with_cost.length_m, without.length_m);
+  std::printf(
+      "corridor: mean clearance %.3f m with the cost, %.3f m without; length %.3f m vs %.3f m\n",
+      c_with, c_without, with_cost.length_m, without.length_m);
   EXPECT_GT(c_with, 0.45);  // the preferred gap reached: 0.21 + 0.3 at the centre, less the ends
   EXPECT_GT(c_with, c_without + 0.08);
   EXPECT_LT(with_cost.length_m, without.length_m * 1.05);  // at little cost in length

@@ -116,8 +116,10 @@ TEST(PlanningMap, RejectsMalformedInput) {
 TEST(PathCheck, MotionsAreCheckedAtTheResolution) {
   const PlanningMap map = wall_map();
   EXPECT_EQ(motion_steps(map, {0, 0, 0}, {1, 0, 0}), 20);
-  EXPECT_EQ(motion_steps(map, {0, 0, 0}, {0, 0, M_PI}), int(std::ceil(M_PI * 0.21 * std::sqrt(2.0) / 0.05)));
-  EXPECT_EQ(motion_steps(map, {0, 0, 0}, {1, 0, 0.5}), int(std::ceil((1 + 0.5 * 0.21 * std::sqrt(2.0)) / 0.05)));
+  EXPECT_EQ(motion_steps(map, {0, 0, 0}, {0, 0, M_PI}),
+            int(std::ceil(M_PI * 0.21 * std::sqrt(2.0) / 0.05)));
+  EXPECT_EQ(motion_steps(map, {0, 0, 0}, {1, 0, 0.5}),
+            int(std::ceil((1 + 0.5 * 0.21 * std::sqrt(2.0)) / 0.05)));
   EXPECT_TRUE(motion_valid(map, {1.0, 1.0, 0}, {1.0, 3.0, 0}));
   EXPECT_FALSE(motion_valid(map, {1.0, 2.0, 0}, {3.0, 2.0, 0}));  // through the wall
   double t = -1;

@@ -19,13 +19,15 @@ mavi::mapping::OccupancyGrid room() {
   g.data.assign(160 * 120, 0);
   for (int y = 0; y < 120; ++y)
     for (int x = 0; x < 160; ++x)
-      if (x == 0 || y == 0 || x == 159 || y == 119) g.data[static_cast<std::size_t>(y) * 160 + x] = 100;
+      if (x == 0 || y == 0 || x == 159 || y == 119)
+        g.data[static_cast<std::size_t>(y) * 160 + x] = 100;
   return g;
 }
 
 double total_turn(const std::vector<Pose2D>& path) {
   double turn = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) turn += std::abs(std::remainder(path[i].yaw - path[i - 1].yaw, 2 * M_PI));
+  for (std::size_t i = 1; i < path.size(); ++i)
+    turn += std::abs(std::remainder(path[i].yaw - path[i - 1].yaw, 2 * M_PI));
   return turn;
 }
 
@@ -59,7 +61,8 @@ TEST(SteadyHeadings, NearAWallTheHeadingTurnsWhereTheHeldOneWouldHitIt) {
   PlanningMapParams params;
   params.footprint = {0.66, 0.60, 0.10};
   const PlanningMap map(grid, params);
-  const std::vector<Pose2D> path{{3.975, 1.0, 0}, {3.975, 2.2, M_PI / 2}, {3.975, 3.8, M_PI / 2}, {3.975, 5.0, 0}};
+  const std::vector<Pose2D> path{
+      {3.975, 1.0, 0}, {3.975, 2.2, M_PI / 2}, {3.975, 3.8, M_PI / 2}, {3.975, 5.0, 0}};
   std::vector<Pose2D> in_grid;
   for (const Pose2D& p : path) in_grid.push_back(map.to_grid(p));
   ASSERT_TRUE(path_valid(map, in_grid)) << "the test's own plan must be valid";
@@ -71,7 +74,8 @@ TEST(SteadyHeadings, NearAWallTheHeadingTurnsWhereTheHeldOneWouldHitIt) {
   for (const Pose2D& p : steady) {
     if (std::abs(p.y - 3.0) >= 0.05) continue;
     ++in_slot;
-    EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI / 2, 0.05) << "in the slot at y " << p.y;
+    EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI / 2, 0.05)
+        << "in the slot at y " << p.y;
   }
   EXPECT_GT(in_slot, 0);
   EXPECT_LT(total_turn(steady), total_turn(path) + 1e-9);
@@ -99,7 +103,8 @@ TEST(SteadyHeadings, TheTurnToTheGoalIsMadeBeforeADoorWhereItGivesRoom) {
     in_grid.push_back(map.to_grid(p));
     least = std::min(least, footprint_clearance(map, in_grid.back()));
     if (std::abs(p.y - 3.0) < 0.05) {
-      EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI / 2, 0.09) << "in the door at y " << p.y;
+      EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI / 2, 0.09)
+          << "in the door at y " << p.y;
     }
   }
   EXPECT_TRUE(path_valid(map, in_grid));

@@ -7,7 +7,8 @@
 // apart (both footprints valid at random headings, a reference path between them), each planned
 // once per planner with the run's own seed. Prints the floor and the reference first, then per
 // planner:
-//   planner=<name> runs=<n> ok=<n> median_ms=<x> p95_ms=<x> length_ratio_median=<x> length_ratio_p95=<x>
+//   planner=<name> runs=<n> ok=<n> median_ms=<x> p95_ms=<x> length_ratio_median=<x>
+//   length_ratio_p95=<x>
 // with the times of every run (a failed one counts with the time it took) and the ratios
 // (OMPL length / reference length, grid_reference.hpp) of the successful ones. The planning map
 // is built once, as the planner component builds it once per map, outside the timings.
@@ -37,8 +38,10 @@ using mavi::planner::Pose2D;
 
 int usage(const std::string& why) {
   std::cerr << "mavi_bench_planner: " << why
-            << "\nusage: mavi_bench_planner [--map <map.yaml>] [--floor-seed N] [--runs N] [--time S] [--planners a,b,...]"
-               " [--write-map <out.yaml>] [--pairs 1] [--weight W] [--range M] [--extra F] [--min-extra N] [--batch N] [--shortcuts N] [--guide P] [--spread M]\n";
+            << "\nusage: mavi_bench_planner [--map <map.yaml>] [--floor-seed N] [--runs N] [--time "
+               "S] [--planners a,b,...]"
+               " [--write-map <out.yaml>] [--pairs 1] [--weight W] [--range M] [--extra F] "
+               "[--min-extra N] [--batch N] [--shortcuts N] [--guide P] [--spread M]\n";
   return 2;
 }
 
@@ -78,28 +81,44 @@ int main(int argc, char** argv) {
     if (i + 1 >= argc) return usage("option " + arg + " needs a value (or is unknown)");
     const std::string value = argv[++i];
     try {
-      if (arg == "--map") map_file = value;
-      else if (arg == "--write-map") write_map = value;
-      else if (arg == "--pairs") print_pairs = value != "0";
-      else if (arg == "--weight") params.clearance_weight = std::stod(value);
-      else if (arg == "--range") params.range_m = std::stod(value);
-      else if (arg == "--extra") params.extra_iterations_factor = std::stod(value);
-      else if (arg == "--min-extra") params.min_extra_iterations = unsigned(std::stoul(value));
-      else if (arg == "--batch") params.bitstar_samples_per_batch = unsigned(std::stoul(value));
-      else if (arg == "--guide") params.guide_probability = std::stod(value);
-      else if (arg == "--spread") params.guide_spread_m = std::stod(value);
-      else if (arg == "--shortcuts") params.shortcut_attempts = unsigned(std::stoul(value));
-      else if (arg == "--floor-seed") floor_seed = std::stoull(value);
-      else if (arg == "--runs") runs = std::stoi(value);
-      else if (arg == "--time") budget = std::stod(value);
+      if (arg == "--map")
+        map_file = value;
+      else if (arg == "--write-map")
+        write_map = value;
+      else if (arg == "--pairs")
+        print_pairs = value != "0";
+      else if (arg == "--weight")
+        params.clearance_weight = std::stod(value);
+      else if (arg == "--range")
+        params.range_m = std::stod(value);
+      else if (arg == "--extra")
+        params.extra_iterations_factor = std::stod(value);
+      else if (arg == "--min-extra")
+        params.min_extra_iterations = unsigned(std::stoul(value));
+      else if (arg == "--batch")
+        params.bitstar_samples_per_batch = unsigned(std::stoul(value));
+      else if (arg == "--guide")
+        params.guide_probability = std::stod(value);
+      else if (arg == "--spread")
+        params.guide_spread_m = std::stod(value);
+      else if (arg == "--shortcuts")
+        params.shortcut_attempts = unsigned(std::stoul(value));
+      else if (arg == "--floor-seed")
+        floor_seed = std::stoull(value);
+      else if (arg == "--runs")
+        runs = std::stoi(value);
+      else if (arg == "--time")
+        budget = std::stod(value);
       else if (arg == "--planners") {
         planners.clear();
         std::stringstream list(value);
         for (std::string name; std::getline(list, name, ',');) {
-          if (!mavi::planner::is_known_planner(name)) return usage("unknown planner '" + name + "'");
+          if (!mavi::planner::is_known_planner(name))
+            return usage("unknown planner '" + name + "'");
           planners.push_back(name);
         }
-      } else return usage("unknown option " + arg);
+      } else
+        return usage("unknown option " + arg);
     } catch (const std::exception&) {
       return usage("bad value '" + value + "' for " + arg);
     }
@@ -108,7 +127,8 @@ int main(int argc, char** argv) {
 
   mavi::mapping::OccupancyGrid grid;
   try {
-    grid = map_file.empty() ? mavi::planner::floor_plan::office_floor(floor_seed) : mavi::mapping::load_map(map_file);
+    grid = map_file.empty() ? mavi::planner::floor_plan::office_floor(floor_seed)
+                            : mavi::mapping::load_map(map_file);
   } catch (const std::exception& e) {
     std::cerr << "mavi_bench_planner: " << e.what() << "\n";
     return 1;
@@ -123,14 +143,19 @@ int main(int argc, char** argv) {
   }
   const auto t_map = std::chrono::steady_clock::now();
   const mavi::planner::PlanningMap map(grid);
-  const double map_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_map).count();
+  const double map_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_map).count();
   std::printf("map=%s cells=%dx%d resolution=%g planning_map_ms=%.1f\n",
-              map_file.empty() ? ("office_floor(" + std::to_string(floor_seed) + ")").c_str() : map_file.c_str(),
+              map_file.empty() ? ("office_floor(" + std::to_string(floor_seed) + ")").c_str()
+                               : map_file.c_str(),
               grid.width, grid.height, grid.resolution, map_ms);
 
-  // The pairs: uniform positions and headings, kept if valid, >= 40 m apart and joined by a reference.
+  // The pairs: uniform positions and headings, kept if valid, >= 40 m apart and joined by a
+  // reference.
   std::mt19937_64 rng(floor_seed * 1000003 + 17);
-  const auto uniform = [&](double a, double b) { return a + (b - a) * double(rng() >> 11) * 0x1.0p-53; };
+  const auto uniform = [&](double a, double b) {
+    return a + (b - a) * double(rng() >> 11) * 0x1.0p-53;
+  };
   const auto random_pose = [&] {
     for (;;) {
       const Pose2D g{uniform(0, map.size_x()), uniform(0, map.size_y()), uniform(-M_PI, M_PI)};
@@ -148,14 +173,16 @@ int main(int argc, char** argv) {
     reference_ms.push_back(ref.ms);
   }
   if (int(pairs.size()) < runs) {
-    std::cerr << "mavi_bench_planner: found only " << pairs.size() << " start-goal pairs >= 40 m apart\n";
+    std::cerr << "mavi_bench_planner: found only " << pairs.size()
+              << " start-goal pairs >= 40 m apart\n";
     return 1;
   }
   std::vector<double> reference_lengths;
   for (const Pair& p : pairs) reference_lengths.push_back(p.reference_m);
-  std::printf("reference runs=%d median_ms=%.1f p95_ms=%.1f length_median_m=%.2f length_min_m=%.2f\n", runs,
-              median(reference_ms), percentile(reference_ms, 95), median(reference_lengths),
-              *std::min_element(reference_lengths.begin(), reference_lengths.end()));
+  std::printf(
+      "reference runs=%d median_ms=%.1f p95_ms=%.1f length_median_m=%.2f length_min_m=%.2f\n", runs,
+      median(reference_ms), percentile(reference_ms, 95), median(reference_lengths),
+      *std::min_element(reference_lengths.begin(), reference_lengths.end()));
   std::fflush(stdout);
 
   for (const std::string& name : planners) {
@@ -176,16 +203,23 @@ int main(int argc, char** argv) {
         ratios.push_back(r.length_m / pairs[i].reference_m);
       }
       if (print_pairs)
-        std::printf("  %s run=%d start=%.2f,%.2f,%.2f goal=%.2f,%.2f,%.2f reference_m=%.2f status=%s length_m=%.2f ratio=%.3f "
-                    "time_ms=%.1f solve_ms=%.1f simplify_ms=%.1f iterations=%llu first=%llu%s\n",
-                    name.c_str(), i, pairs[i].start.x, pairs[i].start.y, pairs[i].start.yaw, pairs[i].goal.x,
-                    pairs[i].goal.y, pairs[i].goal.yaw, pairs[i].reference_m, mavi::planner::to_string(r.status),
-                    r.length_m, r.length_m / pairs[i].reference_m, r.planning_ms, r.planner_ms, r.simplify_ms,
-                    (unsigned long long)r.iterations, (unsigned long long)r.first_solution_iteration, r.budget_cut ? " budget_cut" : "");
+        std::printf(
+            "  %s run=%d start=%.2f,%.2f,%.2f goal=%.2f,%.2f,%.2f reference_m=%.2f status=%s "
+            "length_m=%.2f ratio=%.3f "
+            "time_ms=%.1f solve_ms=%.1f simplify_ms=%.1f iterations=%llu first=%llu%s\n",
+            name.c_str(), i, pairs[i].start.x, pairs[i].start.y, pairs[i].start.yaw,
+            pairs[i].goal.x, pairs[i].goal.y, pairs[i].goal.yaw, pairs[i].reference_m,
+            mavi::planner::to_string(r.status), r.length_m, r.length_m / pairs[i].reference_m,
+            r.planning_ms, r.planner_ms, r.simplify_ms, (unsigned long long)r.iterations,
+            (unsigned long long)r.first_solution_iteration, r.budget_cut ? " budget_cut" : "");
     }
-    std::printf("planner=%s runs=%d ok=%d median_ms=%.1f p95_ms=%.1f length_ratio_median=%.3f length_ratio_p95=%.3f\n",
-                name.c_str(), runs, ok, median(times), percentile(times, 95), median(ratios), percentile(ratios, 95));
-    std::fprintf(stderr, "  %s: %d of %d runs stopped by the %.2f s budget\n", name.c_str(), cut, runs, budget);
+    std::printf(
+        "planner=%s runs=%d ok=%d median_ms=%.1f p95_ms=%.1f length_ratio_median=%.3f "
+        "length_ratio_p95=%.3f\n",
+        name.c_str(), runs, ok, median(times), percentile(times, 95), median(ratios),
+        percentile(ratios, 95));
+    std::fprintf(stderr, "  %s: %d of %d runs stopped by the %.2f s budget\n", name.c_str(), cut,
+                 runs, budget);
     std::fflush(stdout);
   }
   return 0;

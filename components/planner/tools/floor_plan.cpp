@@ -16,12 +16,15 @@ mapping::OccupancyGrid empty_grid(double size_x, double size_y, double resolutio
   return grid;
 }
 
-void fill(mapping::OccupancyGrid& grid, double x0, double y0, double x1, double y1, std::int8_t value) {
+void fill(mapping::OccupancyGrid& grid, double x0, double y0, double x1, double y1,
+          std::int8_t value) {
   // Centre (i + 0.5)·res in [x0, x1)  ⇔  i in [x0/res − 0.5, x1/res − 0.5); the 1e-9 keeps sides
   // on cell boundaries from being lost to rounding.
   const double r = grid.resolution;
-  const int i0 = std::max(0, int(std::ceil(x0 / r - 0.5 - 1e-9))), i1 = std::min(grid.width, int(std::ceil(x1 / r - 0.5 - 1e-9)));
-  const int j0 = std::max(0, int(std::ceil(y0 / r - 0.5 - 1e-9))), j1 = std::min(grid.height, int(std::ceil(y1 / r - 0.5 - 1e-9)));
+  const int i0 = std::max(0, int(std::ceil(x0 / r - 0.5 - 1e-9))),
+            i1 = std::min(grid.width, int(std::ceil(x1 / r - 0.5 - 1e-9)));
+  const int j0 = std::max(0, int(std::ceil(y0 / r - 0.5 - 1e-9))),
+            j1 = std::min(grid.height, int(std::ceil(y1 / r - 0.5 - 1e-9)));
   for (int j = j0; j < j1; ++j)
     for (int i = i0; i < i1; ++i) grid.data[std::size_t(j) * grid.width + i] = value;
 }
@@ -78,9 +81,9 @@ class Builder {
     walls_.push_back({cx + corridor, cy - t, size_ - wall, cy});
     walls_.push_back({wall, cy + corridor, cx, cy + corridor + t});
     walls_.push_back({cx + corridor, cy + corridor, size_ - wall, cy + corridor + t});
-    walls_.push_back({cx - t, wall, cx, cy - t});                                 // the corridor along, below
+    walls_.push_back({cx - t, wall, cx, cy - t});  // the corridor along, below
     walls_.push_back({cx + corridor, wall, cx + corridor + t, cy - t});
-    walls_.push_back({cx - t, cy + corridor + t, cx, size_ - wall});              // and above
+    walls_.push_back({cx - t, cy + corridor + t, cx, size_ - wall});  // and above
     walls_.push_back({cx + corridor, cy + corridor + t, cx + corridor + t, size_ - wall});
 
     mapping::OccupancyGrid grid = empty_grid(size_, size_, res_);
@@ -174,10 +177,15 @@ class Builder {
         if (bw > r.x1 - r.x0 - 2.5 || bh > r.y1 - r.y0 - 2.5) continue;
         double x, y;
         const double place = uniform(0, 1);
-        if (place < 0.25) x = r.x0, y = snap(uniform(r.y0, r.y1 - bh));
-        else if (place < 0.5) x = r.x1 - bw, y = snap(uniform(r.y0, r.y1 - bh));
-        else if (place < 0.75) x = snap(uniform(r.x0, r.x1 - bw)), y = r.y0;
-        else x = snap(uniform(r.x0 + 1.2, r.x1 - 1.2 - bw)), y = snap(uniform(r.y0 + 1.2, r.y1 - 1.2 - bh));
+        if (place < 0.25)
+          x = r.x0, y = snap(uniform(r.y0, r.y1 - bh));
+        else if (place < 0.5)
+          x = r.x1 - bw, y = snap(uniform(r.y0, r.y1 - bh));
+        else if (place < 0.75)
+          x = snap(uniform(r.x0, r.x1 - bw)), y = r.y0;
+        else
+          x = snap(uniform(r.x0 + 1.2, r.x1 - 1.2 - bw)),
+          y = snap(uniform(r.y0 + 1.2, r.y1 - 1.2 - bh));
         bool clear = true;
         for (const Door& d : doors_)
           if (d.cx > x - 1.3 - d.half && d.cx < x + bw + 1.3 + d.half && d.cy > y - 1.3 - d.half &&

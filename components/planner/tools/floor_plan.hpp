@@ -20,8 +20,10 @@ mapping::OccupancyGrid empty_grid(double size_x, double size_y, double resolutio
 
 // Sets the cells whose centres lie in [x0, x1) × [y0, y1) (grid frame, m) to `value`: a
 // rectangle whose sides are multiples of the resolution covers exactly its cells.
-void fill(mapping::OccupancyGrid& grid, double x0, double y0, double x1, double y1, std::int8_t value = 100);
+void fill(mapping::OccupancyGrid& grid, double x0, double y0, double x1, double y1,
+          std::int8_t value = 100);
 
-mapping::OccupancyGrid office_floor(std::uint64_t seed, double size = 50.0, double resolution = 0.05);
+mapping::OccupancyGrid office_floor(std::uint64_t seed, double size = 50.0,
+                                    double resolution = 0.05);
 
 }  // namespace mavi::planner::floor_plan

@@ -1,6 +1,8 @@
 // mavi_plan_offline --map <map.yaml> --start x,y,yaw --goal x,y,yaw
-//                   [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N] [--png out.png]
-//                   [--footprint L,W] [--margin M] [--turn-weight W] [--clearance-weight C] [--headings plan|steady]
+//                   [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N]
+//                   [--png out.png]
+//                   [--footprint L,W] [--margin M] [--turn-weight W] [--clearance-weight C]
+//                   [--headings plan|steady]
 //                   [--path-csv out.csv]
 //
 // --footprint, --margin, --turn-weight, --clearance-weight and --headings steady plan as
@@ -11,7 +13,8 @@
 //
 // Plans once on a map_server map with the planning core's defaults (planner.hpp), computes the
 // grid reference (grid_reference.hpp) and prints last
-//   status=<ok|start_in_collision|goal_in_collision|no_path|invalid_input> length_m=<x> reference_length_m=<x> time_ms=<x>
+//   status=<ok|start_in_collision|goal_in_collision|no_path|invalid_input> length_m=<x>
+//   reference_length_m=<x> time_ms=<x>
 // (a length with no path is nan; time_ms is the planning call's, the reference's is on the line
 // before). --png draws the map, the inflation and both paths (plan_png.hpp). Poses are in the
 // map frame, yaw in radians. Defaults: rrtstar, 1 s, seed 1.
@@ -35,8 +38,10 @@ namespace {
 int usage(const std::string& why) {
   std::cerr << "mavi_plan_offline: " << why
             << "\nusage: mavi_plan_offline --map <map.yaml> --start x,y,yaw --goal x,y,yaw"
-               " [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N] [--png out.png]"
-               " [--footprint L,W] [--margin M] [--turn-weight W] [--clearance-weight C] [--headings plan|steady] [--path-csv out.csv]\n";
+               " [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N] [--png "
+               "out.png]"
+               " [--footprint L,W] [--margin M] [--turn-weight W] [--clearance-weight C] "
+               "[--headings plan|steady] [--path-csv out.csv]\n";
   return 2;
 }
 
@@ -53,7 +58,8 @@ bool parse_number(const std::string& text, double& out) {
 bool parse_pose(const std::string& text, mavi::planner::Pose2D& pose) {
   const std::size_t a = text.find(','), b = a == std::string::npos ? a : text.find(',', a + 1);
   if (b == std::string::npos || text.find(',', b + 1) != std::string::npos) return false;
-  return parse_number(text.substr(0, a), pose.x) && parse_number(text.substr(a + 1, b - a - 1), pose.y) &&
+  return parse_number(text.substr(0, a), pose.x) &&
+         parse_number(text.substr(a + 1, b - a - 1), pose.y) &&
          parse_number(text.substr(b + 1), pose.yaw);
 }
 
@@ -74,16 +80,19 @@ int main(int argc, char** argv) {
     if (arg == "--map") {
       map_file = value;
     } else if (arg == "--start") {
-      if (!parse_pose(value, request.start)) return usage("--start wants x,y,yaw, got '" + value + "'");
+      if (!parse_pose(value, request.start))
+        return usage("--start wants x,y,yaw, got '" + value + "'");
       have_start = true;
     } else if (arg == "--goal") {
-      if (!parse_pose(value, request.goal)) return usage("--goal wants x,y,yaw, got '" + value + "'");
+      if (!parse_pose(value, request.goal))
+        return usage("--goal wants x,y,yaw, got '" + value + "'");
       have_goal = true;
     } else if (arg == "--planner") {
       if (!mavi::planner::is_known_planner(value)) return usage("unknown planner '" + value + "'");
       request.planner = value;
     } else if (arg == "--time") {
-      if (!parse_number(value, request.time_budget_s) || !(request.time_budget_s > 0) || !std::isfinite(request.time_budget_s))
+      if (!parse_number(value, request.time_budget_s) || !(request.time_budget_s > 0) ||
+          !std::isfinite(request.time_budget_s))
         return usage("--time wants seconds > 0, got '" + value + "'");
     } else if (arg == "--seed") {
       std::size_t used = 0;
@@ -93,36 +102,42 @@ int main(int argc, char** argv) {
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used == 0 || used != value.size()) return usage("--seed wants a non-negative integer, got '" + value + "'");
+      if (used == 0 || used != value.size())
+        return usage("--seed wants a non-negative integer, got '" + value + "'");
     } else if (arg == "--png") {
       png = value;
     } else if (arg == "--footprint") {
       const std::size_t comma = value.find(',');
       double l = 0, w = 0;
-      if (comma == std::string::npos || !parse_number(value.substr(0, comma), l) || !parse_number(value.substr(comma + 1), w) ||
-          !(l > 0 && l < 10) || !(w > 0 && w < 10))
+      if (comma == std::string::npos || !parse_number(value.substr(0, comma), l) ||
+          !parse_number(value.substr(comma + 1), w) || !(l > 0 && l < 10) || !(w > 0 && w < 10))
         return usage("--footprint wants length,width in m (each in (0, 10)), got '" + value + "'");
       map_params.footprint.length_m = l;
       map_params.footprint.width_m = w;
     } else if (arg == "--margin") {
-      if (!parse_number(value, map_params.footprint.margin_m) || !(map_params.footprint.margin_m >= 0 && map_params.footprint.margin_m < 5))
+      if (!parse_number(value, map_params.footprint.margin_m) ||
+          !(map_params.footprint.margin_m >= 0 && map_params.footprint.margin_m < 5))
         return usage("--margin wants metres in [0, 5), got '" + value + "'");
     } else if (arg == "--turn-weight") {
-      if (!parse_number(value, planner_params.turn_weight) || !(planner_params.turn_weight > 0 && planner_params.turn_weight < 100))
+      if (!parse_number(value, planner_params.turn_weight) ||
+          !(planner_params.turn_weight > 0 && planner_params.turn_weight < 100))
         return usage("--turn-weight wants m/rad in (0, 100), got '" + value + "'");
     } else if (arg == "--path-csv") {
       path_csv = value;
     } else if (arg == "--clearance-weight") {
-      if (!parse_number(value, planner_params.clearance_weight) || !(planner_params.clearance_weight >= 0 && planner_params.clearance_weight < 1000))
+      if (!parse_number(value, planner_params.clearance_weight) ||
+          !(planner_params.clearance_weight >= 0 && planner_params.clearance_weight < 1000))
         return usage("--clearance-weight wants a weight in [0, 1000), got '" + value + "'");
     } else if (arg == "--headings") {
-      if (value != "plan" && value != "steady") return usage("--headings wants plan or steady, got '" + value + "'");
+      if (value != "plan" && value != "steady")
+        return usage("--headings wants plan or steady, got '" + value + "'");
       steady = value == "steady";
     } else {
       return usage("unknown option " + arg);
     }
   }
-  if (map_file.empty() || !have_start || !have_goal) return usage("--map, --start and --goal are required");
+  if (map_file.empty() || !have_start || !have_goal)
+    return usage("--map, --start and --goal are required");
 
   mavi::mapping::OccupancyGrid grid;
   try {
@@ -134,15 +149,19 @@ int main(int argc, char** argv) {
   const mavi::planner::PlanningMap map(grid, map_params);
   mavi::planner::PlanResult result = mavi::planner::plan(map, request, planner_params);
   if (steady && result.status == mavi::planner::PlanStatus::kOk)
-    result.path = mavi::planner::steady_headings(map, result.path, {.turn_weight = planner_params.turn_weight});
-  const mavi::planner::ReferenceResult reference = mavi::planner::grid_reference(map, request.start, request.goal);
+    result.path = mavi::planner::steady_headings(map, result.path,
+                                                 {.turn_weight = planner_params.turn_weight});
+  const mavi::planner::ReferenceResult reference =
+      mavi::planner::grid_reference(map, request.start, request.goal);
 
-  std::printf("map=%s cells=%dx%d resolution=%g planner=%s seed=%llu budget_s=%g\n", map_file.c_str(), grid.width,
-              grid.height, grid.resolution, request.planner.c_str(), static_cast<unsigned long long>(request.seed),
-              request.time_budget_s);
-  std::printf("message=\"%s\" poses=%zu planner_ms=%.1f simplify_ms=%.1f reference_ms=%.1f reference_expanded=%zu\n",
-              result.message.c_str(), result.path.size(), result.planner_ms, result.simplify_ms, reference.ms,
-              reference.expanded);
+  std::printf("map=%s cells=%dx%d resolution=%g planner=%s seed=%llu budget_s=%g\n",
+              map_file.c_str(), grid.width, grid.height, grid.resolution, request.planner.c_str(),
+              static_cast<unsigned long long>(request.seed), request.time_budget_s);
+  std::printf(
+      "message=\"%s\" poses=%zu planner_ms=%.1f simplify_ms=%.1f reference_ms=%.1f "
+      "reference_expanded=%zu\n",
+      result.message.c_str(), result.path.size(), result.planner_ms, result.simplify_ms,
+      reference.ms, reference.expanded);
   if (!result.path.empty()) {
     double turn = 0, least = INFINITY;
     mavi::planner::Pose2D where;
@@ -151,8 +170,8 @@ int main(int argc, char** argv) {
       const double c = mavi::planner::footprint_clearance(map, map.to_grid(result.path[i]));
       if (c < least) least = c, where = result.path[i];
     }
-    std::printf("headings=%s turn_rad=%.2f least_clearance_m=%.3f at=%.2f,%.2f,%.2f\n", steady ? "steady" : "plan", turn, least,
-                where.x, where.y, where.yaw);
+    std::printf("headings=%s turn_rad=%.2f least_clearance_m=%.3f at=%.2f,%.2f,%.2f\n",
+                steady ? "steady" : "plan", turn, least, where.x, where.y, where.yaw);
   }
   if (!path_csv.empty()) {
     FILE* f = std::fopen(path_csv.c_str(), "w");
@@ -161,11 +180,12 @@ int main(int argc, char** argv) {
       if (f) std::fprintf(f, "%.4f %.4f %.4f\n", p.x, p.y, p.yaw);
     if (f) std::fclose(f);
   }
-  if (!png.empty() &&
-      !mavi::planner::write_plan_png(png, grid, map, result.path, reference.path, request.start, request.goal))
+  if (!png.empty() && !mavi::planner::write_plan_png(png, grid, map, result.path, reference.path,
+                                                     request.start, request.goal))
     std::cerr << "mavi_plan_offline: could not write " << png << "\n";
   const bool ok = result.status == mavi::planner::PlanStatus::kOk;
-  std::printf("status=%s length_m=%.3f reference_length_m=%.3f time_ms=%.1f\n", mavi::planner::to_string(result.status),
-              ok ? result.length_m : NAN, reference.found ? reference.length_m : NAN, result.planning_ms);
+  std::printf("status=%s length_m=%.3f reference_length_m=%.3f time_ms=%.1f\n",
+              mavi::planner::to_string(result.status), ok ? result.length_m : NAN,
+              reference.found ? reference.length_m : NAN, result.planning_ms);
   return ok ? 0 : 1;
 }

@@ -13,8 +13,8 @@
 namespace mavi::planner {
 
 // Paths and poses in the map frame. Returns false if the file could not be written.
-bool write_plan_png(const std::string& file, const mapping::OccupancyGrid& grid, const PlanningMap& map,
-                    const std::vector<Pose2D>& planned, const std::vector<Pose2D>& reference,
-                    const Pose2D& start, const Pose2D& goal);
+bool write_plan_png(const std::string& file, const mapping::OccupancyGrid& grid,
+                    const PlanningMap& map, const std::vector<Pose2D>& planned,
+                    const std::vector<Pose2D>& reference, const Pose2D& start, const Pose2D& goal);
 
 }  // namespace mavi::planner

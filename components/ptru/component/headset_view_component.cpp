@@ -74,42 +74,75 @@ class HeadsetViewComponent : public Component {
 
 ComponentDescription HeadsetViewComponent::describe() {
   ComponentDescription d;
-  d.summary = "the HMD's two eye views: the stereo pictures re-projected to where the head is when they are shown";
-  d.parameters.declare("rate_hz", 30.0, {.unit = "Hz", .description = "views shown per second", .min = 1, .max = 120})
-      .declare("view_width", 400, {.unit = "px", .description = "each eye's view", .min = 16, .max = 4096})
-      .declare("view_height", 400, {.unit = "px", .description = "each eye's view", .min = 16, .max = 4096})
-      .declare("view_fov", 1.6, {.unit = "rad", .description = "each eye's horizontal field of view", .min = 0.2, .max = 3.0})
-      .declare("display_latency_s", 0.016, {.unit = "s", .description = "from the newest HMD sample to the photons", .min = 0, .max = 0.2})
-      .declare("reproject", true, {.description = "turn each picture to the head's display orientation (off: as captured)"})
-      .declare("compressed", false, {.description = "take the JPEG pictures (stereo/*/image_raw/compressed)"})
-      .declare("predictor", "linear", {.description = "for the display's own latency", .choices = {"hold", "constant_velocity", "damped_velocity", "linear"}})
-      .declare("predictor_file", "head_predictor.yaml", {.description = "the linear predictor's coefficients"});
+  d.summary =
+      "the HMD's two eye views: the stereo pictures re-projected to where the head is when they "
+      "are shown";
+  d.parameters
+      .declare("rate_hz", 30.0,
+               {.unit = "Hz", .description = "views shown per second", .min = 1, .max = 120})
+      .declare("view_width", 400,
+               {.unit = "px", .description = "each eye's view", .min = 16, .max = 4096})
+      .declare("view_height", 400,
+               {.unit = "px", .description = "each eye's view", .min = 16, .max = 4096})
+      .declare("view_fov", 1.6,
+               {.unit = "rad",
+                .description = "each eye's horizontal field of view",
+                .min = 0.2,
+                .max = 3.0})
+      .declare("display_latency_s", 0.016,
+               {.unit = "s",
+                .description = "from the newest HMD sample to the photons",
+                .min = 0,
+                .max = 0.2})
+      .declare(
+          "reproject", true,
+          {.description = "turn each picture to the head's display orientation (off: as captured)"})
+      .declare("compressed", false,
+               {.description = "take the JPEG pictures (stereo/*/image_raw/compressed)"})
+      .declare("predictor", "linear",
+               {.description = "for the display's own latency",
+                .choices = {"hold", "constant_velocity", "damped_velocity", "linear"}})
+      .declare("predictor_file", "head_predictor.yaml",
+               {.description = "the linear predictor's coefficients"});
   using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "stereo/{left,right}/image_raw[/compressed]", "sensor_msgs/msg/Image", "30 Hz", "the pictures"},
-              {Dir::kSubscribes, "stereo/left/camera_info", "sensor_msgs/msg/CameraInfo", "30 Hz", "the lens"},
-              {Dir::kSubscribes, "stereo/capture_orientation", "geometry_msgs/msg/QuaternionStamped", "30 Hz", "the head at capture"},
-              {Dir::kSubscribes, "hmd/orientation", "geometry_msgs/msg/QuaternionStamped", "60-90 Hz", "the user's head"},
-              {Dir::kPublishes, "headset/{left,right}/image_raw", "sensor_msgs/msg/Image", "rate_hz", "the eye views"},
-              {Dir::kPublishes, "headset/downlink_latency", "std_msgs/msg/Float64", "1 Hz", "capture to display, s"}};
+  d.topics = {{Dir::kSubscribes, "stereo/{left,right}/image_raw[/compressed]",
+               "sensor_msgs/msg/Image", "30 Hz", "the pictures"},
+              {Dir::kSubscribes, "stereo/left/camera_info", "sensor_msgs/msg/CameraInfo", "30 Hz",
+               "the lens"},
+              {Dir::kSubscribes, "stereo/capture_orientation",
+               "geometry_msgs/msg/QuaternionStamped", "30 Hz", "the head at capture"},
+              {Dir::kSubscribes, "hmd/orientation", "geometry_msgs/msg/QuaternionStamped",
+               "60-90 Hz", "the user's head"},
+              {Dir::kPublishes, "headset/{left,right}/image_raw", "sensor_msgs/msg/Image",
+               "rate_hz", "the eye views"},
+              {Dir::kPublishes, "headset/downlink_latency", "std_msgs/msg/Float64", "1 Hz",
+               "capture to display, s"}};
   return d;
 }
 
 HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
     : Component(context),
-      view_(Intrinsics::pinhole(params().get<int>("view_width"), params().get<int>("view_height"), params().get<double>("view_fov"))),
+      view_(Intrinsics::pinhole(params().get<int>("view_width"), params().get<int>("view_height"),
+                                params().get<double>("view_fov"))),
       display_latency_s_(params().get<double>("display_latency_s")),
       reproject_(params().get<bool>("reproject")) {
   PredictorParams p;
   const std::string predictor = params().get<std::string>("predictor");
-  if (predictor == "linear") p.linear = load_linear_predictor(find_params_file(params().get<std::string>("predictor_file"), "predictor_file"));
+  if (predictor == "linear")
+    p.linear = load_linear_predictor(
+        find_params_file(params().get<std::string>("predictor_file"), "predictor_file"));
   hmd_ = make_predictor(predictor, p);
-  left_out_ = context.create_publisher<sensor_msgs::msg::Image>("headset/left/image_raw", Qos::sensor_data());
-  right_out_ = context.create_publisher<sensor_msgs::msg::Image>("headset/right/image_raw", Qos::sensor_data());
-  downlink_ = context.create_publisher<std_msgs::msg::Float64>("headset/downlink_latency", Qos::reliable(5));
+  left_out_ = context.create_publisher<sensor_msgs::msg::Image>("headset/left/image_raw",
+                                                                Qos::sensor_data());
+  right_out_ = context.create_publisher<sensor_msgs::msg::Image>("headset/right/image_raw",
+                                                                 Qos::sensor_data());
+  downlink_ = context.create_publisher<std_msgs::msg::Float64>("headset/downlink_latency",
+                                                               Qos::reliable(5));
   if (params().get<bool>("compressed")) {
     for (const bool right : {false, true}) {
       subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::CompressedImage>(
-          std::string("stereo/") + (right ? "right" : "left") + "/image_raw/compressed", Qos::sensor_data(),
+          std::string("stereo/") + (right ? "right" : "left") + "/image_raw/compressed",
+          Qos::sensor_data(),
           [this, right](std::shared_ptr<const sensor_msgs::msg::CompressedImage> m) {
             const cv::Mat bgr = cv::imdecode(m->data(), cv::IMREAD_COLOR);
             if (bgr.empty()) {
@@ -118,7 +151,8 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
             }
             cv::Mat rgb;
             cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-            on_image(right, seconds(m->header().stamp()), rgb.cols, rgb.rows, std::vector<std::uint8_t>(rgb.data, rgb.data + rgb.total() * 3));
+            on_image(right, seconds(m->header().stamp()), rgb.cols, rgb.rows,
+                     std::vector<std::uint8_t>(rgb.data, rgb.data + rgb.total() * 3));
           }));
     }
   } else {
@@ -126,16 +160,19 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
       subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::Image>(
           std::string("stereo/") + (right ? "right" : "left") + "/image_raw", Qos::sensor_data(),
           [this, right](std::shared_ptr<const sensor_msgs::msg::Image> m) {
-            if (m->encoding() != "rgb8" || m->data().size() != std::size_t{m->width()} * m->height() * 3) {
+            if (m->encoding() != "rgb8" ||
+                m->data().size() != std::size_t{m->width()} * m->height() * 3) {
               log().warn("a picture that is not rgb8 of its size, dropped");
               return;
             }
-            on_image(right, seconds(m->header().stamp()), static_cast<int>(m->width()), static_cast<int>(m->height()), m->data());
+            on_image(right, seconds(m->header().stamp()), static_cast<int>(m->width()),
+                     static_cast<int>(m->height()), m->data());
           }));
     }
   }
   subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::CameraInfo>(
-      "stereo/left/camera_info", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::CameraInfo> m) {
+      "stereo/left/camera_info", Qos::sensor_data(),
+      [this](std::shared_ptr<const sensor_msgs::msg::CameraInfo> m) {
         if (m->k().size() != 9 || !(m->k()[0] > 0)) return;
         Intrinsics k;
         k.width = static_cast<int>(m->width());
@@ -148,25 +185,30 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
         camera_ = k;
       }));
   subscriptions_.push_back(context.create_subscription<geometry_msgs::msg::QuaternionStamped>(
-      "stereo/capture_orientation", Qos::sensor_data(), [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
+      "stereo/capture_orientation", Qos::sensor_data(),
+      [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
         const Quat quat{q.w(), q.x(), q.y(), q.z()};
         if (!finite(quat) || norm(quat) < 0.5) return;
         const double t = seconds(m->header().stamp());
         captures_[t] = normalized(quat);
-        while (!captures_.empty() && captures_.begin()->first < t - 1.0) captures_.erase(captures_.begin());
+        while (!captures_.empty() && captures_.begin()->first < t - 1.0)
+          captures_.erase(captures_.begin());
       }));
   subscriptions_.push_back(context.create_subscription<geometry_msgs::msg::QuaternionStamped>(
-      "hmd/orientation", Qos::sensor_data(), [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
+      "hmd/orientation", Qos::sensor_data(),
+      [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
         hmd_->add(seconds(m->header().stamp()), {q.w(), q.x(), q.y(), q.z()});
       }));
   subscriptions_.push_back(context.create_subscription<std_msgs::msg::String>(
-      "headset/snapshot", Qos::reliable(5), [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot_request_ = m->data(); }));
+      "headset/snapshot", Qos::reliable(5),
+      [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot_request_ = m->data(); }));
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { show(); });
 }
 
-void HeadsetViewComponent::on_image(bool right, double stamp, int width, int height, std::vector<std::uint8_t> rgb) {
+void HeadsetViewComponent::on_image(bool right, double stamp, int width, int height,
+                                    std::vector<std::uint8_t> rgb) {
   Picture& p = right ? right_ : left_;
   p = {stamp, width, height, std::move(rgb)};
   latency_sum_ += now_s() - stamp;
@@ -176,9 +218,11 @@ void HeadsetViewComponent::on_image(bool right, double stamp, int width, int hei
 void HeadsetViewComponent::show() {
   ++cycles_;
   const double now = now_s();
-  if (latency_count_ > 0 && cycles_ % static_cast<std::uint64_t>(std::max(1.0, params().get<double>("rate_hz"))) == 0) {
+  if (latency_count_ > 0 &&
+      cycles_ % static_cast<std::uint64_t>(std::max(1.0, params().get<double>("rate_hz"))) == 0) {
     // Capture to display: the pictures' age on arrival, plus the display's own latency.
-    const double downlink = std::clamp(latency_sum_ / latency_count_, 0.0, 1.0) + display_latency_s_;
+    const double downlink =
+        std::clamp(latency_sum_ / latency_count_, 0.0, 1.0) + display_latency_s_;
     auto m = std::make_unique<std_msgs::msg::Float64>();
     m->data(downlink);
     downlink_->publish(std::move(m));
@@ -186,14 +230,19 @@ void HeadsetViewComponent::show() {
     latency_sum_ = 0;
     latency_count_ = 0;
   }
-  if (!camera_ || left_.stamp < 0 || right_.stamp != left_.stamp) return;  // a whole pair, one capture
+  if (!camera_ || left_.stamp < 0 || right_.stamp != left_.stamp)
+    return;  // a whole pair, one capture
   for (const Picture* p : {&left_, &right_}) {
-    if (p->width != camera_->width || p->height != camera_->height || p->rgb.size() != std::size_t(p->width) * p->height * 3) return;
+    if (p->width != camera_->width || p->height != camera_->height ||
+        p->rgb.size() != std::size_t(p->width) * p->height * 3)
+      return;
   }
   // The head's orientation when the left picture was taken (the pair shares its stamp).
   const auto capture = captures_.find(left_.stamp);
   if (capture == captures_.end()) return;
-  const Quat display = reproject_ && !hmd_->empty() ? hmd_->predict(now + display_latency_s_ - hmd_->last_time()) : capture->second;
+  const Quat display = reproject_ && !hmd_->empty()
+                           ? hmd_->predict(now + display_latency_s_ - hmd_->last_time())
+                           : capture->second;
   last_display_ = display;
   for (const bool right : {false, true}) {
     const Picture& p = right ? right_ : left_;
@@ -221,7 +270,8 @@ void HeadsetViewComponent::show() {
   }
   ++shown_;
   context().diagnostics().set_value("uncovered_share", uncovered_);
-  context().diagnostics().set_value("reprojected_deg", angle_between(capture->second, display) * 180 / M_PI);
+  context().diagnostics().set_value("reprojected_deg",
+                                    angle_between(capture->second, display) * 180 / M_PI);
 }
 
 static const RegisterComponent<HeadsetViewComponent> kRegistration{"mavi::HeadsetView"};

@@ -76,22 +76,48 @@ class PtruComponent : public Component {
 
 ComponentDescription PtruComponent::describe() {
   ComponentDescription d;
-  d.summary = "the pan-tilt-roll head: follows the HMD, pointed where the head will be when the picture is shown";
-  d.parameters.declare("bus_file", "robot_bus.yaml", {.description = "bus layout: the PTRU joints' limits"})
-      .declare("rate_hz", 100.0, {.unit = "Hz", .description = "command rate", .min = 10, .max = 1000})
-      .declare("predictor", "linear", {.description = "head-motion predictor", .choices = {"hold", "constant_velocity", "damped_velocity", "linear"}})
-      .declare("predictor_file", "head_predictor.yaml", {.description = "the linear predictor's coefficients"})
-      .declare("knee", 0.1, {.description = "share of each joint's range where the saturation bends", .min = 0, .max = 0.5})
-      .declare("fixed_latency_s", 0.0, {.unit = "s", .description = "motion-to-photon delay to compensate (0: measured online)", .min = 0, .max = 1})
-      .declare("default_servo_latency_s", 0.08, {.unit = "s", .description = "until the servos' delay is measured", .min = 0, .max = 1})
-      .declare("default_downlink_latency_s", 0.05, {.unit = "s", .description = "until the client reports it", .min = 0, .max = 1})
-      .declare("hmd_timeout_s", 0.5, {.unit = "s", .description = "no HMD sample for this long: hold", .min = 0.05, .max = 10});
+  d.summary =
+      "the pan-tilt-roll head: follows the HMD, pointed where the head will be when the picture is "
+      "shown";
+  d.parameters
+      .declare("bus_file", "robot_bus.yaml", {.description = "bus layout: the PTRU joints' limits"})
+      .declare("rate_hz", 100.0,
+               {.unit = "Hz", .description = "command rate", .min = 10, .max = 1000})
+      .declare("predictor", "linear",
+               {.description = "head-motion predictor",
+                .choices = {"hold", "constant_velocity", "damped_velocity", "linear"}})
+      .declare("predictor_file", "head_predictor.yaml",
+               {.description = "the linear predictor's coefficients"})
+      .declare("knee", 0.1,
+               {.description = "share of each joint's range where the saturation bends",
+                .min = 0,
+                .max = 0.5})
+      .declare("fixed_latency_s", 0.0,
+               {.unit = "s",
+                .description = "motion-to-photon delay to compensate (0: measured online)",
+                .min = 0,
+                .max = 1})
+      .declare(
+          "default_servo_latency_s", 0.08,
+          {.unit = "s", .description = "until the servos' delay is measured", .min = 0, .max = 1})
+      .declare("default_downlink_latency_s", 0.05,
+               {.unit = "s", .description = "until the client reports it", .min = 0, .max = 1})
+      .declare("hmd_timeout_s", 0.5,
+               {.unit = "s",
+                .description = "no HMD sample for this long: hold",
+                .min = 0.05,
+                .max = 10});
   using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "hmd/orientation", "geometry_msgs/msg/QuaternionStamped", "60-90 Hz", "base_link, stamped at measurement"},
-              {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the PTRU joints"},
-              {Dir::kSubscribes, "headset/downlink_latency", "std_msgs/msg/Float64", "1 Hz", "capture to display, from the client"},
-              {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz", "ptru_pan, ptru_tilt, ptru_roll"},
-              {Dir::kPublishes, "ptru/state", "mavi_msgs/msg/PtruState", "rate_hz", "angles, orientations, errors, latencies"}};
+  d.topics = {
+      {Dir::kSubscribes, "hmd/orientation", "geometry_msgs/msg/QuaternionStamped", "60-90 Hz",
+       "base_link, stamped at measurement"},
+      {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the PTRU joints"},
+      {Dir::kSubscribes, "headset/downlink_latency", "std_msgs/msg/Float64", "1 Hz",
+       "capture to display, from the client"},
+      {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz",
+       "ptru_pan, ptru_tilt, ptru_roll"},
+      {Dir::kPublishes, "ptru/state", "mavi_msgs/msg/PtruState", "rate_hz",
+       "angles, orientations, errors, latencies"}};
   return d;
 }
 
@@ -102,35 +128,44 @@ PtruComponent::PtruComponent(ComponentContext& context)
       hmd_timeout_s_(params().get<double>("hmd_timeout_s")),
       default_servo_s_(params().get<double>("default_servo_latency_s")),
       default_downlink_s_(params().get<double>("default_downlink_latency_s")) {
-  const dcm::BusLayout layout = dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
+  const dcm::BusLayout layout =
+      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
   double* lower[3] = {&limits_.lower.pan, &limits_.lower.tilt, &limits_.lower.roll};
   double* upper[3] = {&limits_.upper.pan, &limits_.upper.tilt, &limits_.upper.roll};
   for (int k = 0; k < 3; ++k) {
     const dcm::DeviceSpec* spec = layout.by_role(kJoints[k]);
     if (!spec || !spec->is_servo() || !spec->min || !spec->max) {
-      throw std::invalid_argument(std::string("the bus layout has no position-controlled ") + kJoints[k]);
+      throw std::invalid_argument(std::string("the bus layout has no position-controlled ") +
+                                  kJoints[k]);
     }
     *lower[k] = *spec->min;
     *upper[k] = *spec->max;
   }
   limits_.knee = params().get<double>("knee");
   PredictorParams p;
-  if (predictor_name_ == "linear") p.linear = load_linear_predictor(find_params_file(params().get<std::string>("predictor_file"), "predictor_file"));
+  if (predictor_name_ == "linear")
+    p.linear = load_linear_predictor(
+        find_params_file(params().get<std::string>("predictor_file"), "predictor_file"));
   predictor_ = make_predictor(predictor_name_, p);
 
-  commands_ = context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
+  commands_ =
+      context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
   state_ = context.create_publisher<mavi_msgs::msg::PtruState>("ptru/state", Qos::sensor_data());
   hmd_sub_ = context.create_subscription<geometry_msgs::msg::QuaternionStamped>(
-      "hmd/orientation", Qos::sensor_data(), [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
+      "hmd/orientation", Qos::sensor_data(),
+      [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
         const Quat quat{q.w(), q.x(), q.y(), q.z()};
         const std::string& frame = m->header().frame_id();
         if ((!frame.empty() && frame != "base_link") || !command_for(quat, limits_)) {
           if (refused_++ % 100 == 0) {
             log().warn("hmd/orientation refused (" + std::to_string(refused_) + " so far): " +
-                       (frame.empty() || frame == "base_link" ? "NaN or not a rotation" : "frame '" + frame + "', not base_link"));
+                       (frame.empty() || frame == "base_link"
+                            ? "NaN or not a rotation"
+                            : "frame '" + frame + "', not base_link"));
           }
-          this->context().diagnostics().set_value("refused_orientations", static_cast<double>(refused_));
+          this->context().diagnostics().set_value("refused_orientations",
+                                                  static_cast<double>(refused_));
           return;
         }
         const std::uint64_t before = predictor_->rejected();
@@ -140,7 +175,8 @@ PtruComponent::PtruComponent(ComponentContext& context)
         last_sample_received_ = now_s();
       });
   joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+      "joint_states", Qos::sensor_data(),
+      [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
         std::array<std::optional<double>, 3> a;
         for (std::size_t i = 0; i < m->name().size() && i < m->position().size(); ++i) {
           for (std::size_t k = 0; k < 3; ++k) {
@@ -152,7 +188,8 @@ PtruComponent::PtruComponent(ComponentContext& context)
         servo_delay_.measured(seconds(m->header().stamp()), {*a[0], *a[1], *a[2]});
       });
   downlink_sub_ = context.create_subscription<std_msgs::msg::Float64>(
-      "headset/downlink_latency", Qos::reliable(5), [this](std::shared_ptr<const std_msgs::msg::Float64> m) {
+      "headset/downlink_latency", Qos::reliable(5),
+      [this](std::shared_ptr<const std_msgs::msg::Float64> m) {
         if (std::isfinite(m->data()) && m->data() >= 0 && m->data() < 2.0) downlink_s_ = m->data();
       });
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { cycle(); });
@@ -188,7 +225,8 @@ void PtruComponent::cycle() {
     m->name({kJoints[0], kJoints[1], kJoints[2]});
     m->position({commanded_.pan, commanded_.tilt, commanded_.roll});
     commands_->publish(std::move(m));
-    servo_delay_.command(to_seconds(context().now().time_since_epoch()), {commanded_.pan, commanded_.tilt, commanded_.roll});
+    servo_delay_.command(to_seconds(context().now().time_since_epoch()),
+                         {commanded_.pan, commanded_.tilt, commanded_.roll});
   }
   auto s = std::make_unique<mavi_msgs::msg::PtruState>();
   stamp(s->header(), context().now(), "base_link");

@@ -5,7 +5,9 @@
 
 namespace mavi::ptru {
 
-Quat orientation_of(const PtruAngles& a) { return normalized(about_z(a.pan) * about_y(a.tilt) * about_x(a.roll)); }
+Quat orientation_of(const PtruAngles& a) {
+  return normalized(about_z(a.pan) * about_y(a.tilt) * about_x(a.roll));
+}
 
 PtruAngles angles_of(const Quat& q_in) {
   const Quat q = normalized(q_in);
@@ -37,7 +39,8 @@ double saturate(double a, double lower, double upper, double knee) {
   return lower <= 0 ? -side(-a, -lower) : lower;
 }
 
-std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& limits, const PtruAngles& current) {
+std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& limits,
+                                       const PtruAngles& current) {
   if (!finite(requested)) return std::nullopt;
   const double n = norm(requested);
   if (n < 0.5 || n > 2.0) return std::nullopt;
@@ -50,7 +53,10 @@ std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& 
   for (const double turn : {0.0, 2 * M_PI, -2 * M_PI}) {
     const double candidate = wanted.pan + turn;
     const bool reachable = candidate >= limits.lower.pan && candidate <= limits.upper.pan;
-    const double cost = (reachable ? 0.0 : 100.0) + std::fabs(saturate(candidate, limits.lower.pan, limits.upper.pan, limits.knee) - current.pan);
+    const double cost =
+        (reachable ? 0.0 : 100.0) +
+        std::fabs(saturate(candidate, limits.lower.pan, limits.upper.pan, limits.knee) -
+                  current.pan);
     if (cost < best_cost) {
       best = candidate;
       best_cost = cost;

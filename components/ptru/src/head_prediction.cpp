@@ -14,7 +14,8 @@ double dejittered_stamp(const std::deque<double>& stamps, std::size_t window) {
   std::vector<double> steps;
   for (std::size_t i = n - window + 1; i < n; ++i) steps.push_back(stamps[i] - stamps[i - 1]);
   std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
   const double median = sorted[sorted.size() / 2];
   for (const double d : steps) {
     if (!(d > 0.7 * median && d < 1.3 * median)) return stamps.back();
@@ -69,14 +70,16 @@ void HeadPredictor::add(double t, const Quat& q) {
   stamps_.push_back(t);
   if (stamps_.size() > std::max<std::size_t>(dejitter_samples_, 1)) stamps_.pop_front();
   const double clock = dejittered_stamp(stamps_, dejitter_samples_);
-  samples_.push_back({samples_.empty() ? clock : std::max(clock, samples_.back().t + 1e-6), normalized(q)});
+  samples_.push_back(
+      {samples_.empty() ? clock : std::max(clock, samples_.back().t + 1e-6), normalized(q)});
   while (samples_.size() > 2 && t - samples_.front().t > keep_s_) samples_.pop_front();
 }
 
 Quat HeadPredictor::predict(double horizon) const {
   if (samples_.empty()) return {};
   // The horizon counts from the stamp as received; the motion, from the de-jittered one.
-  return normalized(exp_map(extrapolate(horizon + stamps_.back() - samples_.back().t)) * samples_.back().q);
+  return normalized(exp_map(extrapolate(horizon + stamps_.back() - samples_.back().t)) *
+                    samples_.back().q);
 }
 
 namespace {
@@ -95,7 +98,9 @@ Vec3 relative(const Quat& q, const Quat& last) { return log_map(q * conjugate(la
 
 class ConstantVelocity : public HeadPredictor {
  public:
-  ConstantVelocity(double span, std::size_t dejitter) : span_(span) { dejitter_samples_ = dejitter; }
+  ConstantVelocity(double span, std::size_t dejitter) : span_(span) {
+    dejitter_samples_ = dejitter;
+  }
   std::string name() const override { return "constant_velocity"; }
 
  protected:
@@ -143,7 +148,8 @@ class DampedVelocity : public HeadPredictor {
     }
     // Solve by Cramer's rule (3 × 3, well conditioned for a window of several samples).
     const auto det3 = [](const double a[3][3]) {
-      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
              a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
     };
     const double d = det3(m);
@@ -172,7 +178,8 @@ template <class Samples>
 Quat at_time(const Samples& samples, double t) {
   if (t <= samples.front().t) return samples.front().q;
   if (t >= samples.back().t) return samples.back().q;
-  const auto it = std::upper_bound(samples.begin(), samples.end(), t, [](double v, const auto& s) { return v < s.t; });
+  const auto it = std::upper_bound(samples.begin(), samples.end(), t,
+                                   [](double v, const auto& s) { return v < s.t; });
   const auto& b = *it;
   const auto& a = *(it - 1);
   return slerp(a.q, b.q, (t - a.t) / (b.t - a.t));
@@ -180,7 +187,8 @@ Quat at_time(const Samples& samples, double t) {
 
 // r_1 … r_N: the head 1 … N lags before `t_last`, seen from the orientation at t_last.
 template <class Samples>
-std::vector<double> lagged(const Samples& samples, double t_last, const Quat& last, double lag, std::size_t order) {
+std::vector<double> lagged(const Samples& samples, double t_last, const Quat& last, double lag,
+                           std::size_t order) {
   std::vector<double> r(3 * order);
   for (std::size_t i = 0; i < order; ++i) {
     const Vec3 v = relative(at_time(samples, t_last - static_cast<double>(i + 1) * lag), last);
@@ -205,7 +213,8 @@ Vec3 turn_z(const Vec3& v, double a) {
 // |ω| r_1 … |ω| r_N (|ω| = |r_1| / lag, the newest speed): the coefficients can then depend on
 // how fast the head turns — a slow drift and a fast turn end differently — and the predictor stays
 // linear in its coefficients.
-std::vector<double> features(const std::vector<double>& r, std::size_t order, double lag, bool speed_terms) {
+std::vector<double> features(const std::vector<double>& r, std::size_t order, double lag,
+                             bool speed_terms) {
   if (!speed_terms) return r;
   const double speed = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) / lag;
   std::vector<double> f(r);
@@ -241,13 +250,16 @@ class Linear : public HeadPredictor {
     std::vector<double> c(n * sets, 0.0);
     const auto& hs = m_.horizons_s;
     if (h <= hs.front()) {
-      for (std::size_t i = 0; i < c.size(); ++i) c[i] = m_.coefficients.front()[i] * std::max(0.0, h) / hs.front();
+      for (std::size_t i = 0; i < c.size(); ++i)
+        c[i] = m_.coefficients.front()[i] * std::max(0.0, h) / hs.front();
     } else if (h >= hs.back()) {
       for (std::size_t i = 0; i < c.size(); ++i) c[i] = m_.coefficients.back()[i];
     } else {
-      const auto k = static_cast<std::size_t>(std::upper_bound(hs.begin(), hs.end(), h) - hs.begin());
+      const auto k =
+          static_cast<std::size_t>(std::upper_bound(hs.begin(), hs.end(), h) - hs.begin());
       const double f = (h - hs[k - 1]) / (hs[k] - hs[k - 1]);
-      for (std::size_t i = 0; i < c.size(); ++i) c[i] = (1 - f) * m_.coefficients[k - 1][i] + f * m_.coefficients[k][i];
+      for (std::size_t i = 0; i < c.size(); ++i)
+        c[i] = (1 - f) * m_.coefficients[k - 1][i] + f * m_.coefficients[k][i];
     }
     Vec3 out{0, 0, 0};
     for (std::size_t k = 0; k < 3; ++k) {
@@ -262,10 +274,12 @@ class Linear : public HeadPredictor {
 };
 
 // Ridge least squares by Cholesky: (A + λ tr(A)/n I) c = b, A symmetric positive semi-definite.
-std::vector<double> solve_ridge(std::vector<double> A, const std::vector<double>& b, std::size_t order, double ridge) {
+std::vector<double> solve_ridge(std::vector<double> A, const std::vector<double>& b,
+                                std::size_t order, double ridge) {
   double scale = 0;
   for (std::size_t i = 0; i < order; ++i) scale += A[i * order + i];
-  for (std::size_t i = 0; i < order; ++i) A[i * order + i] += ridge * scale / static_cast<double>(order) + 1e-300;
+  for (std::size_t i = 0; i < order; ++i)
+    A[i * order + i] += ridge * scale / static_cast<double>(order) + 1e-300;
   std::vector<double> L(order * order, 0.0);
   for (std::size_t i = 0; i < order; ++i) {
     for (std::size_t j = 0; j <= i; ++j) {
@@ -296,12 +310,14 @@ std::vector<double> LinearFitOptions::default_horizons() {
   return h;
 }
 
-LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, const LinearFitOptions& o) {
+LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces,
+                                          const LinearFitOptions& o) {
   const double lag_s = o.lag_s, ridge = o.ridge, tail_power = o.tail_power;
   const std::size_t lags = o.lags;
   const bool speed_terms = o.speed_terms, per_axis = o.per_axis;
   if (!(lag_s > 0) || lags == 0 || o.horizons_s.empty() || !(tail_power >= 1)) {
-    throw std::invalid_argument("fit_linear_predictor: lag_s > 0, lags > 0, horizons and tail_power >= 1 needed");
+    throw std::invalid_argument(
+        "fit_linear_predictor: lag_s > 0, lags > 0, horizons and tail_power >= 1 needed");
   }
   LinearPredictorModel m;
   m.lag_s = lag_s;
@@ -327,7 +343,8 @@ LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSam
     for (std::size_t n = 0; n < traces.size(); ++n) {
       const auto& trace = traces[n];
       for (const TraceSample& s : clocked[n]) {
-        if (s.t - trace.front().t < static_cast<double>(lags) * lag_s || s.t + h > trace.back().t) continue;
+        if (s.t - trace.front().t < static_cast<double>(lags) * lag_s || s.t + h > trace.back().t)
+          continue;
         std::vector<double> r = lagged(clocked[n], s.t, s.q, lag_s, lags);
         Vec3 y = relative(at_time(trace, s.t + h), s.q);
         Vec3 sight = rotate(s.q, {1, 0, 0});
@@ -352,7 +369,8 @@ LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSam
     std::vector<double> weight(rows.size(), 1.0), row;
     const int passes = tail_power == 2.0 ? 1 : 12;
     for (int pass = 0; pass < passes; ++pass) {
-      std::vector<std::vector<double>> A(sets, std::vector<double>(order * order, 0.0)), b(sets, std::vector<double>(order, 0.0));
+      std::vector<std::vector<double>> A(sets, std::vector<double>(order * order, 0.0)),
+          b(sets, std::vector<double>(order, 0.0));
       for (std::size_t n = 0; n < rows.size(); ++n) {
         const Row& q = rows[n];
         for (std::size_t k = 0; k < 3; ++k) {
@@ -378,7 +396,8 @@ LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSam
           for (std::size_t i = 0; i < order; ++i) e[k] -= row[set * order + i] * q.x[3 * i + k];
         }
         const double along = e[0] * q.sight[0] + e[1] * q.sight[1] + e[2] * q.sight[2];
-        const double across = std::sqrt(std::max(0.0, e[0] * e[0] + e[1] * e[1] + e[2] * e[2] - along * along));
+        const double across =
+            std::sqrt(std::max(0.0, e[0] * e[0] + e[1] * e[1] + e[2] * e[2] - along * along));
         // A floor of 0.05° keeps a sample predicted exactly from taking all the weight (p < 2).
         weight[n] = std::pow(std::max(across, 0.05 * M_PI / 180), tail_power - 2);
       }
@@ -400,13 +419,15 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
   const auto numbers = [&](const std::string& text) {
     std::vector<double> v;
     const auto open = text.find('['), close = text.find(']');
-    if (open == std::string::npos || close == std::string::npos) throw std::runtime_error(path + ": '" + text + "' is not a [list]");
+    if (open == std::string::npos || close == std::string::npos)
+      throw std::runtime_error(path + ": '" + text + "' is not a [list]");
     std::stringstream ss(text.substr(open + 1, close - open - 1));
     std::string cell;
     while (std::getline(ss, cell, ',')) {
       char* end = nullptr;
       const double x = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(x)) throw std::runtime_error(path + ": '" + cell + "' is not a number");
+      if (end == cell.c_str() || !std::isfinite(x))
+        throw std::runtime_error(path + ": '" + cell + "' is not a number");
       v.push_back(x);
     }
     return v;
@@ -422,13 +443,17 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
     }
     in_coefficients = false;
     const auto colon = line.find(':');
-    if (colon == std::string::npos) throw std::runtime_error(path + ": '" + line + "' is not `key: value`");
+    if (colon == std::string::npos)
+      throw std::runtime_error(path + ": '" + line + "' is not `key: value`");
     const std::string key = line.substr(first, colon - first), value = line.substr(colon + 1);
     const auto scalar = [&](double lo, double hi) {
       char* end = nullptr;
       const double x = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || !std::isfinite(x) || x < lo || x > hi || value.find_first_not_of(" \t\r", static_cast<std::size_t>(end - value.c_str())) != std::string::npos) {
-        throw std::runtime_error(path + ": " + key + " = '" + value + "' is not a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      if (end == value.c_str() || !std::isfinite(x) || x < lo || x > hi ||
+          value.find_first_not_of(" \t\r", static_cast<std::size_t>(end - value.c_str())) !=
+              std::string::npos) {
+        throw std::runtime_error(path + ": " + key + " = '" + value + "' is not a number in [" +
+                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
       }
       return x;
     };
@@ -442,7 +467,8 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
       have_order = true;
     } else if (key == "dejitter_samples") {
       const double n = scalar(0, 64);
-      if (n != std::floor(n)) throw std::runtime_error(path + ": dejitter_samples must be a whole number");
+      if (n != std::floor(n))
+        throw std::runtime_error(path + ": dejitter_samples must be a whole number");
       m.dejitter_samples = static_cast<std::size_t>(n);
     } else if (key == "per_axis") {
       if (value.find("true") == std::string::npos && value.find("false") == std::string::npos) {
@@ -459,31 +485,39 @@ LinearPredictorModel load_linear_predictor(const std::string& path) {
     } else if (key == "coefficients") {
       in_coefficients = true;
     } else {
-      throw std::runtime_error(path + ": unknown key '" + key + "' (known: lag_s, order, dejitter_samples, speed_terms, per_axis, horizons_s, coefficients)");
+      throw std::runtime_error(path + ": unknown key '" + key +
+                               "' (known: lag_s, order, dejitter_samples, speed_terms, per_axis, "
+                               "horizons_s, coefficients)");
     }
   }
-  if (!have_lag || !have_order || m.horizons_s.empty()) throw std::runtime_error(path + ": needs lag_s, order, horizons_s and coefficients");
+  if (!have_lag || !have_order || m.horizons_s.empty())
+    throw std::runtime_error(path + ": needs lag_s, order, horizons_s and coefficients");
   if (!(m.lag_s > 0) || m.order == 0 || m.coefficients.size() != m.horizons_s.size()) {
     throw std::runtime_error(path + ": one coefficient row per horizon, lag_s > 0, order > 0");
   }
   for (const auto& row : m.coefficients) {
     if (row.size() != m.order * (m.speed_terms ? 2 : 1) * (m.per_axis ? 3 : 1)) {
-      throw std::runtime_error(path + ": every coefficient row needs `order` values (twice that with speed_terms)");
+      throw std::runtime_error(
+          path + ": every coefficient row needs `order` values (twice that with speed_terms)");
     }
   }
   for (std::size_t i = 1; i < m.horizons_s.size(); ++i) {
-    if (!(m.horizons_s[i] > m.horizons_s[i - 1])) throw std::runtime_error(path + ": horizons_s must increase");
+    if (!(m.horizons_s[i] > m.horizons_s[i - 1]))
+      throw std::runtime_error(path + ": horizons_s must increase");
   }
   if (!(m.horizons_s.front() > 0)) throw std::runtime_error(path + ": horizons_s must be > 0");
   return m;
 }
 
-void save_linear_predictor(const LinearPredictorModel& m, const std::string& path, const std::string& comment) {
+void save_linear_predictor(const LinearPredictorModel& m, const std::string& path,
+                           const std::string& comment) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot be written");
   out << comment;
   out.precision(9);
-  out << "lag_s: " << m.lag_s << "\norder: " << m.order << "\ndejitter_samples: " << m.dejitter_samples << "\nspeed_terms: " << (m.speed_terms ? "true" : "false")
+  out << "lag_s: " << m.lag_s << "\norder: " << m.order
+      << "\ndejitter_samples: " << m.dejitter_samples
+      << "\nspeed_terms: " << (m.speed_terms ? "true" : "false")
       << "\nper_axis: " << (m.per_axis ? "true" : "false") << "\nhorizons_s: [";
   for (std::size_t i = 0; i < m.horizons_s.size(); ++i) out << (i ? ", " : "") << m.horizons_s[i];
   out << "]\ncoefficients:  # one row per horizon: c_1 (the newest lag) … c_order\n";
@@ -496,14 +530,17 @@ void save_linear_predictor(const LinearPredictorModel& m, const std::string& pat
 
 std::unique_ptr<HeadPredictor> make_predictor(const std::string& name, const PredictorParams& p) {
   if (name == "hold") return std::make_unique<Hold>(p.dejitter_samples);
-  if (name == "constant_velocity") return std::make_unique<ConstantVelocity>(p.velocity_span_s, p.dejitter_samples);
+  if (name == "constant_velocity")
+    return std::make_unique<ConstantVelocity>(p.velocity_span_s, p.dejitter_samples);
   if (name == "damped_velocity") return std::make_unique<DampedVelocity>(p);
-  if (name == "linear") return p.linear.coefficients.empty() ? nullptr : std::make_unique<Linear>(p.linear);
+  if (name == "linear")
+    return p.linear.coefficients.empty() ? nullptr : std::make_unique<Linear>(p.linear);
   return nullptr;
 }
 
 const std::vector<std::string>& predictor_names() {
-  static const std::vector<std::string> names{"hold", "constant_velocity", "damped_velocity", "linear"};
+  static const std::vector<std::string> names{"hold", "constant_velocity", "damped_velocity",
+                                              "linear"};
   return names;
 }
 

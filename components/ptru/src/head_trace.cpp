@@ -18,11 +18,14 @@ HeadTrace load_head_trace(const std::string& path) {
   const Quat P{0.5, -0.5, 0.5, -0.5};
   while (std::getline(in, line)) {
     ++number;
-    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
     std::vector<double> v;
     std::stringstream ss(line);
     std::string cell;
-    const auto fail = [&](const std::string& why) { throw std::runtime_error(path + ":" + std::to_string(number) + ": " + why); };
+    const auto fail = [&](const std::string& why) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " + why);
+    };
     while (std::getline(ss, cell, ',')) {
       char* end = nullptr;
       const double x = std::strtod(cell.c_str(), &end);
@@ -31,7 +34,8 @@ HeadTrace load_head_trace(const std::string& path) {
     }
     if (columns == 0) columns = v.size();
     if (v.size() != columns || (columns != 5 && columns != 8)) {
-      fail(std::to_string(v.size()) + " columns: expected 5 (t, qw, qx, qy, qz) or 8 (t, qx, qy, qz, qw, vx, vy, vz)");
+      fail(std::to_string(v.size()) +
+           " columns: expected 5 (t, qw, qx, qy, qz) or 8 (t, qx, qy, qz, qw, vx, vy, vz)");
     }
     Quat q = columns == 5 ? Quat{v[1], v[2], v[3], v[4]} : Quat{v[4], v[1], v[2], v[3]};
     if (std::fabs(norm(q) - 1) > 0.05) fail("the quaternion is not of unit length");
@@ -40,7 +44,8 @@ HeadTrace load_head_trace(const std::string& path) {
       q = normalized(P * q * conjugate(P));
       const Vec3 sight = rotate(q, {1, 0, 0});
       if (std::hypot(std::hypot(sight[0] - v[7], sight[1] + v[5]), sight[2] - v[6]) > 0.01) {
-        fail("the view vector does not match the quaternion (is this the recorded traces' format?)");
+        fail(
+            "the view vector does not match the quaternion (is this the recorded traces' format?)");
       }
     }
     if (!trace.empty() && v[0] <= trace.back().t) fail("time does not increase");
@@ -53,7 +58,8 @@ HeadTrace load_head_trace(const std::string& path) {
 Quat orientation_at(const HeadTrace& trace, double t) {
   if (t <= trace.front().t) return trace.front().q;
   if (t >= trace.back().t) return trace.back().q;
-  const auto it = std::upper_bound(trace.begin(), trace.end(), t, [](double v, const TraceSample& s) { return v < s.t; });
+  const auto it = std::upper_bound(trace.begin(), trace.end(), t,
+                                   [](double v, const TraceSample& s) { return v < s.t; });
   const TraceSample& b = *it;
   const TraceSample& a = *(it - 1);
   return slerp(a.q, b.q, (t - a.t) / (b.t - a.t));
@@ -67,7 +73,8 @@ double uncovered_share(const Quat& view, const Quat& camera, const ReplayOptions
   int outside = 0;
   for (int i = 0; i < kGrid; ++i) {
     for (int j = 0; j < kGrid; ++j) {
-      const double u = (2.0 * (i + 0.5) / kGrid - 1) * half, v = (2.0 * (j + 0.5) / kGrid - 1) * half;
+      const double u = (2.0 * (i + 0.5) / kGrid - 1) * half,
+                   v = (2.0 * (j + 0.5) / kGrid - 1) * half;
       const Vec3 d = rotate(to_camera, {1, u, v});  // the direction in the camera's frame
       const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       bool seen;
@@ -88,7 +95,8 @@ namespace {
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(k, v.size() - 1)), v.end());
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(k, v.size() - 1)),
+                   v.end());
   return v[std::min(k, v.size() - 1)];
 }
 
@@ -110,7 +118,9 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
   auto robot_raw = make_predictor("hold");
   auto robot_pred = make_predictor(o.predictor, o.params);
   auto client = make_predictor(o.predictor, o.params);
-  if (!robot_pred) throw std::invalid_argument("predictor '" + o.predictor + "' is unknown, or has no coefficients (linear)");
+  if (!robot_pred)
+    throw std::invalid_argument("predictor '" + o.predictor +
+                                "' is unknown, or has no coefficients (linear)");
   // Robot side at 100 Hz: what the PTRU does, kept for the pictures' capture times.
   constexpr double kDt = 0.01;
   std::vector<Quat> raw_head, pred_head;  // the head's orientation at t0 + k·kDt
@@ -133,8 +143,10 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
         horizon_sum += horizon;
         ++horizons;
       }
-      raw_model.step(command_for(robot_raw->predict(0), o.limits, raw_model.now)->angles, o.joint_speed, kDt);
-      pred_model.step(command_for(robot_pred->predict(horizon), o.limits, pred_model.now)->angles, o.joint_speed, kDt);
+      raw_model.step(command_for(robot_raw->predict(0), o.limits, raw_model.now)->angles,
+                     o.joint_speed, kDt);
+      pred_model.step(command_for(robot_pred->predict(horizon), o.limits, pred_model.now)->angles,
+                      o.joint_speed, kDt);
     }
     raw_head.push_back(orientation_of(raw_model.now));
     pred_head.push_back(orientation_of(pred_model.now));
@@ -172,9 +184,11 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
   r.reprojected_p95 = percentile(reproj, 0.95);
   r.uncovered_p95 = percentile(uncovered, 0.95);
   r.out_of_range_p95 = percentile(range, 0.95);
-  r.out_of_range_share = range.empty() ? 0.0
-                                        : static_cast<double>(std::count_if(range.begin(), range.end(), [](double e) { return e > 0.5; })) /
-                                              static_cast<double>(range.size());
+  r.out_of_range_share = range.empty()
+                             ? 0.0
+                             : static_cast<double>(std::count_if(
+                                   range.begin(), range.end(), [](double e) { return e > 0.5; })) /
+                                   static_cast<double>(range.size());
   return r;
 }
 

@@ -21,7 +21,8 @@ namespace {
 Vec3 optical_of(const Vec3& h) { return {-h[1], -h[2], h[0]}; }
 Vec3 head_of(const Vec3& o) { return {o[2], -o[0], -o[1]}; }
 
-void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double v, std::uint8_t* px) {
+void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double v,
+            std::uint8_t* px) {
   const int u0 = static_cast<int>(std::floor(u)), v0 = static_cast<int>(std::floor(v));
   const double fu = u - u0, fv = v - v0;
   for (int c = 0; c < 3; ++c) {
@@ -29,7 +30,8 @@ void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double
     for (int dv = 0; dv < 2; ++dv) {
       for (int du = 0; du < 2; ++du) {
         const int x = std::clamp(u0 + du, 0, w - 1), y = std::clamp(v0 + dv, 0, h - 1);
-        acc += (du ? fu : 1 - fu) * (dv ? fv : 1 - fv) * src[(static_cast<std::size_t>(y) * w + x) * 3 + c];
+        acc += (du ? fu : 1 - fu) * (dv ? fv : 1 - fv) *
+               src[(static_cast<std::size_t>(y) * w + x) * 3 + c];
       }
     }
     px[c] = static_cast<std::uint8_t>(std::lround(acc));
@@ -38,8 +40,9 @@ void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double
 
 }  // namespace
 
-double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam, const Quat& capture, const Quat& display,
-                 const Intrinsics& view, std::vector<std::uint8_t>& out) {
+double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam,
+                 const Quat& capture, const Quat& display, const Intrinsics& view,
+                 std::vector<std::uint8_t>& out) {
   out.assign(static_cast<std::size_t>(view.width) * view.height * 3, 0);
   // The rotation from the display head's frame into the capture head's, as optical-frame columns.
   const Quat rel = normalized(conjugate(capture) * display);
@@ -81,7 +84,8 @@ double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam,
         ++uncovered;
         continue;
       }
-      sample(source, cam.width, cam.height, su, sv, &out[(static_cast<std::size_t>(v) * view.width + u) * 3]);
+      sample(source, cam.width, cam.height, su, sv,
+             &out[(static_cast<std::size_t>(v) * view.width + u) * 3]);
     }
   }
   return static_cast<double>(uncovered) / (static_cast<double>(view.width) * view.height);

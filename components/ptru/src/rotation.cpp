@@ -5,8 +5,9 @@
 namespace mavi::ptru {
 
 Quat operator*(const Quat& a, const Quat& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
 Quat conjugate(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
@@ -19,7 +20,9 @@ Quat normalized(const Quat& q) {
   return {q.w * s, q.x * s, q.y * s, q.z * s};
 }
 
-bool finite(const Quat& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+bool finite(const Quat& q) {
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
 
 Vec3 rotate(const Quat& q, const Vec3& v) {
   const Quat p = q * Quat{0, v[0], v[1], v[2]} * conjugate(q);

@@ -11,10 +11,18 @@ namespace {
 
 // R from the angles by matrices, independently of the quaternion code: Rz(pan) Ry(tilt) Rx(roll).
 std::array<double, 9> matrix(const PtruAngles& a) {
-  const double cz = std::cos(a.pan), sz = std::sin(a.pan), cy = std::cos(a.tilt), sy = std::sin(a.tilt);
+  const double cz = std::cos(a.pan), sz = std::sin(a.pan), cy = std::cos(a.tilt),
+               sy = std::sin(a.tilt);
   const double cx = std::cos(a.roll), sx = std::sin(a.roll);
-  return {cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx, sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,
-          -sy,     cy * sx,                cy * cx};
+  return {cz * cy,
+          cz * sy * sx - sz * cx,
+          cz * sy * cx + sz * sx,
+          sz * cy,
+          sz * sy * sx + cz * cx,
+          sz * sy * cx - cz * sx,
+          -sy,
+          cy * sx,
+          cy * cx};
 }
 
 std::array<double, 9> matrix(const Quat& q) {
@@ -23,7 +31,8 @@ std::array<double, 9> matrix(const Quat& q) {
     Vec3 e{0, 0, 0};
     e[static_cast<std::size_t>(c)] = 1;
     const Vec3 v = rotate(q, e);
-    for (int r = 0; r < 3; ++r) m[static_cast<std::size_t>(3 * r + c)] = v[static_cast<std::size_t>(r)];
+    for (int r = 0; r < 3; ++r)
+      m[static_cast<std::size_t>(3 * r + c)] = v[static_cast<std::size_t>(r)];
   }
   return m;
 }
@@ -33,7 +42,8 @@ TEST(HeadMapping, AnglesToOrientationAndBackIsTheIdentityWithinTheLimits) {
   const PtruLimits limits;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 100000; ++i) {
-    const PtruAngles a{0.9 * limits.upper.pan * u(rng), 0.9 * limits.upper.tilt * u(rng), 0.9 * limits.upper.roll * u(rng)};
+    const PtruAngles a{0.9 * limits.upper.pan * u(rng), 0.9 * limits.upper.tilt * u(rng),
+                       0.9 * limits.upper.roll * u(rng)};
     const Quat q = orientation_of(a);
     // The chain order: the quaternion is the matrices' product Rz · Ry · Rx.
     const auto m1 = matrix(a), m2 = matrix(q);
@@ -60,7 +70,8 @@ TEST(HeadMapping, ThePapersFormulaIsTheOtherOrder) {
   const double psi = std::atan2(-2 * (y * z - w * x), w * w - x * x - y * y + z * z);
   const Quat xyz = about_x(psi) * about_y(phi) * about_z(theta);
   EXPECT_LT(angle_between(q, xyz), 1e-9) << "the paper's formula is exact for its own order";
-  EXPECT_GT(angle_between(q, orientation_of({theta, phi, psi})), 0.05) << "but not for a pan-tilt-roll head";
+  EXPECT_GT(angle_between(q, orientation_of({theta, phi, psi})), 0.05)
+      << "but not for a pan-tilt-roll head";
 }
 
 TEST(HeadMapping, GimbalLockGivesTheWholeTurnToThePan) {
@@ -72,7 +83,8 @@ TEST(HeadMapping, GimbalLockGivesTheWholeTurnToThePan) {
     const PtruAngles a = angles_of(q);
     EXPECT_EQ(a.roll, 0.0);
     EXPECT_NEAR(std::fabs(a.tilt), M_PI / 2, 1e-6);
-    EXPECT_LT(angle_between(q, orientation_of(a)), 1e-6) << "the same orientation, with the free angle in the pan";
+    EXPECT_LT(angle_between(q, orientation_of(a)), 1e-6)
+        << "the same orientation, with the free angle in the pan";
   }
 }
 
@@ -86,7 +98,8 @@ TEST(HeadMapping, LimitsSaturateSmoothlyAndTheViewErrorIsReported) {
   EXPECT_NEAR(c->view_error, 3.0 - c->angles.pan, 1e-9);
   // Continuous, and with a continuous slope, across the knee.
   const double knee = (1 - limits.knee) * limits.upper.tilt;
-  EXPECT_NEAR(saturate(knee + 1e-7, -0.8, 0.8, 0.1) - saturate(knee - 1e-7, -0.8, 0.8, 0.1), 2e-7, 1e-10);
+  EXPECT_NEAR(saturate(knee + 1e-7, -0.8, 0.8, 0.1) - saturate(knee - 1e-7, -0.8, 0.8, 0.1), 2e-7,
+              1e-10);
   double previous = 0;
   for (double a = 0; a < 3; a += 0.01) {
     const double s = saturate(a, -0.8, 0.8, 0.1);

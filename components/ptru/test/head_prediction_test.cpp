@@ -43,7 +43,8 @@ TEST(HeadPrediction, AClockThatStartsAgainStartsTheHistoryAgain) {
   p->add(0.5, {1, 0, 0, 0});  // the client restarted: its clock is back near zero
   p->add(0.5 + 1 / 60.0, exp_map({0, 0, -0.01}));
   EXPECT_NEAR(p->last_time(), 0.5 + 1 / 60.0, 1e-12);
-  EXPECT_LT(angle_between(p->predict(1 / 60.0), exp_map({0, 0, -0.02})), 1e-9) << "the velocity of the new samples";
+  EXPECT_LT(angle_between(p->predict(1 / 60.0), exp_map({0, 0, -0.02})), 1e-9)
+      << "the velocity of the new samples";
 }
 
 TEST(HeadPrediction, PredictionLowersTheErrorOnBothSyntheticTracesAt100Ms) {
@@ -68,12 +69,14 @@ TEST(HeadPrediction, AFittedLinearPredictorReproducesAConstantRateRotation) {
     const double t = i / 60.0;
     trace.push_back({t, exp_map({0.0, 0.2 * t, 0.9 * t})});
   }
-  const LinearPredictorModel m = fit_linear_predictor({trace}, {.lag_s = 0.01, .lags = 6, .horizons_s = {0.05, 0.1, 0.2}});
+  const LinearPredictorModel m =
+      fit_linear_predictor({trace}, {.lag_s = 0.01, .lags = 6, .horizons_s = {0.05, 0.1, 0.2}});
   PredictorParams params;
   params.linear = m;
   auto p = make_predictor("linear", params);
   ASSERT_TRUE(p);
-  for (int i = 0; i < 300; ++i) p->add(trace[static_cast<std::size_t>(i)].t, trace[static_cast<std::size_t>(i)].q);
+  for (int i = 0; i < 300; ++i)
+    p->add(trace[static_cast<std::size_t>(i)].t, trace[static_cast<std::size_t>(i)].q);
   const double t = trace[299].t + 0.1;
   EXPECT_LT(angle_between(p->predict(0.1), exp_map({0.0, 0.2 * t, 0.9 * t})), 1e-4);
 }
@@ -84,7 +87,8 @@ std::vector<double> jittered_stamps(std::size_t n, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.001, 0.001);
   std::vector<double> t;
-  for (std::size_t i = 0; i < n; ++i) t.push_back(std::round((static_cast<double>(i) / 60.0 + jitter(rng)) * 1000) / 1000);
+  for (std::size_t i = 0; i < n; ++i)
+    t.push_back(std::round((static_cast<double>(i) / 60.0 + jitter(rng)) * 1000) / 1000);
   return t;
 }
 
@@ -99,7 +103,8 @@ TEST(HeadPrediction, TheClockEstimateTakesTheJitterOutOfEvenStamps) {
     raw += (t[i] - truth) * (t[i] - truth);
     fixed += (clocked[i].t - truth) * (clocked[i].t - truth);
   }
-  EXPECT_LT(std::sqrt(fixed), 0.4 * std::sqrt(raw)) << "the line through 24 stamps is within a fraction of the jitter";
+  EXPECT_LT(std::sqrt(fixed), 0.4 * std::sqrt(raw))
+      << "the line through 24 stamps is within a fraction of the jitter";
   // A dropped frame breaks the even rate: the stamps after it are kept as they are until the
   // window is even again.
   std::deque<double> window(t.begin(), t.begin() + 23);
@@ -121,7 +126,8 @@ TEST(HeadPrediction, ConstantVelocityFromJitteredStampsIsCloserWithTheClockEstim
       predictor->add(t[i], exp_map({omega[0] * truth_t, omega[1] * truth_t, omega[2] * truth_t}));
       if (i < 30) continue;
       const double at = truth_t + 0.1;
-      error[window ? 1 : 0] += angle_between(predictor->predict(0.1), exp_map({omega[0] * at, omega[1] * at, omega[2] * at}));
+      error[window ? 1 : 0] += angle_between(
+          predictor->predict(0.1), exp_map({omega[0] * at, omega[1] * at, omega[2] * at}));
     }
   }
   EXPECT_LT(error[1], 0.5 * error[0]) << "raw " << error[0] << " clocked " << error[1];
@@ -142,7 +148,9 @@ TEST(HeadPrediction, TheLeastAbsoluteDeviationsFitIsNotPulledByTheRareTurnOnsets
     q = exp_map({omega[0] / 60, omega[1] / 60, omega[2] / 60}) * q;
   }
   const Vec3 steady{0.05, 0.2, 0.9};
-  const auto turn = [&](double t) { return exp_map({steady[0] * t, steady[1] * t, steady[2] * t}); };
+  const auto turn = [&](double t) {
+    return exp_map({steady[0] * t, steady[1] * t, steady[2] * t});
+  };
   double error[2];
   for (const double power : {2.0, 1.0}) {
     LinearFitOptions o;
@@ -156,7 +164,8 @@ TEST(HeadPrediction, TheLeastAbsoluteDeviationsFitIsNotPulledByTheRareTurnOnsets
     for (int i = 0; i < 60; ++i) p->add(i / 60.0, turn(i / 60.0));
     error[power == 1.0 ? 1 : 0] = angle_between(p->predict(0.1), turn(59 / 60.0 + 0.1));
   }
-  EXPECT_LT(error[1], 0.5 * error[0]) << "least squares " << error[0] << " rad, least absolute deviations " << error[1];
+  EXPECT_LT(error[1], 0.5 * error[0])
+      << "least squares " << error[0] << " rad, least absolute deviations " << error[1];
 }
 
 TEST(HeadPrediction, TheShippedCoefficientsLoadAndBrokenFilesAreNamed) {
@@ -185,7 +194,8 @@ TEST(HeadTrace, BothFormatsLoadAndMalformedLinesAreNamed) {
   // Turned 90° about Unity's up (y): the view vector (1, 0, 0) in the file is to the right, which
   // is −y in the ROS frame; a file whose view vector disagrees with its quaternion is refused.
   const std::string turned = ::testing::TempDir() + "/turned.csv";
-  std::ofstream(turned) << "0,0,0.70710678,0,0.70710678,1,0,0\n0.017,0,0.70710678,0,0.70710678,1,0,0\n";
+  std::ofstream(turned)
+      << "0,0,0.70710678,0,0.70710678,1,0,0\n0.017,0,0.70710678,0,0.70710678,1,0,0\n";
   const Vec3 right = rotate(load_head_trace(turned)[0].q, {1, 0, 0});
   EXPECT_NEAR(right[1], -1.0, 1e-6);
   const std::string wrong = ::testing::TempDir() + "/wrong.csv";

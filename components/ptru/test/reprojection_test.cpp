@@ -12,7 +12,8 @@ namespace {
 // parallax: what re-projection assumes).
 std::array<std::uint8_t, 3> colour(const Vec3& d) {
   const double az = std::atan2(d[1], d[0]), el = std::atan2(d[2], std::hypot(d[0], d[1]));
-  return {static_cast<std::uint8_t>(128 + 100 * std::sin(6 * az)), static_cast<std::uint8_t>(128 + 100 * std::sin(5 * el + az)),
+  return {static_cast<std::uint8_t>(128 + 100 * std::sin(6 * az)),
+          static_cast<std::uint8_t>(128 + 100 * std::sin(5 * el + az)),
           static_cast<std::uint8_t>(128 + 100 * std::cos(3 * az - 4 * el))};
 }
 
@@ -29,7 +30,8 @@ std::vector<std::uint8_t> render(const Intrinsics& k, const Quat& head) {
       }
       const Vec3 world = rotate(head, {z, -x, -y});  // optical to head frame, then to the world
       const auto c = colour(world);
-      for (int ch = 0; ch < 3; ++ch) img[(static_cast<std::size_t>(v) * k.width + u) * 3 + ch] = c[static_cast<std::size_t>(ch)];
+      for (int ch = 0; ch < 3; ++ch)
+        img[(static_cast<std::size_t>(v) * k.width + u) * 3 + ch] = c[static_cast<std::size_t>(ch)];
     }
   }
   return img;
@@ -47,13 +49,15 @@ double mean_difference(const std::vector<std::uint8_t>& a, const std::vector<std
 }
 
 TEST(Reprojection, APictureTurnedToAnotherOrientationMatchesThePictureTakenThere) {
-  const Quat capture = orientation_of({0.3, 0.1, 0.05}), display = orientation_of({0.45, -0.05, -0.05});
+  const Quat capture = orientation_of({0.3, 0.1, 0.05}),
+             display = orientation_of({0.45, -0.05, -0.05});
   const Intrinsics view = Intrinsics::pinhole(160, 120, 1.2);
   const std::vector<std::uint8_t> truth = render(view, display);
   // Pinhole: the homography.
   const Intrinsics pinhole = Intrinsics::pinhole(200, 150, 1.6);
   std::vector<std::uint8_t> out;
-  const double uncovered = reproject(render(pinhole, capture), pinhole, capture, display, view, out);
+  const double uncovered =
+      reproject(render(pinhole, capture), pinhole, capture, display, view, out);
   EXPECT_LT(uncovered, 0.05);
   EXPECT_LT(mean_difference(out, truth), 2.0);
   // Fisheye: the remap.
@@ -70,19 +74,23 @@ TEST(Reprojection, APictureTurnedToAnotherOrientationMatchesThePictureTakenThere
 }
 
 TEST(Reprojection, WhatTheCameraDidNotSeeIsBlackAndCounted) {
-  const Intrinsics cam = Intrinsics::pinhole(100, 100, 0.8), view = Intrinsics::pinhole(100, 100, 0.8);
+  const Intrinsics cam = Intrinsics::pinhole(100, 100, 0.8),
+                   view = Intrinsics::pinhole(100, 100, 0.8);
   std::vector<std::uint8_t> out;
-  const double uncovered = reproject(render(cam, {1, 0, 0, 0}), cam, {1, 0, 0, 0}, about_z(0.4), view, out);
+  const double uncovered =
+      reproject(render(cam, {1, 0, 0, 0}), cam, {1, 0, 0, 0}, about_z(0.4), view, out);
   EXPECT_GT(uncovered, 0.4);
   EXPECT_LT(uncovered, 0.6);
-  EXPECT_EQ(reproject(render(cam, {1, 0, 0, 0}), cam, {1, 0, 0, 0}, about_z(M_PI), view, out), 1.0) << "looking backwards";
+  EXPECT_EQ(reproject(render(cam, {1, 0, 0, 0}), cam, {1, 0, 0, 0}, about_z(M_PI), view, out), 1.0)
+      << "looking backwards";
   // A fisheye of 180° sees no ray from behind its plane, even where its image's corners are.
   Intrinsics fisheye;
   fisheye.width = fisheye.height = 100;
   fisheye.fx = fisheye.fy = 50 / (M_PI / 2);
   fisheye.cx = fisheye.cy = 49.5;
   fisheye.fisheye = true;
-  const double behind = reproject(render(fisheye, {1, 0, 0, 0}), fisheye, {1, 0, 0, 0}, about_z(M_PI / 2), view, out);
+  const double behind =
+      reproject(render(fisheye, {1, 0, 0, 0}), fisheye, {1, 0, 0, 0}, about_z(M_PI / 2), view, out);
   EXPECT_GT(behind, 0.3);
   EXPECT_LT(behind, 0.7);
 }

@@ -1,5 +1,6 @@
 // mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor NAME] [--model FILE] [--display-ms D]
-//                [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--fit-power P] [--fit-ridge R]
+//                [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--fit-power
+//                P] [--fit-ridge R]
 //                [--speed-terms] [--isotropic] [--dejitter N]
 //                [--unlimited] [--joint-speed W]
 //                [--window-ms W] [--decay-ms T] [--accel-gain G] [--span-ms S]
@@ -15,11 +16,12 @@
 // Replays head-orientation traces through the PTRU model (joint limits, servo speed) with a
 // motion-to-photon delay of L ms (head_trace.hpp has the timeline and the trace formats) and
 // prints, per trace, last:
-//   latency_ms=<L> raw_p50_deg=<x> raw_p95_deg=<x> predicted_p50_deg=<x> predicted_p95_deg=<x> reprojected_p95_deg=<x> uncovered_p95=<0..1>
+//   latency_ms=<L> raw_p50_deg=<x> raw_p95_deg=<x> predicted_p50_deg=<x> predicted_p95_deg=<x>
+//   reprojected_p95_deg=<x> uncovered_p95=<0..1>
 // the great-circle angle between the head's line of sight and the view shown: uncompensated, with
 // the prediction, and with the prediction and the client's re-projection. The line before gives
-// how often and how far the head was beyond the PTRU's range (head_trace.hpp). With several traces a final line `mean`
-// averages each figure over them.
+// how often and how far the head was beyond the PTRU's range (head_trace.hpp). With several traces
+// a final line `mean` averages each figure over them.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -34,16 +36,23 @@ namespace {
 
 int usage(const std::string& why) {
   std::cerr << "mavi_head_eval: " << why
-            << "\nusage: mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor hold|constant_velocity|damped_velocity|linear]"
-               " [--model FILE] [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order N] [--fit-power P] [--fit-ridge R]"
-               " [--speed-terms] [--isotropic] [--dejitter N] [--unlimited] [--joint-speed W] [--display-ms D] [--window-ms W]"
-               " [--decay-ms T] [--accel-gain G] [--span-ms S] [--camera-fov-deg F] [--pinhole] [--display-fov-deg F]\n";
+            << "\nusage: mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor "
+               "hold|constant_velocity|damped_velocity|linear]"
+               " [--model FILE] [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order "
+               "N] [--fit-power P] [--fit-ridge R]"
+               " [--speed-terms] [--isotropic] [--dejitter N] [--unlimited] [--joint-speed W] "
+               "[--display-ms D] [--window-ms W]"
+               " [--decay-ms T] [--accel-gain G] [--span-ms S] [--camera-fov-deg F] [--pinhole] "
+               "[--display-fov-deg F]\n";
   return 2;
 }
 
 void print(const char* name, double latency_ms, const mavi::ptru::ReplayResult& r) {
-  std::printf("%slatency_ms=%g raw_p50_deg=%.2f raw_p95_deg=%.2f predicted_p50_deg=%.2f predicted_p95_deg=%.2f reprojected_p95_deg=%.2f uncovered_p95=%.3f\n",
-              name, latency_ms, r.raw_p50, r.raw_p95, r.predicted_p50, r.predicted_p95, r.reprojected_p95, r.uncovered_p95);
+  std::printf(
+      "%slatency_ms=%g raw_p50_deg=%.2f raw_p95_deg=%.2f predicted_p50_deg=%.2f "
+      "predicted_p95_deg=%.2f reprojected_p95_deg=%.2f uncovered_p95=%.3f\n",
+      name, latency_ms, r.raw_p50, r.raw_p95, r.predicted_p50, r.predicted_p95, r.reprojected_p95,
+      r.uncovered_p95);
 }
 
 }  // namespace
@@ -87,7 +96,8 @@ int main(int argc, char** argv) {
     if (i + 1 >= argc) return usage("missing value after " + arg);
     const std::string value = argv[++i];
     if (arg == "--predictor") {
-      if (std::find(predictor_names().begin(), predictor_names().end(), value) == predictor_names().end()) {
+      if (std::find(predictor_names().begin(), predictor_names().end(), value) ==
+          predictor_names().end()) {
         return usage("unknown predictor '" + value + "'");
       }
       o.predictor = value;
@@ -103,7 +113,8 @@ int main(int argc, char** argv) {
     }
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v) || v < 0) return usage(arg + ": '" + value + "' is not a number >= 0");
+    if (*end != '\0' || !std::isfinite(v) || v < 0)
+      return usage(arg + ": '" + value + "' is not a number >= 0");
     if (arg == "--latency-ms") {
       latency_ms = v;
     } else if (arg == "--display-ms") {
@@ -155,11 +166,17 @@ int main(int argc, char** argv) {
   ReplayResult mean;
   try {
     if (!fit_out.empty()) {
-      std::string comment = "# The linear head predictor (head_prediction.hpp), fitted by `mavi_head_eval --fit` on:\n";
-      for (const std::string& f : files) comment += "#   " + f.substr(f.find_last_of('/') + 1) + "\n";
+      std::string comment =
+          "# The linear head predictor (head_prediction.hpp), fitted by `mavi_head_eval --fit` "
+          "on:\n";
+      for (const std::string& f : files)
+        comment += "#   " + f.substr(f.find_last_of('/') + 1) + "\n";
       char how[200];
-      std::snprintf(how, sizeof how, "# with %zu lags of %g ms, %s, the L%g norm of the view's error, ridge %g, clock window %zu.\n",
-                    fit_options.lags, fit_options.lag_s * 1000, fit_options.per_axis ? "per axis" : "isotropic", fit_options.tail_power,
+      std::snprintf(how, sizeof how,
+                    "# with %zu lags of %g ms, %s, the L%g norm of the view's error, ridge %g, "
+                    "clock window %zu.\n",
+                    fit_options.lags, fit_options.lag_s * 1000,
+                    fit_options.per_axis ? "per axis" : "isotropic", fit_options.tail_power,
                     fit_options.ridge, fit_options.dejitter_samples);
       comment += how;
       save_linear_predictor(fit(traces.size()), fit_out, comment);
@@ -177,9 +194,12 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < traces.size(); ++i) {
       if (o.predictor == "linear" && leave_one_out) o.params.linear = fit(i);
       const ReplayResult r = replay(traces[i], o);
-      std::printf("trace=%s samples=%zu predictor=%s%s out_of_range_share=%.3f out_of_range_p95_deg=%.2f horizon_mean_ms=%.1f\n",
-                  files[i].c_str(), r.samples, o.predictor.c_str(), leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "",
-                  r.out_of_range_share, r.out_of_range_p95, r.horizon_mean_ms);
+      std::printf(
+          "trace=%s samples=%zu predictor=%s%s out_of_range_share=%.3f out_of_range_p95_deg=%.2f "
+          "horizon_mean_ms=%.1f\n",
+          files[i].c_str(), r.samples, o.predictor.c_str(),
+          leave_one_out && o.predictor == "linear" ? " (fitted on the other traces)" : "",
+          r.out_of_range_share, r.out_of_range_p95, r.horizon_mean_ms);
       print("", latency_ms, r);
       const double n = static_cast<double>(traces.size());
       mean.raw_p50 += r.raw_p50 / n;

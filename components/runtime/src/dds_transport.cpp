@@ -1,5 +1,9 @@
 #include "mavi/runtime/dds_transport.hpp"
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -11,10 +15,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
 
 #include <map>
 #include <mutex>
@@ -127,12 +127,13 @@ class Writer final : public DdsWriter, private dds::DataWriterListener {
   bool write(const void* sample) override { return writer_->write(const_cast<void*>(sample)); }
   int remote_readers() const override { return remote_readers_.load(); }
   bool flush(Duration max_wait) override {
-    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(to_seconds(max_wait))) ==
-           ReturnCode_t::RETCODE_OK;
+    return writer_->wait_for_acknowledgments(
+               eprosima::fastrtps::Duration_t(to_seconds(max_wait))) == ReturnCode_t::RETCODE_OK;
   }
 
  private:
-  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
+  void on_publication_matched(dds::DataWriter*,
+                              const dds::PublicationMatchedStatus& status) override {
     const rtps::GUID_t reader = rtps::iHandle2GUID(status.last_subscription_handle);
     if (reader.guidPrefix == own_prefix_) return;
     remote_readers_ += status.current_count_change;
@@ -209,7 +210,8 @@ DdsParticipant::DdsParticipant(const DdsOptions& options) : impl_(std::make_uniq
   // under load a lost announcement otherwise left a late joiner undiscovered for 3 s. A robot's
   // handful of participants makes the extra traffic negligible.
   builtin.discovery_config.initial_announcements.count = 10;
-  builtin.discovery_config.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 50'000'000);
+  builtin.discovery_config.initial_announcements.period =
+      eprosima::fastrtps::Duration_t(0, 50'000'000);
   builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
   switch (options.discovery.mode) {
     case DiscoveryConfig::Mode::kMulticast:
@@ -256,15 +258,17 @@ DdsParticipant::DdsParticipant(const DdsOptions& options) : impl_(std::make_uniq
   impl_->own_prefix = impl_->participant->guid().guidPrefix;
   impl_->publisher = impl_->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (!impl_->publisher || !impl_->subscriber) throw std::runtime_error("cannot create DDS publisher/subscriber");
+  if (!impl_->publisher || !impl_->subscriber)
+    throw std::runtime_error("cannot create DDS publisher/subscriber");
 }
 
 DdsParticipant::~DdsParticipant() = default;
 
 int DdsParticipant::domain_id() const { return impl_->participant->get_domain_id(); }
 
-std::unique_ptr<DdsWriter> DdsParticipant::create_writer(
-    const std::string& topic, std::unique_ptr<dds::TopicDataType> type, const Qos& qos) {
+std::unique_ptr<DdsWriter> DdsParticipant::create_writer(const std::string& topic,
+                                                         std::unique_ptr<dds::TopicDataType> type,
+                                                         const Qos& qos) {
   dds::Topic* t = impl_->topic(topic, std::move(type));
   return std::make_unique<Writer>(impl_->publisher, t, qos, impl_->own_prefix);
 }

@@ -29,13 +29,15 @@ void tune_participant_transports(dds::DomainParticipantQos& qos) {
 // the asynchronous mode adds a thread hop (measured 2× at 64 B). Heartbeat and NACK timings stay at
 // their defaults: zeroing them doubled the 1 MiB latency when nothing is lost.
 void tune_writer_qos(dds::DataWriterQos& qos) {
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
   qos.data_sharing().off();
 }
 
 void tune_reader_qos(dds::DataReaderQos& qos) {
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos.data_sharing().off();
 }
 

@@ -31,9 +31,11 @@ struct DiagnosticsPublisher::Impl {
     status.hardware_id(runtime.process_name());
     std::uint64_t misses = 0;
     for (const TopicStats& t : runtime.topic_stats()) {
-      if (t.dropped) status.values().push_back(key_value(t.topic + ".dropped", std::to_string(t.dropped)));
+      if (t.dropped)
+        status.values().push_back(key_value(t.topic + ".dropped", std::to_string(t.dropped)));
       if (t.deadline_misses) {
-        status.values().push_back(key_value(t.topic + ".deadline_misses", std::to_string(t.deadline_misses)));
+        status.values().push_back(
+            key_value(t.topic + ".deadline_misses", std::to_string(t.deadline_misses)));
         misses += t.deadline_misses;
       }
     }
@@ -54,7 +56,8 @@ struct DiagnosticsPublisher::Impl {
       status.name(context->name());
       status.hardware_id(runtime.process_name());
       std::string message = report.message;
-      for (const auto& [key, value] : report.values) status.values().push_back(key_value(key, value));
+      for (const auto& [key, value] : report.values)
+        status.values().push_back(key_value(key, value));
       const auto timers = context->timers();
       for (std::size_t i = 0; i < timers.size(); ++i) {
         const TimerStats s = timers[i]->stats();
@@ -74,8 +77,8 @@ struct DiagnosticsPublisher::Impl {
       array->status().push_back(std::move(status));
     }
     array->status().push_back(topics_status());
-    channel->publish(ErasedMessage(std::shared_ptr<const diagnostic_msgs::msg::DiagnosticArray>(
-        std::move(array))));
+    channel->publish(ErasedMessage(
+        std::shared_ptr<const diagnostic_msgs::msg::DiagnosticArray>(std::move(array))));
   }
 };
 

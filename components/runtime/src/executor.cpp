@@ -99,7 +99,8 @@ std::size_t Executor::fire_due_timers(std::unique_lock<std::mutex>& lock) {
     }
     if (!due) break;
     lock.unlock();
-    due->fire(now, [this] { return clock_->now(); }, simulated);
+    due->fire(
+        now, [this] { return clock_->now(); }, simulated);
     lock.lock();
     ++fired;
   }

@@ -5,7 +5,9 @@
 
 namespace mavi {
 
-LatencyStats::LatencyStats(std::size_t window) { window_.reserve(std::max<std::size_t>(window, 1)); }
+LatencyStats::LatencyStats(std::size_t window) {
+  window_.reserve(std::max<std::size_t>(window, 1));
+}
 
 void LatencyStats::record(Duration sample) {
   const std::size_t capacity = window_.capacity();

@@ -48,7 +48,8 @@ bool parse_bool(const YAML::Node& node, bool& out) {
 [[noreturn]] void fail(const std::string& at, const std::string& key, const YAML::Node& value,
                        const ParameterDeclaration& d) {
   if (value.IsNull()) {
-    throw ParameterError(at + ": parameter '" + key + "' has no value (allowed: " + d.allowed() + ")");
+    throw ParameterError(at + ": parameter '" + key + "' has no value (allowed: " + d.allowed() +
+                         ")");
   }
   std::string shown = value.IsScalar() ? "'" + value.Scalar() + "'" : std::string("a non-scalar");
   if (value.IsSequence()) shown = "a list";
@@ -103,9 +104,12 @@ ParameterValue read_value(const std::string& at, const std::string& key, const Y
       auto list = read_list<bool>(at, key, value, d, bool_of);
       return std::vector<bool>(list.begin(), list.end());
     }
-    case 5: return read_list<std::int64_t>(at, key, value, d, int_of);
-    case 6: return read_list<double>(at, key, value, d, double_of);
-    default: return read_list<std::string>(at, key, value, d, string_of);
+    case 5:
+      return read_list<std::int64_t>(at, key, value, d, int_of);
+    case 6:
+      return read_list<double>(at, key, value, d, double_of);
+    default:
+      return read_list<std::string>(at, key, value, d, string_of);
   }
 }
 
@@ -137,7 +141,8 @@ Parameters load_parameters(const ParameterSchema& schema, const YAML::Node& node
 
 Parameters load_parameter_file(const ParameterSchema& schema, const std::string& path) {
   YAML::Node root;
-  if (!std::filesystem::is_regular_file(path)) throw ParameterError(path + ": cannot open parameter file");
+  if (!std::filesystem::is_regular_file(path))
+    throw ParameterError(path + ": cannot open parameter file");
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {

@@ -31,7 +31,7 @@ std::string join(const std::vector<T>& items) {
 }  // namespace
 
 std::string parameter_type_name(const ParameterValue& value) {
-  static const char* const kNames[] = {"bool",  "int",   "double",   "string",
+  static const char* const kNames[] = {"bool",   "int",   "double",   "string",
                                        "bool[]", "int[]", "double[]", "string[]"};
   return kNames[value.index()];
 }
@@ -90,7 +90,8 @@ std::string ParameterDeclaration::check(const ParameterValue& value) const {
         } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>> ||
                              std::is_same_v<T, std::vector<double>>) {
           for (const auto& e : v) {
-            if (auto why = check_number(static_cast<double>(e)); !why.empty()) return "has an element that " + why;
+            if (auto why = check_number(static_cast<double>(e)); !why.empty())
+              return "has an element that " + why;
           }
           return "";
         } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
@@ -132,12 +133,12 @@ Parameters::Parameters(const ParameterSchema& schema,
     if (!d) {
       std::string known;
       for (const auto& k : schema.declarations()) known += (known.empty() ? "" : ", ") + k.name;
-      throw ParameterError(source + ": unknown parameter '" + name + "' (known: " +
-                           (known.empty() ? "none" : known) + ")");
+      throw ParameterError(source + ": unknown parameter '" + name +
+                           "' (known: " + (known.empty() ? "none" : known) + ")");
     }
     if (auto why = d->check(value); !why.empty()) {
-      throw ParameterError(source + ": parameter '" + name + "' = " + to_string(value) + " " +
-                           why + " (allowed: " + d->allowed() + ")");
+      throw ParameterError(source + ": parameter '" + name + "' = " + to_string(value) + " " + why +
+                           " (allowed: " + d->allowed() + ")");
     }
     values_[name] = value;
   }

@@ -68,7 +68,8 @@ Duration seconds_of(const std::string& where, const std::string& topic, const st
 QosOverrides QosOverrides::from_yaml(const YAML::Node& node, const std::string& source) {
   QosOverrides result;
   if (!node || node.IsNull()) return result;
-  if (!node.IsMap()) throw std::runtime_error(at(source, node) + ": qos must be a map of topic: {...}");
+  if (!node.IsMap())
+    throw std::runtime_error(at(source, node) + ": qos must be a map of topic: {...}");
   for (const auto& entry : node) {
     std::string topic;
     try {
@@ -77,7 +78,8 @@ QosOverrides QosOverrides::from_yaml(const YAML::Node& node, const std::string& 
       throw std::runtime_error(at(source, entry.first) + ": qos: " + e.what());
     }
     if (result.overrides_.count(topic)) {
-      throw std::runtime_error(at(source, entry.first) + ": qos of topic '" + topic + "' given twice");
+      throw std::runtime_error(at(source, entry.first) + ": qos of topic '" + topic +
+                               "' given twice");
     }
     if (!entry.second.IsMap()) {
       throw std::runtime_error(at(source, entry.first) + ": qos of topic '" + topic +
@@ -90,13 +92,19 @@ QosOverrides QosOverrides::from_yaml(const YAML::Node& node, const std::string& 
       const YAML::Node& v = field.second;
       const std::string text = v.IsScalar() ? v.Scalar() : "<non-scalar>";
       if (key == "reliability") {
-        if (text == "reliable") o.reliability = Qos::Reliability::kReliable;
-        else if (text == "best_effort") o.reliability = Qos::Reliability::kBestEffort;
-        else bad(where, topic, key, text, "reliable, best_effort");
+        if (text == "reliable")
+          o.reliability = Qos::Reliability::kReliable;
+        else if (text == "best_effort")
+          o.reliability = Qos::Reliability::kBestEffort;
+        else
+          bad(where, topic, key, text, "reliable, best_effort");
       } else if (key == "durability") {
-        if (text == "volatile") o.durability = Qos::Durability::kVolatile;
-        else if (text == "transient_local") o.durability = Qos::Durability::kTransientLocal;
-        else bad(where, topic, key, text, "volatile, transient_local");
+        if (text == "volatile")
+          o.durability = Qos::Durability::kVolatile;
+        else if (text == "transient_local")
+          o.durability = Qos::Durability::kTransientLocal;
+        else
+          bad(where, topic, key, text, "volatile, transient_local");
       } else if (key == "depth") {
         int d = 0;
         try {
@@ -108,9 +116,12 @@ QosOverrides QosOverrides::from_yaml(const YAML::Node& node, const std::string& 
       } else if (key == "deadline_s") {
         o.deadline = seconds_of(where, topic, key, v);
       } else if (key == "liveliness") {
-        if (text == "automatic") o.liveliness = Qos::Liveliness::kAutomatic;
-        else if (text == "manual_by_topic") o.liveliness = Qos::Liveliness::kManualByTopic;
-        else bad(where, topic, key, text, "automatic, manual_by_topic");
+        if (text == "automatic")
+          o.liveliness = Qos::Liveliness::kAutomatic;
+        else if (text == "manual_by_topic")
+          o.liveliness = Qos::Liveliness::kManualByTopic;
+        else
+          bad(where, topic, key, text, "automatic, manual_by_topic");
       } else if (key == "liveliness_lease_s") {
         o.liveliness_lease = seconds_of(where, topic, key, v);
       } else {

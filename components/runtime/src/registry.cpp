@@ -32,8 +32,8 @@ const ComponentType& ComponentRegistry::get(const std::string& name) const {
   if (const ComponentType* type = find(name)) return *type;
   std::string known;
   for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
-  throw std::runtime_error("unknown component type '" + name + "' (known: " +
-                           (known.empty() ? "none" : known) + ")");
+  throw std::runtime_error("unknown component type '" + name +
+                           "' (known: " + (known.empty() ? "none" : known) + ")");
 }
 
 std::string describe_component(const ComponentType& type) {
@@ -49,7 +49,8 @@ std::string describe_component(const ComponentType& type) {
   out << "topics:\n";
   if (type.description.topics.empty()) out << "  (none)\n";
   for (const auto& t : type.description.topics) {
-    out << "  " << (t.direction == TopicDescription::Direction::kPublishes ? "publishes " : "subscribes")
+    out << "  "
+        << (t.direction == TopicDescription::Direction::kPublishes ? "publishes " : "subscribes")
         << " " << t.topic << " [" << t.type << "]";
     if (!t.rate.empty()) out << " " << t.rate;
     if (!t.description.empty()) out << "  " << t.description;

@@ -125,7 +125,8 @@ void Runtime::warn_unused_qos_overrides() const {
   for (const auto& [topic, override_] : options_.qos_overrides.entries()) {
     if (!channels_.count(topic)) {
       Logger(options_.process_name)
-          .warn("qos override for topic '" + topic + "' matches no topic of this process (a typo?)");
+          .warn("qos override for topic '" + topic +
+                "' matches no topic of this process (a typo?)");
     }
   }
 }

@@ -26,8 +26,9 @@ void TopicChannel::add_publisher(const Qos& qos) {
     writer_ = participant_->create_writer(topic_, hooks_.make_type_support(), qos);
     writer_qos_ = qos;
   } else if (writer_ && !(qos == writer_qos_)) {
-    Logger("topic/" + topic_).warn("a second publisher asks for " + qos.to_string() +
-                                   "; the process's DDS writer keeps " + writer_qos_.to_string());
+    Logger("topic/" + topic_)
+        .warn("a second publisher asks for " + qos.to_string() +
+              "; the process's DDS writer keeps " + writer_qos_.to_string());
   }
 }
 
@@ -39,18 +40,20 @@ void TopicChannel::add_sink(const std::shared_ptr<MessageSink>& sink) {
     if (sink->qos().durability == Qos::Durability::kTransientLocal) replay = latched_;
     if (participant_ && !reader_) {
       std::weak_ptr<TopicChannel> self = weak_from_this();
-      reader_ = participant_->create_reader(
-          topic_, hooks_.make_type_support(), sink->qos(), hooks_.make_sample,
-          [self](std::shared_ptr<void> sample) {
-            if (auto channel = self.lock()) channel->deliver_from_dds(std::move(sample));
-          });
+      reader_ =
+          participant_->create_reader(topic_, hooks_.make_type_support(), sink->qos(),
+                                      hooks_.make_sample, [self](std::shared_ptr<void> sample) {
+                                        if (auto channel = self.lock())
+                                          channel->deliver_from_dds(std::move(sample));
+                                      });
       reader_qos_ = sink->qos();
     } else if (reader_ && !(sink->qos() == reader_qos_)) {
       // One DDS reader per topic and process: what it receives from other processes follows the
       // first subscription's QoS. Say so rather than let, e.g., a late transient-local subscriber
       // silently miss a remote latched value.
-      Logger("topic/" + topic_).warn("a second subscription asks for " + sink->qos().to_string() +
-                                     "; the process's DDS reader keeps " + reader_qos_.to_string());
+      Logger("topic/" + topic_)
+          .warn("a second subscription asks for " + sink->qos().to_string() +
+                "; the process's DDS reader keeps " + reader_qos_.to_string());
     }
   }
   for (const auto& m : replay) sink->deliver(m, false);

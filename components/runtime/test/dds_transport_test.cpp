@@ -53,15 +53,17 @@ TEST(DdsTransport, DeliversAcrossParticipantsOnceAndInOrderWithoutEchoingBack) {
   auto& a_ctx = a.create_context("talker");
   auto publisher = a_ctx.create_publisher<String>("chatter", Qos::reliable(100));
   auto a_sub = a.create_context("local_listener")
-                   .create_subscription<String>("chatter", Qos::reliable(100), [&](std::shared_ptr<const String> s) {
-                     std::lock_guard<std::mutex> lock(m);
-                     heard_a.push_back(s->data());
-                   });
+                   .create_subscription<String>("chatter", Qos::reliable(100),
+                                                [&](std::shared_ptr<const String> s) {
+                                                  std::lock_guard<std::mutex> lock(m);
+                                                  heard_a.push_back(s->data());
+                                                });
   auto b_sub = b.create_context("remote_listener")
-                   .create_subscription<String>("chatter", Qos::reliable(100), [&](std::shared_ptr<const String> s) {
-                     std::lock_guard<std::mutex> lock(m);
-                     heard_b.push_back(s->data());
-                   });
+                   .create_subscription<String>("chatter", Qos::reliable(100),
+                                                [&](std::shared_ptr<const String> s) {
+                                                  std::lock_guard<std::mutex> lock(m);
+                                                  heard_b.push_back(s->data());
+                                                });
   a.start();
   b.start();
   ASSERT_TRUE(wait_for([&] { return publisher->subscriber_count() == 2; })) << "discovery failed";
@@ -76,7 +78,8 @@ TEST(DdsTransport, DeliversAcrossParticipantsOnceAndInOrderWithoutEchoingBack) {
   }));
   std::this_thread::sleep_for(200ms);  // time for a duplicate, were there one
   std::lock_guard<std::mutex> lock(m);
-  ASSERT_EQ(heard_a.size(), 50u) << "in-process subscriber got DDS echoes (or another test's traffic)";
+  ASSERT_EQ(heard_a.size(), 50u)
+      << "in-process subscriber got DDS echoes (or another test's traffic)";
   ASSERT_EQ(heard_b.size(), 50u);
   for (int i = 0; i < 50; ++i) {
     EXPECT_EQ(heard_a[i], std::to_string(i));

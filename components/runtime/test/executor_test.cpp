@@ -16,7 +16,8 @@ TEST(Timer, KeepsAFixedRateWithoutDrift) {
   timer.arm(time_from_ns(0));
   EXPECT_EQ(to_ns(timer.next_deadline()), 10'000'000);
   // Fired 3 ms late, finished 4 ms late: the next deadline is still 20 ms.
-  timer.fire(time_from_ns(13'000'000), [] { return time_from_ns(14'000'000); }, false);
+  timer.fire(
+      time_from_ns(13'000'000), [] { return time_from_ns(14'000'000); }, false);
   EXPECT_EQ(to_ns(timer.next_deadline()), 20'000'000);
   EXPECT_EQ(timer.stats().overruns, 0u);
 }
@@ -25,7 +26,8 @@ TEST(Timer, CountsOverrunsAndSkipsWholeLostPeriodsOnARealClock) {
   Timer timer(10ms, [] {});
   timer.arm(time_from_ns(0));
   // The callback due at 10 ms ended at 45 ms: deadlines 20, 30, 40 are gone.
-  timer.fire(time_from_ns(10'000'000), [] { return time_from_ns(45'000'000); }, false);
+  timer.fire(
+      time_from_ns(10'000'000), [] { return time_from_ns(45'000'000); }, false);
   const TimerStats s = timer.stats();
   EXPECT_EQ(s.overruns, 1u);
   EXPECT_EQ(s.skipped, 2u);
@@ -36,7 +38,9 @@ TEST(Timer, MeasuresPeriodJitter) {
   Timer timer(10ms, [] {});
   timer.arm(time_from_ns(0));
   const std::int64_t starts[] = {10'000'000, 20'500'000, 30'000'000};
-  for (auto t : starts) timer.fire(time_from_ns(t), [t] { return time_from_ns(t); }, false);
+  for (auto t : starts)
+    timer.fire(
+        time_from_ns(t), [t] { return time_from_ns(t); }, false);
   const TimerStats s = timer.stats();
   EXPECT_EQ(s.fired, 3u);
   EXPECT_EQ(s.jitter_max, Duration(500'000));  // periods 10.5 ms and 9.5 ms

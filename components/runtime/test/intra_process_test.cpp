@@ -66,8 +66,9 @@ TEST(IntraProcess, AFullQueueDropsTheOldestAndCountsIt) {
   auto& ctx = runtime.create_context("node");
   auto publisher = ctx.create_publisher<String>("chatter");
   std::vector<std::string> heard;
-  auto sub = ctx.create_subscription<String>("chatter", Qos::reliable(2),
-                                             [&](std::shared_ptr<const String> m) { heard.push_back(m->data()); });
+  auto sub = ctx.create_subscription<String>(
+      "chatter", Qos::reliable(2),
+      [&](std::shared_ptr<const String> m) { heard.push_back(m->data()); });
   runtime.start(false);
   for (int i = 1; i <= 5; ++i) {
     String m;
@@ -92,11 +93,11 @@ TEST(IntraProcess, TransientLocalReplaysTheLastValuesToALateSubscriber) {
     publisher->publish(std::move(m));
   }
   std::vector<std::string> late, volatile_late;
-  auto sub = ctx.create_subscription<String>("map", Qos::latched(5),
-                                             [&](std::shared_ptr<const String> m) { late.push_back(m->data()); });
-  auto sub2 = ctx.create_subscription<String>("map", Qos::reliable(5), [&](std::shared_ptr<const String> m) {
-    volatile_late.push_back(m->data());
-  });
+  auto sub = ctx.create_subscription<String>(
+      "map", Qos::latched(5), [&](std::shared_ptr<const String> m) { late.push_back(m->data()); });
+  auto sub2 = ctx.create_subscription<String>(
+      "map", Qos::reliable(5),
+      [&](std::shared_ptr<const String> m) { volatile_late.push_back(m->data()); });
   runtime.start(false);
   runtime.spin_some();
   EXPECT_EQ(late, (std::vector<std::string>{"map2", "map3"}));
@@ -131,9 +132,12 @@ TEST(Diagnostics, EveryComponentReportsItsHealthAndTimerStats) {
   auto& monitor = runtime.create_context("monitor");
   auto sub = monitor.create_subscription<diagnostic_msgs::msg::DiagnosticArray>(
       "diagnostics", Qos::reliable(10),
-      [&](std::shared_ptr<const diagnostic_msgs::msg::DiagnosticArray> m) { arrays.push_back(*m); });
+      [&](std::shared_ptr<const diagnostic_msgs::msg::DiagnosticArray> m) {
+        arrays.push_back(*m);
+      });
   auto publisher = worker.create_publisher<String>("t");
-  auto slow = monitor.create_subscription<String>("t", Qos::reliable(1), [](std::shared_ptr<const String>) {});
+  auto slow = monitor.create_subscription<String>("t", Qos::reliable(1),
+                                                  [](std::shared_ptr<const String>) {});
   runtime.start(false);
   for (int i = 0; i < 3; ++i) publisher->publish(String());  // a depth-1 queue drops two
   runtime.spin_some();
@@ -144,7 +148,8 @@ TEST(Diagnostics, EveryComponentReportsItsHealthAndTimerStats) {
   runtime.spin_some();  // the monitor's executor runs before the diagnostics one in a pass
   ASSERT_EQ(arrays.size(), 1u);
   const auto& statuses = arrays.front().status();
-  auto it = std::find_if(statuses.begin(), statuses.end(), [](const auto& s) { return s.name() == "worker"; });
+  auto it = std::find_if(statuses.begin(), statuses.end(),
+                         [](const auto& s) { return s.name() == "worker"; });
   ASSERT_NE(it, statuses.end());
   EXPECT_EQ(it->level(), 1);
   EXPECT_EQ(it->message(), "battery low");
@@ -154,7 +159,8 @@ TEST(Diagnostics, EveryComponentReportsItsHealthAndTimerStats) {
   EXPECT_EQ(values["timer0.period_us"], "10000");
   EXPECT_EQ(values["timer0.jitter_p99_us"], "0");
   EXPECT_EQ(values["timer0.overruns"], "0");
-  auto topics = std::find_if(statuses.begin(), statuses.end(), [](const auto& s) { return s.name() == "mavi/topics"; });
+  auto topics = std::find_if(statuses.begin(), statuses.end(),
+                             [](const auto& s) { return s.name() == "mavi/topics"; });
   ASSERT_NE(topics, statuses.end());
   ASSERT_EQ(topics->values().size(), 1u);
   EXPECT_EQ(topics->values()[0].key(), "t.dropped");
@@ -192,7 +198,8 @@ TEST(Qos, AZeroDepthIsRejected) {
   Runtime runtime(in_process_only());
   auto& ctx = runtime.create_context("node");
   EXPECT_THROW(ctx.create_publisher<String>("x", Qos::reliable(0)), std::invalid_argument);
-  EXPECT_THROW(ctx.create_subscription<String>("x", Qos().keep_last(0), [](std::shared_ptr<const String>) {}),
+  EXPECT_THROW(ctx.create_subscription<String>("x", Qos().keep_last(0),
+                                               [](std::shared_ptr<const String>) {}),
                std::invalid_argument);
 }
 
@@ -202,7 +209,8 @@ class FailsHalfway : public Component {
   static ComponentDescription describe() { return {"fails in its constructor", {}, {}}; }
   explicit FailsHalfway(ComponentContext& c) : Component(c) {
     c.create_timer(std::chrono::milliseconds(10), [this] { ++ticks_; });
-    sub_ = c.create_subscription<String>("x", Qos::reliable(5), [this](std::shared_ptr<const String>) { ++ticks_; });
+    sub_ = c.create_subscription<String>("x", Qos::reliable(5),
+                                         [this](std::shared_ptr<const String>) { ++ticks_; });
     throw std::runtime_error("hardware not found");
   }
 
@@ -215,7 +223,8 @@ const RegisterComponent<FailsHalfway> kFailsHalfway{"test::FailsHalfway"};
 TEST(Runtime, AComponentWhoseConstructorThrowsLeavesNothingBehind) {
   auto clock = std::make_shared<SimClock>();
   Runtime runtime(in_process_only(clock));
-  EXPECT_THROW(runtime.add_component("test::FailsHalfway", "bad", Parameters()), std::runtime_error);
+  EXPECT_THROW(runtime.add_component("test::FailsHalfway", "bad", Parameters()),
+               std::runtime_error);
   auto publisher = runtime.create_context("pub").create_publisher<String>("x");
   runtime.start(false);
   publisher->publish(String());

@@ -81,7 +81,8 @@ TEST(Parameters, IntegersAreDecimalAndAMissingValueIsNamed) {
   const Parameters p = load_parameters(schema(), YAML::Load("depth: 010"), "x");
   EXPECT_EQ(p.get<int>("depth"), 10) << "YAML 1.2 has no octal without 0o";
   EXPECT_NE(error_of("depth: 0x10").find("'depth'"), std::string::npos);
-  EXPECT_NE(error_of("rate_hz:").find("'rate_hz' has no value"), std::string::npos) << error_of("rate_hz:");
+  EXPECT_NE(error_of("rate_hz:").find("'rate_hz' has no value"), std::string::npos)
+      << error_of("rate_hz:");
 }
 
 TEST(Parameters, AChoiceOutsideTheListIsRejected) {

@@ -16,7 +16,8 @@ TEST(Qos, PresetsMatchRclcpp) {
 
 TEST(QosOverrides, OnlyTheGivenFieldsReplaceTheCodeDefault) {
   const auto overrides = QosOverrides::from_yaml(
-      YAML::Load("{map: {durability: transient_local, depth: 1}, scan: {deadline_s: 0.2}}"), "l.yaml");
+      YAML::Load("{map: {durability: transient_local, depth: 1}, scan: {deadline_s: 0.2}}"),
+      "l.yaml");
   const Qos map = overrides.apply("map", Qos::reliable(10));
   EXPECT_EQ(map.durability, Qos::Durability::kTransientLocal);
   EXPECT_EQ(map.depth, 1);
@@ -34,7 +35,8 @@ TEST(QosOverrides, TyposAreErrorsWithFileAndLine) {
     EXPECT_NE(std::string(e.what()).find("durabilty"), std::string::npos) << e.what();
   }
   EXPECT_THROW(QosOverrides::from_yaml(YAML::Load("map: {depth: 0}"), "l"), std::runtime_error);
-  EXPECT_THROW(QosOverrides::from_yaml(YAML::Load("map: {reliability: sure}"), "l"), std::runtime_error);
+  EXPECT_THROW(QosOverrides::from_yaml(YAML::Load("map: {reliability: sure}"), "l"),
+               std::runtime_error);
 }
 
 TEST(DdsTopicName, FollowsRos2) {

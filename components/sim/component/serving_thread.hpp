@@ -9,6 +9,7 @@
 
 namespace mavi::sim {
 
-std::thread start_serving(PtyBusServer& server, const std::atomic<bool>& stop, int realtime_priority, const Logger& log);
+std::thread start_serving(PtyBusServer& server, const std::atomic<bool>& stop,
+                          int realtime_priority, const Logger& log);
 
 }  // namespace mavi::sim

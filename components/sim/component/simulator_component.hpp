@@ -8,20 +8,23 @@
 // Publishes  sim/ground_truth  nav_msgs/Odometry  the true pose and twist (frame map, child
 //                                                  base_link), for tests and evaluation only
 //            stereo/{left,right}/image_raw, .../camera_info   the head's cameras rendered from the
-//                                                  true head pose (stereo_renderer.hpp), camera_rate_hz
-// Subscribes sim/snapshot       std_msgs/String     writes a top-down PNG (top_down_view.hpp) to the
+//                                                  true head pose (stereo_renderer.hpp),
+//                                                  camera_rate_hz
+// Subscribes sim/snapshot       std_msgs/String     writes a top-down PNG (top_down_view.hpp) to
+// the
 //                                                  path given, or to `snapshot_path` if empty;
 //                                                  also every `snapshot_period_s`
 // Logs a status line every `status_period_s`: simulated time, pose, speed, collisions, cameras.
 // The standalone form of the bus alone is the mavi_sim_bus executable.
 #include <atomic>
 #include <condition_variable>
-#include <mutex>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <thread>
 
+#include "geometry_msgs/msg/WrenchStamped.hpp"
 #include "mavi/dcm/bus_layout.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -30,12 +33,11 @@
 #include "mavi/sim/sim_world.hpp"
 #include "mavi/sim/simulated_bus.hpp"
 #include "mavi/sim/stereo_renderer.hpp"
-#include "stereo_publisher.hpp"
-#include "geometry_msgs/msg/WrenchStamped.hpp"
 #include "mavi_msgs/msg/SimObstacle.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
 #include "std_msgs/msg/String.hpp"
+#include "stereo_publisher.hpp"
 
 namespace mavi::sim {
 

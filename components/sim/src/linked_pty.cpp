@@ -16,7 +16,9 @@
 namespace mavi::sim {
 namespace {
 
-[[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what + ": " + std::strerror(errno)); }
+[[noreturn]] void fail(const std::string& what) {
+  throw std::runtime_error(what + ": " + std::strerror(errno));
+}
 
 }  // namespace
 
@@ -36,7 +38,8 @@ LinkedPty::LinkedPty(std::string link_path, std::uint32_t default_baud)
   tio.c_iflag = 0;
   tio.c_oflag = 0;
   tio.c_lflag = 0;
-  tio.c_cflag = static_cast<tcflag_t>((tio.c_cflag & ~(CBAUD | CSIZE | PARENB | CSTOPB)) | CS8 | CREAD | CLOCAL | BOTHER);
+  tio.c_cflag = static_cast<tcflag_t>((tio.c_cflag & ~(CBAUD | CSIZE | PARENB | CSTOPB)) | CS8 |
+                                      CREAD | CLOCAL | BOTHER);
   tio.c_ispeed = tio.c_ospeed = default_baud_;
   if (ioctl(own_slave_, TCSETS2, &tio) != 0) fail("TCSETS2");
   if (!link_path_.empty()) {
@@ -46,7 +49,8 @@ LinkedPty::LinkedPty(std::string link_path, std::uint32_t default_baud)
     if (ec) {
       ::close(own_slave_);
       ::close(master_);
-      throw std::runtime_error("cannot link " + link_path_ + " -> " + slave_path_ + ": " + ec.message());
+      throw std::runtime_error("cannot link " + link_path_ + " -> " + slave_path_ + ": " +
+                               ec.message());
     }
   }
 }
@@ -54,7 +58,8 @@ LinkedPty::LinkedPty(std::string link_path, std::uint32_t default_baud)
 LinkedPty::~LinkedPty() {
   if (!link_path_.empty()) {
     std::error_code ec;
-    if (std::filesystem::read_symlink(link_path_, ec) == slave_path_) std::filesystem::remove(link_path_, ec);
+    if (std::filesystem::read_symlink(link_path_, ec) == slave_path_)
+      std::filesystem::remove(link_path_, ec);
   }
   ::close(own_slave_);
   ::close(master_);
@@ -66,7 +71,8 @@ std::uint32_t LinkedPty::line_baud() const {
   return default_baud_;
 }
 
-std::size_t LinkedPty::read_some(std::span<std::uint8_t> buffer, std::chrono::microseconds timeout) {
+std::size_t LinkedPty::read_some(std::span<std::uint8_t> buffer,
+                                 std::chrono::microseconds timeout) {
   pollfd p{master_, POLLIN, 0};
   const int ready = poll(&p, 1, static_cast<int>(timeout.count() / 1000));
   if (ready <= 0 || !(p.revents & POLLIN)) return 0;

@@ -25,7 +25,8 @@ Pose2 integrate(const Pose2& p, const Twist2& t, double dt) {
   return out;
 }
 
-MecanumPlant::MecanumPlant(dcm::BaseGeometry geometry, Footprint footprint, SlipNoise slip, std::uint64_t seed)
+MecanumPlant::MecanumPlant(dcm::BaseGeometry geometry, Footprint footprint, SlipNoise slip,
+                           std::uint64_t seed)
     : geometry_(geometry), footprint_(footprint), slip_(slip), rng_(seed) {}
 
 Twist2 MecanumPlant::floor_twist(const std::array<double, 4>& w) const {
@@ -42,7 +43,8 @@ Twist2 MecanumPlant::floor_twist(const std::array<double, 4>& w) const {
   }
   // Normal equations (AᵀA) t = Aᵀb, 3 × 3, by Cramer's rule (AᵀA is well conditioned here).
   auto det3 = [](const double m[3][3]) {
-    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   };
   const double d = det3(ata);
@@ -61,8 +63,11 @@ bool MecanumPlant::footprint_free(const Pose2& p, const OccupancyMap& map) const
   // The footprint's outline, every 5 cm or so: an obstacle cannot slip between two samples.
   const double c = std::cos(p.yaw), s = std::sin(p.yaw);
   const double hl = footprint_.half_length, hw = footprint_.half_width;
-  const int nl = static_cast<int>(std::ceil(2 * hl / 0.04)), nw = static_cast<int>(std::ceil(2 * hw / 0.04));
-  auto free_at = [&](double bx, double by) { return !map.blocked(p.x + c * bx - s * by, p.y + s * bx + c * by); };
+  const int nl = static_cast<int>(std::ceil(2 * hl / 0.04)),
+            nw = static_cast<int>(std::ceil(2 * hw / 0.04));
+  auto free_at = [&](double bx, double by) {
+    return !map.blocked(p.x + c * bx - s * by, p.y + s * bx + c * by);
+  };
   for (int i = 0; i <= nl; ++i) {
     const double bx = -hl + 2 * hl * i / nl;
     if (!free_at(bx, hw) || !free_at(bx, -hw)) return false;
@@ -74,7 +79,8 @@ bool MecanumPlant::footprint_free(const Pose2& p, const OccupancyMap& map) const
   return true;
 }
 
-bool MecanumPlant::step(const std::array<double, 4>& wheel_rad_s, double dt, const OccupancyMap& map) {
+bool MecanumPlant::step(const std::array<double, 4>& wheel_rad_s, double dt,
+                        const OccupancyMap& map) {
   factor_age_s_ += dt;
   if (factor_age_s_ >= slip_.correlation_s) {
     factor_age_s_ = 0;

@@ -45,10 +45,13 @@ Gray8Image read_pgm(const std::string& path) {
     throw MapError(path + ": bad PGM header");
   }
   if (image.width <= 0 || image.height <= 0 || image.width > 20000 || image.height > 20000) {
-    throw MapError(path + ": image size " + std::to_string(image.width) + "x" + std::to_string(image.height) + " out of range");
+    throw MapError(path + ": image size " + std::to_string(image.width) + "x" +
+                   std::to_string(image.height) + " out of range");
   }
-  if (maxval <= 0 || maxval > 255) throw MapError(path + ": maxval " + std::to_string(maxval) + " (only 8-bit PGM)");
-  const std::size_t n = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  if (maxval <= 0 || maxval > 255)
+    throw MapError(path + ": maxval " + std::to_string(maxval) + " (only 8-bit PGM)");
+  const std::size_t n =
+      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   image.pixels.resize(n);
   if (magic == "P5") {
     in.get();  // the single whitespace after maxval
@@ -57,7 +60,8 @@ Gray8Image read_pgm(const std::string& path) {
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       int v = -1;
-      if (!(in >> v) || v < 0 || v > maxval) throw MapError(path + ": bad or missing pixel " + std::to_string(i));
+      if (!(in >> v) || v < 0 || v > maxval)
+        throw MapError(path + ": bad or missing pixel " + std::to_string(i));
       image.pixels[i] = static_cast<std::uint8_t>(v);
     }
   }
@@ -67,10 +71,16 @@ Gray8Image read_pgm(const std::string& path) {
   return image;
 }
 
-OccupancyMap::OccupancyMap(int width, int height, double resolution, double origin_x, double origin_y)
-    : width_(width), height_(height), resolution_(resolution), origin_x_(origin_x), origin_y_(origin_y),
+OccupancyMap::OccupancyMap(int width, int height, double resolution, double origin_x,
+                           double origin_y)
+    : width_(width),
+      height_(height),
+      resolution_(resolution),
+      origin_x_(origin_x),
+      origin_y_(origin_y),
       cells_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), Cell::kFree) {
-  if (width <= 0 || height <= 0 || !(resolution > 0)) throw MapError("map: size and resolution must be positive");
+  if (width <= 0 || height <= 0 || !(resolution > 0))
+    throw MapError("map: size and resolution must be positive");
 }
 
 OccupancyMap OccupancyMap::load(const std::string& yaml_path) {
@@ -80,12 +90,16 @@ OccupancyMap OccupancyMap::load(const std::string& yaml_path) {
   } catch (const YAML::Exception& e) {
     throw MapError(yaml_path + ": " + e.what());
   }
-  if (!root.IsMap()) throw MapError(yaml_path + ": a map file is a YAML map (image, resolution, origin, ...)");
+  if (!root.IsMap())
+    throw MapError(yaml_path + ": a map file is a YAML map (image, resolution, origin, ...)");
   // `regions` is MAVI's own (world_regions.hpp); map_server ignores it.
-  static const std::set<std::string> known = {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode", "regions"};
+  static const std::set<std::string> known = {"image",  "resolution",      "origin",
+                                              "negate", "occupied_thresh", "free_thresh",
+                                              "mode",   "regions"};
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
-    if (!known.count(key)) throw MapError(where(yaml_path, kv.first) + ": unknown key '" + key + "'");
+    if (!known.count(key))
+      throw MapError(where(yaml_path, kv.first) + ": unknown key '" + key + "'");
   }
   for (const char* required : {"image", "resolution", "origin"}) {
     if (!root[required]) throw MapError(yaml_path + ": missing '" + required + "'");
@@ -99,25 +113,32 @@ OccupancyMap OccupancyMap::load(const std::string& yaml_path) {
     }
   };
   const double resolution = number("resolution", 0);
-  if (!(resolution > 0 && resolution < 10)) throw MapError(where(yaml_path, root["resolution"]) + ": resolution must be in (0, 10) m");
+  if (!(resolution > 0 && resolution < 10))
+    throw MapError(where(yaml_path, root["resolution"]) + ": resolution must be in (0, 10) m");
   const YAML::Node origin = root["origin"];
-  if (!origin.IsSequence() || origin.size() != 3) throw MapError(where(yaml_path, origin) + ": origin is [x, y, yaw]");
-  const double ox = origin[0].as<double>(), oy = origin[1].as<double>(), yaw = origin[2].as<double>();
-  if (yaw != 0.0) throw MapError(where(yaml_path, origin) + ": a rotated origin (yaw != 0) is not supported");
+  if (!origin.IsSequence() || origin.size() != 3)
+    throw MapError(where(yaml_path, origin) + ": origin is [x, y, yaw]");
+  const double ox = origin[0].as<double>(), oy = origin[1].as<double>(),
+               yaw = origin[2].as<double>();
+  if (yaw != 0.0)
+    throw MapError(where(yaml_path, origin) + ": a rotated origin (yaw != 0) is not supported");
   const double occupied = number("occupied_thresh", 0.65), free = number("free_thresh", 0.196);
   if (!(0 <= free && free < occupied && occupied <= 1)) {
     throw MapError(yaml_path + ": thresholds must satisfy 0 <= free_thresh < occupied_thresh <= 1");
   }
   const bool negate = number("negate", 0) != 0;
   std::filesystem::path image_path = root["image"].as<std::string>();
-  if (image_path.is_relative()) image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
+  if (image_path.is_relative())
+    image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
   const Gray8Image image = read_pgm(image_path.string());
   OccupancyMap map(image.width, image.height, resolution, ox, oy);
   for (int row = 0; row < image.height; ++row) {
     for (int col = 0; col < image.width; ++col) {
       const double p = image.pixels[static_cast<std::size_t>(row) * image.width + col] / 255.0;
       const double occupancy = negate ? p : 1.0 - p;
-      const Cell c = occupancy > occupied ? Cell::kOccupied : occupancy < free ? Cell::kFree : Cell::kUnknown;
+      const Cell c = occupancy > occupied ? Cell::kOccupied
+                     : occupancy < free   ? Cell::kFree
+                                          : Cell::kUnknown;
       map.set(col, image.height - 1 - row, c);
     }
   }
@@ -128,12 +149,15 @@ OccupancyMap::Cell OccupancyMap::cell(int ix, int iy) const {
   if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return Cell::kOccupied;
   // atomic_ref: obstacles placed while the simulation runs change cells that the lidar's, the
   // cameras' and the bus's threads read (occupancy_map.hpp).
-  return std::atomic_ref<Cell>(const_cast<Cell&>(cells_[static_cast<std::size_t>(iy) * width_ + ix])).load(std::memory_order_relaxed);
+  return std::atomic_ref<Cell>(
+             const_cast<Cell&>(cells_[static_cast<std::size_t>(iy) * width_ + ix]))
+      .load(std::memory_order_relaxed);
 }
 
 void OccupancyMap::set(int ix, int iy, Cell c) {
   if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return;
-  std::atomic_ref<Cell>(cells_[static_cast<std::size_t>(iy) * width_ + ix]).store(c, std::memory_order_relaxed);
+  std::atomic_ref<Cell>(cells_[static_cast<std::size_t>(iy) * width_ + ix])
+      .store(c, std::memory_order_relaxed);
 }
 
 bool OccupancyMap::blocked(double x, double y) const {

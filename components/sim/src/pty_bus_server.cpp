@@ -81,7 +81,8 @@ void PtyBusServer::send_reply(const dcm::Packet& reply, Clock::time_point receiv
   write_on_line(0, {reply}, received);
 }
 
-void PtyBusServer::write_on_line(std::size_t instruction_bytes, const std::vector<dcm::Packet>& replies,
+void PtyBusServer::write_on_line(std::size_t instruction_bytes,
+                                 const std::vector<dcm::Packet>& replies,
                                  Clock::time_point received) {
   const std::uint32_t baud = pty_.line_baud();
   std::unique_lock<std::mutex> faults_lock(faults_mutex_);
@@ -94,7 +95,8 @@ void PtyBusServer::write_on_line(std::size_t instruction_bytes, const std::vecto
     std::int64_t delay_units = 250;
     {
       std::lock_guard<std::mutex> lock(bus_mutex_);
-      if (const SimulatedDevice* device = bus_.device(reply.id)) delay_units = device->value("return_delay_time");
+      if (const SimulatedDevice* device = bus_.device(reply.id))
+        delay_units = device->value("return_delay_time");
     }
     const auto delay = std::chrono::microseconds(2 * delay_units);
     std::vector<std::uint8_t> wire = dcm::encode(reply);
@@ -108,7 +110,8 @@ void PtyBusServer::write_on_line(std::size_t instruction_bytes, const std::vecto
     line_free += delay + faults.extra_delay + line_time(wire.size(), baud);
     faults_lock.unlock();
     if (line_timing_) std::this_thread::sleep_until(line_free);
-    if (!pty_.write_all(wire)) return;  // the master went away mid-reply; the next instruction starts afresh
+    if (!pty_.write_all(wire))
+      return;  // the master went away mid-reply; the next instruction starts afresh
     ++stats_.replies;
     stats_.bytes_out += wire.size();
     line_free_ = line_free;

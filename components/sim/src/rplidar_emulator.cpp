@@ -10,9 +10,14 @@ namespace mavi::sim {
 using Clock = std::chrono::steady_clock;
 using namespace lidar;
 
-RplidarEmulator::RplidarEmulator(const OccupancyMap& map, PoseSource pose, LidarMount mount, RplidarOptions options,
-                                 std::string link)
-    : map_(map), pose_(std::move(pose)), mount_(mount), options_(options), pty_(std::move(link), options.baud), rng_(options.seed) {}
+RplidarEmulator::RplidarEmulator(const OccupancyMap& map, PoseSource pose, LidarMount mount,
+                                 RplidarOptions options, std::string link)
+    : map_(map),
+      pose_(std::move(pose)),
+      mount_(mount),
+      options_(options),
+      pty_(std::move(link), options.baud),
+      rng_(options.seed) {}
 
 void RplidarEmulator::inject_garbage(std::size_t bytes) { garbage_pending_ += bytes; }
 void RplidarEmulator::power_cycle() { power_cycle_pending_ = true; }
@@ -31,7 +36,8 @@ void RplidarEmulator::send(std::span<const std::uint8_t> bytes) {
 }
 
 void RplidarEmulator::print_banner() {
-  static const char kBanner[] = "RP LIDAR System.\r\nFirmware Ver 1.29 - rc0, HW Ver 6\r\nModel: 44\r\n";
+  static const char kBanner[] =
+      "RP LIDAR System.\r\nFirmware Ver 1.29 - rc0, HW Ver 6\r\nModel: 44\r\n";
   send(std::span(reinterpret_cast<const std::uint8_t*>(kBanner), sizeof kBanner - 1));
 }
 
@@ -87,11 +93,15 @@ Sample RplidarEmulator::measure(double device_angle_deg, const Pose2& pose) {
   const double beam = pose.yaw + mount_.yaw - device_angle_deg * M_PI / 180.0;
   const OccupancyMap::RayHit hit = map_.cast(x, y, beam, options_.range_max);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  if (!hit.hit || hit.distance < options_.range_min || uniform(rng_) < options_.dropout) return s;  // no measurement
+  if (!hit.hit || hit.distance < options_.range_min || uniform(rng_) < options_.dropout)
+    return s;  // no measurement
   // Incidence: the angle between the beam and the normal of the cell face it met.
   const double along_normal = std::fabs(hit.face_axis == 0 ? std::cos(beam) : std::sin(beam));
-  if (std::acos(std::min(1.0, along_normal)) > options_.glancing_deg * M_PI / 180.0 && uniform(rng_) < options_.glancing_dropout) return s;
-  std::normal_distribution<double> noise(0.0, options_.noise_fixed + options_.noise_relative * hit.distance);
+  if (std::acos(std::min(1.0, along_normal)) > options_.glancing_deg * M_PI / 180.0 &&
+      uniform(rng_) < options_.glancing_dropout)
+    return s;
+  std::normal_distribution<double> noise(
+      0.0, options_.noise_fixed + options_.noise_relative * hit.distance);
   const double d = std::clamp(hit.distance + noise(rng_), options_.range_min, options_.range_max);
   s.distance_q2 = static_cast<std::uint16_t>(std::lround(d * 4000));
   s.quality = 47;
@@ -120,7 +130,8 @@ void RplidarEmulator::run(const std::atomic<bool>& stop) {
     }
     if (!scanning_) continue;
     // The samples whose time has come, as the line delivers them: one every sample_us.
-    const auto due = static_cast<std::uint64_t>(std::chrono::duration<double>(now - scan_started_).count() * 1e6 / options_.sample_us);
+    const auto due = static_cast<std::uint64_t>(
+        std::chrono::duration<double>(now - scan_started_).count() * 1e6 / options_.sample_us);
     if (due <= scan_samples_) continue;
     const Pose2 pose = pose_();
     std::vector<std::uint8_t> out;

@@ -23,7 +23,7 @@ void ServoModel::step(SimulatedDevice& s, std::chrono::nanoseconds dt_ns, double
   const double v = velocity_;
   double position = position_;
 
-  double u = 0;        // commanded velocity, velocity units
+  double u = 0;  // commanded velocity, velocity units
   double tau = params_.free_time_constant_s;
   if (torque) {
     tau = params_.time_constant_s;
@@ -56,7 +56,8 @@ void ServoModel::step(SimulatedDevice& s, std::chrono::nanoseconds dt_ns, double
   // First-order response, exact for a constant command over the step.
   const double alpha = 1.0 - std::exp(-dt / tau);
   double v_next = v + (u - v) * alpha;
-  const double accel_limit = static_cast<double>(s.value("acceleration_limit"));  // 214.577 rev/min² units
+  const double accel_limit =
+      static_cast<double>(s.value("acceleration_limit"));  // 214.577 rev/min² units
   const double max_dv = accel_limit * 214.577 / 60.0 / 60.0 / 0.229 * dt;  // in velocity units
   v_next = std::clamp(v_next, v - max_dv, v + max_dv);
 
@@ -65,12 +66,16 @@ void ServoModel::step(SimulatedDevice& s, std::chrono::nanoseconds dt_ns, double
   // (that is what makes the mode compliant). When the need exceeds the cap, the cap is what drives
   // the joint and the motion follows from it: dω/dt = (I_cap − b/k_t · ω − load) / (J/k_t), so a
   // load beyond the cap stalls the joint or pushes it back.
-  const double current_limit_a = static_cast<double>(s.value("current_limit")) * kAmpsPerCurrentUnit;
+  const double current_limit_a =
+      static_cast<double>(s.value("current_limit")) * kAmpsPerCurrentUnit;
   double cap_a = current_limit_a;
-  if (mode == 5) cap_a = std::min(cap_a, std::fabs(static_cast<double>(s.value("goal_current"))) * kAmpsPerCurrentUnit);
+  if (mode == 5)
+    cap_a = std::min(cap_a,
+                     std::fabs(static_cast<double>(s.value("goal_current"))) * kAmpsPerCurrentUnit);
   auto needed_a = [&](double v_to) {
     const double rad_s2 = (v_to - v) * kRadPerSecPerVelocityUnit / dt;
-    return params_.amps_per_rad_s2 * rad_s2 + params_.amps_per_rad_s * v_to * kRadPerSecPerVelocityUnit + load_current_a;
+    return params_.amps_per_rad_s2 * rad_s2 +
+           params_.amps_per_rad_s * v_to * kRadPerSecPerVelocityUnit + load_current_a;
   };
   double amps = 0.0;
   if (torque) {
@@ -88,17 +93,22 @@ void ServoModel::step(SimulatedDevice& s, std::chrono::nanoseconds dt_ns, double
   position += v_mean * kRadPerSecPerVelocityUnit / kRadPerCount * dt;
   if (mode == 3) position = std::clamp(position, 0.0, 4095.0);
 
-  const double current_units = std::clamp(amps / kAmpsPerCurrentUnit, -current_limit_a / kAmpsPerCurrentUnit, current_limit_a / kAmpsPerCurrentUnit);
+  const double current_units =
+      std::clamp(amps / kAmpsPerCurrentUnit, -current_limit_a / kAmpsPerCurrentUnit,
+                 current_limit_a / kAmpsPerCurrentUnit);
 
   velocity_ = v_next;
   position_ = position;
   s.set_value("present_velocity", std::llround(v_next));
   s.set_value("present_position", std::llround(position));
   s.set_value("present_current", std::llround(current_units));
-  s.set_value("moving", std::abs(v_next) > static_cast<double>(s.value("moving_threshold")) ? 1 : 0);
-  const double volts = params_.supply_v - params_.sag_v_per_a * std::abs(current_units * kAmpsPerCurrentUnit);
+  s.set_value("moving",
+              std::abs(v_next) > static_cast<double>(s.value("moving_threshold")) ? 1 : 0);
+  const double volts =
+      params_.supply_v - params_.sag_v_per_a * std::abs(current_units * kAmpsPerCurrentUnit);
   s.set_value("present_input_voltage", std::llround(volts * 10.0));
-  temperature_ += (params_.heat_c_per_a2_s * amps * amps - params_.cool_per_s * (temperature_ - 30.0)) * dt;
+  temperature_ +=
+      (params_.heat_c_per_a2_s * amps * amps - params_.cool_per_s * (temperature_ - 30.0)) * dt;
   s.set_value("present_temperature", std::clamp<long long>(std::llround(temperature_), 0, 100));
   tick_ms_ = std::fmod(tick_ms_ + dt * 1000.0, 32768.0);
   s.set_value("realtime_tick", static_cast<long long>(tick_ms_));

@@ -49,19 +49,22 @@ int main(int argc, char** argv) {
         link = value;
       } else if (arg == "--corrupt") {
         faults.corrupt_fraction = std::stod(value, &used);
-        if (used != value.size() || !(faults.corrupt_fraction >= 0 && faults.corrupt_fraction <= 1)) {
+        if (used != value.size() ||
+            !(faults.corrupt_fraction >= 0 && faults.corrupt_fraction <= 1)) {
           return usage("--corrupt must be a fraction in [0, 1]");
         }
       } else if (arg == "--delay-us") {
         const long us = std::stol(value, &used);
-        if (used != value.size() || us < 0 || us > 1'000'000) return usage("--delay-us must be in [0, 1000000]");
+        if (used != value.size() || us < 0 || us > 1'000'000)
+          return usage("--delay-us must be in [0, 1000000]");
         faults.extra_delay = std::chrono::microseconds(us);
       } else if (arg == "--remove") {
         removed.push_back(std::stoi(value));
       } else if (arg == "--hardware-error") {
         const auto colon = value.find(':');
         if (colon == std::string::npos) return usage("--hardware-error needs ID:BITS");
-        hardware_errors.emplace_back(std::stoi(value.substr(0, colon)), std::stoi(value.substr(colon + 1)));
+        hardware_errors.emplace_back(std::stoi(value.substr(0, colon)),
+                                     std::stoi(value.substr(colon + 1)));
       } else if (arg == "--seed") {
         faults.seed = std::stoull(value);
       } else {
@@ -78,8 +81,10 @@ int main(int argc, char** argv) {
     at_start.removed.push_back(static_cast<std::uint8_t>(id));
   }
   for (auto [id, bits] : hardware_errors) {
-    if (id < 0 || id > 252 || bits < 1 || bits > 255) return usage("--hardware-error " + std::to_string(id) + ": bad ID or bits");
-    at_start.hardware_errors.emplace_back(static_cast<std::uint8_t>(id), static_cast<std::uint8_t>(bits));
+    if (id < 0 || id > 252 || bits < 1 || bits > 255)
+      return usage("--hardware-error " + std::to_string(id) + ": bad ID or bits");
+    at_start.hardware_errors.emplace_back(static_cast<std::uint8_t>(id),
+                                          static_cast<std::uint8_t>(bits));
   }
   mavi::sim::SimulatedBus bus;
   std::uint32_t baud = 0;
@@ -89,15 +94,15 @@ int main(int argc, char** argv) {
     std::cerr << "mavi_sim_bus: " << e.what() << "\n";
     return 2;
   }
-  struct sigaction action{};
+  struct sigaction action {};
   action.sa_handler = on_signal;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   try {
     mavi::sim::PtyBusServer server(bus, link, baud);
     server.set_faults(faults);
-    std::printf("mavi_sim_bus: serving the devices of %s on %s -> %s\n", bus_file.c_str(), link.c_str(),
-                server.slave_path().c_str());
+    std::printf("mavi_sim_bus: serving the devices of %s on %s -> %s\n", bus_file.c_str(),
+                link.c_str(), server.slave_path().c_str());
     std::fflush(stdout);
     server.run(g_stop);
     std::printf("mavi_sim_bus: %llu instructions, %llu replies, %llu CRC errors\n",

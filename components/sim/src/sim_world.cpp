@@ -16,8 +16,9 @@ struct Quaternion {
 };
 
 Quaternion multiply(const Quaternion& a, const Quaternion& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
 Quaternion about(double angle, int axis) {
@@ -35,10 +36,14 @@ SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptio
     : layout_(layout),
       map_(std::move(map)),
       options_(options),
-      plant_(layout.base.value_or(dcm::BaseGeometry{}), options.footprint, options.slip, options.seed),
+      plant_(layout.base.value_or(dcm::BaseGeometry{}), options.footprint, options.slip,
+             options.seed),
       rng_(options.seed * 7919 + 1) {
-  if (!layout_.base) throw std::invalid_argument("the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
-  const char* const wheel_roles[4] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  if (!layout_.base)
+    throw std::invalid_argument(
+        "the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
+  const char* const wheel_roles[4] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel",
+                                      "rear_right_wheel"};
   for (int i = 0; i < 4; ++i) wheels_[i] = layout_.by_role(wheel_roles[i]);
   body_imu_ = layout_.by_role("body_imu");
   head_imu_ = layout_.by_role("head_imu");
@@ -50,12 +55,14 @@ SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptio
     for (std::size_t j = 0; j < 6; ++j) {
       arm_joints_[j] = layout_.by_role(options_.arm->joint_names[j]);
       if (!arm_joints_[j] || !arm_joints_[j]->is_servo()) {
-        throw std::invalid_argument("the arm joint " + options_.arm->joint_names[j] + " is not a servo of the bus layout");
+        throw std::invalid_argument("the arm joint " + options_.arm->joint_names[j] +
+                                    " is not a servo of the bus layout");
       }
     }
     for (const auto& g : options_.arm->grippers) {
       grippers_.push_back(layout_.by_role(g.role));
-      if (!grippers_.back()) throw std::invalid_argument("the gripper " + g.role + " is not on the bus layout");
+      if (!grippers_.back())
+        throw std::invalid_argument("the gripper " + g.role + " is not on the bus layout");
     }
     options_.gripper_objects.resize(grippers_.size(), 0.0);
     gripper_width_.resize(grippers_.size(), 0.0);
@@ -63,7 +70,8 @@ SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptio
   }
   plant_.set_pose(options.start);
   if (!plant_.footprint_free(options.start, map_)) {
-    throw std::invalid_argument("the start pose (" + std::to_string(options.start.x) + ", " + std::to_string(options.start.y) +
+    throw std::invalid_argument("the start pose (" + std::to_string(options.start.x) + ", " +
+                                std::to_string(options.start.y) +
                                 ") puts the robot into an obstacle");
   }
   std::normal_distribution<double> bias(0.0, options.imu.gyro_bias_dps * kDeg);
@@ -94,7 +102,8 @@ void SimWorld::load_arm(SimulatedBus& bus, double dt) {
     std::lock_guard<std::mutex> lock(push_mutex_);
     push = push_;
   }
-  const JointVector gravity = gravity_forces(arm.statics, arm_), pushed = joint_forces(arm.geometry, arm_, push);
+  const JointVector gravity = gravity_forces(arm.statics, arm_),
+                    pushed = joint_forces(arm.geometry, arm_, push);
   for (std::size_t j = 0; j < 6; ++j) {
     // The motor must hold −(τ_gravity + τ_push): that is the current the load draws, as the joint;
     // the bus's current is the motor's, mirrored for a mirrored mounting.
@@ -109,10 +118,14 @@ void SimWorld::load_arm(SimulatedBus& bus, double dt) {
     const double squeeze = object > 0 ? std::max(0.0, object - gripper_width_[i]) : 0.0;
     const double rate = (squeeze - squeeze_[i]) / dt;
     squeeze_[i] = squeeze;
-    // The pad pushes the fingers open (it never pulls them shut): a torque against closing, F · dw/dq.
-    const double force = squeeze > 0 ? std::max(0.0, options_.object_stiffness_n_per_m * squeeze + options_.object_damping_n_s_per_m * rate) : 0.0;
+    // The pad pushes the fingers open (it never pulls them shut): a torque against closing, F ·
+    // dw/dq.
+    const double force = squeeze > 0 ? std::max(0.0, options_.object_stiffness_n_per_m * squeeze +
+                                                         options_.object_damping_n_s_per_m * rate)
+                                     : 0.0;
     const double closing = g.closed_position > g.open_position ? 1.0 : -1.0;
-    const double joint_amps = closing * force * g.metres_per_rad() / arm.statics.torque_constant_nm_per_a;
+    const double joint_amps =
+        closing * force * g.metres_per_rad() / arm.statics.torque_constant_nm_per_a;
     bus.set_load_current(grippers_[i]->id, grippers_[i]->direction * joint_amps);
   }
 }
@@ -151,8 +164,8 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
     ultrasonic_phase_s_ = std::fmod(ultrasonic_phase_s_, 0.04);
   }
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
-  snapshot_ = {time_s_, plant_.pose(), plant_.twist(), colliding, collisions_, pan_angle_, tilt_angle_, roll_angle_, ultrasonic_m_,
-               arm_,    gripper_width_};
+  snapshot_ = {time_s_,     plant_.pose(), plant_.twist(), colliding, collisions_,   pan_angle_,
+               tilt_angle_, roll_angle_,   ultrasonic_m_,  arm_,      gripper_width_};
 }
 
 void SimWorld::write_imus(SimulatedBus& bus, double interval) {
@@ -181,15 +194,19 @@ void SimWorld::write_imus(SimulatedBus& bus, double interval) {
     const double gyro[3] = {gyro_bias_[0] + white * unit(rng_), gyro_bias_[1] + white * unit(rng_),
                             wz + gyro_bias_[2] + white * unit(rng_)};
     const char* const gyro_items[3] = {"gyro_x", "gyro_y", "gyro_z"};
-    for (int k = 0; k < 3; ++k) d->set_value(gyro_items[k], clamp16(gyro[k] / kDeg * 16));  // 1/16 °/s
-    const double acc[3] = {ax + options_.imu.accel_white * unit(rng_), ay + options_.imu.accel_white * unit(rng_),
+    for (int k = 0; k < 3; ++k)
+      d->set_value(gyro_items[k], clamp16(gyro[k] / kDeg * 16));  // 1/16 °/s
+    const double acc[3] = {ax + options_.imu.accel_white * unit(rng_),
+                           ay + options_.imu.accel_white * unit(rng_),
                            options_.imu.accel_white * unit(rng_)};
-    const char* const acc_items[3] = {"linear_acceleration_x", "linear_acceleration_y", "linear_acceleration_z"};
+    const char* const acc_items[3] = {"linear_acceleration_x", "linear_acceleration_y",
+                                      "linear_acceleration_z"};
     for (int k = 0; k < 3; ++k) d->set_value(acc_items[k], clamp16(acc[k] * 100));  // 1/100 m/s²
     d->set_value("calibration_status", 0xFF);
   };
   write(body_imu_, body, t.wz);
-  const Quaternion head = multiply(multiply(multiply(body, about(pan, 2)), about(tilt_angle_, 1)), about(roll_angle_, 0));
+  const Quaternion head = multiply(multiply(multiply(body, about(pan, 2)), about(tilt_angle_, 1)),
+                                   about(roll_angle_, 0));
   write(head_imu_, head, t.wz + pan_rate);
 }
 
@@ -202,7 +219,8 @@ void SimWorld::write_ultrasonics(SimulatedBus& bus) {
     if (!d) continue;
     // Sensor i looks out at 30°·i, counter-clockwise from straight ahead.
     const double heading = p.yaw + i * M_PI / 6;
-    const double sx = p.x + u.mount_radius * std::cos(heading), sy = p.y + u.mount_radius * std::sin(heading);
+    const double sx = p.x + u.mount_radius * std::cos(heading),
+                 sy = p.y + u.mount_radius * std::sin(heading);
     double nearest = u.max_range;
     for (int ray = 0; ray < 5; ++ray) {
       const double a = heading + u.field_of_view * (ray / 4.0 - 0.5);
@@ -210,7 +228,8 @@ void SimWorld::write_ultrasonics(SimulatedBus& bus) {
     }
     const double measured = nearest + noise(rng_);
     const bool echo = nearest < u.max_range && measured >= u.min_range;
-    d->set_value("distance_mm", echo ? std::clamp<std::int64_t>(std::llround(measured * 1000), 1, 65535) : 0);
+    d->set_value("distance_mm",
+                 echo ? std::clamp<std::int64_t>(std::llround(measured * 1000), 1, 65535) : 0);
     ultrasonic_m_[i] = echo ? measured : 0.0;
   }
 }
@@ -224,21 +243,28 @@ SimWorld::Snapshot SimWorld::snapshot() const {
 
 namespace mavi::sim {
 
-std::string SimWorld::place_box(const std::string& name, double min_x, double min_y, double max_x, double max_y) {
-  if (!std::isfinite(min_x) || !std::isfinite(min_y) || !std::isfinite(max_x) || !std::isfinite(max_y)) return "a corner is not finite";
+std::string SimWorld::place_box(const std::string& name, double min_x, double min_y, double max_x,
+                                double max_y) {
+  if (!std::isfinite(min_x) || !std::isfinite(min_y) || !std::isfinite(max_x) ||
+      !std::isfinite(max_y))
+    return "a corner is not finite";
   if (!(min_x < max_x) || !(min_y < max_y)) return "the box is empty (min must be below max)";
   if (max_x - min_x > 10 || max_y - min_y > 10) return "the box is larger than 10 m";
   const double r = map_.resolution();
   // The cells whose centres lie in the box (at least the one holding its centre).
-  int x0 = static_cast<int>(std::ceil((min_x - map_.origin_x()) / r - 0.5)), x1 = static_cast<int>(std::floor((max_x - map_.origin_x()) / r - 0.5));
-  int y0 = static_cast<int>(std::ceil((min_y - map_.origin_y()) / r - 0.5)), y1 = static_cast<int>(std::floor((max_y - map_.origin_y()) / r - 0.5));
+  int x0 = static_cast<int>(std::ceil((min_x - map_.origin_x()) / r - 0.5)),
+      x1 = static_cast<int>(std::floor((max_x - map_.origin_x()) / r - 0.5));
+  int y0 = static_cast<int>(std::ceil((min_y - map_.origin_y()) / r - 0.5)),
+      y1 = static_cast<int>(std::floor((max_y - map_.origin_y()) / r - 0.5));
   if (x1 < x0) x0 = x1 = static_cast<int>(std::floor(((min_x + max_x) / 2 - map_.origin_x()) / r));
   if (y1 < y0) y0 = y1 = static_cast<int>(std::floor(((min_y + max_y) / 2 - map_.origin_y()) / r));
-  if (x0 < 0 || y0 < 0 || x1 >= map_.width() || y1 >= map_.height()) return "the box is not inside the map";
+  if (x0 < 0 || y0 < 0 || x1 >= map_.width() || y1 >= map_.height())
+    return "the box is not inside the map";
   // On the robot: the box against the footprint's circumscribed circle, grown by 5 cm (the
   // pose moves on the bus's thread meanwhile: a little room for that).
   const Pose2 p = snapshot().pose;
-  const double reach = std::hypot(options_.footprint.half_length, options_.footprint.half_width) + 0.05;
+  const double reach =
+      std::hypot(options_.footprint.half_length, options_.footprint.half_width) + 0.05;
   const double nx = std::clamp(p.x, min_x, max_x), ny = std::clamp(p.y, min_y, max_y);
   if (std::hypot(p.x - nx, p.y - ny) < reach) return "the box would be on the robot";
   std::lock_guard<std::mutex> lock(boxes_mutex_);
@@ -267,7 +293,9 @@ std::string SimWorld::remove_box(const std::string& name) {
   for (auto it = boxes_.begin(); it != boxes_.end(); ++it) {
     if (it->name != name) continue;
     for (const std::size_t i : it->cells)
-      if (--cover_[i] == 0) map_.set(static_cast<int>(i % map_.width()), static_cast<int>(i / map_.width()), before_[i]);
+      if (--cover_[i] == 0)
+        map_.set(static_cast<int>(i % map_.width()), static_cast<int>(i / map_.width()),
+                 before_[i]);
     boxes_.erase(it);
     return "";
   }

@@ -10,7 +10,8 @@ using dcm::Instruction;
 using dcm::Packet;
 
 void SimulatedBus::add(SimulatedDevice device) {
-  if (this->device(device.id())) throw std::invalid_argument("two devices with ID " + std::to_string(device.id()));
+  if (this->device(device.id()))
+    throw std::invalid_argument("two devices with ID " + std::to_string(device.id()));
   devices_.push_back(std::move(device));
   models_.emplace_back();
   modules_.emplace_back();
@@ -27,7 +28,8 @@ void SimulatedBus::set_load_current(std::uint8_t id, double amps) {
 std::optional<double> SimulatedBus::true_position(std::uint8_t id) const {
   for (std::size_t i = 0; i < devices_.size(); ++i) {
     if (devices_[i].id() == id && &devices_[i].model() == &dcm::mx106()) {
-      return models_[i].position_counts().value_or(static_cast<double>(devices_[i].value("present_position")));
+      return models_[i].position_counts().value_or(
+          static_cast<double>(devices_[i].value("present_position")));
     }
   }
   return std::nullopt;
@@ -83,7 +85,8 @@ std::vector<Packet> SimulatedBus::handle(const Packet& p) {
       break;
     case Instruction::kSyncWrite: {
       const std::size_t length = p.params.size() >= 4 ? dcm::get_le(p.params, 2, 2) : 0;
-      for (std::size_t i = 4; length > 0 && i + 1 + length <= p.params.size(); i += 1 + length) heard(p.params[i]);
+      for (std::size_t i = 4; length > 0 && i + 1 + length <= p.params.size(); i += 1 + length)
+        heard(p.params[i]);
       break;
     }
     case Instruction::kBulkWrite:
@@ -97,16 +100,15 @@ std::vector<Packet> SimulatedBus::handle(const Packet& p) {
   }
   const auto instruction = static_cast<Instruction>(p.instruction);
   const auto& params = p.params;
-  auto answers_reads = [](SimulatedDevice& d) {
-    return d.value("status_return_level") >= 1;
-  };
+  auto answers_reads = [](SimulatedDevice& d) { return d.value("status_return_level") >= 1; };
   switch (instruction) {
     case Instruction::kSyncRead: {
       if (p.id != dcm::kBroadcastId || params.size() < 5) return replies;
       const auto address = static_cast<std::uint16_t>(dcm::get_le(params, 0, 2));
       const auto length = static_cast<std::uint16_t>(dcm::get_le(params, 2, 2));
       for (std::size_t i = 4; i < params.size(); ++i) {
-        if (SimulatedDevice* d = device(params[i]); d && answers_reads(*d)) replies.push_back(d->read_reply(address, length));
+        if (SimulatedDevice* d = device(params[i]); d && answers_reads(*d))
+          replies.push_back(d->read_reply(address, length));
       }
       return replies;
     }
@@ -126,7 +128,8 @@ std::vector<Packet> SimulatedBus::handle(const Packet& p) {
       const std::size_t length = dcm::get_le(params, 2, 2);
       if (length == 0) return replies;
       for (std::size_t i = 4; i + 1 + length <= params.size(); i += 1 + length) {
-        if (SimulatedDevice* d = device(params[i])) d->write(address, std::span(params).subspan(i + 1, length));
+        if (SimulatedDevice* d = device(params[i]))
+          d->write(address, std::span(params).subspan(i + 1, length));
       }
       return replies;
     }
@@ -136,7 +139,8 @@ std::vector<Packet> SimulatedBus::handle(const Packet& p) {
         const std::size_t length = dcm::get_le(params, i + 3, 2);
         if (i + 5 + length > params.size()) break;  // truncated entry: the rest is not trusted
         if (SimulatedDevice* d = device(params[i])) {
-          d->write(static_cast<std::uint16_t>(dcm::get_le(params, i + 1, 2)), std::span(params).subspan(i + 5, length));
+          d->write(static_cast<std::uint16_t>(dcm::get_le(params, i + 1, 2)),
+                   std::span(params).subspan(i + 5, length));
         }
         i += 5 + length;
       }
@@ -150,7 +154,8 @@ std::vector<Packet> SimulatedBus::handle(const Packet& p) {
       if (auto r = d.handle(p)) replies.push_back(*r);
     }
     // Devices answer a broadcast ping in ascending ID (each waits for its predecessors).
-    std::stable_sort(replies.begin(), replies.end(), [](const Packet& a, const Packet& b) { return a.id < b.id; });
+    std::stable_sort(replies.begin(), replies.end(),
+                     [](const Packet& a, const Packet& b) { return a.id < b.id; });
   } else {
     for (auto& d : devices_) {  // every device with that ID answers, as on a real bus
       if (d.id() == p.id) {

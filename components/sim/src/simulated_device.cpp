@@ -20,7 +20,8 @@ std::uint8_t SimulatedDevice::id() const { return memory_[addr::kId]; }
 
 std::int64_t SimulatedDevice::decode(const dcm::ControlItem& item) const {
   std::uint64_t raw = 0;
-  for (int i = 0; i < item.size; ++i) raw |= static_cast<std::uint64_t>(memory_[item.address + i]) << (8 * i);
+  for (int i = 0; i < item.size; ++i)
+    raw |= static_cast<std::uint64_t>(memory_[item.address + i]) << (8 * i);
   if (item.is_signed && item.size < 8 && (raw >> (8 * item.size - 1)) & 1) {
     raw |= ~0ull << (8 * item.size);  // sign-extend
   }
@@ -28,7 +29,8 @@ std::int64_t SimulatedDevice::decode(const dcm::ControlItem& item) const {
 }
 
 void SimulatedDevice::encode(const dcm::ControlItem& item, std::int64_t v) {
-  for (int i = 0; i < item.size; ++i) memory_[item.address + i] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(v) >> (8 * i));
+  for (int i = 0; i < item.size; ++i)
+    memory_[item.address + i] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(v) >> (8 * i));
 }
 
 std::int64_t SimulatedDevice::value(const std::string& item) const {
@@ -81,7 +83,8 @@ void SimulatedDevice::raise_hardware_error(std::uint8_t bits) {
 
 std::uint8_t SimulatedDevice::error_byte(ErrorNumber e) const {
   const bool alert = memory_[addr::kHardwareErrorStatus] != 0;
-  return static_cast<std::uint8_t>(static_cast<std::uint8_t>(e) | (alert ? dcm::kHardwareAlertBit : 0));
+  return static_cast<std::uint8_t>(static_cast<std::uint8_t>(e) |
+                                   (alert ? dcm::kHardwareAlertBit : 0));
 }
 
 Packet SimulatedDevice::status(ErrorNumber e, std::span<const std::uint8_t> data) const {
@@ -95,7 +98,8 @@ Packet SimulatedDevice::read_reply(std::uint16_t address, std::uint16_t length) 
   return status(ErrorNumber::kNone, std::span(memory_.data() + address, length));
 }
 
-ErrorNumber SimulatedDevice::write_error(std::uint16_t address, std::span<const std::uint8_t> data) const {
+ErrorNumber SimulatedDevice::write_error(std::uint16_t address,
+                                         std::span<const std::uint8_t> data) const {
   if (data.empty()) return ErrorNumber::kDataLength;
   const std::size_t end = static_cast<std::size_t>(address) + data.size();
   if (end > memory_.size()) return ErrorNumber::kAccess;
@@ -105,7 +109,8 @@ ErrorNumber SimulatedDevice::write_error(std::uint16_t address, std::span<const 
     if (!item) {
       // Inside an item (a partial write) or a reserved gap.
       for (const auto& i : model_->items) {
-        if (pos > i.address && pos < static_cast<std::size_t>(i.address) + i.size) return ErrorNumber::kDataLength;
+        if (pos > i.address && pos < static_cast<std::size_t>(i.address) + i.size)
+          return ErrorNumber::kDataLength;
       }
       return ErrorNumber::kAccess;
     }
@@ -114,16 +119,20 @@ ErrorNumber SimulatedDevice::write_error(std::uint16_t address, std::span<const 
     if (item->eeprom && torque_on) return ErrorNumber::kAccess;
     std::uint64_t raw = 0;
     // Items of a write lie wholly inside `data` (checked above), so the value is read from there.
-    for (int b = 0; b < item->size; ++b) raw |= static_cast<std::uint64_t>(data[pos - address + b]) << (8 * b);
+    for (int b = 0; b < item->size; ++b)
+      raw |= static_cast<std::uint64_t>(data[pos - address + b]) << (8 * b);
     std::int64_t v = static_cast<std::int64_t>(raw);
-    if (item->is_signed && (raw >> (8 * item->size - 1)) & 1) v = static_cast<std::int64_t>(raw | (~0ull << (8 * item->size)));
+    if (item->is_signed && (raw >> (8 * item->size - 1)) & 1)
+      v = static_cast<std::int64_t>(raw | (~0ull << (8 * item->size)));
     if (v < item->min || v > item->max) return ErrorNumber::kDataRange;
     // After the Bus Watchdog fired, goals are refused until the master clears it (writes 0).
     if (item->name.rfind("goal_", 0) == 0 && bus_watchdog_fired()) return ErrorNumber::kDataRange;
     for (const auto& limit : model_->limits) {
       if (limit.item != item->name) continue;
       const std::int64_t mode = decode(*model_->find("operating_mode"));
-      if (!limit.modes.empty() && std::find(limit.modes.begin(), limit.modes.end(), mode) == limit.modes.end()) continue;
+      if (!limit.modes.empty() &&
+          std::find(limit.modes.begin(), limit.modes.end(), mode) == limit.modes.end())
+        continue;
       const std::int64_t upper = decode(*model_->find(limit.upper));
       const std::int64_t lower = limit.lower.empty() ? -upper : decode(*model_->find(limit.lower));
       if (v < lower || v > upper) return ErrorNumber::kDataLimit;
@@ -187,7 +196,8 @@ std::optional<Packet> SimulatedDevice::handle(const Packet& p) {
     }
     case Instruction::kFactoryReset: {
       if (params.size() != 1) return reply(status(ErrorNumber::kDataLength));
-      if (params[0] != 0xFF && params[0] != 0x01 && params[0] != 0x02) return reply(status(ErrorNumber::kDataRange));
+      if (params[0] != 0xFF && params[0] != 0x01 && params[0] != 0x02)
+        return reply(status(ErrorNumber::kDataRange));
       if (memory_[addr::kTorqueEnable]) return reply(status(ErrorNumber::kAccess));
       auto answer = reply(status(ErrorNumber::kNone));  // sent from the ID it had
       reset(params[0]);
@@ -205,7 +215,8 @@ std::optional<Packet> SimulatedDevice::handle(const Packet& p) {
     case Instruction::kClear: {
       const std::vector<std::uint8_t> key = {0x01, 0x44, 0x58, 0x4C, 0x22};
       if (params != key) return reply(status(ErrorNumber::kDataRange));
-      if (decode(*model_->find("present_velocity")) != 0) return reply(status(ErrorNumber::kResultFail));
+      if (decode(*model_->find("present_velocity")) != 0)
+        return reply(status(ErrorNumber::kResultFail));
       set_value("present_position", value("present_position") % 4096);
       return reply(status(ErrorNumber::kNone));
     }

@@ -8,7 +8,8 @@ namespace {
 
 // A hash of integer coordinates to 0..255, for textures (Squirrel-style integer noise).
 inline std::uint32_t hash3(std::int32_t a, std::int32_t b, std::int32_t c) {
-  std::uint32_t h = static_cast<std::uint32_t>(a) * 0x8DA6B343u ^ static_cast<std::uint32_t>(b) * 0xD8163841u ^
+  std::uint32_t h = static_cast<std::uint32_t>(a) * 0x8DA6B343u ^
+                    static_cast<std::uint32_t>(b) * 0xD8163841u ^
                     static_cast<std::uint32_t>(c) * 0xCB1AB31Fu;
   h ^= h >> 13;
   h *= 0x5bd1e995u;
@@ -30,8 +31,8 @@ inline int detail(double u, double v) {
 }
 
 // A "diamond angle": a monotonic stand-in for atan2 over [0, 4) with one division and no
-// trigonometry — the walls are looked up per pixel, so this is the hot path. The bins are uniform in
-// this measure (not quite in angle: they are up to 1.41 × finer along the diagonals).
+// trigonometry — the walls are looked up per pixel, so this is the hot path. The bins are uniform
+// in this measure (not quite in angle: they are up to 1.41 × finer along the diagonals).
 inline double diamond_angle(double dx, double dy) {
   if (dy >= 0) return dx >= 0 ? dy / (dx + dy + 1e-300) : 1 - dx / (-dx + dy);
   return dx < 0 ? 2 - dy / (-dx - dy) : 3 + dx / (dx - dy);
@@ -50,8 +51,14 @@ inline void diamond_direction(double p, double& dx, double& dy) {
   }
 }
 
-constexpr std::array<std::array<int, 3>, 8> kPalette{{{200, 190, 170}, {170, 190, 210}, {210, 180, 160}, {180, 210, 180},
-                                                      {220, 210, 150}, {190, 170, 200}, {160, 160, 160}, {210, 200, 190}}};
+constexpr std::array<std::array<int, 3>, 8> kPalette{{{200, 190, 170},
+                                                      {170, 190, 210},
+                                                      {210, 180, 160},
+                                                      {180, 210, 180},
+                                                      {220, 210, 150},
+                                                      {190, 170, 200},
+                                                      {160, 160, 160},
+                                                      {210, 200, 190}}};
 
 inline void put(std::uint8_t* px, const std::array<int, 3>& base, int d) {
   for (int k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(std::clamp(base[k] + d, 0, 255));
@@ -61,26 +68,39 @@ inline void put(std::uint8_t* px, const std::array<int, 3>& base, int d) {
 
 double CameraModel::focal_px() const {
   // Pinhole: the half-width covers half the field of view, tan. Fisheye (equidistant): angle.
-  return kind == Kind::kPinhole ? (width / 2.0) / std::tan(horizontal_fov / 2) : (width / 2.0) / (horizontal_fov / 2);
+  return kind == Kind::kPinhole ? (width / 2.0) / std::tan(horizontal_fov / 2)
+                                : (width / 2.0) / (horizontal_fov / 2);
 }
 
-Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> offset, double pan, double tilt, double roll) {
+Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> offset, double pan,
+                     double tilt, double roll) {
   // R = Rz(yaw + pan) · Ry(tilt) · Rx(roll); the head point is the base pose plus the offset.
   const double a = yaw + pan, cz = std::cos(a), sz = std::sin(a);
   const double cy = std::cos(tilt), sy = std::sin(tilt), cx = std::cos(roll), sx = std::sin(roll);
   Transform3 t;
-  t.r = {cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,  //
-         sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,  //
-         -sy,     cy * sx,                cy * cx};
+  t.r = {cz * cy,
+         cz * sy * sx - sz * cx,
+         cz * sy * cx + sz * sx,  //
+         sz * cy,
+         sz * sy * sx + cz * cx,
+         sz * sy * cx - cz * sx,  //
+         -sy,
+         cy * sx,
+         cy * cx};
   const double c = std::cos(yaw), s = std::sin(yaw);
   t.t = {x + c * offset[0] - s * offset[1], y + s * offset[0] + c * offset[1], offset[2]};
   return t;
 }
 
-StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m,
-                               std::vector<WorldRegion> regions)
-    : map_(map), scene_(scene), camera_(camera), baseline_(baseline_m), regions_(std::move(regions)) {
-  const double f = camera_.focal_px(), cx = camera_.width / 2.0 - 0.5, cy = camera_.height / 2.0 - 0.5;
+StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera,
+                               double baseline_m, std::vector<WorldRegion> regions)
+    : map_(map),
+      scene_(scene),
+      camera_(camera),
+      baseline_(baseline_m),
+      regions_(std::move(regions)) {
+  const double f = camera_.focal_px(), cx = camera_.width / 2.0 - 0.5,
+               cy = camera_.height / 2.0 - 0.5;
   rays_.resize(static_cast<std::size_t>(camera_.width) * camera_.height);
   for (int v = 0; v < camera_.height; ++v) {
     for (int u = 0; u < camera_.width; ++u) {
@@ -98,14 +118,16 @@ StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, Came
         z = std::cos(theta);
       }
       const double n = std::sqrt(x * x + y * y + z * z);
-      rays_[static_cast<std::size_t>(v) * camera_.width + u] = {static_cast<float>(x / n), static_cast<float>(y / n), static_cast<float>(z / n)};
+      rays_[static_cast<std::size_t>(v) * camera_.width + u] = {
+          static_cast<float>(x / n), static_cast<float>(y / n), static_cast<float>(z / n)};
     }
   }
   surfaces_.resize(static_cast<std::size_t>(scene_.azimuth_bins));
   surface_count_.resize(surfaces_.size());
 }
 
-void StereoRenderer::walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out, std::uint8_t& count) const {
+void StereoRenderer::walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out,
+                          std::uint8_t& count) const {
   // Along the ray (OccupancyMap::walk), every entry into an obstacle and the exit that follows,
   // until a full-height wall, kSurfaces obstacles or the range.
   count = 0;
@@ -117,34 +139,38 @@ void StereoRenderer::walk(double x, double y, double angle, std::array<Surface, 
   const double res = map_.resolution();
   const double dx = std::cos(angle), dy = std::sin(angle);
   bool inside = false;
-  const bool stopped = map_.walk(x, y, angle, scene_.max_range, [&](double d, int ix, int iy, int axis) {
-    const bool blocked = map_.cell(ix, iy) != OccupancyMap::Cell::kFree;
-    if (blocked == inside) return true;
-    if (inside) {  // leaving an obstacle
-      out[count - 1].d_out = static_cast<float>(d);
-      inside = false;
-      return count < kSurfaces;
-    }
-    const double hx = x + dx * d, hy = y + dy * d;
-    Surface f;
-    f.d_in = f.d_out = static_cast<float>(d);
-    f.s = static_cast<float>(axis == 0 ? hy : hx);
-    f.height = static_cast<float>(scene_.wall_height);
-    f.colour = kPalette[hash3(fast_floor((hx - map_.origin_x()) / 4.0), fast_floor((hy - map_.origin_y()) / 4.0), axis) % kPalette.size()];
-    // The region is the one the obstacle's cell lies in (the entry point itself is on the cell's
-    // edge, and rounding may put it just outside a region's box).
-    const double cx = map_.origin_x() + (ix + 0.5) * res, cy = map_.origin_y() + (iy + 0.5) * res;
-    for (const WorldRegion& r : regions_) {
-      if (r.contains(cx, cy)) {
-        f.height = static_cast<float>(r.wall_height);
-        f.colour = r.colour;
-        break;
-      }
-    }
-    out[count++] = f;
-    inside = true;
-    return f.height < scene_.wall_height;  // a full wall: nothing behind it shows
-  });
+  const bool stopped =
+      map_.walk(x, y, angle, scene_.max_range, [&](double d, int ix, int iy, int axis) {
+        const bool blocked = map_.cell(ix, iy) != OccupancyMap::Cell::kFree;
+        if (blocked == inside) return true;
+        if (inside) {  // leaving an obstacle
+          out[count - 1].d_out = static_cast<float>(d);
+          inside = false;
+          return count < kSurfaces;
+        }
+        const double hx = x + dx * d, hy = y + dy * d;
+        Surface f;
+        f.d_in = f.d_out = static_cast<float>(d);
+        f.s = static_cast<float>(axis == 0 ? hy : hx);
+        f.height = static_cast<float>(scene_.wall_height);
+        f.colour = kPalette[hash3(fast_floor((hx - map_.origin_x()) / 4.0),
+                                  fast_floor((hy - map_.origin_y()) / 4.0), axis) %
+                            kPalette.size()];
+        // The region is the one the obstacle's cell lies in (the entry point itself is on the
+        // cell's edge, and rounding may put it just outside a region's box).
+        const double cx = map_.origin_x() + (ix + 0.5) * res,
+                     cy = map_.origin_y() + (iy + 0.5) * res;
+        for (const WorldRegion& r : regions_) {
+          if (r.contains(cx, cy)) {
+            f.height = static_cast<float>(r.wall_height);
+            f.colour = r.colour;
+            break;
+          }
+        }
+        out[count++] = f;
+        inside = true;
+        return f.height < scene_.wall_height;  // a full wall: nothing behind it shows
+      });
   if (!stopped && inside) out[count - 1].d_out = static_cast<float>(scene_.max_range);
 }
 
@@ -159,7 +185,8 @@ void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImag
   out.data.resize(static_cast<std::size_t>(out.width) * out.height * 3);
   const auto& R = head.r;
   // The camera centre: the head point moved along the head's y axis.
-  const double px = head.t[0] + R[1] * y_offset, py = head.t[1] + R[4] * y_offset, pz = head.t[2] + R[7] * y_offset;
+  const double px = head.t[0] + R[1] * y_offset, py = head.t[1] + R[4] * y_offset,
+               pz = head.t[2] + R[7] * y_offset;
   // Optical axes in the head frame: x_opt = −y_head, y_opt = −z_head, z_opt = x_head; so a ray
   // (a, b, c) in the optical frame is (c, −a, −b) in the head frame, then R into the world.
   const int bins = scene_.azimuth_bins;
@@ -167,7 +194,8 @@ void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImag
   for (int i = 0; i < bins; ++i) {
     double ux, uy;
     diamond_direction((i + 0.5) * bin_width, ux, uy);
-    walk(px, py, std::atan2(uy, ux), surfaces_[static_cast<std::size_t>(i)], surface_count_[static_cast<std::size_t>(i)]);
+    walk(px, py, std::atan2(uy, ux), surfaces_[static_cast<std::size_t>(i)],
+         surface_count_[static_cast<std::size_t>(i)]);
   }
   const double H = scene_.wall_height;
   std::uint8_t* px_out = out.data.data();
@@ -179,10 +207,13 @@ void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImag
       continue;
     }
     const double hx = c, hy = -a, hz = -b;
-    const double dx = R[0] * hx + R[1] * hy + R[2] * hz, dy = R[3] * hx + R[4] * hy + R[5] * hz, dz = R[6] * hx + R[7] * hy + R[8] * hz;
+    const double dx = R[0] * hx + R[1] * hy + R[2] * hz, dy = R[3] * hx + R[4] * hy + R[5] * hz,
+                 dz = R[6] * hx + R[7] * hy + R[8] * hz;
     const double horizontal = std::hypot(dx, dy);
-    const auto bin = static_cast<std::size_t>(std::clamp(static_cast<int>(diamond_angle(dx, dy) / bin_width), 0, bins - 1));
-    const double slope = horizontal > 1e-9 ? dz / horizontal : (dz > 0 ? 1e9 : -1e9);  // height gained per m
+    const auto bin = static_cast<std::size_t>(
+        std::clamp(static_cast<int>(diamond_angle(dx, dy) / bin_width), 0, bins - 1));
+    const double slope =
+        horizontal > 1e-9 ? dz / horizontal : (dz > 0 ? 1e9 : -1e9);  // height gained per m
     bool drawn = false;
     for (int k = 0; k < surface_count_[bin] && !drawn; ++k) {
       const Surface& f = surfaces_[bin][static_cast<std::size_t>(k)];
@@ -193,7 +224,8 @@ void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImag
         drawn = true;
       } else if (pz + f.d_out * slope <= f.height) {
         // Over the side, down onto the top: where the ray comes down to the top's height.
-        const double d = (f.height - pz) / slope, tx = px + dx / horizontal * d, ty = py + dy / horizontal * d;
+        const double d = (f.height - pz) / slope, tx = px + dx / horizontal * d,
+                     ty = py + dy / horizontal * d;
         std::array<int, 3> top = f.colour;
         for (auto& c : top) c = c * 9 / 10;
         put(px_out, top, detail(tx, ty));
@@ -204,7 +236,8 @@ void StereoRenderer::render_one(const Transform3& head, double y_offset, RgbImag
     } else if (dz < 0) {
       const double t = -pz / dz, fx = px + t * dx, fy = py + t * dy;
       const bool dark = (fast_floor(fx * 2.0) + fast_floor(fy * 2.0)) & 1;
-      put(px_out, dark ? std::array<int, 3>{120, 95, 70} : std::array<int, 3>{160, 130, 95}, detail(fx, fy));
+      put(px_out, dark ? std::array<int, 3>{120, 95, 70} : std::array<int, 3>{160, 130, 95},
+          detail(fx, fy));
     } else {
       const double t = (H - pz) / dz, fx = px + t * dx, fy = py + t * dy;
       put(px_out, {235, 235, 230}, detail(fx, fy) / 4);

@@ -26,21 +26,28 @@ std::vector<WorldRegion> load_world_regions(const std::string& path) {
   for (const auto& n : list) {
     if (!n.IsMap()) fail(n, "a region is a map {name, box, wall_height, colour}");
     for (const auto& kv : n) {
-      if (!keys.count(kv.first.Scalar())) fail(kv.first, "unknown key '" + kv.first.Scalar() + "' in a region");
+      if (!keys.count(kv.first.Scalar()))
+        fail(kv.first, "unknown key '" + kv.first.Scalar() + "' in a region");
     }
     WorldRegion r;
     try {
       r.name = n["name"] ? n["name"].as<std::string>() : "";
-      if (!n["box"] || !n["box"].IsSequence() || n["box"].size() != 4) fail(n, "a region needs box: [x0, y0, x1, y1]");
+      if (!n["box"] || !n["box"].IsSequence() || n["box"].size() != 4)
+        fail(n, "a region needs box: [x0, y0, x1, y1]");
       for (int i = 0; i < 4; ++i) r.box[static_cast<std::size_t>(i)] = n["box"][i].as<double>();
-      if (!(r.box[0] < r.box[2] && r.box[1] < r.box[3])) fail(n["box"], "box needs x0 < x1 and y0 < y1");
+      if (!(r.box[0] < r.box[2] && r.box[1] < r.box[3]))
+        fail(n["box"], "box needs x0 < x1 and y0 < y1");
       if (n["wall_height"]) r.wall_height = n["wall_height"].as<double>();
-      if (!(r.wall_height > 0 && r.wall_height < 20)) fail(n["wall_height"], "wall_height must be in (0, 20) m");
+      if (!(r.wall_height > 0 && r.wall_height < 20))
+        fail(n["wall_height"], "wall_height must be in (0, 20) m");
       if (n["colour"]) {
-        if (!n["colour"].IsSequence() || n["colour"].size() != 3) fail(n["colour"], "colour is [r, g, b]");
+        if (!n["colour"].IsSequence() || n["colour"].size() != 3)
+          fail(n["colour"], "colour is [r, g, b]");
         for (int i = 0; i < 3; ++i) {
           r.colour[static_cast<std::size_t>(i)] = n["colour"][i].as<int>();
-          if (r.colour[static_cast<std::size_t>(i)] < 0 || r.colour[static_cast<std::size_t>(i)] > 255) fail(n["colour"], "colour values are 0..255");
+          if (r.colour[static_cast<std::size_t>(i)] < 0 ||
+              r.colour[static_cast<std::size_t>(i)] > 255)
+            fail(n["colour"], "colour values are 0..255");
         }
       }
     } catch (const YAML::Exception& e) {

@@ -26,7 +26,8 @@ class PtyBus : public ::testing::Test {
     thread.join();
   }
   // Sends `p` and collects `expected` replies (or what came within `timeout`).
-  std::vector<dcm::Packet> transact(dcm::SerialPort& port, const dcm::Packet& p, std::size_t expected,
+  std::vector<dcm::Packet> transact(dcm::SerialPort& port, const dcm::Packet& p,
+                                    std::size_t expected,
                                     std::chrono::microseconds timeout = 200ms) {
     port.write_all(dcm::encode(p));
     dcm::PacketDecoder decoder;
@@ -84,12 +85,14 @@ TEST_F(PtyBus, RepliesTakeTheTimeOfARealLine) {
 
 TEST_F(PtyBus, InstructionsWrittenBackToBackQueueOnTheLine) {
   dcm::SerialPort port(link, 1'000'000);
-  for (std::uint8_t id : {1, 2, 3}) transact(port, dcm::write(id, 9, std::vector<std::uint8_t>{0}), 1);  // return delay 0
+  for (std::uint8_t id : {1, 2, 3})
+    transact(port, dcm::write(id, 9, std::vector<std::uint8_t>{0}), 1);  // return delay 0
   // Ten Sync Writes of 1000 bytes' worth of goals, then a ping: the ping's reply cannot come before
   // all of it has crossed the 1 Mbps line (10 ms), however fast the master wrote it.
   std::vector<dcm::SyncWriteEntry> entries;
   for (std::uint8_t id : {1, 2, 3}) entries.push_back({id, std::vector<std::uint8_t>(30, 0)});
-  const auto sync_write = dcm::encode(dcm::sync_write(200, 30, entries));  // 14 + 3 × 31 = 107 bytes
+  const auto sync_write =
+      dcm::encode(dcm::sync_write(200, 30, entries));  // 14 + 3 × 31 = 107 bytes
   const auto start = Clock::now();
   for (int i = 0; i < 10; ++i) port.write_all(sync_write);
   ASSERT_EQ(transact(port, dcm::ping(1), 1).size(), 1u);
@@ -115,7 +118,8 @@ TEST_F(PtyBus, ACorruptedInstructionIsAnsweredWithACrcError) {
   port.write_all(wire);
   dcm::PacketDecoder decoder;
   std::uint8_t buffer[64];
-  for (int i = 0; i < 20 && decoder.ready() == 0; ++i) decoder.feed(std::span(buffer, port.read_some(buffer, 5ms)));
+  for (int i = 0; i < 20 && decoder.ready() == 0; ++i)
+    decoder.feed(std::span(buffer, port.read_some(buffer, 5ms)));
   const auto reply = decoder.next();
   ASSERT_TRUE(reply);
   EXPECT_EQ(reply->id, 1);
@@ -134,7 +138,8 @@ TEST_F(PtyBus, ServosMoveBetweenInstructions) {
   dcm::SerialPort port(link, 1'000'000);
   std::vector<std::uint8_t> one = {1}, velocity;
   dcm::put_le(velocity, 100, 4);
-  transact(port, dcm::write(1, dcm::mx106_address::kOperatingMode, std::vector<std::uint8_t>{1}), 1);
+  transact(port, dcm::write(1, dcm::mx106_address::kOperatingMode, std::vector<std::uint8_t>{1}),
+           1);
   transact(port, dcm::write(1, dcm::mx106_address::kTorqueEnable, one), 1);
   transact(port, dcm::write(1, dcm::mx106_address::kGoalVelocity, velocity), 1);
   std::this_thread::sleep_for(300ms);
@@ -156,7 +161,8 @@ TEST_F(PtyBus, InjectedFaultsCorruptAndDelayReplies) {
   faults.extra_delay = 0us;
   faults.corrupt_fraction = 1.0;
   server->set_faults(faults);
-  EXPECT_TRUE(transact(port, dcm::ping(1), 1, 30ms).empty()) << "every byte corrupted: nothing decodes";
+  EXPECT_TRUE(transact(port, dcm::ping(1), 1, 30ms).empty())
+      << "every byte corrupted: nothing decodes";
 }
 
 }  // namespace

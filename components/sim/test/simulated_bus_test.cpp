@@ -59,11 +59,15 @@ TEST_F(SimBus, ReadAndWriteOfGoalPosition) {
 
 TEST_F(SimBus, ErrorNumbersOfWrites) {
   EXPECT_EQ(write_error(1, addr::kPresentPosition, le(5, 4)), ErrorNumber::kAccess) << "read only";
-  EXPECT_EQ(write_error(1, addr::kTorqueEnable, le(2, 1)), ErrorNumber::kDataRange) << "torque enable is 0 or 1";
-  EXPECT_EQ(write_error(1, addr::kGoalPosition, le(5, 2)), ErrorNumber::kDataLength) << "2 of 4 bytes";
-  EXPECT_EQ(write_error(1, addr::kGoalPosition + 1, le(5, 2)), ErrorNumber::kDataLength) << "inside an item";
+  EXPECT_EQ(write_error(1, addr::kTorqueEnable, le(2, 1)), ErrorNumber::kDataRange)
+      << "torque enable is 0 or 1";
+  EXPECT_EQ(write_error(1, addr::kGoalPosition, le(5, 2)), ErrorNumber::kDataLength)
+      << "2 of 4 bytes";
+  EXPECT_EQ(write_error(1, addr::kGoalPosition + 1, le(5, 2)), ErrorNumber::kDataLength)
+      << "inside an item";
   EXPECT_EQ(write_error(1, 14, le(0, 1)), ErrorNumber::kAccess) << "reserved address";
-  EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(300, 4)), ErrorNumber::kDataLimit) << "beyond velocity limit 210";
+  EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(300, 4)), ErrorNumber::kDataLimit)
+      << "beyond velocity limit 210";
   EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(-200, 4)), ErrorNumber::kNone);
 }
 
@@ -77,7 +81,8 @@ TEST_F(SimBus, EepromIsWritableOnlyWithTorqueOff) {
 TEST_F(SimBus, PositionLimitsBindOnlyInPositionMode) {
   EXPECT_EQ(write_error(1, 48, le(3000, 4)), ErrorNumber::kNone);  // max position limit
   EXPECT_EQ(write_error(1, addr::kGoalPosition, le(3500, 4)), ErrorNumber::kDataLimit);
-  EXPECT_EQ(write_error(1, addr::kOperatingMode, le(4, 1)), ErrorNumber::kNone);  // extended position
+  EXPECT_EQ(write_error(1, addr::kOperatingMode, le(4, 1)),
+            ErrorNumber::kNone);  // extended position
   EXPECT_EQ(write_error(1, addr::kGoalPosition, le(3500, 4)), ErrorNumber::kNone);
 }
 
@@ -135,14 +140,16 @@ TEST_F(SimBus, SyncWriteAndBulkWriteApplyPerDevice) {
   EXPECT_EQ(bus.device(1)->value("goal_position"), 100);
   EXPECT_EQ(bus.device(2)->value("goal_position"), 2048);
   EXPECT_EQ(bus.device(3)->value("goal_position"), 300);
-  const dcm::BulkWriteEntry bulk[] = {{2, addr::kGoalVelocity, le(50, 4)}, {3, addr::kTorqueEnable, le(1, 1)}};
+  const dcm::BulkWriteEntry bulk[] = {{2, addr::kGoalVelocity, le(50, 4)},
+                                      {3, addr::kTorqueEnable, le(1, 1)}};
   EXPECT_TRUE(bus.handle(dcm::bulk_write(bulk)).empty());
   EXPECT_EQ(bus.device(2)->value("goal_velocity"), 50);
   EXPECT_EQ(bus.device(3)->value("torque_enable"), 1);
 }
 
 TEST_F(SimBus, BulkReadReadsDifferentItemsPerDevice) {
-  const dcm::BulkReadEntry reads[] = {{2, addr::kPresentInputVoltage, 2}, {1, addr::kPresentTemperature, 1}};
+  const dcm::BulkReadEntry reads[] = {{2, addr::kPresentInputVoltage, 2},
+                                      {1, addr::kPresentTemperature, 1}};
   const auto replies = bus.handle(dcm::bulk_read(reads));
   ASSERT_EQ(replies.size(), 2u);
   EXPECT_EQ(replies[0].id, 2);
@@ -168,7 +175,8 @@ TEST_F(SimBus, FactoryResetAndReboot) {
   r = d.handle(dcm::factory_reset(9, 0xFF));
   EXPECT_EQ(r->id, 9);
   EXPECT_EQ(d.id(), 1) << "option 0xFF resets the ID too";
-  EXPECT_EQ(dcm::parse_status(*d.handle(dcm::factory_reset(1, 0x05)))->error, ErrorNumber::kDataRange);
+  EXPECT_EQ(dcm::parse_status(*d.handle(dcm::factory_reset(1, 0x05)))->error,
+            ErrorNumber::kDataRange);
   // Reboot: RAM to initial values, EEPROM kept.
   d.handle(dcm::write(1, addr::kReturnDelayTime, le(5, 1)));
   d.handle(dcm::write(1, addr::kTorqueEnable, le(1, 1)));
@@ -198,19 +206,22 @@ TEST_F(SimBus, TheBusWatchdogStopsAServoNobodySpeaksTo) {
   for (int i = 0; i < 9; ++i) {
     bus.step(milliseconds(10));
     const std::uint8_t ids[] = {1, 2};
-    bus.handle(dcm::sync_read(addr::kPresentPosition, 4, ids));  // being read counts as being spoken to
+    bus.handle(
+        dcm::sync_read(addr::kPresentPosition, 4, ids));  // being read counts as being spoken to
   }
   bus.step(milliseconds(90));
   EXPECT_EQ(bus.device(1)->value("goal_velocity"), 100);
   bus.step(milliseconds(20));  // 110 ms of silence
   EXPECT_EQ(bus.device(1)->value("goal_velocity"), 0);
   EXPECT_EQ(bus.device(1)->value("bus_watchdog"), -1);
-  EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(100, 4)), ErrorNumber::kDataRange);  // refused until cleared
+  EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(100, 4)),
+            ErrorNumber::kDataRange);  // refused until cleared
   EXPECT_EQ(write_error(1, addr::kBusWatchdog, le(0, 1)), ErrorNumber::kNone);
   EXPECT_EQ(write_error(1, addr::kGoalVelocity, le(100, 4)), ErrorNumber::kNone);
   // Servo 2 never had a watchdog armed, servo 3 no torque: neither stopped.
   EXPECT_EQ(bus.device(2)->value("bus_watchdog"), 0);
-  EXPECT_EQ(write_error(1, addr::kBusWatchdog, le(-1, 1)), ErrorNumber::kDataRange);  // -1 is the device's to set
+  EXPECT_EQ(write_error(1, addr::kBusWatchdog, le(-1, 1)),
+            ErrorNumber::kDataRange);  // -1 is the device's to set
 }
 
 TEST_F(SimBus, MalformedInstructionsAreAnsweredWithErrorsNotCrashes) {
@@ -219,7 +230,8 @@ TEST_F(SimBus, MalformedInstructionsAreAnsweredWithErrorsNotCrashes) {
   EXPECT_EQ(one(dcm::read(1, 140, 20)).error, ErrorNumber::kDataRange) << "read past the table";
   EXPECT_TRUE(bus.handle(Packet{dcm::kBroadcastId, 0x82, {0x84}}).empty()) << "short sync read";
   EXPECT_TRUE(bus.handle(Packet{dcm::kBroadcastId, 0x92, {1, 2, 3}}).empty()) << "short bulk read";
-  EXPECT_TRUE(bus.handle(Packet{dcm::kBroadcastId, 0x93, {1, 0x74, 0, 9, 0, 1}}).empty()) << "truncated bulk write";
+  EXPECT_TRUE(bus.handle(Packet{dcm::kBroadcastId, 0x93, {1, 0x74, 0, 9, 0, 1}}).empty())
+      << "truncated bulk write";
   EXPECT_EQ(bus.device(1)->value("goal_position"), 2048);
 }
 
@@ -244,7 +256,8 @@ TEST(SensorModules, AnswerPingAndBulkReadLikeAnyDevice) {
   EXPECT_EQ(dcm::get_le(dcm::parse_status(replies[1])->data, 0, 2), 1234u);
   std::vector<std::uint8_t> value;
   dcm::put_le(value, 5, 2);
-  EXPECT_EQ(bus.device(30)->write(128, value), dcm::ErrorNumber::kAccess) << "outputs are read only";
+  EXPECT_EQ(bus.device(30)->write(128, value), dcm::ErrorNumber::kAccess)
+      << "outputs are read only";
 }
 
 }  // namespace

@@ -42,16 +42,18 @@ TEST(OccupancyMap, TheDefaultFlatLoadsAsMapServerReadsIt) {
 
 TEST(OccupancyMap, RaysStopAtTheFirstBlockedCellExactly) {
   OccupancyMap map(100, 100, 0.1, 0.0, 0.0);
-  for (int iy = 0; iy < 100; ++iy) map.set(50, iy, OccupancyMap::Cell::kOccupied);  // wall at x = 5.0 m
+  for (int iy = 0; iy < 100; ++iy)
+    map.set(50, iy, OccupancyMap::Cell::kOccupied);  // wall at x = 5.0 m
   EXPECT_NEAR(map.raycast(2.0, 5.0, 0.0, 20), 3.0, 1e-9);
   EXPECT_NEAR(map.raycast(2.05, 5.05, M_PI / 4, 20), 2.95 * std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(map.raycast(2.0, 5.0, std::atan2(1, 3), 20), std::hypot(3.0, 1.0), 1e-9);
-  EXPECT_DOUBLE_EQ(map.raycast(2.0, 5.0, M_PI, 1.5), 1.5);   // away from the wall: max range
+  EXPECT_DOUBLE_EQ(map.raycast(2.0, 5.0, M_PI, 1.5), 1.5);  // away from the wall: max range
   EXPECT_NEAR(map.raycast(2.0, 5.0, M_PI, 20), 2.0, 1e-9);  // the map's edge is an obstacle
 }
 
 TEST(OccupancyMap, BadMapFilesNameTheProblem) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mavi_map_" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("mavi_map_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   auto error_of = [&](const std::string& yaml) {
     std::ofstream(dir / "m.yaml") << yaml;
@@ -64,18 +66,24 @@ TEST(OccupancyMap, BadMapFilesNameTheProblem) {
   };
   std::ofstream(dir / "tiny.pgm", std::ios::binary) << "P2\n2 2\n255\n0 255\n255 100\n";
   EXPECT_EQ(error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"), "");
-  EXPECT_NE(error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegat: 1\n").find("unknown key 'negat'"),
+  EXPECT_NE(error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegat: 1\n")
+                .find("unknown key 'negat'"),
             std::string::npos);
-  EXPECT_NE(error_of("resolution: 0.1\norigin: [0, 0, 0]\n").find("missing 'image'"), std::string::npos);
-  EXPECT_NE(error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n").find("rotated origin"), std::string::npos);
-  EXPECT_NE(error_of("image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n").find("cannot open"), std::string::npos);
-  EXPECT_NE(error_of("image: tiny.pgm\nresolution: -1\norigin: [0, 0, 0]\n").find("resolution"), std::string::npos);
+  EXPECT_NE(error_of("resolution: 0.1\norigin: [0, 0, 0]\n").find("missing 'image'"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n").find("rotated origin"),
+      std::string::npos);
+  EXPECT_NE(error_of("image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n").find("cannot open"),
+            std::string::npos);
+  EXPECT_NE(error_of("image: tiny.pgm\nresolution: -1\norigin: [0, 0, 0]\n").find("resolution"),
+            std::string::npos);
   // Pixel semantics: black occupied, white free, grey unknown; image row 0 is the top.
   error_of("image: tiny.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   const OccupancyMap map = OccupancyMap::load((dir / "m.yaml").string());
   EXPECT_EQ(map.cell(0, 1), OccupancyMap::Cell::kOccupied);  // top-left pixel 0
   EXPECT_EQ(map.cell(1, 1), OccupancyMap::Cell::kFree);
-  EXPECT_EQ(map.cell(1, 0), OccupancyMap::Cell::kUnknown);   // 100 → occupancy 0.61
+  EXPECT_EQ(map.cell(1, 0), OccupancyMap::Cell::kUnknown);  // 100 → occupancy 0.61
   std::filesystem::remove_all(dir);
 }
 
@@ -137,7 +145,8 @@ TEST(SimWorld, WheelsDriveTheBaseAndTheSensorsSeeTheWorld) {
   options.start = {1.0, 7.25, 0.0};
   SimWorld world(layout, OccupancyMap::load(kFlat), options);
   // All wheels forward at 2 rad/s (as joints: the mirrored right-hand motors turn the other way).
-  for (const char* role : {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"}) {
+  for (const char* role :
+       {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"}) {
     const dcm::DeviceSpec& spec = *layout.by_role(role);
     SimulatedDevice& d = *bus.device(spec.id);
     d.set_value("operating_mode", 1);
@@ -180,7 +189,9 @@ TEST(SimWorld, ABoxPutIntoTheWorldIsSeenAndTakenOutAgain) {
   EXPECT_GT(sonar0(), 2000) << "along the corridor";
   // A box 1 m ahead of the base's centre: sonar 0 (at 0.30 m) sees it at 0.70 m.
   EXPECT_EQ(world.place_box("crate", 2.0, 6.9, 2.4, 7.6), "");
-  EXPECT_EQ(world.map().cell(static_cast<int>((2.2 + 0.5) / 0.05), static_cast<int>((7.25 + 0.5) / 0.05)), OccupancyMap::Cell::kOccupied);
+  EXPECT_EQ(
+      world.map().cell(static_cast<int>((2.2 + 0.5) / 0.05), static_cast<int>((7.25 + 0.5) / 0.05)),
+      OccupancyMap::Cell::kOccupied);
   EXPECT_NEAR(sonar0(), 700, 40);
   // Bad boxes change nothing and say why.
   EXPECT_NE(world.place_box("crate", 5.0, 7.0, 5.5, 7.5), "") << "the name is in use";
@@ -222,7 +233,8 @@ double disparity_at(const RgbImage& left, const RgbImage& right, int u, int v) {
   for (int d = 0; d < 200; ++d) {
     double sad = 0;
     for (int dy = -7; dy <= 7; ++dy) {
-      for (int dx = -7; dx <= 7; ++dx) sad += std::abs(gray(left, u + dx, v + dy) - gray(right, u + dx - d, v + dy));
+      for (int dx = -7; dx <= 7; ++dx)
+        sad += std::abs(gray(left, u + dx, v + dy) - gray(right, u + dx - d, v + dy));
     }
     cost[static_cast<std::size_t>(d)] = sad;
     if (sad < best) {
@@ -267,7 +279,8 @@ TEST(StereoRenderer, OverALowObstacleTheWallBehindShows) {
   CameraModel camera;
   StereoRenderer renderer(map, {}, camera, 0.06, regions);
   RgbImage left, right;
-  renderer.render(head_pose(3.0, 5.0, 0.0, {0, 0, 1.2}, 0, 0.3, 0), left, right);  // tilted down 0.3 rad
+  renderer.render(head_pose(3.0, 5.0, 0.0, {0, 0, 1.2}, 0, 0.3, 0), left,
+                  right);  // tilted down 0.3 rad
   const double f = camera.focal_px();
   // A wall point seen at row v: the ray is α = atan((v − cy)/f) below the optical axis, which is
   // 0.3 rad below the horizon; it meets the wall 3 m away at t = 3 / cos(0.3 + α), whose depth
@@ -278,7 +291,8 @@ TEST(StereoRenderer, OverALowObstacleTheWallBehindShows) {
   };
   EXPECT_NEAR(disparity_at(left, right, 320, 100), wall_disparity(100), 0.5);
   // Low in the picture the block's side, 1.5 m ahead: about twice the wall's disparity.
-  const double wall = disparity_at(left, right, 320, 100), block = disparity_at(left, right, 320, 420);
+  const double wall = disparity_at(left, right, 320, 100),
+               block = disparity_at(left, right, 320, 420);
   EXPECT_GT(block, 1.6 * wall);
   const std::size_t px = (420u * 640 + 320) * 3;
   EXPECT_GT(left.data[px], 2 * left.data[px + 1]);  // red: the block's colour
@@ -289,7 +303,8 @@ TEST(WorldRegions, TheDefaultFlatsFurnitureAndBadEntries) {
   ASSERT_GE(regions.size(), 10u);
   EXPECT_EQ(regions[0].name, "bed");
   EXPECT_DOUBLE_EQ(regions[0].wall_height, 0.55);
-  const auto dir = std::filesystem::temp_directory_path() / ("mavi_regions_" + std::to_string(getpid()) + ".yaml");
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("mavi_regions_" + std::to_string(getpid()) + ".yaml");
   std::ofstream(dir) << "regions:\n  - {name: a, box: [1, 1, 0, 2], wall_height: 1}\n";
   EXPECT_THROW(load_world_regions(dir.string()), MapError);
   std::ofstream(dir) << "regions:\n  - {name: a, box: [0, 0, 1, 1], hight: 1}\n";

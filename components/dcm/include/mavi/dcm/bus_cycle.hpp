@@ -66,7 +66,7 @@ struct DeviceStatus {
   std::optional<double> voltage_v;  // servos: read in turn, one per cycle
   std::optional<double> temperature_c;
   std::chrono::nanoseconds health_read_at{0};
-  std::string problem;  // what is wrong, in words; empty when all is well
+  std::string problem;                     // what is wrong, in words; empty when all is well
   std::chrono::nanoseconds next_probe{0};  // missing devices: when to ping again
   // Missing devices: what the last probe found. A verdict is acted on when two probes in a row
   // find it: on a bus that is losing replies a late one can answer the wrong question once.
@@ -135,7 +135,8 @@ class BusCycle {
   void read_modules(std::chrono::nanoseconds now, CycleReport& report);
   void probe_missing(std::chrono::nanoseconds now, CycleReport& report);
   // The reply (or its absence) of one device in a read of the cycle; true if it brought data.
-  bool take_reply(DeviceStatus& d, const std::optional<Status>& reply, ReplyFault why_none, CycleReport& report);
+  bool take_reply(DeviceStatus& d, const std::optional<Status>& reply, ReplyFault why_none,
+                  CycleReport& report);
   void fault(DeviceStatus& d, CycleReport& report);
 
   BusMaster& master_;

@@ -1,7 +1,7 @@
 #pragma once
 // MAVI's bus layout: every device on the bus by ID, with its model, its role on the robot and, for
-// servos, how raw units map to the joint (operating mode, direction, zero offset, gear ratio or lead)
-// and the joint's limits in SI units (rad, or m for the lift). Loaded strictly from YAML
+// servos, how raw units map to the joint (operating mode, direction, zero offset, gear ratio or
+// lead) and the joint's limits in SI units (rad, or m for the lift). Loaded strictly from YAML
 // (params/robot_bus.yaml): an unknown key, a duplicate ID or role, a role on the wrong kind of
 // device or limits that do not make sense is an error naming the file and line.
 #include <cstdint>
@@ -30,15 +30,15 @@ struct DeviceSpec {
   std::string role;
   // Servos only:
   std::optional<OperatingMode> mode;
-  int direction = 1;             // +1: joint angle grows with encoder counts; -1: mounted mirrored
-  double offset = 0.0;           // joint value at encoder zero (rad, or m for the lift)
-  double gear_ratio = 1.0;       // motor turns per output turn
-  double lead_m_per_rev = 0.0;   // > 0: a linear joint (the lift), metres per output turn
-  std::optional<double> min;     // joint limits (rad, or m)
+  int direction = 1;            // +1: joint angle grows with encoder counts; -1: mounted mirrored
+  double offset = 0.0;          // joint value at encoder zero (rad, or m for the lift)
+  double gear_ratio = 1.0;      // motor turns per output turn
+  double lead_m_per_rev = 0.0;  // > 0: a linear joint (the lift), metres per output turn
+  std::optional<double> min;    // joint limits (rad, or m)
   std::optional<double> max;
-  double max_velocity = 0.0;     // rad/s or m/s; 0: the servo's own limit
-  double max_current = 0.0;      // A: Current Limit, and the start's Goal Current in current-based
-                                 // position mode; 0: the servo's own limit
+  double max_velocity = 0.0;  // rad/s or m/s; 0: the servo's own limit
+  double max_current = 0.0;   // A: Current Limit, and the start's Goal Current in current-based
+                              // position mode; 0: the servo's own limit
 
   bool is_servo() const { return mode.has_value(); }
   bool is_linear() const { return lead_m_per_rev > 0; }
@@ -69,7 +69,8 @@ class BusLayoutError : public std::runtime_error {
 
 // The roles a device may have on MAVI, and the kind of device each needs.
 const std::vector<std::string>& servo_roles();
-const std::vector<std::string>& sensor_roles();  // body_imu, head_imu, ultrasonic_0..11, force_sensing
+const std::vector<std::string>&
+sensor_roles();  // body_imu, head_imu, ultrasonic_0..11, force_sensing
 
 BusLayout load_bus_layout(const std::string& path);
 

@@ -43,7 +43,8 @@ class BusMaster {
   // Sends `instruction` and returns one entry per ID of `expected`, in that order: the device's
   // status, or nothing if it did not answer within `timeout` of the previous reply (the first:
   // of the instruction leaving the line), or its reply failed the CRC. last_faults() tells which.
-  std::vector<std::optional<Status>> transact(const Packet& instruction, std::span<const std::uint8_t> expected,
+  std::vector<std::optional<Status>> transact(const Packet& instruction,
+                                              std::span<const std::uint8_t> expected,
                                               std::chrono::microseconds timeout);
   const std::vector<ReplyFault>& last_faults() const { return faults_; }
 

@@ -16,13 +16,13 @@ namespace mavi::dcm {
 struct ControlItem {
   std::string name;
   std::uint16_t address;
-  std::uint8_t size;      // 1, 2 or 4 bytes, little endian
-  bool writable;          // false: read only
-  bool eeprom;            // EEPROM items are writable only with torque off
+  std::uint8_t size;  // 1, 2 or 4 bytes, little endian
+  bool writable;      // false: read only
+  bool eeprom;        // EEPROM items are writable only with torque off
   bool is_signed;
-  std::int64_t min;       // range of a write (data range error outside)
+  std::int64_t min;  // range of a write (data range error outside)
   std::int64_t max;
-  std::int64_t initial;   // value after power-up / factory reset
+  std::int64_t initial;  // value after power-up / factory reset
 };
 
 // A goal bounded at run time by a limit item (data limit error beyond it): |goal| <= limit, or

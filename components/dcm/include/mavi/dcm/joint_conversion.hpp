@@ -5,7 +5,8 @@
 //   linear joint:  q [m]   = offset + direction · counts / 4096 / gear_ratio · lead
 //   velocity:      q̇       = direction · units · (0.229 rpm = 0.023981 rad/s) / gear_ratio
 //                            (· lead / 2π for a linear joint)
-//   current:       I [A]   = units · 3.36 mA   (signed as the motor; joint_states multiplies by direction)
+//   current:       I [A]   = units · 3.36 mA   (signed as the motor; joint_states multiplies by
+//   direction)
 //
 // Commands are checked before they can reach a servo: NaN or Inf is rejected; a value beyond the
 // joint's limits (or max_velocity) is clamped and reported.
@@ -18,9 +19,9 @@
 namespace mavi::dcm {
 
 struct CheckedCommand {
-  std::int64_t raw = 0;       // ready for the control table
-  bool clamped = false;       // the request was beyond a limit
-  std::string problem;        // empty unless rejected or clamped
+  std::int64_t raw = 0;  // ready for the control table
+  bool clamped = false;  // the request was beyond a limit
+  std::string problem;   // empty unless rejected or clamped
 };
 
 class JointConversion {

@@ -21,7 +21,10 @@
 
 namespace mavi::dcm {
 
-enum class CommandMode : std::uint8_t { kPosition = 0, kVelocity = 1 };  // as mavi_msgs/JointCommand
+enum class CommandMode : std::uint8_t {
+  kPosition = 0,
+  kVelocity = 1
+};  // as mavi_msgs/JointCommand
 
 struct JointCommandView {
   std::uint8_t mode = 0;
@@ -34,7 +37,7 @@ struct JointCommandView {
 struct ServoGoal {
   const DeviceSpec* spec = nullptr;
   JointConversion conversion;
-  std::optional<std::int64_t> goal;  // goal position counts, or goal velocity units
+  std::optional<std::int64_t> goal;              // goal position counts, or goal velocity units
   std::optional<std::int64_t> profile_velocity;  // to be written when `profile_dirty`
   std::optional<std::int64_t> goal_current;      // to be written when `current_dirty`
   bool profile_dirty = false;
@@ -58,7 +61,8 @@ class JointGoals {
 
   // Velocity joints without an accepted command for longer than `timeout` get goal 0. Returns the
   // names of the joints stopped just now.
-  std::vector<std::string> enforce_watchdog(std::chrono::nanoseconds now, std::chrono::nanoseconds timeout);
+  std::vector<std::string> enforce_watchdog(std::chrono::nanoseconds now,
+                                            std::chrono::nanoseconds timeout);
 
   std::vector<ServoGoal>& servos() { return servos_; }
   const std::vector<ServoGoal>& servos() const { return servos_; }

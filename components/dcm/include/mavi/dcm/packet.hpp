@@ -13,8 +13,8 @@ namespace mavi::dcm {
 
 struct Packet {
   std::uint8_t id = 0;
-  std::uint8_t instruction = 0;       // raw: a decoder also reports instructions it does not know
-  std::vector<std::uint8_t> params;   // unstuffed
+  std::uint8_t instruction = 0;      // raw: a decoder also reports instructions it does not know
+  std::vector<std::uint8_t> params;  // unstuffed
   bool operator==(const Packet&) const = default;
 };
 
@@ -47,7 +47,8 @@ struct SyncWriteEntry {
   std::vector<std::uint8_t> data;  // exactly `length` bytes
 };
 // Throws std::invalid_argument if an entry's data is not `length` bytes long.
-Packet sync_write(std::uint16_t address, std::uint16_t length, std::span<const SyncWriteEntry> entries);
+Packet sync_write(std::uint16_t address, std::uint16_t length,
+                  std::span<const SyncWriteEntry> entries);
 
 struct BulkReadEntry {
   std::uint8_t id;
@@ -67,8 +68,8 @@ Packet bulk_write(std::span<const BulkWriteEntry> entries);
 struct Status {
   std::uint8_t id = 0;
   bool hardware_alert = false;
-  ErrorNumber error = ErrorNumber::kNone;   // may also hold a number the spec does not define
-  std::vector<std::uint8_t> data;           // the parameters after the ERROR byte
+  ErrorNumber error = ErrorNumber::kNone;  // may also hold a number the spec does not define
+  std::vector<std::uint8_t> data;          // the parameters after the ERROR byte
 };
 
 Packet make_status(std::uint8_t id, std::uint8_t error_byte, std::span<const std::uint8_t> data);

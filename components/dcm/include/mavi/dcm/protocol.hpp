@@ -35,13 +35,13 @@ enum class Instruction : std::uint8_t {
 // Bits 0..6 of a status packet's ERROR byte.
 enum class ErrorNumber : std::uint8_t {
   kNone = 0,
-  kResultFail = 1,    // the instruction could not be processed
-  kInstruction = 2,   // undefined instruction, or Action without Reg Write
-  kCrc = 3,           // the packet's CRC does not match
-  kDataRange = 4,     // the value is outside the address's range
-  kDataLength = 5,    // fewer bytes than the address needs
-  kDataLimit = 6,     // the value is beyond a configured limit
-  kAccess = 7,        // read-only / write-only address, or EEPROM with torque on
+  kResultFail = 1,   // the instruction could not be processed
+  kInstruction = 2,  // undefined instruction, or Action without Reg Write
+  kCrc = 3,          // the packet's CRC does not match
+  kDataRange = 4,    // the value is outside the address's range
+  kDataLength = 5,   // fewer bytes than the address needs
+  kDataLimit = 6,    // the value is beyond a configured limit
+  kAccess = 7,       // read-only / write-only address, or EEPROM with torque on
 };
 inline constexpr std::uint8_t kHardwareAlertBit = 0x80;
 

@@ -16,7 +16,8 @@ struct ImuReading {
   // by the BNO055's fusion) plus gravity put back along the fused orientation, in m/s².
   std::array<double, 3> linear_acceleration{};
   std::array<double, 3> linear_acceleration_without_gravity{};
-  std::uint8_t calibration = 0;  // 2 bits each, from the top: system, gyro, accelerometer, magnetometer
+  std::uint8_t calibration =
+      0;  // 2 bits each, from the top: system, gyro, accelerometer, magnetometer
   std::uint16_t sample_counter = 0;
   int system_calibration() const { return (calibration >> 6) & 3; }
 };

@@ -50,7 +50,8 @@ inline constexpr std::uint8_t kTypeInfo = 0x04;
 inline constexpr std::uint8_t kTypeHealth = 0x06;
 inline constexpr std::uint8_t kTypeSampleRate = 0x15;
 
-std::vector<std::uint8_t> encode_request(std::uint8_t command, std::span<const std::uint8_t> payload = {});
+std::vector<std::uint8_t> encode_request(std::uint8_t command,
+                                         std::span<const std::uint8_t> payload = {});
 
 struct Request {
   std::uint8_t command = 0;

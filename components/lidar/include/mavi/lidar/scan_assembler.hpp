@@ -10,10 +10,10 @@
 // `max_step_deg` from one sample to the next, and a sample counts only once the next one confirms
 // it; once the device's rhythm is learnt, a step must be one or two of its steps (±30 %) — a stray
 // 5-byte pattern in garbage that passes the protocol's two check bits may land near where a sample
-// is due, but then the next true sample does not follow it. A start flag counts only near 0° after the
-// revolution came round to near 360°. Only whole
-// revolutions (from one start flag to the next, with at least half the beams' worth of samples)
-// come out; the partial one after a (re)start is dropped.
+// is due, but then the next true sample does not follow it. A start flag counts only near 0° after
+// the revolution came round to near 360°. Only whole revolutions (from one start flag to the next,
+// with at least half the beams' worth of samples) come out; the partial one after a (re)start is
+// dropped.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -56,7 +56,7 @@ class ScanAssembler {
   Scan current_;
   bool assembling_ = false;
   double committed_angle_deg_ = 0;
-  std::vector<Sample> held_;  // candidates, until the next sample confirms one of them
+  std::vector<Sample> held_;      // candidates, until the next sample confirms one of them
   double expected_step_deg_ = 0;  // the device's rhythm, learnt from confirmed steps
   std::uint64_t steps_seen_ = 0;
   double started_s_ = 0;

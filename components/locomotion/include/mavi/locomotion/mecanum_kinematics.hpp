@@ -9,8 +9,8 @@
 // front-right and rear-left (seen from above, the contact rollers form an X).
 //
 // Derivation. The wheel hub moves with the body: v_i = (v_x − ω y_i, v_y + ω x_i). The wheel drives
-// its contact point forward at r·ω_i; the roller there rolls freely across its axis and cannot slide
-// along it, so the velocity left to the roller has no component along a_i:
+// its contact point forward at r·ω_i; the roller there rolls freely across its axis and cannot
+// slide along it, so the velocity left to the roller has no component along a_i:
 //     (v_i − r ω_i x̂) · a_i = 0
 //     ⇒ r ω_i cos 45° = (v_x − ω y_i) cos 45° + s_i (v_y + ω x_i) sin 45°
 //     ⇒ r ω_i = v_x + s_i v_y + (s_i x_i − y_i) ω.

@@ -19,9 +19,9 @@ struct Pose2D {
 };
 
 struct OdometryNoise {
-  double position_per_m = 0.0004;   // k_d, m² per m travelled (2 cm per m, 1 σ)
-  double yaw_per_rad = 0.0025;      // k_θ, rad² per rad turned (5 % of the rotation)
-  double yaw_per_m = 0.0001;        // k_dθ, rad² per m travelled
+  double position_per_m = 0.0004;  // k_d, m² per m travelled (2 cm per m, 1 σ)
+  double yaw_per_rad = 0.0025;     // k_θ, rad² per rad turned (5 % of the rotation)
+  double yaw_per_m = 0.0001;       // k_dθ, rad² per m travelled
 };
 
 Pose2D integrate_arc(const Pose2D& p, const Twist2D& t, double dt);
@@ -34,7 +34,7 @@ class Odometry {
 
   const Pose2D& pose() const { return pose_; }
   const std::array<double, 9>& covariance() const { return p_; }  // row-major, x y yaw
-  double distance() const { return distance_; }                    // travelled, m
+  double distance() const { return distance_; }                   // travelled, m
 
  private:
   OdometryNoise noise_;

@@ -11,9 +11,9 @@
 namespace mavi::locomotion {
 
 struct AxisLimits {
-  double max_velocity = 0.5;       // m/s or rad/s
-  double max_acceleration = 0.5;   // per s
-  double max_deceleration = 1.0;   // per s
+  double max_velocity = 0.5;      // m/s or rad/s
+  double max_acceleration = 0.5;  // per s
+  double max_deceleration = 1.0;  // per s
 };
 
 class VelocityLimiter {

@@ -14,8 +14,8 @@
 namespace mavi::locomotion {
 
 struct YawFusionOptions {
-  double gyro_weight = 0.98;     // α
-  double bias_gain = 0.02;       // g, per gyro sample at standstill
+  double gyro_weight = 0.98;  // α
+  double bias_gain = 0.02;    // g, per gyro sample at standstill
   double stale_after_s = 0.05;
 };
 

@@ -32,16 +32,17 @@ struct ArmControllerOptions {
   double collision_force_n = 15.0;
   double collision_time_s = 0.05;
   double twist_timeout_s = 0.2;
-  double max_linear_speed = 0.20;   // m/s of a teleop twist
-  double max_angular_speed = 1.0;   // rad/s
-  double goal_tolerance = 0.01;     // rad (m for the lift, /10) between the final setpoint and the measured joints
-  double settle_time_s = 3.0;       // after the plan's end, to come within tolerance
-  double tracking_limit = 0.35;     // rad (m for the lift, /10)
+  double max_linear_speed = 0.20;  // m/s of a teleop twist
+  double max_angular_speed = 1.0;  // rad/s
+  double goal_tolerance =
+      0.01;  // rad (m for the lift, /10) between the final setpoint and the measured joints
+  double settle_time_s = 3.0;    // after the plan's end, to come within tolerance
+  double tracking_limit = 0.35;  // rad (m for the lift, /10)
   // Velocity feedforward: a servo's position loop, ω = Kp (goal − q), lags a goal that moves at q̇
-  // by q̇ / Kp. Sending goal = q_d + q̇_d / Kp along a plan cancels that lag exactly for a first-order
-  // loop, so the joints stay together on the path instead of each trailing by its own speed. 1/Kp:
-  // the simulated MX-106's position gain is 8 /s (a real one at the default Position P Gain of 850
-  // is near 6.6 /s); 0 turns it off.
+  // by q̇ / Kp. Sending goal = q_d + q̇_d / Kp along a plan cancels that lag exactly for a
+  // first-order loop, so the joints stay together on the path instead of each trailing by its own
+  // speed. 1/Kp: the simulated MX-106's position gain is 8 /s (a real one at the default Position P
+  // Gain of 850 is near 6.6 /s); 0 turns it off.
   double servo_lag_s = 0.125;
 };
 
@@ -65,7 +66,8 @@ class ArmController {
   // nullopt: accepted. Otherwise the reason it was refused (then nothing changes but the status).
   std::optional<std::string> pose_goal(const ArmPose& goal);  // in the arm frame
   std::optional<std::string> joint_goal(const std::array<std::optional<double>, 6>& goal);
-  std::optional<std::string> twist(const Vec3& linear, const Vec3& angular, double now);  // arm frame
+  std::optional<std::string> twist(const Vec3& linear, const Vec3& angular,
+                                   double now);  // arm frame
   void stop(const std::string& why);
   // Records a goal refused before it reached the controller (a wrong frame, an unknown joint).
   void refuse(const std::string& reason);
@@ -74,7 +76,9 @@ class ArmController {
   std::optional<JointVector> step(const MeasuredJoints& measured, double now);
 
   const ArmStatusView& status() const { return status_; }
-  const JointVector& setpoint() const { return setpoint_; }  // where the arm is held (no feedforward lead)
+  const JointVector& setpoint() const {
+    return setpoint_;
+  }  // where the arm is held (no feedforward lead)
   bool started() const { return measured_once_; }
   std::uint64_t status_version() const { return version_; }  // grows with every change of status
   const Wrench& wrench() const { return wrench_; }
@@ -90,7 +94,9 @@ class ArmController {
   // reading (the estimate stands).
   double estimate_wrench();
   void teleop_step(double dt);
-  double scale(std::size_t j) const { return j == 0 ? 0.1 : 1.0; }  // the lift's metres against radians
+  double scale(std::size_t j) const {
+    return j == 0 ? 0.1 : 1.0;
+  }  // the lift's metres against radians
 
   ArmDescription arm_;
   ArmControllerOptions options_;

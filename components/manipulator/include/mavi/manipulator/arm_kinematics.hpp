@@ -18,7 +18,8 @@
 //   and at the origin, the angle β between w and link l1,
 //     cos β = (ρ² + l1² − l2²) / (2 l1 ρ)   — ρ² + l1² − l2², not the paper's argument —,
 //     θ1 = atan2(w_y, w_x) − β for θ2 ≥ 0, + β for θ2 < 0;
-//   θ3 = φ − θ1 − θ2 (the paper writes ψ here: the roll has nothing to do with it), wrapped to (−π, π].
+//   θ3 = φ − θ1 − θ2 (the paper writes ψ here: the roll has nothing to do with it), wrapped to (−π,
+//   π].
 // Failures are typed, never NaN: a non-finite target; ρ outside [|l1 − l2|, l1 + l2] or d0 outside
 // the lift (out of reach); ρ ≈ 0, the wrist over the first axis, where θ1 is undetermined
 // (singular); a joint beyond its limit.
@@ -42,7 +43,7 @@ struct JointLimits {
 };
 
 struct ArmPose {
-  double x = 0, y = 0, z = 0;  // the tool point, m, in the arm frame
+  double x = 0, y = 0, z = 0;           // the tool point, m, in the arm frame
   double pitch = 0, yaw = 0, roll = 0;  // θ, φ, ψ
 };
 
@@ -61,9 +62,11 @@ struct IkResult {
 ArmPose forward_kinematics(const ArmGeometry& g, const JointVector& q);
 
 // One branch.
-IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p, Branch branch);
+IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p,
+                            Branch branch);
 // Both branches tried; the solution nearest `current` (joint-space distance) wins.
-IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p, const JointVector& current);
+IkResult inverse_kinematics(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p,
+                            const JointVector& current);
 
 bool reachable(const ArmGeometry& g, const JointLimits& limits, const ArmPose& p);
 // For teleoperation that pushes past the workspace: the pose with the wrist's distance clamped

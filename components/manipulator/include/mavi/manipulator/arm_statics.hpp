@@ -34,11 +34,11 @@ JointVector gravity_forces(const ArmStatics& s, const JointVector& q);
 double amps_per_unit_force(const ArmStatics& s, std::size_t j);
 // τ_motor from the joints' currents (A, signed as the joint), velocities (m/s, rad/s) and
 // accelerations (m/s², rad/s²).
-JointVector motor_forces(const ArmStatics& s, const JointVector& currents, const JointVector& velocities,
-                         const JointVector& accelerations);
+JointVector motor_forces(const ArmStatics& s, const JointVector& currents,
+                         const JointVector& velocities, const JointVector& accelerations);
 // τ_contact = −τ_motor − τ_gravity.
-JointVector contact_forces(const ArmStatics& s, const JointVector& q, const JointVector& currents, const JointVector& velocities,
-                           const JointVector& accelerations);
+JointVector contact_forces(const ArmStatics& s, const JointVector& q, const JointVector& currents,
+                           const JointVector& velocities, const JointVector& accelerations);
 // The motor's rad/s (or rad/s²) for joint j's m/s or rad/s: the lift's screw turns 2π per lead.
 double motor_rate(const ArmStatics& s, std::size_t j, double joint_rate);
 // W from τ_contact at q.

@@ -44,18 +44,22 @@ struct PlanResult {
   bool ok() const { return plan.has_value(); }
 };
 
-// A joint-space move: every joint from start to goal in proportion (a straight line in joint space),
-// time-scaled in the same way. Fails typed on a non-finite goal or one beyond a joint limit.
-PlanResult plan_joint_move(const JointLimits& limits, const JointMotionLimits& motion, const JointVector& start, const JointVector& goal);
+// A joint-space move: every joint from start to goal in proportion (a straight line in joint
+// space), time-scaled in the same way. Fails typed on a non-finite goal or one beyond a joint
+// limit.
+PlanResult plan_joint_move(const JointLimits& limits, const JointMotionLimits& motion,
+                           const JointVector& start, const JointVector& goal);
 
 // Sets times, speeds and duration of a plan whose samples (at least 3) are set (see above).
 void time_scale(CartesianPlan& plan, const JointMotionLimits& motion);
 
 // The elbow branch a move from `start` keeps: the sign of θ2, or with θ2 = 0 (a stretched elbow,
 // on both) the branch of the goal's solution nearest the start.
-Branch branch_for(const ArmGeometry& g, const JointLimits& limits, const JointVector& start, const ArmPose& goal);
+Branch branch_for(const ArmGeometry& g, const JointLimits& limits, const JointVector& start,
+                  const ArmPose& goal);
 
-PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits, const JointMotionLimits& motion,
-                              const JointVector& start, const ArmPose& goal);
+PlanResult plan_straight_line(const ArmGeometry& g, const JointLimits& limits,
+                              const JointMotionLimits& motion, const JointVector& start,
+                              const ArmPose& goal);
 
 }  // namespace mavi::manipulator

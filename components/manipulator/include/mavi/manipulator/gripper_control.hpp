@@ -17,10 +17,10 @@ namespace mavi::manipulator {
 
 struct GripperTuning {
   double default_force_n = 20.0;
-  double max_force_n = 60.0;     // what a command may ask for at most
-  double stall_speed = 0.05;     // rad/s
+  double max_force_n = 60.0;  // what a command may ask for at most
+  double stall_speed = 0.05;  // rad/s
   double stall_time_s = 0.2;
-  double tolerance = 0.03;       // rad
+  double tolerance = 0.03;  // rad
 };
 
 enum class GripperAction { kOpen, kClose, kMove };

@@ -13,7 +13,8 @@ struct NumericIkResult {
   bool converged = false;
 };
 
-NumericIkResult numeric_ik(const ArmGeometry& g, const ArmPose& target, const JointVector& start, double tolerance = 1e-9,
-                           int max_iterations = 200, double damping = 1e-3);
+NumericIkResult numeric_ik(const ArmGeometry& g, const ArmPose& target, const JointVector& start,
+                           double tolerance = 1e-9, int max_iterations = 200,
+                           double damping = 1e-3);
 
 }  // namespace mavi::manipulator

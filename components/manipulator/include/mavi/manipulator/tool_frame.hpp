@@ -24,8 +24,10 @@ struct Quat {
 
 // nullopt for a non-finite input or a quaternion far from unit length (|q| outside [0.9, 1.1]: a
 // typo, not rounding); a near-unit one is normalized.
-std::optional<ArmPose> arm_pose_from_base(const ArmMount& mount, const Vec3& position, const Quat& orientation);
-void base_from_arm_pose(const ArmMount& mount, const ArmPose& pose, Vec3& position, Quat& orientation);
+std::optional<ArmPose> arm_pose_from_base(const ArmMount& mount, const Vec3& position,
+                                          const Quat& orientation);
+void base_from_arm_pose(const ArmMount& mount, const ArmPose& pose, Vec3& position,
+                        Quat& orientation);
 // A vector (a velocity, a force) from base_link into the arm frame, and back.
 Vec3 to_arm_frame(const ArmMount& mount, const Vec3& v);
 Vec3 to_base_frame(const ArmMount& mount, const Vec3& v);

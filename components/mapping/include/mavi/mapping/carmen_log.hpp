@@ -51,7 +51,7 @@ struct LaserReading {
 struct CarmenLog {
   std::vector<LaserReading> scans;  // in file order: Intel's stamps step back, never sorted
   std::size_t odom_lines = 0;
-  std::size_t skipped_lines = 0;  // comments, blank lines and messages not read
+  std::size_t skipped_lines = 0;              // comments, blank lines and messages not read
   std::map<std::string, std::string> params;  // PARAM name → value (the last one written wins)
   // FLASER scans whose laser offset (from the line's two poses) disagrees with the PARAM
   // robot_frontlaser_offset (the laser's distance ahead of the robot's centre) by more than

@@ -11,8 +11,8 @@ namespace mavi::mapping {
 
 struct ScanInput {
   double stamp = 0;
-  Pose2 odom;                 // robot pose in the odometry frame
-  Pose2 laser_offset;         // laser pose in the robot frame
+  Pose2 odom;                                                // robot pose in the odometry frame
+  Pose2 laser_offset;                                        // laser pose in the robot frame
   double angle_min = 0, angle_increment = 0, max_range = 0;  // readings >= max_range: no return
   std::vector<float> ranges;
 };

@@ -41,26 +41,27 @@
 namespace mavi::mapping {
 
 struct SlamParams {
-  double resolution = 0.05;        // m per cell
+  double resolution = 0.05;  // m per cell
   int particles = 30;
-  double linear_update = 0.2;      // m travelled between updates
-  double angular_update = 0.2;     // rad turned between updates
-  double min_range = 0.05;         // m; shorter readings are dropped
-  double usable_range = 15.0;      // m; longer readings only clear space up to here
+  double linear_update = 0.2;   // m travelled between updates
+  double angular_update = 0.2;  // rad turned between updates
+  double min_range = 0.05;      // m; shorter readings are dropped
+  double usable_range = 15.0;   // m; longer readings only clear space up to here
   // A beam without a return (+inf, or at max_range) clears up to usable_range or the sensor's
   // max_range, the shorter. Off by default: a real lidar also misses dark and shiny surfaces.
   // On in the simulator (slam_sim.yaml), whose lidar misses nothing within its range.
   bool clear_on_no_return = false;
-  double likelihood_sigma = 0.5;   // σ of an end point's (1 − occupancy)
-  double likelihood_gain = 1.0;    // g (1: measured best on Intel, 0.023 m against 0.029 m with 3)
+  double likelihood_sigma = 0.5;  // σ of an end point's (1 − occupancy)
+  double likelihood_gain = 1.0;   // g (1: measured best on Intel, 0.023 m against 0.029 m with 3)
   // Odometry noise (standard deviations), as Gmapping's srr, srt, str, stt: translation per
   // metre and per radian, rotation per metre and per radian of the motion since the last update.
   double srr = 0.1, srt = 0.1, str = 0.1, stt = 0.2;
   double min_translation_sigma = 0.01, min_rotation_sigma = 0.01;  // m, rad
-  double resample_threshold = 0.5;  // of N
-  double occupied_above = 0.25;     // hits / visits over which a cell shows occupied
-  bool prior_in_match = false;      // the matcher looks for the mode of likelihood × motion model
-                                    // (off: the mode of the likelihood alone, 0.023 m against 0.024 m on Intel)
+  double resample_threshold = 0.5;                                 // of N
+  double occupied_above = 0.25;  // hits / visits over which a cell shows occupied
+  bool prior_in_match =
+      false;  // the matcher looks for the mode of likelihood × motion model
+              // (off: the mode of the likelihood alone, 0.023 m against 0.024 m on Intel)
   // Added to every range for matching only (m). A map drawn with solid cells (a floor plan, the
   // simulator's world, map_server files made from them) has its surfaces on the cells' edges; a
   // laser's hits, and a SLAM map made from them, put them at the centres of the cells hit, where
@@ -69,9 +70,9 @@ struct SlamParams {
   // are not balanced by opposite ones: 2–3 cm along the flat's corridor. Half a cell
   // (localization.yaml) puts the end points where such a map has its surfaces' centres.
   double match_range_offset = 0.0;
-  int max_match_points = 360;       // points used for matching (every k-th beam beyond that)
+  int max_match_points = 360;  // points used for matching (every k-th beam beyond that)
   MatcherParams matcher;
-  LaserOdometryParams odometry;     // the motion input; odometry.enabled = false: wheel odometry alone
+  LaserOdometryParams odometry;  // the motion input; odometry.enabled = false: wheel odometry alone
 
   BeamLimits beam_limits() const { return {min_range, usable_range, clear_on_no_return}; }
 
@@ -88,7 +89,7 @@ struct PoseEstimate {
 struct SlamStats {
   std::size_t scans = 0, updates = 0, resamples = 0, rejected_matches = 0;
   std::size_t odometry_corrected = 0, odometry_rejected = 0;  // scans, see LaserOdometry
-  double neff = 0;             // after the last update, as a share of N
+  double neff = 0;  // after the last update, as a share of N
 };
 
 class RbpfSlam {
@@ -100,7 +101,8 @@ class RbpfSlam {
 
   // Localization only: the map is fixed to `map` (cells occupied, free, unknown) and the particles
   // start around `initial` with the given standard deviations (m, m, rad).
-  void localize_in(const OccupancyGrid& map, const Pose2& initial, const Eigen::Vector3d& initial_std);
+  void localize_in(const OccupancyGrid& map, const Pose2& initial,
+                   const Eigen::Vector3d& initial_std);
   bool localizing() const { return fixed_map_; }
 
   // The first scan starts the map at `initial` (default: the map frame's origin).
@@ -114,7 +116,7 @@ class RbpfSlam {
   // the second is spread over the scans before it in proportion to the motion (the particle's
   // own poses there are odometry from the first).
   std::vector<Pose2> trajectory() const;
-  OccupancyGrid map() const;               // the best particle's
+  OccupancyGrid map() const;  // the best particle's
   const TiledMap& best_map() const;
   const SlamStats& stats() const { return stats_; }
   const SlamParams& params() const { return params_; }
@@ -136,7 +138,7 @@ class RbpfSlam {
   bool started_ = false, fixed_map_ = false;
   Pose2 initial_pose_;
   LaserOdometry odometry_;
-  Pose2 update_odom_;              // the laser odometry at the last update
+  Pose2 update_odom_;                  // the laser odometry at the last update
   double travelled_ = 0, turned_ = 0;  // since the last update
   SlamStats stats_;
 };

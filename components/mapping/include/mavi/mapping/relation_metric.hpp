@@ -55,7 +55,7 @@ struct RelationError {
 // order (Intel's stamps step back); among equal stamps the first in the trajectory is taken.
 // Throws std::runtime_error for a negative or NaN tolerance, or a trajectory stamp or pose
 // that is not finite.
-RelationError relation_error(const std::vector<StampedPose>& trajectory, const std::vector<Relation>& relations,
-                             double tolerance = 1e-3);
+RelationError relation_error(const std::vector<StampedPose>& trajectory,
+                             const std::vector<Relation>& relations, double tolerance = 1e-3);
 
 }  // namespace mavi::mapping

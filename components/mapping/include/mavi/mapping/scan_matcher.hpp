@@ -28,8 +28,8 @@ struct MatcherParams {
 
 struct MatchResult {
   Pose2 pose;
-  double cost = 0;             // Σ r² at level 0 (the prior's term not included)
-  Eigen::Matrix3d jtj;         // JᵀJ of the scan's residuals at level 0 at the pose (no prior)
+  double cost = 0;      // Σ r² at level 0 (the prior's term not included)
+  Eigen::Matrix3d jtj;  // JᵀJ of the scan's residuals at level 0 at the pose (no prior)
   int points = 0;
 };
 
@@ -42,8 +42,9 @@ struct MatchPrior {
   double weight = 1;
 };
 
-MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& guess,
-                       const MatcherParams& params = {}, const MatchPrior* prior = nullptr);
+MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points,
+                       const Pose2& guess, const MatcherParams& params = {},
+                       const MatchPrior* prior = nullptr);
 
 // Σ r² at level 0 for the points at a pose (the score the proposal samples).
 double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& pose);

@@ -52,7 +52,9 @@ class TiledMap {
     if (tile == nullptr) return 0.0f;
     const int mask = (1 << shift) - 1;
     const int local = ((iy & mask) << shift) | (ix & mask);
-    return level == 0 ? tile->level0[local] : level == 1 ? tile->level1[local] : tile->level2[local];
+    return level == 0   ? tile->level0[local]
+           : level == 1 ? tile->level1[local]
+                        : tile->level2[local];
   }
   // Hits and visits of a finest-level cell (0, 0 outside).
   std::pair<int, int> counts(int ix, int iy) const;

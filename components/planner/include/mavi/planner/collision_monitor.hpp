@@ -20,7 +20,7 @@ struct Twist2 {
 };
 
 struct ObstaclePoint {
-  double x, y;        // m, in base_link
+  double x, y;         // m, in base_link
   const char* source;  // "lidar", "ultrasonic_3", …: for the reason given
 };
 
@@ -28,17 +28,17 @@ struct CollisionMonitorParams {
   // The footprint about base_link: the simulated MAVI's body, 0.66 m × 0.60 m (mecanum_plant.hpp;
   // the wheels alone reach 0.30 m ahead of the centre: ±0.225 m plus their 0.076 m radius).
   double half_length = 0.33, half_width = 0.30;
-  double stop_margin = 0.05;   // m around the footprint: contact
-  double slow_margin = 0.30;   // m around the footprint: slow
+  double stop_margin = 0.05;  // m around the footprint: contact
+  double slow_margin = 0.30;  // m around the footprint: slow
   double slow_factor = 0.4;
-  double horizon_s = 0.5;      // time to contact kept: about the time the base needs to stop
-  double min_scale = 0.1;      // below this the command stops
-  void validate() const;       // throws std::invalid_argument
+  double horizon_s = 0.5;  // time to contact kept: about the time the base needs to stop
+  double min_scale = 0.1;  // below this the command stops
+  void validate() const;   // throws std::invalid_argument
 };
 
 struct MonitorResult {
   enum class Action { kFree, kSlow, kStop };
-  Twist2 command;      // what may be sent
+  Twist2 command;  // what may be sent
   Action action = Action::kFree;
   double scale = 1;    // command = scale × the command given
   std::string reason;  // empty when free
@@ -47,7 +47,7 @@ struct MonitorResult {
 // Signed distance from a point (base_link) to the footprint grown by `margin`: < 0 inside.
 double footprint_distance(const CollisionMonitorParams& p, double margin, double x, double y);
 
-MonitorResult monitor_command(const CollisionMonitorParams& params, const std::vector<ObstaclePoint>& points,
-                              const Twist2& command);
+MonitorResult monitor_command(const CollisionMonitorParams& params,
+                              const std::vector<ObstaclePoint>& points, const Twist2& command);
 
 }  // namespace mavi::planner

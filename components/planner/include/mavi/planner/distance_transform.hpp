@@ -10,7 +10,7 @@
 namespace mavi::planner {
 
 // `obstacle`: width × height, row-major, non-zero = obstacle. Returns distances in cells.
-std::vector<float> euclidean_distance_transform(const std::vector<std::uint8_t>& obstacle, int width,
-                                                int height);
+std::vector<float> euclidean_distance_transform(const std::vector<std::uint8_t>& obstacle,
+                                                int width, int height);
 
 }  // namespace mavi::planner

@@ -24,10 +24,10 @@ namespace mavi::planner {
 
 struct ReferenceResult {
   bool found = false;
-  std::vector<Pose2D> path;   // map frame; the headings are the start's, then the goal's
-  double length_m = 0;        // of `path`
-  std::size_t expanded = 0;   // Theta* expansions
-  double ms = 0;              // wall time
+  std::vector<Pose2D> path;  // map frame; the headings are the start's, then the goal's
+  double length_m = 0;       // of `path`
+  std::size_t expanded = 0;  // Theta* expansions
+  double ms = 0;             // wall time
 };
 
 // Poses in the map frame. Not found: a pose outside the grid or no passable chain of cells.

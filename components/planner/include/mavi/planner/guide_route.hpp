@@ -39,7 +39,7 @@ class GuideRoute {
 };
 
 // Empty when there is no route over passable blocks.
-GuideRoute guide_route(const PlanningMap& map, double start_x, double start_y, double goal_x, double goal_y,
-                       double block_m = 0.2);
+GuideRoute guide_route(const PlanningMap& map, double start_x, double start_y, double goal_x,
+                       double goal_y, double block_m = 0.2);
 
 }  // namespace mavi::planner

@@ -25,9 +25,11 @@ int motion_steps(const PlanningMap& map, const Pose2D& a, const Pose2D& b);
 
 // Whether the poses at t = 1/n … 1 are valid (a itself is not checked). On failure, if
 // last_valid_t is given, it receives the largest checked t whose pose was valid (0 if none).
-bool motion_valid(const PlanningMap& map, const Pose2D& a, const Pose2D& b, double* last_valid_t = nullptr);
+bool motion_valid(const PlanningMap& map, const Pose2D& a, const Pose2D& b,
+                  double* last_valid_t = nullptr);
 
-// Every pose of the path valid and every motion between consecutive poses valid. An empty path is not valid.
+// Every pose of the path valid and every motion between consecutive poses valid. An empty path is
+// not valid.
 bool path_valid(const PlanningMap& map, const std::vector<Pose2D>& path);
 
 // Length in x, y (m); the heading's turning is not counted.

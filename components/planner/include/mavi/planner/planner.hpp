@@ -9,7 +9,8 @@
 //   rrtstar           RRT* (Karaman & Frazzoli, IJRR 2011)
 //   informed_rrtstar  Informed RRT* (Gammell, Srinivasa & Barfoot, IROS 2014)
 //   bitstar           BIT* (Gammell, Srinivasa & Barfoot, ICRA 2015)
-//   prmstar           PRM* (Karaman & Frazzoli 2011), grown single-threaded (deterministic_prm_star)
+//   prmstar           PRM* (Karaman & Frazzoli 2011), grown single-threaded
+//   (deterministic_prm_star)
 // with the objective path length + weight × ∫ cost ds (clearance_objective), motions checked as
 // path_check.hpp does, and samples favouring a coarse route (guide_route.hpp, guided_sampler).
 // Then it simplifies the path by counts (OMPL's PathSimplifier: vertex reduction, shortcuts),
@@ -67,36 +68,39 @@ struct PlanRequest {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kInvalidInput;
-  std::vector<Pose2D> path;         // start … goal, map frame; empty unless kOk
+  std::vector<Pose2D> path;  // start … goal, map frame; empty unless kOk
   double length_m = 0;
-  double planning_ms = 0;           // the whole call
-  std::string message;              // why, for anything but kOk; what was done otherwise
-  bool budget_cut = false;          // the time budget, not the iteration count, ended planning
-  double planner_ms = 0;            // of which OMPL's solve
-  double simplify_ms = 0;           // and the simplification
-  std::uint64_t iterations = 0;     // the planner's iterations (termination-condition looks)
+  double planning_ms = 0;        // the whole call
+  std::string message;           // why, for anything but kOk; what was done otherwise
+  bool budget_cut = false;       // the time budget, not the iteration count, ended planning
+  double planner_ms = 0;         // of which OMPL's solve
+  double simplify_ms = 0;        // and the simplification
+  std::uint64_t iterations = 0;  // the planner's iterations (termination-condition looks)
   std::uint64_t first_solution_iteration = 0;  // 0: none
 };
 
 // Tuning; the defaults are what the benchmark (mavi_bench_planner) was measured with.
 struct PlannerParams {
-  double clearance_weight = 1.0;       // objective: length + this × ∫ cost ds
-  double turn_weight = 0.5;            // m of length a radian of turning counts as (OMPL's SE(2) default)
-  double range_m = 5.0;                // RRT*, Informed RRT*: the longest extension
-  double goal_bias = 0.05;             // RRT*, Informed RRT*
+  double clearance_weight = 1.0;  // objective: length + this × ∫ cost ds
+  double turn_weight = 0.5;  // m of length a radian of turning counts as (OMPL's SE(2) default)
+  double range_m = 5.0;      // RRT*, Informed RRT*: the longest extension
+  double goal_bias = 0.05;   // RRT*, Informed RRT*
   unsigned bitstar_samples_per_batch = 400;
-  double extra_iterations_factor = 0.75;  // after the first solution at look N: max(min_extra, this · N) more
+  double extra_iterations_factor =
+      0.75;  // after the first solution at look N: max(min_extra, this · N) more
   unsigned min_extra_iterations = 200;
-  double guide_probability = 0.5;      // share of samples near the guide route (guide_route.hpp); 0: none
-  double guide_spread_m = 1.0;         // their Gaussian offset from it
-  double guide_block_m = 0.2;          // the route's block size
+  double guide_probability =
+      0.5;                      // share of samples near the guide route (guide_route.hpp); 0: none
+  double guide_spread_m = 1.0;  // their Gaussian offset from it
+  double guide_block_m = 0.2;   // the route's block size
   bool simplify = true;
-  unsigned simplify_passes = 5;        // at most; a pass that changes nothing ends it
-  unsigned shortcut_attempts = 200;    // per pass
+  unsigned simplify_passes = 5;      // at most; a pass that changes nothing ends it
+  unsigned shortcut_attempts = 200;  // per pass
 };
 
 bool is_known_planner(const std::string& name);
 
-PlanResult plan(const PlanningMap& map, const PlanRequest& request, const PlannerParams& params = {});
+PlanResult plan(const PlanningMap& map, const PlanRequest& request,
+                const PlannerParams& params = {});
 
 }  // namespace mavi::planner

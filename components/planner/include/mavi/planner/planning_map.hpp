@@ -41,9 +41,9 @@ namespace mavi::planner {
 
 struct PlanningMapParams {
   Footprint footprint;
-  int occupied_threshold = 50;     // cells >= this are obstacles
+  int occupied_threshold = 50;  // cells >= this are obstacles
   bool unknown_is_obstacle = true;
-  double preferred_gap_m = 0.3;    // no cost once the footprint's side is this far from obstacles
+  double preferred_gap_m = 0.3;  // no cost once the footprint's side is this far from obstacles
 };
 
 class PlanningMap {
@@ -104,10 +104,10 @@ class PlanningMap {
   double resolution_ = 0.05;
   double origin_x_ = 0, origin_y_ = 0, origin_yaw_ = 0;
   double rho_ = 0, r_in_ = 0, r_circ_ = 0, margin_ = 0;
-  std::vector<std::uint8_t> obstacle_;  // padded
-  std::vector<std::uint8_t> unknown_;   // padded
-  std::vector<float> distance_;         // padded, m
-  std::vector<std::int32_t> component_; // padded, −1 where no valid state can be
+  std::vector<std::uint8_t> obstacle_;   // padded
+  std::vector<std::uint8_t> unknown_;    // padded
+  std::vector<float> distance_;          // padded, m
+  std::vector<std::int32_t> component_;  // padded, −1 where no valid state can be
 };
 
 }  // namespace mavi::planner

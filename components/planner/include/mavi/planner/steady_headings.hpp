@@ -14,10 +14,11 @@
 // without bound towards the margin, so that a few centimetres more in a door are worth a turn and
 // open space costs nothing (the planning map's own, bounded cost lets the headings skew the
 // base through a door to save a quarter turn). Every pose must be valid, every motion between
-// neighbours too (path_check.hpp), and the heading may change by at most one step (5°) per 5 cm. The first pose keeps the base's heading; at the goal the base turns on the
-// spot to the goal's heading, so the spot turn must be valid, and it counts in the turning.
-// The result is checked with path_valid; if no such headings exist, or the check fails, the
-// plan's own headings are kept (the planner found them valid).
+// neighbours too (path_check.hpp), and the heading may change by at most one step (5°) per 5 cm.
+// The first pose keeps the base's heading; at the goal the base turns on the spot to the goal's
+// heading, so the spot turn must be valid, and it counts in the turning. The result is checked with
+// path_valid; if no such headings exist, or the check fails, the plan's own headings are kept (the
+// planner found them valid).
 #include <vector>
 
 #include "mavi/planner/planning_map.hpp"
@@ -35,6 +36,7 @@ struct HeadingParams {
 double footprint_clearance(const PlanningMap& map, const Pose2D& in_grid);
 
 // `path` in the map frame, from the start (whose heading is the base's) to the goal.
-std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Pose2D>& path, const HeadingParams& params = {});
+std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Pose2D>& path,
+                                    const HeadingParams& params = {});
 
 }  // namespace mavi::planner

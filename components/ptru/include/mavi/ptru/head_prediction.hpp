@@ -14,9 +14,10 @@
 //   damped_velocity      ours: ω from a weighted least-squares line through the window's r_i
 //                        (exponential weights with time constant `window_s`), then extrapolated as
 //                        a velocity that decays with time constant `decay_s`:
-//                        r(h) = ω τ (1 − e^{−h/τ}). Heads accelerate and stop in saccade-like turns;
-//                        a velocity held for the whole horizon overshoots every stop, a decaying
-//                        one hedges. `accel_gain` adds that share of a fitted acceleration.
+//                        r(h) = ω τ (1 − e^{−h/τ}). Heads accelerate and stop in saccade-like
+//                        turns; a velocity held for the whole horizon overshoots every stop, a
+//                        decaying one hedges. `accel_gain` adds that share of a fitted
+//                        acceleration.
 //   linear               ours, the default: a linear predictor learnt from recorded heads. The
 //                        history is resampled every `lag_s` (slerp between the samples) into
 //                        r_1 … r_N, where the head was 1 … N lags ago seen from the newest sample;
@@ -25,8 +26,9 @@
 //                        the heading frame (turned about the vertical to the newest line of sight's
 //                        heading) and each axis has its own set: heads turn differently about the
 //                        vertical than up and down or about the line of sight (on the recorded
-//                        traces this is 6 % better than one set for all axes). fit_linear_predictor()
-//                        finds them by least absolute deviations (IRLS) over traces.
+//                        traces this is 6 % better than one set for all axes).
+//                        fit_linear_predictor() finds them by least absolute deviations (IRLS) over
+//                        traces.
 // Every predictor first takes the jitter out of the samples' stamps (dejittered_stamp below).
 #include <deque>
 #include <memory>
@@ -57,21 +59,21 @@ std::vector<TraceSample> dejittered(const std::vector<TraceSample>& trace, std::
 // The learnt linear predictor's parameters (params/head_predictor.yaml).
 struct LinearPredictorModel {
   double lag_s = 0.01;
-  std::size_t order = 10;                         // lags
-  std::size_t dejitter_samples = 0;               // the stamps' clock window it was fitted with
-  bool speed_terms = false;                       // also |ω| r_i (see head_prediction.cpp)
-  bool per_axis = false;                          // one set per axis of the heading frame (see above)
-  std::vector<double> horizons_s;                 // increasing
+  std::size_t order = 10;            // lags
+  std::size_t dejitter_samples = 0;  // the stamps' clock window it was fitted with
+  bool speed_terms = false;          // also |ω| r_i (see head_prediction.cpp)
+  bool per_axis = false;             // one set per axis of the heading frame (see above)
+  std::vector<double> horizons_s;    // increasing
   std::vector<std::vector<double>> coefficients;  // [horizon][lag]
 };
 
 struct PredictorParams {
   std::size_t dejitter_samples = 24;  // every predictor but linear, which has its fit's
-  double velocity_span_s = 0.033;  // constant_velocity
-  double window_s = 0.05;          // damped_velocity: weight time constant of the fit
-  double decay_s = 0.12;           // damped_velocity: how long the velocity lasts
-  double accel_gain = 0.0;         // damped_velocity: share of the fitted acceleration extrapolated
-  LinearPredictorModel linear;     // linear
+  double velocity_span_s = 0.033;     // constant_velocity
+  double window_s = 0.05;             // damped_velocity: weight time constant of the fit
+  double decay_s = 0.12;              // damped_velocity: how long the velocity lasts
+  double accel_gain = 0.0;      // damped_velocity: share of the fitted acceleration extrapolated
+  LinearPredictorModel linear;  // linear
 };
 
 class HeadPredictor {
@@ -98,7 +100,8 @@ class HeadPredictor {
   virtual Vec3 extrapolate(double horizon) const = 0;
   double keep_s_ = 0.5;  // history kept
   std::size_t dejitter_samples_ = 0;
-  std::deque<Sample> samples_;  // stamps de-jittered; the extrapolation counts from the newest of them
+  std::deque<Sample>
+      samples_;  // stamps de-jittered; the extrapolation counts from the newest of them
 
  private:
   std::deque<double> stamps_;  // as received, the newest few, for the clock estimate
@@ -107,10 +110,12 @@ class HeadPredictor {
 
 // "hold", "constant_velocity", "damped_velocity", "linear" (which needs params.linear to hold
 // coefficients); nullptr for an unknown name.
-std::unique_ptr<HeadPredictor> make_predictor(const std::string& name, const PredictorParams& params = {});
+std::unique_ptr<HeadPredictor> make_predictor(const std::string& name,
+                                              const PredictorParams& params = {});
 const std::vector<std::string>& predictor_names();
 
-// How fit_linear_predictor() fits. The defaults are the shipped model's (params/head_predictor.yaml).
+// How fit_linear_predictor() fits. The defaults are the shipped model's
+// (params/head_predictor.yaml).
 struct LinearFitOptions {
   double lag_s = 0.008;
   std::size_t lags = 12;
@@ -129,11 +134,14 @@ struct LinearFitOptions {
 };
 // The linear predictor's coefficients for every horizon of the grid, over every sample of every
 // trace (after the first lags × lag_s seconds) that has a future `horizon` ahead in the trace.
-LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces, const LinearFitOptions& options = {});
-// params/head_predictor.yaml: {lag_s, order, dejitter_samples, speed_terms, per_axis, horizons_s: [...],
-// coefficients: [[...], ...]} (dejitter_samples, speed_terms and per_axis may be left out: 0, false, false).
-// Throws std::runtime_error naming the file for a missing key or inconsistent sizes.
+LinearPredictorModel fit_linear_predictor(const std::vector<std::vector<TraceSample>>& traces,
+                                          const LinearFitOptions& options = {});
+// params/head_predictor.yaml: {lag_s, order, dejitter_samples, speed_terms, per_axis, horizons_s:
+// [...], coefficients: [[...], ...]} (dejitter_samples, speed_terms and per_axis may be left out:
+// 0, false, false). Throws std::runtime_error naming the file for a missing key or inconsistent
+// sizes.
 LinearPredictorModel load_linear_predictor(const std::string& path);
-void save_linear_predictor(const LinearPredictorModel& model, const std::string& path, const std::string& comment);
+void save_linear_predictor(const LinearPredictorModel& model, const std::string& path,
+                           const std::string& comment);
 
 }  // namespace mavi::ptru

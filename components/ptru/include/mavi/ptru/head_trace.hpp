@@ -35,16 +35,16 @@ Quat orientation_at(const HeadTrace& trace, double t);
 // display, predicting over `display_latency` from its freshest sample; it can only show what the
 // camera saw, so the share of the display's field of view left without picture is measured too.
 struct ReplayOptions {
-  double latency = 0.1;          // s, motion to photon without compensation
+  double latency = 0.1;            // s, motion to photon without compensation
   double display_latency = 0.016;  // s, from the client's freshest head sample to the photons
   std::string predictor = "damped_velocity";
   PredictorParams params;
   PtruLimits limits;
-  double joint_speed = 5.0;      // rad/s, the PTRU servos' velocity limit
+  double joint_speed = 5.0;                 // rad/s, the PTRU servos' velocity limit
   double camera_fov = 185.0 * M_PI / 180;   // full angle; a fisheye sees a cone of half that
-  bool camera_fisheye = true;                // else a pinhole with that horizontal fov, 4:3
+  bool camera_fisheye = true;               // else a pinhole with that horizontal fov, 4:3
   double display_fov = 100.0 * M_PI / 180;  // full horizontal angle of one eye's view, square
-  double warm_up = 1.0;          // s of the trace before errors count
+  double warm_up = 1.0;                     // s of the trace before errors count
 };
 
 // Every error is the great-circle angle between the head's line of sight and the view shown. A user
@@ -54,10 +54,10 @@ struct ReplayOptions {
 struct ReplayResult {
   double raw_p50 = 0, raw_p95 = 0;              // deg: the PTRU following the delayed head
   double predicted_p50 = 0, predicted_p95 = 0;  // deg: the PTRU following the prediction
-  double out_of_range_share = 0;                // of the samples, the head beyond the PTRU's reach (> 0.5°)
-  double out_of_range_p95 = 0;                  // deg, of the range's own error over all samples
-  double reprojected_p95 = 0;                   // deg: after the client's re-projection
-  double uncovered_p95 = 0;                     // share of the display's view without picture
+  double out_of_range_share = 0;  // of the samples, the head beyond the PTRU's reach (> 0.5°)
+  double out_of_range_p95 = 0;    // deg, of the range's own error over all samples
+  double reprojected_p95 = 0;     // deg: after the client's re-projection
+  double uncovered_p95 = 0;       // share of the display's view without picture
   std::size_t samples = 0;
   // ms, the mean time from the newest head sample the robot had to the picture's display: the
   // latency plus the sample's age when the robot used it (up to a frame of the HMD and a tick of

@@ -3,10 +3,11 @@
 //
 // The servos' response is not a pure delay, but the delay that best explains it is what the
 // prediction must cover: over the last `window_s`, the lag τ in [0, max_lag_s] minimizing the mean
-// squared difference between the measured angles at t and the commanded ones at t − τ (interpolated)
-// — a cross-correlation search in 5 ms steps. It is only updated when the commands moved enough to
-// tell (a still head says nothing about the servos' delay) and no faster than the servos can follow
-// (a jump would be fitted as a long delay), and it is smoothed from update to update.
+// squared difference between the measured angles at t and the commanded ones at t − τ
+// (interpolated) — a cross-correlation search in 5 ms steps. It is only updated when the commands
+// moved enough to tell (a still head says nothing about the servos' delay) and no faster than the
+// servos can follow (a jump would be fitted as a long delay), and it is smoothed from update to
+// update.
 #include <array>
 #include <deque>
 #include <optional>
@@ -19,10 +20,10 @@ class LatencyEstimator {
     double window_s = 2.0;
     double max_lag_s = 0.3;
     double step_s = 0.005;
-    double min_motion_rad = 0.05;  // the commands' range over the window needed to update
+    double min_motion_rad = 0.05;    // the commands' range over the window needed to update
     double max_command_speed = 4.0;  // rad/s: a window with a faster command (a step: the head
                                      // jumped) shows the servos' speed limit, not their delay
-    double smoothing = 0.3;        // weight of a new estimate
+    double smoothing = 0.3;          // weight of a new estimate
   };
   LatencyEstimator() : LatencyEstimator(Options{}) {}
   explicit LatencyEstimator(Options options) : options_(options) {}

@@ -126,7 +126,8 @@ std::shared_ptr<Subscription<T>> ComponentContext::create_subscription(
     std::function<void(std::shared_ptr<const T>)> callback) {
   const Qos effective = effective_qos(topic, qos);
   auto ch = channel<T>(topic);
-  auto subscription = std::make_shared<Subscription<T>>(ch, effective, executor_, std::move(callback));
+  auto subscription =
+      std::make_shared<Subscription<T>>(ch, effective, executor_, std::move(callback));
   ch->add_sink(subscription);
   std::lock_guard<std::mutex> lock(mutex_);
   sinks_.emplace_back(std::move(ch), subscription.get());

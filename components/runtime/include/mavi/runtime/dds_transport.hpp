@@ -59,9 +59,9 @@ class DdsParticipant {
   DdsParticipant& operator=(const DdsParticipant&) = delete;
 
   // `type` is the fastddsgen PubSubType of the topic's message; registered once per type name.
-  std::unique_ptr<DdsWriter> create_writer(const std::string& topic,
-                                           std::unique_ptr<eprosima::fastdds::dds::TopicDataType> type,
-                                           const Qos& qos);
+  std::unique_ptr<DdsWriter> create_writer(
+      const std::string& topic, std::unique_ptr<eprosima::fastdds::dds::TopicDataType> type,
+      const Qos& qos);
   // Samples from other processes are taken on a Fast DDS thread into objects made by
   // `make_sample` and handed to `on_sample`, which must only queue work. Samples written by this
   // participant itself are dropped: in-process subscribers already got them without DDS.

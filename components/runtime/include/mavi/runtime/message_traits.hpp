@@ -5,6 +5,7 @@
 namespace mavi {
 
 template <class T>
-struct MessageTraits;  // { using PubSubType = ...; static constexpr const char* kName = "pkg/msg/T"; }
+struct MessageTraits;  // { using PubSubType = ...; static constexpr const char* kName =
+                       // "pkg/msg/T"; }
 
 }  // namespace mavi

@@ -24,8 +24,8 @@ std::string parameter_type_name(const ParameterValue& value);
 std::string to_string(const ParameterValue& value);
 
 struct ParameterSpec {
-  std::string unit;         // SI unit, "" if dimensionless
-  std::string description;  // one line
+  std::string unit;           // SI unit, "" if dimensionless
+  std::string description;    // one line
   std::optional<double> min;  // for int/double (and each element of their arrays)
   std::optional<double> max;
   std::vector<std::string> choices;  // for string (and string[]); empty = any
@@ -38,7 +38,8 @@ struct ParameterDeclaration {
 
   // What a value must be, for error messages and --describe: "double in [0.1, 1000] Hz".
   std::string allowed() const;
-  // Empty if `value` satisfies the declaration (same type, in range, a listed choice), else why not.
+  // Empty if `value` satisfies the declaration (same type, in range, a listed choice), else why
+  // not.
   std::string check(const ParameterValue& value) const;
 };
 

@@ -21,20 +21,32 @@ struct Qos {
 
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
-  int depth = 10;             // KEEP_LAST history depth, >= 1
-  Duration deadline{0};       // 0 = none; else the maximum expected gap between samples
+  int depth = 10;        // KEEP_LAST history depth, >= 1
+  Duration deadline{0};  // 0 = none; else the maximum expected gap between samples
   Liveliness liveliness = Liveliness::kAutomatic;
   Duration liveliness_lease{0};  // 0 = infinite
 
   // Presets, as rclcpp names them.
   static Qos reliable(int depth = 10);
-  static Qos sensor_data();          // best effort, depth 5: fresh data beats complete data
-  static Qos latched(int depth = 1); // reliable + transient local: late joiners get the last value
+  static Qos sensor_data();           // best effort, depth 5: fresh data beats complete data
+  static Qos latched(int depth = 1);  // reliable + transient local: late joiners get the last value
 
-  Qos& keep_last(int d) { depth = d; return *this; }
-  Qos& best_effort() { reliability = Reliability::kBestEffort; return *this; }
-  Qos& transient_local() { durability = Durability::kTransientLocal; return *this; }
-  Qos& with_deadline(Duration d) { deadline = d; return *this; }
+  Qos& keep_last(int d) {
+    depth = d;
+    return *this;
+  }
+  Qos& best_effort() {
+    reliability = Reliability::kBestEffort;
+    return *this;
+  }
+  Qos& transient_local() {
+    durability = Durability::kTransientLocal;
+    return *this;
+  }
+  Qos& with_deadline(Duration d) {
+    deadline = d;
+    return *this;
+  }
 
   std::string to_string() const;
   bool operator==(const Qos&) const = default;

@@ -52,9 +52,9 @@ class ComponentRegistry {
 template <class T>
 struct RegisterComponent {
   explicit RegisterComponent(const char* name) {
-    ComponentRegistry::instance().add(ComponentType{
-        name, T::describe(),
-        [](ComponentContext& context) { return std::make_unique<T>(context); }});
+    ComponentRegistry::instance().add(
+        ComponentType{name, T::describe(),
+                      [](ComponentContext& context) { return std::make_unique<T>(context); }});
   }
 };
 

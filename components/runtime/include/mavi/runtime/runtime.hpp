@@ -24,8 +24,8 @@ class DiagnosticsPublisher;
 
 struct RuntimeOptions {
   std::string process_name = "mavi";
-  std::shared_ptr<Clock> clock;   // null: SteadyClock
-  bool enable_dds = true;         // false: in-process only (unit tests, tools)
+  std::shared_ptr<Clock> clock;  // null: SteadyClock
+  bool enable_dds = true;        // false: in-process only (unit tests, tools)
   DdsOptions dds;
   QosOverrides qos_overrides;
   Duration diagnostics_period = std::chrono::seconds(1);  // 0: do not publish `diagnostics`

@@ -1,6 +1,7 @@
 #pragma once
 // Writes a runtime time point into a std_msgs/Header (or builtin_interfaces/Time) as ROS 2 does:
-// seconds and nanoseconds since the clock's epoch. A template, so this header needs no message type.
+// seconds and nanoseconds since the clock's epoch. A template, so this header needs no message
+// type.
 #include <cstdint>
 #include <string>
 

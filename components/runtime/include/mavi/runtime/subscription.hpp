@@ -24,7 +24,10 @@ class Subscription final : public MessageSink,
 
   Subscription(std::shared_ptr<TopicChannel> channel, Qos qos, Executor& executor,
                Callback callback)
-      : channel_(std::move(channel)), qos_(qos), executor_(executor), callback_(std::move(callback)) {}
+      : channel_(std::move(channel)),
+        qos_(qos),
+        executor_(executor),
+        callback_(std::move(callback)) {}
 
   const Qos& qos() const override { return qos_; }
   const std::string& topic() const { return channel_->topic(); }

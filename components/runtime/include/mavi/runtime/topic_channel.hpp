@@ -11,10 +11,10 @@
 //  - Samples this process wrote never come back to it through DDS.
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <deque>
 #include <string>
 #include <vector>
 
@@ -38,13 +38,13 @@ class MessageSink {
 
 struct TopicStats {
   std::string topic;
-  std::string type;  // ROS 2 name, e.g. "std_msgs/msg/String"
+  std::string type;                   // ROS 2 name, e.g. "std_msgs/msg/String"
   std::uint64_t published = 0;        // by this process
   std::uint64_t received = 0;         // deliveries to this process's subscriber callbacks
   std::uint64_t received_remote = 0;  // of which came from other processes
   std::uint64_t dropped = 0;          // overwritten in a full subscriber queue (KEEP_LAST)
   std::uint64_t deadline_misses = 0;
-  double hz = 0;                      // publish rate here, else receive rate
+  double hz = 0;  // publish rate here, else receive rate
 };
 
 // Everything a channel needs to reach DDS for its message type; built by Publisher/Subscription<T>.
@@ -107,13 +107,13 @@ class TopicChannel : public std::enable_shared_from_this<TopicChannel> {
   std::shared_ptr<DdsWriter> writer_;
   std::unique_ptr<DdsReader> reader_;
   Qos writer_qos_, reader_qos_;  // of the first publisher / subscriber: the DDS endpoints'
-  bool always_write_ = false;     // transient-local: serialize even without a remote reader yet
+  bool always_write_ = false;    // transient-local: serialize even without a remote reader yet
   std::size_t latched_depth_ = 0;
   std::deque<ErasedMessage> latched_;
 
   std::atomic<std::uint64_t> published_{0}, received_{0}, received_remote_{0}, dropped_{0};
-  std::atomic<std::int64_t> first_ns_{0}, last_ns_{0};             // of publishes
-  std::atomic<std::int64_t> first_rx_ns_{0}, last_rx_ns_{0};       // of receptions
+  std::atomic<std::int64_t> first_ns_{0}, last_ns_{0};        // of publishes
+  std::atomic<std::int64_t> first_rx_ns_{0}, last_rx_ns_{0};  // of receptions
 };
 
 }  // namespace mavi

@@ -12,12 +12,14 @@
 namespace mavi::sim {
 
 struct BusFaultsAtStart {
-  std::vector<std::uint8_t> removed;                                   // IDs that are not there
-  std::vector<std::pair<std::uint8_t, std::uint8_t>> hardware_errors;  // ID, Hardware Error Status bits
+  std::vector<std::uint8_t> removed;  // IDs that are not there
+  std::vector<std::pair<std::uint8_t, std::uint8_t>>
+      hardware_errors;  // ID, Hardware Error Status bits
 };
 
 // Throws std::invalid_argument (an ID that is not in the layout, zero bits) or
 // mavi::dcm::BusLayoutError (the layout file).
-SimulatedBus make_simulated_bus(const std::string& layout_file, const BusFaultsAtStart& faults, std::uint32_t* baud);
+SimulatedBus make_simulated_bus(const std::string& layout_file, const BusFaultsAtStart& faults,
+                                std::uint32_t* baud);
 
 }  // namespace mavi::sim

@@ -60,7 +60,9 @@ class MecanumPlant {
 
   const Pose2& pose() const { return pose_; }
   void set_pose(const Pose2& p) { pose_ = p; }
-  const Twist2& twist() const { return twist_; }  // as achieved in the last step (zero on collision)
+  const Twist2& twist() const {
+    return twist_;
+  }  // as achieved in the last step (zero on collision)
   bool colliding() const { return colliding_; }
   bool footprint_free(const Pose2& p, const OccupancyMap& map) const;
 

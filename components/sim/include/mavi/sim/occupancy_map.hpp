@@ -57,7 +57,7 @@ class OccupancyMap {
   struct RayHit {
     double distance = 0;  // max_range when nothing was hit
     bool hit = false;
-    int face_axis = 0;    // the hit cell's face is perpendicular to x (0) or to y (1)
+    int face_axis = 0;  // the hit cell's face is perpendicular to x (0) or to y (1)
   };
   RayHit cast(double x, double y, double angle, double max_range) const;
 

@@ -11,8 +11,8 @@
 // The pty (linked_pty.hpp) survives the master closing and reopening the port.
 #include <atomic>
 #include <chrono>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -44,7 +44,7 @@ class PtyBusServer {
 
   // Faults to inject into what the devices send (seeded, so a run can be repeated).
   struct Faults {
-    double corrupt_fraction = 0.0;           // each reply byte flipped with this probability
+    double corrupt_fraction = 0.0;             // each reply byte flipped with this probability
     std::chrono::microseconds extra_delay{0};  // added before every reply
     std::uint64_t seed = 1;
   };
@@ -53,12 +53,15 @@ class PtyBusServer {
   // Serves until `stop` becomes true, stepping the servos' motion about every millisecond, and
   // after each step calling `on_step` (the world that moves with the servos), on this thread.
   void run(const std::atomic<bool>& stop);
-  void set_step_hook(std::function<void(std::chrono::nanoseconds)> on_step) { on_step_ = std::move(on_step); }
+  void set_step_hook(std::function<void(std::chrono::nanoseconds)> on_step) {
+    on_step_ = std::move(on_step);
+  }
   // Under a simulated clock the world moves in the clock's steps, not the serving thread's: run()
   // then only serves, and the owner calls step(dt) (from any thread: the bus is locked).
   void set_step_externally(bool external) { external_stepping_ = external; }
   void step(std::chrono::nanoseconds dt);
-  // Without line timing, replies go out at once (a simulated clock has no use for real-time delays).
+  // Without line timing, replies go out at once (a simulated clock has no use for real-time
+  // delays).
   void set_line_timing(bool on) { line_timing_ = on; }
   // Serves what arrives within `timeout`; returns the number of instructions handled.
   std::size_t serve_once(std::chrono::microseconds timeout);
@@ -84,7 +87,9 @@ class PtyBusServer {
   std::mutex faults_mutex_;
   Faults faults_;
   std::mt19937_64 rng_{1};
-  std::chrono::steady_clock::time_point line_free_{};  // when the last byte on the line will have left it  // used by the serving thread only, seeded under faults_mutex_
+  std::chrono::steady_clock::time_point
+      line_free_{};  // when the last byte on the line will have left it  // used by the serving
+                     // thread only, seeded under faults_mutex_
 };
 
 }  // namespace mavi::sim

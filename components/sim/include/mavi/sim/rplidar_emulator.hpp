@@ -47,7 +47,8 @@ struct RplidarOptions {
 class RplidarEmulator {
  public:
   using PoseSource = std::function<Pose2()>;  // the robot's true pose, thread-safe
-  RplidarEmulator(const OccupancyMap& map, PoseSource pose, LidarMount mount, RplidarOptions options, std::string link);
+  RplidarEmulator(const OccupancyMap& map, PoseSource pose, LidarMount mount,
+                  RplidarOptions options, std::string link);
 
   // Serves until `stop`: answers requests, streams samples while scanning.
   void run(const std::atomic<bool>& stop);

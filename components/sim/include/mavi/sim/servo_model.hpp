@@ -8,9 +8,9 @@
 //   response of an MX-106 with its default gains to a step, capped by the acceleration limit; the
 //   position integrates v (0.229 rpm per unit, 4096 counts per turn).
 //   Present current = (J·dv/dt + b·v)/k_t + load, where `load` is what the world adds (a wall, a
-//   payload, gravity); it is capped by the Current Limit and, in current-based position mode, by the
-//   Goal Current: past the cap the cap drives the joint, so a large load stalls it or pushes it back.
-//   Voltage sags with current; temperature rises with current² and cools towards 30 °C.
+//   payload, gravity); it is capped by the Current Limit and, in current-based position mode, by
+//   the Goal Current: past the cap the cap drives the joint, so a large load stalls it or pushes it
+//   back. Voltage sags with current; temperature rises with current² and cools towards 30 °C.
 //   Torque off: no drive; the joint coasts to rest under friction (τ_free = 0.2 s) and goes free.
 // Deterministic: no noise here (the world adds noise with its own seed).
 #include <chrono>
@@ -23,9 +23,9 @@ namespace mavi::sim {
 struct ServoModelParams {
   double time_constant_s = 0.05;
   double free_time_constant_s = 0.2;
-  double position_gain_per_s = 8.0;         // Kp: counts/s per count of error, as velocity
-  double amps_per_rad_s2 = 0.004;           // J / k_t
-  double amps_per_rad_s = 0.05;             // b / k_t
+  double position_gain_per_s = 8.0;  // Kp: counts/s per count of error, as velocity
+  double amps_per_rad_s2 = 0.004;    // J / k_t
+  double amps_per_rad_s = 0.05;      // b / k_t
   double supply_v = 12.0;
   double sag_v_per_a = 0.15;
   double heat_c_per_a2_s = 0.5;
@@ -40,7 +40,9 @@ class ServoModel {
   // Advances `servo` by dt. `load_current_a` is the extra current an external torque draws.
   void step(SimulatedDevice& servo, std::chrono::nanoseconds dt, double load_current_a = 0.0);
   // The true position in counts, between the table's integers (ground truth for tests).
-  std::optional<double> position_counts() const { return initialized_ ? std::optional<double>(position_) : std::nullopt; }
+  std::optional<double> position_counts() const {
+    return initialized_ ? std::optional<double>(position_) : std::nullopt;
+  }
 
  private:
   ServoModelParams params_;

@@ -41,17 +41,17 @@
 namespace mavi::sim {
 
 struct ImuNoise {
-  double gyro_white_dps = 0.14;     // σ per 100 Hz sample: 0.014 °/s/√Hz over 100 Hz
-  double gyro_bias_dps = 0.2;       // σ of each axis' constant bias
-  double accel_white = 0.015;       // m/s², σ per sample: 150 µg/√Hz over 100 Hz
-  double heading_walk_dps = 0.05;   // °/√s: how fast the fused heading wanders
+  double gyro_white_dps = 0.14;    // σ per 100 Hz sample: 0.014 °/s/√Hz over 100 Hz
+  double gyro_bias_dps = 0.2;      // σ of each axis' constant bias
+  double accel_white = 0.015;      // m/s², σ per sample: 150 µg/√Hz over 100 Hz
+  double heading_walk_dps = 0.05;  // °/√s: how fast the fused heading wanders
 };
 
 struct UltrasonicSetup {
-  double mount_radius = 0.30;      // m from the base centre
-  double field_of_view = 0.52;     // rad
+  double mount_radius = 0.30;                // m from the base centre
+  double field_of_view = 0.52;               // rad
   double min_range = 0.02, max_range = 4.0;  // m
-  double noise = 0.01;             // m, σ
+  double noise = 0.01;                       // m, σ
 };
 
 struct SimWorldOptions {
@@ -60,11 +60,12 @@ struct SimWorldOptions {
   Footprint footprint;
   ImuNoise imu;
   UltrasonicSetup ultrasonic;
-  double stall_current_a = 4.5;  // what a wheel motor draws against a wall
+  double stall_current_a = 4.5;                    // what a wheel motor draws against a wall
   std::optional<manipulator::ArmDescription> arm;  // none: the arm's servos carry no load
-  std::vector<double> gripper_objects;             // m, per gripper of the arm description (0: nothing held)
+  std::vector<double> gripper_objects;  // m, per gripper of the arm description (0: nothing held)
   double object_stiffness_n_per_m = 20000.0;  // a firm object between rubber finger pads
-  double object_damping_n_s_per_m = 200.0;     // the pads' losses: without them the fingers ring at 20 Hz
+  double object_damping_n_s_per_m =
+      200.0;  // the pads' losses: without them the fingers ring at 20 Hz
   std::uint64_t seed = 1;
 };
 
@@ -80,11 +81,11 @@ class SimWorld {
     Pose2 pose;
     Twist2 twist;  // in base_link
     bool colliding = false;
-    std::uint64_t collisions = 0;  // collision starts since the beginning
-    double pan = 0, tilt = 0, roll = 0;  // the head's joints, rad
+    std::uint64_t collisions = 0;           // collision starts since the beginning
+    double pan = 0, tilt = 0, roll = 0;     // the head's joints, rad
     std::array<double, 12> ultrasonic_m{};  // the last measurements (0: no echo)
-    manipulator::JointVector arm{};          // the arm's true joints (m, rad), with an arm description
-    std::vector<double> gripper_width;       // m, per gripper
+    manipulator::JointVector arm{};     // the arm's true joints (m, rad), with an arm description
+    std::vector<double> gripper_width;  // m, per gripper
   };
   // A force and torque on the tool point, in the arm frame, held until changed.
   void push_tool(const manipulator::Wrench& w);
@@ -97,7 +98,8 @@ class SimWorld {
   // change atomically. Returns an empty string, or why nothing changed: a corner not finite, an
   // empty box or one larger than 10 m, a box outside the map, one on the robot (its footprint's
   // circle grown by 5 cm), a name in use, or no box of that name.
-  std::string place_box(const std::string& name, double min_x, double min_y, double max_x, double max_y);
+  std::string place_box(const std::string& name, double min_x, double min_y, double max_x,
+                        double max_y);
   std::string remove_box(const std::string& name);
 
  private:
@@ -130,7 +132,8 @@ class SimWorld {
   double imu_phase_s_ = 0, ultrasonic_phase_s_ = 0;
   Twist2 last_imu_twist_;
   double last_pan_ = 0;
-  double pan_angle_ = 0, tilt_angle_ = 0, roll_angle_ = 0;  // the head joints at the last IMU sample
+  double pan_angle_ = 0, tilt_angle_ = 0,
+         roll_angle_ = 0;  // the head joints at the last IMU sample
   double heading_error_ = 0;
   std::array<double, 3> gyro_bias_{};
   bool was_colliding_ = false;

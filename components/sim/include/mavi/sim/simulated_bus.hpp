@@ -36,9 +36,10 @@ class SimulatedBus {
   std::vector<SimulatedDevice> devices_;
   std::vector<ServoModel> models_;          // one per device, used for the servos
   std::vector<SensorModuleModel> modules_;  // one per device, used for the sensor modules
-  std::vector<double> loads_;                     // per device: external load current, A
-  std::vector<std::chrono::nanoseconds> silent_;  // per device: since the last instruction addressed to it
-  void heard(std::uint8_t id);                    // an instruction addressed `id` (the broadcast ID: all)
+  std::vector<double> loads_;               // per device: external load current, A
+  std::vector<std::chrono::nanoseconds>
+      silent_;                  // per device: since the last instruction addressed to it
+  void heard(std::uint8_t id);  // an instruction addressed `id` (the broadcast ID: all)
 };
 
 }  // namespace mavi::sim

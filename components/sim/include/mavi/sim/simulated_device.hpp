@@ -5,7 +5,8 @@
 //  - Writes: unknown address or a span not made of whole items -> data length error (5)... see
 //    write_error() for the exact order of checks; read-only item -> access error (7); EEPROM item
 //    with torque on -> access error (7); value outside the item's range -> data range error (4);
-//    goal beyond its run-time limit (e.g. |goal velocity| > velocity limit) -> data limit error (6).
+//    goal beyond its run-time limit (e.g. |goal velocity| > velocity limit) -> data limit error
+//    (6).
 //  - Status Return Level: 0 answers Ping only, 1 Ping and Read, 2 everything (broadcast excepted).
 //  - Reg Write stores the write and sets Registered Instruction; Action performs it. Action with
 //    nothing registered -> instruction error (2). Unknown instruction -> instruction error (2).

@@ -46,12 +46,13 @@ struct Transform3 {
 
 // The head in the map: the base's pose, the head's mounting point, then pan (z), tilt (y) and roll
 // (x) in that order, as the PTRU stacks them.
-Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> head_offset, double pan, double tilt, double roll);
+Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> head_offset, double pan,
+                     double tilt, double roll);
 
 struct SceneOptions {
   double wall_height = 2.5;  // m
   int azimuth_bins = 8192;
-  double max_range = 30.0;   // m
+  double max_range = 30.0;  // m
 };
 
 class StereoRenderer {
@@ -79,7 +80,8 @@ class StereoRenderer {
     std::array<int, 3> colour{};
   };
   static constexpr int kSurfaces = 4;
-  void walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out, std::uint8_t& count) const;
+  void walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out,
+            std::uint8_t& count) const;
   std::vector<WorldRegion> regions_;
   std::vector<std::array<Surface, kSurfaces>> surfaces_;  // per azimuth bin
   std::vector<std::uint8_t> surface_count_;

@@ -17,7 +17,8 @@ struct TopDownOptions {
 };
 
 // Writes the picture as a PNG; false (and nothing written) if the file cannot be written.
-bool write_top_down_png(const std::string& path, const OccupancyMap& map, const SimWorld::Snapshot& state,
-                        const SimWorldOptions& world, const LidarMount& lidar, const TopDownOptions& options = {});
+bool write_top_down_png(const std::string& path, const OccupancyMap& map,
+                        const SimWorld::Snapshot& state, const SimWorldOptions& world,
+                        const LidarMount& lidar, const TopDownOptions& options = {});
 
 }  // namespace mavi::sim

@@ -18,7 +18,9 @@ struct WorldRegion {
   std::array<double, 4> box{};  // x0, y0, x1, y1
   double wall_height = 2.5;
   std::array<int, 3> colour{200, 200, 200};
-  bool contains(double x, double y) const { return x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3]; }
+  bool contains(double x, double y) const {
+    return x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3];
+  }
 };
 
 // Throws MapError naming the file and line of a bad entry; no `regions` key: none.
