@@ -9,6 +9,7 @@ add_library(mavi_runtime STATIC
   src/logger.cpp
   src/parameter_yaml.cpp
   src/parameters.cpp
+  src/port.cpp
   src/params_path.cpp
   src/qos.cpp
   src/registry.cpp
@@ -30,6 +31,7 @@ mavi_add_test(runtime_test
     test/executor_test.cpp
     test/parameters_test.cpp
     test/qos_test.cpp
+    test/port_test.cpp
     test/intra_process_test.cpp
     test/dds_transport_test.cpp
   LIBS mavi_runtime yaml-cpp)

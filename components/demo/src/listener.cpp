@@ -4,6 +4,12 @@
 #include <thread>
 
 namespace mavi::demo {
+namespace {
+
+const auto kChatter =
+    subscribes<std_msgs::msg::String>("<topic>", Qos::reliable(10), "as published", "");
+
+}  // namespace
 
 ComponentDescription Listener::describe() {
   ComponentDescription d;
@@ -20,8 +26,7 @@ ComponentDescription Listener::describe() {
                 .description = "time spent per message (sleeps), to play a slow subscriber",
                 .min = 0,
                 .max = 10});
-  d.topics.push_back({TopicDescription::Direction::kSubscribes, "<topic>", "std_msgs/msg/String",
-                      "as published", ""});
+  d.topics = {kChatter.describe()};
   return d;
 }
 
@@ -31,9 +36,10 @@ Listener::Listener(ComponentContext& context)
       work_(from_seconds(params().get<double>("work_s"))) {
   Qos qos = Qos::reliable(params().get<int>("depth"));
   if (params().get<std::string>("durability") == "transient_local") qos.transient_local();
-  subscription_ = context.create_subscription<std_msgs::msg::String>(
-      params().get<std::string>("topic"), qos,
-      [this](std::shared_ptr<const std_msgs::msg::String> m) { on_message(*m); });
+  subscription_ = context.create_subscription(
+      kChatter.with_qos(qos),
+      [this](std::shared_ptr<const std_msgs::msg::String> m) { on_message(*m); },
+      params().get<std::string>("topic"));
 }
 
 void Listener::on_message(const std_msgs::msg::String& message) {

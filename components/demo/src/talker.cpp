@@ -1,6 +1,12 @@
 #include "mavi/demo/talker.hpp"
 
 namespace mavi::demo {
+namespace {
+
+const auto kChatter = publishes<std_msgs::msg::String>("<topic>", Qos::reliable(10), "rate_hz",
+                                                       "\"<prefix> <n>\", n counting from 1");
+
+}  // namespace
 
 ComponentDescription Talker::describe() {
   ComponentDescription d;
@@ -17,8 +23,7 @@ ComponentDescription Talker::describe() {
       .declare("durability", "volatile",
                {.description = "transient_local keeps the last `depth` messages for late joiners",
                 .choices = {"volatile", "transient_local"}});
-  d.topics.push_back({TopicDescription::Direction::kPublishes, "<topic>", "std_msgs/msg/String",
-                      "rate_hz", "\"<prefix> <n>\", n counting from 1"});
+  d.topics = {kChatter.describe()};
   return d;
 }
 
@@ -29,8 +34,7 @@ Talker::Talker(ComponentContext& context)
       log_every_(params().get<std::int64_t>("log_every")) {
   Qos qos = Qos::reliable(params().get<int>("depth"));
   if (params().get<std::string>("durability") == "transient_local") qos.transient_local();
-  publisher_ =
-      context.create_publisher<std_msgs::msg::String>(params().get<std::string>("topic"), qos);
+  publisher_ = context.create_publisher(kChatter.with_qos(qos), params().get<std::string>("topic"));
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { tick(); });
 }
 

@@ -36,6 +36,44 @@ const ComponentType& ComponentRegistry::get(const std::string& name) const {
                            "' (known: " + (known.empty() ? "none" : known) + ")");
 }
 
+std::vector<std::string> endpoint_mismatches(const ComponentDescription& description,
+                                             const std::vector<Endpoint>& endpoints,
+                                             bool require_declared) {
+  using Dir = TopicDescription::Direction;
+  const auto verb = [](Dir d) { return d == Dir::kPublishes ? "publishes" : "subscribes"; };
+  std::vector<std::string> out;
+  for (const Endpoint& e : endpoints) {
+    if (e.declared.empty()) {
+      out.push_back(std::string(verb(e.direction)) + " '" + e.topic + "' [" + e.type +
+                    "] created without a declared port");
+      continue;
+    }
+    bool found = false;
+    for (const TopicDescription& t : description.topics) {
+      found |= t.direction == e.direction && t.topic == e.declared && t.type == e.type &&
+               topic_matches(t.topic, e.topic);
+    }
+    if (!found) {
+      out.push_back(std::string(verb(e.direction)) + " '" + e.topic + "' [" + e.type +
+                    "] from port '" + e.declared + "', which describe() does not list");
+    }
+  }
+  if (require_declared) {
+    for (const TopicDescription& t : description.topics) {
+      if (!t.condition.empty()) continue;
+      bool created = false;
+      for (const Endpoint& e : endpoints) {
+        created |= e.direction == t.direction && e.declared == t.topic && e.type == t.type;
+      }
+      if (!created) {
+        out.push_back(std::string("describe() says it ") + verb(t.direction) + " '" + t.topic +
+                      "' [" + t.type + "], which it did not create");
+      }
+    }
+  }
+  return out;
+}
+
 std::string describe_component(const ComponentType& type) {
   std::ostringstream out;
   out << type.name << ": " << type.description.summary << "\n";
@@ -54,6 +92,7 @@ std::string describe_component(const ComponentType& type) {
         << " " << t.topic << " [" << t.type << "]";
     if (!t.rate.empty()) out << " " << t.rate;
     if (!t.description.empty()) out << "  " << t.description;
+    if (!t.condition.empty()) out << " (" << t.condition << ")";
     out << "\n";
   }
   return out.str();

@@ -45,6 +45,17 @@ std::shared_ptr<TopicChannel> ComponentContext::channel(const std::string& topic
 
 std::vector<TopicStats> ComponentContext::topic_stats() const { return runtime_.topic_stats(); }
 
+void ComponentContext::record(TopicDescription::Direction direction, const std::string& topic,
+                              const char* type, const std::string& declared) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  endpoints_.push_back({direction, topic, type, declared});
+}
+
+std::vector<Endpoint> ComponentContext::endpoints() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return endpoints_;
+}
+
 Qos ComponentContext::effective_qos(const std::string& topic, const Qos& code_default) const {
   return runtime_.effective_qos(topic, code_default);
 }

@@ -15,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "mavi/runtime/clock.hpp"
@@ -23,6 +24,7 @@
 #include "mavi/runtime/logger.hpp"
 #include "mavi/runtime/message_traits.hpp"
 #include "mavi/runtime/parameters.hpp"
+#include "mavi/runtime/port.hpp"
 #include "mavi/runtime/publisher.hpp"
 #include "mavi/runtime/qos.hpp"
 #include "mavi/runtime/subscription.hpp"
@@ -30,6 +32,14 @@
 namespace mavi {
 
 class Runtime;
+
+// An endpoint a context created: what the runtime checks against the component's description.
+struct Endpoint {
+  TopicDescription::Direction direction;
+  std::string topic;     // as created
+  std::string type;      // ROS 2 name
+  std::string declared;  // the port's declared name; empty: created without a port
+};
 
 class ComponentContext {
  public:
@@ -54,7 +64,20 @@ class ComponentContext {
       const std::string& topic, const Qos& qos,
       std::function<void(std::shared_ptr<const T>)> callback);
 
+  // From a declared port (port.hpp): `fill` fills the placeholder of its name, if it has one.
+  template <class T>
+  std::shared_ptr<Publisher<T>> create_publisher(const Port<T>& port, const std::string& fill = "");
+
+  template <class T>
+  std::shared_ptr<Subscription<T>> create_subscription(
+      const Port<T>& port,
+      std::type_identity_t<std::function<void(std::shared_ptr<const T>)>> callback,
+      const std::string& fill = "");
+
   std::shared_ptr<Timer> create_timer(Duration period, std::function<void()> callback);
+
+  // Every publisher and subscription this context created, in order.
+  std::vector<Endpoint> endpoints() const;
 
   // The process's topics and their counters (for status lines; see topic_channel.hpp).
   std::vector<TopicStats> topic_stats() const;
@@ -70,6 +93,15 @@ class ComponentContext {
   std::shared_ptr<TopicChannel> channel(const std::string& topic, const std::string& type_name,
                                         DdsTypeHooks hooks);
   Qos effective_qos(const std::string& topic, const Qos& code_default) const;
+  template <class T>
+  std::shared_ptr<Publisher<T>> make_publisher(const std::string& topic, const Qos& qos,
+                                               const std::string& declared);
+  template <class T>
+  std::shared_ptr<Subscription<T>> make_subscription(
+      const std::string& topic, const Qos& qos,
+      std::function<void(std::shared_ptr<const T>)> callback, const std::string& declared);
+  void record(TopicDescription::Direction direction, const std::string& topic, const char* type,
+              const std::string& declared);
 
   Runtime& runtime_;
   const std::string name_;
@@ -81,6 +113,7 @@ class ComponentContext {
   mutable std::mutex mutex_;  // timers may be created from callbacks while diagnostics read them
   std::vector<std::shared_ptr<Timer>> timers_;
   std::vector<std::pair<std::shared_ptr<TopicChannel>, const MessageSink*>> sinks_;
+  std::vector<Endpoint> endpoints_;
 };
 
 class Component {
@@ -112,26 +145,57 @@ std::shared_ptr<TopicChannel> ComponentContext::channel(const std::string& topic
 }
 
 template <class T>
-std::shared_ptr<Publisher<T>> ComponentContext::create_publisher(const std::string& topic,
-                                                                 const Qos& qos) {
+std::shared_ptr<Publisher<T>> ComponentContext::make_publisher(const std::string& topic,
+                                                               const Qos& qos,
+                                                               const std::string& declared) {
   const Qos effective = effective_qos(topic, qos);
   auto ch = channel<T>(topic);
   ch->add_publisher(effective);
+  record(TopicDescription::Direction::kPublishes, topic, MessageTraits<T>::kName, declared);
   return std::make_shared<Publisher<T>>(std::move(ch), effective, log_);
+}
+
+template <class T>
+std::shared_ptr<Subscription<T>> ComponentContext::make_subscription(
+    const std::string& topic, const Qos& qos,
+    std::function<void(std::shared_ptr<const T>)> callback, const std::string& declared) {
+  const Qos effective = effective_qos(topic, qos);
+  auto ch = channel<T>(topic);
+  auto subscription =
+      std::make_shared<Subscription<T>>(ch, effective, executor_, std::move(callback));
+  ch->add_sink(subscription);
+  record(TopicDescription::Direction::kSubscribes, topic, MessageTraits<T>::kName, declared);
+  std::lock_guard<std::mutex> lock(mutex_);
+  sinks_.emplace_back(std::move(ch), subscription.get());
+  return subscription;
+}
+
+template <class T>
+std::shared_ptr<Publisher<T>> ComponentContext::create_publisher(const std::string& topic,
+                                                                 const Qos& qos) {
+  return make_publisher<T>(topic, qos, "");
 }
 
 template <class T>
 std::shared_ptr<Subscription<T>> ComponentContext::create_subscription(
     const std::string& topic, const Qos& qos,
     std::function<void(std::shared_ptr<const T>)> callback) {
-  const Qos effective = effective_qos(topic, qos);
-  auto ch = channel<T>(topic);
-  auto subscription =
-      std::make_shared<Subscription<T>>(ch, effective, executor_, std::move(callback));
-  ch->add_sink(subscription);
-  std::lock_guard<std::mutex> lock(mutex_);
-  sinks_.emplace_back(std::move(ch), subscription.get());
-  return subscription;
+  return make_subscription<T>(topic, qos, std::move(callback), "");
+}
+
+template <class T>
+std::shared_ptr<Publisher<T>> ComponentContext::create_publisher(const Port<T>& port,
+                                                                 const std::string& fill) {
+  return make_publisher<T>(fill_topic(port.topic, fill), port.qos, port.topic);
+}
+
+template <class T>
+std::shared_ptr<Subscription<T>> ComponentContext::create_subscription(
+    const Port<T>& port,
+    std::type_identity_t<std::function<void(std::shared_ptr<const T>)>> callback,
+    const std::string& fill) {
+  return make_subscription<T>(fill_topic(port.topic, fill), port.qos, std::move(callback),
+                              port.topic);
 }
 
 }  // namespace mavi

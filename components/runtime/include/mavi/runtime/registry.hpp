@@ -12,15 +12,6 @@
 
 namespace mavi {
 
-struct TopicDescription {
-  enum class Direction { kPublishes, kSubscribes };
-  Direction direction;
-  std::string topic;
-  std::string type;  // ROS 2 name, e.g. "std_msgs/msg/String"
-  std::string rate;  // e.g. "100 Hz", "on command"
-  std::string description;
-};
-
 struct ComponentDescription {
   std::string summary;  // one line
   ParameterSchema parameters;
@@ -57,6 +48,13 @@ struct RegisterComponent {
                       [](ComponentContext& context) { return std::make_unique<T>(context); }});
   }
 };
+
+// What a component created against what its description declares: one line per endpoint created
+// without a port or not among the declared topics, and, with `require_declared`, per declared
+// topic (without a condition) that it never created. Empty: they agree.
+std::vector<std::string> endpoint_mismatches(const ComponentDescription& description,
+                                             const std::vector<Endpoint>& endpoints,
+                                             bool require_declared);
 
 // The text of `mavi_bringup --describe`.
 std::string describe_component(const ComponentType& type);
