@@ -1,21 +1,13 @@
-# MAVI's cylindrical arm, read by mavi::manipulator::load_arm_description() (strict: every key is
-# required, none other is allowed). Lengths in m, angles in rad, joints in the order
-# lift d0, θ1 (shoulder), θ2 (elbow), θ3 (wrist yaw), θ4 (wrist pitch), θ5 (wrist roll).
-# Plausible for the 1.65 m robot on its 0.42 m base: the lift carries the arm's plane from
-# 0.55 m to 1.15 m above the floor, and the arm reaches 0.77 m from the lift.
-
-# The arm frame in base_link: the lift's foot, 0.12 m ahead of the base's centre, 0.10 m up.
-mount: {x: 0.12, y: 0.0, z: 0.10, yaw: 0.0}
-
-# l0: the arm's plane above the arm frame with the lift at 0; l1, l2: upper arm and forearm;
-# l3: wrist yaw to wrist pitch; l4 + l5: wrist pitch to the tool point (between the fingertips).
-geometry: {l0: 0.45, l1: 0.30, l2: 0.25, l3: 0.10, l4: 0.10, l5: 0.12}
+# MAVI's cylindrical arm: what is not geometry. Read with the robot description by
+# mavi::manipulator::load_arm_description() (strict: every key is required, none other is allowed).
+# The geometry is params/mavi.urdf's: the mount (joint arm_mount), the links l0..l5 (the origins of
+# shoulder, elbow, wrist_yaw, wrist_pitch, wrist_roll and tool_joint), the joints and their limits,
+# the grippers' limits. Joints in the chain's order: lift d0, θ1 (shoulder), θ2 (elbow), θ3 (wrist
+# yaw), θ4 (wrist pitch), θ5 (wrist roll); m, rad, s.
 
 joints:
-  names: [lift, shoulder, elbow, wrist_yaw, wrist_pitch, wrist_roll]  # the bus layout's roles
-  lower: [0.0, -2.5, -2.6, -2.6, -1.6, -3.1]   # as params/robot_bus.yaml
-  upper: [0.6, 2.5, 2.6, 2.6, 1.6, 3.1]
-  # Below the servos' ceilings (robot_bus.yaml), for smooth moves near a person.
+  # The controller's limits, below the joints' own (the servos' ceilings, the URDF's velocity
+  # limits), for smooth moves near a person.
   max_velocity: [0.007, 1.0, 1.0, 1.5, 1.5, 2.0]
   max_acceleration: [0.02, 2.0, 2.0, 3.0, 3.0, 4.0]
 
@@ -26,13 +18,15 @@ statics:
   torque_constant_nm_per_a: 1.5
   motor_viscous_a_per_rad_s: 0.05
   motor_inertia_a_per_rad_s2: 0.004
-  lift_lead_m_per_rev: 0.008   # as the bus layout's lead_m_per_rev
+  lift_lead_m_per_rev: 0.008   # as the bus layout's lead_m_per_rev (the manipulator checks it)
   lift_efficiency: 0.4         # a trapezoidal lead screw
   lifted_mass_kg: 3.0
   wrist_mass_kg: 0.6
   wrist_com_m: 0.09
 
-# Parallel grippers: the finger opening from the joint angle (robot_bus.yaml gives 0 to 1.2 rad).
+# Parallel grippers, by joint: the finger opening is linear in the joint angle between the joint's
+# limits (mavi.urdf: 0 to 1.2 rad); closed_at names the limit where the fingers touch, and at the
+# other they are max_width apart.
 grippers:
-  gripper: {open_position: 0.0, closed_position: 1.2, max_width: 0.085}
-  base_gripper: {open_position: 0.0, closed_position: 1.2, max_width: 0.06}
+  gripper: {closed_at: upper, max_width: 0.085}
+  base_gripper: {closed_at: upper, max_width: 0.06}

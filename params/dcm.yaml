@@ -1,6 +1,7 @@
 # mavi::Dcm on the simulated bus (on the robot: port: /dev/ttyUSB0, and reply_timeout_us raised
 # by the adapter's latency timer). `build/bin/mavi_bringup --describe mavi::Dcm` lists every key.
 bus_file: robot_bus.yaml
+urdf_file: mavi.urdf   # the joints' limits: the DCM holds every servo to its joint's
 port: /tmp/mavi_bus
 rate_hz: 100.0
 reply_timeout_us: 1500

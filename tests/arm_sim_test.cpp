@@ -13,6 +13,7 @@
 #include "geometry_msgs/msg/WrenchStamped.hpp"
 #include "mavi/manipulator/arm_description.hpp"
 #include "mavi/manipulator/tool_frame.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi_msgs/msg/ArmStatus.hpp"
@@ -31,7 +32,9 @@ Parameters resolve(const std::string& type, const std::map<std::string, Paramete
   return Parameters(ComponentRegistry::instance().get(type).description.parameters, values, "test");
 }
 
-const ArmDescription kArm = load_arm_description(std::string(MAVI_SOURCE_DIR) + "/params/arm.yaml");
+const ArmDescription kArm = load_arm_description(
+    std::string(MAVI_SOURCE_DIR) + "/params/arm.yaml",
+    robot::RobotDescription::load(std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf"));
 
 class ArmSim : public ::testing::Test {
  protected:

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "mavi/dcm/bus_cycle.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
 #include "mavi/sim/pty_bus_server.hpp"
 
@@ -17,11 +18,13 @@ using namespace mavi;
 using dcm::DeviceStatus;
 
 const std::string kLayoutFile = std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml";
+const std::string kUrdfFile = std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf";
 
 class BusCycleOnSimBus : public ::testing::Test {
  protected:
   void SetUp() override {
     layout = dcm::load_bus_layout(kLayoutFile);
+    limits = dcm::joint_limits(layout, robot::RobotDescription::load(kUrdfFile));
     bus = sim::make_simulated_bus(kLayoutFile, {}, nullptr);
     link = "/tmp/mavi_bus_cycle_test_" + std::to_string(getpid());
     server = std::make_unique<sim::PtyBusServer>(bus, link);
@@ -44,7 +47,7 @@ class BusCycleOnSimBus : public ::testing::Test {
     thread = std::thread([this] { server->run(stop); });
   }
   dcm::BusCycle& start_cycle() {
-    cycle = std::make_unique<dcm::BusCycle>(*master, layout, options);
+    cycle = std::make_unique<dcm::BusCycle>(*master, layout, limits, options);
     report = cycle->start(now);
     return *cycle;
   }
@@ -70,8 +73,8 @@ class BusCycleOnSimBus : public ::testing::Test {
   double joint_position(std::uint8_t id) {
     const DeviceStatus& d = status(id);
     EXPECT_TRUE(d.fresh);
-    return dcm::JointConversion(*d.spec).position(
-        static_cast<std::int32_t>(dcm::get_le(d.data, 6, 4)));
+    return dcm::JointConversion(*d.spec, dcm::limits_of(limits, *d.spec))
+        .position(static_cast<std::int32_t>(dcm::get_le(d.data, 6, 4)));
   }
   std::int64_t sim_value(std::uint8_t id, const char* item) {
     pause();
@@ -87,6 +90,7 @@ class BusCycleOnSimBus : public ::testing::Test {
   }
 
   dcm::BusLayout layout;
+  dcm::JointLimitsByName limits;
   sim::SimulatedBus bus;
   std::string link;
   std::unique_ptr<sim::PtyBusServer> server;
@@ -117,11 +121,13 @@ TEST_F(BusCycleOnSimBus, StartUpConfiguresEveryDeviceFromTheLayout) {
     EXPECT_EQ(device.value("torque_enable"), 0) << spec.role;
     if (!spec.is_servo()) continue;
     EXPECT_EQ(device.value("operating_mode"), static_cast<int>(*spec.mode)) << spec.role;
+    // The velocity limit: the joint's in the robot description, through the servo's gear.
+    const dcm::JointLimits& joint = dcm::limits_of(limits, spec);
     const auto limit =
-        std::llabs(dcm::JointConversion(spec).velocity_command(spec.max_velocity)->raw);
+        std::llabs(dcm::JointConversion(spec, joint).velocity_command(joint.velocity)->raw);
     EXPECT_EQ(device.value("velocity_limit"), limit) << spec.role;
   }
-  // The head's tilt: ±0.8 rad about the encoder centre.
+  // The head's tilt: ±0.8 rad (mavi.urdf) about the encoder centre.
   EXPECT_EQ(bus.device(14)->value("min_position_limit"), 2048 - 522);
   EXPECT_EQ(bus.device(14)->value("max_position_limit"), 2048 + 522);
   resume();

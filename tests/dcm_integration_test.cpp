@@ -108,7 +108,7 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
         const double t = to_time(m->header().stamp());
         for (std::size_t i = 0; i < m->name().size(); ++i) {
           const dcm::DeviceSpec& spec = *layout.by_role(m->name()[i]);
-          const dcm::JointConversion conversion(spec);
+          const dcm::JointConversion conversion(spec, dcm::JointLimits{});  // reads only
           const double q = m->position()[i], v = m->velocity()[i], current = m->effort()[i];
           if (!std::isfinite(q) || !std::isfinite(v) || !std::isfinite(current))
             fail(spec.role + ": not finite");

@@ -57,7 +57,7 @@ TEST(SimClock, SixtySecondsOfRobotTimeFinishWellUnderSixty) {
   for (const char* role :
        {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"}) {
     const dcm::DeviceSpec& spec = *layout.by_role(role);
-    goal = dcm::JointConversion(spec).velocity_command(2.0)->raw;
+    goal = dcm::JointConversion(spec, dcm::JointLimits{}).velocity_command(2.0)->raw;
     const std::uint8_t id[] = {spec.id};
     std::vector<std::uint8_t> torque{1}, velocity;
     dcm::put_le(velocity, static_cast<std::uint32_t>(goal), 4);

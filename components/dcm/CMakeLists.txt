@@ -1,5 +1,5 @@
 # The Device Communication Manager. The protocol library (codec, decoder, serial port, control
-# tables, bus layout) has no DDS in it.
+# tables, bus layout, the joints' limits from the robot description) has no DDS in it.
 add_library(mavi_dcm_protocol STATIC
   src/bus_cycle.cpp
   src/bus_layout.cpp
@@ -10,20 +10,23 @@ add_library(mavi_dcm_protocol STATIC
   src/decoder.cpp
   src/joint_conversion.cpp
   src/joint_goals.cpp
+  src/joint_limits.cpp
   src/packet.cpp
   src/protocol.cpp
   src/sensor_decoding.cpp
   src/serial_port.cpp
+  src/servo_info.cpp
 )
 target_include_directories(mavi_dcm_protocol PUBLIC include)
 target_compile_options(mavi_dcm_protocol PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_dcm_protocol PRIVATE yaml-cpp)
+target_link_libraries(mavi_dcm_protocol PRIVATE yaml-cpp mavi_robot_description)
 
 mavi_add_test(dcm_protocol_test
   SOURCES test/crc16_test.cpp test/packet_test.cpp test/decoder_test.cpp test/serial_port_test.cpp
           test/bus_layout_test.cpp test/joint_conversion_test.cpp test/cycle_plan_test.cpp
-          test/sensor_decoding_test.cpp test/joint_goals_test.cpp
-  LIBS mavi_dcm_protocol util)
+          test/sensor_decoding_test.cpp test/joint_goals_test.cpp test/joint_limits_test.cpp
+          test/servo_info_test.cpp
+  LIBS mavi_dcm_protocol mavi_robot_description util)
 target_compile_definitions(dcm_protocol_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The decoder's libFuzzer target needs clang (Debian's clang with libclang-rt-14-dev); it is built
@@ -63,4 +66,4 @@ target_link_libraries(mavi_bench_dcm_decoder PRIVATE mavi_dcm_protocol benchmark
 add_library(mavi_dcm STATIC component/dcm_component.cpp)
 target_include_directories(mavi_dcm PUBLIC component)
 target_compile_options(mavi_dcm PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_dcm PUBLIC mavi_dcm_protocol mavi_runtime mavi_msgs)
+target_link_libraries(mavi_dcm PUBLIC mavi_dcm_protocol mavi_runtime mavi_msgs PRIVATE mavi_robot_description)

@@ -10,7 +10,7 @@ mavi_add_test(locomotion_test SOURCES test/kinematics_test.cpp test/odometry_tes
 
 add_library(mavi_locomotion STATIC component/locomotion_component.cpp)
 target_compile_options(mavi_locomotion PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_locomotion PUBLIC mavi_locomotion_core mavi_motion_control mavi_dcm_protocol mavi_runtime mavi_msgs)
+target_link_libraries(mavi_locomotion PUBLIC mavi_locomotion_core mavi_motion_control mavi_runtime mavi_msgs PRIVATE mavi_robot_description)
 
 mavi_add_test(locomotion_component_test SOURCES test/locomotion_component_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>")

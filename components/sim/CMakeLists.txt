@@ -6,6 +6,7 @@ add_library(mavi_simulated_bus STATIC
   src/occupancy_map.cpp
   src/pty_bus_server.cpp
   src/rplidar_emulator.cpp
+  src/robot_body.cpp
   src/sensor_module_model.cpp
   src/servo_model.cpp
   src/simulated_bus.cpp
@@ -16,10 +17,11 @@ add_library(mavi_simulated_bus STATIC
   src/simulated_device.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol mavi_lidar_protocol mavi_manipulator_core PRIVATE yaml-cpp mavi_opencv)
+target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol mavi_lidar_protocol mavi_manipulator_core
+  mavi_robot_description PRIVATE yaml-cpp mavi_opencv)
 
 mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/pty_bus_server_test.cpp test/servo_model_test.cpp
-  test/world_test.cpp LIBS mavi_simulated_bus)
+  test/world_test.cpp test/robot_body_test.cpp LIBS mavi_simulated_bus)
 target_compile_definitions(sim_bus_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(mavi_sim_bus src/sim_bus_main.cpp)

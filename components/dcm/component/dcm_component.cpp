@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mavi/dcm/sensor_decoding.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/stamp.hpp"
 
@@ -15,8 +16,9 @@ struct DcmComponent::Connection {
   SerialPort port;
   BusMaster master;
   BusCycle cycle;
-  Connection(const std::string& path, const BusLayout& layout, const BusCycleOptions& options)
-      : port(path, layout.baud), master(port), cycle(master, layout, options) {}
+  Connection(const std::string& path, const BusLayout& layout, const JointLimitsByName& limits,
+             const BusCycleOptions& options)
+      : port(path, layout.baud), master(port), cycle(master, layout, limits, options) {}
 };
 
 namespace {
@@ -58,6 +60,9 @@ ComponentDescription DcmComponent::describe() {
   d.parameters
       .declare("bus_file", "robot_bus.yaml",
                {.description = "bus layout (params/ is searched after the working directory)"})
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "robot description: the joints' limits (params/ is searched after "
+                               "the working directory)"})
       .declare("port", "/tmp/mavi_bus",
                {.description =
                     "serial port: the USB-TTL adapter (/dev/ttyUSB0) or the simulated bus's link"})
@@ -133,6 +138,8 @@ ComponentDescription DcmComponent::describe() {
 DcmComponent::DcmComponent(ComponentContext& context)
     : Component(context),
       layout_(load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"))),
+      limits_(joint_limits(layout_, robot::RobotDescription::load(find_params_file(
+                                        params().get<std::string>("urdf_file"), "urdf_file")))),
       port_path_(params().get<std::string>("port")),
       torque_on_start_(params().get<bool>("torque_on_start")) {
   options_.period = from_seconds(1.0 / params().get<double>("rate_hz"));
@@ -149,7 +156,8 @@ DcmComponent::DcmComponent(ComponentContext& context)
   last_counter_.resize(layout_.devices.size());
   // What the 100 Hz publishing needs per device, worked out once.
   for (const DeviceSpec& spec : layout_.devices) {
-    conversions_.push_back(spec.is_servo() ? std::optional<JointConversion>(JointConversion(spec))
+    conversions_.push_back(spec.is_servo() ? std::optional<JointConversion>(
+                                                 JointConversion(spec, limits_of(limits_, spec)))
                                            : std::nullopt);
     range_index_.push_back(spec.role.rfind("ultrasonic_", 0) == 0 ? std::stoi(spec.role.substr(11))
                                                                   : -1);
@@ -195,7 +203,7 @@ void DcmComponent::log_events(const std::vector<std::string>& events, bool as_er
 
 bool DcmComponent::connect() {
   try {
-    connection_ = std::make_unique<Connection>(port_path_, layout_, options_);
+    connection_ = std::make_unique<Connection>(port_path_, layout_, limits_, options_);
   } catch (const SerialError& e) {
     if (!reported_port_problem_) log().error(std::string(e.what()) + "; retrying");
     reported_port_problem_ = true;

@@ -4,6 +4,9 @@
 // A thin adapter around mavi::dcm::BusCycle (bus_cycle.hpp): it opens the serial port named by
 // `port` (the robot's USB-TTL adapter, or the simulated bus's pty link), runs the bus cycle on a
 // timer at `rate_hz`, and turns what it read into messages and what it receives into goals.
+// The bus layout (`bus_file`) says which device drives what; the robot description (`urdf_file`)
+// gives the joints' limits, and must have every servo's joint (joint_limits.hpp): checked at
+// construction, before anything starts.
 //
 // Publishes  joint_states         sensor_msgs/JointState  every cycle: the joints with fresh data
 //                                 (position rad|m, velocity rad/s|m/s, effort = motor current A)
@@ -23,6 +26,7 @@
 #include "mavi/dcm/bus_layout.hpp"
 #include "mavi/dcm/bus_master.hpp"
 #include "mavi/dcm/joint_conversion.hpp"
+#include "mavi/dcm/joint_limits.hpp"
 #include "mavi/dcm/serial_port.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/latency_stats.hpp"
@@ -57,6 +61,7 @@ class DcmComponent : public Component {
   void log_events(const std::vector<std::string>& events, bool as_error);
 
   BusLayout layout_;
+  JointLimitsByName limits_;
   BusCycleOptions options_;
   std::string port_path_;
   bool torque_on_start_;

@@ -52,8 +52,9 @@ const char* to_string(DeviceStatus::State state) {
   return "?";
 }
 
-BusCycle::BusCycle(BusMaster& master, const BusLayout& layout, BusCycleOptions options)
-    : master_(master), layout_(layout), options_(options), goals_(layout) {
+BusCycle::BusCycle(BusMaster& master, const BusLayout& layout, const JointLimitsByName& limits,
+                   BusCycleOptions options)
+    : master_(master), layout_(layout), options_(options), goals_(layout, limits) {
   std::vector<std::uint8_t> all;
   for (const DeviceSpec& spec : layout.devices) {
     devices_.push_back(DeviceStatus{.spec = &spec});
@@ -130,16 +131,17 @@ bool BusCycle::configure(DeviceStatus& d) {
   if (ok && s.is_servo()) {
     ok = write_item(d, "operating_mode", static_cast<std::int64_t>(*s.mode)) &&
          write_item(d, "bus_watchdog", 0);
-    const JointConversion conversion(s);
+    const JointConversion& conversion = goals_.by_id(s.id)->conversion;
+    const JointLimits& limits = conversion.limits();
     std::int64_t velocity_limit = kMaxVelocityUnits;
-    if (ok && s.max_velocity > 0) {
+    if (ok && limits.velocity > 0) {
       velocity_limit = std::clamp<std::int64_t>(
-          std::llabs(conversion.velocity_command(s.max_velocity)->raw), 1, kMaxVelocityUnits);
+          std::llabs(conversion.velocity_command(limits.velocity)->raw), 1, kMaxVelocityUnits);
       ok = write_item(d, "velocity_limit", velocity_limit);
     }
-    if (ok && *s.mode == OperatingMode::kPosition && s.min && s.max) {
-      const std::int64_t a = conversion.position_command(*s.min)->raw;
-      const std::int64_t b = conversion.position_command(*s.max)->raw;
+    if (ok && *s.mode == OperatingMode::kPosition && limits.lower && limits.upper) {
+      const std::int64_t a = conversion.position_command(*limits.lower)->raw;
+      const std::int64_t b = conversion.position_command(*limits.upper)->raw;
       ok = write_item(d, "min_position_limit", std::clamp<std::int64_t>(std::min(a, b), 0, 4095)) &&
            write_item(d, "max_position_limit", std::clamp<std::int64_t>(std::max(a, b), 0, 4095));
     }

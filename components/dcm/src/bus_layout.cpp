@@ -24,25 +24,6 @@ const DeviceSpec* BusLayout::by_role(const std::string& role) const {
   return nullptr;
 }
 
-const std::vector<std::string>& servo_roles() {
-  static const std::vector<std::string> roles = {"front_left_wheel",
-                                                 "front_right_wheel",
-                                                 "rear_left_wheel",
-                                                 "rear_right_wheel",
-                                                 "lift",
-                                                 "shoulder",
-                                                 "elbow",
-                                                 "wrist_yaw",
-                                                 "wrist_pitch",
-                                                 "wrist_roll",
-                                                 "gripper",
-                                                 "base_gripper",
-                                                 "ptru_pan",
-                                                 "ptru_tilt",
-                                                 "ptru_roll"};
-  return roles;
-}
-
 const std::vector<std::string>& sensor_roles() {
   static const std::vector<std::string> roles = [] {
     std::vector<std::string> r = {"body_imu", "head_imu", "force_sensing"};
@@ -111,13 +92,17 @@ OperatingMode parse_mode(const Reader& r, const YAML::Node& n) {
 }
 
 DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
-  static const std::set<std::string> keys = {
-      "id",         "model",          "role", "mode", "direction",    "offset",
-      "gear_ratio", "lead_m_per_rev", "min",  "max",  "max_velocity", "max_current"};
+  static const std::set<std::string> keys = {"id",         "model",          "role",
+                                             "mode",       "direction",      "offset",
+                                             "gear_ratio", "lead_m_per_rev", "max_current"};
   if (!n.IsMap()) r.fail(n, "a device is a map {id, model, role, ...}");
   std::set<std::string> seen;
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
+    if (key == "min" || key == "max" || key == "max_velocity")
+      r.fail(kv.first, "unknown key '" + key +
+                           "': a joint's limits are the robot description's (urdf_file, "
+                           "params/mavi.urdf), not the bus layout's");
     if (!keys.count(key))
       r.fail(kv.first,
              "unknown key '" + key + "' (allowed: " + join({keys.begin(), keys.end()}) + ")");
@@ -135,27 +120,30 @@ DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
   if (!d.model)
     r.fail(n["model"], "unknown model '" + model + "' (known: " + join(model_names()) + ")");
   d.role = r.get<std::string>(n["role"], "role", "a role name");
-  const auto& servos = servo_roles();
+  if (d.role.empty()) r.fail(n["role"], "role is empty");
   const auto& sensors = sensor_roles();
-  const bool servo = std::find(servos.begin(), servos.end(), d.role) != servos.end();
-  const bool sensor = std::find(sensors.begin(), sensors.end(), d.role) != sensors.end();
-  if (!servo && !sensor)
-    r.fail(n["role"],
-           "unknown role '" + d.role + "' (known: " + join(servos) + ", " + join(sensors) + ")");
-  if (sensor) {
+  const bool sensor_role = std::find(sensors.begin(), sensors.end(), d.role) != sensors.end();
+  if (d.model != &mx106()) {
+    // A sensor module: its role says what it measures, and which module that takes.
+    if (!sensor_role)
+      r.fail(n["role"], "unknown sensor role '" + d.role + "' for a " + model +
+                            " (known: " + join(sensors) + ")");
     if (model != model_for_sensor(d.role)) {
       r.fail(n["model"],
              "role " + d.role + " needs a " + model_for_sensor(d.role) + ", not a " + model);
     }
-    for (const char* servo_key : {"mode", "direction", "offset", "gear_ratio", "lead_m_per_rev",
-                                  "min", "max", "max_velocity", "max_current"}) {
+    for (const char* servo_key :
+         {"mode", "direction", "offset", "gear_ratio", "lead_m_per_rev", "max_current"}) {
       if (n[servo_key])
         r.fail(n[servo_key], std::string(servo_key) + " is for servos, not for " + d.role);
     }
     return d;
   }
-  if (d.model != &mx106())
-    r.fail(n["model"], "role " + d.role + " needs a servo (" + mx106().name + "), not a " + model);
+  // A servo: its role is the joint it drives (a joint of the robot description, checked by
+  // whoever reads the description beside the layout: joint_limits.hpp).
+  if (sensor_role)
+    r.fail(n["model"],
+           "role " + d.role + " needs a " + model_for_sensor(d.role) + ", not a " + model);
   if (!n["mode"]) r.fail(n, "servo " + d.role + " without mode");
   d.mode = parse_mode(r, n["mode"]);
   if (n["direction"]) {
@@ -171,35 +159,12 @@ DeviceSpec read_device(const Reader& r, const YAML::Node& n) {
     d.lead_m_per_rev = r.number(n["lead_m_per_rev"], "lead_m_per_rev");
     if (d.lead_m_per_rev <= 0) r.fail(n["lead_m_per_rev"], "lead_m_per_rev must be > 0");
   }
-  if (n["min"]) d.min = r.number(n["min"], "min");
-  if (n["max"]) d.max = r.number(n["max"], "max");
-  if (d.min && d.max && !(*d.min < *d.max)) r.fail(n["min"], "min must be below max");
-  if (n["max_velocity"]) {
-    d.max_velocity = r.number(n["max_velocity"], "max_velocity");
-    if (d.max_velocity < 0) r.fail(n["max_velocity"], "max_velocity must be >= 0");
-    // The servo's own ceiling: Velocity Limit 1023 × 0.229 rpm at the motor. A layout asking for
-    // more would be silently capped by the servo; say so here instead.
-    const double motor_rad_s =
-        d.max_velocity * d.gear_ratio * (d.is_linear() ? 2 * M_PI / d.lead_m_per_rev : 1.0);
-    const double ceiling = 1023 * 0.229 * 2 * M_PI / 60;
-    if (motor_rad_s > ceiling) {
-      r.fail(n["max_velocity"], "max_velocity " + std::to_string(d.max_velocity) + " needs " +
-                                    std::to_string(motor_rad_s) +
-                                    " rad/s at the motor, beyond the MX-106's " +
-                                    std::to_string(ceiling) + " rad/s");
-    }
-  }
   if (n["max_current"]) {
     d.max_current = r.number(n["max_current"], "max_current");
     // The MX-106's Current Limit tops out at 2047 × 3.36 mA.
     if (!(d.max_current > 0 && d.max_current <= 2047 * 0.00336))
       r.fail(n["max_current"], "max_current must be in (0, 6.88] A");
   }
-  const bool positional = *d.mode == OperatingMode::kPosition ||
-                          *d.mode == OperatingMode::kExtendedPosition ||
-                          *d.mode == OperatingMode::kCurrentBasedPosition;
-  if (positional && !(d.min && d.max))
-    r.fail(n, "position-controlled " + d.role + " needs min and max");
   return d;
 }
 
@@ -218,33 +183,21 @@ BusLayout load_bus_layout(const std::string& path) {
   if (!root.IsMap()) throw BusLayoutError(path + ": a bus layout is a map {baud, devices}");
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
-    if (key != "baud" && key != "devices" && key != "base") {
-      r.fail(kv.first, "unknown key '" + key + "' (allowed: baud, base, devices)");
+    if (key == "base")
+      r.fail(kv.first,
+             "unknown key 'base': the wheel base is the robot description's (urdf_file, "
+             "params/mavi.urdf), not the bus layout's");
+    if (key != "baud" && key != "devices") {
+      r.fail(kv.first, "unknown key '" + key + "' (allowed: baud, devices)");
     }
   }
   BusLayout layout;
+  layout.source = path;
   if (root["baud"]) {
     const long baud = r.get<long>(root["baud"], "baud", "an integer");
     if (baud < 9600 || baud > 4'500'000)
       r.fail(root["baud"], "baud " + std::to_string(baud) + " outside [9600, 4500000]");
     layout.baud = static_cast<std::uint32_t>(baud);
-  }
-  if (const YAML::Node base = root["base"]) {
-    if (!base.IsMap()) r.fail(base, "base is a map {wheel_radius, lx, ly}");
-    for (const auto& kv : base) {
-      const std::string key = kv.first.Scalar();
-      if (key != "wheel_radius" && key != "lx" && key != "ly") {
-        r.fail(kv.first, "unknown key '" + key + "' in base (allowed: wheel_radius, lx, ly)");
-      }
-    }
-    BaseGeometry g;
-    for (auto [key, value] : {std::pair{"wheel_radius", &g.wheel_radius}, std::pair{"lx", &g.lx},
-                              std::pair{"ly", &g.ly}}) {
-      if (!base[key]) r.fail(base, std::string("base needs ") + key);
-      *value = r.number(base[key], key);
-      if (!(*value > 0 && *value < 2)) r.fail(base[key], std::string(key) + " must be in (0, 2) m");
-    }
-    layout.base = g;
   }
   if (!root["devices"] || !root["devices"].IsSequence()) r.fail(root, "needs devices: [...]");
   std::set<int> ids;

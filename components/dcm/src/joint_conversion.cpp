@@ -20,7 +20,8 @@ std::string describe(double v) {
 
 }  // namespace
 
-JointConversion::JointConversion(const DeviceSpec& servo) : spec_(servo) {
+JointConversion::JointConversion(const DeviceSpec& servo, const JointLimits& limits)
+    : spec_(servo), limits_(limits) {
   if (!servo.is_servo()) throw std::invalid_argument(servo.role + " is not a servo");
 }
 
@@ -51,13 +52,13 @@ std::optional<CheckedCommand> JointConversion::position_command(double q) const 
   if (!std::isfinite(q)) return std::nullopt;
   CheckedCommand c;
   double target = q;
-  if (spec_.min && target < *spec_.min) target = *spec_.min;
-  if (spec_.max && target > *spec_.max) target = *spec_.max;
+  if (limits_.lower && target < *limits_.lower) target = *limits_.lower;
+  if (limits_.upper && target > *limits_.upper) target = *limits_.upper;
   if (target != q) {
     c.clamped = true;
     c.problem = spec_.role + ": position " + describe(q) + " beyond [" +
-                describe(spec_.min.value_or(-INFINITY)) + ", " +
-                describe(spec_.max.value_or(INFINITY)) + "], clamped";
+                describe(limits_.lower.value_or(-INFINITY)) + ", " +
+                describe(limits_.upper.value_or(INFINITY)) + "], clamped";
   }
   c.raw = std::llround((target - spec_.offset) * counts_per_unit_position());
   return c;
@@ -67,11 +68,11 @@ std::optional<CheckedCommand> JointConversion::velocity_command(double qdot) con
   if (!std::isfinite(qdot)) return std::nullopt;
   CheckedCommand c;
   double target = qdot;
-  if (spec_.max_velocity > 0) target = std::clamp(target, -spec_.max_velocity, spec_.max_velocity);
+  if (limits_.velocity > 0) target = std::clamp(target, -limits_.velocity, limits_.velocity);
   if (target != qdot) {
     c.clamped = true;
     c.problem = spec_.role + ": velocity " + describe(qdot) + " beyond ±" +
-                describe(spec_.max_velocity) + ", clamped";
+                describe(limits_.velocity) + ", clamped";
   }
   c.raw = std::llround(target * units_per_unit_velocity());
   return c;

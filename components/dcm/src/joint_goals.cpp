@@ -15,9 +15,9 @@ std::string number(double v) {
 
 }  // namespace
 
-JointGoals::JointGoals(const BusLayout& layout) {
+JointGoals::JointGoals(const BusLayout& layout, const JointLimitsByName& limits) {
   for (const DeviceSpec& d : layout.devices) {
-    if (d.is_servo()) servos_.push_back(ServoGoal{&d, JointConversion(d)});
+    if (d.is_servo()) servos_.push_back(ServoGoal{&d, JointConversion(d, limits_of(limits, d))});
   }
 }
 

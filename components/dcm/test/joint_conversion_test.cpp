@@ -8,6 +8,9 @@
 namespace mavi::dcm {
 namespace {
 
+// The shoulder's limits (as mavi.urdf's).
+const JointLimits kShoulder{-2.5, 2.5, 2.0};
+
 DeviceSpec rotary(int direction, double offset, double gear = 1.0) {
   DeviceSpec d;
   d.id = 6;
@@ -17,16 +20,13 @@ DeviceSpec rotary(int direction, double offset, double gear = 1.0) {
   d.direction = direction;
   d.offset = offset;
   d.gear_ratio = gear;
-  d.min = -2.5;
-  d.max = 2.5;
-  d.max_velocity = 2.0;
   return d;
 }
 
 TEST(JointConversion, RoundTripsPositionAndVelocity) {
   for (int direction : {1, -1}) {
     for (double gear : {1.0, 3.0}) {
-      const JointConversion c(rotary(direction, -std::numbers::pi, gear));
+      const JointConversion c(rotary(direction, -std::numbers::pi, gear), kShoulder);
       for (double q : {-2.0, -0.3, 0.0, 1.1, 2.4}) {
         const auto cmd = c.position_command(q);
         ASSERT_TRUE(cmd);
@@ -42,10 +42,10 @@ TEST(JointConversion, RoundTripsPositionAndVelocity) {
 }
 
 TEST(JointConversion, EncoderCentreIsJointZeroWithAMinusPiOffset) {
-  const JointConversion c(rotary(1, -std::numbers::pi));
+  const JointConversion c(rotary(1, -std::numbers::pi), kShoulder);
   EXPECT_NEAR(c.position(2048), 0.0, 1e-12);
   EXPECT_EQ(c.position_command(0.0)->raw, 2048);
-  const JointConversion mirrored(rotary(-1, std::numbers::pi));
+  const JointConversion mirrored(rotary(-1, std::numbers::pi), kShoulder);
   EXPECT_NEAR(mirrored.position(2048), 0.0, 1e-12);
   EXPECT_EQ(mirrored.position_command(0.1)->raw,
             2048 - std::llround(0.1 * 4096 / (2 * std::numbers::pi)));
@@ -55,15 +55,13 @@ TEST(JointConversion, TheLiftIsLinear) {
   DeviceSpec lift = rotary(1, 0.0);
   lift.role = "lift";
   lift.lead_m_per_rev = 0.008;
-  lift.min = 0.0;
-  lift.max = 0.6;
-  const JointConversion c(lift);
+  const JointConversion c(lift, {0.0, 0.6, 0.007});
   EXPECT_NEAR(c.position(4096), 0.008, 1e-12) << "one turn lifts one lead";
   EXPECT_EQ(c.position_command(0.4)->raw, 204800);
 }
 
 TEST(JointConversion, NonFiniteCommandsAreRejectedAndOutOfRangeOnesClamped) {
-  const JointConversion c(rotary(1, -std::numbers::pi));
+  const JointConversion c(rotary(1, -std::numbers::pi), kShoulder);
   EXPECT_FALSE(c.position_command(std::nan("")));
   EXPECT_FALSE(c.position_command(INFINITY));
   EXPECT_FALSE(c.velocity_command(-INFINITY));
@@ -77,11 +75,20 @@ TEST(JointConversion, NonFiniteCommandsAreRejectedAndOutOfRangeOnesClamped) {
   EXPECT_NEAR(c.velocity(fast->raw), -2.0, 0.03);
 }
 
+TEST(JointConversion, WithoutLimitsNothingIsClamped) {
+  // A continuous joint (a wheel) has no position limits; no velocity limit: the servo's own.
+  const JointConversion c(rotary(1, 0.0), JointLimits{});
+  const auto far = c.position_command(100.0);
+  EXPECT_FALSE(far->clamped);
+  EXPECT_NEAR(c.position(far->raw), 100.0, 0.002);
+  EXPECT_FALSE(c.velocity_command(-9.0)->clamped);
+}
+
 TEST(JointConversion, SensorsHaveNoJoint) {
   DeviceSpec imu;
   imu.role = "body_imu";
   imu.model = &imu_module();
-  EXPECT_THROW(JointConversion{imu}, std::invalid_argument);
+  EXPECT_THROW((JointConversion{imu, JointLimits{}}), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "mavi/dcm/joint_goals.hpp"
+#include "mavi/robot/robot_description.hpp"
 
 namespace mavi::dcm {
 namespace {
@@ -13,7 +14,9 @@ using std::chrono::milliseconds;
 class JointGoalsTest : public ::testing::Test {
  protected:
   BusLayout layout = load_bus_layout(std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml");
-  JointGoals goals{layout};
+  JointGoals goals{layout,
+                   joint_limits(layout, robot::RobotDescription::load(std::string(MAVI_SOURCE_DIR) +
+                                                                      "/params/mavi.urdf"))};
 
   JointGoals::Outcome position(std::vector<std::string> names, std::vector<double> q,
                                std::vector<double> v = {}, std::vector<double> e = {},
@@ -71,16 +74,26 @@ TEST_F(JointGoalsTest, NanInfAndUnknownNamesNeverReachAServo) {
 }
 
 TEST_F(JointGoalsTest, BeyondTheLimitsIsClampedAndReported) {
-  const auto out = position({"ptru_tilt"}, {2.0});  // limit 0.8 rad
+  const auto out = position({"ptru_tilt"}, {2.0});  // limit 0.8 rad (mavi.urdf)
   EXPECT_EQ(out.clamped, 1u);
   ASSERT_EQ(out.problems.size(), 1u);
   EXPECT_NE(out.problems[0].find("clamped"), std::string::npos);
   EXPECT_EQ(goals.by_name("ptru_tilt")->goal,
             goals.by_name("ptru_tilt")->conversion.position_command(0.8)->raw);
-  const auto fast = velocity({"rear_left_wheel"}, {50.0});  // limit 5 rad/s
+  const auto fast = velocity({"rear_left_wheel"}, {50.0});  // limit 5 rad/s (mavi.urdf)
   EXPECT_EQ(fast.clamped, 1u);
   EXPECT_EQ(goals.by_name("rear_left_wheel")->goal,
             goals.by_name("rear_left_wheel")->conversion.velocity_command(5.0)->raw);
+}
+
+TEST(JointGoals, AServoWithoutLimitsIsAnError) {
+  const BusLayout layout = load_bus_layout(std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml");
+  try {
+    JointGoals goals(layout, {});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("front_left_wheel"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(JointGoalsTest, TheModeFamilyMustMatchTheJoint) {

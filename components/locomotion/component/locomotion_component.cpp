@@ -27,7 +27,6 @@
 
 #include "geometry_msgs/msg/Twist.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
-#include "mavi/dcm/bus_layout.hpp"
 #include "mavi/locomotion/command_mux.hpp"
 #include "mavi/locomotion/mecanum_kinematics.hpp"
 #include "mavi/locomotion/odometry.hpp"
@@ -35,6 +34,7 @@
 #include "mavi/locomotion/yaw_fusion.hpp"
 #include "mavi/planner/collision_monitor.hpp"
 #include "mavi/planner/obstacle_sensors.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -152,8 +152,8 @@ ComponentDescription LocomotionComponent::describe() {
       "holonomic base: command mux, limits, watchdog, Mecanum kinematics, odometry fused with the "
       "IMU";
   d.parameters
-      .declare("bus_file", "robot_bus.yaml",
-               {.description = "bus layout: base geometry and the wheels' limits"})
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "robot description: base geometry and the wheels' limits"})
       .declare("rate_hz", 100.0,
                {.unit = "Hz", .description = "control and odometry rate", .min = 10, .max = 1000})
       .declare("sources", std::vector<std::string>{"safety", "teleop", "navigation"},
@@ -286,17 +286,14 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
             return o;
           }(),
           monitor_params_) {
-  const dcm::BusLayout layout =
-      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
-  if (!layout.base)
-    throw std::invalid_argument(
-        "the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
-  geometry_ = {layout.base->wheel_radius, layout.base->lx, layout.base->ly};
-  for (const char* wheel : kWheels) {
-    const dcm::DeviceSpec* spec = layout.by_role(wheel);
-    if (!spec) throw std::invalid_argument(std::string("the bus layout has no ") + wheel);
-    if (spec->max_velocity > 0) max_wheel_speed_ = std::min(max_wheel_speed_, spec->max_velocity);
-  }
+  // The wheel base is the robot description's (the bus layout holds only the bus).
+  const robot::WheelBase base =
+      robot::RobotDescription::load(
+          find_params_file(params().get<std::string>("urdf_file"), "urdf_file"))
+          .wheel_base();
+  geometry_ = {base.wheel_radius, base.lx, base.ly};
+  if (base.max_wheel_velocity > 0)
+    max_wheel_speed_ = std::min(max_wheel_speed_, base.max_wheel_velocity);
   bool known = false;
   for (const auto& s : mux_.sources()) known |= s.name == default_source_;
   if (!known)

@@ -1,5 +1,6 @@
 // mavi::Manipulator — the cylindrical arm and the grippers (library: arm_controller.hpp,
-// gripper_control.hpp, arm_statics.hpp, tool_frame.hpp; the arm itself: params/arm.yaml).
+// gripper_control.hpp, arm_statics.hpp, tool_frame.hpp; the arm itself: its geometry and limits
+// from the robot description, params/mavi.urdf, the rest from params/arm.yaml).
 //
 // Subscribes arm/pose_goal (geometry_msgs/PoseStamped in base_link), arm/joint_goal
 // (sensor_msgs/JointState: names and positions of some arm joints), arm/twist
@@ -20,9 +21,10 @@
 #include "geometry_msgs/msg/PoseStamped.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
 #include "geometry_msgs/msg/WrenchStamped.hpp"
-#include "mavi/dcm/bus_layout.hpp"
+#include "mavi/dcm/servo_info.hpp"
 #include "mavi/manipulator/arm_controller.hpp"
 #include "mavi/manipulator/gripper_control.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -39,38 +41,40 @@ namespace {
 
 bool in_base_link(const std::string& frame) { return frame.empty() || frame == "base_link"; }
 
-// The arm description, checked against the bus layout the DCM drives: the joints must exist, run
-// in current-based position mode (the compliance needs the Goal Current), and the arm's limits
-// must lie within the layout's (else the DCM would clamp the setpoints and the path would bend).
-void check_against_layout(const ArmDescription& arm, const dcm::BusLayout& layout,
-                          const std::vector<double>& current_limits) {
-  auto check = [&](const std::string& role, std::optional<std::pair<double, double>> limits,
-                   std::optional<double> current) {
-    const dcm::DeviceSpec* spec = layout.by_role(role);
-    if (!spec || !spec->is_servo())
-      throw std::invalid_argument("arm joint '" + role + "' is not a servo of the bus layout");
-    if (*spec->mode != dcm::OperatingMode::kCurrentBasedPosition) {
+// The arm, checked against the servos the DCM drives (the bus layout, through dcm::servo_info()):
+// each joint and gripper must be a servo in current-based position mode (the compliance needs the
+// Goal Current), the current limits must be within its Current Limit, and the statics' lead must
+// be the lift servo's. The joints' position and velocity limits need no check: the DCM takes them
+// from the same robot description.
+void check_against_bus(const ArmDescription& arm, const std::string& bus_file,
+                       const std::vector<double>& current_limits) {
+  auto check = [&](const std::string& role, std::optional<double> current) {
+    const auto servo = dcm::servo_info(bus_file, role);
+    if (!servo)
+      throw std::invalid_argument("arm joint '" + role + "' is not a servo of the bus layout " +
+                                  bus_file);
+    if (!servo->current_based_position) {
       throw std::invalid_argument(
           "arm joint '" + role +
           "' must run in current_based_position mode (the bus layout says otherwise)");
     }
-    if (limits && (limits->first < *spec->min - 1e-9 || limits->second > *spec->max + 1e-9)) {
-      throw std::invalid_argument(
-          "arm joint '" + role + "': arm.yaml limits [" + std::to_string(limits->first) + ", " +
-          std::to_string(limits->second) + "] reach beyond the bus layout's [" +
-          std::to_string(*spec->min) + ", " + std::to_string(*spec->max) + "]");
-    }
-    if (current && spec->max_current > 0 && *current > spec->max_current + 1e-9) {
+    if (current && servo->max_current_a > 0 && *current > servo->max_current_a + 1e-9) {
       throw std::invalid_argument("current_limit_a " + std::to_string(*current) + " A for " + role +
                                   " is beyond its max_current " +
-                                  std::to_string(spec->max_current) + " A in the bus layout");
+                                  std::to_string(servo->max_current_a) + " A in the bus layout");
     }
+    return *servo;
   };
   for (std::size_t j = 0; j < 6; ++j) {
-    check(arm.joint_names[j], std::pair{arm.limits.lower[j], arm.limits.upper[j]},
-          current_limits[j]);
+    const dcm::ServoInfo servo = check(arm.joint_names[j], current_limits[j]);
+    if (j == 0 && std::abs(servo.lead_m_per_rev - arm.statics.lift_lead_m_per_rev) > 1e-12) {
+      throw std::invalid_argument("statics.lift_lead_m_per_rev " +
+                                  std::to_string(arm.statics.lift_lead_m_per_rev) +
+                                  " is not the lift servo's lead_m_per_rev " +
+                                  std::to_string(servo.lead_m_per_rev) + " in " + bus_file);
+    }
   }
-  for (const auto& g : arm.grippers) check(g.role, std::nullopt, std::nullopt);
+  for (const auto& g : arm.grippers) check(g.role, std::nullopt);
 }
 
 }  // namespace
@@ -128,7 +132,9 @@ ComponentDescription ManipulatorComponent::describe() {
       "estimate; the grippers";
   d.parameters
       .declare("arm_file", "arm.yaml",
-               {.description = "the arm: mount, links, joints, statics, grippers"})
+               {.description = "the arm: motion limits, statics, the grippers' opening"})
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "robot description: the arm's mount, links, joints and limits"})
       .declare("bus_file", "robot_bus.yaml",
                {.description = "bus layout, checked against the arm's joints"})
       .declare("rate_hz", 100.0,
@@ -210,8 +216,9 @@ ComponentDescription ManipulatorComponent::describe() {
 
 ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
     : Component(context),
-      arm_(load_arm_description(
-          find_params_file(params().get<std::string>("arm_file"), "arm_file"))),
+      arm_(load_arm_description(find_params_file(params().get<std::string>("arm_file"), "arm_file"),
+                                robot::RobotDescription::load(find_params_file(
+                                    params().get<std::string>("urdf_file"), "urdf_file")))),
       controller_(
           arm_, ArmControllerOptions{.collision_force_n = params().get<double>("collision_force_n"),
                                      .collision_time_s = params().get<double>("collision_time_s"),
@@ -223,10 +230,8 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       joint_timeout_s_(params().get<double>("joint_state_timeout_s")) {
   if (current_limits_.size() != 6)
     throw std::invalid_argument("current_limit_a needs 6 values: lift, θ1, θ2, θ3, θ4, θ5");
-  check_against_layout(
-      arm_,
-      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file")),
-      current_limits_);
+  const std::string bus_file = find_params_file(params().get<std::string>("bus_file"), "bus_file");
+  check_against_bus(arm_, bus_file, current_limits_);
   tenth_ = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::lround(params().get<double>("rate_hz") / 10)));
   for (std::size_t j = 0; j < 6; ++j) joint_index_[arm_.joint_names[j]] = j;
@@ -245,18 +250,16 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
   tuning.max_force_n = params().get<double>("gripper_max_force_n");
   if (tuning.default_force_n > tuning.max_force_n)
     throw std::invalid_argument("gripper_default_force_n is beyond gripper_max_force_n");
-  const dcm::BusLayout layout =
-      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
   for (const GripperSpec& spec : arm_.grippers) {
     // The most a command may ask must be within what the servo's Current Limit can give.
     const double amps =
         tuning.max_force_n * spec.metres_per_rad() / arm_.statics.torque_constant_nm_per_a;
-    const dcm::DeviceSpec* device = layout.by_role(spec.role);
-    if (device && device->max_current > 0 && amps > device->max_current + 1e-9) {
+    const auto servo = dcm::servo_info(bus_file, spec.role);
+    if (servo && servo->max_current_a > 0 && amps > servo->max_current_a + 1e-9) {
       throw std::invalid_argument("gripper_max_force_n " + std::to_string(tuning.max_force_n) +
                                   " N needs " + std::to_string(amps) + " A on " + spec.role +
                                   ", beyond its max_current " +
-                                  std::to_string(device->max_current) + " A in the bus layout");
+                                  std::to_string(servo->max_current_a) + " A in the bus layout");
     }
     auto g = std::make_unique<Gripper>(Gripper{GripperController(spec, arm_.statics, tuning), false,
                                                "", std::nullopt, nullptr, nullptr});

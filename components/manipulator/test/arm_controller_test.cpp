@@ -6,11 +6,14 @@
 #include <limits>
 
 #include "mavi/manipulator/arm_controller.hpp"
+#include "mavi/robot/robot_description.hpp"
 
 namespace mavi::manipulator {
 namespace {
 
-const ArmDescription kArm = load_arm_description(std::string(MAVI_SOURCE_DIR) + "/params/arm.yaml");
+const ArmDescription kArm = load_arm_description(
+    std::string(MAVI_SOURCE_DIR) + "/params/arm.yaml",
+    robot::RobotDescription::load(std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf"));
 
 struct Plant {
   JointVector q{0.30, 0.6, 1.4, -0.8, 0.0, 0.0};

@@ -4,11 +4,14 @@
 #include <random>
 
 #include "mavi/manipulator/arm_statics.hpp"
+#include "mavi/robot/robot_description.hpp"
 
 namespace mavi::manipulator {
 namespace {
 
-const ArmDescription kArm = load_arm_description(std::string(MAVI_SOURCE_DIR) + "/params/arm.yaml");
+const ArmDescription kArm = load_arm_description(
+    std::string(MAVI_SOURCE_DIR) + "/params/arm.yaml",
+    robot::RobotDescription::load(std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf"));
 
 // Joints away from the singularities (a stretched or folded elbow, the tool straight up or down).
 JointVector random_joints(std::mt19937& rng) {

@@ -16,7 +16,8 @@
 // the path within blocked_lookahead_m ahead: the base stops, the returns are
 // added to the map as obstacles for this goal, and it plans again from where it is. It also plans
 // again after stuck_timeout_s without progress. After goal_timeout_s, or max_replans plans in a
-// row that found nothing or got nowhere, it gives up with the reason.
+// row that found nothing or got nowhere, it gives up with the reason. The footprint is the robot
+// description's (urdf_file: base_link's collision box).
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -29,7 +30,9 @@
 #include "mavi/planner/path_follower.hpp"
 #include "mavi/planner/planner.hpp"
 #include "mavi/planner/steady_headings.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
+#include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "nav_msgs/msg/OccupancyGrid.hpp"
@@ -146,8 +149,8 @@ ComponentDescription NavigatorComponent::describe() {
       .declare("time_budget_s", 2.0,
                {.unit = "s", .description = "hard limit of one plan", .min = 0.05, .max = 30})
       .declare("seed", 1, {.description = "planning seed", .min = 0, .max = 1000000000})
-      .declare("footprint", std::vector<double>{0.66, 0.60},
-               {.unit = "m", .description = "length, width of the base", .min = 0.05, .max = 3})
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "robot description: the footprint (base_link's collision box)"})
       .declare("safety_margin", 0.09,
                {.unit = "m",
                 .description = "kept between the footprint and obstacles (more than the collision "
@@ -255,9 +258,16 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
       max_replans_(params().get<int>("max_replans")),
       seed_(static_cast<std::uint64_t>(params().get<std::int64_t>("seed"))),
       follower_(follower_params(params())) {
-  const auto f = params().get<std::vector<double>>("footprint");
-  if (f.size() != 2) throw std::invalid_argument("footprint: [length, width]");
-  map_params_.footprint = {f[0], f[1], params().get<double>("safety_margin")};
+  const robot::Footprint f =
+      robot::RobotDescription::load(
+          find_params_file(params().get<std::string>("urdf_file"), "urdf_file"))
+          .footprint();
+  if (!(f.half_length > 0 && f.half_width > 0))
+    throw std::invalid_argument(
+        "urdf_file: the robot description has no footprint (a collision "
+        "box on base_link)");
+  map_params_.footprint = {2 * f.half_length, 2 * f.half_width,
+                           params().get<double>("safety_margin")};
   map_params_.preferred_gap_m = params().get<double>("preferred_gap");
   map_params_.unknown_is_obstacle = params().get<bool>("unknown_is_obstacle");
   planner_params_.turn_weight = params().get<double>("turn_weight");

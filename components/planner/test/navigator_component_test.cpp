@@ -1,12 +1,15 @@
 // mavi::Navigator in a runtime on a simulated clock, with the base simulated as a point that
 // follows cmd_vel/navigation exactly: a goal across an empty room is planned, followed and
 // reached; a box put on the path after the start is seen by the scan, stops the base, and the
-// new plan goes round it; bad goals fail with their reason.
+// new plan goes round it; bad goals fail with their reason; the footprint is the robot
+// description's.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <thread>
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
@@ -61,7 +64,7 @@ class NavigatorTest : public ::testing::Test {
     runtime = std::make_unique<Runtime>(options);
     const auto& type = ComponentRegistry::instance().get("mavi::Navigator");
     runtime->add_component("mavi::Navigator", "navigator",
-                           Parameters(type.description.parameters, {}, "test"));
+                           Parameters(type.description.parameters, parameters, "test"));
     auto& ctx = runtime->create_context("test");
     map_pub = ctx.create_publisher<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1));
     goal_pub =
@@ -180,6 +183,7 @@ class NavigatorTest : public ::testing::Test {
     return done();
   }
 
+  std::map<std::string, ParameterValue> parameters;  // the navigator's, beyond the defaults
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(time_from_ns(1'000'000'000));
   std::unique_ptr<Runtime> runtime;
   std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> map_pub;
@@ -252,6 +256,43 @@ TEST_F(NavigatorTest, TheFloorUnderTheBaseCountsAsFreeInAMapThatHasNotSeenIt) {
   }));
   EXPECT_EQ(statuses.back(), "reached");
   EXPECT_NEAR(x, 6.0, 0.1);
+}
+
+// The same room, with a robot description whose base is 0.20 m × 0.20 m instead of 0.66 × 0.60.
+class SmallBaseNavigatorTest : public NavigatorTest {
+ protected:
+  void SetUp() override {
+    std::ifstream in(std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string urdf = text.str();
+    const std::string box = "<box size=\"0.66 0.60 0.22\"/>";
+    for (auto at = urdf.find(box); at != std::string::npos; at = urdf.find(box))
+      urdf.replace(at, box.size(), "<box size=\"0.20 0.20 0.22\"/>");
+    path = ::testing::TempDir() + "/small_base.urdf";
+    std::ofstream(path) << urdf;
+    parameters["urdf_file"] = path;
+    NavigatorTest::SetUp();
+  }
+  std::string path;
+};
+
+TEST_F(NavigatorTest, AGoalWhereTheDescriptionsFootprintMeetsAWallIsInCollision) {
+  // 0.25 m from the west wall's face: the base's half-length, 0.33 m, reaches into it.
+  send_goal(0.35, 3.0, 0.0);
+  run(5, [&] { return !statuses.empty() && statuses.back().rfind("failed", 0) == 0; });
+  ASSERT_FALSE(statuses.empty());
+  EXPECT_NE(statuses.back().find("goal_in_collision"), std::string::npos) << statuses.back();
+}
+
+TEST_F(SmallBaseNavigatorTest, ASmallerFootprintInTheDescriptionFitsWhereMavisDoesNot) {
+  send_goal(0.35, 3.0, 0.0);  // half-length 0.10 m and the 0.09 m margin: clear of the wall
+  ASSERT_TRUE(run(60, [&] {
+    return !statuses.empty() &&
+           (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0);
+  }));
+  EXPECT_EQ(statuses.back(), "reached");
+  EXPECT_NEAR(x, 0.35, 0.1);
 }
 
 }  // namespace

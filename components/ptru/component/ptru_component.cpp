@@ -13,12 +13,13 @@
 // delay. No HMD sample for hmd_timeout_s: the head holds where it is (a dropped link must not
 // leave it sweeping). NaN or degenerate quaternions and other frames are refused and counted.
 #include <cmath>
+#include <tuple>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
-#include "mavi/dcm/bus_layout.hpp"
 #include "mavi/ptru/head_mapping.hpp"
 #include "mavi/ptru/head_prediction.hpp"
 #include "mavi/ptru/latency_estimator.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -80,7 +81,8 @@ ComponentDescription PtruComponent::describe() {
       "the pan-tilt-roll head: follows the HMD, pointed where the head will be when the picture is "
       "shown";
   d.parameters
-      .declare("bus_file", "robot_bus.yaml", {.description = "bus layout: the PTRU joints' limits"})
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "robot description: the PTRU joints' limits"})
       .declare("rate_hz", 100.0,
                {.unit = "Hz", .description = "command rate", .min = 10, .max = 1000})
       .declare("predictor", "linear",
@@ -128,19 +130,12 @@ PtruComponent::PtruComponent(ComponentContext& context)
       hmd_timeout_s_(params().get<double>("hmd_timeout_s")),
       default_servo_s_(params().get<double>("default_servo_latency_s")),
       default_downlink_s_(params().get<double>("default_downlink_latency_s")) {
-  const dcm::BusLayout layout =
-      dcm::load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"));
+  // The joints' limits are the robot description's (the DCM holds the servos to the same).
+  const robot::RobotDescription robot = robot::RobotDescription::load(
+      find_params_file(params().get<std::string>("urdf_file"), "urdf_file"));
   double* lower[3] = {&limits_.lower.pan, &limits_.lower.tilt, &limits_.lower.roll};
   double* upper[3] = {&limits_.upper.pan, &limits_.upper.tilt, &limits_.upper.roll};
-  for (int k = 0; k < 3; ++k) {
-    const dcm::DeviceSpec* spec = layout.by_role(kJoints[k]);
-    if (!spec || !spec->is_servo() || !spec->min || !spec->max) {
-      throw std::invalid_argument(std::string("the bus layout has no position-controlled ") +
-                                  kJoints[k]);
-    }
-    *lower[k] = *spec->min;
-    *upper[k] = *spec->max;
-  }
+  for (int k = 0; k < 3; ++k) std::tie(*lower[k], *upper[k]) = robot.position_limits(kJoints[k]);
   limits_.knee = params().get<double>("knee");
   PredictorParams p;
   if (predictor_name_ == "linear")

@@ -10,6 +10,7 @@
 
 #include "mavi/manipulator/tool_frame.hpp"
 #include "mavi/ptru/head_mapping.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
@@ -46,6 +47,9 @@ ComponentDescription SimulatorComponent::describe() {
   d.parameters
       .declare("bus_file", "robot_bus.yaml",
                {.description = "bus layout (params/ is searched after the working directory)"})
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "robot description: the simulated body (wheels, footprint, sensor "
+                               "mounts, head, cameras, arm)"})
       .declare("link", "/tmp/mavi_bus",
                {.description = "symlink to the pty's slave side: the DCM's `port`"})
       .declare("corrupt_fraction", 0.0,
@@ -87,9 +91,6 @@ ComponentDescription SimulatorComponent::describe() {
           {.unit = "s", .description = "how long a slip factor holds", .min = 0.001, .max = 10})
       .declare("lidar_link", "/tmp/mavi_lidar",
                {.description = "symlink to the simulated RPLIDAR's pty (empty: no lidar)"})
-      .declare("lidar_mount", std::vector<double>{0.15, 0.0, 0.30, 0.0},
-               {.unit = "m, m, m, rad",
-                .description = "x, y, z, yaw of the lidar in base_link (as the driver's mount)"})
       .declare("lidar_scan_hz", 10.0,
                {.unit = "Hz",
                 .description = "rotation rate of the simulated lidar",
@@ -111,18 +112,11 @@ ComponentDescription SimulatorComponent::describe() {
                {.unit = "px", .description = "image width", .min = 16, .max = 4096})
       .declare("camera_height", 480,
                {.unit = "px", .description = "image height", .min = 16, .max = 4096})
-      .declare("baseline", 0.06,
-               {.unit = "m",
-                .description = "between the two cameras (MAVI: 60 mm ± 10 mm)",
-                .min = 0.01,
-                .max = 1})
       .declare("jpeg_quality", 0,
                {.description =
                     "also publish JPEG stereo/*/image_raw/compressed at this quality (0: none)",
                 .min = 0,
                 .max = 100})
-      .declare("head_offset", std::vector<double>{0.05, 0.0, 1.30},
-               {.unit = "m", .description = "the head's centre in base_link"})
       .declare("snapshot_path", "/tmp/mavi_sim.png",
                {.description = "where the top-down picture goes"})
       .declare("snapshot_period_s", 0.0,
@@ -169,8 +163,8 @@ ComponentDescription SimulatorComponent::describe() {
 SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(context) {
   const std::string layout_file =
       find_params_file(params().get<std::string>("bus_file"), "bus_file");
-  layout_ = dcm::load_bus_layout(layout_file);
-  bus_ = make_simulated_bus(layout_file, faults_at_start(params()), nullptr);
+  std::uint32_t baud = 0;
+  bus_ = make_simulated_bus(layout_file, faults_at_start(params()), &baud);
   if (const std::string world = params().get<std::string>("world"); !world.empty()) {
     const auto start = params().get<std::vector<double>>("start_pose");
     if (start.size() != 3)
@@ -182,8 +176,11 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
                     params().get<double>("lateral_efficiency"),
                     params().get<double>("slip_correlation_s")};
     options.seed = static_cast<std::uint64_t>(params().get<std::int64_t>("seed"));
+    // The body is the robot description's; the bus emulation finds its joints and sensors.
+    const robot::RobotDescription robot = robot::RobotDescription::load(
+        find_params_file(params().get<std::string>("urdf_file"), "urdf_file"));
     if (const std::string arm = params().get<std::string>("arm_file"); !arm.empty()) {
-      options.arm = manipulator::load_arm_description(find_params_file(arm, "arm_file"));
+      options.arm = manipulator::load_arm_description(find_params_file(arm, "arm_file"), robot);
       options.gripper_objects = params().get<std::vector<double>>("gripper_objects");
       if (options.gripper_objects.size() > options.arm->grippers.size()) {
         throw std::invalid_argument(
@@ -191,8 +188,9 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
             std::to_string(options.arm->grippers.size()) + " grippers");
       }
     }
-    world_ = std::make_unique<SimWorld>(
-        layout_, OccupancyMap::load(find_params_file(world, "world")), options);
+    world_ =
+        std::make_unique<SimWorld>(robot_body(robot), bus_devices(layout_file),
+                                   OccupancyMap::load(find_params_file(world, "world")), options);
     ground_truth_ =
         context.create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10));
     context.create_timer(from_seconds(1.0 / params().get<double>("ground_truth_rate_hz")),
@@ -218,20 +216,15 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
     }
     if (const std::string lidar_link = params().get<std::string>("lidar_link");
         !lidar_link.empty()) {
-      const auto m = params().get<std::vector<double>>("lidar_mount");
-      if (m.size() != 4) throw std::invalid_argument("lidar_mount: [x, y, z, yaw]");
+      const robot::PlanarMount& m = world_->body().lidar;
       RplidarOptions lidar;
       lidar.scan_hz = params().get<double>("lidar_scan_hz");
       lidar.seed = options.seed + 1;
-      lidar_mount_ = LidarMount{m[0], m[1], m[3]};
       lidar_ = std::make_unique<RplidarEmulator>(
-          world_->map(), [this] { return world_->snapshot().pose; }, lidar_mount_, lidar,
-          lidar_link);
+          world_->map(), [this] { return world_->snapshot().pose; }, LidarMount{m.x, m.y, m.yaw},
+          lidar, lidar_link);
     }
     if (const double rate = params().get<double>("camera_rate_hz"); rate > 0) {
-      const auto offset = params().get<std::vector<double>>("head_offset");
-      if (offset.size() != 3) throw std::invalid_argument("head_offset: [x, y, z]");
-      head_offset_ = {offset[0], offset[1], offset[2]};
       CameraModel camera;
       camera.kind = params().get<std::string>("camera_model") == "fisheye"
                         ? CameraModel::Kind::kFisheye
@@ -244,12 +237,12 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
             "camera_fov: a pinhole camera sees less than 172 degrees; use camera_model: fisheye");
       }
       renderer_ = std::make_unique<StereoRenderer>(
-          world_->map(), SceneOptions{}, camera, params().get<double>("baseline"),
+          world_->map(), SceneOptions{}, camera, world_->body().baseline,
           load_world_regions(find_params_file(world, "world")));
       stereo_ = std::make_unique<camera::StereoPublisher>(
           context, "stereo", "stereo",
           camera::StereoIntrinsics{camera.focal_px(), camera.kind == CameraModel::Kind::kFisheye,
-                                   params().get<double>("baseline")});
+                                   world_->body().baseline});
       stereo_->set_jpeg_quality(params().get<int>("jpeg_quality"));
       context.create_timer(from_seconds(1.0 / rate), [this] {
         std::lock_guard<std::mutex> lock(camera_mutex_);
@@ -282,7 +275,7 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       context.create_timer(from_seconds(period), [this] { log_status(); });
     }
   }
-  server_ = std::make_unique<PtyBusServer>(bus_, params().get<std::string>("link"), layout_.baud);
+  server_ = std::make_unique<PtyBusServer>(bus_, params().get<std::string>("link"), baud);
   PtyBusServer::Faults faults;
   faults.corrupt_fraction = params().get<double>("corrupt_fraction");
   faults.extra_delay = std::chrono::microseconds(params().get<std::int64_t>("reply_delay_us"));
@@ -346,8 +339,9 @@ void SimulatorComponent::camera_loop() {
 void SimulatorComponent::render_cameras(Time stamp) {
   const SimWorld::Snapshot s = world_->snapshot();
   const auto started = std::chrono::steady_clock::now();
-  renderer_->render(head_pose(s.pose.x, s.pose.y, s.pose.yaw, head_offset_, s.pan, s.tilt, s.roll),
-                    left_, right_);
+  renderer_->render(
+      head_pose(s.pose.x, s.pose.y, s.pose.yaw, world_->body().head_offset, s.pan, s.tilt, s.roll),
+      left_, right_);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   {
@@ -367,7 +361,7 @@ void SimulatorComponent::snapshot(const std::string& requested) {
   const std::string path =
       requested.empty() ? params().get<std::string>("snapshot_path") : requested;
   if (!write_top_down_png(path, world_->map(), world_->snapshot(), world_->options(),
-                          lidar_mount_)) {
+                          world_->body())) {
     log().error("cannot write the top-down picture to " + path);
     return;
   }

@@ -3,7 +3,9 @@
 // pseudo-terminal (the DCM's `port`), served with the timing of a real line by a thread of its own,
 // and, unless `world` is empty, the simulated MAVI in its world (sim_world.hpp): the base moved by
 // its wheel servos, the sensor modules fed from the true motion, and an RPLIDAR A2 behind a second
-// pty at `lidar_link` (rplidar_emulator.hpp) for the lidar driver.
+// pty at `lidar_link` (rplidar_emulator.hpp) for the lidar driver. The body (wheels, footprint,
+// the lidar's, ultrasonics' and IMUs' mounts, the head, the stereo baseline, the arm) is the
+// robot description's (`urdf_file`, robot_body.hpp); only the bus emulation reads the bus layout.
 //
 // Publishes  sim/ground_truth  nav_msgs/Odometry  the true pose and twist (frame map, child
 //                                                  base_link), for tests and evaluation only
@@ -25,7 +27,6 @@
 #include <thread>
 
 #include "geometry_msgs/msg/WrenchStamped.hpp"
-#include "mavi/dcm/bus_layout.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/sim/pty_bus_server.hpp"
@@ -57,7 +58,6 @@ class SimulatorComponent : public Component {
   void camera_loop();
   void snapshot(const std::string& path);
 
-  dcm::BusLayout layout_;
   SimulatedBus bus_;
   std::unique_ptr<SimWorld> world_;  // null: the bus alone
   std::unique_ptr<PtyBusServer> server_;
@@ -71,7 +71,6 @@ class SimulatorComponent : public Component {
   std::shared_ptr<Subscription<geometry_msgs::msg::WrenchStamped>> tool_push_;
   std::unique_ptr<StereoRenderer> renderer_;  // null: no cameras
   std::unique_ptr<camera::StereoPublisher> stereo_;
-  std::array<double, 3> head_offset_{};
   RgbImage left_, right_;
   // The cameras render on a thread of their own (as real cameras expose on their own), so a 20 ms
   // frame does not hold up the 100 Hz ground truth; the timer only asks for a frame.
@@ -83,7 +82,6 @@ class SimulatorComponent : public Component {
   std::uint64_t camera_dropped_ = 0;  // asked for while the previous one was still rendering
   double render_ms_sum_ = 0, render_ms_max_ = 0;
   std::uint64_t renders_ = 0;
-  LidarMount lidar_mount_;
   std::shared_ptr<Subscription<std_msgs::msg::String>> snapshot_requests_;
   std::shared_ptr<Subscription<mavi_msgs::msg::SimObstacle>> obstacles_;
   bool snapshot_logged_ = false;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "mavi/dcm/bus_layout.hpp"
+#include "mavi/dcm/joint_conversion.hpp"
 
 namespace mavi::sim {
 
@@ -32,6 +33,22 @@ SimulatedBus make_simulated_bus(const std::string& layout_file, const BusFaultsA
     device->raise_hardware_error(bits);
   }
   return bus;
+}
+
+BusDevices bus_devices(const std::string& layout_file) {
+  const dcm::BusLayout layout = dcm::load_bus_layout(layout_file);
+  BusDevices out;
+  for (const auto& spec : layout.devices) {
+    if (!spec.is_servo()) {
+      out.sensors[spec.role] = spec.id;
+      continue;
+    }
+    // The DCM's own conversion, read only (no limits: the world clamps nothing).
+    const dcm::JointConversion c(spec, dcm::JointLimits{});
+    out.servos[spec.role] = ServoOnBus{spec.id, c.position(0), c.position(1) - c.position(0),
+                                       c.velocity(1), spec.direction};
+  }
+  return out;
 }
 
 }  // namespace mavi::sim

@@ -1,6 +1,7 @@
 #include "mavi/sim/mecanum_plant.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace mavi::sim {
 
@@ -25,9 +26,9 @@ Pose2 integrate(const Pose2& p, const Twist2& t, double dt) {
   return out;
 }
 
-MecanumPlant::MecanumPlant(dcm::BaseGeometry geometry, Footprint footprint, SlipNoise slip,
+MecanumPlant::MecanumPlant(robot::WheelBase wheels, robot::Footprint footprint, SlipNoise slip,
                            std::uint64_t seed)
-    : geometry_(geometry), footprint_(footprint), slip_(slip), rng_(seed) {}
+    : geometry_(std::move(wheels)), footprint_(footprint), slip_(slip), rng_(seed) {}
 
 Twist2 MecanumPlant::floor_twist(const std::array<double, 4>& w) const {
   const double lx = geometry_.lx, ly = geometry_.ly, r = geometry_.wheel_radius;

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mavi/dcm/joint_conversion.hpp"
-
 namespace mavi::sim {
 namespace {
 
@@ -32,35 +30,32 @@ std::int64_t clamp16(double v) { return std::clamp<std::int64_t>(std::llround(v)
 
 }  // namespace
 
-SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptions options)
-    : layout_(layout),
+SimWorld::SimWorld(RobotBody body, BusDevices devices, OccupancyMap map, SimWorldOptions options)
+    : body_(std::move(body)),
+      devices_(std::move(devices)),
       map_(std::move(map)),
       options_(options),
-      plant_(layout.base.value_or(dcm::BaseGeometry{}), options.footprint, options.slip,
-             options.seed),
+      plant_(body_.wheels, body_.footprint, options.slip, options.seed),
       rng_(options.seed * 7919 + 1) {
-  if (!layout_.base)
-    throw std::invalid_argument(
-        "the bus layout has no base geometry (base: {wheel_radius, lx, ly})");
-  const char* const wheel_roles[4] = {"front_left_wheel", "front_right_wheel", "rear_left_wheel",
-                                      "rear_right_wheel"};
-  for (int i = 0; i < 4; ++i) wheels_[i] = layout_.by_role(wheel_roles[i]);
-  body_imu_ = layout_.by_role("body_imu");
-  head_imu_ = layout_.by_role("head_imu");
-  pan_ = layout_.by_role("ptru_pan");
-  tilt_ = layout_.by_role("ptru_tilt");
-  roll_ = layout_.by_role("ptru_roll");
-  for (int i = 0; i < 12; ++i) ultrasonics_[i] = layout_.by_role("ultrasonic_" + std::to_string(i));
+  // The body's joints and sensors, found on the bus by the description's names.
+  for (std::size_t i = 0; i < 4; ++i) wheels_[i] = devices_.servo(body_.wheels.joints[i]);
+  body_imu_ = devices_.sensor("body_imu");
+  head_imu_ = devices_.sensor("head_imu");
+  pan_ = devices_.servo(body_.head_joints[0]);
+  tilt_ = devices_.servo(body_.head_joints[1]);
+  roll_ = devices_.servo(body_.head_joints[2]);
+  for (const auto& mount : body_.ultrasonics) ultrasonics_.push_back(devices_.sensor(mount.frame));
+  ultrasonic_m_.assign(body_.ultrasonics.size(), 0.0);
   if (options_.arm) {
     for (std::size_t j = 0; j < 6; ++j) {
-      arm_joints_[j] = layout_.by_role(options_.arm->joint_names[j]);
-      if (!arm_joints_[j] || !arm_joints_[j]->is_servo()) {
+      arm_joints_[j] = devices_.servo(options_.arm->joint_names[j]);
+      if (!arm_joints_[j]) {
         throw std::invalid_argument("the arm joint " + options_.arm->joint_names[j] +
                                     " is not a servo of the bus layout");
       }
     }
     for (const auto& g : options_.arm->grippers) {
-      grippers_.push_back(layout_.by_role(g.role));
+      grippers_.push_back(devices_.servo(g.role));
       if (!grippers_.back())
         throw std::invalid_argument("the gripper " + g.role + " is not on the bus layout");
     }
@@ -77,15 +72,12 @@ SimWorld::SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptio
   std::normal_distribution<double> bias(0.0, options.imu.gyro_bias_dps * kDeg);
   for (auto& b : gyro_bias_) b = bias(rng_);
   snapshot_.pose = options.start;
+  snapshot_.ultrasonic_m = ultrasonic_m_;
 }
 
-double SimWorld::true_joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const {
-  const auto counts = bus.true_position(spec->id);
-  if (!counts) return 0.0;
-  // The conversion is affine in the counts: q = q(0) + counts · (q(1) − q(0)).
-  const dcm::JointConversion c(*spec);
-  const double q0 = c.position(0);
-  return q0 + *counts * (c.position(1) - q0);
+double SimWorld::true_joint_position(SimulatedBus& bus, const ServoOnBus* servo) const {
+  const auto counts = bus.true_position(servo->id);
+  return counts ? servo->position(*counts) : 0.0;
 }
 
 void SimWorld::push_tool(const manipulator::Wrench& w) {
@@ -130,10 +122,10 @@ void SimWorld::load_arm(SimulatedBus& bus, double dt) {
   }
 }
 
-double SimWorld::joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const {
-  if (!spec || !spec->is_servo()) return 0.0;
-  const SimulatedDevice* d = bus.device(spec->id);
-  return d ? dcm::JointConversion(*spec).position(d->value("present_position")) : 0.0;
+double SimWorld::joint_position(SimulatedBus& bus, const ServoOnBus* servo) const {
+  if (!servo) return 0.0;
+  const SimulatedDevice* d = bus.device(servo->id);
+  return d ? servo->position(static_cast<double>(d->value("present_position"))) : 0.0;
 }
 
 void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
@@ -142,7 +134,7 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
   std::array<double, 4> wheel{};
   for (int i = 0; i < 4; ++i) {
     const SimulatedDevice* d = wheels_[i] ? bus.device(wheels_[i]->id) : nullptr;
-    if (d) wheel[i] = dcm::JointConversion(*wheels_[i]).velocity(d->value("present_velocity"));
+    if (d) wheel[i] = wheels_[i]->velocity(static_cast<double>(d->value("present_velocity")));
   }
   plant_.step(wheel, dt, map_);
   const bool colliding = plant_.colliding();
@@ -170,9 +162,14 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
 
 void SimWorld::write_imus(SimulatedBus& bus, double interval) {
   const Twist2 t = plant_.twist();
-  // Body-frame acceleration of a frame that turns at ω: dv/dt + ω × v.
-  const double ax = (t.vx - last_imu_twist_.vx) / interval - t.wz * t.vy;
-  const double ay = (t.vy - last_imu_twist_.vy) / interval + t.wz * t.vx;
+  // Body-frame acceleration of a frame that turns at ω: dv/dt + ω × v at the centre; at the IMU's
+  // mount r, + α × r + ω × (ω × r) (in the plane: α (−r_y, r_x) − ω² r).
+  const double alpha = (t.wz - last_imu_twist_.wz) / interval;
+  const double rx = body_.body_imu_x, ry = body_.body_imu_y;
+  const double ax =
+      (t.vx - last_imu_twist_.vx) / interval - t.wz * t.vy - alpha * ry - t.wz * t.wz * rx;
+  const double ay =
+      (t.vy - last_imu_twist_.vy) / interval + t.wz * t.vx + alpha * rx - t.wz * t.wz * ry;
   last_imu_twist_ = t;
   std::normal_distribution<double> unit(0.0, 1.0);
   heading_error_ += options_.imu.heading_walk_dps * kDeg * std::sqrt(interval) * unit(rng_);
@@ -183,8 +180,8 @@ void SimWorld::write_imus(SimulatedBus& bus, double interval) {
   pan_angle_ = pan;
   tilt_angle_ = joint_position(bus, tilt_);
   roll_angle_ = joint_position(bus, roll_);
-  auto write = [&](const dcm::DeviceSpec* spec, const Quaternion& q, double wz) {
-    SimulatedDevice* d = spec ? bus.device(spec->id) : nullptr;
+  auto write = [&](std::optional<std::uint8_t> id, const Quaternion& q, double wz) {
+    SimulatedDevice* d = id ? bus.device(*id) : nullptr;
     if (!d) return;
     const double white = options_.imu.gyro_white_dps * kDeg;
     d->set_value("quaternion_w", clamp16(q.w * 16384));
@@ -214,13 +211,14 @@ void SimWorld::write_ultrasonics(SimulatedBus& bus) {
   const Pose2& p = plant_.pose();
   const auto& u = options_.ultrasonic;
   std::normal_distribution<double> noise(0.0, u.noise);
-  for (int i = 0; i < 12; ++i) {
-    SimulatedDevice* d = ultrasonics_[i] ? bus.device(ultrasonics_[i]->id) : nullptr;
+  const double c = std::cos(p.yaw), sn = std::sin(p.yaw);
+  for (std::size_t i = 0; i < ultrasonics_.size(); ++i) {
+    SimulatedDevice* d = ultrasonics_[i] ? bus.device(*ultrasonics_[i]) : nullptr;
     if (!d) continue;
-    // Sensor i looks out at 30°·i, counter-clockwise from straight ahead.
-    const double heading = p.yaw + i * M_PI / 6;
-    const double sx = p.x + u.mount_radius * std::cos(heading),
-                 sy = p.y + u.mount_radius * std::sin(heading);
+    // Each sensor looks out along its mount's x, from its mount.
+    const robot::PlanarMount& m = body_.ultrasonics[i];
+    const double heading = p.yaw + m.yaw;
+    const double sx = p.x + c * m.x - sn * m.y, sy = p.y + sn * m.x + c * m.y;
     double nearest = u.max_range;
     for (int ray = 0; ray < 5; ++ray) {
       const double a = heading + u.field_of_view * (ray / 4.0 - 0.5);
@@ -263,8 +261,7 @@ std::string SimWorld::place_box(const std::string& name, double min_x, double mi
   // On the robot: the box against the footprint's circumscribed circle, grown by 5 cm (the
   // pose moves on the bus's thread meanwhile: a little room for that).
   const Pose2 p = snapshot().pose;
-  const double reach =
-      std::hypot(options_.footprint.half_length, options_.footprint.half_width) + 0.05;
+  const double reach = std::hypot(body_.footprint.half_length, body_.footprint.half_width) + 0.05;
   const double nx = std::clamp(p.x, min_x, max_x), ny = std::clamp(p.y, min_y, max_y);
   if (std::hypot(p.x - nx, p.y - ny) < reach) return "the box would be on the robot";
   std::lock_guard<std::mutex> lock(boxes_mutex_);

@@ -9,7 +9,7 @@ namespace mavi::sim {
 
 bool write_top_down_png(const std::string& path, const OccupancyMap& map,
                         const SimWorld::Snapshot& s, const SimWorldOptions& world,
-                        const LidarMount& lidar, const TopDownOptions& o) {
+                        const RobotBody& robot, const TopDownOptions& o) {
   const int k = std::max(1, o.pixels_per_cell);
   cv::Mat image(map.height() * k, map.width() * k, CV_8UC3);
   for (int iy = 0; iy < map.height(); ++iy) {
@@ -33,25 +33,21 @@ bool write_top_down_png(const std::string& path, const OccupancyMap& map,
   };
   // Ultrasonic cones: a wedge to the last reading (or a faint one to the range, without an echo).
   const auto& u = world.ultrasonic;
-  for (int i = 0; i < 12; ++i) {
-    const double heading = i * M_PI / 6;
-    const double range = s.ultrasonic_m[static_cast<std::size_t>(i)] > 0
-                             ? s.ultrasonic_m[static_cast<std::size_t>(i)]
-                             : u.max_range;
-    std::vector<cv::Point> wedge{
-        body(u.mount_radius * std::cos(heading), u.mount_radius * std::sin(heading))};
+  for (std::size_t i = 0; i < robot.ultrasonics.size() && i < s.ultrasonic_m.size(); ++i) {
+    const robot::PlanarMount& m = robot.ultrasonics[i];
+    const double range = s.ultrasonic_m[i] > 0 ? s.ultrasonic_m[i] : u.max_range;
+    std::vector<cv::Point> wedge{body(m.x, m.y)};
     for (int j = 0; j <= 6; ++j) {
-      const double a = heading + u.field_of_view * (j / 6.0 - 0.5);
-      wedge.push_back(body(u.mount_radius * std::cos(heading) + range * std::cos(a),
-                           u.mount_radius * std::sin(heading) + range * std::sin(a)));
+      const double a = m.yaw + u.field_of_view * (j / 6.0 - 0.5);
+      wedge.push_back(body(m.x + range * std::cos(a), m.y + range * std::sin(a)));
     }
     cv::Mat overlay = image.clone();
     cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{wedge},
-                 s.ultrasonic_m[static_cast<std::size_t>(i)] > 0 ? cv::Scalar(80, 200, 80)
-                                                                 : cv::Scalar(200, 240, 200));
+                 s.ultrasonic_m[i] > 0 ? cv::Scalar(80, 200, 80) : cv::Scalar(200, 240, 200));
     cv::addWeighted(overlay, 0.35, image, 0.65, 0, image);
   }
   // Lidar beams from where the lidar is, as the emulator casts them (without the noise).
+  const robot::PlanarMount& lidar = robot.lidar;
   const double lx = s.pose.x + c * lidar.x - sn * lidar.y,
                ly = s.pose.y + sn * lidar.x + c * lidar.y;
   for (int b = 0; b < o.lidar_beams; ++b) {
@@ -62,7 +58,7 @@ bool write_top_down_png(const std::string& path, const OccupancyMap& map,
                  std::max(1, k), cv::Scalar(0, 0, 255), cv::FILLED);
   }
   // The footprint and an arrow along x.
-  const auto& f = world.footprint;
+  const auto& f = robot.footprint;
   const std::vector<cv::Point> outline{
       body(f.half_length, f.half_width), body(f.half_length, -f.half_width),
       body(-f.half_length, -f.half_width), body(-f.half_length, f.half_width)};

@@ -1,15 +1,15 @@
 // The simulated world without any bus traffic: the map, ray casting, the Mecanum base, and the
-// sensor modules it feeds.
+// sensor modules it feeds; the body from the robot description.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "mavi/dcm/joint_conversion.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
 #include "mavi/sim/mecanum_plant.hpp"
 #include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/robot_body.hpp"
 #include "mavi/sim/sim_world.hpp"
 #include "mavi/sim/stereo_renderer.hpp"
 #include "mavi/sim/world_regions.hpp"
@@ -19,6 +19,44 @@ namespace {
 
 const std::string kFlat = std::string(MAVI_SOURCE_DIR) + "/params/worlds/flat.yaml";
 const std::string kLayout = std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml";
+
+const robot::RobotDescription& mavi() {
+  static const robot::RobotDescription d =
+      robot::RobotDescription::load(std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf");
+  return d;
+}
+
+// The shipped URDF with every `from` replaced by `to`.
+robot::RobotDescription urdf_with(const std::string& from, const std::string& to) {
+  std::string text = mavi().urdf_text();
+  std::size_t n = 0;
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+    ++n;
+  }
+  EXPECT_GT(n, 0u) << from;
+  return robot::RobotDescription::parse(text, "edited.urdf");
+}
+
+// Every wheel's servo asked to turn its wheel at `speed` rad/s (as joints: the mirrored right-hand
+// motors turn the other way), torque on.
+void drive_wheels(SimulatedBus& bus, const RobotBody& body, const BusDevices& devices,
+                  const std::array<double, 4>& speed) {
+  for (std::size_t i = 0; i < 4; ++i) {
+    const ServoOnBus& servo = *devices.servo(body.wheels.joints[i]);
+    SimulatedDevice& d = *bus.device(servo.id);
+    d.set_value("operating_mode", 1);
+    d.set_value("torque_enable", 1);
+    d.set_value("goal_velocity", std::llround(speed[i] / servo.per_velocity_unit));
+  }
+}
+
+void run(SimWorld& world, SimulatedBus& bus, int ms) {
+  for (int k = 0; k < ms; ++k) {
+    bus.step(std::chrono::milliseconds(1));
+    world.step(bus, std::chrono::milliseconds(1));
+  }
+}
 
 TEST(OccupancyMap, TheDefaultFlatLoadsAsMapServerReadsIt) {
   const OccupancyMap map = OccupancyMap::load(kFlat);
@@ -89,8 +127,8 @@ TEST(OccupancyMap, BadMapFilesNameTheProblem) {
 
 class Plant : public ::testing::Test {
  protected:
-  dcm::BaseGeometry geometry{0.076, 0.225, 0.215};
-  MecanumPlant plant{geometry, {}, {}, 1};
+  RobotBody body = robot_body(mavi());
+  MecanumPlant plant{body.wheels, body.footprint, {}, 1};
 };
 
 TEST_F(Plant, WheelSignsOfTheBasicMotions) {
@@ -139,24 +177,14 @@ TEST_F(Plant, AWallStopsTheBase) {
 }
 
 TEST(SimWorld, WheelsDriveTheBaseAndTheSensorsSeeTheWorld) {
-  const dcm::BusLayout layout = dcm::load_bus_layout(kLayout);
   SimulatedBus bus = make_simulated_bus(kLayout, {}, nullptr);
+  const BusDevices devices = bus_devices(kLayout);
   SimWorldOptions options;
   options.start = {1.0, 7.25, 0.0};
-  SimWorld world(layout, OccupancyMap::load(kFlat), options);
-  // All wheels forward at 2 rad/s (as joints: the mirrored right-hand motors turn the other way).
-  for (const char* role :
-       {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"}) {
-    const dcm::DeviceSpec& spec = *layout.by_role(role);
-    SimulatedDevice& d = *bus.device(spec.id);
-    d.set_value("operating_mode", 1);
-    d.set_value("torque_enable", 1);
-    d.set_value("goal_velocity", dcm::JointConversion(spec).velocity_command(2.0)->raw);
-  }
-  for (int ms = 0; ms < 2000; ++ms) {
-    bus.step(std::chrono::milliseconds(1));
-    world.step(bus, std::chrono::milliseconds(1));
-  }
+  SimWorld world(robot_body(mavi()), devices, OccupancyMap::load(kFlat), options);
+  // All wheels forward at 2 rad/s.
+  drive_wheels(bus, world.body(), devices, {2.0, 2.0, 2.0, 2.0});
+  run(world, bus, 2000);
   const auto s = world.snapshot();
   EXPECT_NEAR(s.time_s, 2.0, 1e-9);
   // 2 rad/s × 0.076 m, less the servos' 50 ms lag at the start (and the 0.229 rpm step).
@@ -165,26 +193,86 @@ TEST(SimWorld, WheelsDriveTheBaseAndTheSensorsSeeTheWorld) {
   EXPECT_NEAR(s.twist.vx, 2 * 0.076, 0.003);
   EXPECT_FALSE(s.colliding);
   // The body IMU: level, heading ≈ 0, yaw rate ≈ its small bias; the module counts samples.
-  const SimulatedDevice& imu = *bus.device(layout.by_role("body_imu")->id);
+  const SimulatedDevice& imu = *bus.device(*devices.sensor("body_imu"));
   EXPECT_NEAR(imu.value("quaternion_w"), 16384, 5);
   EXPECT_LT(std::abs(imu.value("gyro_z")), 16 * 2);  // < 2 °/s
   EXPECT_NEAR(imu.value("sample_counter"), 200, 1);
   // Ultrasonic 9 looks right (270°): the corridor wall at y = 6.55 is 0.70 − 0.30 = 0.40 m away.
-  EXPECT_NEAR(bus.device(layout.by_role("ultrasonic_9")->id)->value("distance_mm"), 400, 60);
+  EXPECT_NEAR(bus.device(*devices.sensor("ultrasonic_9"))->value("distance_mm"), 400, 60);
   // Ultrasonic 0 looks along the corridor: the edges of its 30° cone meet the corridor's walls
   // 0.70 / sin 15° = 2.70 m away.
-  EXPECT_NEAR(bus.device(layout.by_role("ultrasonic_0")->id)->value("distance_mm"), 2705, 60);
+  EXPECT_NEAR(bus.device(*devices.sensor("ultrasonic_0"))->value("distance_mm"), 2705, 60);
+}
+
+TEST(SimWorld, TheSimulatedWheelRadiusIsTheRobotDescriptions) {
+  // The same wheel turns under a base whose wheels are 0.1 m in radius instead of 0.076 m: it
+  // goes 0.1 / 0.076 as far.
+  auto travel = [](const robot::RobotDescription& robot) {
+    SimulatedBus bus = make_simulated_bus(kLayout, {}, nullptr);
+    const BusDevices devices = bus_devices(kLayout);
+    SimWorldOptions options;
+    options.start = {1.0, 7.25, 0.0};
+    SimWorld world(robot_body(robot), devices, OccupancyMap::load(kFlat), options);
+    drive_wheels(bus, world.body(), devices, {2.0, 2.0, 2.0, 2.0});
+    run(world, bus, 2000);
+    EXPECT_FALSE(world.snapshot().colliding);
+    return world.snapshot().pose.x - 1.0;
+  };
+  const double mavi_m = travel(mavi());
+  const double big_m = travel(urdf_with("radius=\"0.076\"", "radius=\"0.1\""));
+  EXPECT_NEAR(mavi_m, 2 * 0.076 * (2.0 - 0.05), 0.02);
+  EXPECT_NEAR(big_m / mavi_m, 0.1 / 0.076, 1e-9);
+}
+
+TEST(SimWorld, TheUltrasonicSensorsSitWhereTheDescriptionMountsThem) {
+  // Sensor 0 moved back to 0.10 m ahead of the base's centre (MAVI's is at 0.30 m): a box 1 m
+  // ahead of the centre is 0.90 m from it.
+  SimulatedBus bus = make_simulated_bus(kLayout, {}, nullptr);
+  const BusDevices devices = bus_devices(kLayout);
+  SimWorldOptions options;
+  options.start = {1.0, 7.25, 0.0};
+  SimWorld world(robot_body(urdf_with("<origin xyz=\"0.300000 0.000000 0.20\"",
+                                      "<origin xyz=\"0.100000 0.000000 0.20\"")),
+                 devices, OccupancyMap::load(kFlat), options);
+  EXPECT_DOUBLE_EQ(world.body().ultrasonics[0].x, 0.10);
+  ASSERT_EQ(world.place_box("crate", 2.0, 6.9, 2.4, 7.6), "");
+  run(world, bus, 50);
+  EXPECT_NEAR(bus.device(*devices.sensor("ultrasonic_0"))->value("distance_mm"), 900, 40);
+  EXPECT_NEAR(world.snapshot().ultrasonic_m[0], 0.90, 0.04);
+}
+
+TEST(SimWorld, AnImuAwayFromTheCentreFeelsTheTurn) {
+  // Turning on the spot at ω, an IMU r ahead of the centre is pulled inwards by ω² r (along −x);
+  // one at the centre feels nothing. The accelerometer's noise is off here.
+  auto accel_x = [](const robot::RobotDescription& robot) {
+    SimulatedBus bus = make_simulated_bus(kLayout, {}, nullptr);
+    const BusDevices devices = bus_devices(kLayout);
+    SimWorldOptions options;
+    options.start = {1.0, 7.25, 0.0};  // the corridor: room to turn on the spot
+    options.imu.accel_white = 0;
+    SimWorld world(robot_body(robot), devices, OccupancyMap::load(kFlat), options);
+    drive_wheels(bus, world.body(), devices, {-5.0, 5.0, -5.0, 5.0});
+    run(world, bus, 1000);
+    EXPECT_FALSE(world.snapshot().colliding);
+    return bus.device(*devices.sensor("body_imu"))->value("linear_acceleration_x") / 100.0;
+  };
+  const double w = 5.0 * 0.076 / (0.225 + 0.215);
+  EXPECT_NEAR(accel_x(mavi()), 0.0, 0.011);
+  const auto ahead = urdf_with("<child link=\"body_imu_link\"/><origin xyz=\"0 0 0.15\"/>",
+                               "<child link=\"body_imu_link\"/><origin xyz=\"0.2 0 0.15\"/>");
+  EXPECT_DOUBLE_EQ(robot_body(ahead).body_imu_x, 0.2);
+  EXPECT_NEAR(accel_x(ahead), -w * w * 0.2, 0.011);
 }
 
 TEST(SimWorld, ABoxPutIntoTheWorldIsSeenAndTakenOutAgain) {
-  const dcm::BusLayout layout = dcm::load_bus_layout(kLayout);
   SimulatedBus bus = make_simulated_bus(kLayout, {}, nullptr);
+  const BusDevices devices = bus_devices(kLayout);
   SimWorldOptions options;
   options.start = {1.0, 7.25, 0.0};
-  SimWorld world(layout, OccupancyMap::load(kFlat), options);
+  SimWorld world(robot_body(mavi()), devices, OccupancyMap::load(kFlat), options);
   auto sonar0 = [&] {
     for (int ms = 0; ms < 50; ++ms) world.step(bus, std::chrono::milliseconds(1));
-    return bus.device(layout.by_role("ultrasonic_0")->id)->value("distance_mm");
+    return bus.device(*devices.sensor("ultrasonic_0"))->value("distance_mm");
   };
   EXPECT_GT(sonar0(), 2000) << "along the corridor";
   // A box 1 m ahead of the base's centre: sonar 0 (at 0.30 m) sees it at 0.70 m.
@@ -209,10 +297,11 @@ TEST(SimWorld, ABoxPutIntoTheWorldIsSeenAndTakenOutAgain) {
 }
 
 TEST(SimWorld, AStartPoseInsideAnObstacleIsRefused) {
-  const dcm::BusLayout layout = dcm::load_bus_layout(kLayout);
   SimWorldOptions options;
   options.start = {2.0, 2.0, 0.0};  // the bed
-  EXPECT_THROW(SimWorld(layout, OccupancyMap::load(kFlat), options), std::invalid_argument);
+  EXPECT_THROW(
+      SimWorld(robot_body(mavi()), bus_devices(kLayout), OccupancyMap::load(kFlat), options),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -6,9 +6,9 @@
 // Start-up: ping every device of the layout; configure the ones that answer with the right model
 // (torque off first, as EEPROM is writable only then): status return level 2, the return delay
 // time (250 = 500 µs from the factory, which alone would cost 15 ms per cycle on MAVI's bus), the
-// operating mode, the velocity limit and, in position mode, the position limits from the layout;
-// the profile velocity (the speed of a move) from the joint's max_velocity. Torque stays off until
-// set_torque(true).
+// operating mode, the velocity limit and, in position mode, the position limits from the joint's
+// limits (the robot description's, joint_limits.hpp); the profile velocity (the speed of a move)
+// from the joint's velocity limit. Torque stays off until set_torque(true).
 //
 // Data: a device whose reply times out or fails its CRC has no data this cycle (fresh = false);
 // its previous reading is never passed on as new. After `missing_after` consecutive timeouts it is
@@ -29,6 +29,7 @@
 #include "mavi/dcm/bus_master.hpp"
 #include "mavi/dcm/cycle_plan.hpp"
 #include "mavi/dcm/joint_goals.hpp"
+#include "mavi/dcm/joint_limits.hpp"
 
 namespace mavi::dcm {
 
@@ -88,7 +89,9 @@ struct CycleReport {
 
 class BusCycle {
  public:
-  BusCycle(BusMaster& master, const BusLayout& layout, BusCycleOptions options = {});
+  // `limits`: of every servo's joint (joint_limits()); std::invalid_argument if one is missing.
+  BusCycle(BusMaster& master, const BusLayout& layout, const JointLimitsByName& limits,
+           BusCycleOptions options = {});
 
   // Scans and configures; the report lists the events (missing devices, wrong models, ...).
   CycleReport start(std::chrono::nanoseconds now);

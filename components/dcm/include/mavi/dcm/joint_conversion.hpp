@@ -1,5 +1,6 @@
 #pragma once
-// Raw MX-106(2.0) units <-> joint values in SI units, from a servo's bus layout entry.
+// Raw MX-106(2.0) units <-> joint values in SI units, from a servo's bus layout entry (the units)
+// and its joint's limits (from the robot description, joint_limits.hpp).
 //
 //   rotary joint:  q [rad] = offset + direction · counts · (2π / 4096) / gear_ratio
 //   linear joint:  q [m]   = offset + direction · counts / 4096 / gear_ratio · lead
@@ -9,12 +10,13 @@
 //   direction)
 //
 // Commands are checked before they can reach a servo: NaN or Inf is rejected; a value beyond the
-// joint's limits (or max_velocity) is clamped and reported.
+// joint's position or velocity limits is clamped and reported.
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "mavi/dcm/bus_layout.hpp"
+#include "mavi/dcm/joint_limits.hpp"
 
 namespace mavi::dcm {
 
@@ -26,7 +28,11 @@ struct CheckedCommand {
 
 class JointConversion {
  public:
-  explicit JointConversion(const DeviceSpec& servo);  // throws std::invalid_argument for a sensor
+  // Throws std::invalid_argument for a sensor. Empty limits: nothing is clamped (a conversion that
+  // only reads, as the simulator's).
+  JointConversion(const DeviceSpec& servo, const JointLimits& limits);
+
+  const JointLimits& limits() const { return limits_; }
 
   double position(std::int64_t counts) const;
   double velocity(std::int64_t units) const;
@@ -40,6 +46,7 @@ class JointConversion {
   double counts_per_unit_position() const;  // counts per rad (or per m)
   double units_per_unit_velocity() const;   // velocity units per rad/s (or per m/s)
   const DeviceSpec spec_;
+  const JointLimits limits_;
 };
 
 }  // namespace mavi::dcm

@@ -49,7 +49,8 @@ struct ServoGoal {
 
 class JointGoals {
  public:
-  explicit JointGoals(const BusLayout& layout);
+  // `limits`: of every servo's joint (joint_limits.hpp); std::invalid_argument if one is missing.
+  JointGoals(const BusLayout& layout, const JointLimitsByName& limits);
 
   struct Outcome {
     std::size_t accepted = 0;
@@ -73,7 +74,7 @@ class JointGoals {
   std::vector<ServoGoal> servos_;
 };
 
-// The MX-106(2.0) raw bounds the goals are held to whatever the layout says.
+// The MX-106(2.0) raw bounds the goals are held to whatever the layout and the limits say.
 inline constexpr std::int64_t kMaxVelocityUnits = 1023;
 inline constexpr std::int64_t kMaxCurrentUnits = 2047;
 inline constexpr double kAmpsPerCurrentUnit = 0.00336;

@@ -1,12 +1,29 @@
 #pragma once
-// What the software knows of MAVI's arm, from params/arm.yaml: where it is mounted on the base, its
-// links, the bus roles of its joints, their limits, the statics that turn motor currents into
-// forces, and the grippers' finger geometry. The manipulator and the simulator read the same file:
-// on the robot it is the calibration, in simulation it is also the truth.
+// What the software knows of MAVI's arm. Its geometry comes from the robot description
+// (params/mavi.urdf): where it is mounted on the base, its links, its joints' names and limits, and
+// the grippers' joint limits. params/arm.yaml adds what is not geometry: how fast the controller
+// may move each joint, the statics that turn motor currents into forces, and the grippers' finger
+// opening. The manipulator and the simulator read the same two files: on the robot they are the
+// calibration, in simulation they are also the truth.
 //
-// Strict: an unknown key, a missing one, a wrong type, a NaN or an inconsistent value (lower ≥
-// upper, a limit outside what the bus layout allows is checked by the component) throws
-// ArmDescriptionError naming the file, the line and the key.
+// From the URDF, the arm is the chain from base_link to the tool frame `tool_link`, eight joints:
+//   arm_mount    fixed: the arm frame in base_link (a translation and a turn about z; the lift
+//                stands vertical), ArmMount;
+//   lift         prismatic along z, at the arm frame's origin (d0);
+//   shoulder     revolute about z, l0 above the lift (its origin (0, 0, l0));
+//   elbow        revolute about z, l1 along the upper arm (origin (l1, 0, 0));
+//   wrist_yaw    revolute about z, l2 along the forearm (origin (l2, 0, 0));
+//   wrist_pitch  revolute about −y (positive lifts the tool), l3 on (origin (l3, 0, 0));
+//   wrist_roll   revolute about x, the last link, l4 on (origin (l4, 0, 0));
+//   tool_joint   fixed: the tool point between the fingertips, l5 on (origin (l5, 0, 0)).
+// The names are the URDF's (those above are MAVI's); every origin but the mount's is unrotated, as
+// arm_kinematics.hpp assumes. Anything else throws ArmDescriptionError naming the URDF and the
+// joint. A gripper of arm.yaml is the URDF joint of its name; its limits are its open and closed
+// positions (arm.yaml says which end closes).
+//
+// arm.yaml is strict: an unknown key, a missing one, a wrong type, a NaN or an inconsistent value
+// (a velocity beyond the joint's limit in the URDF) throws ArmDescriptionError naming the file, the
+// line and the key.
 #include <algorithm>
 #include <array>
 #include <stdexcept>
@@ -15,6 +32,10 @@
 
 #include "mavi/manipulator/arm_kinematics.hpp"
 #include "mavi/manipulator/cartesian_path.hpp"
+
+namespace mavi::robot {
+class RobotDescription;
+}
 
 namespace mavi::manipulator {
 
@@ -42,9 +63,9 @@ struct ArmStatics {
 
 // A parallel gripper on one servo: the finger opening is linear in the joint angle.
 struct GripperSpec {
-  std::string role;              // its bus role
-  double open_position = 0.0;    // rad: fingers apart by max_width
-  double closed_position = 1.2;  // rad: fingers touching
+  std::string role;              // its joint (the URDF's, the bus layout's role)
+  double open_position = 0.0;    // rad: fingers apart by max_width (one of the joint's limits)
+  double closed_position = 1.2;  // rad: fingers touching (the other limit)
   double max_width = 0.085;      // m
   // Fingers cannot pass through each other or open past their stops: a joint a little beyond
   // either end still means 0 or max_width.
@@ -70,6 +91,11 @@ struct ArmDescription {
   std::vector<GripperSpec> grippers;
 };
 
-ArmDescription load_arm_description(const std::string& path);
+// The tool frame the arm's chain ends in.
+inline constexpr const char* kToolFrame = "tool_link";
+
+// The arm from the robot description `robot` and the arm file `arm_file` (params/arm.yaml).
+ArmDescription load_arm_description(const std::string& arm_file,
+                                    const robot::RobotDescription& robot);
 
 }  // namespace mavi::manipulator

@@ -1,6 +1,7 @@
 #pragma once
 // The simulated base: how the floor moves MAVI when its four Mecanum wheels turn.
 //
+// The geometry is the robot description's (robot::WheelBase: radius r, lx, ly; robot::Footprint).
 // Wheel i sits at (x_i, y_i) in base_link (x forward, y left): front-left (lx, ly), front-right
 // (lx, −ly), rear-left (−lx, ly), rear-right (−lx, −ly). Its rollers are at 45° to the wheel axle;
 // at the ground contact the roller axis is a_i = (cos 45°, s_i sin 45°), with s = −1 for the
@@ -22,7 +23,7 @@
 #include <array>
 #include <random>
 
-#include "mavi/dcm/bus_layout.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/sim/occupancy_map.hpp"
 
 namespace mavi::sim {
@@ -41,14 +42,10 @@ struct SlipNoise {
   double correlation_s = 0.2;       // a factor holds this long
 };
 
-struct Footprint {
-  double half_length = 0.33;  // m, x
-  double half_width = 0.30;   // m, y
-};
-
 class MecanumPlant {
  public:
-  MecanumPlant(dcm::BaseGeometry geometry, Footprint footprint, SlipNoise slip, std::uint64_t seed);
+  MecanumPlant(robot::WheelBase wheels, robot::Footprint footprint, SlipNoise slip,
+               std::uint64_t seed);
 
   // The body twist the floor gives for wheel speeds (rad/s, positive rolls the robot forward;
   // order front-left, front-right, rear-left, rear-right), without slip.
@@ -67,8 +64,8 @@ class MecanumPlant {
   bool footprint_free(const Pose2& p, const OccupancyMap& map) const;
 
  private:
-  dcm::BaseGeometry geometry_;
-  Footprint footprint_;
+  robot::WheelBase geometry_;
+  robot::Footprint footprint_;
   SlipNoise slip_;
   std::mt19937_64 rng_;
   std::array<double, 3> factors_{1, 1, 1};

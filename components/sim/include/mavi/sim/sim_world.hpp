@@ -1,19 +1,23 @@
 #pragma once
 // The simulated MAVI in its world: the base moved by its wheel servos (mecanum_plant.hpp), and the
 // sensor modules of the bus fed from the true motion — so the DCM reads them exactly as it would
-// read the robot's.
+// read the robot's. The body (wheels, footprint, sensor mounts, head) is the robot description's
+// (robot_body.hpp); the devices that carry its joints and sensors are the bus emulation's
+// (bus_devices.hpp), found by the description's names.
 //
-//   wheels      each wheel servo's Present Velocity → wheel speed through the layout's direction
-//               and gear (the robot's mounting, as the DCM also knows it); a collision stops the
+//   wheels      each wheel joint's servo's Present Velocity → wheel speed through the servo's
+//               mounting (direction and gear, as the DCM also knows them); a collision stops the
 //               base and loads the wheel motors with their stall current.
 //   body IMU    100 Hz, BNO055 fusion output: the true yaw plus a slowly wandering heading error
 //               (random walk), angular velocity with a constant bias and white noise, linear
-//               acceleration (gravity removed: dv/dt + ω × v in the body frame) with white noise.
+//               acceleration at its mount r (gravity removed: dv/dt + ω × v + α × r + ω × (ω × r)
+//               in the body frame) with white noise.
 //   head IMU    the body's orientation composed with the head's pan (z), tilt (y) and roll (x),
 //               from the PTRU servos' present positions; its rate is the body's yaw rate plus the
 //               pan rate (the tilt and roll rates are left out).
-//   ultrasonic  25 Hz: each sensor casts 5 rays across its cone from its mounting point and
-//               reports the nearest hit in mm with Gaussian noise; nothing within range reads 0.
+//   ultrasonic  25 Hz: each sensor (ultrasonic_<n>) casts 5 rays across its cone from its mount,
+//               along its x, and reports the nearest hit in mm with Gaussian noise; nothing within
+//               range reads 0.
 //   arm         (with an arm description) the loads on the arm's servos, as motor currents:
 //               gravity on the lift and the wrist pitch, and a push on the tool (push_tool(), a
 //               person or an obstacle) through the Jacobian's transpose — the same statics the
@@ -31,11 +35,12 @@
 #include <string>
 #include <vector>
 
-#include "mavi/dcm/bus_layout.hpp"
 #include "mavi/manipulator/arm_description.hpp"
 #include "mavi/manipulator/arm_statics.hpp"
+#include "mavi/sim/bus_devices.hpp"
 #include "mavi/sim/mecanum_plant.hpp"
 #include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/robot_body.hpp"
 #include "mavi/sim/simulated_bus.hpp"
 
 namespace mavi::sim {
@@ -47,9 +52,8 @@ struct ImuNoise {
   double heading_walk_dps = 0.05;  // °/√s: how fast the fused heading wanders
 };
 
-struct UltrasonicSetup {
-  double mount_radius = 0.30;                // m from the base centre
-  double field_of_view = 0.52;               // rad
+struct UltrasonicSetup {        // where each sensor sits is the body's (RobotBody::ultrasonics)
+  double field_of_view = 0.52;  // rad
   double min_range = 0.02, max_range = 4.0;  // m
   double noise = 0.01;                       // m, σ
 };
@@ -57,7 +61,6 @@ struct UltrasonicSetup {
 struct SimWorldOptions {
   Pose2 start{1.0, 7.25, 0.0};  // the west end of the default flat's corridor
   SlipNoise slip;
-  Footprint footprint;
   ImuNoise imu;
   UltrasonicSetup ultrasonic;
   double stall_current_a = 4.5;                    // what a wheel motor draws against a wall
@@ -71,8 +74,10 @@ struct SimWorldOptions {
 
 class SimWorld {
  public:
-  // Throws std::invalid_argument if the layout has no base geometry or the start pose collides.
-  SimWorld(const dcm::BusLayout& layout, OccupancyMap map, SimWorldOptions options);
+  // Throws std::invalid_argument if the start pose collides, or an arm joint or gripper has no
+  // servo on the bus. A wheel, an IMU or an ultrasonic sensor missing from the bus is not moved
+  // or fed (as a device taken off the bus).
+  SimWorld(RobotBody body, BusDevices devices, OccupancyMap map, SimWorldOptions options);
 
   void step(SimulatedBus& bus, std::chrono::nanoseconds dt);
 
@@ -81,15 +86,16 @@ class SimWorld {
     Pose2 pose;
     Twist2 twist;  // in base_link
     bool colliding = false;
-    std::uint64_t collisions = 0;           // collision starts since the beginning
-    double pan = 0, tilt = 0, roll = 0;     // the head's joints, rad
-    std::array<double, 12> ultrasonic_m{};  // the last measurements (0: no echo)
-    manipulator::JointVector arm{};     // the arm's true joints (m, rad), with an arm description
-    std::vector<double> gripper_width;  // m, per gripper
+    std::uint64_t collisions = 0;        // collision starts since the beginning
+    double pan = 0, tilt = 0, roll = 0;  // the head's joints, rad
+    std::vector<double> ultrasonic_m;    // the last measurements, per mount (0: no echo)
+    manipulator::JointVector arm{};      // the arm's true joints (m, rad), with an arm description
+    std::vector<double> gripper_width;   // m, per gripper
   };
   // A force and torque on the tool point, in the arm frame, held until changed.
   void push_tool(const manipulator::Wrench& w);
   const SimWorldOptions& options() const { return options_; }
+  const RobotBody& body() const { return body_; }
   Snapshot snapshot() const;
   const OccupancyMap& map() const { return map_; }
 
@@ -105,24 +111,24 @@ class SimWorld {
  private:
   void write_imus(SimulatedBus& bus, double dt_since_last);
   void write_ultrasonics(SimulatedBus& bus);
-  double joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const;
-  double true_joint_position(SimulatedBus& bus, const dcm::DeviceSpec* spec) const;
+  double joint_position(SimulatedBus& bus, const ServoOnBus* servo) const;
+  double true_joint_position(SimulatedBus& bus, const ServoOnBus* servo) const;
   void load_arm(SimulatedBus& bus, double dt);
 
-  const dcm::BusLayout layout_;  // a copy: the pointers below point into it
+  const RobotBody body_;
+  const BusDevices devices_;  // the pointers below point into it
   OccupancyMap map_;
   SimWorldOptions options_;
   MecanumPlant plant_;
   std::mt19937_64 rng_;
-  std::array<const dcm::DeviceSpec*, 4> wheels_{};
-  const dcm::DeviceSpec* body_imu_ = nullptr;
-  const dcm::DeviceSpec* head_imu_ = nullptr;
-  const dcm::DeviceSpec* pan_ = nullptr;
-  const dcm::DeviceSpec* tilt_ = nullptr;
-  const dcm::DeviceSpec* roll_ = nullptr;
-  std::array<const dcm::DeviceSpec*, 12> ultrasonics_{};
-  std::array<const dcm::DeviceSpec*, 6> arm_joints_{};
-  std::vector<const dcm::DeviceSpec*> grippers_;
+  std::array<const ServoOnBus*, 4> wheels_{};
+  std::optional<std::uint8_t> body_imu_, head_imu_;
+  const ServoOnBus* pan_ = nullptr;
+  const ServoOnBus* tilt_ = nullptr;
+  const ServoOnBus* roll_ = nullptr;
+  std::vector<std::optional<std::uint8_t>> ultrasonics_;  // per mount
+  std::array<const ServoOnBus*, 6> arm_joints_{};
+  std::vector<const ServoOnBus*> grippers_;
   manipulator::JointVector arm_{};
   std::vector<double> gripper_width_;
   std::vector<double> squeeze_;  // per gripper, m, at the last step
@@ -137,7 +143,7 @@ class SimWorld {
   double heading_error_ = 0;
   std::array<double, 3> gyro_bias_{};
   bool was_colliding_ = false;
-  std::array<double, 12> ultrasonic_m_{};
+  std::vector<double> ultrasonic_m_;
   std::uint64_t collisions_ = 0;
   mutable std::mutex snapshot_mutex_;
   struct PlacedBox {

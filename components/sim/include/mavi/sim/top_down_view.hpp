@@ -5,7 +5,7 @@
 #include <string>
 
 #include "mavi/sim/occupancy_map.hpp"
-#include "mavi/sim/rplidar_emulator.hpp"
+#include "mavi/sim/robot_body.hpp"
 #include "mavi/sim/sim_world.hpp"
 
 namespace mavi::sim {
@@ -16,9 +16,11 @@ struct TopDownOptions {
   double lidar_range = 12.0;
 };
 
-// Writes the picture as a PNG; false (and nothing written) if the file cannot be written.
+// Writes the picture as a PNG; false (and nothing written) if the file cannot be written. The
+// footprint and the sensors' mounts are the body's (robot_body.hpp), the cones' width and range
+// the world's.
 bool write_top_down_png(const std::string& path, const OccupancyMap& map,
                         const SimWorld::Snapshot& state, const SimWorldOptions& world,
-                        const LidarMount& lidar, const TopDownOptions& options = {});
+                        const RobotBody& body, const TopDownOptions& options = {});
 
 }  // namespace mavi::sim

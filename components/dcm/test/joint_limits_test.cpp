@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "mavi/dcm/joint_limits.hpp"
+#include "mavi/robot/robot_description.hpp"
+
+namespace mavi::dcm {
+namespace {
+
+const std::string kLayout = std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml";
+const std::string kUrdf = std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf";
+
+const robot::RobotDescription& mavi() {
+  static const robot::RobotDescription d = robot::RobotDescription::load(kUrdf);
+  return d;
+}
+
+// The error of joint_limits() for a layout of these devices, against `robot`.
+std::string error_of(const std::string& devices, const robot::RobotDescription& robot = mavi()) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("mavi_limits_" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(path) << "baud: 1000000\ndevices:\n" << devices;
+  std::string error;
+  try {
+    joint_limits(load_bus_layout(path.string()), robot);
+  } catch (const BusLayoutError& e) {
+    error = e.what();
+  }
+  std::filesystem::remove(path);
+  return error;
+}
+
+TEST(JointLimits, EveryServoOfTheRobotsLayoutGetsItsJointsLimitsFromTheUrdf) {
+  const BusLayout layout = load_bus_layout(kLayout);
+  const JointLimitsByName limits = joint_limits(layout, mavi());
+  for (const DeviceSpec& d : layout.devices) {
+    if (!d.is_servo()) continue;
+    ASSERT_TRUE(limits.count(d.role)) << d.role;
+    const robot::Joint& j = mavi().joint(d.role);
+    EXPECT_EQ(limits.at(d.role).lower, j.lower) << d.role;
+    EXPECT_EQ(limits.at(d.role).upper, j.upper) << d.role;
+    EXPECT_EQ(limits.at(d.role).velocity, j.velocity) << d.role;
+  }
+  EXPECT_EQ(limits.size(), 15u);  // sensors have none
+  EXPECT_DOUBLE_EQ(*limits.at("ptru_tilt").upper, 0.8);
+  EXPECT_DOUBLE_EQ(limits.at("lift").velocity, 0.007);
+  EXPECT_FALSE(limits.at("front_left_wheel").lower);  // continuous
+  EXPECT_DOUBLE_EQ(limits.at("front_left_wheel").velocity, 5.0);
+  EXPECT_EQ(&limits_of(limits, *layout.by_role("elbow")), &limits.at("elbow"));
+  EXPECT_THROW(limits_of({}, *layout.by_role("elbow")), std::invalid_argument);
+}
+
+TEST(JointLimits, AServosJointMustBeTheDescriptionsAndFitTheServo) {
+  EXPECT_EQ(error_of("  - {id: 6, model: MX-106(2.0), role: shoulder, mode: position}\n"), "");
+  // A joint the URDF does not have: both files, the servo and the joint are named.
+  std::string e = error_of("  - {id: 6, model: MX-106(2.0), role: sholder, mode: position}\n");
+  EXPECT_NE(e.find("mavi_limits_"), std::string::npos) << e;
+  EXPECT_NE(e.find("servo id 6 drives joint 'sholder', which the robot description"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("mavi.urdf does not have"), std::string::npos) << e;
+  e = error_of(
+      "  - {id: 6, model: MX-106(2.0), role: shoulder, mode: position, lead_m_per_rev: 0.008}\n");
+  EXPECT_NE(e.find("'shoulder', a revolute joint in"), std::string::npos) << e;
+  EXPECT_NE(e.find("it needs a prismatic joint"), std::string::npos) << e;
+  e = error_of("  - {id: 5, model: MX-106(2.0), role: lift, mode: current_based_position}\n");
+  EXPECT_NE(e.find("'lift', a prismatic joint"), std::string::npos) << e;
+  e = error_of("  - {id: 1, model: MX-106(2.0), role: front_left_wheel, mode: position}\n");
+  EXPECT_NE(e.find("'front_left_wheel', which has no position limits"), std::string::npos) << e;
+  EXPECT_EQ(error_of("  - {id: 1, model: MX-106(2.0), role: front_left_wheel, mode: velocity}\n"),
+            "");
+}
+
+TEST(JointLimits, AVelocityLimitBeyondTheServosCeilingIsAnError) {
+  // 0.05 m/s on an 8 mm lead is 39 rad/s at the motor; the MX-106 turns at most 24.5.
+  std::string text = mavi().urdf_text();
+  const std::string from = "upper=\"0.60\" velocity=\"0.007\"";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "upper=\"0.60\" velocity=\"0.05\"");
+  const auto fast = robot::RobotDescription::parse(text, "fast.urdf");
+  const std::string lift =
+      "  - {id: 5, model: MX-106(2.0), role: lift, mode: current_based_position, lead_m_per_rev: "
+      "0.008}\n";
+  EXPECT_EQ(error_of(lift), "");
+  const std::string e = error_of(lift, fast);
+  EXPECT_NE(e.find("velocity limit 0.05 in fast.urdf"), std::string::npos) << e;
+  EXPECT_NE(e.find("beyond the MX-106's"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace mavi::dcm
