@@ -8,7 +8,8 @@ target_compile_options(mavi_bringup PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bringup PRIVATE mavi_launch "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_demo>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_camera>"
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_collision_monitor>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")
 

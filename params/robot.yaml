@@ -23,6 +23,10 @@ hosts:
             param_file: dcm.yaml
             parameters: {port: /dev/ttyUSB0, reply_timeout_us: 2500}
             thread: control
+          # Every base command passes the collision monitor first (locomotion takes nothing else).
+          - type: mavi::CollisionMonitor
+            name: collision_monitor
+            thread: control
           - type: mavi::Locomotion
             name: locomotion
             thread: control

@@ -5,8 +5,9 @@
 #    drive the robot's USB-TTL adapter (each in a thread of its own: the DCM's cycle must not wait
 #    for other callbacks);
 #  - the lidar driver reads the simulated RPLIDAR on /tmp/mavi_lidar (the mapping builds the map
-#    from it and the odometry); the locomotion controller
-#    turns cmd_vel into wheel goals for the DCM and publishes odom; the manipulator takes pose,
+#    from it and the odometry); the collision monitor checks every cmd_vel against the scan and
+#    the ultrasonic sensors, and the locomotion controller turns the checked commands into wheel
+#    goals for the DCM and publishes odom; the manipulator takes pose,
 #    joint and twist goals for the arm and commands for the grippers; the PTRU points the head
 #    where the client's HMD will be when the picture is shown;
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
@@ -41,7 +42,12 @@ hosts:
           - type: mavi::Lidar
             name: lidar
             parameters: {port: /tmp/mavi_lidar}
-          # Drive it: build/bin/mavi_drive --vx 0.3 --seconds 3 (from another terminal).
+          # Drive it: build/bin/mavi_drive --vx 0.3 --seconds 3 (from another terminal). Every
+          # command passes the collision monitor (cmd_vel -> cmd_vel_checked/<source>); locomotion
+          # takes nothing else, so without the monitor the base stands still.
+          - type: mavi::CollisionMonitor
+            name: collision_monitor
+            thread: dcm
           - type: mavi::Locomotion
             name: locomotion
             thread: dcm
@@ -59,7 +65,7 @@ hosts:
             name: mapping
             parameters: {initial_pose: [1.0, 7.25, 0.0], slam_file: slam_sim.yaml}   # the simulator's start_pose: map = its world
           # Goes where goal_pose says (in map): OMPL plans on the mapping's map, the path is followed,
-          # new obstacles on it make it plan again; the locomotion's collision monitor has the last word.
+          # new obstacles on it make it plan again; the collision monitor has the last word.
           - type: mavi::Navigator
             name: navigator
           - type: mavi::Talker

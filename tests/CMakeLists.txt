@@ -51,7 +51,8 @@ target_compile_options(mavi_bench_kinematics PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bench_kinematics PRIVATE mavi_locomotion_core mavi_manipulator_core)
 
 mavi_add_test(square_odometry_test SOURCES square_odometry_test.cpp
-  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>")
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_collision_monitor>")
 
 # The arm on the simulated robot: a Cartesian move, compliance, the grippers (real time, ~25 s).
 mavi_add_test(arm_sim_test SOURCES arm_sim_test.cpp
@@ -66,5 +67,6 @@ mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
 # path (real time, a few minutes; the SLAM's localization and the planner keep both cores busy).
 mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 TIMEOUT 1800
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
-       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_collision_monitor>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")

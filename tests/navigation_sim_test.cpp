@@ -1,7 +1,7 @@
 // Navigation on the simulated MAVI, in real time: the simulator, the DCM over the pty, the lidar,
-// the locomotion (with its collision monitor), the mapping localizing in the world's own map and
-// the navigator. Five goals in the default flat, one after the other through its doors; and a box
-// dropped on the path, which the base must stop for, plan round and pass. The ground truth must
+// the collision monitor and the locomotion behind it, the mapping localizing in the world's own map
+// and the navigator. Five goals in the default flat, one after the other through its doors; and a
+// box dropped on the path, which the base must stop for, plan round and pass. The ground truth must
 // never bring the body closer to a wall (or the box) than the collision monitor's stop margin
 // (kMargin).
 #include <gtest/gtest.h>
@@ -95,7 +95,7 @@ double clearance(const sim::OccupancyMap& world, double x, double y, double yaw,
 }
 
 // The body's half sizes (the simulator's) and the margin it must keep: the collision monitor's stop
-// margin, the distance the robot guarantees (locomotion's monitor_stop_margin). The navigator
+// margin, the distance the robot guarantees (mavi::CollisionMonitor's stop_margin). The navigator
 // plans with 0.09 m and keeps more where there is room; the localization's error (1 cm on average,
 // 6 cm at worst) and the follower eat into that, and the monitor, on the sensors, holds the rest.
 constexpr double kHalfLength = 0.33, kHalfWidth = 0.30, kMargin = 0.05;
@@ -127,7 +127,11 @@ class SimulatedNavigation {
                  {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
     runtime.executor("control",
                      ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
-    runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
+    runtime.add_component("mavi::Dcm", "dcm",
+                          resolve("mavi::Dcm", {{"port", link}, {"torque_on_start", true}}),
+                          "control");
+    runtime.add_component("mavi::CollisionMonitor", "collision_monitor",
+                          resolve("mavi::CollisionMonitor", {}), "control");
     runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}),
                           "control");
     runtime.add_component("mavi::Lidar", "lidar", resolve("mavi::Lidar", {{"port", lidar_link}}));

@@ -1,5 +1,6 @@
 // The whole driving stack on the simulated MAVI, in real time: mavi::Simulator (slip on),
-// mavi::Dcm over the pty and mavi::Locomotion. cmd_vel drives a 2 m square with a quarter turn at
+// mavi::Dcm over the pty (torque on at start), mavi::CollisionMonitor and mavi::Locomotion, as
+// params/sim.yaml assembles them. cmd_vel drives a 2 m square with a quarter turn at
 // each corner, then a 2 m strafe; the odometry is compared with the ground truth at the end, with
 // the IMU fused (the `odom` topic) and from the wheels alone (the controller's diagnostics).
 #include <gtest/gtest.h>
@@ -10,8 +11,10 @@
 #include <thread>
 
 #include "geometry_msgs/msg/Twist.hpp"
+#include "geometry_msgs/msg/TwistStamped.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
+#include "mavi/runtime/stamp.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 #include "realtime_priorities.hpp"
@@ -46,7 +49,11 @@ TEST(SquareOdometry, square_odometry_FusedEstimateStaysWithinTwoPercentAndBeatsT
                {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}},
                {"seed", std::int64_t{7}}}));
   runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
-  runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
+  runtime.add_component("mavi::Dcm", "dcm",
+                        resolve("mavi::Dcm", {{"port", link}, {"torque_on_start", true}}),
+                        "control");
+  runtime.add_component("mavi::CollisionMonitor", "collision_monitor",
+                        resolve("mavi::CollisionMonitor", {}), "control");
   runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}),
                         "control");
   ComponentContext& test = runtime.create_context("test");
@@ -184,11 +191,14 @@ TEST(SquareOdometry, DrivingIntoAWallIsAStallThatStopsTheBase) {
                {"status_period_s", 0.0},
                {"realtime_priority", std::int64_t{mavi::testing::kDevicePriority}}}));
   runtime.executor("control", ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
-  runtime.add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
+  runtime.add_component("mavi::Dcm", "dcm",
+                        resolve("mavi::Dcm", {{"port", link}, {"torque_on_start", true}}),
+                        "control");
   // The collision monitor would stop the base short of the wall (the ultrasonic sensors see it):
-  // off, so that the wall is reached and the stall detection, the last line of defence, is tested.
-  runtime.add_component("mavi::Locomotion", "locomotion",
-                        resolve("mavi::Locomotion", {{"collision_monitor", false}}), "control");
+  // left out, the test stands in for it and passes the command on unchecked, so that the wall is
+  // reached and the stall detection, the last line of defence, is tested.
+  runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}),
+                        "control");
   ComponentContext& test = runtime.create_context("test");
   std::atomic<bool> stalled{false};
   std::atomic<int> collisions{0};
@@ -207,10 +217,12 @@ TEST(SquareOdometry, DrivingIntoAWallIsAStallThatStopsTheBase) {
         std::lock_guard<std::mutex> lock(mutex);
         wheel_goals = m->velocity();
       });
-  auto cmd = test.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", Qos::reliable(10));
+  auto cmd = test.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel_checked/teleop",
+                                                                     Qos::reliable(10));
   test.create_timer(20ms, [&] {
-    geometry_msgs::msg::Twist t;
-    t.linear().x(0.3);  // on and on: the user keeps pushing the stick
+    geometry_msgs::msg::TwistStamped t;
+    stamp(t.header(), test.now(), "base_link");  // arrived now, as the monitor would stamp it
+    t.twist().linear().x(0.3);                   // on and on: the user keeps pushing the stick
     cmd->publish(std::move(t));
   });
   runtime.start();

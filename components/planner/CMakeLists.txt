@@ -1,12 +1,11 @@
-# The planner. Libraries (no DDS): the motion control (below; no OMPL: the locomotion links it for
-# the collision monitor), and the planning core (OMPL).
+# The planner. Libraries (no DDS): the motion control (below; no OMPL), and the planning core
+# (OMPL). The collision monitor is a component of its own (components/collision_monitor).
 
-# The collision monitor (the last check on every velocity command, used by mavi::Locomotion), the
-# obstacle points it sees, and the path follower.
-add_library(mavi_motion_control STATIC src/collision_monitor.cpp src/obstacle_sensors.cpp src/path_follower.cpp)
+# The path follower.
+add_library(mavi_motion_control STATIC src/path_follower.cpp)
 target_include_directories(mavi_motion_control PUBLIC include)
 target_compile_options(mavi_motion_control PRIVATE ${MAVI_WARNINGS})
-mavi_add_test(motion_control_test SOURCES test/collision_monitor_test.cpp test/path_follower_test.cpp LIBS mavi_motion_control)
+mavi_add_test(motion_control_test SOURCES test/path_follower_test.cpp LIBS mavi_motion_control)
 
 # The planning core (OMPL and Boost in its .cpp files only, never in its headers): the planning
 # map (footprint, distance transform, cost), the OMPL planning, the grid reference.

@@ -1,9 +1,13 @@
 // mavi::Locomotion on a simulated clock, in one process: the watchdog, limits, bad input and the
-// mux, judged by the wheel goals it sends to the DCM.
+// mux, judged by the wheel goals it sends to the DCM. The test stands in for the collision
+// monitor: it publishes the checked commands locomotion takes (cmd_vel_checked/<source>, stamped
+// at their arrival). The monitor itself is tested in components/collision_monitor.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "geometry_msgs/msg/Twist.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
@@ -11,56 +15,77 @@
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
+#include "nav_msgs/msg/Odometry.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
-#include "sensor_msgs/msg/LaserScan.hpp"
 #include "std_msgs/msg/Bool.hpp"
-#include "std_msgs/msg/String.hpp"
-#include "tf2_msgs/msg/TFMessage.hpp"
 
 namespace mavi::locomotion {
 namespace {
 
 using namespace std::chrono_literals;
 
+const std::vector<std::string> kWheels{"front_left_wheel", "front_right_wheel", "rear_left_wheel",
+                                       "rear_right_wheel"};
+
+geometry_msgs::msg::Twist make(double vx, double vy, double wz) {
+  geometry_msgs::msg::Twist m;
+  m.linear().x(vx);
+  m.linear().y(vy);
+  m.angular().z(wz);
+  return m;
+}
+
 class LocomotionOnSimClock : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void SetUp() override { build({}); }
+  void TearDown() override {
+    if (runtime) runtime->stop();
+  }
+  void build(const std::map<std::string, ParameterValue>& values) {
     RuntimeOptions options;
     options.enable_dds = false;
     options.diagnostics_period = Duration(0);
     options.clock = clock;
     runtime = std::make_unique<Runtime>(options);
     const auto& type = ComponentRegistry::instance().get("mavi::Locomotion");
-    runtime->add_component(
-        "mavi::Locomotion", "locomotion",
-        Parameters(type.description.parameters, {{"enable_torque", false}}, "test"));
+    runtime->add_component("mavi::Locomotion", "locomotion",
+                           Parameters(type.description.parameters, values, "test"));
     auto& ctx = runtime->create_context("test");
-    twist = ctx.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", Qos::reliable(10));
-    safety = ctx.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/safety", Qos::reliable(10));
-    stamped = ctx.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel_stamped",
-                                                                     Qos::reliable(10));
+    teleop = ctx.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel_checked/teleop",
+                                                                    Qos::reliable(10));
+    safety = ctx.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel_checked/safety",
+                                                                    Qos::reliable(10));
     goals = ctx.create_subscription<mavi_msgs::msg::JointCommand>(
         "joint_commands", Qos::reliable(100),
         [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) {
           last = *m;
           ++received;
         });
-    scan = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
+    odom = ctx.create_subscription<nav_msgs::msg::Odometry>(
+        "odom", Qos::reliable(10),
+        [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) { last_odom = *m; });
     joints = ctx.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
+    // Where users publish: the collision monitor's inputs, not locomotion's.
+    cmd_vel = ctx.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", Qos::reliable(10));
+    teleop_in =
+        ctx.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/teleop", Qos::reliable(10));
     wheels_driven = ctx.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
-    tf_static = ctx.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(10));
-    monitor_state = ctx.create_subscription<std_msgs::msg::String>(
-        "collision_monitor/state", Qos::latched(1),
-        [this](std::shared_ptr<const std_msgs::msg::String> m) { monitor = m->data(); });
     runtime->start(false);
   }
-  void TearDown() override { runtime->stop(); }
   double t() const { return to_seconds(clock->now().time_since_epoch()); }
-  // Runs the clock to `until_s`, publishing `command` every 20 ms when given, and the states of
-  // the wheels in `reporting` every 10 ms (as the DCM would: each turning as last commanded).
+  // A checked command as the monitor sends it: stamped at its arrival (now, unless given).
+  void send(Publisher<geometry_msgs::msg::TwistStamped>& to, const geometry_msgs::msg::Twist& c,
+            std::optional<Time> arrival = std::nullopt) {
+    geometry_msgs::msg::TwistStamped m;
+    stamp(m.header(), arrival ? *arrival : clock->now(), "base_link");
+    m.twist(c);
+    to.publish(m);
+  }
+  // Runs the clock to `until_s`, sending `command` (teleop) every 20 ms when given, and the states
+  // of the wheels in `reporting` every 10 ms (as the DCM would: each turning as last commanded).
   void run_until(double until_s, std::optional<geometry_msgs::msg::Twist> command = std::nullopt) {
     while (t() < until_s - 1e-9) {
-      if (command && std::lround(t() * 1000) % 20 == 0) twist->publish(*command);
+      if (command && std::lround(t() * 1000) % 20 == 0) send(*teleop, *command);
       if (!reporting.empty() && std::lround(t() * 1000) % 10 == 0) {
         sensor_msgs::msg::JointState m;
         stamp(m.header(), clock->now(), "");
@@ -79,16 +104,14 @@ class LocomotionOnSimClock : public ::testing::Test {
       runtime->spin_some();
     }
   }
+  void driven(bool on) {
+    std_msgs::msg::Bool m;
+    m.data(on);
+    wheels_driven->publish(m);
+  }
   double fastest_wheel() const {
     double m = 0;
     for (double v : last.velocity()) m = std::max(m, std::fabs(v));
-    return m;
-  }
-  static geometry_msgs::msg::Twist make(double vx, double vy, double wz) {
-    geometry_msgs::msg::Twist m;
-    m.linear().x(vx);
-    m.linear().y(vy);
-    m.angular().z(wz);
     return m;
   }
   Diagnostics::Report report() const {
@@ -100,17 +123,15 @@ class LocomotionOnSimClock : public ::testing::Test {
 
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(time_from_ns(1'000'000'000));
   std::unique_ptr<Runtime> runtime;
-  std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> twist, safety;
-  std::shared_ptr<Publisher<geometry_msgs::msg::TwistStamped>> stamped;
+  std::shared_ptr<Publisher<geometry_msgs::msg::TwistStamped>> teleop, safety;
+  std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> cmd_vel, teleop_in;
   std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> goals;
-  std::shared_ptr<Publisher<sensor_msgs::msg::LaserScan>> scan;
+  std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom;
   std::shared_ptr<Publisher<sensor_msgs::msg::JointState>> joints;
   std::shared_ptr<Publisher<std_msgs::msg::Bool>> wheels_driven;
   std::vector<std::string> reporting;  // wheels whose states run_until publishes
-  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_static;
-  std::shared_ptr<Subscription<std_msgs::msg::String>> monitor_state;
-  std::string monitor;
   mavi_msgs::msg::JointCommand last;
+  nav_msgs::msg::Odometry last_odom;
   std::size_t received = 0;
 };
 
@@ -125,41 +146,68 @@ TEST_F(LocomotionOnSimClock, WhenCommandsStopTheWheelsAreStillByTimeoutPlusOneDe
   run_until(stopped_commanding + 0.2 + 0.5 + 0.02);
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(last.mode(), mavi_msgs::msg::JointCommand_Constants::MODE_VELOCITY);
-  EXPECT_EQ(last.name().size(), 4u);
+  EXPECT_EQ(last.name(), kWheels);
 }
 
-// The DCM lost a wheel (out of the cycle until it answers a ping): on three wheels the base would
-// go where nobody asked, so it stops; a reply lost now and then does not stop it.
-TEST_F(LocomotionOnSimClock, AWheelWhoseStateStopsComingStopsTheBaseUntilItIsBack) {
-  const std::vector<std::string> all{"front_left_wheel", "front_right_wheel", "rear_left_wheel",
-                                     "rear_right_wheel"};
-  const auto forward = make(0.3, 0, 0);  // 3.9 rad/s on every wheel; 0.25 s to stop at 1.2 m/s²
-  reporting = all;
+// The monitor checks a command again at its own rate and sends it again each time, stamped when
+// it arrived: the command lives for its source's timeout from that stamp, however often it comes.
+TEST_F(LocomotionOnSimClock, ARepublishedCommandLivesOnlyForItsTimeoutFromItsStamp) {
+  const Time arrival = clock->now();
+  const double start = t();
+  while (t() < start + 1.0) {  // the monitor's 100 Hz re-checks of one command, for a second
+    if (std::lround(t() * 1000) % 10 == 0) send(*teleop, make(0.3, 0, 0), arrival);
+    clock->advance(1ms);
+    runtime->spin_some();
+    if (t() > start + 0.05 && t() < start + 0.18) {
+      EXPECT_GT(fastest_wheel(), 0.0) << "alive: within its 0.2 s, at " << t() - start;
+    } else if (t() > start + 0.2 + 0.25 + 0.02) {  // its timeout and one deceleration
+      ASSERT_EQ(fastest_wheel(), 0.0) << "dead, though it still comes, at " << t() - start;
+    }
+  }
+  // A stamp ahead of this clock (another host's) counts from now: no longer than the timeout.
+  send(*teleop, make(0.3, 0, 0), clock->now() + 5s);
+  run_until(t() + 0.1);
+  EXPECT_GT(fastest_wheel(), 0.0);
+  run_until(t() + 0.1 + 0.25 + 0.05);
+  EXPECT_EQ(fastest_wheel(), 0.0);
+}
+
+// "Never on three wheels" is the DCM's rule: it holds every wheel at zero while one is not driven
+// and says so on dcm/wheels_driven. Locomotion does not judge a wheel by its states: one left out
+// of joint_states is completed from the other three in the odometry, and the base drives on until
+// the DCM says a wheel is lost; then it stops at once and starts again from rest.
+TEST_F(LocomotionOnSimClock, AWheelIsLostOnlyWhenTheDcmSaysSo) {
+  const auto forward = make(0.3, 0, 0);  // 3.9 rad/s on every wheel
+  reporting = kWheels;
+  driven(true);
   run_until(t() + 2.0, forward);
   ASSERT_GT(fastest_wheel(), 3.5);
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);
-  // One wheel left out for 0.08 s, under the 0.1 s timeout: it drives on.
-  reporting = {all[1], all[2], all[3]};
-  run_until(t() + 0.08, forward);
-  reporting = all;
-  run_until(t() + 0.05, forward);
-  EXPECT_GT(fastest_wheel(), 3.5) << "a few lost replies do not stop the base";
+  // The front-left wheel's state stops coming: locomotion drives on; the odometry takes the twist
+  // from the other three.
+  reporting = {kWheels[1], kWheels[2], kWheels[3]};
+  run_until(t() + 1.0, forward);
+  EXPECT_GT(fastest_wheel(), 3.5) << "the DCM has not said the wheel is lost";
+  EXPECT_NEAR(last_odom.twist().twist().linear().x(), 0.3, 1e-3) << "completed from three";
+  EXPECT_GT(std::stod(report().values.at("partial_joint_states")), 80.0);
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);
-  // Gone for good: stopped within the timeout and one deceleration, and it says which wheel.
-  reporting = {all[1], all[2], all[3]};
-  const double lost = t();
-  run_until(lost + 0.1 + 0.25 + 0.03, forward);
+  // The DCM takes it out of the cycle: wheels_driven false. The ramp is held at rest at once.
+  driven(false);
+  run_until(t() + 0.02, forward);
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(report().level, Diagnostics::Level::kError);
-  EXPECT_NE(report().message.find("front_left_wheel"), std::string::npos) << report().message;
-  run_until(t() + 1.0, forward);
-  EXPECT_EQ(fastest_wheel(), 0.0) << "still commanded, still one wheel short";
-  // The bus lost altogether (no joint_states at all): the same.
+  EXPECT_NE(report().message.find("does not drive every wheel"), std::string::npos)
+      << report().message;
+  // The bus lost altogether (no joint_states at all): the same, for as long as the DCM says.
   reporting.clear();
-  run_until(t() + 0.5, forward);
-  EXPECT_EQ(fastest_wheel(), 0.0);
-  // All four back: it drives again, without a new command.
-  reporting = all;
+  run_until(t() + 1.0, forward);
+  EXPECT_EQ(fastest_wheel(), 0.0) << "still commanded, still held";
+  // All four back and driven: it drives again without a new command, from rest.
+  reporting = kWheels;
+  driven(true);
+  run_until(t() + 0.05, forward);
+  EXPECT_GT(fastest_wheel(), 0.0);
+  EXPECT_LT(fastest_wheel(), 1.0) << "from rest, at the acceleration limit";
   run_until(t() + 1.0, forward);
   EXPECT_GT(fastest_wheel(), 3.5);
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);
@@ -168,13 +216,8 @@ TEST_F(LocomotionOnSimClock, AWheelWhoseStateStopsComingStopsTheBaseUntilItIsBac
 // The DCM says not every wheel is driven (one in fault, or torque off): it holds the others
 // still, and the base's own ramp starts again from rest once all are back.
 TEST_F(LocomotionOnSimClock, TheBaseHoldsStillWhileTheDcmDoesNotDriveEveryWheel) {
-  reporting = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+  reporting = kWheels;
   const auto forward = make(0.3, 0, 0);
-  auto driven = [this](bool on) {
-    std_msgs::msg::Bool m;
-    m.data(on);
-    wheels_driven->publish(m);
-  };
   driven(false);  // start-up: torque not on yet
   run_until(t() + 0.5, forward);
   EXPECT_EQ(fastest_wheel(), 0.0);
@@ -183,7 +226,7 @@ TEST_F(LocomotionOnSimClock, TheBaseHoldsStillWhileTheDcmDoesNotDriveEveryWheel)
   run_until(t() + 1.5, forward);
   ASSERT_GT(fastest_wheel(), 3.5);
   driven(false);
-  run_until(t() + 0.25 + 0.03, forward);  // one deceleration from 0.3 m/s
+  run_until(t() + 0.02, forward);  // held at rest at once: the DCM holds the wheels anyway
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(report().level, Diagnostics::Level::kError);
   EXPECT_NE(report().message.find("does not drive every wheel"), std::string::npos)
@@ -196,62 +239,6 @@ TEST_F(LocomotionOnSimClock, TheBaseHoldsStillWhileTheDcmDoesNotDriveEveryWheel)
   run_until(t() + 1.0, forward);
   EXPECT_GT(fastest_wheel(), 3.5);
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);
-}
-
-// The wall ahead at `distance` from base_link, as a 360-beam scan of a laser at base_link.
-sensor_msgs::msg::LaserScan wall_scan(double distance, Time now) {
-  sensor_msgs::msg::LaserScan m;
-  stamp(m.header(), now, "laser");
-  m.angle_min(static_cast<float>(-M_PI));
-  m.angle_increment(static_cast<float>(2 * M_PI / 360));
-  m.range_min(0.15f);
-  m.range_max(12.0f);
-  std::vector<float> r(360);
-  for (int i = 0; i < 360; ++i) {
-    const double a = -M_PI + i * 2 * M_PI / 360;
-    r[static_cast<std::size_t>(i)] =
-        std::cos(a) > 0.05 ? static_cast<float>(std::min(distance / std::cos(a), 12.0))
-                           : std::numeric_limits<float>::infinity();
-  }
-  m.ranges(r);
-  return m;
-}
-
-TEST_F(LocomotionOnSimClock, TheCollisionMonitorStopsATeleopCommandDrivingIntoAWall) {
-  tf2_msgs::msg::TFMessage mount;
-  geometry_msgs::msg::TransformStamped laser;
-  laser.header().frame_id("base_link");
-  laser.child_frame_id("laser");
-  laser.transform().rotation().w(1);
-  mount.transforms().push_back(laser);
-  tf_static->publish(mount);
-  runtime->spin_some();
-  auto run_with_wall = [&](double until, double distance,
-                           const geometry_msgs::msg::Twist& command) {
-    while (t() < until - 1e-9) {
-      if (std::lround(t() * 1000) % 100 == 0) scan->publish(wall_scan(distance, clock->now()));
-      if (std::lround(t() * 1000) % 20 == 0) twist->publish(command);
-      clock->advance(1ms);
-      runtime->spin_some();
-    }
-  };
-  // Far away: the command goes through (0.3 m/s forward: 3.95 rad/s per wheel).
-  run_with_wall(t() + 2.0, 3.0, make(0.3, 0, 0));
-  EXPECT_NEAR(fastest_wheel(), 0.3 / 0.076, 0.01);
-  EXPECT_EQ(monitor, "free");
-  // 0.36 m ahead: inside the stop zone (0.33 + 0.05): the teleop command is stopped, and why.
-  run_with_wall(t() + 1.0, 0.36, make(0.3, 0, 0));
-  EXPECT_EQ(fastest_wheel(), 0.0);
-  EXPECT_EQ(monitor.rfind("stop", 0), 0u) << monitor;
-  EXPECT_NE(monitor.find("lidar"), std::string::npos) << monitor;
-  // Backing away is let through, slowly.
-  run_with_wall(t() + 1.0, 0.36, make(-0.3, 0, 0));
-  EXPECT_GT(fastest_wheel(), 0.5);
-  EXPECT_LT(fastest_wheel(), 0.3 / 0.076);
-  // A lidar that falls silent stops the base.
-  run_until(t() + 1.0, make(-0.3, 0, 0));
-  EXPECT_EQ(fastest_wheel(), 0.0);
-  EXPECT_NE(monitor.find("blind"), std::string::npos) << monitor;
 }
 
 TEST_F(LocomotionOnSimClock, NanIsRejectedAndHugeValuesAreLimitedWithTheirDirection) {
@@ -269,34 +256,97 @@ TEST_F(LocomotionOnSimClock, NanIsRejectedAndHugeValuesAreLimitedWithTheirDirect
   EXPECT_NEAR(vy / vx, 1.0, 1e-6) << "the direction of motion is kept";
 }
 
-TEST_F(LocomotionOnSimClock, StaleStampedCommandsAreDroppedAndSafetyOverridesTeleop) {
-  geometry_msgs::msg::TwistStamped old;
-  stamp(old.header(), clock->now() - 2s, "base_link");
-  old.twist(make(0.3, 0, 0));
-  for (int i = 0; i < 50; ++i) {
-    stamped->publish(old);
-    clock->advance(10ms);
-    runtime->spin_some();
-  }
-  EXPECT_EQ(fastest_wheel(), 0.0);
-  EXPECT_GE(std::stod(report().values.at("stale_stamped_commands")), 45.0);
+TEST_F(LocomotionOnSimClock, SafetyOverridesTeleop) {
   // Teleop drives; safety (priority 100) says stop: the base stops though teleop goes on.
   for (int i = 0; i < 100; ++i) {
-    if (i % 2 == 0) twist->publish(make(0.4, 0, 0));
+    if (i % 2 == 0) send(*teleop, make(0.4, 0, 0));
     clock->advance(10ms);
     runtime->spin_some();
   }
   EXPECT_GT(fastest_wheel(), 1.0);
   for (int i = 0; i < 100; ++i) {
     if (i % 2 == 0) {
-      twist->publish(make(0.4, 0, 0));
-      safety->publish(make(0, 0, 0));
+      send(*teleop, make(0.4, 0, 0));
+      send(*safety, make(0, 0, 0));
     }
     clock->advance(10ms);
     runtime->spin_some();
   }
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(report().values.at("active_source"), "safety");
+}
+
+// Locomotion takes the collision monitor's outputs only: a launch that forgot the monitor leaves
+// the base standing, whatever is published where users publish.
+TEST_F(LocomotionOnSimClock, WithoutTheCollisionMonitorNothingDrivesTheBase) {
+  for (int i = 0; i < 100; ++i) {
+    cmd_vel->publish(make(0.3, 0, 0));
+    teleop_in->publish(make(0.3, 0, 0));
+    clock->advance(10ms);
+    runtime->spin_some();
+  }
+  EXPECT_GT(received, 50u);
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  EXPECT_EQ(report().values.at("active_source"), "none");
+  for (const auto& topic : ComponentRegistry::instance().get("mavi::Locomotion").description.topics)
+    if (topic.direction == TopicDescription::Direction::kSubscribes) {
+      EXPECT_NE(topic.topic.rfind("cmd_vel/", 0), 0u) << topic.topic;
+      EXPECT_NE(topic.topic, "cmd_vel");
+      EXPECT_NE(topic.topic, "cmd_vel_stamped");
+    }
+}
+
+// The wheels are the robot description's: their joint names, radius and velocity limit. A URDF
+// with wheels of 0.1 m instead of 0.076 m, renamed, limited to 3 rad/s.
+TEST_F(LocomotionOnSimClock, TheWheelsComeFromTheRobotDescription) {
+  std::ifstream in(MAVI_ROBOT_URDF);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  auto replace_all = [&urdf](const std::string& from, const std::string& to) {
+    for (std::size_t at = urdf.find(from); at != std::string::npos; at = urdf.find(from, at))
+      urdf.replace(at, from.size(), to), at += to.size();
+  };
+  replace_all("radius=\"0.076\"", "radius=\"0.1\"");
+  replace_all("velocity=\"5.0\" effort=\"8.0\"", "velocity=\"3.0\" effort=\"8.0\"");
+  for (const auto& w : kWheels) replace_all("name=\"" + w + "\"", "name=\"big_" + w + "\"");
+  const std::string path = ::testing::TempDir() + "/locomotion_test_big_wheels.urdf";
+  std::ofstream(path) << urdf;
+  runtime->stop();
+  build({{"urdf_file", path}});
+  run_until(t() + 2.0, make(0.2, 0, 0));
+  ASSERT_EQ(last.name().size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(last.name()[k], "big_" + kWheels[k]);
+    EXPECT_NEAR(last.velocity()[k], 0.2 / 0.1, 1e-9) << "0.2 m/s on wheels of 0.1 m";
+  }
+  run_until(t() + 2.0, make(0.5, 0, 0));
+  EXPECT_NEAR(fastest_wheel(), 3.0, 1e-9) << "the joints' velocity limit";
+  // The odometry reads the renamed wheels too.
+  reporting = {"big_front_left_wheel", "big_front_right_wheel", "big_rear_left_wheel",
+               "big_rear_right_wheel"};
+  run_until(t() + 0.5, make(0.5, 0, 0));
+  EXPECT_NEAR(last_odom.twist().twist().linear().x(), 0.3, 1e-9);
+}
+
+TEST_F(LocomotionOnSimClock, AMissingRobotDescriptionOrSourceTableIsAnErrorNamingIt) {
+  runtime->stop();
+  const auto& type = ComponentRegistry::instance().get("mavi::Locomotion");
+  for (const char* key : {"urdf_file", "sources_file"}) {
+    RuntimeOptions options;
+    options.enable_dds = false;
+    options.clock = clock;
+    Runtime r(options);
+    try {
+      r.add_component(
+          "mavi::Locomotion", "locomotion",
+          Parameters(type.description.parameters, {{key, std::string("/no/such.file")}}, "test"));
+      ADD_FAILURE() << key << ": no error";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("/no/such.file"), std::string::npos) << e.what();
+    }
+  }
+  runtime.reset();
 }
 
 }  // namespace

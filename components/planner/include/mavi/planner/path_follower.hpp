@@ -16,10 +16,15 @@
 #include <cstddef>
 #include <vector>
 
-#include "mavi/planner/collision_monitor.hpp"  // Twist2
 #include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
+
+// The follower's command (it lived beside the collision monitor, which moved to
+// components/collision_monitor; the shared planar twist of components/geometry is to replace it).
+struct Twist2 {
+  double vx = 0, vy = 0, wz = 0;  // m/s, m/s, rad/s in base_link
+};
 
 struct FollowerParams {
   double max_speed = 0.4;             // m/s

@@ -13,11 +13,14 @@
 #include <string>
 #include <vector>
 
-namespace mavi::planner {
+#include "mavi/locomotion/mecanum_kinematics.hpp"  // Twist2D
 
-struct Twist2 {
-  double vx = 0, vy = 0, wz = 0;  // m/s, m/s, rad/s in base_link
-};
+namespace mavi::collision_monitor {
+
+// The base's command (m/s, m/s, rad/s in base_link) is locomotion's twist, the type the commands
+// end up in: one twist type, not a copy. (When the shared mavi::Twist2D of components/geometry
+// replaces it, this line goes and the name resolves to that.)
+using locomotion::Twist2D;
 
 struct ObstaclePoint {
   double x, y;         // m, in base_link
@@ -25,8 +28,8 @@ struct ObstaclePoint {
 };
 
 struct CollisionMonitorParams {
-  // The footprint about base_link: the simulated MAVI's body, 0.66 m × 0.60 m (mecanum_plant.hpp;
-  // the wheels alone reach 0.30 m ahead of the centre: ±0.225 m plus their 0.076 m radius).
+  // The footprint about base_link (mavi::CollisionMonitor takes it from the robot description:
+  // MAVI's body is 0.66 m × 0.60 m; the wheels alone reach 0.30 m ahead of the centre).
   double half_length = 0.33, half_width = 0.30;
   double stop_margin = 0.05;  // m around the footprint: contact
   double slow_margin = 0.30;  // m around the footprint: slow
@@ -38,7 +41,7 @@ struct CollisionMonitorParams {
 
 struct MonitorResult {
   enum class Action { kFree, kSlow, kStop };
-  Twist2 command;  // what may be sent
+  Twist2D command;  // what may be sent
   Action action = Action::kFree;
   double scale = 1;    // command = scale × the command given
   std::string reason;  // empty when free
@@ -48,6 +51,6 @@ struct MonitorResult {
 double footprint_distance(const CollisionMonitorParams& p, double margin, double x, double y);
 
 MonitorResult monitor_command(const CollisionMonitorParams& params,
-                              const std::vector<ObstaclePoint>& points, const Twist2& command);
+                              const std::vector<ObstaclePoint>& points, const Twist2D& command);
 
-}  // namespace mavi::planner
+}  // namespace mavi::collision_monitor

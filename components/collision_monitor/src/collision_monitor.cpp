@@ -1,4 +1,4 @@
-#include "mavi/planner/collision_monitor.hpp"
+#include "mavi/collision_monitor/collision_monitor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace mavi::planner {
+namespace mavi::collision_monitor {
 
 void CollisionMonitorParams::validate() const {
   auto require = [](bool ok, const char* what) {
@@ -40,7 +40,7 @@ namespace {
 // A point given in base_link now, seen from the base after it moved for t at the twist:
 // the base's pose after t is (R(wz·t), p(t)) with p(t) = ∫ R(wz·s)·v ds, and the point is
 // R(−wz·t)·(q − p(t)).
-void point_at(const Twist2& c, double t, double qx, double qy, double& x, double& y) {
+void point_at(const Twist2D& c, double t, double qx, double qy, double& x, double& y) {
   const double th = c.wz * t;
   double px, py;
   if (std::abs(c.wz) < 1e-9) {
@@ -67,7 +67,7 @@ std::string describe(const char* what, const ObstaclePoint& p, double distance) 
 }  // namespace
 
 MonitorResult monitor_command(const CollisionMonitorParams& params,
-                              const std::vector<ObstaclePoint>& points, const Twist2& command) {
+                              const std::vector<ObstaclePoint>& points, const Twist2D& command) {
   MonitorResult result;
   result.command = command;
   if (!std::isfinite(command.vx) || !std::isfinite(command.vy) || !std::isfinite(command.wz)) {
@@ -159,4 +159,4 @@ MonitorResult monitor_command(const CollisionMonitorParams& params,
   return result;
 }
 
-}  // namespace mavi::planner
+}  // namespace mavi::collision_monitor

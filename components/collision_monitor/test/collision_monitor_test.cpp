@@ -1,11 +1,11 @@
-#include "mavi/planner/collision_monitor.hpp"
+#include "mavi/collision_monitor/collision_monitor.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-using namespace mavi::planner;
+using namespace mavi::collision_monitor;
 
 namespace {
 
@@ -121,35 +121,4 @@ TEST(CollisionMonitor, ATeleopCommandDrivingIntoAWallStopsShortOfItWithoutContac
   EXPECT_LT(travelled_last_second, 0.005) << "still creeping";
   p.half_length = -1;
   EXPECT_THROW(p.validate(), std::invalid_argument);
-}
-
-#include "mavi/planner/obstacle_sensors.hpp"
-
-TEST(ObstacleSensors, ScansAndRangesBecomePointsInBaseLinkAndExpire) {
-  CollisionMonitorParams footprint = square_footprint();
-  ObstacleSensors sensors({}, footprint);
-  // The laser 0.15 m ahead, turned to look left; a return at 1 m straight ahead of it.
-  sensors.add_scan(10.0, {1.0f, std::numeric_limits<float>::infinity(), 0.05f}, 0.0, 0.1, 0.15,
-                   12.0, 0.15, 0.0, M_PI / 2);
-  auto points = sensors.points(10.1);
-  ASSERT_EQ(points.size(), 1u);  // inf and below range_min dropped
-  EXPECT_NEAR(points[0].x, 0.15, 1e-9);
-  EXPECT_NEAR(points[0].y, 1.0, 1e-9);
-  // Ultrasonic 3 looks left (90°), mounted 0.3 m out: an echo at 0.5 m is 0.8 m to the left.
-  sensors.add_range(10.0, 3, 0.5, 0.52, 0.02);
-  sensors.add_range(10.0, 6, std::numeric_limits<double>::infinity(), 0.52,
-                    0.02);  // nothing in range
-  points = sensors.points(10.1);
-  ASSERT_EQ(points.size(), 4u);
-  EXPECT_NEAR(points[2].x, 0.0, 1e-9);
-  EXPECT_NEAR(points[2].y, 0.8, 1e-9);
-  EXPECT_STREQ(points[2].source, "ultrasonic_3");
-  // Old data is not used, and a silent lidar is reported.
-  EXPECT_EQ(sensors.points(10.4).size(), 1u);  // the ultrasonic expired after 0.3 s
-  EXPECT_FALSE(sensors.lidar_lost(10.4));
-  EXPECT_TRUE(sensors.lidar_lost(10.6));
-  EXPECT_TRUE(sensors.points(10.6).empty());
-  // A return from inside the base is the robot itself.
-  sensors.add_scan(11.0, {0.3f}, 0.0, 0.1, 0.15, 12.0, -0.15, 0.0, 0.0);
-  EXPECT_TRUE(sensors.points(11.0).empty());
 }

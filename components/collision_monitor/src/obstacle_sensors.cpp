@@ -1,15 +1,17 @@
-#include "mavi/planner/obstacle_sensors.hpp"
+#include "mavi/collision_monitor/obstacle_sensors.hpp"
 
 #include <cmath>
 #include <limits>
 
-namespace mavi::planner {
-namespace {
-const char* const kUltrasonicNames[12] = {"ultrasonic_0", "ultrasonic_1",  "ultrasonic_2",
-                                          "ultrasonic_3", "ultrasonic_4",  "ultrasonic_5",
-                                          "ultrasonic_6", "ultrasonic_7",  "ultrasonic_8",
-                                          "ultrasonic_9", "ultrasonic_10", "ultrasonic_11"};
-}
+namespace mavi::collision_monitor {
+
+ObstacleSensors::ObstacleSensors(const ObstacleSensorParams& params,
+                                 const CollisionMonitorParams& footprint,
+                                 std::vector<robot::PlanarMount> ultrasonic_mounts)
+    : params_(params),
+      footprint_(footprint),
+      mounts_(std::move(ultrasonic_mounts)),
+      ranges_(mounts_.size()) {}
 
 void ObstacleSensors::add_scan(double t, const std::vector<float>& ranges, double angle_min,
                                double angle_increment, double range_min, double range_max,
@@ -27,23 +29,22 @@ void ObstacleSensors::add_scan(double t, const std::vector<float>& ranges, doubl
   scan_time_ = t;
 }
 
-void ObstacleSensors::add_range(double t, int index, double range, double field_of_view,
+void ObstacleSensors::add_range(double t, std::size_t index, double range, double field_of_view,
                                 double min_range) {
-  if (index < 0 || index >= 12) return;
-  Range& slot = ranges_[static_cast<std::size_t>(index)];
+  if (index >= mounts_.size()) return;
+  const robot::PlanarMount& mount = mounts_[index];
+  Range& slot = ranges_[index];
   slot.time = t;
   slot.points.clear();
   if (std::isnan(range) || range == std::numeric_limits<double>::infinity())
     return;  // nothing in range
   const double r = std::isfinite(range) ? std::max(range, min_range)
                                         : min_range;  // −inf: closer than measurable
-  const double heading = index * M_PI / 6;
-  const double mx = params_.ultrasonic_mount_radius * std::cos(heading),
-               my = params_.ultrasonic_mount_radius * std::sin(heading);
   // The echo may come from anywhere across the cone: its middle and both edges.
   for (double d : {-0.5, 0.0, 0.5}) {
-    const double a = heading + d * field_of_view;
-    slot.points.push_back({mx + r * std::cos(a), my + r * std::sin(a), kUltrasonicNames[index]});
+    const double a = mount.yaw + d * field_of_view;
+    slot.points.push_back(
+        {mount.x + r * std::cos(a), mount.y + r * std::sin(a), mount.frame.c_str()});
   }
 }
 
@@ -56,4 +57,16 @@ std::vector<ObstaclePoint> ObstacleSensors::points(double now) const {
   return out;
 }
 
-}  // namespace mavi::planner
+MonitorResult check_command(const CollisionMonitorParams& params, const ObstacleSensors& sensors,
+                            const Twist2D& command, double now) {
+  if (sensors.lidar_lost(now) && (command.vx != 0 || command.vy != 0 || command.wz != 0)) {
+    MonitorResult r;
+    r.action = MonitorResult::Action::kStop;
+    r.scale = 0;
+    r.reason = "stop: no scan for more than the scan timeout: the base is blind";
+    return r;
+  }
+  return monitor_command(params, sensors.points(now), command);
+}
+
+}  // namespace mavi::collision_monitor

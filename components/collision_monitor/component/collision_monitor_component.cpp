@@ -1,0 +1,378 @@
+// mavi::CollisionMonitor — the last check on every base command, whatever its source, against the
+// newest scan and ultrasonic ranges (library: collision_monitor.hpp, obstacle_sensors.hpp). As
+// Nav2's nav2_collision_monitor, a node of its own between the command sources and the base
+// controller.
+//
+// Topology (the list of sources: params/command_sources.yaml, parameter sources_file, the one
+// table this component and mavi::Locomotion both read):
+//
+//   teleop, tools ── cmd_vel (Twist), cmd_vel_stamped (TwistStamped) ──┐  (the default source)
+//   navigator     ── cmd_vel/navigation (Twist)                        ─┤
+//   any source    ── cmd_vel/<source> (Twist)                          ─┤
+//                                                                       ▼
+//                        mavi::CollisionMonitor ── cmd_vel_checked/<source> (TwistStamped)
+//                                                                       ▼
+//                        mavi::Locomotion (its mux: priority, timeout) ── joint_commands ─▶ DCM
+//
+// `input_topic` (cmd_vel) names the inputs: <input_topic>, <input_topic>_stamped and
+// <input_topic>/<source>; `output_topic` (cmd_vel_checked) the outputs, <output_topic>/<source>.
+// Locomotion listens to nothing else, so a launch without the monitor cannot drive the base
+// unchecked: the base stands still.
+//
+// Each command is checked when it arrives, and the newest command of each source is checked again
+// at rate_hz against the newest obstacles for as long as its source's timeout lasts. Each checked
+// command goes out stamped with the time it ARRIVED here (for cmd_vel_stamped too: a command older
+// than stamped_max_age_s is dropped, as a NaN or Inf one is, and counted), so that publishing it
+// again never makes it live longer: locomotion's mux times each source from that stamp.
+//
+// Subscribes the inputs above; scan (sensor_msgs/LaserScan); tf_static (the laser's mount: only
+// the transform from base_link to the scan's own frame_id, of all base_link's children there);
+// range/<frame> for each ultrasonic_<n> frame of the robot description. The footprint is the
+// description's too (`urdf_file`). Publishes the outputs above and collision_monitor/state
+// (std_msgs/String, latched): `free`, or why the command of the active source (the one
+// locomotion's mux picks) slows or stops; on a change of action, and once a second while it lasts.
+// Until the first scan only the ultrasonic sensors count; a lidar that then falls silent for
+// scan_timeout_s stops every moving command.
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "geometry_msgs/msg/Twist.hpp"
+#include "geometry_msgs/msg/TwistStamped.hpp"
+#include "mavi/collision_monitor/collision_monitor.hpp"
+#include "mavi/collision_monitor/obstacle_sensors.hpp"
+#include "mavi/locomotion/command_mux.hpp"
+#include "mavi/locomotion/command_sources.hpp"
+#include "mavi/robot/robot_description.hpp"
+#include "mavi/runtime/component.hpp"
+#include "mavi/runtime/params_path.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "mavi/runtime/stamp.hpp"
+#include "sensor_msgs/msg/LaserScan.hpp"
+#include "sensor_msgs/msg/Range.hpp"
+#include "std_msgs/msg/String.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
+
+namespace mavi::collision_monitor {
+namespace {
+
+double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
+
+std::string fixed(double v, int precision) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", precision, v);
+  return text;
+}
+
+struct Mount2D {
+  double x, y, yaw;
+};
+
+}  // namespace
+
+class CollisionMonitorComponent : public Component {
+ public:
+  static ComponentDescription describe();
+  explicit CollisionMonitorComponent(ComponentContext& context);
+  void on_start() override;
+
+ private:
+  // One source: its newest command, when it arrived, and where its checked commands go.
+  struct Input {
+    locomotion::CommandSource source;
+    std::optional<Twist2D> command;
+    Time arrival{};
+    double arrival_s = 0;
+    MonitorResult result;  // of the last check
+    std::shared_ptr<Publisher<geometry_msgs::msg::TwistStamped>> out;
+  };
+
+  void arrived(Input& input, const geometry_msgs::msg::Twist& t, const std::string& topic);
+  void check_and_publish(Input& input, double now);
+  void tick();
+  void report(const MonitorResult& r, double now);
+  double now_s() const { return to_seconds(context().now().time_since_epoch()); }
+
+  const std::string urdf_file_;
+  const robot::RobotDescription description_;
+  const locomotion::CommandSources sources_;
+  CollisionMonitorParams params_;
+  ObstacleSensors sensors_;
+  locomotion::CommandMux mux_;  // the same choice as locomotion's: whose result is the state
+  std::vector<Input> inputs_;   // as sources_.sources
+  double stamped_max_age_s_;
+  std::map<std::string, Mount2D> base_children_;  // tf_static: base_link -> child, in the plane
+  std::string laser_frame_;                       // the scans' frame, once one came
+  MonitorResult::Action action_ = MonitorResult::Action::kFree;
+  double published_s_ = -1e9, warned_s_ = -1e9;
+  std::uint64_t stops_ = 0, rejected_ = 0, rejected_stale_ = 0, unplaced_scans_ = 0;
+
+  std::shared_ptr<Publisher<std_msgs::msg::String>> state_;
+  std::vector<std::shared_ptr<Subscription<geometry_msgs::msg::Twist>>> twist_subs_;
+  std::shared_ptr<Subscription<geometry_msgs::msg::TwistStamped>> stamped_sub_;
+  std::shared_ptr<Subscription<sensor_msgs::msg::LaserScan>> scan_sub_;
+  std::shared_ptr<Subscription<tf2_msgs::msg::TFMessage>> tf_static_sub_;
+  std::vector<std::shared_ptr<Subscription<sensor_msgs::msg::Range>>> range_subs_;
+};
+
+ComponentDescription CollisionMonitorComponent::describe() {
+  ComponentDescription d;
+  d.summary =
+      "the last check on every base command (scan, ultrasonics, footprint): cmd_vel -> "
+      "cmd_vel_checked/<source>";
+  d.parameters
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "robot description: the footprint and the ultrasonic mounts"})
+      .declare("sources_file", "command_sources.yaml",
+               {.description = "the command sources (shared with mavi::Locomotion)"})
+      .declare("input_topic", "cmd_vel",
+               {.description = "inputs: <it> and <it>_stamped (the default source), "
+                               "<it>/<source>"})
+      .declare("output_topic", "cmd_vel_checked",
+               {.description = "outputs: <it>/<source>, TwistStamped at the command's arrival"})
+      .declare("rate_hz", 100.0,
+               {.unit = "Hz",
+                .description = "each live command is checked again this often",
+                .min = 10,
+                .max = 1000})
+      .declare("stamped_max_age_s", 0.5,
+               {.unit = "s",
+                .description = "older <input_topic>_stamped commands are dropped",
+                .min = 0.01,
+                .max = 10})
+      .declare("stop_margin", 0.05,
+               {.unit = "m", .description = "around the footprint: contact", .min = 0, .max = 1})
+      .declare("slow_margin", 0.15,
+               {.unit = "m",
+                .description = "around the footprint: slow to slow_factor (0.30 slowed the base in "
+                               "the whole of the flat's corridor)",
+                .min = 0,
+                .max = 3})
+      .declare("slow_factor", 0.4,
+               {.description = "speed share near obstacles", .min = 0.01, .max = 1})
+      .declare("horizon_s", 0.5,
+               {.unit = "s",
+                .description = "time to contact kept when approaching (about the time to stop: 0.5 "
+                               "m/s at 1.2 m/s^2)",
+                .min = 0.1,
+                .max = 10})
+      .declare("scan_timeout_s", 0.5,
+               {.unit = "s",
+                .description = "a lidar silent this long stops the base",
+                .min = 0.05,
+                .max = 10});
+  using Dir = TopicDescription::Direction;
+  d.topics = {
+      {Dir::kSubscribes, "cmd_vel", "geometry_msgs/msg/Twist", "any", "the default source"},
+      {Dir::kSubscribes, "cmd_vel_stamped", "geometry_msgs/msg/TwistStamped", "any",
+       "the default source, with an age check"},
+      {Dir::kSubscribes, "cmd_vel/<source>", "geometry_msgs/msg/Twist", "any", "per source"},
+      {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "obstacles"},
+      {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched",
+       "base_link -> the scan's frame"},
+      {Dir::kSubscribes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each",
+       "obstacles, for each ultrasonic_<n> of the robot description"},
+      {Dir::kPublishes, "cmd_vel_checked/<source>", "geometry_msgs/msg/TwistStamped",
+       "each command, and rate_hz while it lives", "checked; stamped at its arrival"},
+      {Dir::kPublishes, "collision_monitor/state", "std_msgs/msg/String", "on change",
+       "latched: free, or why it slows or stops"}};
+  return d;
+}
+
+CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
+    : Component(context),
+      urdf_file_(find_params_file(params().get<std::string>("urdf_file"), "urdf_file")),
+      description_(robot::RobotDescription::load(urdf_file_)),
+      sources_(locomotion::load_command_sources(
+          find_params_file(params().get<std::string>("sources_file"), "sources_file"))),
+      params_([&] {
+        const robot::Footprint& f = description_.footprint();
+        if (!(f.half_length > 0 && f.half_width > 0))
+          throw std::invalid_argument(urdf_file_ +
+                                      ": no footprint (base_link has no collision box)");
+        CollisionMonitorParams m;
+        m.half_length = f.half_length, m.half_width = f.half_width;
+        m.stop_margin = params().get<double>("stop_margin");
+        m.slow_margin = params().get<double>("slow_margin");
+        m.slow_factor = params().get<double>("slow_factor");
+        m.horizon_s = params().get<double>("horizon_s");
+        m.validate();
+        return m;
+      }()),
+      sensors_(
+          [&] {
+            ObstacleSensorParams o;
+            o.scan_timeout_s = params().get<double>("scan_timeout_s");
+            return o;
+          }(),
+          params_, description_.numbered_mounts("ultrasonic_")),
+      mux_(sources_.sources),
+      stamped_max_age_s_(params().get<double>("stamped_max_age_s")) {
+  const std::string in = params().get<std::string>("input_topic");
+  const std::string out = params().get<std::string>("output_topic");
+  if (in == out)
+    throw std::invalid_argument("input_topic and output_topic are both '" + in +
+                                "': the monitor would check its own output");
+  for (const auto& s : sources_.sources) {
+    Input input;
+    input.source = s;
+    input.out = context.create_publisher<geometry_msgs::msg::TwistStamped>(out + "/" + s.name,
+                                                                           Qos::reliable(10));
+    inputs_.push_back(std::move(input));
+  }
+  state_ =
+      context.create_publisher<std_msgs::msg::String>("collision_monitor/state", Qos::latched(1));
+  // inputs_ is complete: the callbacks below may keep references into it.
+  Input* default_input = nullptr;
+  for (Input& input : inputs_) {
+    if (input.source.name == sources_.default_source) default_input = &input;
+    const std::string topic = in + "/" + input.source.name;
+    twist_subs_.push_back(context.create_subscription<geometry_msgs::msg::Twist>(
+        topic, Qos::reliable(10),
+        [this, &input, topic](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
+          arrived(input, *m, topic);
+        }));
+  }
+  twist_subs_.push_back(context.create_subscription<geometry_msgs::msg::Twist>(
+      in, Qos::reliable(10),
+      [this, default_input, in](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
+        arrived(*default_input, *m, in);
+      }));
+  stamped_sub_ = context.create_subscription<geometry_msgs::msg::TwistStamped>(
+      in + "_stamped", Qos::reliable(10),
+      [this, default_input, in](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
+        const double age = now_s() - seconds(m->header().stamp());
+        if (!(age <= stamped_max_age_s_)) {
+          ++rejected_stale_;
+          this->context().diagnostics().set_value("stale_stamped_commands",
+                                                  static_cast<double>(rejected_stale_));
+          log().warn(in + "_stamped rejected: " + std::to_string(age) + " s old (max " +
+                     std::to_string(stamped_max_age_s_) + ")");
+          return;
+        }
+        arrived(*default_input, m->twist(), in + "_stamped");
+      });
+  tf_static_sub_ = context.create_subscription<tf2_msgs::msg::TFMessage>(
+      "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+        // Every child of base_link is kept by name; a scan uses its own frame's only (the robot
+        // state publisher puts all of base_link's fixed children here, the laser one of them).
+        for (const auto& t : m->transforms()) {
+          if (t.header().frame_id() != "base_link") continue;
+          const auto& q = t.transform().rotation();
+          const Mount2D mount{t.transform().translation().x(), t.transform().translation().y(),
+                              std::atan2(2 * (q.w() * q.z() + q.x() * q.y()),
+                                         1 - 2 * (q.y() * q.y() + q.z() * q.z()))};
+          if (std::isfinite(mount.x) && std::isfinite(mount.y) && std::isfinite(mount.yaw))
+            base_children_[t.child_frame_id()] = mount;
+        }
+      });
+  scan_sub_ = context.create_subscription<sensor_msgs::msg::LaserScan>(
+      "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
+        const auto mount = base_children_.find(m->header().frame_id());
+        if (mount == base_children_.end()) {
+          // Where it looks from is unknown: not used (so far the lidar is not "seen" either).
+          if (unplaced_scans_++ % 50 == 0)
+            log().warn("scan in frame '" + m->header().frame_id() + "' skipped: no base_link -> " +
+                       m->header().frame_id() + " on tf_static");
+          return;
+        }
+        if (laser_frame_ != m->header().frame_id()) {
+          laser_frame_ = m->header().frame_id();
+          log().info(str("laser '", laser_frame_, "' at ", fixed(mount->second.x, 3), ", ",
+                         fixed(mount->second.y, 3), " m, ", fixed(mount->second.yaw, 3),
+                         " rad in base_link"));
+        }
+        sensors_.add_scan(now_s(), m->ranges(), m->angle_min(), m->angle_increment(),
+                          m->range_min(), m->range_max(), mount->second.x, mount->second.y,
+                          mount->second.yaw);
+      });
+  const auto& mounts = sensors_.ultrasonic_mounts();
+  for (std::size_t n = 0; n < mounts.size(); ++n) {
+    range_subs_.push_back(context.create_subscription<sensor_msgs::msg::Range>(
+        "range/" + mounts[n].frame, Qos::sensor_data(),
+        [this, n](std::shared_ptr<const sensor_msgs::msg::Range> m) {
+          sensors_.add_range(now_s(), n, m->range(), m->field_of_view(), m->min_range());
+        }));
+  }
+  context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { tick(); });
+  std::string names;
+  for (const auto& s : sources_.sources) names += (names.empty() ? "" : ", ") + s.name;
+  log().info(str("checking ", in, " (", sources_.default_source, "), ", in, "/{", names, "} -> ",
+                 out, "/<source>; footprint ", fixed(2 * params_.half_length, 2), " x ",
+                 fixed(2 * params_.half_width, 2), " m and ", mounts.size(), " ultrasonic sensor",
+                 mounts.size() == 1 ? "" : "s", " from ", urdf_file_));
+}
+
+void CollisionMonitorComponent::on_start() {
+  auto m = std::make_unique<std_msgs::msg::String>();
+  m->data("free");
+  state_->publish(std::move(m));
+  context().diagnostics().set_value("stops", 0.0);
+}
+
+void CollisionMonitorComponent::arrived(Input& input, const geometry_msgs::msg::Twist& t,
+                                        const std::string& topic) {
+  const Twist2D c{t.linear().x(), t.linear().y(), t.angular().z()};
+  if (!std::isfinite(c.vx) || !std::isfinite(c.vy) || !std::isfinite(c.wz)) {
+    // Never passed on: the source's last good command, if any, lives out its own timeout.
+    ++rejected_;
+    log().warn(topic + ": a command with NaN or Inf rejected");
+    context().diagnostics().set_value("rejected_commands", static_cast<double>(rejected_));
+    return;
+  }
+  input.command = c;
+  input.arrival = context().now();
+  input.arrival_s = to_seconds(input.arrival.time_since_epoch());
+  mux_.submit(input.source.name, c, input.arrival_s);
+  check_and_publish(input, input.arrival_s);
+}
+
+void CollisionMonitorComponent::check_and_publish(Input& input, double now) {
+  input.result = check_command(params_, sensors_, *input.command, now);
+  auto m = std::make_unique<geometry_msgs::msg::TwistStamped>();
+  stamp(m->header(), input.arrival, "base_link");
+  const Twist2D& c = input.result.command;  // zero when stopped
+  m->twist().linear().x(c.vx);
+  m->twist().linear().y(c.vy);
+  m->twist().angular().z(c.wz);
+  input.out->publish(std::move(m));
+}
+
+void CollisionMonitorComponent::tick() {
+  const double now = now_s();
+  // The same rule as locomotion's mux: a command counts while now - arrival <= its timeout.
+  for (Input& input : inputs_)
+    if (input.command && now - input.arrival_s <= input.source.timeout_s)
+      check_and_publish(input, now);
+  const auto active = mux_.active(now);
+  MonitorResult idle;  // no live command: nothing moves, nothing to report
+  const Input* shown = nullptr;
+  for (const Input& input : inputs_)
+    if (active && input.source.name == active->source) shown = &input;
+  report(shown ? shown->result : idle, now);
+}
+
+void CollisionMonitorComponent::report(const MonitorResult& r, double now) {
+  // Reported on a change of action, and while it lasts once a second (the reason changes with
+  // every cycle's distance).
+  if (r.action == action_ && (r.action == MonitorResult::Action::kFree || now - published_s_ < 1.0))
+    return;
+  if (r.action == MonitorResult::Action::kStop && action_ != r.action) {
+    ++stops_;
+    context().diagnostics().set_value("stops", static_cast<double>(stops_));
+    // Against a wall the sensors' noise flips stop and slow every few cycles: one line in 2 s.
+    if (now - warned_s_ >= 2.0) {
+      log().warn("collision monitor: " + r.reason);
+      warned_s_ = now;
+    }
+  }
+  action_ = r.action;
+  published_s_ = now;
+  auto m = std::make_unique<std_msgs::msg::String>();
+  m->data(r.action == MonitorResult::Action::kFree ? "free" : r.reason);
+  state_->publish(std::move(m));
+}
+
+static const RegisterComponent<CollisionMonitorComponent> kRegistration{"mavi::CollisionMonitor"};
+
+}  // namespace mavi::collision_monitor
