@@ -7,4 +7,7 @@ reply_timeout_us: 1500
 return_delay_us: 0
 ultrasonic_per_cycle: 3
 command_timeout_s: 0.2
-torque_on_start: false
+# Torque is the DCM's alone (README, "Safety"): on once the bus is up, as `make run` and the robot
+# have always driven; false leaves it off until the operator publishes true on dcm/torque. The
+# operator's dcm/torque has the last word, also when the bus comes back.
+torque_on_start: true

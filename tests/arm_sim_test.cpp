@@ -53,7 +53,10 @@ class ArmSim : public ::testing::Test {
                  {"seed", std::int64_t{5}}}));
     runtime_->executor("control",
                        ThreadSettings{.realtime_priority = mavi::testing::kControlPriority});
-    runtime_->add_component("mavi::Dcm", "dcm", resolve("mavi::Dcm", {{"port", link}}), "control");
+    // Torque is the DCM's (no controller switches it): on at start, as params/dcm.yaml has it.
+    runtime_->add_component("mavi::Dcm", "dcm",
+                            resolve("mavi::Dcm", {{"port", link}, {"torque_on_start", true}}),
+                            "control");
     runtime_->add_component("mavi::Manipulator", "manipulator", resolve("mavi::Manipulator", {}),
                             "control");
     ComponentContext& test = runtime_->create_context("test");

@@ -8,8 +8,10 @@
 #include <sched.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "mavi/dcm/joint_conversion.hpp"
@@ -24,6 +26,7 @@
 #include "sensor_msgs/msg/Imu.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
 #include "sensor_msgs/msg/Range.hpp"
+#include "std_msgs/msg/Bool.hpp"
 
 namespace {
 
@@ -224,6 +227,56 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
             << " missed_cycles=" << report.values.at("missed_cycles")
             << " late_cycles=" << report.values.at("late_cycles")
             << " p99_cycle_us=" << report.values.at("cycle_p99_us") << "\n";
+}
+
+// Torque is the DCM's: torque_on_start is the wish at start-up, and the operator's dcm/torque has
+// the last word, also over a bus that comes later (or back): it is not switched on again.
+TEST(DcmIntegration, TheOperatorsTorqueOffHoldsWhenTheBusComesLater) {
+  sim::SimulatedBus bus = sim::make_simulated_bus(kLayoutFile, {}, nullptr);
+  const std::string link = "/tmp/mavi_dcm_torque_" + std::to_string(getpid());
+  RuntimeOptions options;
+  options.enable_dds = false;
+  options.diagnostics_period = Duration(0);
+  Runtime runtime(options);
+  const auto& type = ComponentRegistry::instance().get("mavi::Dcm");
+  runtime.add_component(
+      "mavi::Dcm", "dcm",
+      Parameters(type.description.parameters,
+                 {{"port", link}, {"torque_on_start", true}, {"reconnect_period_s", 0.1}}, "test"));
+  ComponentContext& test = runtime.create_context("test");
+  std::atomic<int> enabled{-1};  // dcm/torque_enabled as last published; -1: none yet
+  auto state = test.create_subscription<std_msgs::msg::Bool>(
+      "dcm/torque_enabled", Qos::latched(1),
+      [&](std::shared_ptr<const std_msgs::msg::Bool> m) { enabled = m->data() ? 1 : 0; });
+  std::atomic<int> readings{0};  // joint_states: the bus is there
+  auto joints = test.create_subscription<sensor_msgs::msg::JointState>(
+      "joint_states", Qos::reliable(100),
+      [&](std::shared_ptr<const sensor_msgs::msg::JointState>) { ++readings; });
+  auto torque = test.create_publisher<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10));
+  auto ask = [&](bool on) {
+    std_msgs::msg::Bool m;
+    m.data(on);
+    torque->publish(m);
+  };
+  runtime.start();
+  std::this_thread::sleep_for(300ms);  // no bus yet: the DCM retries
+  ask(false);                          // the operator: off
+  std::this_thread::sleep_for(100ms);
+  std::atomic<bool> stop{false};
+  std::optional<sim::PtyBusServer> server;
+  server.emplace(bus, link);
+  std::thread serving([&] { server->run(stop); });
+  std::this_thread::sleep_for(1500ms);  // connected, the devices configured
+  const int after_connect = enabled, readings_before_on = readings;
+  ask(true);  // and the operator's on works
+  std::this_thread::sleep_for(300ms);
+  const int after_on = enabled;
+  runtime.stop();
+  stop = true;
+  serving.join();
+  ASSERT_GT(readings_before_on, 10) << "the DCM never connected";
+  EXPECT_EQ(after_connect, 0) << "torque_on_start switched on what the operator switched off";
+  EXPECT_EQ(after_on, 1);
 }
 
 }  // namespace

@@ -97,7 +97,8 @@ ComponentDescription DcmComponent::describe() {
           "reconnect_period_s", 1.0,
           {.unit = "s", .description = "retry a serial port that is gone", .min = 0.1, .max = 60})
       .declare("torque_on_start", false,
-               {.description = "switch torque on after start-up (holding where each joint is)"})
+               {.description = "switch torque on after start-up (holding where each joint is); "
+                               "off: until dcm/torque asks"})
       .declare(
           "ultrasonic_field_of_view", 0.52,
           {.unit = "rad", .description = "cone of the ultrasonic sensors", .min = 0.01, .max = 3.1})
@@ -134,7 +135,8 @@ DcmComponent::DcmComponent(ComponentContext& context)
     : Component(context),
       layout_(load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"))),
       port_path_(params().get<std::string>("port")),
-      torque_on_start_(params().get<bool>("torque_on_start")) {
+      torque_on_start_(params().get<bool>("torque_on_start")),
+      torque_wanted_(torque_on_start_) {
   options_.period = from_seconds(1.0 / params().get<double>("rate_hz"));
   options_.reply_timeout =
       std::chrono::microseconds(params().get<std::int64_t>("reply_timeout_us"));
@@ -222,7 +224,9 @@ bool DcmComponent::connect() {
   for (const auto& d : bus.devices()) ok += d.state == DeviceStatus::State::kOk;
   log().info("opened " + port_path_ + ": " + std::to_string(ok) + " of " +
              std::to_string(layout_.devices.size()) + " devices ready; torque off");
-  if (torque_on_start_ || torque_wanted_) on_torque(true);
+  // What was last asked, the start-up's wish until the operator says otherwise: a bus that comes
+  // back never switches on a torque the operator switched off.
+  if (torque_wanted_) on_torque(true);
   return true;
 }
 

@@ -14,6 +14,10 @@
 //            diagnostics          diagnostic_msgs/DiagnosticArray  one status per device, 1 Hz
 // Subscribes joint_commands       mavi_msgs/JointCommand  goals by joint name (joint_goals.hpp)
 //            dcm/torque           std_msgs/Bool           torque on (holding where it is) / off
+//
+// Torque is the DCM's alone (no controller switches it): on after start-up with
+// torque_on_start, else off until the operator asks on dcm/torque; what was last asked holds
+// across a bus that goes and comes back.
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,7 +69,7 @@ class DcmComponent : public Component {
   std::optional<Time> silent_since_;  // since when no device answered
   bool reported_port_problem_ = false;
   bool reported_dropped_commands_ = false;
-  bool torque_wanted_ = false;  // as last asked on dcm/torque: applied when the bus (re)connects
+  bool torque_wanted_;  // torque_on_start, then as last asked on dcm/torque: applied on (re)connect
   double utilization_sum_ = 0;
   double utilization_max_ = 0;
   std::uint64_t cycles_ = 0;

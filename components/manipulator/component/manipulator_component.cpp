@@ -9,7 +9,8 @@
 // rate_hz, arm/wrench (geometry_msgs/WrenchStamped: the force and torque the surroundings exert on
 // the tool point, in base_link axes) and arm/tool_pose (PoseStamped, measured) at rate_hz,
 // arm/status (mavi_msgs/ArmStatus: latched, on change and at 10 Hz while moving),
-// <gripper>/state (mavi_msgs/GripperState, on change and at 10 Hz), dcm/torque (on at start).
+// <gripper>/state (mavi_msgs/GripperState, on change and at 10 Hz). Torque is the DCM's
+// (torque_on_start, dcm/torque), not this controller's.
 //
 // Safe by default: no joint data for joint_state_timeout_s while moving stops the arm where its
 // setpoint is (the DCM holds it); a goal in another frame, with NaN, unknown joints or beyond the
@@ -113,7 +114,6 @@ class ManipulatorComponent : public Component {
   std::shared_ptr<Publisher<mavi_msgs::msg::ArmStatus>> status_;
   std::shared_ptr<Publisher<geometry_msgs::msg::WrenchStamped>> wrench_;
   std::shared_ptr<Publisher<geometry_msgs::msg::PoseStamped>> tool_pose_;
-  std::shared_ptr<Publisher<std_msgs::msg::Bool>> torque_;
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joints_sub_;
   std::shared_ptr<Subscription<geometry_msgs::msg::PoseStamped>> pose_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joint_goal_sub_;
@@ -181,8 +181,7 @@ ComponentDescription ManipulatorComponent::describe() {
                {.unit = "N",
                 .description = "the most a command may ask for (within each gripper's max_current)",
                 .min = 0.5,
-                .max = 200})
-      .declare("enable_torque", true, {.description = "ask the DCM for torque at start"});
+                .max = 200});
   using Dir = TopicDescription::Direction;
   d.topics = {{Dir::kSubscribes, "arm/pose_goal", "geometry_msgs/msg/PoseStamped", "any",
                "base_link: a straight-line move of the tool"},
@@ -238,7 +237,6 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       context.create_publisher<geometry_msgs::msg::WrenchStamped>("arm/wrench", Qos::sensor_data());
   tool_pose_ = context.create_publisher<geometry_msgs::msg::PoseStamped>("arm/tool_pose",
                                                                          Qos::sensor_data());
-  torque_ = context.create_publisher<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10));
 
   GripperTuning tuning;
   tuning.default_force_n = params().get<double>("gripper_default_force_n");
@@ -361,14 +359,7 @@ void ManipulatorComponent::refused(const char* topic, const std::optional<std::s
   log().warn(std::string(topic) + " refused: " + *why);
 }
 
-void ManipulatorComponent::on_start() {
-  if (params().get<bool>("enable_torque")) {
-    auto on = std::make_unique<std_msgs::msg::Bool>();
-    on->data(true);
-    torque_->publish(std::move(on));
-  }
-  publish_status();
-}
+void ManipulatorComponent::on_start() { publish_status(); }
 
 void ManipulatorComponent::on_joint_states(const sensor_msgs::msg::JointState& m) {
   const double now = now_s();
