@@ -26,7 +26,7 @@ class BusCycleOnSimBus : public ::testing::Test {
     link = "/tmp/mavi_bus_cycle_test_" + std::to_string(getpid());
     server = std::make_unique<sim::PtyBusServer>(bus, link);
     resume();
-    port = std::make_unique<dcm::SerialPort>(link, layout.baud);
+    port = std::make_unique<serial::SerialPort>(link, layout.baud);
     master = std::make_unique<dcm::BusMaster>(*port);
     options.probe_period = 100ms;
     // Generous: on a loaded test machine the simulated devices' thread may be late by
@@ -92,7 +92,7 @@ class BusCycleOnSimBus : public ::testing::Test {
   std::unique_ptr<sim::PtyBusServer> server;
   std::atomic<bool> stop{false};
   std::thread thread;
-  std::unique_ptr<dcm::SerialPort> port;
+  std::unique_ptr<serial::SerialPort> port;
   std::unique_ptr<dcm::BusMaster> master;
   dcm::BusCycleOptions options;
   std::unique_ptr<dcm::BusCycle> cycle;

@@ -51,7 +51,7 @@ class DcmOnSimBus : public ::testing::Test {
 
 TEST_F(DcmOnSimBus, TheScanFindsEveryDeviceOfTheLayout) {
   serve();
-  dcm::SerialPort port(link, layout.baud);
+  serial::SerialPort port(link, layout.baud);
   dcm::BusMaster master(port);
   const auto report = dcm::scan_bus(master, layout, 20ms);
   EXPECT_TRUE(report.complete());
@@ -61,7 +61,7 @@ TEST_F(DcmOnSimBus, TheScanFindsEveryDeviceOfTheLayout) {
 TEST_F(DcmOnSimBus, AMissingServoIsReportedAndItsDataIsNeverInvented) {
   bus.remove(7);
   serve();
-  dcm::SerialPort port(link, layout.baud);
+  serial::SerialPort port(link, layout.baud);
   dcm::BusMaster master(port);
   const auto report = dcm::scan_bus(master, layout, 5ms);
   EXPECT_EQ(report.missing, (std::vector<std::uint8_t>{7}));
@@ -86,7 +86,7 @@ TEST_F(DcmOnSimBus, CorruptedRepliesAreDroppedNeverPassedOn) {
   faults.corrupt_fraction = 0.01;  // of reply bytes: about one reply in five is hit
   faults.seed = 7;
   server->set_faults(faults);
-  dcm::SerialPort port(link, layout.baud);
+  serial::SerialPort port(link, layout.baud);
   dcm::BusMaster master(port);
   const auto ids = servo_ids();
   std::size_t received = 0, missing = 0;

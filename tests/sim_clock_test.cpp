@@ -51,7 +51,7 @@ TEST(SimClock, SixtySecondsOfRobotTimeFinishWellUnderSixty) {
   // The wheels forward at 2 rad/s, written over the bus as the DCM would (torque on, goal
   // velocity).
   const dcm::BusLayout layout = dcm::load_bus_layout(find_params_file("robot_bus.yaml", "bus"));
-  dcm::SerialPort port(link, layout.baud);
+  serial::SerialPort port(link, layout.baud);
   dcm::BusMaster master(port);
   std::int64_t goal = 0;
   for (const char* role :

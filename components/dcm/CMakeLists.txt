@@ -1,5 +1,5 @@
-# The Device Communication Manager. The protocol library (codec, decoder, serial port, control
-# tables, bus layout) has no DDS in it.
+# The Device Communication Manager. The protocol library (codec, decoder, control tables, bus
+# layout, bus master) has no DDS in it; the serial port it drives is components/serial's.
 add_library(mavi_dcm_protocol STATIC
   src/bus_cycle.cpp
   src/bus_layout.cpp
@@ -13,17 +13,16 @@ add_library(mavi_dcm_protocol STATIC
   src/packet.cpp
   src/protocol.cpp
   src/sensor_decoding.cpp
-  src/serial_port.cpp
 )
 target_include_directories(mavi_dcm_protocol PUBLIC include)
 target_compile_options(mavi_dcm_protocol PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_dcm_protocol PRIVATE yaml-cpp)
+target_link_libraries(mavi_dcm_protocol PUBLIC mavi_serial PRIVATE yaml-cpp)
 
 mavi_add_test(dcm_protocol_test
-  SOURCES test/crc16_test.cpp test/packet_test.cpp test/decoder_test.cpp test/serial_port_test.cpp
+  SOURCES test/crc16_test.cpp test/packet_test.cpp test/decoder_test.cpp
           test/bus_layout_test.cpp test/joint_conversion_test.cpp test/cycle_plan_test.cpp
           test/sensor_decoding_test.cpp test/joint_goals_test.cpp
-  LIBS mavi_dcm_protocol util)
+  LIBS mavi_dcm_protocol)
 target_compile_definitions(dcm_protocol_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The decoder's libFuzzer target needs clang (Debian's clang with libclang-rt-14-dev); it is built

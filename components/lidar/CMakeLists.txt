@@ -9,4 +9,4 @@ mavi_add_test(lidar_protocol_test SOURCES test/rplidar_protocol_test.cpp test/sc
 add_library(mavi_lidar STATIC component/lidar_component.cpp)
 target_include_directories(mavi_lidar PUBLIC component)
 target_compile_options(mavi_lidar PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_lidar PUBLIC mavi_lidar_protocol mavi_dcm_protocol mavi_runtime mavi_msgs)
+target_link_libraries(mavi_lidar PUBLIC mavi_lidar_protocol mavi_serial mavi_runtime mavi_msgs)

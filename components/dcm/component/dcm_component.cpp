@@ -12,7 +12,7 @@
 namespace mavi::dcm {
 
 struct DcmComponent::Connection {
-  SerialPort port;
+  serial::SerialPort port;
   BusMaster master;
   BusCycle cycle;
   Connection(const std::string& path, const BusLayout& layout, const BusCycleOptions& options)
@@ -196,7 +196,7 @@ void DcmComponent::log_events(const std::vector<std::string>& events, bool as_er
 bool DcmComponent::connect() {
   try {
     connection_ = std::make_unique<Connection>(port_path_, layout_, options_);
-  } catch (const SerialError& e) {
+  } catch (const serial::SerialError& e) {
     if (!reported_port_problem_) log().error(std::string(e.what()) + "; retrying");
     reported_port_problem_ = true;
     context().diagnostics().set_status(Diagnostics::Level::kError,
@@ -249,7 +249,7 @@ void DcmComponent::on_stop() {
             " us, timer jitter p99 ", format(to_seconds(timer.jitter_p99) * 1e6, 0), " us max ",
             format(to_seconds(timer.jitter_max) * 1e6, 0), " us, mean bus utilization ",
             format(cycles_ ? utilization_sum_ / static_cast<double>(cycles_) : 0, 3)));
-  } catch (const SerialError& e) {
+  } catch (const serial::SerialError& e) {
     log().error(std::string("torque off at shutdown failed: ") + e.what());
   }
 }
@@ -297,7 +297,7 @@ void DcmComponent::cycle() {
     if (!first_cycle_) first_cycle_ = started;
     last_cycle_ = started;
     cycle_durations_.record(std::chrono::steady_clock::now() - started);
-  } catch (const SerialError& e) {
+  } catch (const serial::SerialError& e) {
     // The adapter went away (unplugged, the simulator stopped): nothing is known any more.
     log().error(std::string("bus lost: ") + e.what() + "; reconnecting");
     connection_.reset();
@@ -488,7 +488,7 @@ void DcmComponent::on_torque(bool on) {
     const auto problems = connection_->cycle.set_torque(on);
     log_events(problems, true);
     log().info(std::string("torque ") + (on ? "on" : "off"));
-  } catch (const SerialError& e) {
+  } catch (const serial::SerialError& e) {
     log().error(std::string("torque change failed: ") + e.what());
   }
   auto message = std::make_unique<std_msgs::msg::Bool>();

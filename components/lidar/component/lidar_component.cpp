@@ -75,7 +75,7 @@ void LidarComponent::on_stop() {
   if (port_) {
     try {
       send(Command::kStop);  // leave the device quiet, as the next driver expects it
-    } catch (const dcm::SerialError&) {
+    } catch (const serial::SerialError&) {
     }
   }
 }
@@ -139,8 +139,8 @@ void LidarComponent::poll() {
     if (now < next_open_) return;
     next_open_ = now + std::chrono::seconds(1);
     try {
-      port_ = std::make_unique<dcm::SerialPort>(port_path_, baud_);
-    } catch (const dcm::SerialError& e) {
+      port_ = std::make_unique<serial::SerialPort>(port_path_, baud_);
+    } catch (const serial::SerialError& e) {
       if (!reported_missing_) log().error(std::string(e.what()) + "; retrying every second");
       reported_missing_ = true;
       context().diagnostics().set_status(Diagnostics::Level::kError, e.what());
@@ -235,7 +235,7 @@ void LidarComponent::poll() {
       case State::kDisconnected:
         break;
     }
-  } catch (const dcm::SerialError& e) {
+  } catch (const serial::SerialError& e) {
     log().error(std::string("lidar port lost: ") + e.what());
     port_.reset();
     state_ = State::kDisconnected;

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "mavi/dcm/serial_port.hpp"
 #include "mavi/lidar/rplidar_protocol.hpp"
 #include "mavi/lidar/scan_assembler.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
+#include "mavi/serial/serial_port.hpp"
 #include "sensor_msgs/msg/LaserScan.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
 
@@ -49,7 +49,7 @@ class LidarComponent : public Component {
   std::uint32_t baud_;
   std::string frame_id_;
   double data_timeout_s_;
-  std::unique_ptr<dcm::SerialPort> port_;
+  std::unique_ptr<serial::SerialPort> port_;
   State state_ = State::kDisconnected;
   Time state_since_{};
   Time last_sample_{};

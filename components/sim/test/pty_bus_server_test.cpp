@@ -4,7 +4,7 @@
 
 #include <thread>
 
-#include "mavi/dcm/serial_port.hpp"
+#include "mavi/serial/serial_port.hpp"
 #include "mavi/sim/pty_bus_server.hpp"
 
 namespace mavi::sim {
@@ -26,7 +26,7 @@ class PtyBus : public ::testing::Test {
     thread.join();
   }
   // Sends `p` and collects `expected` replies (or what came within `timeout`).
-  std::vector<dcm::Packet> transact(dcm::SerialPort& port, const dcm::Packet& p,
+  std::vector<dcm::Packet> transact(serial::SerialPort& port, const dcm::Packet& p,
                                     std::size_t expected,
                                     std::chrono::microseconds timeout = 200ms) {
     port.write_all(dcm::encode(p));
@@ -50,7 +50,7 @@ class PtyBus : public ::testing::Test {
 };
 
 TEST_F(PtyBus, PingReadWriteAndSyncReadThroughTheLinkedPath) {
-  dcm::SerialPort port(link, 1'000'000);
+  serial::SerialPort port(link, 1'000'000);
   auto r = transact(port, dcm::ping(2), 1);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(dcm::get_le(dcm::parse_status(r[0])->data, 0, 2), 321u);
@@ -68,7 +68,7 @@ TEST_F(PtyBus, PingReadWriteAndSyncReadThroughTheLinkedPath) {
 }
 
 TEST_F(PtyBus, RepliesTakeTheTimeOfARealLine) {
-  dcm::SerialPort port(link, 1'000'000);
+  serial::SerialPort port(link, 1'000'000);
   transact(port, dcm::ping(1), 1);  // warm up
   // Ping (10 bytes) + reply (14 bytes) at 1 Mbps = 240 µs, plus the 500 µs default return delay.
   const auto start = Clock::now();
@@ -84,7 +84,7 @@ TEST_F(PtyBus, RepliesTakeTheTimeOfARealLine) {
 }
 
 TEST_F(PtyBus, InstructionsWrittenBackToBackQueueOnTheLine) {
-  dcm::SerialPort port(link, 1'000'000);
+  serial::SerialPort port(link, 1'000'000);
   for (std::uint8_t id : {1, 2, 3})
     transact(port, dcm::write(id, 9, std::vector<std::uint8_t>{0}), 1);  // return delay 0
   // Ten Sync Writes of 1000 bytes' worth of goals, then a ping: the ping's reply cannot come before
@@ -101,18 +101,18 @@ TEST_F(PtyBus, InstructionsWrittenBackToBackQueueOnTheLine) {
 
 TEST_F(PtyBus, SurvivesTheMasterClosingAndReopening) {
   {
-    dcm::SerialPort port(link, 1'000'000);
+    serial::SerialPort port(link, 1'000'000);
     ASSERT_EQ(transact(port, dcm::ping(1), 1).size(), 1u);
   }
   std::this_thread::sleep_for(50ms);
-  dcm::SerialPort again(link, 3'000'000);
+  serial::SerialPort again(link, 3'000'000);
   again.flush_input();
   ASSERT_EQ(transact(again, dcm::ping(2), 1).size(), 1u);
   EXPECT_EQ(server->stats().instructions, 2u);
 }
 
 TEST_F(PtyBus, ACorruptedInstructionIsAnsweredWithACrcError) {
-  dcm::SerialPort port(link, 1'000'000);
+  serial::SerialPort port(link, 1'000'000);
   auto wire = dcm::encode(dcm::ping(1));
   wire[8] ^= 0x40;  // the CRC no longer matches
   port.write_all(wire);
@@ -135,7 +135,7 @@ namespace mavi::sim {
 namespace {
 
 TEST_F(PtyBus, ServosMoveBetweenInstructions) {
-  dcm::SerialPort port(link, 1'000'000);
+  serial::SerialPort port(link, 1'000'000);
   std::vector<std::uint8_t> one = {1}, velocity;
   dcm::put_le(velocity, 100, 4);
   transact(port, dcm::write(1, dcm::mx106_address::kOperatingMode, std::vector<std::uint8_t>{1}),
@@ -151,7 +151,7 @@ TEST_F(PtyBus, ServosMoveBetweenInstructions) {
 }
 
 TEST_F(PtyBus, InjectedFaultsCorruptAndDelayReplies) {
-  dcm::SerialPort port(link, 1'000'000);
+  serial::SerialPort port(link, 1'000'000);
   PtyBusServer::Faults faults;
   faults.extra_delay = 5ms;
   server->set_faults(faults);  // the server thread reads it between packets; fine for a test

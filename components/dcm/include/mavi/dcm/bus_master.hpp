@@ -15,7 +15,7 @@
 
 #include "mavi/dcm/bus_layout.hpp"
 #include "mavi/dcm/decoder.hpp"
-#include "mavi/dcm/serial_port.hpp"
+#include "mavi/serial/serial_port.hpp"
 
 namespace mavi::dcm {
 
@@ -36,7 +36,7 @@ class BusMaster {
     std::uint64_t bytes_received = 0;  // everything read, garbage included
   };
 
-  explicit BusMaster(SerialPort& port) : port_(port) {}
+  explicit BusMaster(serial::SerialPort& port) : port_(port) {}
 
   // Sends `instruction`; no reply expected (Sync Write, broadcast writes).
   void send(const Packet& instruction);
@@ -50,10 +50,10 @@ class BusMaster {
 
   const Stats& stats() const { return stats_; }
   const PacketDecoder::Stats& decoder_stats() const { return decoder_.stats(); }
-  SerialPort& port() { return port_; }
+  serial::SerialPort& port() { return port_; }
 
  private:
-  SerialPort& port_;
+  serial::SerialPort& port_;
   PacketDecoder decoder_;
   Stats stats_;
   std::vector<std::uint8_t> wire_;

@@ -1,4 +1,4 @@
-#include "mavi/dcm/serial_port.hpp"
+#include "mavi/serial/serial_port.hpp"
 
 // termios2 lives in <asm/termbits.h>, which clashes with <termios.h>: this file uses only it.
 #include <asm/termbits.h>
@@ -11,7 +11,7 @@
 #include <cerrno>
 #include <cstring>
 
-namespace mavi::dcm {
+namespace mavi::serial {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what, int error) {
@@ -114,4 +114,4 @@ std::size_t SerialPort::read_some(std::span<std::uint8_t> buffer,
 
 void SerialPort::flush_input() { ioctl(fd_, TCFLSH, TCIFLUSH); }
 
-}  // namespace mavi::dcm
+}  // namespace mavi::serial

@@ -1,8 +1,9 @@
 #pragma once
-// A serial port for the Dynamixel bus: raw 8N1, any baud rate (termios2 / BOTHER, so 1 Mbps and
-// other non-standard rates work), reads with a deadline, and exclusive use: TIOCEXCL plus an
-// advisory flock, so a second DCM (or a stray terminal program) cannot talk over the first.
-// Works the same on a USB-TTL adapter and on the slave side of a pseudo-terminal.
+// A serial port, as the DCM's Dynamixel bus and the RPLIDAR need one: raw 8N1, any baud rate
+// (termios2 / BOTHER, so 1 Mbps and other non-standard rates work), reads with a deadline, and
+// exclusive use: TIOCEXCL plus an advisory flock, so a second driver (or a stray terminal program)
+// cannot talk over the first. Works the same on a USB-TTL adapter and on the slave side of a
+// pseudo-terminal. Knows nothing of the protocols spoken over it.
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -10,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mavi::dcm {
+namespace mavi::serial {
 
 class SerialError : public std::runtime_error {
  public:
@@ -46,4 +47,4 @@ class SerialPort {
   std::uint32_t baud_ = 0;
 };
 
-}  // namespace mavi::dcm
+}  // namespace mavi::serial

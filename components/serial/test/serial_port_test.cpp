@@ -4,9 +4,9 @@
 
 #include <chrono>
 
-#include "mavi/dcm/serial_port.hpp"
+#include "mavi/serial/serial_port.hpp"
 
-namespace mavi::dcm {
+namespace mavi::serial {
 namespace {
 
 using namespace std::chrono_literals;
@@ -88,4 +88,4 @@ TEST(SerialPort, ChangesBaudWhileOpen) {
 }
 
 }  // namespace
-}  // namespace mavi::dcm
+}  // namespace mavi::serial
