@@ -65,6 +65,7 @@ endfunction()
 
 add_subdirectory(idl)
 add_subdirectory(components/runtime)
+add_subdirectory(components/geometry)
 add_subdirectory(components/serial)
 add_subdirectory(components/robot)
 add_subdirectory(components/demo)
