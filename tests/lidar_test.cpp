@@ -37,7 +37,7 @@ class LidarOnEmulator : public ::testing::Test {
     emulator = std::make_unique<sim::RplidarEmulator>(
         *map,
         [] {
-          return sim::Pose2{1.0, 7.25, 0.0};
+          return Pose2D{1.0, 7.25, 0.0};
         },
         sim::LidarMount{0.15, 0, 0}, o, link);
     serving = std::thread([this] { emulator->run(stop); });

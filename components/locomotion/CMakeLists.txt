@@ -4,6 +4,7 @@ add_library(mavi_locomotion_core STATIC src/mecanum_kinematics.cpp src/odometry.
   src/velocity_limiter.cpp src/yaw_fusion.cpp)
 target_include_directories(mavi_locomotion_core PUBLIC include)
 target_compile_options(mavi_locomotion_core PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_locomotion_core PUBLIC mavi_geometry)
 
 mavi_add_test(locomotion_test SOURCES test/kinematics_test.cpp test/odometry_test.cpp test/command_test.cpp
   LIBS mavi_locomotion_core)

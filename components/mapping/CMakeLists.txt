@@ -5,7 +5,7 @@ add_library(mavi_mapping_core STATIC src/tiled_map.cpp src/scan_matcher.cpp src/
   src/laser_scan.cpp src/laser_odometry.cpp src/carmen_log.cpp src/relation_metric.cpp src/map_io.cpp src/slam_params_io.cpp)
 target_include_directories(mavi_mapping_core PUBLIC include)
 target_compile_options(mavi_mapping_core PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_mapping_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
+target_link_libraries(mavi_mapping_core PUBLIC Eigen3::Eigen mavi_geometry Threads::Threads PRIVATE yaml-cpp)
 
 add_executable(mavi_slam_offline tools/slam_offline_main.cpp)
 target_compile_options(mavi_slam_offline PRIVATE ${MAVI_WARNINGS})

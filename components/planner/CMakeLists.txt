@@ -6,6 +6,7 @@
 add_library(mavi_motion_control STATIC src/collision_monitor.cpp src/obstacle_sensors.cpp src/path_follower.cpp)
 target_include_directories(mavi_motion_control PUBLIC include)
 target_compile_options(mavi_motion_control PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_motion_control PUBLIC mavi_geometry)
 mavi_add_test(motion_control_test SOURCES test/collision_monitor_test.cpp test/path_follower_test.cpp LIBS mavi_motion_control)
 
 # The planning core (OMPL and Boost in its .cpp files only, never in its headers): the planning
@@ -24,7 +25,7 @@ add_library(mavi_planner_core STATIC src/distance_transform.cpp src/planning_map
 target_include_directories(mavi_planner_core PUBLIC include)
 target_include_directories(mavi_planner_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(mavi_planner_core PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_planner_core PUBLIC mavi_mapping_core PRIVATE ${MAVI_OMPL_LIBRARY} Eigen3::Eigen)
+target_link_libraries(mavi_planner_core PUBLIC mavi_mapping_core mavi_geometry PRIVATE ${MAVI_OMPL_LIBRARY} Eigen3::Eigen)
 
 # Maps made in code: the benchmark's office floor, the tests' rooms (tools/floor_plan.hpp).
 add_library(mavi_planner_floor_plan STATIC tools/floor_plan.cpp)

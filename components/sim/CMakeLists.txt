@@ -16,7 +16,7 @@ add_library(mavi_simulated_bus STATIC
   src/simulated_device.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol mavi_lidar_protocol mavi_manipulator_core PRIVATE yaml-cpp mavi_opencv)
+target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol mavi_lidar_protocol mavi_manipulator_core mavi_geometry PRIVATE yaml-cpp mavi_opencv)
 
 mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/pty_bus_server_test.cpp test/servo_model_test.cpp
   test/world_test.cpp LIBS mavi_simulated_bus)

@@ -27,6 +27,7 @@ volatile double g_sink;  // keeps the optimizer from dropping the work
 }  // namespace
 
 int main() {
+  using mavi::Twist2D;
   using namespace mavi::locomotion;
   const MecanumGeometry g;
   constexpr int kCalls = 10'000'000;

@@ -4,24 +4,9 @@
 
 namespace mavi::locomotion {
 
-Pose2D integrate_arc(const Pose2D& p, const Twist2D& t, double dt) {
-  const double phi = t.wz * dt;
-  double sx, cx;  // sin φ / ω and (1 − cos φ) / ω, by their series near ω = 0
-  if (std::fabs(phi) < 1e-6) {
-    sx = dt * (1 - phi * phi / 6);
-    cx = dt * (phi / 2);
-  } else {
-    sx = std::sin(phi) / t.wz;
-    cx = (1 - std::cos(phi)) / t.wz;
-  }
-  const double bx = sx * t.vx - cx * t.vy, by = cx * t.vx + sx * t.vy;
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
-  return {p.x + c * bx - s * by, p.y + s * bx + c * by, std::remainder(p.yaw + phi, 2 * M_PI)};
-}
-
 void Odometry::update(const Twist2D& t, double dt) {
   if (!(dt > 0)) return;
-  const Pose2D next = integrate_arc(pose_, t, dt);
+  const Pose2D next = integrate(pose_, t, dt);
   const double dx = next.x - pose_.x, dy = next.y - pose_.y;
   const double ds = std::hypot(dx, dy), dtheta = std::fabs(t.wz * dt);
   // P ← F P Fᵀ + Q with F = [1 0 −dy; 0 1 dx; 0 0 1].

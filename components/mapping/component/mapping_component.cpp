@@ -22,13 +22,13 @@
 #include <thread>
 
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
+#include "mavi/geometry/time_conversions.hpp"
 #include "mavi/mapping/map_io.hpp"
 #include "mavi/mapping/rbpf_slam.hpp"
 #include "mavi/mapping/slam_params_io.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
-#include "mavi/runtime/stamp.hpp"
 #include "nav_msgs/msg/OccupancyGrid.hpp"
 #include "nav_msgs/msg/Odometry.hpp"
 #include "sensor_msgs/msg/Imu.hpp"
@@ -38,8 +38,6 @@
 
 namespace mavi::mapping {
 namespace {
-
-double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
 
 double yaw_of(const geometry_msgs::msg::Quaternion& q) {
   return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
@@ -71,7 +69,7 @@ SlamParams load_slam_params(const std::string& path) {
 // Odometry poses by stamp, for the pose at a scan's stamp.
 class PoseHistory {
  public:
-  void add(double t, const Pose2& p) {
+  void add(double t, const Pose2D& p) {
     if (!poses_.empty() && t <= poses_.back().first) {
       if (t < poses_.back().first - 1.0)
         poses_.clear();  // time went back (a restarted clock)
@@ -82,7 +80,7 @@ class PoseHistory {
     while (poses_.size() > 2 && poses_.front().first < t - 5.0) poses_.pop_front();
   }
   // Interpolated at t; extrapolation of up to `slack` s past the newest is the newest pose.
-  std::optional<Pose2> at(double t, double slack) const {
+  std::optional<Pose2D> at(double t, double slack) const {
     if (poses_.empty() || t < poses_.front().first || t > poses_.back().first + slack)
       return std::nullopt;
     if (t >= poses_.back().first) return poses_.back().second;
@@ -91,13 +89,13 @@ class PoseHistory {
     if (hi == poses_.begin()) return hi->second;
     auto lo = std::prev(hi);
     const double f = (t - lo->first) / (hi->first - lo->first);
-    const Pose2 d = between(lo->second, hi->second);
-    return compose(lo->second, Pose2{f * d.x, f * d.y, f * d.theta});
+    const Pose2D d = between(lo->second, hi->second);
+    return compose(lo->second, Pose2D{f * d.x, f * d.y, f * d.yaw});
   }
   bool empty() const { return poses_.empty(); }
 
  private:
-  std::deque<std::pair<double, Pose2>> poses_;
+  std::deque<std::pair<double, Pose2D>> poses_;
 };
 
 }  // namespace
@@ -113,7 +111,7 @@ class MappingComponent : public Component {
  private:
   struct Job {
     ScanInput scan;
-    Pose2 odom;  // the locomotion's odometry at the scan (before the IMU's turn replaced its own)
+    Pose2D odom;  // the locomotion's odometry at the scan (before the IMU's turn replaced its own)
     builtin_interfaces::msg::Time stamp;
   };
   void on_scan(const sensor_msgs::msg::LaserScan& m);
@@ -132,10 +130,10 @@ class MappingComponent : public Component {
   PoseHistory odom_history_, imu_yaw_history_;
   std::optional<double> last_imu_t_;
   double imu_yaw_ = 0;
-  std::optional<Pose2> laser_mount_;
+  std::optional<Pose2D> laser_mount_;
   std::string laser_frame_;
-  std::optional<Pose2> last_odom_;
-  Pose2 fused_odom_;
+  std::optional<Pose2D> last_odom_;
+  Pose2D fused_odom_;
   std::optional<double> last_imu_yaw_;
   std::uint64_t skipped_no_odom_ = 0, skipped_no_mount_ = 0, rejected_scans_ = 0;
 
@@ -224,7 +222,7 @@ MappingComponent::MappingComponent(ComponentContext& context)
   slam_ = std::make_unique<RbpfSlam>(slam_params_,
                                      static_cast<std::uint64_t>(params().get<std::int64_t>("seed")),
                                      params().get<int>("threads"));
-  const Pose2 start{initial[0], initial[1], initial[2]};
+  const Pose2D start{initial[0], initial[1], initial[2]};
   if (!map_file_.empty()) {
     fixed_map_ = load_map(find_params_file(map_file_, "map_file"));
     slam_->localize_in(*fixed_map_, start, Eigen::Vector3d(spread[0], spread[1], spread[2]));
@@ -242,15 +240,15 @@ MappingComponent::MappingComponent(ComponentContext& context)
   odom_sub_ = context.create_subscription<nav_msgs::msg::Odometry>(
       "odom", Qos::reliable(50), [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
         const auto& p = m->pose().pose();
-        const Pose2 pose{p.position().x(), p.position().y(), yaw_of(p.orientation())};
+        const Pose2D pose{p.position().x(), p.position().y(), yaw_of(p.orientation())};
         if (is_finite(pose)) odom_history_.add(seconds(m->header().stamp()), pose);
       });
   tf_static_sub_ = context.create_subscription<tf2_msgs::msg::TFMessage>(
       "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         for (const auto& t : m->transforms()) {
           if (t.header().frame_id() != "base_link") continue;
-          const Pose2 mount{t.transform().translation().x(), t.transform().translation().y(),
-                            yaw_of(t.transform().rotation())};
+          const Pose2D mount{t.transform().translation().x(), t.transform().translation().y(),
+                             yaw_of(t.transform().rotation())};
           if (!is_finite(mount)) continue;
           if (!laser_mount_)
             log().info("laser '" + t.child_frame_id() + "' at " + std::to_string(mount.x) + ", " +
@@ -267,7 +265,7 @@ MappingComponent::MappingComponent(ComponentContext& context)
           if (last_imu_t_ && t > *last_imu_t_ && t - *last_imu_t_ < 0.5)
             imu_yaw_ += w * (t - *last_imu_t_);
           last_imu_t_ = t;
-          imu_yaw_history_.add(t, Pose2{0, 0, imu_yaw_});
+          imu_yaw_history_.add(t, Pose2D{0, 0, imu_yaw_});
         });
   }
   save_sub_ = context.create_subscription<std_msgs::msg::String>(
@@ -323,7 +321,7 @@ void MappingComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
                           ? 0.5 * m.scan_time()
                           : 0.0;
   const double t = seconds(m.header().stamp()) + half;
-  const std::optional<Pose2> odom = odom_history_.at(t, odom_slack_s_);
+  const std::optional<Pose2D> odom = odom_history_.at(t, odom_slack_s_);
   if (!odom) {
     if (skipped_no_odom_++ % 50 == 0) log().warn("scan skipped: no odometry at its stamp");
     context().diagnostics().set_value("scans_without_odometry",
@@ -332,20 +330,18 @@ void MappingComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
   }
   // The odometry the filter sees: the locomotion's, with its turn between scans replaced by the
   // body IMU's when asked to and the IMU covers the interval.
-  Pose2 step = last_odom_ ? between(*last_odom_, *odom) : Pose2{};
+  Pose2D step = last_odom_ ? between(*last_odom_, *odom) : Pose2D{};
   if (use_imu_) {
-    const std::optional<Pose2> yaw = imu_yaw_history_.at(t, odom_slack_s_);
-    if (yaw && last_imu_yaw_) step.theta = wrap_angle(yaw->theta - *last_imu_yaw_);
-    last_imu_yaw_ = yaw ? std::optional<double>(yaw->theta) : std::nullopt;
+    const std::optional<Pose2D> yaw = imu_yaw_history_.at(t, odom_slack_s_);
+    if (yaw && last_imu_yaw_) step.yaw = wrap_angle(yaw->yaw - *last_imu_yaw_);
+    last_imu_yaw_ = yaw ? std::optional<double>(yaw->yaw) : std::nullopt;
   }
   fused_odom_ = last_odom_ ? compose(fused_odom_, step) : *odom;
   last_odom_ = *odom;
 
   Job job;
   const auto& first = m.header().stamp();
-  write_time(job.stamp,
-             Time(std::chrono::seconds(first.sec()) + std::chrono::nanoseconds(first.nanosec())) +
-                 from_seconds(half));
+  job.stamp = to_time_msg(time_point_from_msg<Time>(first) + from_seconds(half));
   job.scan.stamp = t;
   job.scan.odom = fused_odom_;
   job.odom = *odom;
@@ -393,7 +389,7 @@ void MappingComponent::process(Job& job) {
 
   // map -> odom = (map -> base_link) ⊕ (odom -> base_link)⁻¹, with the locomotion's own odometry
   // so that the chain map -> odom -> base_link holds with the odom tf it publishes.
-  const Pose2 map_to_odom = compose(estimate.pose, inverse(job.odom));
+  const Pose2D map_to_odom = compose(estimate.pose, inverse(job.odom));
   auto tf = std::make_unique<tf2_msgs::msg::TFMessage>();
   geometry_msgs::msg::TransformStamped t;
   t.header().stamp(job.stamp);
@@ -401,8 +397,8 @@ void MappingComponent::process(Job& job) {
   t.child_frame_id("odom");
   t.transform().translation().x(map_to_odom.x);
   t.transform().translation().y(map_to_odom.y);
-  t.transform().rotation().w(std::cos(map_to_odom.theta / 2));
-  t.transform().rotation().z(std::sin(map_to_odom.theta / 2));
+  t.transform().rotation().w(std::cos(map_to_odom.yaw / 2));
+  t.transform().rotation().z(std::sin(map_to_odom.yaw / 2));
   tf->transforms().push_back(t);
   tf_pub_->publish(std::move(tf));
 
@@ -412,8 +408,8 @@ void MappingComponent::process(Job& job) {
   auto& p = pose->pose().pose();
   p.position().x(estimate.pose.x);
   p.position().y(estimate.pose.y);
-  p.orientation().w(std::cos(estimate.pose.theta / 2));
-  p.orientation().z(std::sin(estimate.pose.theta / 2));
+  p.orientation().w(std::cos(estimate.pose.yaw / 2));
+  p.orientation().z(std::sin(estimate.pose.yaw / 2));
   auto& c = pose->pose().covariance();  // 6 × 6 row-major over x, y, z, roll, pitch, yaw
   const int index[3] = {0, 1, 5};
   for (int r = 0; r < 3; ++r)
@@ -438,7 +434,7 @@ void MappingComponent::process(Job& job) {
     d.set_value("worst_update_ms", worst_update_ms_);
     d.set_value("x", estimate.pose.x);
     d.set_value("y", estimate.pose.y);
-    d.set_value("yaw", estimate.pose.theta);
+    d.set_value("yaw", estimate.pose.yaw);
   }
 }
 

@@ -84,11 +84,11 @@ class Fields {
     return v;
   }
 
-  Pose2 pose(const char* what) {
-    Pose2 p;
+  Pose2D pose(const char* what) {
+    Pose2D p;
     p.x = number(what);
     p.y = number(what);
-    p.theta = number(what);
+    p.yaw = number(what);
     if (!is_finite(p)) fail(std::string(what) + " is not finite");
     return p;
   }
@@ -139,7 +139,7 @@ LaserReading read_flaser(Fields& f, std::size_t line) {
   const std::size_t n = f.count("beam count");
   f.expect_size(2 + n + 6 + 3, "FLASER n ranges laser_pose odom_pose ipc_ts host logger_ts");
   read_ranges(f, n, r.ranges);
-  const Pose2 laser = f.pose("laser pose");
+  const Pose2D laser = f.pose("laser pose");
   r.odom = f.pose("odometry pose");
   r.stamp = trailer(f);
   // The line has no angles: the beams span 180° counter-clockwise from −90°, and CARMEN's own
@@ -178,7 +178,7 @@ LaserReading read_robotlaser1(Fields& f, std::size_t line) {
       "ROBOTLASER1 type start fov res max acc mode n ranges m remissions laser_pose robot_pose "
       "tv rv forward_safety side_safety turn_axis ipc_ts host logger_ts");
   for (std::size_t i = 0; i < m; ++i) f.number("remission");
-  const Pose2 laser = f.pose("laser pose");
+  const Pose2D laser = f.pose("laser pose");
   r.odom = f.pose("robot pose");
   for (const char* what : {"tv", "rv", "forward_safety", "side_safety", "turn_axis"})
     f.number(what);
@@ -268,9 +268,9 @@ CarmenLog parse_buffer(std::string_view text, const std::string& name) {
   for (const std::size_t i : flaser) {
     LaserReading& r = log.scans[i];
     r.max_range = max_range;
-    const Pose2& o = r.laser_offset;
+    const Pose2D& o = r.laser_offset;
     if (has_offset &&
-        (std::abs(o.x - offset) > 1e-3 || std::abs(o.y) > 1e-3 || std::abs(o.theta) > 1e-4))
+        (std::abs(o.x - offset) > 1e-3 || std::abs(o.y) > 1e-3 || std::abs(o.yaw) > 1e-4))
       ++log.offset_mismatches;
   }
   return log;

@@ -40,7 +40,7 @@ void LaserOdometry::insert(const ScanInput& scan) {
   }
 }
 
-Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& points) {
+Pose2D LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& points) {
   if (!started_) {
     started_ = true;
     pose_ = anchor_pose_ = scan.odom;
@@ -49,26 +49,26 @@ Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& po
     if (params_.enabled) insert(scan);
     return pose_;
   }
-  const bool odometry_moved = scan.odom.x != last_odom_.x || scan.odom.y != last_odom_.y ||
-                              scan.odom.theta != last_odom_.theta;
+  const bool odometry_moved =
+      scan.odom.x != last_odom_.x || scan.odom.y != last_odom_.y || scan.odom.yaw != last_odom_.yaw;
   const double dt = scan.stamp - last_stamp_;
   last_odom_ = scan.odom;
   last_stamp_ = scan.stamp;
 
-  const Pose2 predicted = compose(anchor_pose_, between(anchor_odom_, scan.odom));
-  Pose2 next = predicted;
+  const Pose2D predicted = compose(anchor_pose_, between(anchor_odom_, scan.odom));
+  Pose2D next = predicted;
   if (params_.enabled && points.size() >= 10) {
     // Logs whose stamps step back (Intel's) get the last step unscaled.
     const double f = dt > 0 && last_dt_ > 0 ? std::clamp(dt / last_dt_, 0.0, 3.0) : 1.0;
-    const Pose2 constant_velocity =
-        compose(pose_, Pose2{f * last_step_.x, f * last_step_.y, f * last_step_.theta});
+    const Pose2D constant_velocity =
+        compose(pose_, Pose2D{f * last_step_.x, f * last_step_.y, f * last_step_.yaw});
     MatchResult match = match_scan(older_, points, predicted, matcher_);
     const MatchResult other = match_scan(older_, points, constant_velocity, matcher_);
     if (is_finite(other.pose) && (!is_finite(match.pose) || other.cost < match.cost)) match = other;
     // A refinement that went further than its basin from both guesses ran off.
-    auto near = [&](const Pose2& guess) {
-      const Pose2 d = between(guess, match.pose);
-      return std::hypot(d.x, d.y) <= 0.3 && std::abs(d.theta) <= 0.25;
+    auto near = [&](const Pose2D& guess) {
+      const Pose2D d = between(guess, match.pose);
+      return std::hypot(d.x, d.y) <= 0.3 && std::abs(d.yaw) <= 0.25;
     };
     if (!is_finite(match.pose) || !(near(predicted) || near(constant_velocity))) {
       ++rejected_;
@@ -85,9 +85,9 @@ Pose2 LaserOdometry::add(const ScanInput& scan, const std::vector<ScanPoint>& po
   last_dt_ = dt;
   pose_ = next;
   // Off, the local map is never matched against: it is not kept either.
-  const Pose2 moved = between(last_inserted_, pose_);
+  const Pose2D moved = between(last_inserted_, pose_);
   if (params_.enabled && (std::hypot(moved.x, moved.y) >= params_.insert_linear ||
-                          std::abs(moved.theta) >= params_.insert_angular))
+                          std::abs(moved.yaw) >= params_.insert_angular))
     insert(scan);
   return pose_;
 }

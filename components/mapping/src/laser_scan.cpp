@@ -19,17 +19,17 @@ std::vector<ScanPoint> scan_points(const ScanInput& scan, const BeamLimits& limi
       continue;
     const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     const double matched = r + range_offset;
-    const Pose2 end =
-        compose(scan.laser_offset, Pose2{matched * std::cos(a), matched * std::sin(a), 0});
+    const Pose2D end =
+        compose(scan.laser_offset, Pose2D{matched * std::cos(a), matched * std::sin(a), 0});
     points.push_back({end.x, end.y});
   }
   return points;
 }
 
-void insert_scan(TiledMap& map, const Pose2& pose, const ScanInput& scan,
+void insert_scan(TiledMap& map, const Pose2D& pose, const ScanInput& scan,
                  const BeamLimits& limits) {
-  const Pose2 laser = compose(pose, scan.laser_offset);
-  const double c = std::cos(laser.theta), s = std::sin(laser.theta);
+  const Pose2D laser = compose(pose, scan.laser_offset);
+  const double c = std::cos(laser.yaw), s = std::sin(laser.yaw);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     double r = scan.ranges[i];
     bool hit = true;

@@ -15,8 +15,8 @@ namespace mavi::mapping {
 // A particle's trajectory as a chain of nodes, one per scan, shared between the particles that
 // descend from it: resampling copies a pointer, not a path.
 struct RbpfSlam::Node {
-  Pose2 pose;  // robot in the map frame
-  Pose2 odom;  // the laser odometry at the scan
+  Pose2D pose;  // robot in the map frame
+  Pose2D odom;  // the laser odometry at the scan
   bool updated = false;
   std::shared_ptr<const Node> parent;
 
@@ -30,7 +30,7 @@ struct RbpfSlam::Node {
 
 struct RbpfSlam::Particle {
   TiledMap map;
-  Pose2 pose;
+  Pose2D pose;
   double log_weight = 0;
   Eigen::Matrix3d proposal_covariance = Eigen::Matrix3d::Zero();
   std::shared_ptr<const Node> node;
@@ -81,7 +81,7 @@ std::mt19937_64 rng_for(std::uint64_t seed, std::uint64_t update, std::uint64_t 
   return std::mt19937_64(mix(mix(mix(seed) ^ update) ^ index));
 }
 
-Eigen::Vector3d as_vector(const Pose2& p) { return {p.x, p.y, p.theta}; }
+Eigen::Vector3d as_vector(const Pose2D& p) { return {p.x, p.y, p.yaw}; }
 
 void check_scan(const ScanInput& scan) {
   if (!is_finite(scan.odom) || !is_finite(scan.laser_offset))
@@ -112,7 +112,7 @@ RbpfSlam::RbpfSlam(const SlamParams& params, std::uint64_t seed, int threads)
 
 RbpfSlam::~RbpfSlam() = default;
 
-void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2& initial,
+void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2D& initial,
                            const Eigen::Vector3d& initial_std) {
   if (grid.width <= 0 || grid.height <= 0 ||
       grid.data.size() != static_cast<std::size_t>(grid.width) * grid.height)
@@ -138,7 +138,7 @@ void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2& initial,
   for (Particle& p : particles_) {
     p.map = map;
     p.pose = {initial.x + initial_std.x() * normal(rng), initial.y + initial_std.y() * normal(rng),
-              wrap_angle(initial.theta + initial_std.z() * normal(rng))};
+              wrap_angle(initial.yaw + initial_std.z() * normal(rng))};
     p.log_weight = 0;
     p.node.reset();
   }
@@ -151,7 +151,7 @@ void RbpfSlam::localize_in(const OccupancyGrid& grid, const Pose2& initial,
 
 bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector<ScanPoint>& points,
                                const Eigen::Matrix3d& motion_information) const {
-  const Pose2 predicted = p.pose;
+  const Pose2D predicted = p.pose;
   const double s2 = params_.likelihood_sigma * params_.likelihood_sigma * params_.likelihood_gain;
   // The mode of likelihood × motion prior; the information is isotropic in translation, so it
   // is the same in the world's axes as in the prediction's.
@@ -160,7 +160,7 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
                                        params_.prior_in_match ? &prior : nullptr);
   // A match that ran off (not finite, or further than 5 σ of the motion model) is not trusted:
   // the proposal is then sampled around the prediction, where the motion model weighs in.
-  Pose2 centre = match.pose;
+  Pose2D centre = match.pose;
   bool rejected = false;
   const Eigen::Vector3d off = as_vector(between(predicted, match.pose));
   if (!is_finite(match.pose) || !off.allFinite() || off.dot(motion_information * off) > 25.0) {
@@ -185,8 +185,8 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
     for (int ky = -1; ky <= 1; ++ky)
       for (int kt = -1; kt <= 1; ++kt, ++n) {
         offsets[n] = Eigen::Vector3d(kx * step.x(), ky * step.y(), kt * step.z());
-        const Pose2 x{centre.x + offsets[n].x(), centre.y + offsets[n].y(),
-                      wrap_angle(centre.theta + offsets[n].z())};
+        const Pose2D x{centre.x + offsets[n].x(), centre.y + offsets[n].y(),
+                       wrap_angle(centre.yaw + offsets[n].z())};
         const Eigen::Vector3d e = as_vector(between(predicted, x));
         log_tau[n] = -scan_cost(p.map, points, x) / (2 * s2) - 0.5 * e.dot(motion_information * e);
       }
@@ -213,7 +213,7 @@ bool RbpfSlam::update_particle(Particle& p, std::size_t index, const std::vector
   std::normal_distribution<double> normal;
   const Eigen::Matrix3d l = cov.llt().matrixL();
   const Eigen::Vector3d draw = mean + l * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
-  p.pose = {centre.x + draw.x(), centre.y + draw.y(), wrap_angle(centre.theta + draw.z())};
+  p.pose = {centre.x + draw.x(), centre.y + draw.y(), wrap_angle(centre.yaw + draw.z())};
   p.proposal_covariance = cov;
   return rejected;
 }
@@ -241,19 +241,19 @@ PoseEstimate RbpfSlam::add_scan(const ScanInput& scan) {
     // match them with the range offset meant for their (possibly fixed) map.
     const std::vector<ScanPoint> points = scan_points(
         scan, params_.beam_limits(), params_.max_match_points, params_.match_range_offset);
-    const Pose2 before = odometry_.pose();
-    const Pose2 odom_now = odometry_.add(
+    const Pose2D before = odometry_.pose();
+    const Pose2D odom_now = odometry_.add(
         scan, params_.match_range_offset == 0 || !params_.odometry.enabled
                   ? points
                   : scan_points(scan, params_.beam_limits(), params_.max_match_points));
-    const Pose2 step = between(before, odom_now);
+    const Pose2D step = between(before, odom_now);
     travelled_ += std::hypot(step.x, step.y);
-    turned_ += std::abs(step.theta);
+    turned_ += std::abs(step.yaw);
     for (Particle& p : particles_) p.pose = compose(p.pose, step);
     if ((travelled_ >= params_.linear_update || turned_ >= params_.angular_update) &&
         points.size() >= 10) {
-      const Pose2 motion = between(update_odom_, odom_now);
-      const double dt = std::hypot(motion.x, motion.y), dr = std::abs(motion.theta);
+      const Pose2D motion = between(update_odom_, odom_now);
+      const double dt = std::hypot(motion.x, motion.y), dr = std::abs(motion.yaw);
       const double st = params_.srr * dt + params_.srt * dr + params_.min_translation_sigma;
       const double sr = params_.str * dt + params_.stt * dr + params_.min_rotation_sigma;
       const Eigen::Matrix3d information =
@@ -326,15 +326,14 @@ std::size_t RbpfSlam::best_index() const {
 Eigen::Matrix3d RbpfSlam::covariance() const {
   double max_log = -std::numeric_limits<double>::infinity();
   for (const Particle& p : particles_) max_log = std::max(max_log, p.log_weight);
-  const Pose2 ref = particles_[best_index()].pose;
+  const Pose2D ref = particles_[best_index()].pose;
   double sum = 0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero(), proposal = Eigen::Matrix3d::Zero();
   std::vector<std::pair<double, Eigen::Vector3d>> d;
   for (const Particle& p : particles_) {
     const double w = std::exp(p.log_weight - max_log);
-    const Eigen::Vector3d e(p.pose.x - ref.x, p.pose.y - ref.y,
-                            wrap_angle(p.pose.theta - ref.theta));
+    const Eigen::Vector3d e(p.pose.x - ref.x, p.pose.y - ref.y, wrap_angle(p.pose.yaw - ref.yaw));
     d.emplace_back(w, e);
     sum += w;
     mean += w * e;
@@ -345,13 +344,13 @@ Eigen::Matrix3d RbpfSlam::covariance() const {
   return (spread + proposal) / sum;
 }
 
-std::vector<Pose2> RbpfSlam::trajectory() const {
+std::vector<Pose2D> RbpfSlam::trajectory() const {
   std::vector<const Node*> chain;
   for (const Node* n = particles_.empty() ? nullptr : particles_[best_index()].node.get();
        n != nullptr; n = n->parent.get())
     chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
-  std::vector<Pose2> poses(chain.size());
+  std::vector<Pose2D> poses(chain.size());
   for (std::size_t i = 0; i < chain.size(); ++i) poses[i] = chain[i]->pose;
   // Between updates a and b the scans have odometry poses from a; the update at b found the
   // correction T = x_b ⊕ x̂_b⁻¹ (x̂_b: odometry from a). Scan i gets the share f of it, f its
@@ -362,18 +361,18 @@ std::vector<Pose2> RbpfSlam::trajectory() const {
     std::size_t b = a + 1;
     while (b < chain.size() && !chain[b]->updated) ++b;
     if (b >= chain.size()) break;
-    const Pose2 predicted_b = compose(chain[a]->pose, between(chain[a]->odom, chain[b]->odom));
-    const Pose2 t = compose(chain[b]->pose, inverse(predicted_b));
+    const Pose2D predicted_b = compose(chain[a]->pose, between(chain[a]->odom, chain[b]->odom));
+    const Pose2D t = compose(chain[b]->pose, inverse(predicted_b));
     std::vector<double> progress(b - a + 1, 0.0);
     for (std::size_t i = a + 1; i <= b; ++i) {
-      const Pose2 d = between(chain[i - 1]->odom, chain[i]->odom);
-      progress[i - a] = progress[i - a - 1] + std::hypot(d.x, d.y) + std::abs(d.theta);
+      const Pose2D d = between(chain[i - 1]->odom, chain[i]->odom);
+      progress[i - a] = progress[i - a - 1] + std::hypot(d.x, d.y) + std::abs(d.yaw);
     }
     const double total = progress.back();
     for (std::size_t i = a + 1; i < b; ++i) {
       const double f = total > 0 ? progress[i - a] / total
                                  : static_cast<double>(i - a) / static_cast<double>(b - a);
-      const Pose2 partial{f * t.x, f * t.y, f * t.theta};
+      const Pose2D partial{f * t.x, f * t.y, f * t.yaw};
       poses[i] = compose(partial, chain[i]->pose);
     }
     a = b;

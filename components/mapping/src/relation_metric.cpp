@@ -140,10 +140,10 @@ RelationError relation_error(const std::vector<StampedPose>& trajectory,
       ++result.unmatched;
       continue;
     }
-    const Pose2 delta = between(trajectory[i].pose, trajectory[j].pose);
-    const Pose2 e = between(r.delta, delta);  // δ*⁻¹ ⊕ δ
+    const Pose2D delta = between(trajectory[i].pose, trajectory[j].pose);
+    const Pose2D e = between(r.delta, delta);  // δ*⁻¹ ⊕ δ
     trans.push_back(std::hypot(e.x, e.y));
-    rot.push_back(std::abs(wrap_angle(e.theta)) * 180.0 / M_PI);
+    rot.push_back(std::abs(wrap_angle(e.yaw)) * 180.0 / M_PI);
   }
   result.used = trans.size();
   std::tie(result.trans_mean_m, result.trans_std_m) = mean_std(trans);

@@ -22,8 +22,8 @@ double interpolate(const TiledMap& map, int level, double x, double y, double& g
 }
 
 double cost_at(const TiledMap& map, int level, const std::vector<ScanPoint>& points,
-               const Pose2& pose) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+               const Pose2D& pose) {
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   double cost = 0, gx, gy;
   for (const ScanPoint& p : points) {
     const double r = 1.0 - interpolate(map, level, pose.x + c * p.x - s * p.y,
@@ -35,8 +35,8 @@ double cost_at(const TiledMap& map, int level, const std::vector<ScanPoint>& poi
 
 // JᵀJ and Jᵀr at a pose.
 double normal_equations(const TiledMap& map, int level, const std::vector<ScanPoint>& points,
-                        const Pose2& pose, Eigen::Matrix3d& jtj, Eigen::Vector3d& jtr) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+                        const Pose2D& pose, Eigen::Matrix3d& jtj, Eigen::Vector3d& jtr) {
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   jtj.setZero();
   jtr.setZero();
   double cost = 0, gx, gy;
@@ -54,23 +54,23 @@ double normal_equations(const TiledMap& map, int level, const std::vector<ScanPo
 
 }  // namespace
 
-double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& pose) {
+double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2D& pose) {
   return cost_at(map, 0, points, pose);
 }
 
 MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points,
-                       const Pose2& guess, const MatcherParams& params, const MatchPrior* prior) {
-  auto prior_offset = [&](const Pose2& x) {
+                       const Pose2D& guess, const MatcherParams& params, const MatchPrior* prior) {
+  auto prior_offset = [&](const Pose2D& x) {
     return Eigen::Vector3d(x.x - prior->mean.x, x.y - prior->mean.y,
-                           wrap_angle(x.theta - prior->mean.theta));
+                           wrap_angle(x.yaw - prior->mean.yaw));
   };
-  auto prior_cost = [&](const Pose2& x) {
+  auto prior_cost = [&](const Pose2D& x) {
     if (prior == nullptr) return 0.0;
     const Eigen::Vector3d e = prior_offset(x);
     return prior->weight * e.dot(prior->information * e);
   };
   // The prior's rows of the normal equations: J = 1, so JᵀJ += w·I and Jᵀr += w·I·e.
-  auto add_prior = [&](const Pose2& x, Eigen::Matrix3d& a, Eigen::Vector3d& b) {
+  auto add_prior = [&](const Pose2D& x, Eigen::Matrix3d& a, Eigen::Vector3d& b) {
     if (prior == nullptr) return;
     a += prior->weight * prior->information;
     b += prior->weight * prior->information * prior_offset(x);
@@ -91,8 +91,8 @@ MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points
       a.diagonal() += lambda * a.diagonal() + Eigen::Vector3d::Constant(1e-9);
       const Eigen::Vector3d step = a.ldlt().solve(-b);
       if (!step.allFinite()) break;
-      const Pose2 trial{result.pose.x + step.x(), result.pose.y + step.y(),
-                        wrap_angle(result.pose.theta + step.z())};
+      const Pose2D trial{result.pose.x + step.x(), result.pose.y + step.y(),
+                         wrap_angle(result.pose.yaw + step.z())};
       const double trial_total = cost_at(map, level, points, trial) + prior_cost(trial);
       if (trial_total < total) {
         result.pose = trial;

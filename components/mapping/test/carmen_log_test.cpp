@@ -18,36 +18,36 @@ CarmenLog parse(const std::string& text) {
 }
 
 // A FLASER line with n beams of ranges 1.00, 1.01, ...; the laser 0.2 m ahead of the robot.
-std::string flaser(int n, const Pose2& odom, double stamp) {
+std::string flaser(int n, const Pose2D& odom, double stamp) {
   std::ostringstream s;
   s.precision(9);
   s << "FLASER " << n;
   for (int i = 0; i < n; ++i) s << ' ' << 1.0 + 0.01 * i;
-  const Pose2 laser = compose(odom, {0.2, 0, 0});
-  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.theta << ' ' << odom.x << ' ' << odom.y
-    << ' ' << odom.theta << ' ' << stamp << " nohost " << stamp - 1000 << '\n';
+  const Pose2D laser = compose(odom, {0.2, 0, 0});
+  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.yaw << ' ' << odom.x << ' ' << odom.y << ' '
+    << odom.yaw << ' ' << stamp << " nohost " << stamp - 1000 << '\n';
   return s.str();
 }
 
 // ROBOTLASER1 with n beams starting at -2 rad, 0.01 rad apart, 30 m maximum, m remissions; the
 // laser 0.1 m ahead and 0.05 m left of the robot, turned by 0.1 rad.
-std::string robotlaser1(int n, int m, const Pose2& robot, double stamp) {
+std::string robotlaser1(int n, int m, const Pose2D& robot, double stamp) {
   std::ostringstream s;
   s.precision(9);
   s << "ROBOTLASER1 0 -2.0 " << 0.01 * (n - 1) << " 0.01 30.0 0.01 0 " << n;
   for (int i = 0; i < n; ++i) s << ' ' << 2.0 + 0.5 * i;
   s << ' ' << m;
   for (int i = 0; i < m; ++i) s << " 0.5";
-  const Pose2 laser = compose(robot, {0.1, 0.05, 0.1});
-  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.theta << ' ' << robot.x << ' ' << robot.y
-    << ' ' << robot.theta << " 0.3 0.1 0.5 0.2 0.0 " << stamp << " host " << stamp - 1000 << '\n';
+  const Pose2D laser = compose(robot, {0.1, 0.05, 0.1});
+  s << ' ' << laser.x << ' ' << laser.y << ' ' << laser.yaw << ' ' << robot.x << ' ' << robot.y
+    << ' ' << robot.yaw << " 0.3 0.1 0.5 0.2 0.0 " << stamp << " host " << stamp - 1000 << '\n';
   return s.str();
 }
 
-void expect_pose(const Pose2& p, double x, double y, double theta) {
+void expect_pose(const Pose2D& p, double x, double y, double theta) {
   EXPECT_NEAR(p.x, x, 1e-7);
   EXPECT_NEAR(p.y, y, 1e-7);
-  EXPECT_NEAR(p.theta, theta, 1e-7);
+  EXPECT_NEAR(p.yaw, theta, 1e-7);
 }
 
 TEST(CarmenLog, Flaser180BeamsAreOneDegreeApartFromMinus90) {

@@ -82,8 +82,8 @@ class MappingComponentTest : public ::testing::Test {
     o.header().frame_id("odom");
     o.pose().pose().position().x(s.odom.x);
     o.pose().pose().position().y(s.odom.y);
-    o.pose().pose().orientation().w(std::cos(s.odom.theta / 2));
-    o.pose().pose().orientation().z(std::sin(s.odom.theta / 2));
+    o.pose().pose().orientation().w(std::cos(s.odom.yaw / 2));
+    o.pose().pose().orientation().z(std::sin(s.odom.yaw / 2));
     odom->publish(o);
     runtime->spin_some();
     sensor_msgs::msg::LaserScan m;
@@ -121,24 +121,24 @@ class MappingComponentTest : public ::testing::Test {
 TEST_F(MappingComponentTest, MapsTheLoopWorldAndPublishesPoseTransformAndMap) {
   const testing::SyntheticRun run =
       testing::simulate(testing::loop_world(), testing::loop_path(), 5);
-  const Pose2 first = run.truth.front();
-  start({{"initial_pose", std::vector<double>{first.x, first.y, first.theta}},
-         {"map_period_s", 1.0}});
+  const Pose2D first = run.truth.front();
+  start(
+      {{"initial_pose", std::vector<double>{first.x, first.y, first.yaw}}, {"map_period_s", 1.0}});
   const std::size_t n = 260;  // along the first long side, round the corner and up the next
   for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(feed(run.scans[i])) << "no pose for scan " << i;
-  const Pose2 truth = run.truth[n - 1];
+  const Pose2D truth = run.truth[n - 1];
   const auto& p = last_pose.pose().pose();
   EXPECT_EQ(last_pose.header().frame_id(), "map");
   EXPECT_NEAR(p.position().x(), truth.x, 0.08);
   EXPECT_NEAR(p.position().y(), truth.y, 0.08);
-  EXPECT_NEAR(wrap_angle(yaw_of(p.orientation()) - truth.theta), 0.0, 0.02);
+  EXPECT_NEAR(wrap_angle(yaw_of(p.orientation()) - truth.yaw), 0.0, 0.02);
   EXPECT_GT(last_pose.pose().covariance()[0], 0.0);
   EXPECT_TRUE(std::isfinite(last_pose.pose().covariance()[35]));
   // map -> odom ⊕ odom -> base_link is the pose in map.
   ASSERT_TRUE(last_map_to_odom.has_value());
   const auto& tr = last_map_to_odom->transform();
-  const Pose2 chained =
-      compose(Pose2{tr.translation().x(), tr.translation().y(), yaw_of(tr.rotation())},
+  const Pose2D chained =
+      compose(Pose2D{tr.translation().x(), tr.translation().y(), yaw_of(tr.rotation())},
               run.scans[n - 1].odom);
   EXPECT_NEAR(chained.x, p.position().x(), 1e-6);
   EXPECT_NEAR(chained.y, p.position().y(), 1e-6);

@@ -9,20 +9,21 @@
 #include "mavi/mapping/slam_params_io.hpp"
 #include "synthetic_world.hpp"
 
+using namespace mavi;
 using namespace mavi::mapping;
 using namespace mavi::mapping::testing;
 
 namespace {
 
-std::vector<Pose2> run_slam(const SyntheticRun& run, std::uint64_t seed, int threads,
-                            const SlamParams& params = {}) {
+std::vector<Pose2D> run_slam(const SyntheticRun& run, std::uint64_t seed, int threads,
+                             const SlamParams& params = {}) {
   RbpfSlam slam(params, seed, threads);
   slam.set_initial_pose(run.truth.front());
   for (const ScanInput& s : run.scans) slam.add_scan(s);
   return slam.trajectory();
 }
 
-double position_error(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double position_error(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 }  // namespace
 
@@ -30,7 +31,7 @@ TEST(RbpfSlam, ClosesTheLoopOfTheSyntheticWorldAndItsMapMatchesTheWalls) {
   const auto world = loop_world();
   const SyntheticRun run = simulate(world, loop_path(), 7);
   // The odometry really is off: by the end it is far from the truth.
-  const Pose2 odom_end =
+  const Pose2D odom_end =
       compose(run.truth.front(), between(run.scans.front().odom, run.scans.back().odom));
   ASSERT_GT(position_error(odom_end, run.truth.back()), 0.5);
 
@@ -39,13 +40,12 @@ TEST(RbpfSlam, ClosesTheLoopOfTheSyntheticWorldAndItsMapMatchesTheWalls) {
   RbpfSlam slam(params, 3, 2);
   slam.set_initial_pose(run.truth.front());
   for (const ScanInput& s : run.scans) slam.add_scan(s);
-  const std::vector<Pose2> poses = slam.trajectory();
+  const std::vector<Pose2D> poses = slam.trajectory();
   ASSERT_EQ(poses.size(), run.truth.size());
   double worst = 0, worst_heading = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     worst = std::max(worst, position_error(poses[i], run.truth[i]));
-    worst_heading =
-        std::max(worst_heading, std::abs(wrap_angle(poses[i].theta - run.truth[i].theta)));
+    worst_heading = std::max(worst_heading, std::abs(wrap_angle(poses[i].yaw - run.truth[i].yaw)));
   }
   EXPECT_LT(worst, 0.10);
   EXPECT_LT(worst_heading, 1.5 * M_PI / 180);
@@ -95,7 +95,7 @@ TEST(RbpfSlam, ARunRepeatsForItsSeedWhateverTheThreadCount) {
   bool differs = false;
   for (std::size_t i = 0; i < one.size(); ++i) {
     EXPECT_EQ(one[i].x, two[i].x);
-    EXPECT_EQ(one[i].theta, two[i].theta);
+    EXPECT_EQ(one[i].yaw, two[i].yaw);
     EXPECT_EQ(two[i].y, again[i].y);
     differs |= other[i].x != two[i].x;
   }
@@ -183,14 +183,14 @@ TEST(RbpfSlam, LocalizesInAFixedMap) {
   const OccupancyGrid map = mapper.map();
 
   RbpfSlam localizer(params, 4, 2);
-  const Pose2 start = run.truth[300];
-  localizer.localize_in(map, Pose2{start.x + 0.15, start.y - 0.1, start.theta + 0.05},
+  const Pose2D start = run.truth[300];
+  localizer.localize_in(map, Pose2D{start.x + 0.15, start.y - 0.1, start.yaw + 0.05},
                         Eigen::Vector3d(0.1, 0.1, 0.05));
   EXPECT_TRUE(localizer.localizing());
   PoseEstimate e;
   for (std::size_t i = 300; i < 500; ++i) e = localizer.add_scan(run.scans[i]);
   EXPECT_LT(position_error(e.pose, run.truth[499]), 0.05);
-  EXPECT_LT(std::abs(wrap_angle(e.pose.theta - run.truth[499].theta)), 0.02);
+  EXPECT_LT(std::abs(wrap_angle(e.pose.yaw - run.truth[499].yaw)), 0.02);
   // The map stayed as it was loaded.
   EXPECT_EQ(localizer.map().data, [&] {
     RbpfSlam fresh(params, 4, 1);
@@ -218,7 +218,7 @@ TEST(RbpfSlam, InAMapOfSolidCellsTheRangeOffsetTakesOutTheHalfCellPull) {
   surfaces.push_back({0.05, 0.05, 100, 0.05});
   surfaces.push_back({0.05, 1.95, 100, 1.95});
   surfaces.push_back({0.05, 0.05, 0.05, 1.95});
-  const Pose2 truth{1.5, 1.0, 0.0};
+  const Pose2D truth{1.5, 1.0, 0.0};
   ScanInput scan;
   scan.angle_min = -M_PI;
   scan.angle_increment = 2 * M_PI / 360;
@@ -257,7 +257,7 @@ TEST(RbpfSlam, TheIntelLogsFirstSixHundredScansStayWithinTheirRelations) {
   for (const LaserReading& r : log.scans)
     slam.add_scan(ScanInput{r.stamp, r.odom, r.laser_offset, r.angle_min, r.angle_increment,
                             r.max_range, r.ranges});
-  const std::vector<Pose2> poses = slam.trajectory();
+  const std::vector<Pose2D> poses = slam.trajectory();
   std::vector<StampedPose> trajectory, odometry;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     trajectory.push_back({log.scans[i].stamp, poses[i]});

@@ -163,9 +163,9 @@ TEST(RelationMetric, ReadsRelations) {
   EXPECT_DOUBLE_EQ(relations[0].t2, 976052911.885496);
   EXPECT_DOUBLE_EQ(relations[0].delta.x, -0.056990);
   EXPECT_DOUBLE_EQ(relations[0].delta.y, -0.128430);
-  EXPECT_DOUBLE_EQ(relations[0].delta.theta, -1.682210);
+  EXPECT_DOUBLE_EQ(relations[0].delta.yaw, -1.682210);
   EXPECT_DOUBLE_EQ(relations[1].t1, 1134864645.90321);
-  EXPECT_DOUBLE_EQ(relations[1].delta.theta, 0.24198);
+  EXPECT_DOUBLE_EQ(relations[1].delta.yaw, 0.24198);
 }
 
 TEST(RelationMetric, MalformedRelationsThrowWithTheirLineNumber) {

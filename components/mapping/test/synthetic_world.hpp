@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "mavi/mapping/pose2.hpp"
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/mapping/rbpf_slam.hpp"
 
 namespace mavi::mapping::testing {
@@ -57,8 +57,8 @@ inline double cast(const std::vector<Segment>& world, double ox, double oy, doub
 // The path: once round the corridor's centre line (1.5 m from the outer wall) and on past the
 // start for a quarter, so that the loop must close; a pose every 0.1 m, turning 0.1 rad a step at
 // the corners.
-inline std::vector<Pose2> loop_path() {
-  std::vector<Pose2> path;
+inline std::vector<Pose2D> loop_path() {
+  std::vector<Pose2D> path;
   const double corners[][2] = {{1.5, 1.5},  {18.5, 1.5}, {18.5, 10.5},
                                {1.5, 10.5}, {1.5, 1.5},  {18.5, 1.5}};
   double heading = 0;
@@ -82,21 +82,21 @@ inline std::vector<Pose2> loop_path() {
 // length in scale and noise, and 0.3° of heading per metre, so that it is a metre off by the end.
 struct SyntheticRun {
   std::vector<ScanInput> scans;
-  std::vector<Pose2> truth;
+  std::vector<Pose2D> truth;
 };
 
-inline SyntheticRun simulate(const std::vector<Segment>& world, const std::vector<Pose2>& path,
+inline SyntheticRun simulate(const std::vector<Segment>& world, const std::vector<Pose2D>& path,
                              unsigned seed) {
   SyntheticRun run;
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal;
-  Pose2 odom = path.front();
+  Pose2D odom = path.front();
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (i > 0) {
-      const Pose2 step = between(path[i - 1], path[i]);
+      const Pose2D step = between(path[i - 1], path[i]);
       const double d = std::hypot(step.x, step.y);
-      const Pose2 noisy{step.x * 1.03 + 0.01 * d * normal(rng), step.y + 0.01 * d * normal(rng),
-                        step.theta + d * 0.3 * M_PI / 180 + 0.003 * normal(rng)};
+      const Pose2D noisy{step.x * 1.03 + 0.01 * d * normal(rng), step.y + 0.01 * d * normal(rng),
+                         step.yaw + d * 0.3 * M_PI / 180 + 0.003 * normal(rng)};
       odom = compose(odom, noisy);
     }
     ScanInput scan;
@@ -107,7 +107,7 @@ inline SyntheticRun simulate(const std::vector<Segment>& world, const std::vecto
     scan.max_range = 12;
     for (int b = 0; b < 360; ++b) {
       const double r = cast(world, path[i].x, path[i].y,
-                            path[i].theta + scan.angle_min + b * scan.angle_increment, 12);
+                            path[i].yaw + scan.angle_min + b * scan.angle_increment, 12);
       scan.ranges.push_back(static_cast<float>(r >= 12 ? 12 : r + 0.01 * normal(rng)));
     }
     run.scans.push_back(std::move(scan));

@@ -18,6 +18,7 @@
 #include "mavi/mapping/relation_metric.hpp"
 #include "mavi/mapping/slam_params_io.hpp"
 
+using namespace mavi;
 using namespace mavi::mapping;
 
 namespace {
@@ -40,7 +41,7 @@ bool parse_unsigned(const std::string& text, unsigned long long& out) {
   return *end == '\0';
 }
 
-void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_drawn,
+void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2D>& path_drawn,
                    const std::string& path) {
   // map_server's colours: occupied black, free white, unknown grey; the image's top row is the
   // map's highest y.
@@ -54,7 +55,7 @@ void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_dra
     // The trajectory over the map, its colour going from blue (start) to red (end).
     cv::Mat colour;
     cv::cvtColor(image, colour, cv::COLOR_GRAY2BGR);
-    auto pixel = [&](const Pose2& p) {
+    auto pixel = [&](const Pose2D& p) {
       return cv::Point(static_cast<int>((p.x - grid.origin_x) / grid.resolution),
                        grid.height - 1 - static_cast<int>((p.y - grid.origin_y) / grid.resolution));
     };
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
       }
       if (bar && (i % 100 == 0 || i + 1 == total)) progress(i + 1, total);
     }
-    const std::vector<Pose2> poses = slam.trajectory();
+    const std::vector<Pose2D> poses = slam.trajectory();
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -167,10 +168,10 @@ int main(int argc, char** argv) {
       if (!out) throw std::runtime_error(traj_out + ": cannot write the trajectory");
       out.precision(17);
       for (const StampedPose& p : trajectory)
-        out << p.stamp << ' ' << p.pose.x << ' ' << p.pose.y << ' ' << p.pose.theta << '\n';
+        out << p.stamp << ' ' << p.pose.x << ' ' << p.pose.y << ' ' << p.pose.yaw << '\n';
     }
     if (!map_out.empty())
-      write_map_png(slam.map(), draw_trajectory ? poses : std::vector<Pose2>{}, map_out);
+      write_map_png(slam.map(), draw_trajectory ? poses : std::vector<Pose2D>{}, map_out);
 
     rusage usage_now{};
     getrusage(RUSAGE_SELF, &usage_now);

@@ -46,16 +46,6 @@ double yaw_of(const geometry_msgs::msg::Quaternion& q) {
   return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
 }
 
-Pose2D compose(const Pose2D& a, const Pose2D& b) {
-  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y,
-          std::remainder(a.yaw + b.yaw, 2 * M_PI)};
-}
-
-bool finite(const Pose2D& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
-}
-
 // The margin of a plan out of a tight spot: the collision monitor's stop margin.
 constexpr double kTightMargin = 0.05;
 // Scan returns on the path ahead that make it blocked.
@@ -299,7 +289,7 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
         for (const auto& t : m->transforms()) {
           const Pose2D p{t.transform().translation().x(), t.transform().translation().y(),
                          yaw_of(t.transform().rotation())};
-          if (!finite(p)) continue;
+          if (!is_finite(p)) continue;
           if (t.header().frame_id() == "map" && t.child_frame_id() == "odom") map_to_odom_ = p;
           if (t.header().frame_id() == "odom" && t.child_frame_id() == "base_link")
             odom_to_base_ = p;
@@ -373,7 +363,7 @@ void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
     set_status("failed: goal in frame '" + m.header().frame_id() + "', not map", true);
     return;
   }
-  if (!finite(goal)) {
+  if (!is_finite(goal)) {
     set_status("failed: invalid_input: the goal is not finite", true);
     return;
   }

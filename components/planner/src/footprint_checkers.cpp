@@ -16,7 +16,7 @@ Pose2D to_pose(const ob::State* state) {
 
 void set_state(ob::State* state, const Pose2D& p) {
   auto* s = state->as<ob::SE2StateSpace::StateType>();
-  const double yaw = wrap(p.yaw);
+  const double yaw = wrap_angle(p.yaw);
   s->setXY(p.x, p.y);
   s->setYaw(yaw >= M_PI ? yaw - 2 * M_PI : yaw);
 }

@@ -5,14 +5,14 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner::detail {
 
 Pose2D to_pose(const ompl::base::State* state);  // an SE2 state
-// Sets an SE2 state to the pose, the heading in OMPL's SO(2) range [−π, π): wrap() gives (−π, π],
-// and a state at exactly π fails OMPL's bounds check, an assertion that aborts the process.
+// Sets an SE2 state to the pose, the heading in OMPL's SO(2) range [−π, π): wrap_angle() gives (−π,
+// π], and a state at exactly π fails OMPL's bounds check, an assertion that aborts the process.
 void set_state(ompl::base::State* state, const Pose2D& p);
 
 class FootprintValidityChecker : public ompl::base::StateValidityChecker {

@@ -5,8 +5,8 @@
 // along x, y. (The objective itself keeps OMPL's distance, which its heuristics also use.)
 #include <cmath>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner::detail {
 

@@ -14,7 +14,7 @@ double norm(double x, double y) { return std::sqrt(x * x + y * y); }
 
 Pose2D interpolate(const Pose2D& a, const Pose2D& b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
-          wrap(a.yaw + t * std::remainder(b.yaw - a.yaw, 2 * M_PI))};
+          wrap_angle(a.yaw + t * std::remainder(b.yaw - a.yaw, 2 * M_PI))};
 }
 
 int motion_steps(const PlanningMap& map, const Pose2D& a, const Pose2D& b) {

@@ -63,7 +63,7 @@ Pose2D PathFollower::at_arc(double s) const {
   const double len = arc_[i + 1] - arc_[i], f = len > 0 ? (s - arc_[i]) / len : 0;
   return {path_[i].x + f * (path_[i + 1].x - path_[i].x),
           path_[i].y + f * (path_[i + 1].y - path_[i].y),
-          path_[i].yaw + f * wrap(path_[i + 1].yaw - path_[i].yaw)};
+          path_[i].yaw + f * wrap_angle(path_[i + 1].yaw - path_[i].yaw)};
 }
 
 FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
@@ -91,7 +91,7 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
   const Pose2D& goal = path_.back();
   const double to_goal_straight = std::hypot(goal.x - robot.x, goal.y - robot.y);
   out.distance_to_goal = std::max(arc_.back() - s_robot, to_goal_straight);
-  const double yaw_error_goal = wrap(goal.yaw - robot.yaw);
+  const double yaw_error_goal = wrap_angle(goal.yaw - robot.yaw);
   if (to_goal_straight < params_.goal_tolerance_xy &&
       std::abs(yaw_error_goal) < params_.goal_tolerance_yaw) {
     out.reached = true;
@@ -103,8 +103,8 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
   const Pose2D target = at_arc(s_robot + params_.lookahead);
   const Pose2D here = at_arc(s_robot);
   const double turn = std::abs(
-      wrap(std::atan2(target.y - here.y, target.x - here.x) -
-           std::atan2(at_arc(s_robot + 0.1).y - here.y, at_arc(s_robot + 0.1).x - here.x)));
+      wrap_angle(std::atan2(target.y - here.y, target.x - here.x) -
+                 std::atan2(at_arc(s_robot + 0.1).y - here.y, at_arc(s_robot + 0.1).x - here.x)));
   const double curvature = 2 * std::sin(turn) / params_.lookahead;  // the arc through both points
   double speed = params_.max_speed;
   speed = std::min(speed, std::sqrt(2 * params_.max_acceleration * out.distance_to_goal));
@@ -130,11 +130,11 @@ FollowerOutput PathFollower::step(const Pose2D& robot, double dt) {
   // heading ahead that is not the goal's, and no speed left to get further.
   const double yaw_target =
       to_goal_straight < params_.goal_tolerance_xy ? goal.yaw : at_arc(s_robot + 0.1).yaw;
-  const double yaw_error = wrap(yaw_target - robot.yaw);
+  const double yaw_error = wrap_angle(yaw_target - robot.yaw);
   // The heading must keep up: no faster than half the yaw rate limit allows for the turn the path
   // makes over the look-ahead, and slower still while the heading lags (on the spot beyond 0.3
   // rad).
-  const double path_turn = std::abs(wrap(target.yaw - here.yaw));
+  const double path_turn = std::abs(wrap_angle(target.yaw - here.yaw));
   if (path_turn > 1e-6)
     speed = std::min(speed, 0.5 * params_.max_yaw_rate * params_.lookahead / path_turn);
   speed *= std::clamp(1.0 - (std::abs(yaw_error) - 0.1) / 0.2, 0.0, 1.0);

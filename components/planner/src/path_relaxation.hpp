@@ -10,8 +10,8 @@
 // path stays valid throughout. Grid frame.
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner::detail {
 

@@ -63,12 +63,13 @@ PlanningMap::PlanningMap(const mapping::OccupancyGrid& grid, const PlanningMapPa
 Pose2D PlanningMap::to_grid(const Pose2D& p) const {
   const double c = std::cos(origin_yaw_), s = std::sin(origin_yaw_);
   const double dx = p.x - origin_x_, dy = p.y - origin_y_;
-  return {c * dx + s * dy, -s * dx + c * dy, wrap(p.yaw - origin_yaw_)};
+  return {c * dx + s * dy, -s * dx + c * dy, wrap_angle(p.yaw - origin_yaw_)};
 }
 
 Pose2D PlanningMap::to_map(const Pose2D& p) const {
   const double c = std::cos(origin_yaw_), s = std::sin(origin_yaw_);
-  return {origin_x_ + c * p.x - s * p.y, origin_y_ + s * p.x + c * p.y, wrap(p.yaw + origin_yaw_)};
+  return {origin_x_ + c * p.x - s * p.y, origin_y_ + s * p.x + c * p.y,
+          wrap_angle(p.yaw + origin_yaw_)};
 }
 
 bool PlanningMap::contains(double x, double y) const {

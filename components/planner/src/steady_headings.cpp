@@ -14,7 +14,7 @@ constexpr double kBin = 2 * M_PI / kHeadings;
 constexpr double kStep = 0.05;  // m between the resampled poses
 constexpr double kInfinite = std::numeric_limits<double>::infinity();
 
-double heading(int k) { return wrap(-M_PI + k * kBin); }
+double heading(int k) { return wrap_angle(-M_PI + k * kBin); }
 int ring(int k) { return (k % kHeadings + kHeadings) % kHeadings; }
 
 // The cost of a gap g between the footprint and the nearest obstacle: (g_pref − g) / (g − m + 1 cm)
@@ -94,7 +94,7 @@ std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Po
   std::vector<int> from(n * kHeadings, -1);
   const double yaw0 = path.front().yaw;
   for (int k = 0; k < kHeadings && n > 1; ++k) {
-    const double turn = std::abs(wrap(heading(k) - yaw0));
+    const double turn = std::abs(wrap_angle(heading(k) - yaw0));
     if (turn > kBin + 1e-9 || !std::isfinite(stay[kHeadings + k])) continue;
     if (!motion_valid(map, map.to_grid(path.front()), grid(1, heading(k)))) continue;
     best[kHeadings + k] = params.turn_weight * turn + stay[kHeadings + k];
@@ -124,7 +124,7 @@ std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Po
   for (int k = 0; k < kHeadings; ++k) {
     const double reached = best[(n - 1) * kHeadings + k];
     if (!std::isfinite(reached)) continue;
-    const double gap = wrap(goal.yaw - heading(k));
+    const double gap = wrap_angle(goal.yaw - heading(k));
     const Pose2D spot_from = grid(n - 1, heading(k)), spot_to = map.to_grid(goal);
     const double total = reached + params.turn_weight * std::abs(gap);
     if (total < least && (std::abs(gap) < 1e-9 || motion_valid(map, spot_from, spot_to)))
@@ -138,9 +138,9 @@ std::vector<Pose2D> steady_headings(const PlanningMap& map, const std::vector<Po
   }
   out[0] = path.front();
   // The spot turn at the goal, 0.05 rad at a time.
-  const double gap = wrap(goal.yaw - out.back().yaw), h = out.back().yaw;
+  const double gap = wrap_angle(goal.yaw - out.back().yaw), h = out.back().yaw;
   const int turns = static_cast<int>(std::ceil(std::abs(gap) / 0.05));
-  for (int j = 1; j <= turns; ++j) out.push_back({goal.x, goal.y, wrap(h + gap * j / turns)});
+  for (int j = 1; j <= turns; ++j) out.push_back({goal.x, goal.y, wrap_angle(h + gap * j / turns)});
   out.back() = goal;
 
   std::vector<Pose2D> in_grid;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+using namespace mavi;
 using namespace mavi::planner;
 
 namespace {

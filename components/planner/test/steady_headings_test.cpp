@@ -6,6 +6,7 @@
 
 #include "mavi/planner/path_check.hpp"
 
+using namespace mavi;
 using namespace mavi::planner;
 
 namespace {

@@ -34,7 +34,7 @@
 
 namespace {
 
-using mavi::planner::Pose2D;
+using mavi::Pose2D;
 
 int usage(const std::string& why) {
   std::cerr << "mavi_bench_planner: " << why

@@ -55,7 +55,7 @@ bool parse_number(const std::string& text, double& out) {
   return used == text.size();
 }
 
-bool parse_pose(const std::string& text, mavi::planner::Pose2D& pose) {
+bool parse_pose(const std::string& text, mavi::Pose2D& pose) {
   const std::size_t a = text.find(','), b = a == std::string::npos ? a : text.find(',', a + 1);
   if (b == std::string::npos || text.find(',', b + 1) != std::string::npos) return false;
   return parse_number(text.substr(0, a), pose.x) &&
@@ -164,9 +164,9 @@ int main(int argc, char** argv) {
       reference.ms, reference.expanded);
   if (!result.path.empty()) {
     double turn = 0, least = INFINITY;
-    mavi::planner::Pose2D where;
+    mavi::Pose2D where;
     for (std::size_t i = 0; i < result.path.size(); ++i) {
-      if (i > 0) turn += std::abs(mavi::planner::wrap(result.path[i].yaw - result.path[i - 1].yaw));
+      if (i > 0) turn += std::abs(mavi::wrap_angle(result.path[i].yaw - result.path[i - 1].yaw));
       const double c = mavi::planner::footprint_clearance(map, map.to_grid(result.path[i]));
       if (c < least) least = c, where = result.path[i];
     }

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/mapping/occupancy_grid.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
 

@@ -4,32 +4,11 @@
 
 namespace mavi::sim {
 
-Pose2 integrate(const Pose2& p, const Twist2& t, double dt) {
-  // Body-frame displacement of a constant twist: ∫₀^dt R(ω s)·v ds =
-  //   [ (sin φ · vx − (1 − cos φ) · vy) / ω,  ((1 − cos φ) · vx + sin φ · vy) / ω ],  φ = ω dt,
-  // which tends to v·dt as ω → 0 (the series is used there to keep precision).
-  const double phi = t.wz * dt;
-  double sx, cx;  // sin φ / ω and (1 − cos φ) / ω
-  if (std::fabs(phi) < 1e-6) {
-    sx = dt * (1 - phi * phi / 6);
-    cx = dt * (phi / 2);
-  } else {
-    sx = std::sin(phi) / t.wz;
-    cx = (1 - std::cos(phi)) / t.wz;
-  }
-  const double bx = sx * t.vx - cx * t.vy;
-  const double by = cx * t.vx + sx * t.vy;
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
-  Pose2 out{p.x + c * bx - s * by, p.y + s * bx + c * by, p.yaw + phi};
-  out.yaw = std::remainder(out.yaw, 2 * M_PI);
-  return out;
-}
-
 MecanumPlant::MecanumPlant(dcm::BaseGeometry geometry, Footprint footprint, SlipNoise slip,
                            std::uint64_t seed)
     : geometry_(geometry), footprint_(footprint), slip_(slip), rng_(seed) {}
 
-Twist2 MecanumPlant::floor_twist(const std::array<double, 4>& w) const {
+Twist2D MecanumPlant::floor_twist(const std::array<double, 4>& w) const {
   const double lx = geometry_.lx, ly = geometry_.ly, r = geometry_.wheel_radius;
   // One row per wheel of r·ω_i = vx + s_i·vy + (s_i·x_i − y_i)·ω (see the header).
   const double pos[4][3] = {{lx, ly, -1}, {lx, -ly, 1}, {-lx, ly, 1}, {-lx, -ly, -1}};
@@ -59,7 +38,7 @@ Twist2 MecanumPlant::floor_twist(const std::array<double, 4>& w) const {
   return {t[0], t[1], t[2]};
 }
 
-bool MecanumPlant::footprint_free(const Pose2& p, const OccupancyMap& map) const {
+bool MecanumPlant::footprint_free(const Pose2D& p, const OccupancyMap& map) const {
   // The footprint's outline, every 5 cm or so: an obstacle cannot slip between two samples.
   const double c = std::cos(p.yaw), s = std::sin(p.yaw);
   const double hl = footprint_.half_length, hw = footprint_.half_width;
@@ -87,11 +66,11 @@ bool MecanumPlant::step(const std::array<double, 4>& wheel_rad_s, double dt,
     std::normal_distribution<double> linear(1.0, slip_.linear), yaw(1.0, slip_.yaw);
     factors_ = {linear(rng_), linear(rng_), yaw(rng_)};
   }
-  Twist2 t = floor_twist(wheel_rad_s);
+  Twist2D t = floor_twist(wheel_rad_s);
   t.vx *= factors_[0];
   t.vy *= factors_[1] * slip_.lateral_efficiency;
   t.wz *= factors_[2];
-  const Pose2 next = integrate(pose_, t, dt);
+  const Pose2D next = integrate(pose_, t, dt);
   colliding_ = !footprint_free(next, map);
   if (colliding_) {
     twist_ = {};

@@ -84,7 +84,7 @@ void RplidarEmulator::handle(const Request& r, Clock::time_point now) {
   }
 }
 
-Sample RplidarEmulator::measure(double device_angle_deg, const Pose2& pose) {
+Sample RplidarEmulator::measure(double device_angle_deg, const Pose2D& pose) {
   Sample s;
   s.angle_q6 = static_cast<std::uint16_t>(std::lround(device_angle_deg * 64)) % (360 * 64);
   // Where the device is, and where its beam goes: clockwise from its front.
@@ -133,7 +133,7 @@ void RplidarEmulator::run(const std::atomic<bool>& stop) {
     const auto due = static_cast<std::uint64_t>(
         std::chrono::duration<double>(now - scan_started_).count() * 1e6 / options_.sample_us);
     if (due <= scan_samples_) continue;
-    const Pose2 pose = pose_();
+    const Pose2D pose = pose_();
     std::vector<std::uint8_t> out;
     for (; scan_samples_ < due; ++scan_samples_) {
       // The first sample of each revolution carries the start flag.

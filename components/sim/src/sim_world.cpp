@@ -5,27 +5,16 @@
 #include <stdexcept>
 
 #include "mavi/dcm/joint_conversion.hpp"
+#include "mavi/geometry/quaternion.hpp"
 
 namespace mavi::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-struct Quaternion {
-  double w = 1, x = 0, y = 0, z = 0;
-};
-
-Quaternion multiply(const Quaternion& a, const Quaternion& b) {
-  return {
-      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
-
-Quaternion about(double angle, int axis) {
-  Quaternion q{std::cos(angle / 2), 0, 0, 0};
-  const double s = std::sin(angle / 2);
-  (axis == 0 ? q.x : axis == 1 ? q.y : q.z) = s;
-  return q;
+// The rotation by `angle` about the x (0), y (1) or z (2) axis.
+Eigen::Quaterniond about(double angle, int axis) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)));
 }
 
 std::int64_t clamp16(double v) { return std::clamp<std::int64_t>(std::llround(v), -32768, 32767); }
@@ -169,28 +158,28 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
 }
 
 void SimWorld::write_imus(SimulatedBus& bus, double interval) {
-  const Twist2 t = plant_.twist();
+  const Twist2D t = plant_.twist();
   // Body-frame acceleration of a frame that turns at ω: dv/dt + ω × v.
   const double ax = (t.vx - last_imu_twist_.vx) / interval - t.wz * t.vy;
   const double ay = (t.vy - last_imu_twist_.vy) / interval + t.wz * t.vx;
   last_imu_twist_ = t;
   std::normal_distribution<double> unit(0.0, 1.0);
   heading_error_ += options_.imu.heading_walk_dps * kDeg * std::sqrt(interval) * unit(rng_);
-  const Quaternion body = about(plant_.pose().yaw + heading_error_, 2);
+  const Eigen::Quaterniond body = quaternion_from_yaw(plant_.pose().yaw + heading_error_);
   const double pan = joint_position(bus, pan_);
   const double pan_rate = (pan - last_pan_) / interval;
   last_pan_ = pan;
   pan_angle_ = pan;
   tilt_angle_ = joint_position(bus, tilt_);
   roll_angle_ = joint_position(bus, roll_);
-  auto write = [&](const dcm::DeviceSpec* spec, const Quaternion& q, double wz) {
+  auto write = [&](const dcm::DeviceSpec* spec, const Eigen::Quaterniond& q, double wz) {
     SimulatedDevice* d = spec ? bus.device(spec->id) : nullptr;
     if (!d) return;
     const double white = options_.imu.gyro_white_dps * kDeg;
-    d->set_value("quaternion_w", clamp16(q.w * 16384));
-    d->set_value("quaternion_x", clamp16(q.x * 16384));
-    d->set_value("quaternion_y", clamp16(q.y * 16384));
-    d->set_value("quaternion_z", clamp16(q.z * 16384));
+    d->set_value("quaternion_w", clamp16(q.w() * 16384));
+    d->set_value("quaternion_x", clamp16(q.x() * 16384));
+    d->set_value("quaternion_y", clamp16(q.y() * 16384));
+    d->set_value("quaternion_z", clamp16(q.z() * 16384));
     const double gyro[3] = {gyro_bias_[0] + white * unit(rng_), gyro_bias_[1] + white * unit(rng_),
                             wz + gyro_bias_[2] + white * unit(rng_)};
     const char* const gyro_items[3] = {"gyro_x", "gyro_y", "gyro_z"};
@@ -205,13 +194,13 @@ void SimWorld::write_imus(SimulatedBus& bus, double interval) {
     d->set_value("calibration_status", 0xFF);
   };
   write(body_imu_, body, t.wz);
-  const Quaternion head = multiply(multiply(multiply(body, about(pan, 2)), about(tilt_angle_, 1)),
-                                   about(roll_angle_, 0));
+  const Eigen::Quaterniond head =
+      body * about(pan, 2) * about(tilt_angle_, 1) * about(roll_angle_, 0);
   write(head_imu_, head, t.wz + pan_rate);
 }
 
 void SimWorld::write_ultrasonics(SimulatedBus& bus) {
-  const Pose2& p = plant_.pose();
+  const Pose2D& p = plant_.pose();
   const auto& u = options_.ultrasonic;
   std::normal_distribution<double> noise(0.0, u.noise);
   for (int i = 0; i < 12; ++i) {
@@ -262,7 +251,7 @@ std::string SimWorld::place_box(const std::string& name, double min_x, double mi
     return "the box is not inside the map";
   // On the robot: the box against the footprint's circumscribed circle, grown by 5 cm (the
   // pose moves on the bus's thread meanwhile: a little room for that).
-  const Pose2 p = snapshot().pose;
+  const Pose2D p = snapshot().pose;
   const double reach =
       std::hypot(options_.footprint.half_length, options_.footprint.half_width) + 0.05;
   const double nx = std::clamp(p.x, min_x, max_x), ny = std::clamp(p.y, min_y, max_y);

@@ -95,14 +95,14 @@ class Plant : public ::testing::Test {
 
 TEST_F(Plant, WheelSignsOfTheBasicMotions) {
   const double w = 2.0;
-  const Twist2 forward = plant.floor_twist({w, w, w, w});
+  const Twist2D forward = plant.floor_twist({w, w, w, w});
   EXPECT_NEAR(forward.vx, w * 0.076, 1e-12);
   EXPECT_NEAR(forward.vy, 0, 1e-12);
   EXPECT_NEAR(forward.wz, 0, 1e-12);
-  const Twist2 left = plant.floor_twist({-w, w, w, -w});
+  const Twist2D left = plant.floor_twist({-w, w, w, -w});
   EXPECT_NEAR(left.vx, 0, 1e-12);
   EXPECT_NEAR(left.vy, w * 0.076, 1e-12);
-  const Twist2 turn = plant.floor_twist({-w, w, -w, w});
+  const Twist2D turn = plant.floor_twist({-w, w, -w, w});
   EXPECT_NEAR(turn.vx, 0, 1e-12);
   EXPECT_NEAR(turn.wz, w * 0.076 / (0.225 + 0.215), 1e-12);  // counter-clockwise
 }
@@ -110,19 +110,19 @@ TEST_F(Plant, WheelSignsOfTheBasicMotions) {
 TEST_F(Plant, InconsistentWheelsGiveTheLeastSlipTwist) {
   // The front-left wheel stopped while the others drive forward: the floor takes the least-squares
   // compromise, 3/4 of the speed forward, a quarter of it to the left, and a turn to the left.
-  const Twist2 t = plant.floor_twist({0, 1, 1, 1});
+  const Twist2D t = plant.floor_twist({0, 1, 1, 1});
   EXPECT_NEAR(t.vx, 0.75 * 0.076, 1e-12);
   EXPECT_NEAR(t.vy, 0.25 * 0.076, 1e-12);
   EXPECT_NEAR(t.wz, 0.25 * 0.076 / (0.225 + 0.215), 1e-12);
 }
 
 TEST(Integrate, ConstantTwistFollowsTheExactArc) {
-  const Twist2 t{0.5, 0.0, 0.5};  // a circle of radius 1 m
-  Pose2 p;
+  const Twist2D t{0.5, 0.0, 0.5};  // a circle of radius 1 m
+  Pose2D p;
   for (int i = 0; i < 1000; ++i) p = integrate(p, t, 2 * M_PI / 0.5 / 1000);
   EXPECT_NEAR(p.x, 0, 1e-9);
   EXPECT_NEAR(p.y, 0, 1e-9);
-  const Pose2 quarter = integrate({}, t, M_PI / 2 / 0.5);  // one step, a quarter circle
+  const Pose2D quarter = integrate({}, t, M_PI / 2 / 0.5);  // one step, a quarter circle
   EXPECT_NEAR(quarter.x, 1.0, 1e-12);
   EXPECT_NEAR(quarter.y, 1.0, 1e-12);
   EXPECT_NEAR(quarter.yaw, M_PI / 2, 1e-12);

@@ -29,11 +29,9 @@
 // and IK∘FK and FK∘IK are the identity on consistent wheel speeds.
 #include <array>
 
-namespace mavi::locomotion {
+#include "mavi/geometry/pose2d.hpp"  // mavi::Twist2D: m/s, m/s, rad/s in base_link
 
-struct Twist2D {
-  double vx = 0, vy = 0, wz = 0;  // m/s, m/s, rad/s in base_link
-};
+namespace mavi::locomotion {
 
 // Front-left, front-right, rear-left, rear-right; rad/s, positive rolls the robot forward.
 using WheelSpeeds = std::array<double, 4>;

@@ -2,7 +2,7 @@
 // Dead reckoning of the base from its body twist, with an uncertainty that grows as it goes.
 //
 // Integration: over an interval the twist is taken as constant, so the base moves along an arc of
-// a circle, integrated exactly (not Euler):
+// a circle, integrated exactly (not Euler; mavi::integrate in mavi/geometry/pose2d.hpp derives it):
 //     Δ(body) = [ (sin φ · vx − (1 − cos φ) · vy) / ω,  ((1 − cos φ) · vx + sin φ · vy) / ω ],
 //     φ = ω·dt, rotated into the odom frame by the heading at the start; Δ → v·dt as ω → 0.
 // Covariance (x, y, yaw in odom): P ← F P Fᵀ + Q, with F = ∂(pose after)/∂(pose before) =
@@ -10,21 +10,16 @@
 //     Q = diag(k_d·Δs, k_d·Δs, k_θ·|Δθ| + k_dθ·Δs): slip grows with distance Δs and rotation |Δθ|.
 #include <array>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/locomotion/mecanum_kinematics.hpp"
 
 namespace mavi::locomotion {
-
-struct Pose2D {
-  double x = 0, y = 0, yaw = 0;
-};
 
 struct OdometryNoise {
   double position_per_m = 0.0004;  // k_d, m² per m travelled (2 cm per m, 1 σ)
   double yaw_per_rad = 0.0025;     // k_θ, rad² per rad turned (5 % of the rotation)
   double yaw_per_m = 0.0001;       // k_dθ, rad² per m travelled
 };
-
-Pose2D integrate_arc(const Pose2D& p, const Twist2D& t, double dt);
 
 class Odometry {
  public:

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "mavi/mapping/pose2.hpp"
+#include "mavi/geometry/pose2d.hpp"
 
 namespace mavi::mapping {
 
@@ -44,8 +44,8 @@ struct LaserReading {
   // Readings >= max_range, <= 0 or not finite mean "no return".
   double max_range = 0;
   std::vector<float> ranges;
-  Pose2 laser_offset;  // the laser's pose in the robot frame
-  Pose2 odom;          // the robot's odometry pose at this reading
+  Pose2D laser_offset;  // the laser's pose in the robot frame
+  Pose2D odom;          // the robot's odometry pose at this reading
 };
 
 struct CarmenLog {

@@ -25,8 +25,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/mapping/laser_scan.hpp"
-#include "mavi/mapping/pose2.hpp"
 #include "mavi/mapping/scan_matcher.hpp"
 #include "mavi/mapping/tiled_map.hpp"
 
@@ -51,9 +51,9 @@ class LaserOdometry {
   // (scan_points). The first scan starts the frame at its odometry pose. A scan with fewer than 10
   // points, or whose match ran off (further than 0.3 m or 0.25 rad from both guesses), keeps the
   // odometry's prediction (counted in rejected()).
-  Pose2 add(const ScanInput& scan, const std::vector<ScanPoint>& points);
+  Pose2D add(const ScanInput& scan, const std::vector<ScanPoint>& points);
 
-  const Pose2& pose() const { return pose_; }
+  const Pose2D& pose() const { return pose_; }
   std::size_t rejected() const { return rejected_; }
   std::size_t corrected() const { return corrected_; }  // scans whose match replaced the odometry
 
@@ -65,10 +65,10 @@ class LaserOdometry {
   double resolution_;
   BeamLimits limits_;
   bool started_ = false;
-  Pose2 pose_, last_inserted_;
-  Pose2 last_odom_;                  // the wheel odometry at the last scan
-  Pose2 anchor_pose_, anchor_odom_;  // at the last scan whose odometry had moved: corrected, raw
-  Pose2 last_step_;                  // the last corrected step, over last_dt_ seconds
+  Pose2D pose_, last_inserted_;
+  Pose2D last_odom_;                  // the wheel odometry at the last scan
+  Pose2D anchor_pose_, anchor_odom_;  // at the last scan whose odometry had moved: corrected, raw
+  Pose2D last_step_;                  // the last corrected step, over last_dt_ seconds
   double last_stamp_ = 0, last_dt_ = 0;
   TiledMap older_, newer_;
   int newer_count_ = 0;

@@ -3,7 +3,7 @@
 // for matching, and its beams written into a map.
 #include <vector>
 
-#include "mavi/mapping/pose2.hpp"
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/mapping/scan_matcher.hpp"
 #include "mavi/mapping/tiled_map.hpp"
 
@@ -11,8 +11,8 @@ namespace mavi::mapping {
 
 struct ScanInput {
   double stamp = 0;
-  Pose2 odom;                                                // robot pose in the odometry frame
-  Pose2 laser_offset;                                        // laser pose in the robot frame
+  Pose2D odom;                                               // robot pose in the odometry frame
+  Pose2D laser_offset;                                       // laser pose in the robot frame
   double angle_min = 0, angle_increment = 0, max_range = 0;  // readings >= max_range: no return
   std::vector<float> ranges;
 };
@@ -31,6 +31,7 @@ std::vector<ScanPoint> scan_points(const ScanInput& scan, const BeamLimits& limi
                                    double range_offset = 0.0);
 
 // Writes the scan's beams into the map from the robot pose `pose` and refreshes its levels.
-void insert_scan(TiledMap& map, const Pose2& pose, const ScanInput& scan, const BeamLimits& limits);
+void insert_scan(TiledMap& map, const Pose2D& pose, const ScanInput& scan,
+                 const BeamLimits& limits);
 
 }  // namespace mavi::mapping

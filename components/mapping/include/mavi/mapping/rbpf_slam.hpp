@@ -31,10 +31,10 @@
 #include <string>
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/mapping/laser_odometry.hpp"
 #include "mavi/mapping/laser_scan.hpp"
 #include "mavi/mapping/occupancy_grid.hpp"
-#include "mavi/mapping/pose2.hpp"
 #include "mavi/mapping/scan_matcher.hpp"
 #include "mavi/mapping/tiled_map.hpp"
 
@@ -81,7 +81,7 @@ struct SlamParams {
 };
 
 struct PoseEstimate {
-  Pose2 pose;                  // robot in the map frame (the best particle's)
+  Pose2D pose;                 // robot in the map frame (the best particle's)
   Eigen::Matrix3d covariance;  // x, y, θ: the particles' weighted spread and the proposal's
   bool updated = false;        // this scan was an update (matched and added to the maps)
 };
@@ -101,12 +101,12 @@ class RbpfSlam {
 
   // Localization only: the map is fixed to `map` (cells occupied, free, unknown) and the particles
   // start around `initial` with the given standard deviations (m, m, rad).
-  void localize_in(const OccupancyGrid& map, const Pose2& initial,
+  void localize_in(const OccupancyGrid& map, const Pose2D& initial,
                    const Eigen::Vector3d& initial_std);
   bool localizing() const { return fixed_map_; }
 
   // The first scan starts the map at `initial` (default: the map frame's origin).
-  void set_initial_pose(const Pose2& initial) { initial_pose_ = initial; }
+  void set_initial_pose(const Pose2D& initial) { initial_pose_ = initial; }
 
   // Throws std::invalid_argument for a scan that cannot be used (no beams, NaN pose, bad angles);
   // the filter is unchanged then.
@@ -115,7 +115,7 @@ class RbpfSlam {
   // One pose per scan so far, the best particle's; between two updates the correction found at
   // the second is spread over the scans before it in proportion to the motion (the particle's
   // own poses there are odometry from the first).
-  std::vector<Pose2> trajectory() const;
+  std::vector<Pose2D> trajectory() const;
   OccupancyGrid map() const;  // the best particle's
   const TiledMap& best_map() const;
   const SlamStats& stats() const { return stats_; }
@@ -136,9 +136,9 @@ class RbpfSlam {
   std::vector<Particle> particles_;
   std::unique_ptr<class ParallelFor> pool_;
   bool started_ = false, fixed_map_ = false;
-  Pose2 initial_pose_;
+  Pose2D initial_pose_;
   LaserOdometry odometry_;
-  Pose2 update_odom_;                  // the laser odometry at the last update
+  Pose2D update_odom_;                 // the laser odometry at the last update
   double travelled_ = 0, turned_ = 0;  // since the last update
   SlamStats stats_;
 };

@@ -18,14 +18,14 @@
 #include <string>
 #include <vector>
 
-#include "mavi/mapping/pose2.hpp"
+#include "mavi/geometry/pose2d.hpp"
 
 namespace mavi::mapping {
 
 // delta: the pose at t2 in the frame of the pose at t1.
 struct Relation {
   double t1 = 0, t2 = 0;
-  Pose2 delta;
+  Pose2D delta;
 };
 
 // Lines "t1 t2 x y z roll pitch yaw"; blank lines and '#' comments are skipped. z, roll and
@@ -35,7 +35,7 @@ std::vector<Relation> read_relations(const std::string& path);
 
 struct StampedPose {
   double stamp = 0;
-  Pose2 pose;
+  Pose2D pose;
 };
 
 // Mean and standard deviation over the used relations of |e_t| (m) and |e_θ| (deg). The std

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "mavi/mapping/pose2.hpp"
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/mapping/tiled_map.hpp"
 
 namespace mavi::mapping {
@@ -27,7 +27,7 @@ struct MatcherParams {
 };
 
 struct MatchResult {
-  Pose2 pose;
+  Pose2D pose;
   double cost = 0;      // Σ r² at level 0 (the prior's term not included)
   Eigen::Matrix3d jtj;  // JᵀJ of the scan's residuals at level 0 at the pose (no prior)
   int points = 0;
@@ -37,16 +37,16 @@ struct MatchResult {
 // Σ r² + weight·eᵀ·information·e, e = (x − mean, y − mean, θ − mean), which is −2·weight·log of
 // likelihood × prior when the likelihood is exp(−Σ r² / (2·weight)).
 struct MatchPrior {
-  Pose2 mean;
+  Pose2D mean;
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  // in world axes
   double weight = 1;
 };
 
 MatchResult match_scan(const TiledMap& map, const std::vector<ScanPoint>& points,
-                       const Pose2& guess, const MatcherParams& params = {},
+                       const Pose2D& guess, const MatcherParams& params = {},
                        const MatchPrior* prior = nullptr);
 
 // Σ r² at level 0 for the points at a pose (the score the proposal samples).
-double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2& pose);
+double scan_cost(const TiledMap& map, const std::vector<ScanPoint>& points, const Pose2D& pose);
 
 }  // namespace mavi::mapping

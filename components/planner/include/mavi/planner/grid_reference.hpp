@@ -17,8 +17,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
 

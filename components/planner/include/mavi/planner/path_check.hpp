@@ -12,8 +12,8 @@
 // All poses in the grid frame (PlanningMap::to_grid).
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
 

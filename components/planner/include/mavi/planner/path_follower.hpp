@@ -16,8 +16,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/collision_monitor.hpp"  // Twist2
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
 

@@ -49,8 +49,8 @@
 #include <string>
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
 

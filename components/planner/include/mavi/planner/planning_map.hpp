@@ -33,9 +33,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/mapping/occupancy_grid.hpp"
 #include "mavi/planner/footprint.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
 

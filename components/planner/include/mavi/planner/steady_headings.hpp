@@ -21,8 +21,8 @@
 // planner found them valid).
 #include <vector>
 
+#include "mavi/geometry/pose2d.hpp"
 #include "mavi/planner/planning_map.hpp"
-#include "mavi/planner/pose2d.hpp"
 
 namespace mavi::planner {
 

@@ -23,16 +23,10 @@
 #include <random>
 
 #include "mavi/dcm/bus_layout.hpp"
+#include "mavi/geometry/pose2d.hpp"  // mavi::Pose2D (in the world), mavi::Twist2D (in base_link)
 #include "mavi/sim/occupancy_map.hpp"
 
 namespace mavi::sim {
-
-struct Pose2 {
-  double x = 0, y = 0, yaw = 0;
-};
-struct Twist2 {
-  double vx = 0, vy = 0, wz = 0;  // in base_link
-};
 
 struct SlipNoise {
   double linear = 0.0;              // σ of the forward and sideways factors
@@ -52,19 +46,19 @@ class MecanumPlant {
 
   // The body twist the floor gives for wheel speeds (rad/s, positive rolls the robot forward;
   // order front-left, front-right, rear-left, rear-right), without slip.
-  Twist2 floor_twist(const std::array<double, 4>& wheel_rad_s) const;
+  Twist2D floor_twist(const std::array<double, 4>& wheel_rad_s) const;
 
   // Advances by dt: the twist of the wheels, with slip, integrated exactly over dt (constant twist:
   // an arc of a circle). Returns false, leaving the pose, if the move would collide.
   bool step(const std::array<double, 4>& wheel_rad_s, double dt, const OccupancyMap& map);
 
-  const Pose2& pose() const { return pose_; }
-  void set_pose(const Pose2& p) { pose_ = p; }
-  const Twist2& twist() const {
+  const Pose2D& pose() const { return pose_; }
+  void set_pose(const Pose2D& p) { pose_ = p; }
+  const Twist2D& twist() const {
     return twist_;
   }  // as achieved in the last step (zero on collision)
   bool colliding() const { return colliding_; }
-  bool footprint_free(const Pose2& p, const OccupancyMap& map) const;
+  bool footprint_free(const Pose2D& p, const OccupancyMap& map) const;
 
  private:
   dcm::BaseGeometry geometry_;
@@ -73,12 +67,9 @@ class MecanumPlant {
   std::mt19937_64 rng_;
   std::array<double, 3> factors_{1, 1, 1};
   double factor_age_s_ = 1e9;
-  Pose2 pose_;
-  Twist2 twist_;
+  Pose2D pose_;
+  Twist2D twist_;
   bool colliding_ = false;
 };
-
-// The pose after moving with a constant body twist for dt from `p` (exact arc integration).
-Pose2 integrate(const Pose2& p, const Twist2& t, double dt);
 
 }  // namespace mavi::sim

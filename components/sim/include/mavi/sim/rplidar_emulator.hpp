@@ -46,7 +46,7 @@ struct RplidarOptions {
 
 class RplidarEmulator {
  public:
-  using PoseSource = std::function<Pose2()>;  // the robot's true pose, thread-safe
+  using PoseSource = std::function<Pose2D()>;  // the robot's true pose, thread-safe
   RplidarEmulator(const OccupancyMap& map, PoseSource pose, LidarMount mount,
                   RplidarOptions options, std::string link);
 
@@ -64,7 +64,7 @@ class RplidarEmulator {
 
  private:
   void handle(const lidar::Request& r, std::chrono::steady_clock::time_point now);
-  lidar::Sample measure(double device_angle_deg, const Pose2& pose);
+  lidar::Sample measure(double device_angle_deg, const Pose2D& pose);
   void send(std::span<const std::uint8_t> bytes);
   void print_banner();
 

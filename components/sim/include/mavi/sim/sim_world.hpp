@@ -55,7 +55,7 @@ struct UltrasonicSetup {
 };
 
 struct SimWorldOptions {
-  Pose2 start{1.0, 7.25, 0.0};  // the west end of the default flat's corridor
+  Pose2D start{1.0, 7.25, 0.0};  // the west end of the default flat's corridor
   SlipNoise slip;
   Footprint footprint;
   ImuNoise imu;
@@ -78,8 +78,8 @@ class SimWorld {
 
   struct Snapshot {
     double time_s = 0;
-    Pose2 pose;
-    Twist2 twist;  // in base_link
+    Pose2D pose;
+    Twist2D twist;  // in base_link
     bool colliding = false;
     std::uint64_t collisions = 0;           // collision starts since the beginning
     double pan = 0, tilt = 0, roll = 0;     // the head's joints, rad
@@ -130,7 +130,7 @@ class SimWorld {
   manipulator::Wrench push_;
   double time_s_ = 0;
   double imu_phase_s_ = 0, ultrasonic_phase_s_ = 0;
-  Twist2 last_imu_twist_;
+  Twist2D last_imu_twist_;
   double last_pan_ = 0;
   double pan_angle_ = 0, tilt_angle_ = 0,
          roll_angle_ = 0;  // the head joints at the last IMU sample
