@@ -150,17 +150,17 @@ class ArmSim : public ::testing::Test {
   }
   void pose_goal(const ArmPose& p) {
     Vec3 position;
-    Quat q;
+    Eigen::Quaterniond q;
     base_from_arm_pose(kArm.mount, p, position, q);
     auto m = std::make_unique<geometry_msgs::msg::PoseStamped>();
     m->header().frame_id("base_link");
     m->pose().position().x(position[0]);
     m->pose().position().y(position[1]);
     m->pose().position().z(position[2]);
-    m->pose().orientation().w(q.w);
-    m->pose().orientation().x(q.x);
-    m->pose().orientation().y(q.y);
-    m->pose().orientation().z(q.z);
+    m->pose().orientation().w(q.w());
+    m->pose().orientation().x(q.x());
+    m->pose().orientation().y(q.y());
+    m->pose().orientation().z(q.z());
     pose_goal_->publish(std::move(m));
   }
   void push(const Vec3& force) {

@@ -57,15 +57,15 @@ TEST(PtruSim, HeadCommandsMoveTheSimulatedHeadAndTheHeadImuAgrees) {
       resolve("mavi::HeadsetView", {{"view_width", 64}, {"view_height", 64}, {"rate_hz", 10.0}}));
   ComponentContext& test = runtime.create_context("test");
   std::mutex mutex;
-  std::optional<Quat> imu;
+  std::optional<Eigen::Quaterniond> imu;
   std::uint64_t views = 0;
   std::optional<double> downlink;
   std::optional<mavi_msgs::msg::PtruState> state;
   auto imu_sub = test.create_subscription<sensor_msgs::msg::Imu>(
       "imu/head", Qos::sensor_data(), [&](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
         std::lock_guard<std::mutex> lock(mutex);
-        imu = Quat{m->orientation().w(), m->orientation().x(), m->orientation().y(),
-                   m->orientation().z()};
+        imu = Eigen::Quaterniond{m->orientation().w(), m->orientation().x(), m->orientation().y(),
+                                 m->orientation().z()};
       });
   auto view_sub = test.create_subscription<sensor_msgs::msg::Image>(
       "headset/left/image_raw", Qos::sensor_data(),
@@ -97,15 +97,15 @@ TEST(PtruSim, HeadCommandsMoveTheSimulatedHeadAndTheHeadImuAgrees) {
   }
   const PtruAngles targets[] = {{0.6, 0.3, 0.1}, {-0.9, -0.4, -0.2}, {0.2, 0.0, 0.3}};
   for (const PtruAngles& a : targets) {
-    const Quat q = orientation_of(a);
+    const Eigen::Quaterniond q = orientation_of(a);
     // Held for 1.5 s at 60 Hz, as an HMD streams it.
     for (int i = 0; i < 90; ++i) {
       auto m = std::make_unique<geometry_msgs::msg::QuaternionStamped>();
       stamp(m->header(), test.now(), "base_link");
-      m->quaternion().w(q.w);
-      m->quaternion().x(q.x);
-      m->quaternion().y(q.y);
-      m->quaternion().z(q.z);
+      m->quaternion().w(q.w());
+      m->quaternion().x(q.x());
+      m->quaternion().y(q.y());
+      m->quaternion().z(q.z());
       hmd->publish(std::move(m));
       std::this_thread::sleep_for(16ms);
     }
@@ -114,7 +114,7 @@ TEST(PtruSim, HeadCommandsMoveTheSimulatedHeadAndTheHeadImuAgrees) {
     ASSERT_TRUE(state);
     // The body faces east (yaw 0) at the start, so the head IMU's orientation is the head's in
     // base_link, up to the BNO055's slowly wandering heading.
-    const double imu_error = angle_between(*imu, q) * 180 / M_PI;
+    const double imu_error = imu->angularDistance(q) * 180 / M_PI;
     std::printf(
         "head (%.2f, %.2f, %.2f) rad: the head IMU is %.2f deg from the request, ptru/state %.2f "
         "deg\n",

@@ -110,23 +110,23 @@ int main(int argc, char** argv) {
       });
   runtime.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
-  const Quat target = orientation_of({pan, tilt, roll});
+  const Eigen::Quaterniond target = orientation_of({pan, tilt, roll});
   const auto started = std::chrono::steady_clock::now();
   double next_print = 1.0;
   for (;;) {
     const double t =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (g_stop || t > seconds) break;
-    const Quat q = trace.empty()
-                       ? target
-                       : orientation_at(trace, trace.front().t +
-                                                   std::fmod(t, trace.back().t - trace.front().t));
+    const Eigen::Quaterniond q =
+        trace.empty() ? target
+                      : orientation_at(trace, trace.front().t +
+                                                  std::fmod(t, trace.back().t - trace.front().t));
     auto m = std::make_unique<geometry_msgs::msg::QuaternionStamped>();
     mavi::stamp(m->header(), ctx.now(), "base_link");
-    m->quaternion().w(q.w);
-    m->quaternion().x(q.x);
-    m->quaternion().y(q.y);
-    m->quaternion().z(q.z);
+    m->quaternion().w(q.w());
+    m->quaternion().x(q.x());
+    m->quaternion().y(q.y());
+    m->quaternion().z(q.z());
     hmd->publish(std::move(m));
     if (t >= next_print) {
       next_print += 1.0;

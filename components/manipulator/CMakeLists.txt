@@ -1,12 +1,13 @@
 # The cylindrical arm. Library (no DDS): analytic IK/FK, the Jacobian, a numeric IK for comparison,
 # Cartesian and joint paths, the statics (currents to the tool's wrench), the tool frame, the
-# grippers' logic and the 100 Hz arm controller; Eigen in the .cpp files only.
+# grippers' logic and the 100 Hz arm controller; Eigen in the .cpp files, and Eigen's quaternion in
+# tool_frame.hpp.
 # component/: mavi::Manipulator (link whole).
 find_path(MAVI_EIGEN_INCLUDE_DIR Eigen/Dense PATH_SUFFIXES eigen3 REQUIRED)
 add_library(mavi_manipulator_core STATIC src/arm_kinematics.cpp src/cartesian_path.cpp src/numeric_ik.cpp
   src/arm_description.cpp src/arm_statics.cpp src/tool_frame.cpp src/gripper_control.cpp src/arm_controller.cpp)
 target_include_directories(mavi_manipulator_core PUBLIC include)
-target_include_directories(mavi_manipulator_core SYSTEM PRIVATE ${MAVI_EIGEN_INCLUDE_DIR})
+target_include_directories(mavi_manipulator_core SYSTEM PUBLIC ${MAVI_EIGEN_INCLUDE_DIR})
 target_compile_options(mavi_manipulator_core PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_manipulator_core PRIVATE yaml-cpp)
 

@@ -1,20 +1,23 @@
-# The pan-tilt-roll head. Library (no DDS): rotations, the HMD-to-PTRU mapping, head-motion
-# prediction, trace replay, re-projection, the servo-latency estimate. tools/: mavi_head_eval.
+# The pan-tilt-roll head. Library (no DDS; quaternions are Eigen's): rotations, the HMD-to-PTRU
+# mapping, head-motion prediction, trace replay, re-projection, the servo-latency estimate.
+# tools/: mavi_head_eval.
+find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(mavi_ptru_core STATIC src/rotation.cpp src/head_mapping.cpp src/head_prediction.cpp src/head_trace.cpp
   src/reprojection.cpp src/latency_estimator.cpp)
 target_include_directories(mavi_ptru_core PUBLIC include)
 target_compile_options(mavi_ptru_core PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_ptru_core PUBLIC Eigen3::Eigen)
 
 add_executable(mavi_head_eval tools/head_eval_main.cpp)
 target_compile_options(mavi_head_eval PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_head_eval PRIVATE mavi_ptru_core)
 target_compile_definitions(mavi_head_eval PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-mavi_add_test(ptru_test SOURCES test/head_mapping_test.cpp test/head_prediction_test.cpp test/reprojection_test.cpp
+mavi_add_test(ptru_test SOURCES test/rotation_test.cpp test/head_mapping_test.cpp test/head_prediction_test.cpp test/reprojection_test.cpp
   test/latency_estimator_test.cpp LIBS mavi_ptru_core)
 target_compile_definitions(ptru_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # mavi::Ptru (robot) and mavi::HeadsetView (client; OpenCV for JPEG and PNG, in its .cpp only).
 add_library(mavi_ptru STATIC component/ptru_component.cpp component/headset_view_component.cpp)
 target_compile_options(mavi_ptru PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_ptru PUBLIC mavi_ptru_core mavi_dcm_protocol mavi_runtime mavi_msgs PRIVATE mavi_opencv)
+target_link_libraries(mavi_ptru PUBLIC mavi_ptru_core mavi_dcm_protocol mavi_runtime mavi_msgs PRIVATE mavi_geometry mavi_opencv)

@@ -137,8 +137,9 @@ class StereoCameraComponent : public Component {
       return;
     }
     // The head's orientation in base_link, as the PTRU stacks its joints.
-    const ptru::Quat q = ptru::orientation_of({head_[0], head_[1], head_[2]});
-    publisher_->publish(std::move(left), std::move(right), context().now(), {q.w, q.x, q.y, q.z});
+    const Eigen::Quaterniond q = ptru::orientation_of({head_[0], head_[1], head_[2]});
+    publisher_->publish(std::move(left), std::move(right), context().now(),
+                        {q.w(), q.x(), q.y(), q.z()});
   }
 
   std::unique_ptr<VideoCaptureSource> source_;

@@ -438,17 +438,17 @@ void ManipulatorComponent::cycle() {
     wrench->wrench().torque().z(t[2]);
     wrench_->publish(std::move(wrench));
     Vec3 position;
-    Quat q;
+    Eigen::Quaterniond q;
     base_from_arm_pose(arm_.mount, controller_.measured_pose(), position, q);
     auto pose = std::make_unique<geometry_msgs::msg::PoseStamped>();
     stamp(pose->header(), context().now(), "base_link");
     pose->pose().position().x(position[0]);
     pose->pose().position().y(position[1]);
     pose->pose().position().z(position[2]);
-    pose->pose().orientation().w(q.w);
-    pose->pose().orientation().x(q.x);
-    pose->pose().orientation().y(q.y);
-    pose->pose().orientation().z(q.z);
+    pose->pose().orientation().w(q.w());
+    pose->pose().orientation().x(q.x());
+    pose->pose().orientation().y(q.y());
+    pose->pose().orientation().z(q.z());
     tool_pose_->publish(std::move(pose));
   } else if (!warned_stale_ && !waiting) {
     warned_stale_ = true;

@@ -10,12 +10,6 @@ bool finite(const Vec3& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-Quat multiply(const Quat& a, const Quat& b) {
-  return {
-      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
-
 }  // namespace
 
 Vec3 to_arm_frame(const ArmMount& m, const Vec3& v) {
@@ -28,11 +22,12 @@ Vec3 to_base_frame(const ArmMount& m, const Vec3& v) {
   return {c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]};
 }
 
-std::optional<ArmPose> arm_pose_from_base(const ArmMount& m, const Vec3& position, const Quat& q) {
-  if (!finite(position) || !std::isfinite(q.w + q.x + q.y + q.z)) return std::nullopt;
-  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+std::optional<ArmPose> arm_pose_from_base(const ArmMount& m, const Vec3& position,
+                                          const Eigen::Quaterniond& q) {
+  if (!finite(position) || !q.coeffs().allFinite()) return std::nullopt;
+  const double n = q.norm();
   if (n < 0.9 || n > 1.1) return std::nullopt;
-  const double w = q.w / n, x = q.x / n, y = q.y / n, z = q.z / n;
+  const double w = q.w() / n, x = q.x() / n, y = q.y() / n, z = q.z() / n;
   // The rotation matrix's entries that the angles need.
   const double r00 = 1 - 2 * (y * y + z * z), r10 = 2 * (x * y + w * z);
   const double r20 = 2 * (x * z - w * y), r21 = 2 * (y * z + w * x), r22 = 1 - 2 * (x * x + y * y);
@@ -48,14 +43,15 @@ std::optional<ArmPose> arm_pose_from_base(const ArmMount& m, const Vec3& positio
   return out;
 }
 
-void base_from_arm_pose(const ArmMount& m, const ArmPose& p, Vec3& position, Quat& orientation) {
+void base_from_arm_pose(const ArmMount& m, const ArmPose& p, Vec3& position,
+                        Eigen::Quaterniond& orientation) {
   const Vec3 v = to_base_frame(m, {p.x, p.y, p.z});
   position = {v[0] + m.x, v[1] + m.y, v[2] + m.z};
   const double yaw = p.yaw + m.yaw;
-  const Quat qz{std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
-  const Quat qy{std::cos(-p.pitch / 2), 0, std::sin(-p.pitch / 2), 0};
-  const Quat qx{std::cos(p.roll / 2), std::sin(p.roll / 2), 0, 0};
-  orientation = multiply(multiply(qz, qy), qx);
+  const Eigen::Quaterniond qz{std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
+  const Eigen::Quaterniond qy{std::cos(-p.pitch / 2), 0, std::sin(-p.pitch / 2), 0};
+  const Eigen::Quaterniond qx{std::cos(p.roll / 2), std::sin(p.roll / 2), 0, 0};
+  orientation = qz * qy * qx;
 }
 
 std::optional<AngleRates> angle_rates(const ArmPose& p, const Vec3& w) {

@@ -16,7 +16,7 @@ TEST(ToolFrame, PoseToQuaternionAndBackIsTheIdentity) {
   for (int i = 0; i < 10000; ++i) {
     const ArmPose p{u(rng), u(rng), u(rng), 1.5 * u(rng), M_PI * u(rng), 3.1 * u(rng)};
     Vec3 position;
-    Quat q;
+    Eigen::Quaterniond q;
     base_from_arm_pose(mount, p, position, q);
     const auto back = arm_pose_from_base(mount, position, q);
     ASSERT_TRUE(back);
@@ -31,10 +31,10 @@ TEST(ToolFrame, PoseToQuaternionAndBackIsTheIdentity) {
 TEST(ToolFrame, TheToolAxisPointsAlongYawAndUpWithPitch) {
   // Pitch 30° up, yaw 90°: the tool's x axis, R·(1,0,0), is (0, cos 30°, sin 30°).
   Vec3 position;
-  Quat q;
+  Eigen::Quaterniond q;
   base_from_arm_pose({0, 0, 0, 0}, {0, 0, 0, M_PI / 6, M_PI / 2, 0}, position, q);
-  const double x = 1 - 2 * (q.y * q.y + q.z * q.z), y = 2 * (q.x * q.y + q.w * q.z),
-               z = 2 * (q.x * q.z - q.w * q.y);
+  const double x = 1 - 2 * (q.y() * q.y() + q.z() * q.z()), y = 2 * (q.x() * q.y() + q.w() * q.z()),
+               z = 2 * (q.x() * q.z() - q.w() * q.y());
   EXPECT_NEAR(x, 0.0, 1e-12);
   EXPECT_NEAR(y, std::cos(M_PI / 6), 1e-12);
   EXPECT_NEAR(z, 0.5, 1e-12);
@@ -54,14 +54,12 @@ TEST(ToolFrame, AngleRatesMatchTheOrientationsDerivative) {
   const auto rates = angle_rates(p, w);
   ASSERT_TRUE(rates);
   Vec3 position;
-  Quat q;
+  Eigen::Quaterniond q;
   base_from_arm_pose({0, 0, 0, 0}, p, position, q);
   const double dt = 1e-6, n = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   const double h = std::sin(n * dt / 2) / n;
-  const Quat d{std::cos(n * dt / 2), w[0] * h, w[1] * h, w[2] * h};
-  const Quat turned{
-      d.w * q.w - d.x * q.x - d.y * q.y - d.z * q.z, d.w * q.x + d.x * q.w + d.y * q.z - d.z * q.y,
-      d.w * q.y - d.x * q.z + d.y * q.w + d.z * q.x, d.w * q.z + d.x * q.y - d.y * q.x + d.z * q.w};
+  const Eigen::Quaterniond d{std::cos(n * dt / 2), w[0] * h, w[1] * h, w[2] * h};
+  const Eigen::Quaterniond turned = d * q;
   const auto after = arm_pose_from_base({0, 0, 0, 0}, position, turned);
   ASSERT_TRUE(after);
   EXPECT_NEAR((after->pitch - p.pitch) / dt, rates->pitch, 1e-4);

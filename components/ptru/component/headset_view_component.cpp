@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
+#include "mavi/geometry/time_conversions.hpp"
 #include "mavi/ptru/head_prediction.hpp"
 #include "mavi/ptru/reprojection.hpp"
 #include "mavi/runtime/component.hpp"
@@ -32,8 +33,6 @@
 
 namespace mavi::ptru {
 namespace {
-
-double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
 
 struct Picture {
   double stamp = -1;
@@ -59,8 +58,8 @@ class HeadsetViewComponent : public Component {
   double display_latency_s_;
   bool reproject_;
   Picture left_, right_;
-  std::map<double, Quat> captures_;  // stamp -> head orientation, the last second
-  Quat last_display_;
+  std::map<double, Eigen::Quaterniond> captures_;  // stamp -> head orientation, the last second
+  Eigen::Quaterniond last_display_ = Eigen::Quaterniond::Identity();
   double latency_sum_ = 0;
   int latency_count_ = 0;
   std::uint64_t cycles_ = 0, shown_ = 0;
@@ -188,10 +187,10 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
       "stereo/capture_orientation", Qos::sensor_data(),
       [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
-        const Quat quat{q.w(), q.x(), q.y(), q.z()};
-        if (!finite(quat) || norm(quat) < 0.5) return;
+        const Eigen::Quaterniond quat{q.w(), q.x(), q.y(), q.z()};
+        if (!quat.coeffs().allFinite() || quat.norm() < 0.5) return;
         const double t = seconds(m->header().stamp());
-        captures_[t] = normalized(quat);
+        captures_[t] = canonical(quat);
         while (!captures_.empty() && captures_.begin()->first < t - 1.0)
           captures_.erase(captures_.begin());
       }));
@@ -240,9 +239,9 @@ void HeadsetViewComponent::show() {
   // The head's orientation when the left picture was taken (the pair shares its stamp).
   const auto capture = captures_.find(left_.stamp);
   if (capture == captures_.end()) return;
-  const Quat display = reproject_ && !hmd_->empty()
-                           ? hmd_->predict(now + display_latency_s_ - hmd_->last_time())
-                           : capture->second;
+  const Eigen::Quaterniond display =
+      reproject_ && !hmd_->empty() ? hmd_->predict(now + display_latency_s_ - hmd_->last_time())
+                                   : capture->second;
   last_display_ = display;
   for (const bool right : {false, true}) {
     const Picture& p = right ? right_ : left_;
@@ -271,7 +270,7 @@ void HeadsetViewComponent::show() {
   ++shown_;
   context().diagnostics().set_value("uncovered_share", uncovered_);
   context().diagnostics().set_value("reprojected_deg",
-                                    angle_between(capture->second, display) * 180 / M_PI);
+                                    capture->second.angularDistance(display) * 180 / M_PI);
 }
 
 static const RegisterComponent<HeadsetViewComponent> kRegistration{"mavi::HeadsetView"};

@@ -16,6 +16,7 @@
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
 #include "mavi/dcm/bus_layout.hpp"
+#include "mavi/geometry/time_conversions.hpp"
 #include "mavi/ptru/head_mapping.hpp"
 #include "mavi/ptru/head_prediction.hpp"
 #include "mavi/ptru/latency_estimator.hpp"
@@ -33,14 +34,12 @@ namespace {
 
 constexpr const char* kJoints[3] = {"ptru_pan", "ptru_tilt", "ptru_roll"};
 
-double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
-
 template <class Q>
-void write(Q& out, const Quat& q) {
-  out.w(q.w);
-  out.x(q.x);
-  out.y(q.y);
-  out.z(q.z);
+void write(Q& out, const Eigen::Quaterniond& q) {
+  out.w(q.w());
+  out.x(q.x());
+  out.y(q.y());
+  out.z(q.z());
 }
 
 }  // namespace
@@ -61,7 +60,7 @@ class PtruComponent : public Component {
   double fixed_latency_s_, hmd_timeout_s_, default_servo_s_, default_downlink_s_;
   std::optional<double> downlink_s_;
   std::optional<double> last_sample_received_;
-  Quat requested_;
+  Eigen::Quaterniond requested_ = Eigen::Quaterniond::Identity();
   std::optional<PtruAngles> measured_;
   PtruAngles commanded_;
   bool holding_ = true;
@@ -155,7 +154,7 @@ PtruComponent::PtruComponent(ComponentContext& context)
       "hmd/orientation", Qos::sensor_data(),
       [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
-        const Quat quat{q.w(), q.x(), q.y(), q.z()};
+        const Eigen::Quaterniond quat{q.w(), q.x(), q.y(), q.z()};
         const std::string& frame = m->header().frame_id();
         if ((!frame.empty() && frame != "base_link") || !command_for(quat, limits_)) {
           if (refused_++ % 100 == 0) {
@@ -171,7 +170,7 @@ PtruComponent::PtruComponent(ComponentContext& context)
         const std::uint64_t before = predictor_->rejected();
         predictor_->add(seconds(m->header().stamp()), quat);
         if (predictor_->rejected() != before) return;  // out of order: a late duplicate
-        requested_ = normalized(quat);
+        requested_ = canonical(quat);
         last_sample_received_ = now_s();
       });
   joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
@@ -203,7 +202,7 @@ void PtruComponent::cycle() {
   const double downlink = downlink_s_.value_or(default_downlink_s_);
   const bool fresh = last_sample_received_ && now - *last_sample_received_ <= hmd_timeout_s_;
   double uplink = 0, latency = 0;
-  Quat target = orientation_of(commanded_);
+  Eigen::Quaterniond target = orientation_of(commanded_);
   if (fresh && !predictor_->empty()) {
     // The newest sample's age on this clock (the hosts' clocks are to be synchronized, chrony or
     // PTP; an unsynchronized age is clamped to something plausible rather than trusted).

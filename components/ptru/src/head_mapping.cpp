@@ -5,13 +5,13 @@
 
 namespace mavi::ptru {
 
-Quat orientation_of(const PtruAngles& a) {
-  return normalized(about_z(a.pan) * about_y(a.tilt) * about_x(a.roll));
+Eigen::Quaterniond orientation_of(const PtruAngles& a) {
+  return canonical(about_z(a.pan) * about_y(a.tilt) * about_x(a.roll));
 }
 
-PtruAngles angles_of(const Quat& q_in) {
-  const Quat q = normalized(q_in);
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
+PtruAngles angles_of(const Eigen::Quaterniond& q_in) {
+  const Eigen::Quaterniond q = canonical(q_in);
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const double r00 = 1 - 2 * (y * y + z * z), r10 = 2 * (x * y + w * z), r20 = 2 * (x * z - w * y);
   const double r21 = 2 * (y * z + w * x), r22 = 1 - 2 * (x * x + y * y);
   const double r01 = 2 * (x * y - w * z), r11 = 1 - 2 * (x * x + z * z);
@@ -39,12 +39,12 @@ double saturate(double a, double lower, double upper, double knee) {
   return lower <= 0 ? -side(-a, -lower) : lower;
 }
 
-std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& limits,
-                                       const PtruAngles& current) {
-  if (!finite(requested)) return std::nullopt;
-  const double n = norm(requested);
+std::optional<HeadCommand> command_for(const Eigen::Quaterniond& requested,
+                                       const PtruLimits& limits, const PtruAngles& current) {
+  if (!requested.coeffs().allFinite()) return std::nullopt;
+  const double n = requested.norm();
   if (n < 0.5 || n > 2.0) return std::nullopt;
-  const Quat q = normalized(requested);
+  const Eigen::Quaterniond q = canonical(requested);
   PtruAngles wanted = angles_of(q);
   // The pan the short way round: among pan, pan ± 2π, one the joint can reach nearest to where it
   // is; if none can (the head looks behind the robot), the one whose saturated value is nearest, so
@@ -69,7 +69,7 @@ std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& 
   c.angles.roll = saturate(wanted.roll, limits.lower.roll, limits.upper.roll, limits.knee);
   c.achieved = orientation_of(c.angles);
   c.view_error = view_angle(q, c.achieved);
-  c.rotation_error = angle_between(q, c.achieved);
+  c.rotation_error = q.angularDistance(c.achieved);
   c.saturated = c.rotation_error > 1e-9;
   return c;
 }

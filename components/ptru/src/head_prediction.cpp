@@ -47,8 +47,8 @@ std::vector<TraceSample> dejittered(const std::vector<TraceSample>& trace, std::
   return out;
 }
 
-void HeadPredictor::add(double t, const Quat& q) {
-  if (!finite(q) || !std::isfinite(t) || norm(q) < 0.5) {
+void HeadPredictor::add(double t, const Eigen::Quaterniond& q) {
+  if (!q.coeffs().allFinite() || !std::isfinite(t) || q.norm() < 0.5) {
     ++rejected_;
     return;
   }
@@ -71,15 +71,15 @@ void HeadPredictor::add(double t, const Quat& q) {
   if (stamps_.size() > std::max<std::size_t>(dejitter_samples_, 1)) stamps_.pop_front();
   const double clock = dejittered_stamp(stamps_, dejitter_samples_);
   samples_.push_back(
-      {samples_.empty() ? clock : std::max(clock, samples_.back().t + 1e-6), normalized(q)});
+      {samples_.empty() ? clock : std::max(clock, samples_.back().t + 1e-6), canonical(q)});
   while (samples_.size() > 2 && t - samples_.front().t > keep_s_) samples_.pop_front();
 }
 
-Quat HeadPredictor::predict(double horizon) const {
-  if (samples_.empty()) return {};
+Eigen::Quaterniond HeadPredictor::predict(double horizon) const {
+  if (samples_.empty()) return Eigen::Quaterniond::Identity();
   // The horizon counts from the stamp as received; the motion, from the de-jittered one.
-  return normalized(exp_map(extrapolate(horizon + stamps_.back() - samples_.back().t)) *
-                    samples_.back().q);
+  return canonical(exp_map(extrapolate(horizon + stamps_.back() - samples_.back().t)) *
+                   samples_.back().q);
 }
 
 namespace {
@@ -94,7 +94,9 @@ class Hold : public HeadPredictor {
 };
 
 // r_i = log(q_i · q_last⁻¹): where sample i is, seen from the newest, in the reference frame.
-Vec3 relative(const Quat& q, const Quat& last) { return log_map(q * conjugate(last)); }
+Vec3 relative(const Eigen::Quaterniond& q, const Eigen::Quaterniond& last) {
+  return log_map(q * last.conjugate());
+}
 
 class ConstantVelocity : public HeadPredictor {
  public:
@@ -175,20 +177,20 @@ class DampedVelocity : public HeadPredictor {
 
 // The orientation at t from samples in time order (slerp; clamped to the ends).
 template <class Samples>
-Quat at_time(const Samples& samples, double t) {
+Eigen::Quaterniond at_time(const Samples& samples, double t) {
   if (t <= samples.front().t) return samples.front().q;
   if (t >= samples.back().t) return samples.back().q;
   const auto it = std::upper_bound(samples.begin(), samples.end(), t,
                                    [](double v, const auto& s) { return v < s.t; });
   const auto& b = *it;
   const auto& a = *(it - 1);
-  return slerp(a.q, b.q, (t - a.t) / (b.t - a.t));
+  return a.q.slerp((t - a.t) / (b.t - a.t), b.q);
 }
 
 // r_1 … r_N: the head 1 … N lags before `t_last`, seen from the orientation at t_last.
 template <class Samples>
-std::vector<double> lagged(const Samples& samples, double t_last, const Quat& last, double lag,
-                           std::size_t order) {
+std::vector<double> lagged(const Samples& samples, double t_last, const Eigen::Quaterniond& last,
+                           double lag, std::size_t order) {
   std::vector<double> r(3 * order);
   for (std::size_t i = 0; i < order; ++i) {
     const Vec3 v = relative(at_time(samples, t_last - static_cast<double>(i + 1) * lag), last);
@@ -200,7 +202,7 @@ std::vector<double> lagged(const Samples& samples, double t_last, const Quat& la
 // The frame the anisotropic predictor works in: turned about the vertical so that x is the newest
 // line of sight's heading (yaw axis z, pitch about y, roll about x, roughly): heads turn
 // differently about the vertical than up and down.
-double heading_of(const Quat& q) {
+double heading_of(const Eigen::Quaterniond& q) {
   const Vec3 s = rotate(q, {1, 0, 0});
   return std::atan2(s[1], s[0]);
 }

@@ -15,7 +15,7 @@ HeadTrace load_head_trace(const std::string& path) {
   std::string line;
   int number = 0;
   std::size_t columns = 0;
-  const Quat P{0.5, -0.5, 0.5, -0.5};
+  const Eigen::Quaterniond P{0.5, -0.5, 0.5, -0.5};
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
@@ -37,11 +37,12 @@ HeadTrace load_head_trace(const std::string& path) {
       fail(std::to_string(v.size()) +
            " columns: expected 5 (t, qw, qx, qy, qz) or 8 (t, qx, qy, qz, qw, vx, vy, vz)");
     }
-    Quat q = columns == 5 ? Quat{v[1], v[2], v[3], v[4]} : Quat{v[4], v[1], v[2], v[3]};
-    if (std::fabs(norm(q) - 1) > 0.05) fail("the quaternion is not of unit length");
-    q = normalized(q);
+    Eigen::Quaterniond q = columns == 5 ? Eigen::Quaterniond{v[1], v[2], v[3], v[4]}
+                                        : Eigen::Quaterniond{v[4], v[1], v[2], v[3]};
+    if (std::fabs(q.norm() - 1) > 0.05) fail("the quaternion is not of unit length");
+    q = canonical(q);
     if (columns == 8) {
-      q = normalized(P * q * conjugate(P));
+      q = canonical(P * q * P.conjugate());
       const Vec3 sight = rotate(q, {1, 0, 0});
       if (std::hypot(std::hypot(sight[0] - v[7], sight[1] + v[5]), sight[2] - v[6]) > 0.01) {
         fail(
@@ -55,21 +56,22 @@ HeadTrace load_head_trace(const std::string& path) {
   return trace;
 }
 
-Quat orientation_at(const HeadTrace& trace, double t) {
+Eigen::Quaterniond orientation_at(const HeadTrace& trace, double t) {
   if (t <= trace.front().t) return trace.front().q;
   if (t >= trace.back().t) return trace.back().q;
   const auto it = std::upper_bound(trace.begin(), trace.end(), t,
                                    [](double v, const TraceSample& s) { return v < s.t; });
   const TraceSample& b = *it;
   const TraceSample& a = *(it - 1);
-  return slerp(a.q, b.q, (t - a.t) / (b.t - a.t));
+  return a.q.slerp((t - a.t) / (b.t - a.t), b.q);
 }
 
-double uncovered_share(const Quat& view, const Quat& camera, const ReplayOptions& o) {
+double uncovered_share(const Eigen::Quaterniond& view, const Eigen::Quaterniond& camera,
+                       const ReplayOptions& o) {
   // A 15 × 15 grid of directions over the display's square view.
   constexpr int kGrid = 15;
   const double half = std::tan(o.display_fov / 2);
-  const Quat to_camera = conjugate(camera) * view;
+  const Eigen::Quaterniond to_camera = camera.conjugate() * view;
   int outside = 0;
   for (int i = 0; i < kGrid; ++i) {
     for (int j = 0; j < kGrid; ++j) {
@@ -123,7 +125,7 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
                                 "' is unknown, or has no coefficients (linear)");
   // Robot side at 100 Hz: what the PTRU does, kept for the pictures' capture times.
   constexpr double kDt = 0.01;
-  std::vector<Quat> raw_head, pred_head;  // the head's orientation at t0 + k·kDt
+  std::vector<Eigen::Quaterniond> raw_head, pred_head;  // the head's orientation at t0 + k·kDt
   const double t0 = trace.front().t;
   PtruModel raw_model, pred_model;
   const auto first = command_for(trace.front().q, o.limits);
@@ -151,10 +153,10 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
     raw_head.push_back(orientation_of(raw_model.now));
     pred_head.push_back(orientation_of(pred_model.now));
   }
-  const auto head_at = [&](const std::vector<Quat>& h, double t) {
+  const auto head_at = [&](const std::vector<Eigen::Quaterniond>& h, double t) {
     const double x = std::clamp((t - t0) / kDt, 0.0, static_cast<double>(h.size() - 1));
     const auto i = std::min(static_cast<std::size_t>(x), h.size() - 1);
-    return i + 1 < h.size() ? slerp(h[i], h[i + 1], x - static_cast<double>(i)) : h[i];
+    return i + 1 < h.size() ? h[i].slerp(x - static_cast<double>(i), h[i + 1]) : h[i];
   };
   // Display side, at every sample of the trace.
   std::vector<double> raw, pred, reproj, uncovered, range;
@@ -165,12 +167,13 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& o) {
       ++client_fed;
     }
     if (s.t - t0 < o.warm_up || client->empty()) continue;
-    const Quat shown_raw = head_at(raw_head, s.t - down), captured = head_at(pred_head, s.t - down);
+    const Eigen::Quaterniond shown_raw = head_at(raw_head, s.t - down),
+                             captured = head_at(pred_head, s.t - down);
     const auto best = command_for(s.q, o.limits);  // what the PTRU could show of this head at best
     range.push_back(best->view_error * 180 / M_PI);
     raw.push_back(view_angle(s.q, shown_raw) * 180 / M_PI);
     pred.push_back(view_angle(s.q, captured) * 180 / M_PI);
-    const Quat expected = client->predict(s.t - client->last_time());
+    const Eigen::Quaterniond expected = client->predict(s.t - client->last_time());
     reproj.push_back(view_angle(s.q, expected) * 180 / M_PI);
     uncovered.push_back(uncovered_share(expected, captured, o));
   }

@@ -41,11 +41,11 @@ void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double
 }  // namespace
 
 double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam,
-                 const Quat& capture, const Quat& display, const Intrinsics& view,
-                 std::vector<std::uint8_t>& out) {
+                 const Eigen::Quaterniond& capture, const Eigen::Quaterniond& display,
+                 const Intrinsics& view, std::vector<std::uint8_t>& out) {
   out.assign(static_cast<std::size_t>(view.width) * view.height * 3, 0);
   // The rotation from the display head's frame into the capture head's, as optical-frame columns.
-  const Quat rel = normalized(conjugate(capture) * display);
+  const Eigen::Quaterniond rel = canonical(capture.conjugate() * display);
   Vec3 col[3];
   for (int i = 0; i < 3; ++i) {
     Vec3 e{0, 0, 0};

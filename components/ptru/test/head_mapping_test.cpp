@@ -25,7 +25,7 @@ std::array<double, 9> matrix(const PtruAngles& a) {
           cy * cx};
 }
 
-std::array<double, 9> matrix(const Quat& q) {
+std::array<double, 9> matrix(const Eigen::Quaterniond& q) {
   std::array<double, 9> m{};
   for (int c = 0; c < 3; ++c) {
     Vec3 e{0, 0, 0};
@@ -44,7 +44,7 @@ TEST(HeadMapping, AnglesToOrientationAndBackIsTheIdentityWithinTheLimits) {
   for (int i = 0; i < 100000; ++i) {
     const PtruAngles a{0.9 * limits.upper.pan * u(rng), 0.9 * limits.upper.tilt * u(rng),
                        0.9 * limits.upper.roll * u(rng)};
-    const Quat q = orientation_of(a);
+    const Eigen::Quaterniond q = orientation_of(a);
     // The chain order: the quaternion is the matrices' product Rz · Ry · Rx.
     const auto m1 = matrix(a), m2 = matrix(q);
     for (std::size_t k = 0; k < 9; ++k) ASSERT_NEAR(m1[k], m2[k], 1e-12);
@@ -63,14 +63,14 @@ TEST(HeadMapping, ThePapersFormulaIsTheOtherOrder) {
   // A large pan, tilt and roll: the paper's decomposition (R = Rx(ψ) Ry(φ) Rz(θ)) of the head's
   // orientation gives angles that, stacked as MAVI's chain stacks them, point elsewhere.
   const PtruAngles a{0.8, 0.5, 0.4};
-  const Quat q = orientation_of(a);
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
+  const Eigen::Quaterniond q = orientation_of(a);
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const double theta = std::atan2(-2 * (x * y - w * z), w * w + x * x - y * y - z * z);
   const double phi = std::asin(2 * (x * z + w * y));
   const double psi = std::atan2(-2 * (y * z - w * x), w * w - x * x - y * y + z * z);
-  const Quat xyz = about_x(psi) * about_y(phi) * about_z(theta);
-  EXPECT_LT(angle_between(q, xyz), 1e-9) << "the paper's formula is exact for its own order";
-  EXPECT_GT(angle_between(q, orientation_of({theta, phi, psi})), 0.05)
+  const Eigen::Quaterniond xyz = about_x(psi) * about_y(phi) * about_z(theta);
+  EXPECT_LT(q.angularDistance(xyz), 1e-9) << "the paper's formula is exact for its own order";
+  EXPECT_GT(q.angularDistance(orientation_of({theta, phi, psi})), 0.05)
       << "but not for a pan-tilt-roll head";
 }
 
@@ -79,11 +79,11 @@ TEST(HeadMapping, GimbalLockGivesTheWholeTurnToThePan) {
   open.lower = {-3.2, -1.6, -3.2};
   open.upper = {3.2, 1.6, 3.2};
   for (const double tilt : {M_PI / 2, -M_PI / 2}) {
-    const Quat q = orientation_of({0.7, tilt, 0.3});
+    const Eigen::Quaterniond q = orientation_of({0.7, tilt, 0.3});
     const PtruAngles a = angles_of(q);
     EXPECT_EQ(a.roll, 0.0);
     EXPECT_NEAR(std::fabs(a.tilt), M_PI / 2, 1e-6);
-    EXPECT_LT(angle_between(q, orientation_of(a)), 1e-6)
+    EXPECT_LT(q.angularDistance(orientation_of(a)), 1e-6)
         << "the same orientation, with the free angle in the pan";
   }
 }
@@ -115,8 +115,8 @@ TEST(HeadMapping, NonFiniteOrDegenerateQuaternionsAreRefusedAndOthersNormalized)
   EXPECT_FALSE(command_for({std::numeric_limits<double>::quiet_NaN(), 0, 0, 0}, limits));
   EXPECT_FALSE(command_for({0, 0, 0, 0}, limits));
   EXPECT_FALSE(command_for({std::numeric_limits<double>::infinity(), 0, 0, 0}, limits));
-  const Quat q = orientation_of({0.3, 0.2, 0.1});
-  const auto c = command_for({1.5 * q.w, 1.5 * q.x, 1.5 * q.y, 1.5 * q.z}, limits);
+  const Eigen::Quaterniond q = orientation_of({0.3, 0.2, 0.1});
+  const auto c = command_for({1.5 * q.w(), 1.5 * q.x(), 1.5 * q.y(), 1.5 * q.z()}, limits);
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->angles.pan, 0.3, 1e-9);
 }

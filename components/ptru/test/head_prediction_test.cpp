@@ -14,15 +14,15 @@ const std::string kSource = MAVI_SOURCE_DIR;
 
 TEST(HeadPrediction, ConstantVelocityIsExactOnAConstantRateRotation) {
   const Vec3 omega{0.3, -0.8, 1.1};  // rad/s, any axis
-  const Quat start = orientation_of({0.2, -0.1, 0.05});
+  const Eigen::Quaterniond start = orientation_of({0.2, -0.1, 0.05});
   auto p = make_predictor("constant_velocity");
   for (int i = 0; i <= 30; ++i) {
     const double t = i / 60.0;
     p->add(t, exp_map({omega[0] * t, omega[1] * t, omega[2] * t}) * start);
   }
   const double t = 30 / 60.0 + 0.1;
-  const Quat truth = exp_map({omega[0] * t, omega[1] * t, omega[2] * t}) * start;
-  EXPECT_LT(angle_between(p->predict(0.1), truth), 1e-9);
+  const Eigen::Quaterniond truth = exp_map({omega[0] * t, omega[1] * t, omega[2] * t}) * start;
+  EXPECT_LT(p->predict(0.1).angularDistance(truth), 1e-9);
 }
 
 TEST(HeadPrediction, BadSamplesAreIgnored) {
@@ -32,7 +32,7 @@ TEST(HeadPrediction, BadSamplesAreIgnored) {
   p->add(0.1, {std::numeric_limits<double>::quiet_NaN(), 0, 0, 0});
   p->add(0.2, {0, 0, 0, 0});
   EXPECT_EQ(p->rejected(), 3u);
-  EXPECT_LT(angle_between(p->predict(0.1), {1, 0, 0, 0}), 1e-12);
+  EXPECT_LT(p->predict(0.1).angularDistance(Eigen::Quaterniond::Identity()), 1e-12);
   EXPECT_EQ(make_predictor("telepathy"), nullptr);
   EXPECT_EQ(make_predictor("linear"), nullptr) << "the linear predictor needs its coefficients";
 }
@@ -43,7 +43,7 @@ TEST(HeadPrediction, AClockThatStartsAgainStartsTheHistoryAgain) {
   p->add(0.5, {1, 0, 0, 0});  // the client restarted: its clock is back near zero
   p->add(0.5 + 1 / 60.0, exp_map({0, 0, -0.01}));
   EXPECT_NEAR(p->last_time(), 0.5 + 1 / 60.0, 1e-12);
-  EXPECT_LT(angle_between(p->predict(1 / 60.0), exp_map({0, 0, -0.02})), 1e-9)
+  EXPECT_LT(p->predict(1 / 60.0).angularDistance(exp_map({0, 0, -0.02})), 1e-9)
       << "the velocity of the new samples";
 }
 
@@ -78,7 +78,7 @@ TEST(HeadPrediction, AFittedLinearPredictorReproducesAConstantRateRotation) {
   for (int i = 0; i < 300; ++i)
     p->add(trace[static_cast<std::size_t>(i)].t, trace[static_cast<std::size_t>(i)].q);
   const double t = trace[299].t + 0.1;
-  EXPECT_LT(angle_between(p->predict(0.1), exp_map({0.0, 0.2 * t, 0.9 * t})), 1e-4);
+  EXPECT_LT(p->predict(0.1).angularDistance(exp_map({0.0, 0.2 * t, 0.9 * t})), 1e-4);
 }
 
 // Stamps of a 60 Hz HMD read with up to ±1 ms of jitter and kept to whole milliseconds, as in the
@@ -126,8 +126,8 @@ TEST(HeadPrediction, ConstantVelocityFromJitteredStampsIsCloserWithTheClockEstim
       predictor->add(t[i], exp_map({omega[0] * truth_t, omega[1] * truth_t, omega[2] * truth_t}));
       if (i < 30) continue;
       const double at = truth_t + 0.1;
-      error[window ? 1 : 0] += angle_between(
-          predictor->predict(0.1), exp_map({omega[0] * at, omega[1] * at, omega[2] * at}));
+      error[window ? 1 : 0] += predictor->predict(0.1).angularDistance(
+          exp_map({omega[0] * at, omega[1] * at, omega[2] * at}));
     }
   }
   EXPECT_LT(error[1], 0.5 * error[0]) << "raw " << error[0] << " clocked " << error[1];
@@ -141,7 +141,7 @@ TEST(HeadPrediction, TheLeastAbsoluteDeviationsFitIsNotPulledByTheRareTurnOnsets
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> rate(-1.5, 1.5);
   Vec3 omega{0, 0, 0};
-  Quat q{1, 0, 0, 0};
+  Eigen::Quaterniond q{1, 0, 0, 0};
   for (int i = 0; i < 60 * 120; ++i) {
     if (i % 180 == 0) omega = {0.2 * rate(rng), 0.5 * rate(rng), rate(rng)};
     trace.push_back({i / 60.0, q});
@@ -162,7 +162,7 @@ TEST(HeadPrediction, TheLeastAbsoluteDeviationsFitIsNotPulledByTheRareTurnOnsets
     params.linear = fit_linear_predictor({trace}, o);
     auto p = make_predictor("linear", params);
     for (int i = 0; i < 60; ++i) p->add(i / 60.0, turn(i / 60.0));
-    error[power == 1.0 ? 1 : 0] = angle_between(p->predict(0.1), turn(59 / 60.0 + 0.1));
+    error[power == 1.0 ? 1 : 0] = p->predict(0.1).angularDistance(turn(59 / 60.0 + 0.1));
   }
   EXPECT_LT(error[1], 0.5 * error[0])
       << "least squares " << error[0] << " rad, least absolute deviations " << error[1];

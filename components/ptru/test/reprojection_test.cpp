@@ -17,7 +17,7 @@ std::array<std::uint8_t, 3> colour(const Vec3& d) {
           static_cast<std::uint8_t>(128 + 100 * std::cos(3 * az - 4 * el))};
 }
 
-std::vector<std::uint8_t> render(const Intrinsics& k, const Quat& head) {
+std::vector<std::uint8_t> render(const Intrinsics& k, const Eigen::Quaterniond& head) {
   std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width) * k.height * 3);
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
@@ -49,8 +49,8 @@ double mean_difference(const std::vector<std::uint8_t>& a, const std::vector<std
 }
 
 TEST(Reprojection, APictureTurnedToAnotherOrientationMatchesThePictureTakenThere) {
-  const Quat capture = orientation_of({0.3, 0.1, 0.05}),
-             display = orientation_of({0.45, -0.05, -0.05});
+  const Eigen::Quaterniond capture = orientation_of({0.3, 0.1, 0.05}),
+                           display = orientation_of({0.45, -0.05, -0.05});
   const Intrinsics view = Intrinsics::pinhole(160, 120, 1.2);
   const std::vector<std::uint8_t> truth = render(view, display);
   // Pinhole: the homography.

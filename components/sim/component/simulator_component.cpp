@@ -359,8 +359,8 @@ void SimulatorComponent::render_cameras(Time stamp) {
   auto frame = [](const RgbImage& im) { return camera::Frame{im.width, im.height, im.data}; };
   // The head's orientation in base_link when the pair was taken, as the PTRU stacks its joints
   // (the renderer's head_pose() too).
-  const ptru::Quat q = ptru::orientation_of({s.pan, s.tilt, s.roll});
-  stereo_->publish(frame(left_), frame(right_), stamp, {q.w, q.x, q.y, q.z});
+  const Eigen::Quaterniond q = ptru::orientation_of({s.pan, s.tilt, s.roll});
+  stereo_->publish(frame(left_), frame(right_), stamp, {q.w(), q.x(), q.y(), q.z()});
 }
 
 void SimulatorComponent::snapshot(const std::string& requested) {

@@ -10,6 +10,7 @@
 // Angular velocity: ω = φ̇ z + θ̇ a + ψ̇ t with the pitch axis a = (sin φ, −cos φ, 0), which is
 // orthogonal to z and t, so θ̇ = ω·a; the horizontal part gives ψ̇ cos θ = ω_x cos φ + ω_y sin φ;
 // then φ̇ = ω_z − ψ̇ sin θ. Singular at θ = ±90° (t along z: yaw and roll are the same turn).
+#include <Eigen/Geometry>
 #include <array>
 #include <optional>
 
@@ -18,16 +19,13 @@
 namespace mavi::manipulator {
 
 using Vec3 = std::array<double, 3>;
-struct Quat {
-  double w = 1, x = 0, y = 0, z = 0;
-};
 
 // nullopt for a non-finite input or a quaternion far from unit length (|q| outside [0.9, 1.1]: a
 // typo, not rounding); a near-unit one is normalized.
 std::optional<ArmPose> arm_pose_from_base(const ArmMount& mount, const Vec3& position,
-                                          const Quat& orientation);
+                                          const Eigen::Quaterniond& orientation);
 void base_from_arm_pose(const ArmMount& mount, const ArmPose& pose, Vec3& position,
-                        Quat& orientation);
+                        Eigen::Quaterniond& orientation);
 // A vector (a velocity, a force) from base_link into the arm frame, and back.
 Vec3 to_arm_frame(const ArmMount& mount, const Vec3& v);
 Vec3 to_base_frame(const ArmMount& mount, const Vec3& v);

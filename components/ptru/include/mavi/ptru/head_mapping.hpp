@@ -31,12 +31,12 @@ struct PtruLimits {
   double knee = 0.1;  // the share of each limit where the saturation bends
 };
 
-Quat orientation_of(const PtruAngles& a);
-PtruAngles angles_of(const Quat& q);  // q normalized first
+Eigen::Quaterniond orientation_of(const PtruAngles& a);
+PtruAngles angles_of(const Eigen::Quaterniond& q);  // q normalized first
 
 struct HeadCommand {
-  PtruAngles angles;          // within the limits
-  Quat achieved;              // the head's orientation with those angles
+  PtruAngles angles;                                             // within the limits
+  Eigen::Quaterniond achieved = Eigen::Quaterniond::Identity();  // the head's orientation there
   double view_error = 0;      // rad, between the requested and the achieved line of sight
   double rotation_error = 0;  // rad, the whole rotation between them (roll included)
   bool saturated = false;
@@ -46,8 +46,8 @@ struct HeadCommand {
 // `current`: the pan is taken the short way round from it (pan ± 2π where the limits allow), so a
 // head turning through 180° does not send the PTRU back the long way; a pan beyond the limits
 // holds at the limit on the side the head is on.
-std::optional<HeadCommand> command_for(const Quat& requested, const PtruLimits& limits,
-                                       const PtruAngles& current = {});
+std::optional<HeadCommand> command_for(const Eigen::Quaterniond& requested,
+                                       const PtruLimits& limits, const PtruAngles& current = {});
 
 // The smooth saturation of one angle into [lower, upper].
 double saturate(double a, double lower, double upper, double knee);

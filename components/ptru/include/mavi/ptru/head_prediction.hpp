@@ -42,7 +42,7 @@ namespace mavi::ptru {
 // One orientation of a head at a time (a trace is a vector of them, in time order).
 struct TraceSample {
   double t;
-  Quat q;
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
 };
 
 // An HMD samples at its frame rate, but the stamps carry the jitter of when the client read them:
@@ -82,9 +82,9 @@ class HeadPredictor {
   // Samples must come in time order; a sample with NaN, or a little earlier than the newest (a late
   // duplicate), is ignored and counted. One from more than 0.5 s back (the HMD's clock restarted)
   // or after a gap longer than the history starts the history again.
-  void add(double t, const Quat& q);
+  void add(double t, const Eigen::Quaterniond& q);
   // The orientation at `t_last + horizon`; the identity before any sample was added.
-  Quat predict(double horizon) const;
+  Eigen::Quaterniond predict(double horizon) const;
   bool empty() const { return samples_.empty(); }
   // The newest sample's stamp as received (horizons count from it).
   double last_time() const { return stamps_.empty() ? 0.0 : stamps_.back(); }
@@ -94,7 +94,7 @@ class HeadPredictor {
  protected:
   struct Sample {
     double t;
-    Quat q;
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   };
   // The rotation vector to apply to the newest sample for `horizon`.
   virtual Vec3 extrapolate(double horizon) const = 0;

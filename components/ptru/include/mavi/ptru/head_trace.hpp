@@ -25,7 +25,7 @@ using HeadTrace = std::vector<TraceSample>;
 
 HeadTrace load_head_trace(const std::string& path);
 // The orientation at t, by slerp between the samples around it (clamped to the trace's ends).
-Quat orientation_at(const HeadTrace& trace, double t);
+Eigen::Quaterniond orientation_at(const HeadTrace& trace, double t);
 
 // The replay. Timeline: the head's sample taken at t reaches the robot at t + latency/2; the
 // robot commands the PTRU at 100 Hz with the orientation predicted for when its picture will be
@@ -69,6 +69,7 @@ ReplayResult replay(const HeadTrace& trace, const ReplayOptions& options);
 
 // The share of a display view (square, `display_fov` wide, looking along `view`) that a camera
 // looking along `camera` does not see.
-double uncovered_share(const Quat& view, const Quat& camera, const ReplayOptions& options);
+double uncovered_share(const Eigen::Quaterniond& view, const Eigen::Quaterniond& camera,
+                       const ReplayOptions& options);
 
 }  // namespace mavi::ptru

@@ -29,7 +29,7 @@ struct Intrinsics {
 // `source` and `out` are rgb8, row-major; `out` is resized to the display's size. Returns the share
 // of display pixels the picture does not cover.
 double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& camera,
-                 const Quat& capture, const Quat& display, const Intrinsics& view,
-                 std::vector<std::uint8_t>& out);
+                 const Eigen::Quaterniond& capture, const Eigen::Quaterniond& display,
+                 const Intrinsics& view, std::vector<std::uint8_t>& out);
 
 }  // namespace mavi::ptru
