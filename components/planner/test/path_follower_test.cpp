@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+using namespace mavi;
 using namespace mavi::planner;
 
 namespace {
@@ -20,7 +21,7 @@ FollowRun follow(PathFollower& f, Pose2D start, double seconds) {
   FollowRun run;
   run.pose = start;
   const double dt = 0.02;
-  Twist2 last;
+  Twist2D last;
   for (double t = 0; t < seconds; t += dt) {
     const FollowerOutput o = f.step(run.pose, dt);
     if (o.reached) {
@@ -150,7 +151,7 @@ TEST(PathFollower, FarOffThePathItGoesBackOntoItBeforeGoingOn) {
   f.set_path(path);
   // 0.07 m to the left of the path (beyond cross_track_hold), standing: straight back, no speed
   // along the path; 0.03 m off: on along it, and back.
-  Twist2 c{};
+  Twist2D c{};
   for (int k = 0; k < 50; ++k) c = f.step({1.0, 0.07, 0}, 0.02).command;
   EXPECT_NEAR(c.vx, 0.0, 1e-9);
   EXPECT_LT(c.vy, -0.1);

@@ -13,15 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "mavi/locomotion/mecanum_kinematics.hpp"  // Twist2D
+#include "mavi/geometry/pose2d.hpp"  // Twist2D
 
 namespace mavi::collision_monitor {
 
-// The base's command (m/s, m/s, rad/s in base_link) is locomotion's twist, the type the commands
-// end up in: one twist type, not a copy. (When the shared mavi::Twist2D of components/geometry
-// replaces it, this line goes and the name resolves to that.)
-using locomotion::Twist2D;
-
+// The base's command (m/s, m/s, rad/s in base_link) is the shared mavi::Twist2D.
 struct ObstaclePoint {
   double x, y;         // m, in base_link
   const char* source;  // "lidar", "ultrasonic_3", …: for the reason given

@@ -16,15 +16,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "mavi/planner/pose2d.hpp"
+#include "mavi/geometry/pose2d.hpp"
 
 namespace mavi::planner {
-
-// The follower's command (it lived beside the collision monitor, which moved to
-// components/collision_monitor; the shared planar twist of components/geometry is to replace it).
-struct Twist2 {
-  double vx = 0, vy = 0, wz = 0;  // m/s, m/s, rad/s in base_link
-};
 
 struct FollowerParams {
   double max_speed = 0.4;             // m/s
@@ -46,7 +40,7 @@ struct FollowerParams {
 };
 
 struct FollowerOutput {
-  Twist2 command;  // base_link
+  Twist2D command;  // base_link
   bool reached = false;
   double distance_to_goal = 0;  // m, along the path
   double cross_track = 0;       // m, from the path
@@ -73,7 +67,7 @@ class PathFollower {
   std::vector<double> arc_;     // arc length at each pose
   std::vector<double> limits_;  // per pose, m/s (empty: none)
   std::size_t segment_ = 0;     // progress: the segment of the last projection
-  Twist2 last_;
+  Twist2D last_;
 };
 
 }  // namespace mavi::planner
