@@ -65,6 +65,7 @@ endfunction()
 
 add_subdirectory(idl)
 add_subdirectory(components/runtime)
+add_subdirectory(components/cli)
 add_subdirectory(components/robot)
 add_subdirectory(components/demo)
 add_subdirectory(components/dcm)
