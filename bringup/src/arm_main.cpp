@@ -4,7 +4,8 @@
 //   mavi_arm joints NAME=VALUE ...           arm joints to values (m for the lift, rad)
 //   mavi_arm gripper|base_gripper open|close|width W [--force N]
 //   mavi_arm stop
-// Options: --domain N (else MAVI_DOMAIN_ID, else 0), --timeout S (default 120).
+// Options: --domain N (else MAVI_DOMAIN_ID, else ROS_DOMAIN_ID, else 0), --timeout S (default
+// 120), before or after the command.
 // Prints the progress once a second and the result with its reason; exits 0 when the goal was
 // reached (a gripper: reached or grasped), 1 when it was refused or aborted, 2 on a usage error.
 #include <signal.h>
@@ -12,7 +13,6 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
+#include "mavi/cli/cli.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi_msgs/msg/ArmStatus.hpp"
 #include "mavi_msgs/msg/GripperCommand.hpp"
@@ -33,64 +34,88 @@ namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
-int usage(const std::string& why) {
-  std::cerr << "mavi_arm: " << why
-            << "\nusage: mavi_arm pose X Y Z [PITCH YAW ROLL] | joints NAME=VALUE ... | "
-               "gripper|base_gripper open|close|width W "
-               "[--force N] | stop   [--domain N] [--timeout S]\n";
-  return 2;
-}
-
-std::optional<double> number(const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
-  return v;
+// NAME=VALUE, VALUE a number: one joint goal of `mavi_arm joints`.
+std::optional<std::pair<std::string, double>> joint_goal(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == 0 || eq == std::string::npos) return std::nullopt;
+  const auto v = mavi::cli::parse_number<double>(std::string_view(text).substr(eq + 1));
+  if (!v) return std::nullopt;
+  return std::make_pair(text.substr(0, eq), *v);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int domain = std::getenv("MAVI_DOMAIN_ID") ? std::atoi(std::getenv("MAVI_DOMAIN_ID")) : 0;
+  using mavi::cli::Interval;
+  int domain = 0;
   double timeout = 120, force = 0;
-  std::vector<std::string> words;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--domain" || arg == "--timeout" || arg == "--force") {
-      if (i + 1 >= argc) return usage("missing value after " + arg);
-      const auto v = number(argv[++i]);
-      if (!v) return usage(arg + ": '" + argv[i] + "' is not a finite number");
-      if (arg == "--domain" && (*v < 0 || *v > 232 || *v != std::floor(*v)))
-        return usage("--domain: 0..232");
-      if (arg == "--timeout" && (*v <= 0 || *v > 3600)) return usage("--timeout: (0, 3600] s");
-      if (arg == "--force" && (*v < 0)) return usage("--force: >= 0 N");
-      if (arg == "--domain") domain = static_cast<int>(*v);
-      if (arg == "--timeout") timeout = *v;
-      if (arg == "--force") force = *v;
-    } else {
-      words.push_back(arg);
-    }
+  CLI::App app(
+      "Moves the arm (real or simulated) over DDS and waits for the result. Exits 0 when the goal "
+      "was reached (a gripper: reached or grasped), 1 when it was refused or aborted, 2 on a usage "
+      "error.",
+      "mavi_arm");
+  // The options may come before or after the command, as they always could. The command is checked
+  // after parsing (not by require_subcommand), so that an unknown word is named as such.
+  app.fallthrough()->require_subcommand(0, 1);
+  mavi::cli::add_domain_option(app, domain);
+  mavi::cli::add_number(app, "--timeout", timeout, Interval::left_open(0, 3600),
+                        "how long to wait for the result, s");
+  mavi::cli::add_number(app, "--force", force, Interval::at_least(0),
+                        "gripper, base_gripper: the most the fingers may squeeze with, N (0: the "
+                        "gripper's default)");
+
+  std::optional<double> x, y, z, pitch, yaw, roll;
+  CLI::App* pose_command =
+      app.add_subcommand("pose", "the tool to a pose in base_link (m, rad), in a straight line");
+  mavi::cli::add_number(*pose_command, "x", x, Interval::any(), "m")->required();
+  mavi::cli::add_number(*pose_command, "y", y, Interval::any(), "m")->required();
+  mavi::cli::add_number(*pose_command, "z", z, Interval::any(), "m")->required();
+  CLI::Option* pitch_option = mavi::cli::add_number(*pose_command, "pitch", pitch, Interval::any(),
+                                                    "rad, positive lifts the tool (default 0)");
+  mavi::cli::add_number(*pose_command, "yaw", yaw, Interval::any(), "rad (default 0)");
+  CLI::Option* roll_option =
+      mavi::cli::add_number(*pose_command, "roll", roll, Interval::any(), "rad (default 0)");
+  pitch_option->needs(roll_option);  // X Y Z, or all six
+
+  std::vector<std::string> assignments;
+  app.add_subcommand("joints", "arm joints to values (m for the lift, rad)")
+      ->add_option("goals", assignments, "NAME=VALUE ...")
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return joint_goal(text) ? "" : "'" + text + "' is not NAME=VALUE (VALUE a number)";
+          },
+          "NAME=VALUE"));
+
+  std::string action;
+  std::optional<double> width_goal;
+  for (const std::string name : {"gripper", "base_gripper"}) {
+    CLI::App* command =
+        app.add_subcommand(name, "the " + std::string(name == "gripper" ? "arm's" : "base's") +
+                                     " gripper: open, close, or width W (m between the fingers)");
+    command->add_option("action", action, "open, close or width")
+        ->required()
+        ->check(CLI::IsMember({"open", "close", "width"}));
+    mavi::cli::add_number(*command, "width", width_goal, Interval::at_least(0), "m, after width");
   }
-  if (words.empty()) return usage("what to do?");
-  const std::string what = words[0];
+  app.add_subcommand("stop", "hold where it is");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+
+  if (app.get_subcommands().empty())
+    return mavi::cli::usage_error(app, "what to do? pose, joints, gripper, base_gripper or stop");
+  const std::string what = app.get_subcommands().front()->get_name();
   const bool gripper = what == "gripper" || what == "base_gripper";
-  if (what != "pose" && what != "joints" && what != "stop" && !gripper)
-    return usage("unknown command '" + what + "'");
+  if (gripper && (action == "width") != width_goal.has_value())
+    return mavi::cli::usage_error(
+        app, what + " " + action + ": width takes W (m), open and close take nothing");
 
   // Everything checked before anything is sent.
   geometry_msgs::msg::PoseStamped pose;
   sensor_msgs::msg::JointState joints;
   mavi_msgs::msg::GripperCommand grip;
   if (what == "pose") {
-    if (words.size() != 4 && words.size() != 7)
-      return usage("pose needs X Y Z, or X Y Z PITCH YAW ROLL");
-    std::vector<double> v;
-    for (std::size_t i = 1; i < words.size(); ++i) {
-      const auto x = number(words[i]);
-      if (!x) return usage("pose: '" + words[i] + "' is not a finite number");
-      v.push_back(*x);
-    }
-    v.resize(6, 0.0);
+    const std::vector<double> v = {
+        *x, *y, *z, pitch.value_or(0), yaw.value_or(0), roll.value_or(0)};
     pose.header().frame_id("base_link");
     pose.pose().position().x(v[0]);
     pose.pose().position().y(v[1]);
@@ -104,24 +129,19 @@ int main(int argc, char** argv) {
     pose.pose().orientation().y(cy * sp * cr + sy * cp * sr);
     pose.pose().orientation().z(sy * cp * cr - cy * sp * sr);
   } else if (what == "joints") {
-    if (words.size() < 2) return usage("joints needs NAME=VALUE pairs");
-    for (std::size_t i = 1; i < words.size(); ++i) {
-      const auto eq = words[i].find('=');
-      const auto v = eq == std::string::npos ? std::nullopt : number(words[i].substr(eq + 1));
-      if (!v) return usage("joints: '" + words[i] + "' is not NAME=VALUE");
-      joints.name().push_back(words[i].substr(0, eq));
-      joints.position().push_back(*v);
+    for (const std::string& assignment : assignments) {
+      const auto goal = *joint_goal(assignment);  // checked by the parser
+      joints.name().push_back(goal.first);
+      joints.position().push_back(goal.second);
     }
   } else if (gripper) {
-    if (words.size() == 2 && words[1] == "open") {
+    if (action == "open") {
       grip.action(mavi_msgs::msg::GripperCommand_Constants::OPEN);
-    } else if (words.size() == 2 && words[1] == "close") {
+    } else if (action == "close") {
       grip.action(mavi_msgs::msg::GripperCommand_Constants::CLOSE);
-    } else if (words.size() == 3 && words[1] == "width" && number(words[2])) {
-      grip.action(mavi_msgs::msg::GripperCommand_Constants::MOVE);
-      grip.width(*number(words[2]));
     } else {
-      return usage(what + " needs open, close or width W");
+      grip.action(mavi_msgs::msg::GripperCommand_Constants::MOVE);
+      grip.width(*width_goal);
     }
     grip.max_force(force);
   }

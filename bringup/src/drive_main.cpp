@@ -3,18 +3,16 @@
 // Drives the robot (real or simulated) from the command line: publishes geometry_msgs/Twist on
 // `topic` at 20 Hz over DDS for S seconds, then a zero twist, and exits. The locomotion controller
 // stops the base by itself when the commands stop (its watchdog), so an interrupted drive is safe.
-// Domain: --domain, else MAVI_DOMAIN_ID, else 0 (as params/sim.yaml).
+// Domain: --domain, else MAVI_DOMAIN_ID, else ROS_DOMAIN_ID, else 0 (as params/sim.yaml).
 #include <signal.h>
 
 #include <atomic>
-#include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <thread>
 
 #include "geometry_msgs/msg/Twist.hpp"
+#include "mavi/cli/cli.hpp"
 #include "mavi/runtime/runtime.hpp"
 
 namespace {
@@ -22,44 +20,26 @@ namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
-int usage(const std::string& why) {
-  std::cerr << "mavi_drive: " << why
-            << "\nusage: mavi_drive [--vx m/s] [--vy m/s] [--wz rad/s] [--seconds S] [--topic "
-               "cmd_vel] [--domain N]\n";
-  return 2;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+  using mavi::cli::Interval;
   double vx = 0, vy = 0, wz = 0, seconds = 2;
   std::string topic = "cmd_vel";
-  int domain = std::getenv("MAVI_DOMAIN_ID") ? std::atoi(std::getenv("MAVI_DOMAIN_ID")) : 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) return usage("missing value after " + arg);
-    const std::string value = argv[++i];
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    const bool number = *end == '\0' && std::isfinite(v);
-    if (arg == "--topic") {
-      topic = value;
-    } else if (!number) {
-      return usage(arg + ": '" + value + "' is not a finite number");
-    } else if (arg == "--vx") {
-      vx = v;
-    } else if (arg == "--vy") {
-      vy = v;
-    } else if (arg == "--wz") {
-      wz = v;
-    } else if (arg == "--seconds" && v > 0 && v <= 3600) {
-      seconds = v;
-    } else if (arg == "--domain" && v >= 0 && v <= 232 && v == std::floor(v)) {
-      domain = static_cast<int>(v);
-    } else {
-      return usage("bad option or value: " + arg + " " + value);
-    }
-  }
+  int domain = 0;
+  CLI::App app(
+      "Drives the robot (real or simulated): publishes geometry_msgs/Twist at 20 Hz for a while, "
+      "then a zero twist.",
+      "mavi_drive");
+  mavi::cli::add_number(app, "--vx", vx, Interval::any(), "forward speed, m/s");
+  mavi::cli::add_number(app, "--vy", vy, Interval::any(), "leftward speed, m/s");
+  mavi::cli::add_number(app, "--wz", wz, Interval::any(), "turn rate, rad/s (counter-clockwise)");
+  mavi::cli::add_number(app, "--seconds", seconds, Interval::left_open(0, 3600),
+                        "how long to drive, s");
+  app.add_option("--topic", topic, "the topic to publish on")->capture_default_str();
+  mavi::cli::add_domain_option(app, domain);
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   mavi::RuntimeOptions options;

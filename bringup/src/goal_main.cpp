@@ -2,13 +2,13 @@
 // `map` (m, m, rad; yaw 0 if left out) over DDS: publishes goal_pose, prints every change of
 // navigation/status (planning, following, reached, failed: <why>, cancelled) and exits 0 when the
 // goal was reached, 1 when it failed or was cancelled, 2 on a usage error. Ctrl-C cancels the goal
-// (navigation/cancel) before it exits. Domain: --domain, else MAVI_DOMAIN_ID, else 0.
+// (navigation/cancel) before it exits. Domain: --domain, else MAVI_DOMAIN_ID, else ROS_DOMAIN_ID,
+// else 0.
 #include <signal.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
+#include "mavi/cli/cli.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "std_msgs/msg/Bool.hpp"
 #include "std_msgs/msg/String.hpp"
@@ -26,46 +27,25 @@ namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
-int usage(const std::string& why) {
-  std::cerr << "mavi_goal: " << why
-            << "\nusage: mavi_goal X Y [YAW] [--domain N] [--timeout S]   (map frame: m, m, rad)\n";
-  return 2;
-}
-
-std::optional<double> number(const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  int domain = std::getenv("MAVI_DOMAIN_ID") ? std::atoi(std::getenv("MAVI_DOMAIN_ID")) : 0;
-  double timeout = 300;
-  std::vector<double> pose;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--domain" || arg == "--timeout") {
-      if (i + 1 >= argc) return usage("missing value after " + arg);
-      const auto v = number(argv[++i]);
-      if (arg == "--domain") {
-        if (!v || *v < 0 || *v > 232 || *v != std::floor(*v))
-          return usage("--domain wants an integer in [0, 232]");
-        domain = static_cast<int>(*v);
-      } else {
-        if (!v || *v <= 0 || *v > 86400) return usage("--timeout wants seconds in (0, 86400]");
-        timeout = *v;
-      }
-      continue;
-    }
-    const auto v = number(arg);
-    if (!v) return usage("'" + arg + "' is not a finite number or a known option");
-    pose.push_back(*v);
-  }
-  if (pose.size() < 2 || pose.size() > 3) return usage("want X Y and optionally YAW");
-  const double yaw = pose.size() == 3 ? pose[2] : 0.0;
+  using mavi::cli::Interval;
+  int domain = 0;
+  double timeout = 300, yaw = 0;
+  std::optional<double> x, y;
+  CLI::App app(
+      "Sends the robot (real or simulated) to a pose in map over DDS and prints the navigation's "
+      "status. Exits 0 when the goal was reached, 1 when it failed or was cancelled (Ctrl-C "
+      "cancels it), 2 on a usage error.",
+      "mavi_goal");
+  mavi::cli::add_number(app, "x", x, Interval::any(), "m in map")->required();
+  mavi::cli::add_number(app, "y", y, Interval::any(), "m in map")->required();
+  mavi::cli::add_number(app, "yaw", yaw, Interval::any(), "rad in map");
+  mavi::cli::add_domain_option(app, domain);
+  mavi::cli::add_number(app, "--timeout", timeout, Interval::left_open(0, 86400),
+                        "how long to wait for the result, s");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
 
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
@@ -117,13 +97,12 @@ int main(int argc, char** argv) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let goal_pose match as well
   auto goal = std::make_unique<geometry_msgs::msg::PoseStamped>();
   goal->header().frame_id("map");
-  goal->pose().position().x(pose[0]);
-  goal->pose().position().y(pose[1]);
+  goal->pose().position().x(*x);
+  goal->pose().position().y(*y);
   goal->pose().orientation().w(std::cos(yaw / 2));
   goal->pose().orientation().z(std::sin(yaw / 2));
   goal_pub->publish(std::move(goal));
-  std::printf("mavi_goal: goal (%.2f, %.2f, %.2f) sent (domain %d)\n", pose[0], pose[1], yaw,
-              domain);
+  std::printf("mavi_goal: goal (%.2f, %.2f, %.2f) sent (domain %d)\n", *x, *y, yaw, domain);
   std::fflush(stdout);
   while (elapsed() < timeout) {
     if (g_stop) {

@@ -4,20 +4,20 @@
 //   mavi_head --trace FILE [--seconds S]                                 replay a head trace
 //                                                                       (head_trace.hpp's formats)
 // Options: --snapshot PATH (at the end, the headset view's left eye as a PNG, via
-// headset/snapshot), --domain N (else MAVI_DOMAIN_ID, else 0). Tilt positive looks down, as the
-// PTRU's tilt joint. Prints what mavi::Ptru reports on ptru/state once a second.
+// headset/snapshot), --domain N (else MAVI_DOMAIN_ID, else ROS_DOMAIN_ID, else 0). Tilt positive
+// looks down, as the PTRU's tilt joint. Prints what mavi::Ptru reports on ptru/state once a second.
 #include <signal.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <string>
 #include <thread>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
+#include "mavi/cli/cli.hpp"
 #include "mavi/ptru/head_mapping.hpp"
 #include "mavi/ptru/head_trace.hpp"
 #include "mavi/runtime/runtime.hpp"
@@ -30,52 +30,42 @@ namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
-int usage(const std::string& why) {
-  std::cerr << "mavi_head: " << why
-            << "\nusage: mavi_head (--pan-deg P [--tilt-deg T] [--roll-deg R] | --trace FILE) "
-               "[--seconds S] [--snapshot PATH] [--domain N]\n";
-  return 2;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace mavi::ptru;
-  double pan = 0, tilt = 0, roll = 0, seconds = 3;
-  bool pose = false;
+  using mavi::cli::Interval;
+  double pan_deg = 0, tilt_deg = 0, roll_deg = 0, seconds = 3;
   std::string trace_file, snapshot;
-  int domain = std::getenv("MAVI_DOMAIN_ID") ? std::atoi(std::getenv("MAVI_DOMAIN_ID")) : 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) return usage("missing value after " + arg);
-    const std::string value = argv[++i];
-    if (arg == "--trace") {
-      trace_file = value;
-      continue;
-    }
-    if (arg == "--snapshot") {
-      snapshot = value;
-      continue;
-    }
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v))
-      return usage(arg + ": '" + value + "' is not a finite number");
-    if (arg == "--pan-deg") {
-      pan = v * M_PI / 180, pose = true;
-    } else if (arg == "--tilt-deg") {
-      tilt = v * M_PI / 180, pose = true;
-    } else if (arg == "--roll-deg") {
-      roll = v * M_PI / 180, pose = true;
-    } else if (arg == "--seconds" && v > 0 && v <= 3600) {
-      seconds = v;
-    } else if (arg == "--domain" && v >= 0 && v <= 232 && v == std::floor(v)) {
-      domain = static_cast<int>(v);
-    } else {
-      return usage("bad option or value: " + arg + " " + value);
-    }
-  }
-  if (pose == !trace_file.empty()) return usage("give either angles or --trace");
+  int domain = 0;
+  CLI::App app(
+      "Plays the user's HMD over DDS: geometry_msgs/QuaternionStamped on hmd/orientation at 60 Hz "
+      "(stamped now, frame base_link), to angles held or a head trace replayed; prints what "
+      "mavi::Ptru reports on ptru/state once a second.",
+      "mavi_head");
+  CLI::Option* pan = mavi::cli::add_number(app, "--pan-deg", pan_deg, Interval::any(),
+                                           "turn the head to this pan, deg");
+  CLI::Option* tilt = mavi::cli::add_number(app, "--tilt-deg", tilt_deg, Interval::any(),
+                                            "and this tilt, deg (positive looks down, as the "
+                                            "PTRU's tilt joint)");
+  CLI::Option* roll =
+      mavi::cli::add_number(app, "--roll-deg", roll_deg, Interval::any(), "and this roll, deg");
+  app.add_option("--trace", trace_file, "replay this head trace (head_trace.hpp's formats)")
+      ->excludes(pan)
+      ->excludes(tilt)
+      ->excludes(roll);
+  mavi::cli::add_number(app, "--seconds", seconds, Interval::left_open(0, 3600),
+                        "how long to play, s");
+  app.add_option("--snapshot", snapshot,
+                 "at the end, save the headset view's left eye as a PNG here (headset/snapshot)");
+  mavi::cli::add_domain_option(app, domain);
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  const bool pose = pan->count() + tilt->count() + roll->count() > 0;
+  if (!pose && trace_file.empty())
+    return mavi::cli::usage_error(app,
+                                  "give angles (--pan-deg, --tilt-deg, --roll-deg) or --trace");
+  const double pan_rad = pan_deg * M_PI / 180, tilt_rad = tilt_deg * M_PI / 180,
+               roll_rad = roll_deg * M_PI / 180;
   HeadTrace trace;
   if (!trace_file.empty()) {
     try {
@@ -110,7 +100,7 @@ int main(int argc, char** argv) {
       });
   runtime.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
-  const Quat target = orientation_of({pan, tilt, roll});
+  const Quat target = orientation_of({pan_rad, tilt_rad, roll_rad});
   const auto started = std::chrono::steady_clock::now();
   double next_print = 1.0;
   for (;;) {

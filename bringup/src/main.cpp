@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "launch_file.hpp"
+#include "mavi/cli/cli.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "process_runner.hpp"
 
@@ -30,74 +31,23 @@ namespace {
 using mavi::bringup::LaunchSpec;
 using mavi::bringup::ProcessSpec;
 
-constexpr int kUsageError = 2;
+constexpr int kUsageError = mavi::cli::kUsageError;
 
 struct CommandLine {
   std::string launch_file;
   std::optional<std::string> host;
   std::optional<std::string> process;
-  std::optional<int> domain;
+  std::optional<int> domain;  // --domain, else MAVI_DOMAIN_ID, else ROS_DOMAIN_ID
   std::optional<double> duration_s;
   bool stats = false;
+  std::optional<std::string> describe;
+  bool list = false;
 };
 
-const char* const kUsage =
-    "usage: mavi_bringup <launch.yaml> [--host NAME] [--process NAME] [--domain N] [--duration S] "
-    "[--stats]\n"
-    "       mavi_bringup --describe <type>\n"
-    "       mavi_bringup --list\n";
-
-[[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "mavi_bringup: " << message << "\n" << kUsage;
-  std::exit(kUsageError);
-}
-
-int parse_domain(const std::string& text, const std::string& where) {
-  try {
-    std::size_t used = 0;
-    const int d = std::stoi(text, &used);
-    if (used == text.size() && d >= 0 && d <= 232) return d;
-  } catch (const std::exception&) {
-  }
-  usage_error(where + " = '" + text + "' is not a DDS domain id in [0, 232]");
-}
-
-CommandLine parse(int argc, char** argv) {
-  CommandLine cl;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const char* what) -> std::string {
-      if (i + 1 >= argc) usage_error(arg + " needs " + what);
-      return argv[++i];
-    };
-    if (arg == "--host") {
-      cl.host = value("a host name");
-    } else if (arg == "--process") {
-      cl.process = value("a process name");
-    } else if (arg == "--domain") {
-      cl.domain = parse_domain(value("a domain id"), "--domain");
-    } else if (arg == "--duration") {
-      const std::string text = value("seconds");
-      try {
-        std::size_t used = 0;
-        cl.duration_s = std::stod(text, &used);
-        if (used != text.size() || !(*cl.duration_s > 0) || *cl.duration_s > 1e7)
-          throw std::exception();
-      } catch (const std::exception&) {
-        usage_error("--duration = '" + text + "' is not a positive number of seconds");
-      }
-    } else if (arg == "--stats") {
-      cl.stats = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      usage_error("unknown option '" + arg + "'");
-    } else if (cl.launch_file.empty()) {
-      cl.launch_file = arg;
-    } else {
-      usage_error("more than one launch file given");
-    }
-  }
-  if (cl.launch_file.empty()) usage_error("no launch file given");
-  return cl;
+std::string join(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
 }
 
 // Starts `mavi_bringup <launch> --host H --process P ...` as a child process.
@@ -139,20 +89,54 @@ int wait_children(const std::vector<pid_t>& children) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::string(argv[1]) == "--describe") {
+  using mavi::cli::Interval;
+  CommandLine cl;
+  CLI::App app(
+      "Runs the components a launch file names. No --host: every process of every host in this one "
+      "process (zero-copy end to end), except processes marked `standalone`, started as child "
+      "processes. --host NAME: that host's processes, each an OS process of its own (the first in "
+      "this one). --process NAME: only that one. Exit codes: 0 clean stop, 2 bad command line, "
+      "launch file or parameters (nothing started).",
+      "mavi_bringup");
+  app.add_option("launch", cl.launch_file, "the launch YAML (params/*.yaml)");
+  CLI::Option* host = app.add_option("--host", cl.host, "run this host's processes only");
+  app.add_option("--process", cl.process, "and of them only this one")->needs(host);
+  mavi::cli::add_domain_option(app, cl.domain, "the launch file's domain");
+  mavi::cli::add_number(app, "--duration", cl.duration_s, Interval::left_open(0, 1e7),
+                        "stop after this long, s (default: at SIGINT/SIGTERM)");
+  app.add_flag("--stats", cl.stats, "at the end, print one line per topic");
+  CLI::Option* describe = app.add_option(
+      "--describe", cl.describe, "print a component type's parameters and topics, and exit");
+  CLI::Option* list =
+      app.add_flag("--list", cl.list, "print the registered component types, and exit");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+
+  // --describe and --list stand alone, as they always did (checked here rather than with CLI11's
+  // excludes(), which would list every other option beside each one in the help).
+  if (describe->count() + list->count() > 0) {
+    for (const CLI::Option* other : app.get_options()) {
+      if (other->count() > 0 && other != describe && other != list)
+        return mavi::cli::usage_error(app, (cl.describe ? "--describe" : "--list") +
+                                               std::string(" takes nothing else, not ") +
+                                               other->get_name());
+    }
+    if (describe->count() > 0 && list->count() > 0)
+      return mavi::cli::usage_error(app, "--describe or --list, not both");
+  }
+  if (cl.describe) {
     try {
-      std::cout << mavi::describe_component(mavi::ComponentRegistry::instance().get(argv[2]));
+      std::cout << mavi::describe_component(mavi::ComponentRegistry::instance().get(*cl.describe));
       return 0;
     } catch (const std::exception& e) {
       std::cerr << "mavi_bringup: " << e.what() << "\n";
       return kUsageError;
     }
   }
-  if (argc == 2 && std::string(argv[1]) == "--list") {
+  if (cl.list) {
     for (const auto& name : mavi::ComponentRegistry::instance().names()) std::cout << name << "\n";
     return 0;
   }
-  const CommandLine cl = parse(argc, argv);
+  if (cl.launch_file.empty()) return mavi::cli::usage_error(app, "no launch file given");
 
   LaunchSpec launch;
   try {
@@ -161,13 +145,7 @@ int main(int argc, char** argv) {
     std::cerr << "mavi_bringup: " << e.what() << "\n";
     return kUsageError;
   }
-
-  int domain = launch.domain;
-  if (cl.domain) {
-    domain = *cl.domain;
-  } else if (const char* env = std::getenv("MAVI_DOMAIN_ID"); env && *env) {
-    domain = parse_domain(env, "MAVI_DOMAIN_ID");
-  }
+  const int domain = cl.domain.value_or(launch.domain);
 
   // Which processes run here, and which as children.
   std::vector<const ProcessSpec*> here;
@@ -176,19 +154,19 @@ int main(int argc, char** argv) {
     bool known_host = false;
     for (const auto& h : launch.hosts) known_host |= h == *cl.host;
     if (!known_host) {
-      std::string hosts;
-      for (const auto& h : launch.hosts) hosts += (hosts.empty() ? "" : ", ") + h;
-      usage_error("host '" + *cl.host + "' is not in " + cl.launch_file + " (hosts: " + hosts +
-                  ")");
+      return mavi::cli::usage_error(app, "--host: '" + *cl.host + "' is not in " + cl.launch_file +
+                                             " (hosts: " + join(launch.hosts) + ")");
     }
     for (const auto& p : launch.processes) {
       if (p.host != *cl.host || (cl.process && p.name != *cl.process)) continue;
       (here.empty() ? here : children).push_back(&p);
     }
-    if (here.empty())
-      usage_error("no process '" + cl.process.value_or("") + "' on host '" + *cl.host + "'");
+    if (here.empty()) {
+      return mavi::cli::usage_error(
+          app, cl.process ? "--process: no process '" + *cl.process + "' on host '" + *cl.host + "'"
+                          : "--host: host '" + *cl.host + "' runs no process");
+    }
   } else {
-    if (cl.process) usage_error("--process needs --host");
     for (const auto& p : launch.processes) (p.standalone ? children : here).push_back(&p);
   }
 

@@ -24,7 +24,7 @@ target_compile_definitions(sim_bus_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_
 
 add_executable(mavi_sim_bus src/sim_bus_main.cpp)
 target_compile_options(mavi_sim_bus PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_sim_bus PRIVATE mavi_simulated_bus)
+target_link_libraries(mavi_sim_bus PRIVATE mavi_simulated_bus mavi_cli)
 
 # The component: mavi::Simulator (link whole, as every component library).
 add_library(mavi_sim STATIC component/simulator_component.cpp component/serving_thread.cpp)

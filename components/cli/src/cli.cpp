@@ -14,6 +14,13 @@ std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, std::
   } catch (const CLI::ParseError& e) {
     // Not app.exit(): it adds a second line ("Run with --help ..."), and its codes are CLI11's
     // own (105, 109, ...), where every MAVI tool has answered a bad command line with 2.
+    // CLI11 checks what is required before it looks for arguments it did not expect, so that
+    // `mavi_goal --no-such-option` would say "x is required". The unknown argument is the likelier
+    // mistake (a misspelt option that was to give the required value): it is named first.
+    const std::vector<std::string> unexpected = app.remaining(true);
+    if (!app.get_allow_extras() && !unexpected.empty() &&
+        dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr)
+      return usage_error(app, CLI::ExtrasError(unexpected).what(), err);
     return usage_error(app, e.what(), err);
   }
 }
@@ -71,6 +78,8 @@ std::string allowed_text(const Interval& allowed, bool integer, bool non_negativ
 }
 
 std::string format_double(double v) {
+  // Whole numbers in full ("1000000", where to_chars' shortest form is "1e+06").
+  if (std::abs(v) < 1e15 && v == std::floor(v)) return std::to_string(static_cast<long long>(v));
   char text[32];
   const auto [end, error] = std::to_chars(text, text + sizeof text, v);
   return error == std::errc() ? std::string(text, end) : std::to_string(v);

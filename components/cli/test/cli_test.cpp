@@ -82,6 +82,8 @@ TEST(Interval, ContainsItsValuesAndNamesItself) {
   EXPECT_EQ(Interval::at_least(0).str(), ">= 0");
   EXPECT_EQ(Interval::above(0).str(), "> 0");
   EXPECT_EQ(Interval::any().str(), "");
+  EXPECT_EQ(Interval::closed(0, 1e6).str(), "[0, 1000000]");
+  EXPECT_EQ(Interval::closed(-0.25, 1e-3).str(), "[-0.25, 0.001]");
 }
 
 TEST(OneLine, JoinsLinesAndDropsTrailingBlanks) {
@@ -163,6 +165,16 @@ TEST(Parse, BadArgumentsExitTwoWithOneLineNamingThem) {
     for (const std::string& s : c.said) EXPECT_NE(o.err.find(s), std::string::npos) << o.err;
     EXPECT_EQ(o.out, "");
   }
+}
+
+TEST(Parse, AnUnknownOptionIsNamedBeforeAMissingArgument) {
+  CLI::App app("", "tool");
+  double x = 0;
+  add_number(app, "x", x, Interval::any(), "")->required();
+  const Outcome o = run(app, {"--no-such-option"});
+  EXPECT_EQ(o.code, kUsageError);
+  EXPECT_NE(o.err.find("not expected: --no-such-option"), std::string::npos) << o.err;
+  EXPECT_EQ(lines(o.err), 1u) << o.err;
 }
 
 TEST(Parse, AUsageErrorAfterParsingIsOneLineToo) {

@@ -10,9 +10,11 @@
 #include <atomic>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
 #include "mavi/sim/pty_bus_server.hpp"
 
@@ -21,71 +23,58 @@ namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
-}  // namespace
-
-constexpr const char* kUsage =
-    "usage: mavi_sim_bus --bus <robot_bus.yaml> --link <path> [--corrupt F] [--delay-us N]\n"
-    "                    [--remove ID]... [--hardware-error ID:BITS]... [--seed S]\n";
-
-int usage(const std::string& why) {
-  std::cerr << "mavi_sim_bus: " << why << "\n" << kUsage;
-  return 2;
+// ID:BITS of --hardware-error: a device ID in [0, 252] and its Hardware Error Status bits in
+// [1, 255].
+std::optional<std::pair<std::uint8_t, std::uint8_t>> hardware_error(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  const auto id = mavi::cli::parse_number<int>(std::string_view(text).substr(0, colon));
+  const auto bits = mavi::cli::parse_number<int>(std::string_view(text).substr(colon + 1));
+  if (!id || !bits || *id < 0 || *id > 252 || *bits < 1 || *bits > 255) return std::nullopt;
+  return std::make_pair(static_cast<std::uint8_t>(*id), static_cast<std::uint8_t>(*bits));
 }
 
+}  // namespace
+
 int main(int argc, char** argv) {
+  using mavi::cli::Interval;
   std::string bus_file, link;
   mavi::sim::PtyBusServer::Faults faults;
   std::vector<int> removed;
-  std::vector<std::pair<int, int>> hardware_errors;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (i + 1 >= argc) return usage("missing value after " + arg);
-      const std::string value = argv[++i];
-      std::size_t used = 0;
-      if (arg == "--bus") {
-        bus_file = value;
-      } else if (arg == "--link") {
-        link = value;
-      } else if (arg == "--corrupt") {
-        faults.corrupt_fraction = std::stod(value, &used);
-        if (used != value.size() ||
-            !(faults.corrupt_fraction >= 0 && faults.corrupt_fraction <= 1)) {
-          return usage("--corrupt must be a fraction in [0, 1]");
-        }
-      } else if (arg == "--delay-us") {
-        const long us = std::stol(value, &used);
-        if (used != value.size() || us < 0 || us > 1'000'000)
-          return usage("--delay-us must be in [0, 1000000]");
-        faults.extra_delay = std::chrono::microseconds(us);
-      } else if (arg == "--remove") {
-        removed.push_back(std::stoi(value));
-      } else if (arg == "--hardware-error") {
-        const auto colon = value.find(':');
-        if (colon == std::string::npos) return usage("--hardware-error needs ID:BITS");
-        hardware_errors.emplace_back(std::stoi(value.substr(0, colon)),
-                                     std::stoi(value.substr(colon + 1)));
-      } else if (arg == "--seed") {
-        faults.seed = std::stoull(value);
-      } else {
-        return usage("unknown option " + arg);
-      }
-    }
-  } catch (const std::exception&) {
-    return usage("a value is not a number");
-  }
-  if (bus_file.empty() || link.empty()) return usage("--bus and --link are required");
+  std::vector<std::string> hardware_errors;
+  long delay_us = 0;
+  CLI::App app(
+      "Plays every device of a bus layout behind a pseudo-terminal linked at a path, so that the "
+      "DCM (or any Protocol 2.0 master) opens it as it would /dev/ttyUSB0. Runs until SIGINT or "
+      "SIGTERM. Exit codes: 0 clean stop, 2 bad command line or layout.",
+      "mavi_sim_bus");
+  app.add_option("--bus", bus_file, "the bus layout (params/robot_bus.yaml)")->required();
+  app.add_option("--link", link, "the path to link the pty at")->required();
+  mavi::cli::add_number(app, "--corrupt", faults.corrupt_fraction, Interval::closed(0, 1),
+                        "the fraction of reply bytes to corrupt");
+  mavi::cli::add_number(app, "--delay-us", delay_us, Interval::closed(0, 1'000'000),
+                        "extra delay before every reply, us");
+  mavi::cli::add_numbers(app, "--remove", removed, Interval::closed(0, 252),
+                         "start without this device (repeatable)");
+  app.add_option("--hardware-error", hardware_errors,
+                 "start this device with these Hardware Error Status bits, e.g. 5:32 = overload "
+                 "(repeatable)")
+      ->type_name("ID:BITS")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return hardware_error(text)
+                       ? ""
+                       : "'" + text + "' is not ID:BITS (ID in [0, 252], BITS in [1, 255])";
+          },
+          ""));
+  mavi::cli::add_number(app, "--seed", faults.seed, Interval::any(),
+                        "the seed of the corruption's random draws");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  faults.extra_delay = std::chrono::microseconds(delay_us);
   mavi::sim::BusFaultsAtStart at_start;
-  for (int id : removed) {
-    if (id < 0 || id > 252) return usage("--remove " + std::to_string(id) + ": not a device ID");
-    at_start.removed.push_back(static_cast<std::uint8_t>(id));
-  }
-  for (auto [id, bits] : hardware_errors) {
-    if (id < 0 || id > 252 || bits < 1 || bits > 255)
-      return usage("--hardware-error " + std::to_string(id) + ": bad ID or bits");
-    at_start.hardware_errors.emplace_back(static_cast<std::uint8_t>(id),
-                                          static_cast<std::uint8_t>(bits));
-  }
+  for (int id : removed) at_start.removed.push_back(static_cast<std::uint8_t>(id));
+  for (const std::string& text : hardware_errors)
+    at_start.hardware_errors.push_back(*hardware_error(text));
   mavi::sim::SimulatedBus bus;
   std::uint32_t baud = 0;
   try {

@@ -80,7 +80,7 @@ class Interval {
 namespace detail {
 // "a number in (0, 3600]", "an integer in [0, 232]", "a non-negative integer", "a number".
 std::string allowed_text(const Interval& allowed, bool integer, bool non_negative);
-// The shortest text that reads back as `v` ("0.5", "120").
+// The shortest text that reads back as `v` ("0.5", "120", "1000000").
 std::string format_double(double v);
 }  // namespace detail
 
