@@ -9,7 +9,7 @@ target_link_libraries(mavi_mapping_core PUBLIC Eigen3::Eigen Threads::Threads PR
 
 add_executable(mavi_slam_offline tools/slam_offline_main.cpp)
 target_compile_options(mavi_slam_offline PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_slam_offline PRIVATE mavi_mapping_core mavi_opencv)
+target_link_libraries(mavi_slam_offline PRIVATE mavi_mapping_core mavi_opencv mavi_cli)
 
 # The full benchmark logs live outside the repository (../shared/data); the tests that read them
 # are compiled in only where they are, and a short slice of Intel is in tests/data for the rest.

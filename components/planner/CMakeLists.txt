@@ -34,11 +34,11 @@ target_link_libraries(mavi_planner_floor_plan PUBLIC mavi_mapping_core)
 
 add_executable(mavi_plan_offline tools/plan_offline_main.cpp tools/plan_png.cpp)
 target_compile_options(mavi_plan_offline PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_plan_offline PRIVATE mavi_planner_core mavi_opencv)
+target_link_libraries(mavi_plan_offline PRIVATE mavi_planner_core mavi_opencv mavi_cli)
 
 add_executable(mavi_bench_planner tools/bench_planner_main.cpp)
 target_compile_options(mavi_bench_planner PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_planner PRIVATE mavi_planner_core mavi_planner_floor_plan)
+target_link_libraries(mavi_bench_planner PRIVATE mavi_planner_core mavi_planner_floor_plan mavi_cli)
 
 mavi_add_test(planner_test SOURCES test/distance_transform_test.cpp test/planning_map_test.cpp
   test/grid_reference_test.cpp test/planner_test.cpp LIBS mavi_planner_core mavi_planner_floor_plan PROCESSORS 1)

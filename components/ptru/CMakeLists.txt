@@ -7,7 +7,7 @@ target_compile_options(mavi_ptru_core PRIVATE ${MAVI_WARNINGS})
 
 add_executable(mavi_head_eval tools/head_eval_main.cpp)
 target_compile_options(mavi_head_eval PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_head_eval PRIVATE mavi_ptru_core)
+target_link_libraries(mavi_head_eval PRIVATE mavi_ptru_core mavi_cli)
 target_compile_definitions(mavi_head_eval PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 mavi_add_test(ptru_test SOURCES test/head_mapping_test.cpp test/head_prediction_test.cpp test/reprojection_test.cpp

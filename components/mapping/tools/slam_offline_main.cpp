@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,7 +13,9 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/mapping/carmen_log.hpp"
 #include "mavi/mapping/rbpf_slam.hpp"
 #include "mavi/mapping/relation_metric.hpp"
@@ -21,24 +24,6 @@
 using namespace mavi::mapping;
 
 namespace {
-
-int usage(const std::string& why) {
-  std::cerr << "mavi_slam_offline: " << why
-            << "\nusage: mavi_slam_offline --log <file.clf> [--relations <file>] [--particles N] "
-               "[--seed S]"
-               " [--threads T] [--map-out map.png] [--traj-out traj.txt] [--set name=value]... "
-               "[--draw-trajectory] [--quiet]\n"
-               "--set changes a SLAM parameter for experiments; the defaults are the ones measured "
-               "in README.\n";
-  return 2;
-}
-
-bool parse_unsigned(const std::string& text, unsigned long long& out) {
-  if (text.empty() || text[0] == '-') return false;
-  char* end = nullptr;
-  out = std::strtoull(text.c_str(), &end, 10);
-  return *end == '\0';
-}
 
 void write_map_png(const OccupancyGrid& grid, const std::vector<Pose2>& path_drawn,
                    const std::string& path) {
@@ -78,52 +63,43 @@ void progress(std::size_t done, std::size_t total) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  using mavi::cli::Interval;
   std::string log_path, relations_path, map_out, traj_out;
   SlamParams params;
-  unsigned long long seed = 1,
-                     threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
+  std::uint64_t seed = 1;
+  int threads = static_cast<int>(std::max(1u, std::min(std::thread::hardware_concurrency(), 8u)));
   bool quiet = false, draw_trajectory = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quiet" || arg == "--draw-trajectory") {
-      (arg == "--quiet" ? quiet : draw_trajectory) = true;
-      continue;
-    }
-    if (arg == "-h" || arg == "--help") return usage("runs the SLAM over a CARMEN log"), 0;
-    if (i + 1 >= argc) return usage("missing value after " + arg);
-    const std::string value = argv[++i];
-    unsigned long long n = 0;
-    if (arg == "--log")
-      log_path = value;
-    else if (arg == "--relations")
-      relations_path = value;
-    else if (arg == "--map-out")
-      map_out = value;
-    else if (arg == "--traj-out")
-      traj_out = value;
-    else if (arg == "--particles") {
-      if (!parse_unsigned(value, n) || n < 1 || n > 10000)
-        return usage("--particles: '" + value + "' is not 1 … 10000");
-      params.particles = static_cast<int>(n);
-    } else if (arg == "--seed") {
-      if (!parse_unsigned(value, seed))
-        return usage("--seed: '" + value + "' is not a number >= 0");
-    } else if (arg == "--threads") {
-      if (!parse_unsigned(value, threads) || threads < 1 || threads > 64)
-        return usage("--threads: '" + value + "' is not 1 … 64");
-    } else if (arg == "--set") {
-      const auto eq = value.find('=');
-      if (eq == std::string::npos) return usage("--set: '" + value + "' is not name=value");
-      try {
-        set_slam_param(params, value.substr(0, eq), value.substr(eq + 1));
-      } catch (const std::invalid_argument& e) {
-        return usage(e.what());
-      }
-    } else {
-      return usage("unknown option " + arg);
+  std::vector<std::string> settings;
+  CLI::App app(
+      "Runs the SLAM over a CARMEN log, writes the map and the trajectory, and scores the "
+      "trajectory on the Kuemmerle et al. (2009) relations when given them.",
+      "mavi_slam_offline");
+  app.add_option("--log", log_path, "the CARMEN log (.clf)")->required();
+  app.add_option("--relations", relations_path, "the relations to score the trajectory on");
+  mavi::cli::add_number(app, "--particles", params.particles, Interval::closed(1, 10000),
+                        "particles of the filter");
+  mavi::cli::add_number(app, "--seed", seed, Interval::any(), "the filter's seed");
+  mavi::cli::add_number(app, "--threads", threads, Interval::closed(1, 64),
+                        "threads of the filter (default: the cores, at most 8)");
+  app.add_option("--map-out", map_out, "write the map here (PNG, map_server's colours)");
+  app.add_option("--traj-out", traj_out, "write the trajectory here (stamp x y theta per line)");
+  app.add_option("--set", settings,
+                 "change a SLAM parameter for experiments (repeatable); the defaults are the ones "
+                 "measured in README")
+      ->type_name("NAME=VALUE");
+  app.add_flag("--draw-trajectory", draw_trajectory, "draw the trajectory over the map");
+  app.add_flag("--quiet", quiet, "no progress bar");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  for (const std::string& setting : settings) {
+    const auto eq = setting.find('=');
+    if (eq == std::string::npos)
+      return mavi::cli::usage_error(app, "--set: '" + setting + "' is not NAME=VALUE");
+    try {
+      set_slam_param(params, setting.substr(0, eq), setting.substr(eq + 1));
+    } catch (const std::invalid_argument& e) {
+      return mavi::cli::usage_error(app, std::string("--set: ") + e.what());
     }
   }
-  if (log_path.empty()) return usage("no --log given");
 
   try {
     const auto start = std::chrono::steady_clock::now();
@@ -132,7 +108,7 @@ int main(int argc, char** argv) {
     std::vector<Relation> relations;
     if (!relations_path.empty()) relations = read_relations(relations_path);
 
-    RbpfSlam slam(params, seed, static_cast<int>(threads));
+    RbpfSlam slam(params, seed, threads);
     const bool bar = !quiet && isatty(STDERR_FILENO);
     const std::size_t total = log.scans.size();
     double first = log.scans.front().stamp, last = first;
@@ -177,7 +153,7 @@ int main(int argc, char** argv) {
     const SlamStats& stats = slam.stats();
     std::printf(
         "updates=%zu resamples=%zu rejected_matches=%zu odometry_corrected=%zu "
-        "odometry_rejected=%zu particles=%d threads=%llu wall_s=%.2f peak_rss_mb=%.1f\n",
+        "odometry_rejected=%zu particles=%d threads=%d wall_s=%.2f peak_rss_mb=%.1f\n",
         stats.updates, stats.resamples, stats.rejected_matches, stats.odometry_corrected,
         stats.odometry_rejected, params.particles, threads, wall, usage_now.ru_maxrss / 1024.0);
     const double realtime = (last - first) / wall;

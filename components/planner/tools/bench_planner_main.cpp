@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "floor_plan.hpp"
+#include "mavi/cli/cli.hpp"
 #include "mavi/mapping/map_io.hpp"
 #include "mavi/planner/grid_reference.hpp"
 #include "mavi/planner/planner.hpp"
@@ -35,15 +36,6 @@
 namespace {
 
 using mavi::planner::Pose2D;
-
-int usage(const std::string& why) {
-  std::cerr << "mavi_bench_planner: " << why
-            << "\nusage: mavi_bench_planner [--map <map.yaml>] [--floor-seed N] [--runs N] [--time "
-               "S] [--planners a,b,...]"
-               " [--write-map <out.yaml>] [--pairs 1] [--weight W] [--range M] [--extra F] "
-               "[--min-extra N] [--batch N] [--shortcuts N] [--guide P] [--spread M]\n";
-  return 2;
-}
 
 // Nearest-rank percentile of a non-empty sample.
 double percentile(std::vector<double> v, double p) {
@@ -69,61 +61,61 @@ struct Pair {
 }  // namespace
 
 int main(int argc, char** argv) {
+  using mavi::cli::Interval;
   std::string map_file, write_map;
-  bool print_pairs = false;
   mavi::planner::PlannerParams params;
   std::uint64_t floor_seed = 7;
   int runs = 50;
   double budget = 1.0;
-  std::vector<std::string> planners{"rrtstar", "informed_rrtstar", "bitstar", "prmstar"};
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) return usage("option " + arg + " needs a value (or is unknown)");
-    const std::string value = argv[++i];
-    try {
-      if (arg == "--map")
-        map_file = value;
-      else if (arg == "--write-map")
-        write_map = value;
-      else if (arg == "--pairs")
-        print_pairs = value != "0";
-      else if (arg == "--weight")
-        params.clearance_weight = std::stod(value);
-      else if (arg == "--range")
-        params.range_m = std::stod(value);
-      else if (arg == "--extra")
-        params.extra_iterations_factor = std::stod(value);
-      else if (arg == "--min-extra")
-        params.min_extra_iterations = unsigned(std::stoul(value));
-      else if (arg == "--batch")
-        params.bitstar_samples_per_batch = unsigned(std::stoul(value));
-      else if (arg == "--guide")
-        params.guide_probability = std::stod(value);
-      else if (arg == "--spread")
-        params.guide_spread_m = std::stod(value);
-      else if (arg == "--shortcuts")
-        params.shortcut_attempts = unsigned(std::stoul(value));
-      else if (arg == "--floor-seed")
-        floor_seed = std::stoull(value);
-      else if (arg == "--runs")
-        runs = std::stoi(value);
-      else if (arg == "--time")
-        budget = std::stod(value);
-      else if (arg == "--planners") {
-        planners.clear();
-        std::stringstream list(value);
-        for (std::string name; std::getline(list, name, ',');) {
-          if (!mavi::planner::is_known_planner(name))
-            return usage("unknown planner '" + name + "'");
-          planners.push_back(name);
-        }
-      } else
-        return usage("unknown option " + arg);
-    } catch (const std::exception&) {
-      return usage("bad value '" + value + "' for " + arg);
-    }
-  }
-  if (runs < 1 || !(budget > 0)) return usage("--runs and --time must be positive");
+  std::string planner_list = "rrtstar,informed_rrtstar,bitstar,prmstar";
+  CLI::App app(
+      "The planner's benchmark: on a 50 m x 50 m office floor at 0.05 m (seeded; or the map "
+      "given), `runs` start-goal pairs at least 40 m apart, each planned once per planner; prints "
+      "per planner: planner=<name> runs ok median_ms p95_ms length_ratio_median length_ratio_p95 "
+      "(OMPL length / grid reference length). The last options override PlannerParams "
+      "(planner.hpp) for tuning.",
+      "mavi_bench_planner");
+  app.add_option("--map", map_file, "a map_server map instead of the office floor");
+  mavi::cli::add_number(app, "--floor-seed", floor_seed, Interval::any(),
+                        "the office floor's seed (and the pairs')");
+  mavi::cli::add_number(app, "--runs", runs, Interval::closed(1, 100000), "start-goal pairs");
+  mavi::cli::add_number(app, "--time", budget, Interval::above(0), "each plan's time budget, s");
+  app.add_option("--planners", planner_list, "the planners to run, comma-separated")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            std::stringstream list(text);
+            for (std::string name; std::getline(list, name, ',');)
+              if (!mavi::planner::is_known_planner(name))
+                return "'" + name +
+                       "' is not a planner (rrtstar, informed_rrtstar, bitstar, prmstar)";
+            return "";
+          },
+          ""));
+  app.add_option("--write-map", write_map, "save the floor as a map_server map (.yaml)");
+  int pairs_flag = 0;  // a value, not a flag, as it always was: `--pairs 1`
+  mavi::cli::add_number(app, "--pairs", pairs_flag, Interval::closed(0, 1),
+                        "1: print each pair and every planner's result on it");
+  mavi::cli::add_number(app, "--weight", params.clearance_weight, Interval::at_least(0),
+                        "clearance_weight");
+  mavi::cli::add_number(app, "--range", params.range_m, Interval::above(0), "range_m, m");
+  mavi::cli::add_number(app, "--extra", params.extra_iterations_factor, Interval::at_least(0),
+                        "extra_iterations_factor");
+  mavi::cli::add_number(app, "--min-extra", params.min_extra_iterations, Interval::any(),
+                        "min_extra_iterations");
+  mavi::cli::add_number(app, "--batch", params.bitstar_samples_per_batch, Interval::at_least(1),
+                        "bitstar_samples_per_batch");
+  mavi::cli::add_number(app, "--shortcuts", params.shortcut_attempts, Interval::any(),
+                        "shortcut_attempts");
+  mavi::cli::add_number(app, "--guide", params.guide_probability, Interval::closed(0, 1),
+                        "guide_probability");
+  mavi::cli::add_number(app, "--spread", params.guide_spread_m, Interval::above(0),
+                        "guide_spread_m, m");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  const bool print_pairs = pairs_flag == 1;
+  std::vector<std::string> planners;
+  std::stringstream list(planner_list);
+  for (std::string name; std::getline(list, name, ',');) planners.push_back(name);
 
   mavi::mapping::OccupancyGrid grid;
   try {

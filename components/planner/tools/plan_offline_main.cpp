@@ -23,9 +23,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <string>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/mapping/map_io.hpp"
 #include "mavi/planner/grid_reference.hpp"
 #include "mavi/planner/path_check.hpp"
@@ -35,26 +37,13 @@
 
 namespace {
 
-int usage(const std::string& why) {
-  std::cerr << "mavi_plan_offline: " << why
-            << "\nusage: mavi_plan_offline --map <map.yaml> --start x,y,yaw --goal x,y,yaw"
-               " [--planner rrtstar|informed_rrtstar|bitstar|prmstar] [--time S] [--seed N] [--png "
-               "out.png]"
-               " [--footprint L,W] [--margin M] [--turn-weight W] [--clearance-weight C] "
-               "[--headings plan|steady] [--path-csv out.csv]\n";
-  return 2;
+bool parse_number(std::string_view text, double& out) {
+  const std::optional<double> v = mavi::cli::parse_number<double>(text);
+  if (v) out = *v;
+  return v.has_value();
 }
 
-bool parse_number(const std::string& text, double& out) {
-  std::size_t used = 0;
-  try {
-    out = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == text.size();
-}
-
+// "x,y,yaw": a pose in the map frame (m, m, rad).
 bool parse_pose(const std::string& text, mavi::planner::Pose2D& pose) {
   const std::size_t a = text.find(','), b = a == std::string::npos ? a : text.find(',', a + 1);
   if (b == std::string::npos || text.find(',', b + 1) != std::string::npos) return false;
@@ -63,81 +52,86 @@ bool parse_pose(const std::string& text, mavi::planner::Pose2D& pose) {
          parse_number(text.substr(b + 1), pose.yaw);
 }
 
+// "L,W": the footprint's length and width, each in (0, 10) m.
+bool parse_footprint(const std::string& text, double& length, double& width) {
+  const std::size_t comma = text.find(',');
+  return comma != std::string::npos && parse_number(text.substr(0, comma), length) &&
+         parse_number(text.substr(comma + 1), width) && length > 0 && length < 10 && width > 0 &&
+         width < 10;
+}
+
+// A CLI11 check of a text by `accept`, else "'<text>' is not <what>".
+CLI::Validator text_check(std::function<bool(const std::string&)> accept, std::string what) {
+  return CLI::Validator(
+      [accept = std::move(accept), what = std::move(what)](std::string& text) -> std::string {
+        return accept(text) ? "" : "'" + text + "' is not " + what;
+      },
+      "");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_file, png;
+  using mavi::cli::Interval;
+  std::string map_file, png, path_csv, start, goal, footprint, headings = "plan";
   mavi::planner::PlanRequest request;
   mavi::planner::PlanningMapParams map_params;
   mavi::planner::PlannerParams planner_params;
-  bool steady = false;
-  std::string path_csv;
-  bool have_start = false, have_goal = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) return usage("option " + arg + " needs a value (or is unknown)");
-    const std::string value = argv[++i];
-    if (arg == "--map") {
-      map_file = value;
-    } else if (arg == "--start") {
-      if (!parse_pose(value, request.start))
-        return usage("--start wants x,y,yaw, got '" + value + "'");
-      have_start = true;
-    } else if (arg == "--goal") {
-      if (!parse_pose(value, request.goal))
-        return usage("--goal wants x,y,yaw, got '" + value + "'");
-      have_goal = true;
-    } else if (arg == "--planner") {
-      if (!mavi::planner::is_known_planner(value)) return usage("unknown planner '" + value + "'");
-      request.planner = value;
-    } else if (arg == "--time") {
-      if (!parse_number(value, request.time_budget_s) || !(request.time_budget_s > 0) ||
-          !std::isfinite(request.time_budget_s))
-        return usage("--time wants seconds > 0, got '" + value + "'");
-    } else if (arg == "--seed") {
-      std::size_t used = 0;
-      try {
-        if (value.empty() || value[0] == '-') throw std::invalid_argument("negative");
-        request.seed = std::stoull(value, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != value.size())
-        return usage("--seed wants a non-negative integer, got '" + value + "'");
-    } else if (arg == "--png") {
-      png = value;
-    } else if (arg == "--footprint") {
-      const std::size_t comma = value.find(',');
-      double l = 0, w = 0;
-      if (comma == std::string::npos || !parse_number(value.substr(0, comma), l) ||
-          !parse_number(value.substr(comma + 1), w) || !(l > 0 && l < 10) || !(w > 0 && w < 10))
-        return usage("--footprint wants length,width in m (each in (0, 10)), got '" + value + "'");
-      map_params.footprint.length_m = l;
-      map_params.footprint.width_m = w;
-    } else if (arg == "--margin") {
-      if (!parse_number(value, map_params.footprint.margin_m) ||
-          !(map_params.footprint.margin_m >= 0 && map_params.footprint.margin_m < 5))
-        return usage("--margin wants metres in [0, 5), got '" + value + "'");
-    } else if (arg == "--turn-weight") {
-      if (!parse_number(value, planner_params.turn_weight) ||
-          !(planner_params.turn_weight > 0 && planner_params.turn_weight < 100))
-        return usage("--turn-weight wants m/rad in (0, 100), got '" + value + "'");
-    } else if (arg == "--path-csv") {
-      path_csv = value;
-    } else if (arg == "--clearance-weight") {
-      if (!parse_number(value, planner_params.clearance_weight) ||
-          !(planner_params.clearance_weight >= 0 && planner_params.clearance_weight < 1000))
-        return usage("--clearance-weight wants a weight in [0, 1000), got '" + value + "'");
-    } else if (arg == "--headings") {
-      if (value != "plan" && value != "steady")
-        return usage("--headings wants plan or steady, got '" + value + "'");
-      steady = value == "steady";
-    } else {
-      return usage("unknown option " + arg);
-    }
-  }
-  if (map_file.empty() || !have_start || !have_goal)
-    return usage("--map, --start and --goal are required");
+  CLI::App app(
+      "Plans once on a map_server map, computes the grid reference and prints, last, status=<ok|"
+      "start_in_collision|goal_in_collision|no_path|invalid_input> length_m reference_length_m "
+      "time_ms. Poses are in the map frame, yaw in radians. --footprint, --margin, --turn-weight, "
+      "--clearance-weight and --headings steady plan as mavi::Navigator does; the defaults here "
+      "are the planning core's. Exit status: 0 ok, 1 any other planning status or an unreadable "
+      "map, 2 a bad command line.",
+      "mavi_plan_offline");
+  const auto pose_check = text_check(
+      [](const std::string& t) {
+        mavi::planner::Pose2D p;
+        return parse_pose(t, p);
+      },
+      "x,y,yaw (m, m, rad)");
+  app.add_option("--map", map_file, "the map_server map (.yaml)")->required();
+  app.add_option("--start", start, "the start pose")
+      ->required()
+      ->type_name("X,Y,YAW")
+      ->check(pose_check);
+  app.add_option("--goal", goal, "the goal pose")
+      ->required()
+      ->type_name("X,Y,YAW")
+      ->check(pose_check);
+  app.add_option("--planner", request.planner, "rrtstar|informed_rrtstar|bitstar|prmstar")
+      ->capture_default_str()
+      ->check(text_check(mavi::planner::is_known_planner,
+                         "a planner (rrtstar, informed_rrtstar, bitstar, prmstar)"));
+  mavi::cli::add_number(app, "--time", request.time_budget_s, Interval::above(0),
+                        "the planning's time budget, s");
+  mavi::cli::add_number(app, "--seed", request.seed, Interval::any(), "the planner's seed");
+  app.add_option("--png", png, "draw the map, the inflation and both paths here");
+  app.add_option("--footprint", footprint, "the footprint's length and width, m, each in (0, 10)")
+      ->type_name("L,W")
+      ->check(text_check(
+          [](const std::string& t) {
+            double l = 0, w = 0;
+            return parse_footprint(t, l, w);
+          },
+          "length,width in m (each in (0, 10))"));
+  mavi::cli::add_number(app, "--margin", map_params.footprint.margin_m, Interval::right_open(0, 5),
+                        "the footprint's safety margin, m");
+  mavi::cli::add_number(app, "--turn-weight", planner_params.turn_weight, Interval::open(0, 100),
+                        "m of length a radian of turning counts as");
+  mavi::cli::add_number(app, "--clearance-weight", planner_params.clearance_weight,
+                        Interval::right_open(0, 1000), "the weight of the clearance cost");
+  app.add_option("--headings", headings, "plan: the planner's headings; steady: as the navigator")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"plan", "steady"}));
+  app.add_option("--path-csv", path_csv, "write the path here, a pose \"x y yaw\" per line");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  parse_pose(start, request.start);  // all checked by the parser
+  parse_pose(goal, request.goal);
+  if (!footprint.empty())
+    parse_footprint(footprint, map_params.footprint.length_m, map_params.footprint.width_m);
+  const bool steady = headings == "steady";
 
   mavi::mapping::OccupancyGrid grid;
   try {

@@ -25,26 +25,32 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/ptru/head_trace.hpp"
 
 namespace {
 
-int usage(const std::string& why) {
-  std::cerr << "mavi_head_eval: " << why
-            << "\nusage: mavi_head_eval <trace.csv>... [--latency-ms L] [--predictor "
-               "hold|constant_velocity|damped_velocity|linear]"
-               " [--model FILE] [--leave-one-out] [--fit OUT.yaml] [--fit-lag-ms L] [--fit-order "
-               "N] [--fit-power P] [--fit-ridge R]"
-               " [--speed-terms] [--isotropic] [--dejitter N] [--unlimited] [--joint-speed W] "
-               "[--display-ms D] [--window-ms W]"
-               " [--decay-ms T] [--accel-gain G] [--span-ms S] [--camera-fov-deg F] [--pinhole] "
-               "[--display-fov-deg F]\n";
-  return 2;
+// An option in the unit people think in (ms, deg), stored in the library's (s, rad) when given:
+// the defaults stay the library's own values, bit for bit.
+void add_scaled(CLI::App& app, const std::string& name, double& field, double unit,
+                const mavi::cli::Interval& allowed, const std::string& description) {
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%g", field / unit);
+  app.add_option(
+         name,
+         [&field, unit](const CLI::results_t& results) {
+           field = *mavi::cli::parse_number<double>(results.back()) * unit;
+           return true;
+         },
+         description)
+      ->type_name("FLOAT")
+      ->check(mavi::cli::number_check<double>(allowed))
+      ->default_str(shown);
 }
 
 void print(const char* name, double latency_ms, const mavi::ptru::ReplayResult& r) {
@@ -59,95 +65,78 @@ void print(const char* name, double latency_ms, const mavi::ptru::ReplayResult& 
 
 int main(int argc, char** argv) {
   using namespace mavi::ptru;
+  using mavi::cli::Interval;
   ReplayOptions o;
   std::vector<std::string> files;
   double latency_ms = 100;
   std::string model_file = std::string(MAVI_SOURCE_DIR) + "/params/head_predictor.yaml", fit_out;
   bool leave_one_out = false;
   LinearFitOptions fit_options;
+  std::optional<std::size_t> dejitter;
   o.predictor = "linear";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--pinhole") {
-      o.camera_fisheye = false;
-      continue;
-    }
-    if (arg == "--isotropic") {  // one coefficient set for all three axes
-      fit_options.per_axis = false;
-      continue;
-    }
-    if (arg == "--speed-terms") {
-      fit_options.speed_terms = true;
-      continue;
-    }
-    if (arg == "--leave-one-out") {
-      leave_one_out = true;
-      continue;
-    }
-    if (arg == "--unlimited") {  // a head without joint limits: the predictors alone
-      o.limits.lower = {-1e3, -1e3, -1e3};
-      o.limits.upper = {1e3, 1e3, 1e3};
-      continue;
-    }
-    if (arg.rfind("--", 0) != 0) {
-      files.push_back(arg);
-      continue;
-    }
-    if (i + 1 >= argc) return usage("missing value after " + arg);
-    const std::string value = argv[++i];
-    if (arg == "--predictor") {
-      if (std::find(predictor_names().begin(), predictor_names().end(), value) ==
-          predictor_names().end()) {
-        return usage("unknown predictor '" + value + "'");
-      }
-      o.predictor = value;
-      continue;
-    }
-    if (arg == "--model") {
-      model_file = value;
-      continue;
-    }
-    if (arg == "--fit") {
-      fit_out = value;
-      continue;
-    }
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v) || v < 0)
-      return usage(arg + ": '" + value + "' is not a number >= 0");
-    if (arg == "--latency-ms") {
-      latency_ms = v;
-    } else if (arg == "--display-ms") {
-      o.display_latency = v / 1000;
-    } else if (arg == "--window-ms" && v > 0) {
-      o.params.window_s = v / 1000;
-    } else if (arg == "--fit-lag-ms" && v > 0) {
-      fit_options.lag_s = v / 1000;
-    } else if (arg == "--fit-power" && v >= 1 && v <= 8) {
-      fit_options.tail_power = v;
-    } else if (arg == "--fit-ridge") {
-      fit_options.ridge = v;
-    } else if (arg == "--fit-order" && v >= 1 && v <= 100 && v == std::floor(v)) {
-      fit_options.lags = static_cast<std::size_t>(v);
-    } else if (arg == "--dejitter" && v <= 64 && v == std::floor(v)) {
-      fit_options.dejitter_samples = o.params.dejitter_samples = static_cast<std::size_t>(v);
-    } else if (arg == "--joint-speed" && v > 0) {
-      o.joint_speed = v;
-    } else if (arg == "--accel-gain") {
-      o.params.accel_gain = v;
-    } else if (arg == "--decay-ms") {
-      o.params.decay_s = v / 1000;
-    } else if (arg == "--span-ms" && v > 0) {
-      o.params.velocity_span_s = v / 1000;
-    } else if (arg == "--camera-fov-deg" && v > 0 && v <= 360) {
-      o.camera_fov = v * M_PI / 180;
-    } else if (arg == "--display-fov-deg" && v > 0 && v < 179) {
-      o.display_fov = v * M_PI / 180;
-    } else {
-      return usage("bad option or value: " + arg + " " + value);
-    }
-  }
-  if (files.empty()) return usage("no trace given");
+  constexpr double kMs = 1e-3, kDeg = M_PI / 180;
+  CLI::App app(
+      "Replays head-orientation traces through the PTRU model (joint limits, servo speed) with a "
+      "motion-to-photon delay and prints, per trace, the great-circle angle between the head's "
+      "line of sight and the view shown: uncompensated, predicted, and predicted and "
+      "re-projected. The default predictor is linear, with the coefficients of --model; --fit "
+      "fits them on the traces instead and writes them; --leave-one-out evaluates each trace "
+      "with coefficients fitted on the others only.",
+      "mavi_head_eval");
+  app.add_option("traces", files, "head traces (head_trace.hpp's formats)")->required();
+  mavi::cli::add_number(app, "--latency-ms", latency_ms, Interval::at_least(0),
+                        "motion-to-photon delay, ms");
+  app.add_option("--predictor", o.predictor, "the head-motion predictor")
+      ->capture_default_str()
+      ->check(CLI::IsMember(predictor_names()));
+  app.add_option("--model", model_file, "the linear predictor's coefficients")
+      ->capture_default_str();
+  app.add_flag("--leave-one-out", leave_one_out,
+               "linear: fit on the other traces for each trace (the honest figure)");
+  app.add_option("--fit", fit_out, "fit the linear predictor on the traces and write it here");
+  add_scaled(app, "--fit-lag-ms", fit_options.lag_s, kMs, Interval::above(0),
+             "the fit's lag spacing, ms");
+  mavi::cli::add_number(app, "--fit-order", fit_options.lags, Interval::closed(1, 100),
+                        "the fit's number of lags");
+  mavi::cli::add_number(app, "--fit-power", fit_options.tail_power, Interval::closed(1, 8),
+                        "the fit minimizes the sum of |error|^this");
+  mavi::cli::add_number(app, "--fit-ridge", fit_options.ridge, Interval::at_least(0),
+                        "the fit's ridge, relative to the mean diagonal");
+  app.add_flag("--speed-terms", fit_options.speed_terms, "the fit: add speed terms");
+  app.add_flag_callback(
+      "--isotropic", [&] { fit_options.per_axis = false; },
+      "the fit: one coefficient set for all three axes");
+  mavi::cli::add_number(app, "--dejitter", dejitter, Interval::closed(0, 64),
+                        "the stamps' clock window of the fit and the other predictors, samples (0: "
+                        "stamps as recorded; default 24)");
+  app.add_flag_callback(
+      "--unlimited",
+      [&] {
+        o.limits.lower = {-1e3, -1e3, -1e3};
+        o.limits.upper = {1e3, 1e3, 1e3};
+      },
+      "a head without joint limits: the predictors alone");
+  mavi::cli::add_number(app, "--joint-speed", o.joint_speed, Interval::above(0),
+                        "the PTRU servos' velocity limit, rad/s");
+  add_scaled(app, "--display-ms", o.display_latency, kMs, Interval::at_least(0),
+             "from the client's freshest head sample to the photons, ms");
+  add_scaled(app, "--window-ms", o.params.window_s, kMs, Interval::above(0),
+             "damped_velocity: weight time constant, ms");
+  add_scaled(app, "--decay-ms", o.params.decay_s, kMs, Interval::at_least(0),
+             "damped_velocity: how long the velocity lasts, ms");
+  mavi::cli::add_number(app, "--accel-gain", o.params.accel_gain, Interval::at_least(0),
+                        "damped_velocity: share of the fitted acceleration extrapolated");
+  add_scaled(app, "--span-ms", o.params.velocity_span_s, kMs, Interval::above(0),
+             "constant_velocity: the span of the velocity estimate, ms");
+  add_scaled(app, "--camera-fov-deg", o.camera_fov, kDeg, Interval::left_open(0, 360),
+             "the camera's full angle, deg");
+  app.add_flag_callback(
+      "--pinhole", [&] { o.camera_fisheye = false; },
+      "a pinhole camera with that horizontal fov (4:3), not a fisheye");
+  add_scaled(app, "--display-fov-deg", o.display_fov, kDeg, Interval::open(0, 179),
+             "one eye's horizontal view, deg");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  if (dejitter) fit_options.dejitter_samples = o.params.dejitter_samples = *dejitter;
   o.latency = latency_ms / 1000;
   std::vector<HeadTrace> traces;
   try {
