@@ -3,11 +3,11 @@
 add_executable(mavi_bench_transport
   bench/bench_transport_main.cpp bench/bench_common.cpp bench/runtime_pair.cpp bench/raw_dds_pair.cpp)
 target_compile_options(mavi_bench_transport PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_transport PRIVATE mavi_runtime)
+target_link_libraries(mavi_bench_transport PRIVATE mavi_runtime mavi_cli)
 
 add_executable(mavi_bench_timer bench/bench_timer_main.cpp)
 target_compile_options(mavi_bench_timer PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_timer PRIVATE mavi_runtime)
+target_link_libraries(mavi_bench_timer PRIVATE mavi_runtime mavi_cli)
 
 mavi_add_test(multiprocess_test SOURCES multiprocess_test.cpp LIBS Threads::Threads)
 target_include_directories(multiprocess_test PRIVATE ${CMAKE_SOURCE_DIR}/components/runtime/include)
@@ -25,7 +25,7 @@ target_link_libraries(mavi_dcm_on_sim_bus PUBLIC mavi_runtime
 
 add_executable(mavi_bench_dcm bench/bench_dcm_main.cpp)
 target_compile_options(mavi_bench_dcm PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_dcm PRIVATE mavi_dcm_on_sim_bus)
+target_link_libraries(mavi_bench_dcm PRIVATE mavi_dcm_on_sim_bus mavi_cli)
 
 mavi_add_test(dcm_bus_cycle_test SOURCES dcm_bus_cycle_test.cpp LIBS mavi_simulated_bus mavi_dcm_protocol)
 target_compile_definitions(dcm_bus_cycle_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -42,13 +42,13 @@ target_compile_definitions(lidar_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DI
 
 add_executable(mavi_bench_render bench/bench_render_main.cpp)
 target_compile_options(mavi_bench_render PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_render PRIVATE mavi_simulated_bus mavi_runtime mavi_opencv)
+target_link_libraries(mavi_bench_render PRIVATE mavi_simulated_bus mavi_runtime mavi_opencv mavi_cli)
 
 mavi_add_test(sim_clock_test SOURCES sim_clock_test.cpp LIBS mavi_dcm_protocol "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")
 
 add_executable(mavi_bench_kinematics bench/bench_kinematics_main.cpp)
 target_compile_options(mavi_bench_kinematics PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_kinematics PRIVATE mavi_locomotion_core mavi_manipulator_core)
+target_link_libraries(mavi_bench_kinematics PRIVATE mavi_locomotion_core mavi_manipulator_core mavi_cli)
 
 mavi_add_test(square_odometry_test SOURCES square_odometry_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>")

@@ -56,7 +56,7 @@ endif()
 
 add_executable(mavi_bench_dcm_decoder bench/decoder_bench.cpp)
 target_compile_options(mavi_bench_dcm_decoder PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_bench_dcm_decoder PRIVATE mavi_dcm_protocol benchmark::benchmark)
+target_link_libraries(mavi_bench_dcm_decoder PRIVATE mavi_dcm_protocol benchmark::benchmark mavi_cli)
 
 # The component (the middleware side): mavi::Dcm. Linked whole into executables so that its
 # registration is kept: target_link_libraries(x PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>")

@@ -18,16 +18,11 @@
 #include <thread>
 
 #include "../dcm_on_sim_bus.hpp"
+#include "mavi/cli/cli.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
 
 namespace {
-
-int usage(const std::string& why) {
-  std::cerr << "mavi_bench_dcm: " << why
-            << "\nusage: mavi_bench_dcm [--seconds S] [--corrupt FRACTION] [--no-realtime]\n";
-  return 2;
-}
 
 double value(const mavi::Diagnostics::Report& r, const std::string& key) {
   const auto it = r.values.find(key);
@@ -38,25 +33,20 @@ double value(const mavi::Diagnostics::Report& r, const std::string& key) {
 
 int main(int argc, char** argv) {
   double seconds = 60, corrupt = 0;
-  bool realtime = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--no-realtime") {
-      realtime = false;
-      continue;
-    }
-    if (i + 1 >= argc) return usage("missing value after " + arg);
-    char* end = nullptr;
-    const double v = std::strtod(argv[++i], &end);
-    if (*end != '\0') return usage(arg + ": not a number");
-    if (arg == "--seconds" && v > 0 && v <= 3600) {
-      seconds = v;
-    } else if (arg == "--corrupt" && v >= 0 && v <= 1) {
-      corrupt = v;
-    } else {
-      return usage("bad option or value: " + arg);
-    }
-  }
+  bool no_realtime = false;
+  CLI::App app(
+      "The DCM drives the simulated bus (the full MAVI layout, params/robot_bus.yaml) over a real "
+      "pty with 1 Mbps line timing while a driver commands every joint at 100 Hz; prints, last, "
+      "cycle_hz p50_cycle_us p99_cycle_us bus_utilization missed_cycles crc_errors.",
+      "mavi_bench_dcm");
+  mavi::cli::add_number(app, "--seconds", seconds, mavi::cli::Interval::left_open(0, 3600),
+                        "how long to run, s");
+  mavi::cli::add_number(app, "--corrupt", corrupt, mavi::cli::Interval::closed(0, 1),
+                        "the fraction of reply bytes the bus corrupts");
+  app.add_flag("--no-realtime", no_realtime,
+               "the default scheduler (else SCHED_FIFO 80 for the DCM, 85 for the devices)");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  const bool realtime = !no_realtime;
   using namespace mavi;
   testing::DcmOnSimBusOptions options;
   options.corrupt_fraction = corrupt;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/locomotion/mecanum_kinematics.hpp"
 #include "mavi/locomotion/odometry.hpp"
 #include "mavi/manipulator/arm_kinematics.hpp"
@@ -26,7 +27,12 @@ volatile double g_sink;  // keeps the optimizer from dropping the work
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  CLI::App app(
+      "The cost of the kinematics calls of the control loops: name=<case> ns_per_call=<x> "
+      "(target: Mecanum IK + FK <= 100 ns).",
+      "mavi_bench_kinematics");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
   using namespace mavi::locomotion;
   const MecanumGeometry g;
   constexpr int kCalls = 10'000'000;

@@ -6,11 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/sim/occupancy_map.hpp"
 #include "mavi/sim/stereo_renderer.hpp"
@@ -20,18 +20,15 @@ int main(int argc, char** argv) {
   int pairs = 200;
   bool fisheye = false;
   std::string png;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--pairs") && i + 1 < argc) {
-      pairs = std::max(1, std::atoi(argv[++i]));
-    } else if (!std::strcmp(argv[i], "--fisheye")) {
-      fisheye = true;
-    } else if (!std::strcmp(argv[i], "--png") && i + 1 < argc) {
-      png = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: mavi_bench_render [--pairs N] [--fisheye] [--png PATH]\n");
-      return 2;
-    }
-  }
+  CLI::App app(
+      "Renders stereo pairs (640 x 480 each) of the default flat from a head that pans across it, "
+      "on one thread, and prints render_ms_per_pair (the frame budget at 30 Hz is 33 ms).",
+      "mavi_bench_render");
+  mavi::cli::add_number(app, "--pairs", pairs, mavi::cli::Interval::closed(1, 1000000),
+                        "stereo pairs to render");
+  app.add_flag("--fisheye", fisheye, "fisheye cameras (185 deg), else pinhole");
+  app.add_option("--png", png, "write the last pair side by side here");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
   using namespace mavi::sim;
   const std::string world = mavi::find_params_file("worlds/flat.yaml", "world");
   const OccupancyMap map = OccupancyMap::load(world);

@@ -1,15 +1,22 @@
-// mavi_bench_timer: period jitter of a runtime timer at 100 Hz on the steady clock, measured by the
-// timer itself (|actual period − 10 ms|). Prints:
+// mavi_bench_timer [SECONDS]: period jitter of a runtime timer at 100 Hz on the steady clock,
+// measured by the timer itself (|actual period − 10 ms|). Prints:
 //   timer_hz=100 seconds=<s> fired=<n> jitter_p50_us=<x> jitter_p99_us=<y> jitter_max_us=<z>
 //   overruns=<n>
 #include <cstdio>
-#include <cstdlib>
 #include <thread>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/runtime/executor.hpp"
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+  double seconds = 10;
+  CLI::App app(
+      "Period jitter of a runtime timer at 100 Hz on the steady clock, measured by the timer "
+      "itself.",
+      "mavi_bench_timer");
+  mavi::cli::add_number(app, "seconds", seconds, mavi::cli::Interval::left_open(0, 86400),
+                        "how long to run, s");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
   mavi::Executor executor("timer100", std::make_shared<mavi::SteadyClock>());
   auto timer = executor.add_timer(std::chrono::milliseconds(10), [] {});
   executor.start();

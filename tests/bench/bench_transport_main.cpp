@@ -3,35 +3,34 @@
 // DDS pair between two processes with Fast DDS's defaults (the floor the runtime is measured
 // against). One line per case:
 //   transport=<intra|inter|raw_dds> bytes=<N> p50_us=<x> p99_us=<y> samples=<n>
-// Options: --only intra|inter|raw_dds, --domain N (default 231; raw_dds uses N + 1).
+// Options: --only intra|inter|raw_dds, --domain N (else MAVI_DOMAIN_ID, else ROS_DOMAIN_ID, else
+// 231; raw_dds uses N + 1).
 #include <signal.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstring>
 #include <string>
 
+#include "mavi/cli/cli.hpp"
 #include "raw_dds_pair.hpp"
 #include "runtime_pair.hpp"
 
 int main(int argc, char** argv) {
   std::string only, echo;
-  int domain =
-      231;  // above the test domains (mavi/runtime/testing/test_domain.hpp); + 1 for raw_dds
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    if (key == "--only")
-      only = argv[i + 1];
-    else if (key == "--echo")
-      echo = argv[i + 1];
-    else if (key == "--domain")
-      domain = std::atoi(argv[i + 1]);
-    else {
-      std::fprintf(stderr,
-                   "usage: mavi_bench_transport [--only intra|inter|raw_dds] [--domain N]\n");
-      return 2;
-    }
-  }
+  // Above the test domains (mavi/runtime/testing/test_domain.hpp); raw_dds takes the next one, so
+  // the highest is one below mavi::cli::kMaxDomain.
+  int domain = 231;
+  CLI::App app(
+      "One-way latency, publish to callback, for 64 B to 6 MiB payloads: through the runtime in "
+      "one process (intra), between two processes (inter), and a bare Fast DDS pair with Fast "
+      "DDS's defaults (raw_dds, on the domain after --domain).",
+      "mavi_bench_transport");
+  app.add_option("--only", only, "run one case only")
+      ->check(CLI::IsMember({"intra", "inter", "raw_dds"}));
+  mavi::cli::add_domain_option(app, domain, mavi::cli::kMaxDomain - 1);
+  // The echo process this benchmark starts of itself (bench_common.hpp's spawn_self).
+  app.add_option("--echo", echo, "")->group("")->check(CLI::IsMember({"runtime", "raw_dds"}));
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
   if (!echo.empty()) {
     sigset_t set;
     sigemptyset(&set);

@@ -5,7 +5,10 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <string>
+#include <vector>
 
+#include "mavi/cli/cli.hpp"
 #include "mavi/dcm/decoder.hpp"
 
 namespace {
@@ -42,4 +45,34 @@ BENCHMARK(BM_DecodeStatusStream)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// CLI11 in front of Google Benchmark's own flags (--benchmark_filter=..., passed through): --help
+// is CLI11's, and an argument neither knows is a usage error of one line and exit code 2, where
+// BENCHMARK_MAIN would exit 1.
+int main(int argc, char** argv) {
+  CLI::App app(
+      "Throughput of the Protocol 2.0 streaming decoder on a stream of Sync Read replies, fed in "
+      "64-byte chunks (target >= 50 MB/s, printed as bytes_per_second).",
+      "mavi_bench_dcm_decoder");
+  app.allow_extras();
+  app.footer(
+      "Google Benchmark's flags pass through, e.g. --benchmark_filter=REGEX, "
+      "--benchmark_repetitions=N, --benchmark_min_time=S, --benchmark_format=console|json|csv, "
+      "--benchmark_out=FILE.");
+  if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
+  std::vector<std::string> rest = app.remaining();
+  rest.insert(rest.begin(), argv[0]);
+  std::vector<char*> args;
+  for (std::string& a : rest) args.push_back(a.data());
+  int count = static_cast<int>(args.size());
+  benchmark::Initialize(&count, args.data());
+  if (count > 1) {  // what benchmark::Initialize did not take either
+    std::string unknown;
+    for (int i = 1; i < count; ++i) unknown += std::string(i > 1 ? " " : "") + args[i];
+    return mavi::cli::usage_error(app, std::string(count > 2 ? "The following arguments were"
+                                                             : "The following argument was") +
+                                           " not expected: " + unknown);
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
