@@ -52,17 +52,16 @@ std::string one_line(const std::string& message);
 // The values a number may take: an interval with open or closed ends, or any finite number.
 class Interval {
  public:
+  // Every finite number.
   static Interval any() { return Interval(); }
-  static Interval closed(double lo, double hi) { return Interval(lo, hi, false, false); }  // [a, b]
-  static Interval open(double lo, double hi) { return Interval(lo, hi, true, true); }      // (a, b)
-  static Interval left_open(double lo, double hi) {
-    return Interval(lo, hi, true, false);
-  }  // (a, b]
-  static Interval right_open(double lo, double hi) {
-    return Interval(lo, hi, false, true);
-  }                                                                                // [a, b)
-  static Interval at_least(double lo) { return Interval(lo, kInf, false, true); }  // >= a
-  static Interval above(double lo) { return Interval(lo, kInf, true, true); }      // > a
+  // [lo, hi], (lo, hi), (lo, hi], [lo, hi).
+  static Interval closed(double lo, double hi) { return Interval(lo, hi, false, false); }
+  static Interval open(double lo, double hi) { return Interval(lo, hi, true, true); }
+  static Interval left_open(double lo, double hi) { return Interval(lo, hi, true, false); }
+  static Interval right_open(double lo, double hi) { return Interval(lo, hi, false, true); }
+  // >= lo, > lo.
+  static Interval at_least(double lo) { return Interval(lo, kInf, false, true); }
+  static Interval above(double lo) { return Interval(lo, kInf, true, true); }
 
   bool contains(double v) const;
   // "[0, 232]", "(0, 3600]", ">= 0", "> 0"; empty for any().
