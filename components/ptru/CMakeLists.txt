@@ -10,7 +10,7 @@ target_link_libraries(mavi_ptru_core PUBLIC Eigen3::Eigen)
 
 add_executable(mavi_head_eval tools/head_eval_main.cpp)
 target_compile_options(mavi_head_eval PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_head_eval PRIVATE mavi_ptru_core)
+target_link_libraries(mavi_head_eval PRIVATE mavi_ptru_core mavi_cli)
 target_compile_definitions(mavi_head_eval PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 mavi_add_test(ptru_test SOURCES test/rotation_test.cpp test/head_mapping_test.cpp test/head_prediction_test.cpp test/reprojection_test.cpp
