@@ -68,3 +68,8 @@ mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 T
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")
+
+# params/mavi.urdf's arm and head chains against the manipulator's and the PTRU's own kinematics.
+mavi_add_test(urdf_kinematics_test SOURCES urdf_kinematics_test.cpp
+  LIBS mavi_robot_description mavi_manipulator_core mavi_ptru_core)
+target_compile_definitions(urdf_kinematics_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
