@@ -31,5 +31,6 @@ mavi_add_test(runtime_test
     test/parameters_test.cpp
     test/qos_test.cpp
     test/intra_process_test.cpp
+    test/publish_observer_test.cpp
     test/dds_transport_test.cpp
   LIBS mavi_runtime yaml-cpp)

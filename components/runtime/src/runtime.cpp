@@ -175,8 +175,15 @@ std::shared_ptr<TopicChannel> Runtime::channel(const std::string& name,
   }
   auto channel = std::make_shared<TopicChannel>(topic, type_name, std::move(hooks),
                                                 participant_.get(), clock_);
+  if (observer_) channel->set_observer(observer_);
   channels_.emplace(topic, channel);
   return channel;
+}
+
+void Runtime::observe_publications(PublishObserver observer) {
+  std::lock_guard<std::mutex> lock(channels_mutex_);
+  observer_ = observer ? std::make_shared<const PublishObserver>(std::move(observer)) : nullptr;
+  for (auto& [topic, channel] : channels_) channel->set_observer(observer_);
 }
 
 Qos Runtime::effective_qos(const std::string& topic, const Qos& code_default) const {

@@ -77,9 +77,11 @@ void TopicChannel::publish(const ErasedMessage& message) {
   std::shared_ptr<DdsWriter> writer;
   bool write = false;
   std::vector<std::shared_ptr<MessageSink>> sinks;
+  std::shared_ptr<const PublishObserver> observer;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     sinks = sinks_;
+    observer = observer_;
     if (latched_depth_ > 0) {
       latched_.push_back(message);
       while (latched_.size() > latched_depth_) latched_.pop_front();
@@ -87,8 +89,18 @@ void TopicChannel::publish(const ErasedMessage& message) {
     write = writer_ && (always_write_ || writer_->remote_readers() > 0);
     if (write) writer = writer_;
   }
+  if (observer) (*observer)(*this, message);
   for (const auto& sink : sinks) sink->deliver(message, false);
   if (write) writer->write(message.get());
+}
+
+std::vector<std::string> TopicChannel::frame_ids(const ErasedMessage& message) const {
+  return hooks_.frame_ids && message ? hooks_.frame_ids(message.get()) : std::vector<std::string>{};
+}
+
+void TopicChannel::set_observer(std::shared_ptr<const PublishObserver> observer) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  observer_ = std::move(observer);
 }
 
 void TopicChannel::deliver_from_dds(std::shared_ptr<void> sample) {

@@ -57,6 +57,10 @@ class Runtime {
   // Runs everything due now on every executor, in order of creation; returns callbacks run.
   std::size_t spin_some();
 
+  // `observer` sees every message published in this process from now on, on every topic, those
+  // created later included (see PublishObserver). One at a time: a second call replaces it.
+  void observe_publications(PublishObserver observer);
+
   Clock& clock() const { return *clock_; }
   const std::string& process_name() const { return options_.process_name; }
   std::vector<TopicStats> topic_stats() const;
@@ -82,6 +86,7 @@ class Runtime {
   std::unique_ptr<DdsParticipant> participant_;
   mutable std::mutex channels_mutex_;
   std::map<std::string, std::shared_ptr<TopicChannel>> channels_;
+  std::shared_ptr<const PublishObserver> observer_;  // under channels_mutex_
   std::vector<std::unique_ptr<Executor>> executors_;
   std::vector<Placed> components_;
   std::unique_ptr<DiagnosticsPublisher> diagnostics_;

@@ -20,6 +20,7 @@
 
 #include "mavi/runtime/clock.hpp"
 #include "mavi/runtime/dds_transport.hpp"
+#include "mavi/runtime/frame_ids.hpp"
 #include "mavi/runtime/message_traits.hpp"
 #include "mavi/runtime/qos.hpp"
 
@@ -48,9 +49,12 @@ struct TopicStats {
 };
 
 // Everything a channel needs to reach DDS for its message type; built by Publisher/Subscription<T>.
+// Plus what the type-erased channel cannot read itself: the frame ids a message names
+// (frame_ids.hpp), for a publish observer.
 struct DdsTypeHooks {
   std::function<std::unique_ptr<eprosima::fastdds::dds::TopicDataType>()> make_type_support;
   std::function<std::shared_ptr<void>()> make_sample;
+  std::function<std::vector<std::string>(const void*)> frame_ids;  // empty: none known
 };
 
 // The hooks of message type T (whose generated "pkg/msg/T.hpp" must be included).
@@ -59,8 +63,19 @@ DdsTypeHooks type_hooks() {
   using Support = typename MessageTraits<T>::PubSubType;
   return DdsTypeHooks{
       [] { return std::unique_ptr<eprosima::fastdds::dds::TopicDataType>(new Support()); },
-      [] { return std::static_pointer_cast<void>(std::make_shared<T>()); }};
+      [] { return std::static_pointer_cast<void>(std::make_shared<T>()); },
+      [](const void* message) {
+        std::vector<std::string> ids;
+        collect_frame_ids(*static_cast<const T*>(message), ids);
+        return ids;
+      }};
 }
+
+class TopicChannel;
+// Sees every message published in a process, on the publisher's thread, before the subscribers
+// (tests and introspection: which frames the running robot names). It must be quick and
+// thread-safe, and must not publish.
+using PublishObserver = std::function<void(const TopicChannel&, const ErasedMessage&)>;
 
 class TopicChannel : public std::enable_shared_from_this<TopicChannel> {
  public:
@@ -87,6 +102,11 @@ class TopicChannel : public std::enable_shared_from_this<TopicChannel> {
   // Local subscribers plus matched readers in other processes.
   std::size_t subscriber_count() const;
 
+  // The frame ids `message` (of this channel's type) names, as frame_ids.hpp reads them.
+  std::vector<std::string> frame_ids(const ErasedMessage& message) const;
+  // Null: none. Set by the runtime (Runtime::observe_publications).
+  void set_observer(std::shared_ptr<const PublishObserver> observer);
+
   // Drops the DDS endpoints (their listeners may call into the channel until they are gone), first
   // giving reliable readers until `flush_until` (steady clock) to acknowledge the last samples, so
   // that a clean stop delivers what was published.
@@ -110,6 +130,7 @@ class TopicChannel : public std::enable_shared_from_this<TopicChannel> {
   bool always_write_ = false;    // transient-local: serialize even without a remote reader yet
   std::size_t latched_depth_ = 0;
   std::deque<ErasedMessage> latched_;
+  std::shared_ptr<const PublishObserver> observer_;
 
   std::atomic<std::uint64_t> published_{0}, received_{0}, received_remote_{0}, dropped_{0};
   std::atomic<std::int64_t> first_ns_{0}, last_ns_{0};        // of publishes
