@@ -1,8 +1,9 @@
 // mavi::Mapping — laser SLAM on the robot's scans (library: rbpf_slam.hpp, map_io.hpp).
 //
 // Subscribes scan (sensor_msgs/LaserScan), odom (nav_msgs/Odometry: odom -> base_link),
-// tf_static (base_link -> the scan's frame, from the lidar driver), optionally imu/body (its yaw
-// rate replaces the odometry's turn between scans) and map/save (std_msgs/String: a YAML path).
+// tf_static (the fixed frames: base_link -> the scan's frame, composed through whatever frames lie
+// between, from the robot state publisher), optionally imu/body (its yaw rate replaces the
+// odometry's turn between scans) and map/save (std_msgs/String: a YAML path).
 // Publishes map (nav_msgs/OccupancyGrid, latched, at most every map_period_s), tf (map -> odom)
 // and pose (geometry_msgs/PoseWithCovarianceStamped, the robot in map) for every scan used.
 //
@@ -25,6 +26,7 @@
 #include "mavi/mapping/map_io.hpp"
 #include "mavi/mapping/rbpf_slam.hpp"
 #include "mavi/mapping/slam_params_io.hpp"
+#include "mavi/robot/transform_tree.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -132,12 +134,13 @@ class MappingComponent : public Component {
   PoseHistory odom_history_, imu_yaw_history_;
   std::optional<double> last_imu_t_;
   double imu_yaw_ = 0;
-  std::optional<Pose2> laser_mount_;
+  robot::TransformTree static_frames_;  // tf_static as received
+  std::optional<Pose2> laser_mount_;    // base_link -> laser_frame_ in the plane, when known
   std::string laser_frame_;
   std::optional<Pose2> last_odom_;
   Pose2 fused_odom_;
   std::optional<double> last_imu_yaw_;
-  std::uint64_t skipped_no_odom_ = 0, skipped_no_mount_ = 0, rejected_scans_ = 0;
+  std::uint64_t skipped_no_odom_ = 0, skipped_no_mount_ = 0;
 
   // Worker side.
   std::thread worker_;
@@ -247,17 +250,8 @@ MappingComponent::MappingComponent(ComponentContext& context)
       });
   tf_static_sub_ = context.create_subscription<tf2_msgs::msg::TFMessage>(
       "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
-        for (const auto& t : m->transforms()) {
-          if (t.header().frame_id() != "base_link") continue;
-          const Pose2 mount{t.transform().translation().x(), t.transform().translation().y(),
-                            yaw_of(t.transform().rotation())};
-          if (!is_finite(mount)) continue;
-          if (!laser_mount_)
-            log().info("laser '" + t.child_frame_id() + "' at " + std::to_string(mount.x) + ", " +
-                       std::to_string(mount.y) + " in base_link");
-          laser_frame_ = t.child_frame_id();
-          laser_mount_ = mount;
-        }
+        robot::add_transforms(static_frames_, *m);
+        laser_mount_.reset();  // looked up again at the next scan: a mount may have changed
       });
   if (use_imu_) {
     imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>(
@@ -304,15 +298,24 @@ void MappingComponent::on_stop() {
 }
 
 void MappingComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
+  // The mount is the transform to the frame this scan names, not any child of base_link:
+  // tf_static holds every fixed frame of the robot.
+  if (!laser_mount_ || m.header().frame_id() != laser_frame_) {
+    laser_frame_ = m.header().frame_id();
+    laser_mount_.reset();
+    if (const auto t = static_frames_.lookup("base_link", laser_frame_)) {
+      const Pose2 mount{t->translation().x(), t->translation().y(),
+                        std::atan2(t->linear()(1, 0), t->linear()(0, 0))};
+      if (is_finite(mount)) {
+        laser_mount_ = mount;
+        log().info("laser '" + laser_frame_ + "' at " + std::to_string(mount.x) + ", " +
+                   std::to_string(mount.y) + " in base_link");
+      }
+    }
+  }
   if (!laser_mount_) {
     if (skipped_no_mount_++ % 50 == 0)
       log().warn("scan skipped: no base_link -> " + m.header().frame_id() + " on tf_static yet");
-    return;
-  }
-  if (m.header().frame_id() != laser_frame_) {
-    if (rejected_scans_++ % 50 == 0)
-      log().warn("scan in frame '" + m.header().frame_id() + "', the mount is for '" +
-                 laser_frame_ + "': skipped");
     return;
   }
   // The scan's time: the middle of its revolution, not its stamp (the first beam, as ROS has it).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
@@ -33,7 +34,9 @@ double yaw_of(const geometry_msgs::msg::Quaternion& q) { return 2 * std::atan2(q
 
 class MappingComponentTest : public ::testing::Test {
  protected:
-  void start(std::map<std::string, ParameterValue> values) {
+  // `mounts`: what tf_static holds; by default base_link -> laser, the identity.
+  void start(std::map<std::string, ParameterValue> values,
+             std::optional<tf2_msgs::msg::TFMessage> mounts = std::nullopt) {
     RuntimeOptions options;
     options.enable_dds = false;
     options.diagnostics_period = Duration(0);
@@ -63,14 +66,25 @@ class MappingComponentTest : public ::testing::Test {
           ++map_count;
         });
     runtime->start(false);
-    tf2_msgs::msg::TFMessage mount;
-    geometry_msgs::msg::TransformStamped t;
-    t.header().frame_id("base_link");
-    t.child_frame_id("laser");
-    t.transform().rotation().w(1);
-    mount.transforms().push_back(t);
-    tf_static->publish(mount);
+    if (!mounts) {
+      mounts.emplace();
+      mounts->transforms().push_back(transform("base_link", "laser", 0, 0, 0, 0));
+    }
+    tf_static->publish(*mounts);
     runtime->spin_some();
+  }
+  static geometry_msgs::msg::TransformStamped transform(const std::string& parent,
+                                                        const std::string& child, double x,
+                                                        double y, double z, double yaw) {
+    geometry_msgs::msg::TransformStamped t;
+    t.header().frame_id(parent);
+    t.child_frame_id(child);
+    t.transform().translation().x(x);
+    t.transform().translation().y(y);
+    t.transform().translation().z(z);
+    t.transform().rotation().w(std::cos(yaw / 2));
+    t.transform().rotation().z(std::sin(yaw / 2));
+    return t;
   }
   void TearDown() override {
     if (runtime) runtime->stop();
@@ -168,6 +182,32 @@ TEST_F(MappingComponentTest, ScansWithoutOdometryOrInAnotherFrameOrBrokenAreSkip
   EXPECT_FALSE(feed(broken));
   ASSERT_TRUE(feed(run.scans[3]));  // and the component still works
   EXPECT_TRUE(std::isfinite(last_pose.pose().pose().position().x()));
+}
+
+TEST_F(MappingComponentTest, TheMountIsTheScansFrameComposedThroughTf_staticNotAnyChildOfBaseLink) {
+  // As the robot state publisher sends it: one message with many children of base_link, the
+  // laser below an intermediate frame. The mast is turned a quarter left and the laser a quarter
+  // back, so only the composed mount is the identity in the plane that the scans were made with;
+  // the last child of base_link, a camera, is what a "parent is base_link" reading took.
+  tf2_msgs::msg::TFMessage mounts;
+  mounts.transforms().push_back(transform("base_link", "laser_mast", 0, 0, 0.3, M_PI / 2));
+  mounts.transforms().push_back(transform("laser_mast", "laser", 0, 0, 0, -M_PI / 2));
+  for (int n = 0; n < 12; ++n)
+    mounts.transforms().push_back(transform("base_link", "ultrasonic_" + std::to_string(n),
+                                            0.3 * std::cos(n * M_PI / 6),
+                                            0.3 * std::sin(n * M_PI / 6), 0.2, n * M_PI / 6));
+  mounts.transforms().push_back(transform("base_link", "camera", 1.0, 0.5, 1.3, 1.0));
+  const testing::SyntheticRun run =
+      testing::simulate(testing::loop_world(), testing::loop_path(), 5);
+  const Pose2 first = run.truth.front();
+  start({{"initial_pose", std::vector<double>{first.x, first.y, first.theta}}}, mounts);
+  const std::size_t n = 100;
+  for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(feed(run.scans[i])) << "no pose for scan " << i;
+  const Pose2 truth = run.truth[n - 1];
+  const auto& p = last_pose.pose().pose();
+  EXPECT_NEAR(p.position().x(), truth.x, 0.08);
+  EXPECT_NEAR(p.position().y(), truth.y, 0.08);
+  EXPECT_NEAR(wrap_angle(yaw_of(p.orientation()) - truth.theta), 0.0, 0.02);
 }
 
 TEST(MappingComponentParams, AMisspeltSlamParameterIsAnError) {

@@ -3,7 +3,8 @@
 //
 // Subscribes goal_pose (geometry_msgs/PoseStamped in map), navigation/cancel (std_msgs/Bool),
 // map (nav_msgs/OccupancyGrid, latched), tf (map -> odom from the mapping, odom -> base_link
-// from the locomotion), tf_static (the laser's mount) and scan. Publishes plan (nav_msgs/Path,
+// from the locomotion), tf_static (the fixed frames: the laser's mount is base_link -> the scan's
+// frame, composed through them) and scan. Publishes plan (nav_msgs/Path,
 // latched), navigation/status (std_msgs/String, latched: idle, planning, following, reached,
 // cancelled, failed: <reason>) and cmd_vel/navigation (geometry_msgs/Twist) at rate_hz while it
 // follows. The locomotion's collision monitor checks every command on its way to the wheels.
@@ -29,6 +30,7 @@
 #include "mavi/planner/path_follower.hpp"
 #include "mavi/planner/planner.hpp"
 #include "mavi/planner/steady_headings.hpp"
+#include "mavi/robot/transform_tree.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
@@ -101,7 +103,8 @@ class NavigatorComponent : public Component {
   std::optional<mapping::OccupancyGrid> map_;  // as received
   mapping::OccupancyGrid goal_map_;            // the map plus what blocked this goal's paths
   std::optional<Pose2D> map_to_odom_, odom_to_base_;
-  std::optional<Pose2D> laser_mount_;
+  robot::TransformTree static_frames_;  // tf_static as received
+  std::optional<Pose2D> laser_mount_;   // base_link -> laser_frame_ in the plane, when known
   std::string laser_frame_;
   std::vector<std::pair<double, double>> scan_points_;  // base_link
   double scan_time_ = -1e9;
@@ -218,7 +221,8 @@ ComponentDescription NavigatorComponent::describe() {
       {Dir::kSubscribes, "map", "nav_msgs/msg/OccupancyGrid", "latched", "the map"},
       {Dir::kSubscribes, "tf", "tf2_msgs/msg/TFMessage", "100 Hz",
        "map -> odom, odom -> base_link"},
-      {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched", "base_link -> laser"},
+      {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched",
+       "base_link -> the scan's frame"},
       {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "blocked paths"},
       {Dir::kPublishes, "plan", "nav_msgs/msg/Path", "per plan", "latched"},
       {Dir::kPublishes, "navigation/status", "std_msgs/msg/String", "on change", "latched"},
@@ -307,16 +311,23 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
       }));
   subscriptions_.push_back(context.create_subscription<tf2_msgs::msg::TFMessage>(
       "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
-        for (const auto& t : m->transforms())
-          if (t.header().frame_id() == "base_link") {
-            laser_mount_ = Pose2D{t.transform().translation().x(), t.transform().translation().y(),
-                                  yaw_of(t.transform().rotation())};
-            laser_frame_ = t.child_frame_id();
-          }
+        robot::add_transforms(static_frames_, *m);
+        laser_mount_.reset();  // looked up again at the next scan: a mount may have changed
       }));
   subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::LaserScan>(
       "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
-        if (!laser_mount_ || m->header().frame_id() != laser_frame_) return;
+        // The mount of the frame this scan names (tf_static holds every fixed frame of the robot,
+        // not only the laser's).
+        if (!laser_mount_ || m->header().frame_id() != laser_frame_) {
+          laser_frame_ = m->header().frame_id();
+          laser_mount_.reset();
+          if (const auto t = static_frames_.lookup("base_link", laser_frame_)) {
+            const Pose2D mount{t->translation().x(), t->translation().y(),
+                               std::atan2(t->linear()(1, 0), t->linear()(0, 0))};
+            if (finite(mount)) laser_mount_ = mount;
+          }
+        }
+        if (!laser_mount_) return;  // where it looks from is unknown
         scan_points_.clear();
         for (std::size_t i = 0; i < m->ranges().size(); ++i) {
           const double r = m->ranges()[i];

@@ -180,6 +180,24 @@ class NavigatorTest : public ::testing::Test {
     return done();
   }
 
+  // A box dropped across the straight line to the goal once the base is on its way: the scans
+  // see it, the base stops, plans round it and gets there.
+  void go_round_a_box() {
+    send_goal(8.5, 3.0, 0.0);
+    ASSERT_TRUE(run(30, [&] { return x > 2.5; })) << "never got going";
+    obstacles.push_back({4.6, 2.6, 5.4, 3.4});
+    ASSERT_TRUE(run(90, [&] {
+      return !statuses.empty() &&
+             (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0);
+    }));
+    EXPECT_EQ(statuses.back(), "reached");
+    EXPECT_GE(plans, 2) << "no replanning";
+    EXPECT_GT(min_box_gap, 0.30) << "the base centre came within its half-width of the box";
+    // planning, following, planning (blocked), following, reached
+    ASSERT_GE(statuses.size(), 5u);
+    EXPECT_EQ(statuses[statuses.size() - 3], "planning");
+  }
+
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(time_from_ns(1'000'000'000));
   std::unique_ptr<Runtime> runtime;
   std::shared_ptr<Publisher<nav_msgs::msg::OccupancyGrid>> map_pub;
@@ -210,20 +228,35 @@ TEST_F(NavigatorTest, PlansFollowsAndReachesAGoal) {
   EXPECT_EQ(cmd.linear().x(), 0.0);  // stopped at the goal
 }
 
-TEST_F(NavigatorTest, ABoxOnThePathStopsTheBaseAndTheNewPlanGoesRoundIt) {
-  send_goal(8.5, 3.0, 0.0);
-  ASSERT_TRUE(run(30, [&] { return x > 2.5; })) << "never got going";
-  obstacles.push_back({4.6, 2.6, 5.4, 3.4});  // across the straight line to the goal
-  ASSERT_TRUE(run(90, [&] {
-    return !statuses.empty() &&
-           (statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0);
-  }));
-  EXPECT_EQ(statuses.back(), "reached");
-  EXPECT_GE(plans, 2) << "no replanning";
-  EXPECT_GT(min_box_gap, 0.30) << "the base centre came within its half-width of the box";
-  // planning, following, planning (blocked), following, reached
-  ASSERT_GE(statuses.size(), 5u);
-  EXPECT_EQ(statuses[statuses.size() - 3], "planning");
+TEST_F(NavigatorTest, ABoxOnThePathStopsTheBaseAndTheNewPlanGoesRoundIt) { go_round_a_box(); }
+
+TEST_F(NavigatorTest, TheLaserMountIsTheScansFrameComposedThroughTf_static) {
+  // tf_static as the robot state publisher sends it: one message with many children of
+  // base_link, the laser below an intermediate frame, turned a quarter left then a quarter back
+  // (only the composed mount is the identity the scans are cast with); the last child of
+  // base_link is a camera, which a "parent is base_link" reading took for the laser's.
+  const auto link = [](const std::string& parent, const std::string& child, double x, double y,
+                       double yaw) {
+    geometry_msgs::msg::TransformStamped t;
+    t.header().frame_id(parent);
+    t.child_frame_id(child);
+    t.transform().translation().x(x);
+    t.transform().translation().y(y);
+    t.transform().rotation().w(std::cos(yaw / 2));
+    t.transform().rotation().z(std::sin(yaw / 2));
+    return t;
+  };
+  tf2_msgs::msg::TFMessage mounts;
+  mounts.transforms().push_back(link("base_link", "laser_mast", 0, 0, M_PI / 2));
+  mounts.transforms().push_back(link("laser_mast", "laser", 0, 0, -M_PI / 2));
+  for (int n = 0; n < 12; ++n)
+    mounts.transforms().push_back(link("base_link", "ultrasonic_" + std::to_string(n),
+                                       0.3 * std::cos(n * M_PI / 6), 0.3 * std::sin(n * M_PI / 6),
+                                       n * M_PI / 6));
+  mounts.transforms().push_back(link("base_link", "camera", 1.0, 0.5, 1.0));
+  tf_static_pub->publish(mounts);
+  runtime->spin_some();
+  go_round_a_box();
 }
 
 TEST_F(NavigatorTest, GoalsThatCannotBeReachedFailWithTheirReason) {
