@@ -35,6 +35,9 @@ hosts:
           - type: mavi::Lidar
             name: lidar
             parameters: {port: /dev/ttyUSB1}
+          # params/mavi.urdf on tf: the fixed frames on tf_static, the joints on tf.
+          - type: mavi::RobotStatePublisher
+            name: robot_state_publisher
           - type: mavi::StereoCamera
             name: stereo
             parameters: {left: "0", right: "", rate_hz: 30.0, fisheye: true, horizontal_fov: 3.2}

@@ -5,10 +5,11 @@
 #    drive the robot's USB-TTL adapter (each in a thread of its own: the DCM's cycle must not wait
 #    for other callbacks);
 #  - the lidar driver reads the simulated RPLIDAR on /tmp/mavi_lidar (the mapping builds the map
-#    from it and the odometry); the locomotion controller
-#    turns cmd_vel into wheel goals for the DCM and publishes odom; the manipulator takes pose,
-#    joint and twist goals for the arm and commands for the grippers; the PTRU points the head
-#    where the client's HMD will be when the picture is shown;
+#    from it and the odometry); the robot state publisher puts params/mavi.urdf on tf (with the
+#    mapping's and the locomotion's: map -> odom -> base_link -> every sensor and link); the
+#    locomotion controller turns cmd_vel into wheel goals for the DCM and publishes odom; the
+#    manipulator takes pose, joint and twist goals for the arm and commands for the grippers; the
+#    PTRU points the head where the client's HMD will be when the picture is shown;
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
 #  - talker_dds (robot) -> listener_dds (client) on `chatter_dds`: the client's process is
 #    standalone, so even this all-in-one launch starts it as a second OS process and the messages
@@ -41,6 +42,11 @@ hosts:
           - type: mavi::Lidar
             name: lidar
             parameters: {port: /tmp/mavi_lidar}
+          # The robot description (params/mavi.urdf) on tf: every fixed frame (the lidar's, the
+          # sensors', the cameras') on tf_static, the joints of joint_states on tf, the URDF on
+          # robot_description.
+          - type: mavi::RobotStatePublisher
+            name: robot_state_publisher
           # Drive it: build/bin/mavi_drive --vx 0.3 --seconds 3 (from another terminal).
           - type: mavi::Locomotion
             name: locomotion

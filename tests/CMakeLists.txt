@@ -67,7 +67,8 @@ mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
 mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 TIMEOUT 1800
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>"
-       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_robot_state_publisher>")
 
 # params/mavi.urdf's arm and head chains against the manipulator's and the PTRU's own kinematics.
 mavi_add_test(urdf_kinematics_test SOURCES urdf_kinematics_test.cpp

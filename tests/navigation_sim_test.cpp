@@ -1,9 +1,9 @@
 // Navigation on the simulated MAVI, in real time: the simulator, the DCM over the pty, the lidar,
-// the locomotion (with its collision monitor), the mapping localizing in the world's own map and
-// the navigator. Five goals in the default flat, one after the other through its doors; and a box
-// dropped on the path, which the base must stop for, plan round and pass. The ground truth must
-// never bring the body closer to a wall (or the box) than the collision monitor's stop margin
-// (kMargin).
+// the robot state publisher (the laser's mount), the locomotion (with its collision monitor), the
+// mapping localizing in the world's own map and the navigator. Five goals in the default flat, one
+// after the other through its doors; and a box dropped on the path, which the base must stop for,
+// plan round and pass. The ground truth must never bring the body closer to a wall (or the box)
+// than the collision monitor's stop margin (kMargin).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -131,6 +131,9 @@ class SimulatedNavigation {
     runtime.add_component("mavi::Locomotion", "locomotion", resolve("mavi::Locomotion", {}),
                           "control");
     runtime.add_component("mavi::Lidar", "lidar", resolve("mavi::Lidar", {{"port", lidar_link}}));
+    // The laser's mount (tf_static) comes from the robot description, as in params/sim.yaml.
+    runtime.add_component("mavi::RobotStatePublisher", "robot_state_publisher",
+                          resolve("mavi::RobotStatePublisher", {}));
     runtime.add_component(
         "mavi::Mapping", "mapping",
         resolve("mavi::Mapping", {{"map_file", (dir_ / "flat.yaml").string()},

@@ -1,7 +1,5 @@
 #include "lidar_component.hpp"
 
-#include <cmath>
-
 #include "mavi/runtime/stamp.hpp"
 
 namespace mavi::lidar {
@@ -15,8 +13,6 @@ ComponentDescription LidarComponent::describe() {
       .declare("baud", 115200,
                {.description = "line rate (the A2M8: 115200)", .min = 9600, .max = 4000000})
       .declare("frame_id", "laser", {.description = "frame of the scans"})
-      .declare("mount", std::vector<double>{0.15, 0.0, 0.30, 0.0},
-               {.unit = "m, m, m, rad", .description = "x, y, z, yaw of the laser in base_link"})
       .declare("beams", 200,
                {.description = "bins of a revolution (2000 samples/s at 10 Hz: 200)",
                 .min = 8,
@@ -31,9 +27,7 @@ ComponentDescription LidarComponent::describe() {
       .declare("poll_hz", 200.0,
                {.unit = "Hz", .description = "how often the port is read", .min = 10, .max = 2000});
   d.topics = {{TopicDescription::Direction::kPublishes, "scan", "sensor_msgs/msg/LaserScan",
-               "10 Hz", "one revolution"},
-              {TopicDescription::Direction::kPublishes, "tf_static", "tf2_msgs/msg/TFMessage",
-               "latched", "base_link -> laser"}};
+               "10 Hz", "one revolution"}};
   return d;
 }
 
@@ -45,28 +39,11 @@ LidarComponent::LidarComponent(ComponentContext& context)
       data_timeout_s_(params().get<double>("data_timeout_s")),
       assembler_(ScanOptions{params().get<int>("beams"), params().get<double>("range_min"),
                              params().get<double>("range_max"), 5.0}) {
-  if (params().get<std::vector<double>>("mount").size() != 4)
-    throw std::invalid_argument("mount: [x, y, z, yaw]");
   scans_ = context.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
-  tf_static_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(1));
   context.create_timer(from_seconds(1.0 / params().get<double>("poll_hz")), [this] { poll(); });
 }
 
-void LidarComponent::on_start() {
-  const auto m = params().get<std::vector<double>>("mount");
-  auto tf = std::make_unique<tf2_msgs::msg::TFMessage>();
-  geometry_msgs::msg::TransformStamped t;
-  stamp(t.header(), context().now(), "base_link");
-  t.child_frame_id(frame_id_);
-  t.transform().translation().x(m[0]);
-  t.transform().translation().y(m[1]);
-  t.transform().translation().z(m[2]);
-  t.transform().rotation().w(std::cos(m[3] / 2));
-  t.transform().rotation().z(std::sin(m[3] / 2));
-  tf->transforms().push_back(t);
-  tf_static_->publish(std::move(tf));
-  update_diagnostics();
-}
+void LidarComponent::on_start() { update_diagnostics(); }
 
 void LidarComponent::on_stop() {
   log().info(str(revolutions_, " revolutions, ", restarts_, " restarts, ",

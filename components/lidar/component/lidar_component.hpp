@@ -4,7 +4,8 @@
 // revolutions and publishes them.
 //
 // Publishes  scan        sensor_msgs/LaserScan   every revolution (10 Hz), frame `frame_id`
-//            tf_static   tf2_msgs/TFMessage      latched: base_link -> frame_id, the mounting pose
+// Where the laser sits is the robot description's (params/mavi.urdf, link `laser`): the robot
+// state publisher puts base_link -> laser on tf_static, the driver does not.
 //
 // Start-up and recovery, as a driver for the real sensor must: open the port (retried every
 // second while it is missing), STOP, GET_HEALTH (an error status gets a RESET and another try),
@@ -22,7 +23,6 @@
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "sensor_msgs/msg/LaserScan.hpp"
-#include "tf2_msgs/msg/TFMessage.hpp"
 
 namespace mavi::lidar {
 
@@ -61,7 +61,6 @@ class LidarComponent : public Component {
   std::string device_;
   bool reported_missing_ = false;
   std::shared_ptr<Publisher<sensor_msgs::msg::LaserScan>> scans_;
-  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_static_;
 };
 
 }  // namespace mavi::lidar
