@@ -17,4 +17,8 @@ target_compile_definitions(ptru_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR
 # mavi::Ptru (robot) and mavi::HeadsetView (client; OpenCV for JPEG and PNG, in its .cpp only).
 add_library(mavi_ptru STATIC component/ptru_component.cpp component/headset_view_component.cpp)
 target_compile_options(mavi_ptru PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_ptru PUBLIC mavi_ptru_core mavi_dcm_protocol mavi_runtime mavi_msgs PRIVATE mavi_opencv)
+target_link_libraries(mavi_ptru PUBLIC mavi_ptru_core mavi_dcm_protocol mavi_runtime mavi_msgs
+  PRIVATE mavi_robot_description mavi_opencv)
+
+mavi_add_test(headset_view_component_test SOURCES test/headset_view_component_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>" mavi_robot_description)

@@ -513,7 +513,9 @@ void ManipulatorComponent::publish_gripper(Gripper& g) {
   const GripperController& c = g.controller;
   g.last_state = GripperController::to_string(c.state());
   auto m = std::make_unique<mavi_msgs::msg::GripperState>();
-  stamp(m->header(), context().now(), c.spec().role);
+  // The gripper's link in params/mavi.urdf: its joint is named as its bus role, its link
+  // <role>_link (gripper_link, base_gripper_link), so the state has a place on tf.
+  stamp(m->header(), context().now(), c.spec().role + "_link");
   m->state(g.last_state);
   m->width(c.width());
   m->goal_width(c.goal_width());

@@ -10,16 +10,28 @@
 // the picture is still on its way; and headset/downlink_latency (std_msgs/Float64, 1 Hz): capture
 // to display, which the robot's mavi::Ptru adds to its prediction's horizon.
 // headset/snapshot (std_msgs/String, a path) writes the left eye's view as a PNG.
+//
+// The views' frames, headset_left and headset_right, go on tf with each view (same stamp): each is
+// its camera's optical frame (the frame its picture names, stereo_left_optical...) as it would be
+// with the head at the display orientation, base_link -> camera through the robot description
+// (urdf_file) at the PTRU angles of that orientation. That is what a rotation-only re-projection
+// shows: the picture turned by view_rotation(capture, display) about the camera, parallax ignored.
+// Why from base_link and not from the camera's frame: the camera's frame on tf is where the head
+// is now, not where it was at capture, and a view re-shown for the same capture with a new
+// orientation must not give one stamp two transforms.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
+#include "mavi/ptru/head_mapping.hpp"
 #include "mavi/ptru/head_prediction.hpp"
 #include "mavi/ptru/reprojection.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -29,6 +41,7 @@
 #include "sensor_msgs/msg/Image.hpp"
 #include "std_msgs/msg/Float64.hpp"
 #include "std_msgs/msg/String.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
 
 namespace mavi::ptru {
 namespace {
@@ -39,6 +52,7 @@ struct Picture {
   double stamp = -1;
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;
+  std::string frame;  // its camera's optical frame
 };
 
 }  // namespace
@@ -49,10 +63,14 @@ class HeadsetViewComponent : public Component {
   explicit HeadsetViewComponent(ComponentContext& context);
 
  private:
-  void on_image(bool right, double stamp, int width, int height, std::vector<std::uint8_t> rgb);
+  void on_image(bool right, double stamp, int width, int height, std::vector<std::uint8_t> rgb,
+                const std::string& frame);
   void show();
+  // base_link -> headset_{left,right} with the head at `display`, stamped `t`.
+  void publish_view_frames(const Quat& display, Time t);
   double now_s() const { return to_seconds(context().now().time_since_epoch()); }
 
+  const robot::RobotDescription description_;
   Intrinsics view_;
   std::optional<Intrinsics> camera_;
   std::unique_ptr<HeadPredictor> hmd_;
@@ -66,9 +84,11 @@ class HeadsetViewComponent : public Component {
   std::uint64_t cycles_ = 0, shown_ = 0;
   double uncovered_ = 0;
   std::string snapshot_request_;
+  std::set<std::string> unknown_frames_;  // pictures' frames the description lacks, warned once
 
   std::shared_ptr<Publisher<sensor_msgs::msg::Image>> left_out_, right_out_;
   std::shared_ptr<Publisher<std_msgs::msg::Float64>> downlink_;
+  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_;
   std::vector<std::shared_ptr<void>> subscriptions_;
 };
 
@@ -103,7 +123,9 @@ ComponentDescription HeadsetViewComponent::describe() {
                {.description = "for the display's own latency",
                 .choices = {"hold", "constant_velocity", "damped_velocity", "linear"}})
       .declare("predictor_file", "head_predictor.yaml",
-               {.description = "the linear predictor's coefficients"});
+               {.description = "the linear predictor's coefficients"})
+      .declare("urdf_file", "mavi.urdf",
+               {.description = "the robot description: where the cameras sit on the head"});
   using Dir = TopicDescription::Direction;
   d.topics = {{Dir::kSubscribes, "stereo/{left,right}/image_raw[/compressed]",
                "sensor_msgs/msg/Image", "30 Hz", "the pictures"},
@@ -116,12 +138,16 @@ ComponentDescription HeadsetViewComponent::describe() {
               {Dir::kPublishes, "headset/{left,right}/image_raw", "sensor_msgs/msg/Image",
                "rate_hz", "the eye views"},
               {Dir::kPublishes, "headset/downlink_latency", "std_msgs/msg/Float64", "1 Hz",
-               "capture to display, s"}};
+               "capture to display, s"},
+              {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "rate_hz",
+               "base_link -> headset_{left,right}, the views' frames"}};
   return d;
 }
 
 HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
     : Component(context),
+      description_(robot::RobotDescription::load(
+          find_params_file(params().get<std::string>("urdf_file"), "urdf_file"))),
       view_(Intrinsics::pinhole(params().get<int>("view_width"), params().get<int>("view_height"),
                                 params().get<double>("view_fov"))),
       display_latency_s_(params().get<double>("display_latency_s")),
@@ -138,6 +164,7 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
                                                                  Qos::sensor_data());
   downlink_ = context.create_publisher<std_msgs::msg::Float64>("headset/downlink_latency",
                                                                Qos::reliable(5));
+  tf_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
   if (params().get<bool>("compressed")) {
     for (const bool right : {false, true}) {
       subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::CompressedImage>(
@@ -152,7 +179,8 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
             cv::Mat rgb;
             cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
             on_image(right, seconds(m->header().stamp()), rgb.cols, rgb.rows,
-                     std::vector<std::uint8_t>(rgb.data, rgb.data + rgb.total() * 3));
+                     std::vector<std::uint8_t>(rgb.data, rgb.data + rgb.total() * 3),
+                     m->header().frame_id());
           }));
     }
   } else {
@@ -166,7 +194,7 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
               return;
             }
             on_image(right, seconds(m->header().stamp()), static_cast<int>(m->width()),
-                     static_cast<int>(m->height()), m->data());
+                     static_cast<int>(m->height()), m->data(), m->header().frame_id());
           }));
     }
   }
@@ -208,9 +236,9 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
 }
 
 void HeadsetViewComponent::on_image(bool right, double stamp, int width, int height,
-                                    std::vector<std::uint8_t> rgb) {
+                                    std::vector<std::uint8_t> rgb, const std::string& frame) {
   Picture& p = right ? right_ : left_;
-  p = {stamp, width, height, std::move(rgb)};
+  p = {stamp, width, height, std::move(rgb), frame};
   latency_sum_ += now_s() - stamp;
   ++latency_count_;
 }
@@ -244,13 +272,15 @@ void HeadsetViewComponent::show() {
                            ? hmd_->predict(now + display_latency_s_ - hmd_->last_time())
                            : capture->second;
   last_display_ = display;
+  const Time shown = context().now();
+  publish_view_frames(display, shown);  // first, so that a viewer can place the views it gets
   for (const bool right : {false, true}) {
     const Picture& p = right ? right_ : left_;
     auto m = std::make_unique<sensor_msgs::msg::Image>();
     std::vector<std::uint8_t> out;
     const double uncovered = reproject(p.rgb, *camera_, capture->second, display, view_, out);
     if (!right) uncovered_ = uncovered;
-    stamp(m->header(), context().now(), right ? "headset_right" : "headset_left");
+    stamp(m->header(), shown, right ? "headset_right" : "headset_left");
     m->width(static_cast<std::uint32_t>(view_.width));
     m->height(static_cast<std::uint32_t>(view_.height));
     m->encoding("rgb8");
@@ -272,6 +302,40 @@ void HeadsetViewComponent::show() {
   context().diagnostics().set_value("uncovered_share", uncovered_);
   context().diagnostics().set_value("reprojected_deg",
                                     angle_between(capture->second, display) * 180 / M_PI);
+}
+
+void HeadsetViewComponent::publish_view_frames(const Quat& display, Time t) {
+  const PtruAngles a = angles_of(display);
+  const auto at_display = [&a](const std::string& joint) {
+    return joint == "ptru_pan"    ? a.pan
+           : joint == "ptru_tilt" ? a.tilt
+           : joint == "ptru_roll" ? a.roll
+                                  : 0.0;
+  };
+  auto tf = std::make_unique<tf2_msgs::msg::TFMessage>();
+  for (const bool right : {false, true}) {
+    const Picture& p = right ? right_ : left_;
+    if (!description_.has_frame(p.frame)) {
+      if (unknown_frames_.insert(p.frame).second)
+        log().warn("the pictures' frame '" + p.frame + "' is not in " + description_.source() +
+                   ": its view has no place on tf");
+      continue;
+    }
+    const Eigen::Isometry3d pose = description_.transform(p.frame, at_display);
+    geometry_msgs::msg::TransformStamped f;
+    stamp(f.header(), t, description_.root_frame());
+    f.child_frame_id(right ? "headset_right" : "headset_left");
+    f.transform().translation().x(pose.translation().x());
+    f.transform().translation().y(pose.translation().y());
+    f.transform().translation().z(pose.translation().z());
+    const Eigen::Quaterniond q(pose.linear());
+    f.transform().rotation().w(q.w());
+    f.transform().rotation().x(q.x());
+    f.transform().rotation().y(q.y());
+    f.transform().rotation().z(q.z());
+    tf->transforms().push_back(f);
+  }
+  if (!tf->transforms().empty()) tf_->publish(std::move(tf));
 }
 
 static const RegisterComponent<HeadsetViewComponent> kRegistration{"mavi::HeadsetView"};

@@ -17,9 +17,10 @@ Intrinsics Intrinsics::pinhole(int width, int height, double fov) {
 
 namespace {
 
-// Head frame (x forward, y left, z up) to optical (x right, y down, z forward), and back.
-Vec3 optical_of(const Vec3& h) { return {-h[1], -h[2], h[0]}; }
-Vec3 head_of(const Vec3& o) { return {o[2], -o[0], -o[1]}; }
+// The optical frame (x right, y down, z forward) in the head frame (x forward, y left, z up):
+// Rz(−π/2) · Rx(−π/2), the URDF's rpy (−π/2, 0, −π/2); it takes optical coordinates to the head's,
+// o ↦ (o_z, −o_x, −o_y).
+Quat optical_in_head() { return about_z(-M_PI / 2) * about_x(-M_PI / 2); }
 
 void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double v,
             std::uint8_t* px) {
@@ -40,17 +41,23 @@ void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double
 
 }  // namespace
 
+Quat view_rotation(const Quat& capture, const Quat& display) {
+  // From the display head's frame into the capture head's, conjugated into optical axes.
+  const Quat rel = normalized(conjugate(capture) * display);
+  return normalized(conjugate(optical_in_head()) * rel * optical_in_head());
+}
+
 double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam,
                  const Quat& capture, const Quat& display, const Intrinsics& view,
                  std::vector<std::uint8_t>& out) {
   out.assign(static_cast<std::size_t>(view.width) * view.height * 3, 0);
-  // The rotation from the display head's frame into the capture head's, as optical-frame columns.
-  const Quat rel = normalized(conjugate(capture) * display);
+  // The rotation from the display's optical frame into the capture camera's, as columns.
+  const Quat turn = view_rotation(capture, display);
   Vec3 col[3];
   for (int i = 0; i < 3; ++i) {
     Vec3 e{0, 0, 0};
     e[static_cast<std::size_t>(i)] = 1;
-    col[i] = optical_of(rotate(rel, head_of(e)));
+    col[i] = rotate(turn, e);
   }
   std::size_t uncovered = 0;
   for (int v = 0; v < view.height; ++v) {

@@ -97,3 +97,28 @@ TEST(Reprojection, WhatTheCameraDidNotSeeIsBlackAndCounted) {
 
 }  // namespace
 }  // namespace mavi::ptru
+
+namespace mavi::ptru {
+namespace {
+
+TEST(Reprojection, TheViewRotationTurnsTheCapturesOpticalFrameToTheDisplays) {
+  const Quat capture = orientation_of({0.3, -0.2, 0.1});
+  const Quat same = view_rotation(capture, capture);
+  EXPECT_NEAR(angle_between(same, Quat{}), 0.0, 1e-12);
+  // The head turned left by a (about its own z, up) since the capture: the view's line of sight
+  // (optical z) lies to the capture camera's left (optical −x), its down (optical y) unchanged.
+  const double a = 0.4;
+  const Quat view = view_rotation(capture, capture * about_z(a));
+  const Vec3 sight = rotate(view, {0, 0, 1}), down = rotate(view, {0, 1, 0});
+  EXPECT_NEAR(sight[0], -std::sin(a), 1e-12);
+  EXPECT_NEAR(sight[1], 0.0, 1e-12);
+  EXPECT_NEAR(sight[2], std::cos(a), 1e-12);
+  EXPECT_NEAR(down[1], 1.0, 1e-12);
+  // Tilted down (about its y, left) instead: the line of sight goes to optical +y.
+  const Vec3 lower = rotate(view_rotation(capture, capture * about_y(a)), {0, 0, 1});
+  EXPECT_NEAR(lower[1], std::sin(a), 1e-12);
+  EXPECT_NEAR(lower[2], std::cos(a), 1e-12);
+}
+
+}  // namespace
+}  // namespace mavi::ptru

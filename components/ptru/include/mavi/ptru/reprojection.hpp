@@ -26,6 +26,11 @@ struct Intrinsics {
   static Intrinsics pinhole(int width, int height, double fov);
 };
 
+// The view's orientation in the capture camera's optical frame: the rotation R_opt(C⁻¹ D) above,
+// which takes a ray in the display's optical frame into the capture camera's. It is what the
+// headset frames are on tf: the view is the camera's optical frame at capture, turned by it.
+Quat view_rotation(const Quat& capture, const Quat& display);
+
 // `source` and `out` are rgb8, row-major; `out` is resized to the display's size. Returns the share
 // of display pixels the picture does not cover.
 double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& camera,

@@ -1,0 +1,171 @@
+// mavi::HeadsetView on a simulated clock: each view pair goes out with its frames on tf,
+// base_link -> headset_{left,right}, the cameras' optical frames with the head at the display
+// orientation (the robot description at its PTRU angles), which is the capture camera turned by
+// the re-projection's rotation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "geometry_msgs/msg/QuaternionStamped.hpp"
+#include "mavi/ptru/head_mapping.hpp"
+#include "mavi/ptru/reprojection.hpp"
+#include "mavi/robot/robot_description.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "mavi/runtime/runtime.hpp"
+#include "mavi/runtime/stamp.hpp"
+#include "sensor_msgs/msg/CameraInfo.hpp"
+#include "sensor_msgs/msg/Image.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
+
+namespace mavi::ptru {
+namespace {
+
+using namespace std::chrono_literals;
+
+const robot::RobotDescription& urdf() {
+  static const robot::RobotDescription d = robot::RobotDescription::load(MAVI_ROBOT_URDF);
+  return d;
+}
+
+Eigen::Isometry3d head_at(const std::string& frame, const Quat& orientation) {
+  const PtruAngles a = angles_of(orientation);
+  const std::map<std::string, double> q{
+      {"ptru_pan", a.pan}, {"ptru_tilt", a.tilt}, {"ptru_roll", a.roll}};
+  return urdf().transform(frame, [&](const std::string& joint) { return q.at(joint); });
+}
+
+Eigen::Isometry3d pose_of(const geometry_msgs::msg::TransformStamped& t) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  const auto& r = t.transform().rotation();
+  p.linear() = Eigen::Quaterniond(r.w(), r.x(), r.y(), r.z()).toRotationMatrix();
+  const auto& v = t.transform().translation();
+  p.translation() = Eigen::Vector3d(v.x(), v.y(), v.z());
+  return p;
+}
+
+class HeadsetViewTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    RuntimeOptions options;
+    options.enable_dds = false;
+    options.diagnostics_period = Duration(0);
+    options.clock = clock;
+    runtime = std::make_unique<Runtime>(options);
+    const auto& type = ComponentRegistry::instance().get("mavi::HeadsetView");
+    runtime->add_component("mavi::HeadsetView", "headset",
+                           Parameters(type.description.parameters,
+                                      {{"view_width", std::int64_t{16}},
+                                       {"view_height", std::int64_t{16}},
+                                       {"predictor", std::string("hold")},
+                                       {"urdf_file", std::string(MAVI_ROBOT_URDF)}},
+                                      "test"));
+    auto& ctx = runtime->create_context("test");
+    info = ctx.create_publisher<sensor_msgs::msg::CameraInfo>("stereo/left/camera_info",
+                                                              Qos::sensor_data());
+    left =
+        ctx.create_publisher<sensor_msgs::msg::Image>("stereo/left/image_raw", Qos::sensor_data());
+    right =
+        ctx.create_publisher<sensor_msgs::msg::Image>("stereo/right/image_raw", Qos::sensor_data());
+    capture = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>(
+        "stereo/capture_orientation", Qos::sensor_data());
+    hmd = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation",
+                                                                      Qos::sensor_data());
+    tf_sub = ctx.create_subscription<tf2_msgs::msg::TFMessage>(
+        "tf", Qos::reliable(100),
+        [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) { frames.push_back(*m); });
+    view_sub = ctx.create_subscription<sensor_msgs::msg::Image>(
+        "headset/left/image_raw", Qos::sensor_data(),
+        [this](std::shared_ptr<const sensor_msgs::msg::Image> m) { views.push_back(*m); });
+    runtime->start(false);
+  }
+  void TearDown() override { runtime->stop(); }
+
+  void publish_quaternion(Publisher<geometry_msgs::msg::QuaternionStamped>& p, const Quat& q) {
+    geometry_msgs::msg::QuaternionStamped m;
+    stamp(m.header(), clock->now(), "base_link");
+    m.quaternion().w(q.w);
+    m.quaternion().x(q.x);
+    m.quaternion().y(q.y);
+    m.quaternion().z(q.z);
+    p.publish(m);
+  }
+  // A capture with the head at `c`: its orientation, the lens, and both pictures.
+  void publish_pair(const Quat& c, const std::string& left_frame = "stereo_left_optical") {
+    publish_quaternion(*capture, c);
+    sensor_msgs::msg::CameraInfo k;
+    k.width(32);
+    k.height(24);
+    k.k({20, 0, 15.5, 0, 20, 11.5, 0, 0, 1});
+    k.distortion_model("plumb_bob");
+    info->publish(k);
+    for (const bool is_right : {false, true}) {
+      sensor_msgs::msg::Image m;
+      stamp(m.header(), clock->now(), is_right ? "stereo_right_optical" : left_frame);
+      m.width(32);
+      m.height(24);
+      m.encoding("rgb8");
+      m.step(32 * 3);
+      m.data(std::vector<std::uint8_t>(32 * 24 * 3, 90));
+      (is_right ? right : left)->publish(m);
+    }
+  }
+  void run_for(Duration d) {
+    const Time until = clock->now() + d;
+    while (clock->now() < until) {
+      clock->advance(1ms);
+      runtime->spin_some();
+    }
+  }
+
+  std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(Time(std::chrono::seconds(50)));
+  std::unique_ptr<Runtime> runtime;
+  std::shared_ptr<Publisher<sensor_msgs::msg::CameraInfo>> info;
+  std::shared_ptr<Publisher<sensor_msgs::msg::Image>> left, right;
+  std::shared_ptr<Publisher<geometry_msgs::msg::QuaternionStamped>> capture, hmd;
+  std::shared_ptr<Subscription<tf2_msgs::msg::TFMessage>> tf_sub;
+  std::shared_ptr<Subscription<sensor_msgs::msg::Image>> view_sub;
+  std::vector<tf2_msgs::msg::TFMessage> frames;
+  std::vector<sensor_msgs::msg::Image> views;
+};
+
+TEST_F(HeadsetViewTest, EachViewGoesOutWithItsFramesTheCamerasWithTheHeadAtTheDisplay) {
+  const Quat c = orientation_of({0.3, 0.1, -0.05});
+  const Quat d = orientation_of({0.5, -0.2, 0.1});  // where the head is when the view is shown
+  publish_quaternion(*hmd, d);
+  publish_pair(c);
+  run_for(100ms);
+  ASSERT_FALSE(views.empty());
+  ASSERT_EQ(frames.size(), views.size()) << "one tf message per view pair";
+  const auto& tf = frames.back();
+  ASSERT_EQ(tf.transforms().size(), 2u);
+  for (const auto& t : tf.transforms()) {
+    EXPECT_EQ(t.header().frame_id(), "base_link");
+    EXPECT_EQ(t.header().stamp().sec(), views.back().header().stamp().sec());
+    EXPECT_EQ(t.header().stamp().nanosec(), views.back().header().stamp().nanosec());
+    const bool is_right = t.child_frame_id() == "headset_right";
+    EXPECT_TRUE(is_right || t.child_frame_id() == "headset_left") << t.child_frame_id();
+    const std::string camera = is_right ? "stereo_right_optical" : "stereo_left_optical";
+    const Eigen::Isometry3d view = pose_of(t);
+    EXPECT_TRUE(view.isApprox(head_at(camera, d), 1e-9)) << t.child_frame_id();
+    // The same as the capture camera turned by the re-projection's rotation.
+    const Quat r = view_rotation(c, d);
+    const Eigen::Matrix3d turned =
+        head_at(camera, c).linear() * Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
+    EXPECT_LT(Eigen::AngleAxisd(turned.transpose() * view.linear()).angle(), 1e-9);
+  }
+  EXPECT_EQ(views.back().header().frame_id(), "headset_left");
+}
+
+TEST_F(HeadsetViewTest, APictureInAFrameTheDescriptionLacksGivesItsViewNoFrame) {
+  publish_quaternion(*hmd, Quat{});
+  publish_pair(Quat{}, "webcam");
+  run_for(100ms);
+  ASSERT_FALSE(views.empty()) << "the view is still shown";
+  ASSERT_FALSE(frames.empty());
+  ASSERT_EQ(frames.back().transforms().size(), 1u);
+  EXPECT_EQ(frames.back().transforms()[0].child_frame_id(), "headset_right");
+}
+
+}  // namespace
+}  // namespace mavi::ptru
