@@ -74,3 +74,10 @@ mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 T
 mavi_add_test(urdf_kinematics_test SOURCES urdf_kinematics_test.cpp
   LIBS mavi_robot_description mavi_manipulator_core mavi_ptru_core)
 target_compile_definitions(urdf_kinematics_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The tf tree of params/sim.yaml running for 10 s in real time: every frame id published resolves
+# to base_link. Linked with whatever the bringup links, so that every component type the launch
+# names is there (a component added to the bringup needs nothing here).
+get_target_property(_mavi_bringup_libs mavi_bringup LINK_LIBRARIES)
+mavi_add_test(tf_tree_test SOURCES tf_tree_test.cpp PROCESSORS 2
+  LIBS ${_mavi_bringup_libs} mavi_transform_tree)

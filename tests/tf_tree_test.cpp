@@ -1,0 +1,154 @@
+// The tf tree of the running simulated robot is complete: every frame id that any message
+// published in the process names (header.frame_id, child_frame_id, those inside tf and paths)
+// resolves to base_link through the transforms seen on tf and tf_static, and no frame gets two
+// parents.
+//
+// What runs is params/sim.yaml itself, `make run`'s launch: every process of it in one runtime
+// (the robot's, and the client's with the headset view), in real time for 10 s: the simulator, the
+// DCM over the pty, the lidar, the robot state publisher, locomotion, the manipulator, the PTRU,
+// the mapping, the navigator, the cameras through the simulator. What is seen is every message
+// published, through the runtime's publish observer, so neither the frames nor the topics are a
+// list kept here. The launch's parameters are kept but where a test must differ: its own pty
+// links (no clash with `make run` or another test), no snapshot files, and small, slower cameras
+// and views (two cores shared with everything else).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "launch_file.hpp"
+#include "mavi/robot/transform_tree.hpp"
+#include "mavi/runtime/params_path.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "mavi/runtime/runtime.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using namespace mavi;
+
+// The launch's parameters of a component, with `overrides` on top.
+Parameters with(const bringup::ComponentSpec& c,
+                const std::map<std::string, ParameterValue>& overrides) {
+  std::map<std::string, ParameterValue> values = c.parameters.values();
+  for (const auto& [key, value] : overrides) values[key] = value;
+  return Parameters(ComponentRegistry::instance().get(c.type).description.parameters, values,
+                    "tf_tree_test (" + c.name + ")");
+}
+
+class TfTreeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("mavi_tf_tree_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(TfTreeTest, EveryFrameTheSimulatedRobotNamesResolvesToBaseLink) {
+  const bringup::LaunchSpec launch =
+      bringup::load_launch_file(find_params_file("sim.yaml", "launch"));
+  const std::string bus = (dir_ / "bus").string(), lidar = (dir_ / "lidar").string();
+  const std::map<std::string, std::map<std::string, ParameterValue>> overrides{
+      {"mavi::Simulator",
+       {{"link", bus},
+        {"lidar_link", lidar},
+        {"snapshot_period_s", 0.0},
+        {"camera_rate_hz", 10.0},
+        {"camera_width", std::int64_t{160}},
+        {"camera_height", std::int64_t{120}},
+        {"status_period_s", 0.0}}},
+      {"mavi::Dcm", {{"port", bus}}},
+      {"mavi::Lidar", {{"port", lidar}}},
+      {"mavi::HeadsetView",
+       {{"view_width", std::int64_t{64}}, {"view_height", std::int64_t{64}}, {"rate_hz", 10.0}}},
+  };
+
+  RuntimeOptions options;
+  options.enable_dds = false;  // the client's process too: one runtime, nothing on the network
+  options.diagnostics_period = Duration(0);
+  options.clock = make_clock(launch.clock);
+  options.qos_overrides = launch.qos;
+  Runtime runtime(options);
+
+  std::mutex mutex;
+  std::map<std::string, std::set<std::string>> named;  // frame -> the topics naming it
+  std::set<std::string> without_frame;                 // topics with an empty frame id
+  robot::TransformTree tree;
+  std::set<std::string> conflicts;
+  std::size_t rejected = 0;
+  runtime.observe_publications([&](const TopicChannel& channel, const ErasedMessage& message) {
+    const std::vector<std::string> ids = channel.frame_ids(message);
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const std::string& id : ids) {
+      if (id.empty())
+        without_frame.insert(channel.topic());
+      else
+        named[id].insert(channel.topic());
+    }
+    if ((channel.topic() == "tf" || channel.topic() == "tf_static") &&
+        channel.type_name() == std::string("tf2_msgs/msg/TFMessage")) {
+      const auto& tf = *std::static_pointer_cast<const tf2_msgs::msg::TFMessage>(message);
+      for (const auto& t : tf.transforms()) {
+        const auto parent = tree.parent_of(t.child_frame_id());
+        if (parent && *parent != t.header().frame_id())
+          conflicts.insert(t.child_frame_id() + ": from " + *parent + " and from " +
+                           t.header().frame_id() + " (on " + channel.topic() + ")");
+      }
+      rejected += robot::add_transforms(tree, tf);
+    }
+  });
+
+  std::vector<std::string> components;
+  for (const bringup::ProcessSpec& process : launch.processes) {
+    for (const bringup::ThreadSpec& t : process.threads)
+      runtime.executor(process.name + "/" + t.name, t.settings);
+    for (const bringup::ComponentSpec& c : process.components) {
+      const auto o = overrides.find(c.type);
+      runtime.add_component(c.type, c.name,
+                            o == overrides.end() ? c.parameters : with(c, o->second),
+                            c.thread.empty() ? "" : process.name + "/" + c.thread);
+      components.push_back(c.type);
+    }
+  }
+  runtime.start();
+  std::this_thread::sleep_for(10s);
+  runtime.stop();
+
+  std::lock_guard<std::mutex> lock(mutex);
+  std::ostringstream seen, unresolved;
+  for (const auto& [frame, topics] : named) {
+    std::string on;
+    for (const auto& t : topics) on += (on.empty() ? "" : ", ") + t;
+    seen << "  " << frame << " (" << on << ")\n";
+    if (!tree.lookup("base_link", frame)) unresolved << "  " << frame << " (" << on << ")\n";
+  }
+  std::string empty;
+  for (const auto& t : without_frame) empty += (empty.empty() ? "" : ", ") + t;
+  std::printf("%zu components ran; frames named:\n%sno frame (empty id) on: %s\n",
+              components.size(), seen.str().c_str(), empty.c_str());
+  EXPECT_TRUE(unresolved.str().empty())
+      << "frames named but not connected to base_link by tf/tf_static:\n"
+      << unresolved.str();
+  std::string twice;
+  for (const auto& c : conflicts) twice += "  " + c + "\n";
+  EXPECT_TRUE(conflicts.empty()) << "frames with two parents:\n" << twice;
+  EXPECT_EQ(rejected, 0u) << "transforms refused (empty names, non-finite, a loop)";
+  // Not the list of what is checked (that is whatever was published), but proof that the robot
+  // really ran: its sensors, cameras, views and localization all named their frames.
+  for (const std::string frame :
+       {"base_link", "odom", "map", "laser", "body_imu_link", "head_imu_link", "ultrasonic_0",
+        "ultrasonic_11", "stereo_left_optical", "stereo_right_optical", "headset_left",
+        "headset_right"})
+    EXPECT_TRUE(named.count(frame)) << frame << " was never named: did that part run?";
+}
+
+}  // namespace
