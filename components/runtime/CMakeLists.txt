@@ -34,3 +34,4 @@ mavi_add_test(runtime_test
     test/publish_observer_test.cpp
     test/dds_transport_test.cpp
   LIBS mavi_runtime yaml-cpp)
+target_compile_definitions(runtime_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
