@@ -69,7 +69,20 @@ mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 T
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_collision_monitor>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_lidar>"
-       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_robot_state_publisher>")
+
+# params/mavi.urdf's arm and head chains against the manipulator's and the PTRU's own kinematics.
+mavi_add_test(urdf_kinematics_test SOURCES urdf_kinematics_test.cpp
+  LIBS mavi_robot_description mavi_manipulator_core mavi_ptru_core)
+target_compile_definitions(urdf_kinematics_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The tf tree of params/sim.yaml running for 10 s in real time: every frame id published resolves
+# to base_link. Linked with whatever the bringup links, so that every component type the launch
+# names is there (a component added to the bringup needs nothing here).
+get_target_property(_mavi_bringup_libs mavi_bringup LINK_LIBRARIES)
+mavi_add_test(tf_tree_test SOURCES tf_tree_test.cpp PROCESSORS 2
+  LIBS ${_mavi_bringup_libs} mavi_transform_tree)
 
 # Every executable's command line (issue 17; mavi/cli/cli.hpp): `--help` exits 0 with the usage on
 # stdout; a bad argument exits 2 with one line on stderr naming it. The tools are listed by

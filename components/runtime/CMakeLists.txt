@@ -33,5 +33,7 @@ mavi_add_test(runtime_test
     test/qos_test.cpp
     test/port_test.cpp
     test/intra_process_test.cpp
+    test/publish_observer_test.cpp
     test/dds_transport_test.cpp
   LIBS mavi_runtime yaml-cpp)
+target_compile_definitions(runtime_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
