@@ -199,15 +199,15 @@ TEST_F(MappingComponentTest, TheMountIsTheScansFrameComposedThroughTf_staticNotA
   mounts.transforms().push_back(transform("base_link", "camera", 1.0, 0.5, 1.3, 1.0));
   const testing::SyntheticRun run =
       testing::simulate(testing::loop_world(), testing::loop_path(), 5);
-  const Pose2 first = run.truth.front();
-  start({{"initial_pose", std::vector<double>{first.x, first.y, first.theta}}}, mounts);
+  const Pose2D first = run.truth.front();
+  start({{"initial_pose", std::vector<double>{first.x, first.y, first.yaw}}}, mounts);
   const std::size_t n = 100;
   for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(feed(run.scans[i])) << "no pose for scan " << i;
-  const Pose2 truth = run.truth[n - 1];
+  const Pose2D truth = run.truth[n - 1];
   const auto& p = last_pose.pose().pose();
   EXPECT_NEAR(p.position().x(), truth.x, 0.08);
   EXPECT_NEAR(p.position().y(), truth.y, 0.08);
-  EXPECT_NEAR(wrap_angle(yaw_of(p.orientation()) - truth.theta), 0.0, 0.02);
+  EXPECT_NEAR(wrap_angle(yaw_of(p.orientation()) - truth.yaw), 0.0, 0.02);
 }
 
 TEST(MappingComponentParams, AMisspeltSlamParameterIsAnError) {

@@ -324,7 +324,7 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
           if (const auto t = static_frames_.lookup("base_link", laser_frame_)) {
             const Pose2D mount{t->translation().x(), t->translation().y(),
                                std::atan2(t->linear()(1, 0), t->linear()(0, 0))};
-            if (finite(mount)) laser_mount_ = mount;
+            if (is_finite(mount)) laser_mount_ = mount;
           }
         }
         if (!laser_mount_) return;  // where it looks from is unknown

@@ -153,8 +153,7 @@ TEST_F(HeadsetViewTest, EachViewGoesOutWithItsFramesTheCamerasWithTheHeadAtTheDi
     EXPECT_TRUE(view.isApprox(head_at(camera, d), 1e-9)) << t.child_frame_id();
     // The same as the capture camera turned by the re-projection's rotation.
     const Eigen::Quaterniond r = view_rotation(c, d);
-    const Eigen::Matrix3d turned =
-        head_at(camera, c).linear() * Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
+    const Eigen::Matrix3d turned = head_at(camera, c).linear() * r.toRotationMatrix();
     EXPECT_LT(Eigen::AngleAxisd(turned.transpose() * view.linear()).angle(), 1e-9);
   }
   EXPECT_EQ(views.back().header().frame_id(), "headset_left");
