@@ -84,6 +84,10 @@ get_target_property(_mavi_bringup_libs mavi_bringup LINK_LIBRARIES)
 mavi_add_test(tf_tree_test SOURCES tf_tree_test.cpp PROCESSORS 2
   LIBS ${_mavi_bringup_libs} mavi_transform_tree)
 
+# Every component type the bringup links creates exactly the topics its description declares
+# (issue 17: topics declared once), built with make run's parameters.
+mavi_add_test(describe_test SOURCES describe_test.cpp LIBS ${_mavi_bringup_libs})
+
 # Every executable's command line (issue 17; mavi/cli/cli.hpp): `--help` exits 0 with the usage on
 # stdout; a bad argument exits 2 with one line on stderr naming it. The tools are listed by
 # $<TARGET_FILE:...>, so that a renamed or removed one fails the configuration, and

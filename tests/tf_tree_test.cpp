@@ -8,9 +8,7 @@
 // DCM over the pty, the lidar, the robot state publisher, locomotion, the manipulator, the PTRU,
 // the mapping, the navigator, the cameras through the simulator. What is seen is every message
 // published, through the runtime's publish observer, so neither the frames nor the topics are a
-// list kept here. The launch's parameters are kept but where a test must differ: its own pty
-// links (no clash with `make run` or another test), no snapshot files, and small, slower cameras
-// and views (two cores shared with everything else).
+// list kept here. The launch's parameters are kept but where a test must differ (sim_launch.hpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -21,26 +19,17 @@
 #include <sstream>
 #include <thread>
 
-#include "launch_file.hpp"
 #include "mavi/robot/transform_tree.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
+#include "sim_launch.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
 using namespace mavi;
-
-// The launch's parameters of a component, with `overrides` on top.
-Parameters with(const bringup::ComponentSpec& c,
-                const std::map<std::string, ParameterValue>& overrides) {
-  std::map<std::string, ParameterValue> values = c.parameters.values();
-  for (const auto& [key, value] : overrides) values[key] = value;
-  return Parameters(ComponentRegistry::instance().get(c.type).description.parameters, values,
-                    "tf_tree_test (" + c.name + ")");
-}
 
 class TfTreeTest : public ::testing::Test {
  protected:
@@ -56,22 +45,6 @@ class TfTreeTest : public ::testing::Test {
 TEST_F(TfTreeTest, EveryFrameTheSimulatedRobotNamesResolvesToBaseLink) {
   const bringup::LaunchSpec launch =
       bringup::load_launch_file(find_params_file("sim.yaml", "launch"));
-  const std::string bus = (dir_ / "bus").string(), lidar = (dir_ / "lidar").string();
-  const std::map<std::string, std::map<std::string, ParameterValue>> overrides{
-      {"mavi::Simulator",
-       {{"link", bus},
-        {"lidar_link", lidar},
-        {"snapshot_period_s", 0.0},
-        {"camera_rate_hz", 10.0},
-        {"camera_width", std::int64_t{160}},
-        {"camera_height", std::int64_t{120}},
-        {"status_period_s", 0.0}}},
-      {"mavi::Dcm", {{"port", bus}}},
-      {"mavi::Lidar", {{"port", lidar}}},
-      {"mavi::HeadsetView",
-       {{"view_width", std::int64_t{64}}, {"view_height", std::int64_t{64}}, {"rate_hz", 10.0}}},
-  };
-
   RuntimeOptions options;
   options.enable_dds = false;  // the client's process too: one runtime, nothing on the network
   options.diagnostics_period = Duration(0);
@@ -107,18 +80,8 @@ TEST_F(TfTreeTest, EveryFrameTheSimulatedRobotNamesResolvesToBaseLink) {
     }
   });
 
-  std::vector<std::string> components;
-  for (const bringup::ProcessSpec& process : launch.processes) {
-    for (const bringup::ThreadSpec& t : process.threads)
-      runtime.executor(process.name + "/" + t.name, t.settings);
-    for (const bringup::ComponentSpec& c : process.components) {
-      const auto o = overrides.find(c.type);
-      runtime.add_component(c.type, c.name,
-                            o == overrides.end() ? c.parameters : with(c, o->second),
-                            c.thread.empty() ? "" : process.name + "/" + c.thread);
-      components.push_back(c.type);
-    }
-  }
+  const std::vector<std::string> components =
+      mavi::testing::add_sim_launch(runtime, launch, dir_, "tf_tree_test");
   runtime.start();
   std::this_thread::sleep_for(10s);
   runtime.stop();

@@ -101,6 +101,15 @@ Component& Runtime::add_component(const std::string& type, const std::string& na
   Placed& placed = place(name, type, parameters, executor_name);
   try {
     placed.component = component_type.factory(*placed.context);
+    // What --describe says must be what runs: an endpoint the description does not declare is a
+    // bug of the component, caught here before anything starts (port.hpp).
+    const auto undeclared =
+        endpoint_mismatches(component_type.description, placed.context->endpoints(), false);
+    if (!undeclared.empty()) {
+      std::string what;
+      for (const auto& u : undeclared) what += "; " + u;
+      throw std::logic_error("component '" + name + "' (" + type + ")" + what);
+    }
   } catch (...) {
     // Whatever the constructor registered must not outlive it.
     placed.context->detach();

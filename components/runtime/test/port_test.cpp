@@ -72,5 +72,33 @@ TEST(Port, TheContextRecordsWhatItCreatedAndMismatchesAreNamed) {
   EXPECT_NE(wrong[2].find("without a declared port"), std::string::npos);
 }
 
+// A component that declares one topic and creates another: a description that drifted.
+class Drifted : public Component {
+ public:
+  static ComponentDescription describe() {
+    ComponentDescription d;
+    d.topics = {publishes<std_msgs::msg::Bool>("declared", Qos::reliable(1), "", "").describe()};
+    return d;
+  }
+  explicit Drifted(ComponentContext& context) : Component(context) {
+    context.create_publisher<std_msgs::msg::Bool>("undeclared");
+  }
+};
+const RegisterComponent<Drifted> kDrifted{"test::Drifted"};
+
+TEST(Port, TheRuntimeRefusesAComponentThatCreatesWhatItsDescriptionDoesNotDeclare) {
+  RuntimeOptions options;
+  options.enable_dds = false;
+  Runtime runtime(options);
+  try {
+    runtime.add_component("test::Drifted", "drifted", {});
+    FAIL() << "built";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'undeclared'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("drifted"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(runtime.contexts().empty());
+}
+
 }  // namespace
 }  // namespace mavi
