@@ -16,3 +16,7 @@ target_compile_options(mavi_camera PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_camera PUBLIC mavi_stereo_publisher PRIVATE mavi_ptru_core)
 
 mavi_add_test(camera_test SOURCES test/video_capture_source_test.cpp LIBS mavi_camera_source mavi_opencv)
+
+# The component on a recording: its endpoints against its describe(), and a pair published.
+mavi_add_test(stereo_camera_component_test SOURCES test/stereo_camera_component_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_camera>" mavi_opencv)

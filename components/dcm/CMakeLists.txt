@@ -67,3 +67,7 @@ add_library(mavi_dcm STATIC component/dcm_component.cpp)
 target_include_directories(mavi_dcm PUBLIC component)
 target_compile_options(mavi_dcm PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_dcm PUBLIC mavi_dcm_protocol mavi_runtime mavi_msgs PRIVATE mavi_robot_description)
+
+# The component built as the bringup builds it: its endpoints against its describe().
+mavi_add_test(dcm_component_test SOURCES test/dcm_component_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>")

@@ -33,3 +33,7 @@ add_library(mavi_sim STATIC component/simulator_component.cpp component/serving_
 target_include_directories(mavi_sim PUBLIC component)
 target_compile_options(mavi_sim PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_sim PUBLIC mavi_simulated_bus mavi_runtime mavi_stereo_publisher PRIVATE mavi_ptru_core)
+
+# The component on a simulated clock: its endpoints against its describe(), in each shape.
+mavi_add_test(simulator_component_test SOURCES test/simulator_component_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "mavi/camera/video_capture_source.hpp"
 #include "mavi/ptru/head_mapping.hpp"
@@ -13,6 +14,15 @@
 #include "stereo_publisher.hpp"
 
 namespace mavi::camera {
+namespace {
+
+// Its images are the StereoPublisher's ports (stereo_publisher.hpp); this is its own.
+const auto kJointStates =
+    subscribes<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data(), "100 Hz",
+                                             "ptru_pan, ptru_tilt, ptru_roll")
+        .when("when capture_orientation is on");
+
+}  // namespace
 
 class StereoCameraComponent : public Component {
  public:
@@ -49,17 +59,8 @@ class StereoCameraComponent : public Component {
         .declare("capture_orientation", true,
                  {.description =
                       "stamp each pair with the head's orientation from the PTRU's joint_states"});
-    d.topics = {
-        {TopicDescription::Direction::kPublishes, "<prefix>/left/image_raw",
-         "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
-        {TopicDescription::Direction::kPublishes, "<prefix>/right/image_raw",
-         "sensor_msgs/msg/Image", "rate_hz", "rgb8"},
-        {TopicDescription::Direction::kPublishes, "<prefix>/{left,right}/camera_info",
-         "sensor_msgs/msg/CameraInfo", "rate_hz", "intrinsics, baseline"},
-        {TopicDescription::Direction::kPublishes, "<prefix>/capture_orientation",
-         "geometry_msgs/msg/QuaternionStamped", "rate_hz", "the head at capture, base_link"},
-        {TopicDescription::Direction::kSubscribes, "joint_states", "sensor_msgs/msg/JointState",
-         "100 Hz", "ptru_pan, ptru_tilt, ptru_roll"}};
+    d.topics = StereoPublisher::describe("rate_hz");
+    d.topics.push_back(kJointStates.describe());
     return d;
   }
 
@@ -68,13 +69,15 @@ class StereoCameraComponent : public Component {
     intrinsics_.fisheye = params().get<bool>("fisheye");
     intrinsics_.baseline_m = params().get<double>("baseline");
     fov_ = fov;
+    if (params().get<std::string>("prefix").empty()) {
+      throw std::invalid_argument("prefix: the topic prefix must not be empty");
+    }
     publisher_ = std::make_unique<StereoPublisher>(context, params().get<std::string>("prefix"),
                                                    params().get<std::string>("frame"), intrinsics_);
     publisher_->set_jpeg_quality(params().get<int>("jpeg_quality"));
     if (params().get<bool>("capture_orientation")) {
-      joints_ = context.create_subscription<sensor_msgs::msg::JointState>(
-          "joint_states", Qos::sensor_data(),
-          [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+      joints_ = context.create_subscription(
+          kJointStates, [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
             static const char* const kJoints[3] = {"ptru_pan", "ptru_tilt", "ptru_roll"};
             std::array<std::optional<double>, 3> a;
             for (std::size_t i = 0; i < m->name().size() && i < m->position().size(); ++i) {

@@ -7,23 +7,29 @@
 
 namespace mavi::camera {
 
+std::vector<TopicDescription> StereoPublisher::describe(const std::string& rate,
+                                                        const std::string& condition) {
+  std::vector<TopicDescription> topics = {kLeftImage.describe(),         kRightImage.describe(),
+                                          kLeftInfo.describe(),          kRightInfo.describe(),
+                                          kLeftJpeg.describe(),          kRightJpeg.describe(),
+                                          kCaptureOrientation.describe()};
+  for (TopicDescription& t : topics) {
+    t.rate = rate;
+    t.condition = condition;
+  }
+  return topics;
+}
+
 StereoPublisher::StereoPublisher(ComponentContext& context, const std::string& prefix,
                                  const std::string& frame, StereoIntrinsics intrinsics)
     : frame_(frame), intrinsics_(intrinsics) {
-  left_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/left/image_raw",
-                                                            Qos::sensor_data());
-  right_ = context.create_publisher<sensor_msgs::msg::Image>(prefix + "/right/image_raw",
-                                                             Qos::sensor_data());
-  left_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(prefix + "/left/camera_info",
-                                                                      Qos::sensor_data());
-  right_info_ = context.create_publisher<sensor_msgs::msg::CameraInfo>(
-      prefix + "/right/camera_info", Qos::sensor_data());
-  left_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(
-      prefix + "/left/image_raw/compressed", Qos::sensor_data());
-  right_jpeg_ = context.create_publisher<sensor_msgs::msg::CompressedImage>(
-      prefix + "/right/image_raw/compressed", Qos::sensor_data());
-  capture_ = context.create_publisher<geometry_msgs::msg::QuaternionStamped>(
-      prefix + "/capture_orientation", Qos::sensor_data());
+  left_ = context.create_publisher(kLeftImage, prefix);
+  right_ = context.create_publisher(kRightImage, prefix);
+  left_info_ = context.create_publisher(kLeftInfo, prefix);
+  right_info_ = context.create_publisher(kRightInfo, prefix);
+  left_jpeg_ = context.create_publisher(kLeftJpeg, prefix);
+  right_jpeg_ = context.create_publisher(kRightJpeg, prefix);
+  capture_ = context.create_publisher(kCaptureOrientation, prefix);
 }
 
 void StereoPublisher::publish(Frame&& left, Frame&& right, Time t, const std::array<double, 4>& q) {

@@ -8,18 +8,50 @@
 // compressed plugin names it) for links that leave the robot. With the head's orientation at
 // capture, <prefix>/capture_orientation (geometry_msgs/QuaternionStamped in base_link, the frames'
 // stamp): what re-projection on the client turns the picture from.
+//
+// Its topics are declared once, here, as ports: both components that publish through it
+// (mavi::StereoCamera and mavi::Simulator) list them in their describe() with
+// StereoPublisher::describe(), and the constructor creates them from the same ports, <prefix>
+// filled with its `prefix`. Inline variables, so that they are initialised before the
+// RegisterComponent static of each translation unit that includes this header (it calls
+// describe() during static initialisation).
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
 #include "mavi/camera/stereo_source.hpp"
 #include "mavi/runtime/component.hpp"
+#include "mavi/runtime/port.hpp"
 #include "sensor_msgs/msg/CameraInfo.hpp"
 #include "sensor_msgs/msg/CompressedImage.hpp"
 #include "sensor_msgs/msg/Image.hpp"
 
 namespace mavi::camera {
+
+// Every topic is created at construction, whatever is published later: the compressed ones only
+// carry pictures with a JPEG quality set, the capture orientation only when the caller knows it.
+// Their rate is the owner's (its rate parameter), given to describe().
+inline const auto kLeftImage = publishes<sensor_msgs::msg::Image>(
+    "<prefix>/left/image_raw", Qos::sensor_data(), "", "rgb8, frame <frame>_left_optical");
+inline const auto kRightImage = publishes<sensor_msgs::msg::Image>(
+    "<prefix>/right/image_raw", Qos::sensor_data(), "", "rgb8, frame <frame>_right_optical");
+inline const auto kLeftInfo = publishes<sensor_msgs::msg::CameraInfo>(
+    "<prefix>/left/camera_info", Qos::sensor_data(), "", "intrinsics K and P of the left camera");
+inline const auto kRightInfo = publishes<sensor_msgs::msg::CameraInfo>(
+    "<prefix>/right/camera_info", Qos::sensor_data(), "",
+    "intrinsics of the right camera, the baseline in P (Tx = -f * baseline)");
+inline const auto kLeftJpeg = publishes<sensor_msgs::msg::CompressedImage>(
+    "<prefix>/left/image_raw/compressed", Qos::sensor_data(), "",
+    "JPEG of the left image, for links off the robot; only while jpeg_quality > 0");
+inline const auto kRightJpeg = publishes<sensor_msgs::msg::CompressedImage>(
+    "<prefix>/right/image_raw/compressed", Qos::sensor_data(), "",
+    "JPEG of the right image, for links off the robot; only while jpeg_quality > 0");
+inline const auto kCaptureOrientation = publishes<geometry_msgs::msg::QuaternionStamped>(
+    "<prefix>/capture_orientation", Qos::sensor_data(), "",
+    "the head in base_link when the pair was taken (the pair's stamp), before the pair; only "
+    "when the head's orientation is known");
 
 struct StereoIntrinsics {
   double focal_px = 0;  // fx = fy
@@ -29,6 +61,13 @@ struct StereoIntrinsics {
 
 class StereoPublisher {
  public:
+  // The ports above, as the describe() of a component publishing through a StereoPublisher lists
+  // them: at its `rate` (its rate parameter's name), created under its `condition` (empty:
+  // always).
+  static std::vector<TopicDescription> describe(const std::string& rate,
+                                                const std::string& condition = "");
+
+  // Creates every port, <prefix> filled with `prefix`.
   StereoPublisher(ComponentContext& context, const std::string& prefix, const std::string& frame,
                   StereoIntrinsics intrinsics);
   void publish(Frame&& left, Frame&& right, Time stamp);

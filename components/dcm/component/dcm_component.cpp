@@ -50,6 +50,35 @@ const char* const kForceChannels[8] = {"front_left_wheel",
                                        "elbow",
                                        "gripper"};
 
+// Its topics, declared once: describe() lists these, the constructor creates them.
+const auto kJointStates = publishes<sensor_msgs::msg::JointState>(
+    "joint_states", Qos::sensor_data(), "rate_hz",
+    "joints with fresh data; effort = motor current [A], signed as the joint (positive drives it "
+    "positive)");
+const auto kBodyImu = publishes<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data(), "100 Hz",
+                                                       "body IMU module (BNO055)");
+const auto kHeadImu = publishes<sensor_msgs::msg::Imu>("imu/head", Qos::sensor_data(), "100 Hz",
+                                                       "head IMU module (BNO055)");
+// One per ultrasonic module of the bus layout (its role ultrasonic_<n>), whichever it has.
+const auto kRange =
+    publishes<sensor_msgs::msg::Range>("range/ultrasonic_<n>", Qos::sensor_data(), "25 Hz each",
+                                       "ultrasonic module n (robot_bus.yaml: n = 0..11)")
+        .when("when bus_file has ultrasonic modules, one each");
+const auto kForces = publishes<mavi_msgs::msg::ForceReadings>("dcm/forces", Qos::sensor_data(),
+                                                              "100 Hz", "force sensing module [N]");
+const auto kTorqueEnabled =
+    publishes<std_msgs::msg::Bool>("dcm/torque_enabled", Qos::latched(1), "on command",
+                                   "latched: torque as last asked (off at start)");
+const auto kWheelsDriven = publishes<std_msgs::msg::Bool>(
+    "dcm/wheels_driven", Qos::latched(1), "on change",
+    "latched: every wheel there with torque on; while not, every wheel holds still");
+const auto kDiagnostics = publishes<diagnostic_msgs::msg::DiagnosticArray>(
+    "diagnostics", Qos::reliable(10), "1 Hz", "one status per bus device");
+const auto kJointCommands = subscribes<mavi_msgs::msg::JointCommand>(
+    "joint_commands", Qos::reliable(10), "any", "goals by joint name, SI units");
+const auto kTorque = subscribes<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10), "on command",
+                                                     "torque on (holding) / off");
+
 }  // namespace
 
 ComponentDescription DcmComponent::describe() {
@@ -111,28 +140,10 @@ ComponentDescription DcmComponent::describe() {
                {.unit = "m", .description = "closest distance measured", .min = 0, .max = 1})
       .declare("ultrasonic_max_range", 5.0,
                {.unit = "m", .description = "farthest distance measured", .min = 0.1, .max = 20});
-  using Dir = TopicDescription::Direction;
-  d.topics = {
-      {Dir::kPublishes, "joint_states", "sensor_msgs/msg/JointState", "rate_hz",
-       "joints with fresh data; effort = motor current [A], signed as the joint (positive drives "
-       "it positive)"},
-      {Dir::kPublishes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "body IMU module (BNO055)"},
-      {Dir::kPublishes, "imu/head", "sensor_msgs/msg/Imu", "100 Hz", "head IMU module (BNO055)"},
-      {Dir::kPublishes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each",
-       "ultrasonic modules, n = 0..11"},
-      {Dir::kPublishes, "dcm/forces", "mavi_msgs/msg/ForceReadings", "100 Hz",
-       "force sensing module [N]"},
-      {Dir::kPublishes, "dcm/torque_enabled", "std_msgs/msg/Bool", "on change",
-       "latched: torque as last asked"},
-      {Dir::kPublishes, "dcm/wheels_driven", "std_msgs/msg/Bool", "on change",
-       "latched: every wheel there with torque on; while not, every wheel holds still"},
-      {Dir::kPublishes, "diagnostics", "diagnostic_msgs/msg/DiagnosticArray", "1 Hz",
-       "one status per bus device"},
-      {Dir::kSubscribes, "joint_commands", "mavi_msgs/msg/JointCommand", "any",
-       "goals by joint name, SI units"},
-      {Dir::kSubscribes, "dcm/torque", "std_msgs/msg/Bool", "on command",
-       "torque on (holding) / off"},
-  };
+  d.topics = {kJointStates.describe(),  kBodyImu.describe(),     kHeadImu.describe(),
+              kRange.describe(),        kForces.describe(),      kTorqueEnabled.describe(),
+              kWheelsDriven.describe(), kDiagnostics.describe(), kJointCommands.describe(),
+              kTorque.describe()};
   return d;
 }
 
@@ -168,32 +179,25 @@ DcmComponent::DcmComponent(ComponentContext& context)
   ultrasonic_min_ = params().get<double>("ultrasonic_min_range");
   ultrasonic_max_ = params().get<double>("ultrasonic_max_range");
 
-  joint_states_ =
-      context.create_publisher<sensor_msgs::msg::JointState>("joint_states", Qos::sensor_data());
-  body_imu_ = context.create_publisher<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data());
-  head_imu_ = context.create_publisher<sensor_msgs::msg::Imu>("imu/head", Qos::sensor_data());
+  joint_states_ = context.create_publisher(kJointStates);
+  body_imu_ = context.create_publisher(kBodyImu);
+  head_imu_ = context.create_publisher(kHeadImu);
   for (const DeviceSpec& spec : layout_.devices) {
     if (spec.role.rfind("ultrasonic_", 0) == 0) {
       const auto index = static_cast<std::size_t>(std::stoi(spec.role.substr(11)));
       if (ranges_.size() <= index) ranges_.resize(index + 1);
-      ranges_[index] = context.create_publisher<sensor_msgs::msg::Range>("range/" + spec.role,
-                                                                         Qos::sensor_data());
+      ranges_[index] = context.create_publisher(kRange, spec.role.substr(11));
     }
   }
-  forces_ =
-      context.create_publisher<mavi_msgs::msg::ForceReadings>("dcm/forces", Qos::sensor_data());
-  torque_state_ =
-      context.create_publisher<std_msgs::msg::Bool>("dcm/torque_enabled", Qos::latched(1));
-  wheels_driven_ =
-      context.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
-  diagnostics_ = context.create_publisher<diagnostic_msgs::msg::DiagnosticArray>("diagnostics",
-                                                                                 Qos::reliable(10));
-  commands_ = context.create_subscription<mavi_msgs::msg::JointCommand>(
-      "joint_commands", Qos::reliable(10),
+  forces_ = context.create_publisher(kForces);
+  torque_state_ = context.create_publisher(kTorqueEnabled);
+  wheels_driven_ = context.create_publisher(kWheelsDriven);
+  diagnostics_ = context.create_publisher(kDiagnostics);
+  commands_ = context.create_subscription(
+      kJointCommands,
       [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) { on_command(*m); });
-  torque_commands_ = context.create_subscription<std_msgs::msg::Bool>(
-      "dcm/torque", Qos::reliable(10),
-      [this](std::shared_ptr<const std_msgs::msg::Bool> m) { on_torque(m->data()); });
+  torque_commands_ = context.create_subscription(
+      kTorque, [this](std::shared_ptr<const std_msgs::msg::Bool> m) { on_torque(m->data()); });
   timer_ = context.create_timer(options_.period, [this] { cycle(); });
 }
 

@@ -14,9 +14,12 @@
 //            range/ultrasonic_<n> sensor_msgs/Range       each new measurement (25 Hz per sensor)
 //            dcm/forces           mavi_msgs/ForceReadings each new sample
 //            dcm/torque_enabled   std_msgs/Bool           latched: what was last asked
+//            dcm/wheels_driven    std_msgs/Bool           latched: every wheel there, torque on
 //            diagnostics          diagnostic_msgs/DiagnosticArray  one status per device, 1 Hz
 // Subscribes joint_commands       mavi_msgs/JointCommand  goals by joint name (joint_goals.hpp)
 //            dcm/torque           std_msgs/Bool           torque on (holding where it is) / off
+//
+// The topics are declared once, as ports in dcm_component.cpp: describe() lists the same ports.
 //
 // Torque is the DCM's alone (no controller switches it): on after start-up with
 // torque_on_start, else off until the operator asks on dcm/torque; what was last asked holds

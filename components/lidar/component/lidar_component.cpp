@@ -3,6 +3,13 @@
 #include "mavi/runtime/stamp.hpp"
 
 namespace mavi::lidar {
+namespace {
+
+const auto kScan = publishes<sensor_msgs::msg::LaserScan>(
+    "scan", Qos::sensor_data(), "10 Hz",
+    "one revolution, in frame_id, stamped at its first sample");
+
+}  // namespace
 
 ComponentDescription LidarComponent::describe() {
   ComponentDescription d;
@@ -26,8 +33,7 @@ ComponentDescription LidarComponent::describe() {
           {.unit = "s", .description = "no valid sample this long: restart", .min = 0.1, .max = 60})
       .declare("poll_hz", 200.0,
                {.unit = "Hz", .description = "how often the port is read", .min = 10, .max = 2000});
-  d.topics = {{TopicDescription::Direction::kPublishes, "scan", "sensor_msgs/msg/LaserScan",
-               "10 Hz", "one revolution"}};
+  d.topics = {kScan.describe()};
   return d;
 }
 
@@ -39,7 +45,7 @@ LidarComponent::LidarComponent(ComponentContext& context)
       data_timeout_s_(params().get<double>("data_timeout_s")),
       assembler_(ScanOptions{params().get<int>("beams"), params().get<double>("range_min"),
                              params().get<double>("range_max"), 5.0}) {
-  scans_ = context.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
+  scans_ = context.create_publisher(kScan);
   context.create_timer(from_seconds(1.0 / params().get<double>("poll_hz")), [this] { poll(); });
 }
 

@@ -37,6 +37,32 @@ BusFaultsAtStart faults_at_start(const Parameters& p) {
   return f;
 }
 
+// Its topics, declared once (the cameras' are the StereoPublisher's, stereo_publisher.hpp). All
+// of them belong to the simulated world: the bus alone (`world` empty) has none.
+const std::string kWithWorld = "when world is not empty";
+const auto kGroundTruth = publishes<nav_msgs::msg::Odometry>(
+                              "sim/ground_truth", Qos::reliable(10), "ground_truth_rate_hz",
+                              "true pose and twist (map -> base_link), for tests and evaluation")
+                              .when(kWithWorld);
+const auto kArmJoints = publishes<sensor_msgs::msg::JointState>(
+                            "sim/arm_joints", Qos::reliable(10), "ground_truth_rate_hz",
+                            "the arm's and the grippers' true positions, for tests and evaluation")
+                            .when(kWithWorld + " and arm_file is set");
+const auto kToolPush =
+    subscribes<geometry_msgs::msg::WrenchStamped>(
+        "sim/tool_push", Qos::reliable(10), "any",
+        "base_link axes: a push on the tool point (a person, an obstacle), held until the next")
+        .when(kWithWorld + " and arm_file is set");
+const auto kObstacle = subscribes<mavi_msgs::msg::SimObstacle>(
+                           "sim/obstacle", Qos::reliable(10), "any",
+                           "a box put into the world (or taken out) while it runs: lidar, "
+                           "sonars, cameras and collisions see it")
+                           .when(kWithWorld);
+const auto kSnapshot = subscribes<std_msgs::msg::String>(
+                           "sim/snapshot", Qos::reliable(5), "on request",
+                           "a path: writes the top-down PNG there (empty: to snapshot_path)")
+                           .when(kWithWorld);
+
 }  // namespace
 
 ComponentDescription SimulatorComponent::describe() {
@@ -143,20 +169,12 @@ ComponentDescription SimulatorComponent::describe() {
                {.unit = "Hz", .description = "sim/ground_truth rate", .min = 1, .max = 1000})
       .declare("status_period_s", 5.0,
                {.unit = "s", .description = "status line period (0: none)", .min = 0, .max = 3600});
-  d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/ground_truth",
-                      "nav_msgs/msg/Odometry", "ground_truth_rate_hz",
-                      "true pose and twist (map -> base_link), for tests and evaluation"});
-  d.topics.push_back({TopicDescription::Direction::kPublishes, "sim/arm_joints",
-                      "sensor_msgs/msg/JointState", "ground_truth_rate_hz",
-                      "the arm's and the grippers' true positions, for tests and evaluation"});
-  d.topics.push_back(
-      {TopicDescription::Direction::kSubscribes, "sim/tool_push", "geometry_msgs/msg/WrenchStamped",
-       "any",
-       "base_link axes: a push on the tool point (a person, an obstacle), held until the next"});
-  d.topics.push_back({TopicDescription::Direction::kSubscribes, "sim/obstacle",
-                      "mavi_msgs/msg/SimObstacle", "any",
-                      "a box put into the world (or taken out) while it runs: lidar, sonars, "
-                      "cameras and collisions see it"});
+  d.topics = {kGroundTruth.describe(), kArmJoints.describe(), kToolPush.describe(),
+              kObstacle.describe(), kSnapshot.describe()};
+  // The cameras' prefix and frame prefix are both "stereo" here.
+  for (const TopicDescription& t : camera::StereoPublisher::describe(
+           "camera_rate_hz", kWithWorld + " and camera_rate_hz > 0; <prefix>, <frame>: stereo"))
+    d.topics.push_back(t);
   return d;
 }
 
@@ -191,17 +209,14 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
     world_ =
         std::make_unique<SimWorld>(robot_body(robot), bus_devices(layout_file),
                                    OccupancyMap::load(find_params_file(world, "world")), options);
-    ground_truth_ =
-        context.create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", Qos::reliable(10));
+    ground_truth_ = context.create_publisher(kGroundTruth);
     context.create_timer(from_seconds(1.0 / params().get<double>("ground_truth_rate_hz")),
                          [this] { publish_ground_truth(); });
     if (options.arm) {
       arm_ = options.arm;
-      arm_truth_ = context.create_publisher<sensor_msgs::msg::JointState>("sim/arm_joints",
-                                                                          Qos::reliable(10));
-      tool_push_ = context.create_subscription<geometry_msgs::msg::WrenchStamped>(
-          "sim/tool_push", Qos::reliable(10),
-          [this](std::shared_ptr<const geometry_msgs::msg::WrenchStamped> m) {
+      arm_truth_ = context.create_publisher(kArmJoints);
+      tool_push_ = context.create_subscription(
+          kToolPush, [this](std::shared_ptr<const geometry_msgs::msg::WrenchStamped> m) {
             const auto& f = m->wrench().force();
             const auto& t = m->wrench().torque();
             if (!std::isfinite(f.x() + f.y() + f.z() + t.x() + t.y() + t.z())) {
@@ -251,9 +266,8 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
         camera_cv_.notify_one();
       });
     }
-    obstacles_ = context.create_subscription<mavi_msgs::msg::SimObstacle>(
-        "sim/obstacle", Qos::reliable(10),
-        [this](std::shared_ptr<const mavi_msgs::msg::SimObstacle> m) {
+    obstacles_ = context.create_subscription(
+        kObstacle, [this](std::shared_ptr<const mavi_msgs::msg::SimObstacle> m) {
           const std::string why = m->remove() ? world_->remove_box(m->name())
                                               : world_->place_box(m->name(), m->min_x(), m->min_y(),
                                                                   m->max_x(), m->max_y());
@@ -265,9 +279,8 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
             log().info(str("obstacle '", m->name(), "' put at [", m->min_x(), ", ", m->min_y(),
                            "] .. [", m->max_x(), ", ", m->max_y(), "]"));
         });
-    snapshot_requests_ = context.create_subscription<std_msgs::msg::String>(
-        "sim/snapshot", Qos::reliable(5),
-        [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot(m->data()); });
+    snapshot_requests_ = context.create_subscription(
+        kSnapshot, [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot(m->data()); });
     if (const double period = params().get<double>("snapshot_period_s"); period > 0) {
       context.create_timer(from_seconds(period), [this] { snapshot(""); });
     }

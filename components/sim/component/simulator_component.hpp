@@ -9,13 +9,17 @@
 //
 // Publishes  sim/ground_truth  nav_msgs/Odometry  the true pose and twist (frame map, child
 //                                                  base_link), for tests and evaluation only
-//            stereo/{left,right}/image_raw, .../camera_info   the head's cameras rendered from the
-//                                                  true head pose (stereo_renderer.hpp),
-//                                                  camera_rate_hz
+//            sim/arm_joints    sensor_msgs/JointState  the arm's and grippers' true positions
+//            stereo/{left,right}/image_raw, .../camera_info, .../compressed, capture_orientation
+//                              the head's cameras rendered from the true head pose
+//                              (stereo_renderer.hpp), camera_rate_hz (stereo_publisher.hpp)
 // Subscribes sim/snapshot       std_msgs/String     writes a top-down PNG (top_down_view.hpp) to
-// the
-//                                                  path given, or to `snapshot_path` if empty;
-//                                                  also every `snapshot_period_s`
+//                                                  the path given, or to `snapshot_path` if
+//                                                  empty; also every `snapshot_period_s`
+//            sim/obstacle      mavi_msgs/SimObstacle  a box put into (or taken out of) the world
+//            sim/tool_push     geometry_msgs/WrenchStamped  a push on the arm's tool point
+// Every topic is a port declared once in simulator_component.cpp (the cameras' in
+// stereo_publisher.hpp), which describe() lists; without a world there are none.
 // Logs a status line every `status_period_s`: simulated time, pose, speed, collisions, cameras.
 // The standalone form of the bus alone is the mavi_sim_bus executable.
 #include <atomic>
