@@ -55,6 +55,30 @@ namespace {
 
 double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
 
+// Its topics, declared once: they create the endpoints and describe() lists them. A port's name
+// holds one placeholder, so the checked commands' <command_topic>/<source> is one: filled with
+// the parameter's value, a slash and the source's name (cmd_vel_checked/teleop by default).
+const auto kCommand = subscribes<geometry_msgs::msg::TwistStamped>(
+    "<command_topic/source>", Qos::reliable(10), "any",
+    "per source of sources_file (cmd_vel_checked/<source> by default: the collision monitor's "
+    "outputs); counts for its timeout from its stamp");
+const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
+    "joint_states", Qos::sensor_data(), "100 Hz", "the wheels' velocities and currents");
+const auto kWheelsDriven = subscribes<std_msgs::msg::Bool>(
+    "dcm/wheels_driven", Qos::latched(1), "on change", "false holds the base still");
+const auto kImu = subscribes<sensor_msgs::msg::Imu>(
+    "imu/body", Qos::sensor_data(), "100 Hz", "yaw rate, fused into the odometry with use_imu");
+const auto kJointCommands = publishes<mavi_msgs::msg::JointCommand>(
+    "joint_commands", Qos::reliable(10), "rate_hz", "wheel velocity goals");
+const auto kOdom =
+    publishes<nav_msgs::msg::Odometry>("odom", Qos::reliable(10), "rate_hz", "odom -> base_link");
+const auto kTf =
+    publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "rate_hz", "odom -> base_link");
+const auto kActiveSource = publishes<std_msgs::msg::String>(
+    "locomotion/active_source", Qos::latched(1), "on change", "latched: the mux's choice, or none");
+const auto kStalled = publishes<std_msgs::msg::Bool>(
+    "locomotion/stalled", Qos::latched(1), "on change", "latched: the base is stopped by a stall");
+
 }  // namespace
 
 class LocomotionComponent : public Component {
@@ -136,21 +160,9 @@ ComponentDescription LocomotionComponent::describe() {
                 .max = 10})
       .declare("stall_time_s", 0.3,
                {.unit = "s", .description = "for this long", .min = 0.02, .max = 5});
-  using Dir = TopicDescription::Direction;
-  d.topics = {
-      {Dir::kSubscribes, "cmd_vel_checked/<source>", "geometry_msgs/msg/TwistStamped", "any",
-       "per source, from the collision monitor; counts for its timeout from its stamp"},
-      {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the wheels"},
-      {Dir::kSubscribes, "dcm/wheels_driven", "std_msgs/msg/Bool", "latched",
-       "false holds the base still"},
-      {Dir::kSubscribes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "yaw rate"},
-      {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz",
-       "wheel velocity goals"},
-      {Dir::kPublishes, "odom", "nav_msgs/msg/Odometry", "rate_hz", "odom -> base_link"},
-      {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "rate_hz", "odom -> base_link"},
-      {Dir::kPublishes, "locomotion/active_source", "std_msgs/msg/String", "on change", "latched"},
-      {Dir::kPublishes, "locomotion/stalled", "std_msgs/msg/Bool", "on change",
-       "latched: the base is stopped by a stall"}};
+  d.topics = {kCommand.describe(), kJointStates.describe(),   kWheelsDriven.describe(),
+              kImu.describe(),     kJointCommands.describe(), kOdom.describe(),
+              kTf.describe(),      kActiveSource.describe(),  kStalled.describe()};
   return d;
 }
 
@@ -183,31 +195,29 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
       use_imu_(params().get<bool>("use_imu")),
       stall_current_a_(params().get<double>("stall_current_a")),
       stall_time_s_(params().get<double>("stall_time_s")) {
-  wheel_commands_ =
-      context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
-  odom_ = context.create_publisher<nav_msgs::msg::Odometry>("odom", Qos::reliable(10));
-  tf_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
-  active_ =
-      context.create_publisher<std_msgs::msg::String>("locomotion/active_source", Qos::latched(1));
-  stalled_pub_ =
-      context.create_publisher<std_msgs::msg::Bool>("locomotion/stalled", Qos::latched(1));
+  wheel_commands_ = context.create_publisher(kJointCommands);
+  odom_ = context.create_publisher(kOdom);
+  tf_ = context.create_publisher(kTf);
+  active_ = context.create_publisher(kActiveSource);
+  stalled_pub_ = context.create_publisher(kStalled);
   const std::string prefix = params().get<std::string>("command_topic");
   for (const auto& s : mux_.sources()) {
     const std::string name = s.name, topic = prefix + "/" + s.name;
-    command_subs_.push_back(context.create_subscription<geometry_msgs::msg::TwistStamped>(
-        topic, Qos::reliable(10),
+    command_subs_.push_back(context.create_subscription(
+        kCommand,
         [this, name, topic](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
           command(name, *m, topic);
-        }));
+        },
+        topic));
   }
-  wheels_driven_sub_ = context.create_subscription<std_msgs::msg::Bool>(
-      "dcm/wheels_driven", Qos::latched(1),
+  wheels_driven_sub_ = context.create_subscription(
+      kWheelsDriven,
       [this](std::shared_ptr<const std_msgs::msg::Bool> m) { dcm_wheels_driven_ = m->data(); });
-  joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(),
+  joints_sub_ = context.create_subscription(
+      kJointStates,
       [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
-  imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>(
-      "imu/body", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
+  imu_sub_ =
+      context.create_subscription(kImu, [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
         const Twist2D wheels = last_wheel_twist_;
         const bool still = std::fabs(wheels.vx) < 1e-3 && std::fabs(wheels.vy) < 1e-3 &&
                            std::fabs(wheels.wz) < 1e-3 &&

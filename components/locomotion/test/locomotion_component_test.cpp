@@ -120,6 +120,13 @@ class LocomotionOnSimClock : public ::testing::Test {
     }
     return {};
   }
+  // What locomotion's context created.
+  std::vector<Endpoint> endpoints() const {
+    for (const ComponentContext* c : runtime->contexts()) {
+      if (c->name() == "locomotion") return c->endpoints();
+    }
+    return {};
+  }
 
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(time_from_ns(1'000'000'000));
   std::unique_ptr<Runtime> runtime;
@@ -288,12 +295,33 @@ TEST_F(LocomotionOnSimClock, WithoutTheCollisionMonitorNothingDrivesTheBase) {
   EXPECT_GT(received, 50u);
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_EQ(report().values.at("active_source"), "none");
-  for (const auto& topic : ComponentRegistry::instance().get("mavi::Locomotion").description.topics)
-    if (topic.direction == TopicDescription::Direction::kSubscribes) {
-      EXPECT_NE(topic.topic.rfind("cmd_vel/", 0), 0u) << topic.topic;
-      EXPECT_NE(topic.topic, "cmd_vel");
-      EXPECT_NE(topic.topic, "cmd_vel_stamped");
+  // What it subscribes, as created (its description names the checked commands by a placeholder).
+  ASSERT_FALSE(endpoints().empty());
+  for (const Endpoint& e : endpoints())
+    if (e.direction == TopicDescription::Direction::kSubscribes) {
+      EXPECT_NE(e.topic.rfind("cmd_vel/", 0), 0u) << e.topic;
+      EXPECT_NE(e.topic, "cmd_vel");
+      EXPECT_NE(e.topic, "cmd_vel_stamped");
     }
+}
+
+// describe() is what runs: every endpoint locomotion creates is a port its description lists, and
+// every port it lists is created, with the defaults and with a command_topic of its own.
+TEST_F(LocomotionOnSimClock, ItCreatesExactlyTheTopicsItDescribes) {
+  const auto& description = ComponentRegistry::instance().get("mavi::Locomotion").description;
+  ASSERT_FALSE(endpoints().empty());
+  EXPECT_EQ(endpoint_mismatches(description, endpoints(), true), std::vector<std::string>{});
+  bool checked_teleop = false;
+  for (const Endpoint& e : endpoints()) checked_teleop |= e.topic == "cmd_vel_checked/teleop";
+  EXPECT_TRUE(checked_teleop) << "the default name of the checked commands";
+  runtime->stop();
+  build({{"command_topic", std::string("base/checked")}});
+  EXPECT_EQ(endpoint_mismatches(description, endpoints(), true), std::vector<std::string>{});
+  std::vector<std::string> commands;
+  for (const Endpoint& e : endpoints())
+    if (e.type == "geometry_msgs/msg/TwistStamped") commands.push_back(e.topic);
+  EXPECT_EQ(commands, (std::vector<std::string>{"base/checked/safety", "base/checked/teleop",
+                                                "base/checked/navigation"}));
 }
 
 // The wheels are the robot description's: their joint names, radius and velocity limit. A URDF
