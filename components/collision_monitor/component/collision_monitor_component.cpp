@@ -68,6 +68,32 @@ struct Mount2D {
   double x, y, yaw;
 };
 
+// Its topics, declared once: they create the endpoints and describe() lists them. The inputs and
+// outputs are named by input_topic and output_topic; a port's name holds one placeholder, so a
+// source's input <input_topic>/<source> is one (filled with the parameter's value, a slash and the
+// source's name), and so is its output.
+const auto kInput = subscribes<geometry_msgs::msg::Twist>(
+    "<input_topic>", Qos::reliable(10), "any", "the default source (cmd_vel by default)");
+const auto kInputStamped = subscribes<geometry_msgs::msg::TwistStamped>(
+    "<input_topic>_stamped", Qos::reliable(10), "any",
+    "the default source; dropped when older than stamped_max_age_s");
+const auto kSourceInput = subscribes<geometry_msgs::msg::Twist>(
+    "<input_topic/source>", Qos::reliable(10), "any",
+    "per source of sources_file (cmd_vel/<source> by default)");
+const auto kScan =
+    subscribes<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data(), "10 Hz", "obstacles");
+const auto kTfStatic = subscribes<tf2_msgs::msg::TFMessage>(
+    "tf_static", Qos::latched(10), "latched", "base_link -> the scan's frame");
+const auto kRange = subscribes<sensor_msgs::msg::Range>(
+    "range/ultrasonic_<n>", Qos::sensor_data(), "25 Hz each",
+    "obstacles, for each ultrasonic_<n> of the robot description");
+const auto kOutput = publishes<geometry_msgs::msg::TwistStamped>(
+    "<output_topic/source>", Qos::reliable(10), "each command, and rate_hz while it lives",
+    "per source, checked (cmd_vel_checked/<source> by default); stamped at its arrival");
+const auto kState = publishes<std_msgs::msg::String>(
+    "collision_monitor/state", Qos::latched(1), "on change; 1 Hz while slowing or stopping",
+    "latched: free, or why the active source's command slows or stops");
+
 }  // namespace
 
 class CollisionMonitorComponent : public Component {
@@ -161,21 +187,9 @@ ComponentDescription CollisionMonitorComponent::describe() {
                 .description = "a lidar silent this long stops the base",
                 .min = 0.05,
                 .max = 10});
-  using Dir = TopicDescription::Direction;
-  d.topics = {
-      {Dir::kSubscribes, "cmd_vel", "geometry_msgs/msg/Twist", "any", "the default source"},
-      {Dir::kSubscribes, "cmd_vel_stamped", "geometry_msgs/msg/TwistStamped", "any",
-       "the default source, with an age check"},
-      {Dir::kSubscribes, "cmd_vel/<source>", "geometry_msgs/msg/Twist", "any", "per source"},
-      {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "obstacles"},
-      {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched",
-       "base_link -> the scan's frame"},
-      {Dir::kSubscribes, "range/ultrasonic_<n>", "sensor_msgs/msg/Range", "25 Hz each",
-       "obstacles, for each ultrasonic_<n> of the robot description"},
-      {Dir::kPublishes, "cmd_vel_checked/<source>", "geometry_msgs/msg/TwistStamped",
-       "each command, and rate_hz while it lives", "checked; stamped at its arrival"},
-      {Dir::kPublishes, "collision_monitor/state", "std_msgs/msg/String", "on change",
-       "latched: free, or why it slows or stops"}};
+  d.topics = {kInput.describe(),  kInputStamped.describe(), kSourceInput.describe(),
+              kScan.describe(),   kTfStatic.describe(),     kRange.describe(),
+              kOutput.describe(), kState.describe()};
   return d;
 }
 
@@ -216,30 +230,30 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
   for (const auto& s : sources_.sources) {
     Input input;
     input.source = s;
-    input.out = context.create_publisher<geometry_msgs::msg::TwistStamped>(out + "/" + s.name,
-                                                                           Qos::reliable(10));
+    input.out = context.create_publisher(kOutput, out + "/" + s.name);
     inputs_.push_back(std::move(input));
   }
-  state_ =
-      context.create_publisher<std_msgs::msg::String>("collision_monitor/state", Qos::latched(1));
+  state_ = context.create_publisher(kState);
   // inputs_ is complete: the callbacks below may keep references into it.
   Input* default_input = nullptr;
   for (Input& input : inputs_) {
     if (input.source.name == sources_.default_source) default_input = &input;
     const std::string topic = in + "/" + input.source.name;
-    twist_subs_.push_back(context.create_subscription<geometry_msgs::msg::Twist>(
-        topic, Qos::reliable(10),
+    twist_subs_.push_back(context.create_subscription(
+        kSourceInput,
         [this, &input, topic](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
           arrived(input, *m, topic);
-        }));
+        },
+        topic));
   }
-  twist_subs_.push_back(context.create_subscription<geometry_msgs::msg::Twist>(
-      in, Qos::reliable(10),
+  twist_subs_.push_back(context.create_subscription(
+      kInput,
       [this, default_input, in](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
         arrived(*default_input, *m, in);
-      }));
-  stamped_sub_ = context.create_subscription<geometry_msgs::msg::TwistStamped>(
-      in + "_stamped", Qos::reliable(10),
+      },
+      in));
+  stamped_sub_ = context.create_subscription(
+      kInputStamped,
       [this, default_input, in](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
         const double age = now_s() - seconds(m->header().stamp());
         if (!(age <= stamped_max_age_s_)) {
@@ -251,9 +265,10 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
           return;
         }
         arrived(*default_input, m->twist(), in + "_stamped");
-      });
-  tf_static_sub_ = context.create_subscription<tf2_msgs::msg::TFMessage>(
-      "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+      },
+      in);
+  tf_static_sub_ = context.create_subscription(
+      kTfStatic, [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         // Every child of base_link is kept by name; a scan uses its own frame's only (the robot
         // state publisher puts all of base_link's fixed children here, the laser one of them).
         for (const auto& t : m->transforms()) {
@@ -266,8 +281,8 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
             base_children_[t.child_frame_id()] = mount;
         }
       });
-  scan_sub_ = context.create_subscription<sensor_msgs::msg::LaserScan>(
-      "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
+  scan_sub_ = context.create_subscription(
+      kScan, [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
         const auto mount = base_children_.find(m->header().frame_id());
         if (mount == base_children_.end()) {
           // Where it looks from is unknown: not used (so far the lidar is not "seen" either).
@@ -286,13 +301,16 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
                           m->range_min(), m->range_max(), mount->second.x, mount->second.y,
                           mount->second.yaw);
       });
+  // The mounts are the description's ultrasonic_0, ultrasonic_1, ... in order: mounts[n] is
+  // ultrasonic_<n>, on range/ultrasonic_<n>.
   const auto& mounts = sensors_.ultrasonic_mounts();
   for (std::size_t n = 0; n < mounts.size(); ++n) {
-    range_subs_.push_back(context.create_subscription<sensor_msgs::msg::Range>(
-        "range/" + mounts[n].frame, Qos::sensor_data(),
+    range_subs_.push_back(context.create_subscription(
+        kRange,
         [this, n](std::shared_ptr<const sensor_msgs::msg::Range> m) {
           sensors_.add_range(now_s(), n, m->range(), m->field_of_view(), m->min_range());
-        }));
+        },
+        std::to_string(n)));
   }
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { tick(); });
   std::string names;

@@ -177,6 +177,12 @@ class MonitorOnSimClock : public ::testing::Test {
       if (c->name() == "collision_monitor") return c->diagnostics().report();
     return {};
   }
+  // What the context of the component `name` created.
+  std::vector<Endpoint> endpoints(const std::string& name) const {
+    for (const ComponentContext* c : runtime->contexts())
+      if (c->name() == name) return c->endpoints();
+    return {};
+  }
 
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(time_from_ns(1'000'000'000));
   std::unique_ptr<Runtime> runtime;
@@ -379,6 +385,41 @@ TEST_F(MonitorOnSimClock, NanAndStaleStampedCommandsAreDroppedAndCounted) {
   EXPECT_TRUE(checked.empty());
   EXPECT_EQ(fastest_wheel(), 0.0);
   EXPECT_GE(std::stod(report().values.at("stale_stamped_commands")), 45.0);
+}
+
+// describe() is what runs: every endpoint the monitor creates is a port its description lists,
+// and every port it lists is created: with the default topics (and locomotion's too, behind it as
+// in the launch files), and with input_topic and output_topic of their own.
+TEST_F(MonitorOnSimClock, ItCreatesExactlyTheTopicsItDescribes) {
+  const auto& description = ComponentRegistry::instance().get("mavi::CollisionMonitor").description;
+  const auto topics = [this](const std::string& type) {
+    std::vector<std::string> out;
+    for (const Endpoint& e : endpoints("collision_monitor"))
+      if (e.type == type) out.push_back(e.topic);
+    return out;
+  };
+  build(true);
+  ASSERT_FALSE(endpoints("collision_monitor").empty());
+  EXPECT_EQ(endpoint_mismatches(description, endpoints("collision_monitor"), true),
+            std::vector<std::string>{});
+  EXPECT_EQ(endpoint_mismatches(ComponentRegistry::instance().get("mavi::Locomotion").description,
+                                endpoints("locomotion"), true),
+            std::vector<std::string>{});
+  EXPECT_EQ(topics("geometry_msgs/msg/Twist"),
+            (std::vector<std::string>{"cmd_vel/safety", "cmd_vel/teleop", "cmd_vel/navigation",
+                                      "cmd_vel"}));
+  EXPECT_EQ(topics("geometry_msgs/msg/TwistStamped"),
+            (std::vector<std::string>{"cmd_vel_checked/safety", "cmd_vel_checked/teleop",
+                                      "cmd_vel_checked/navigation", "cmd_vel_stamped"}));
+  std::vector<std::string> ranges;
+  for (int n = 0; n < 12; ++n) ranges.push_back("range/ultrasonic_" + std::to_string(n));
+  EXPECT_EQ(topics("sensor_msgs/msg/Range"), ranges) << "the twelve of params/mavi.urdf";
+  build(false, {{"input_topic", std::string("base/in")}, {"output_topic", std::string("out")}});
+  EXPECT_EQ(endpoint_mismatches(description, endpoints("collision_monitor"), true),
+            std::vector<std::string>{});
+  EXPECT_EQ(
+      topics("geometry_msgs/msg/TwistStamped"),
+      (std::vector<std::string>{"out/safety", "out/teleop", "out/navigation", "base/in_stamped"}));
 }
 
 TEST_F(MonitorOnSimClock, BadSetUpIsAnErrorThatSaysWhat) {
