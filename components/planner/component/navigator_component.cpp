@@ -7,7 +7,8 @@
 // frame, composed through them) and scan. Publishes plan (nav_msgs/Path,
 // latched), navigation/status (std_msgs/String, latched: idle, planning, following, reached,
 // cancelled, failed: <reason>) and cmd_vel/navigation (geometry_msgs/Twist) at rate_hz while it
-// follows. The locomotion's collision monitor checks every command on its way to the wheels.
+// follows. The collision monitor (mavi::CollisionMonitor) checks every command on its way to the
+// wheels.
 //
 // The plan's headings are replaced by ones that turn the base little and keep it clear of door
 // frames (steady_headings.hpp); where the plan passes close to something the base slows, to
@@ -55,6 +56,27 @@ double yaw_of(const geometry_msgs::msg::Quaternion& q) {
 constexpr double kTightMargin = 0.05;
 // Scan returns on the path ahead that make it blocked.
 constexpr std::size_t kBlockingReturns = 3;
+
+// Its topics, declared once: they create the endpoints and describe() lists them.
+const auto kGoal = subscribes<geometry_msgs::msg::PoseStamped>("goal_pose", Qos::reliable(10),
+                                                               "on demand", "in map");
+const auto kCancel = subscribes<std_msgs::msg::Bool>("navigation/cancel", Qos::reliable(10),
+                                                     "on demand", "true cancels");
+const auto kMap =
+    subscribes<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1), "latched", "the map");
+const auto kTf = subscribes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "100 Hz",
+                                                      "map -> odom, odom -> base_link");
+const auto kTfStatic = subscribes<tf2_msgs::msg::TFMessage>(
+    "tf_static", Qos::latched(10), "latched", "base_link -> the scan's frame");
+const auto kScan =
+    subscribes<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data(), "10 Hz", "blocked paths");
+const auto kPlan = publishes<nav_msgs::msg::Path>("plan", Qos::latched(1), "per plan", "latched");
+const auto kStatus = publishes<std_msgs::msg::String>(
+    "navigation/status", Qos::latched(1), "on change, and in answer to each goal",
+    "latched: idle, planning, following, reached, cancelled, failed: <reason>");
+const auto kCommand = publishes<geometry_msgs::msg::Twist>(
+    "cmd_vel/navigation", Qos::reliable(10), "rate_hz while following",
+    "to the collision monitor; a zero when it stops, plans or loses its pose");
 
 }  // namespace
 
@@ -207,20 +229,9 @@ ComponentDescription NavigatorComponent::describe() {
                 .description = "how far ahead a blocked path counts",
                 .min = 0.1,
                 .max = 20});
-  using Dir = TopicDescription::Direction;
-  d.topics = {
-      {Dir::kSubscribes, "goal_pose", "geometry_msgs/msg/PoseStamped", "on demand", "in map"},
-      {Dir::kSubscribes, "navigation/cancel", "std_msgs/msg/Bool", "on demand", "true cancels"},
-      {Dir::kSubscribes, "map", "nav_msgs/msg/OccupancyGrid", "latched", "the map"},
-      {Dir::kSubscribes, "tf", "tf2_msgs/msg/TFMessage", "100 Hz",
-       "map -> odom, odom -> base_link"},
-      {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched",
-       "base_link -> the scan's frame"},
-      {Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "blocked paths"},
-      {Dir::kPublishes, "plan", "nav_msgs/msg/Path", "per plan", "latched"},
-      {Dir::kPublishes, "navigation/status", "std_msgs/msg/String", "on change", "latched"},
-      {Dir::kPublishes, "cmd_vel/navigation", "geometry_msgs/msg/Twist", "rate_hz",
-       "while following"}};
+  d.topics = {kGoal.describe(), kCancel.describe(),   kMap.describe(),
+              kTf.describe(),   kTfStatic.describe(), kScan.describe(),
+              kPlan.describe(), kStatus.describe(),   kCommand.describe()};
   return d;
 }
 
@@ -269,20 +280,17 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
   heading_params_.turn_weight = planner_params_.turn_weight;
   heading_params_.clearance_weight = params().get<double>("heading_clearance_weight");
 
-  plan_pub_ = context.create_publisher<nav_msgs::msg::Path>("plan", Qos::latched(1));
-  status_pub_ =
-      context.create_publisher<std_msgs::msg::String>("navigation/status", Qos::latched(1));
-  cmd_pub_ =
-      context.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/navigation", Qos::reliable(10));
-  subscriptions_.push_back(context.create_subscription<geometry_msgs::msg::PoseStamped>(
-      "goal_pose", Qos::reliable(10),
-      [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) { on_goal(*m); }));
-  subscriptions_.push_back(context.create_subscription<std_msgs::msg::Bool>(
-      "navigation/cancel", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+  plan_pub_ = context.create_publisher(kPlan);
+  status_pub_ = context.create_publisher(kStatus);
+  cmd_pub_ = context.create_publisher(kCommand);
+  subscriptions_.push_back(context.create_subscription(
+      kGoal, [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) { on_goal(*m); }));
+  subscriptions_.push_back(
+      context.create_subscription(kCancel, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
         if (m->data() && state_ != State::kIdle) finish("cancelled");
       }));
-  subscriptions_.push_back(context.create_subscription<nav_msgs::msg::OccupancyGrid>(
-      "map", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::OccupancyGrid> m) {
+  subscriptions_.push_back(context.create_subscription(
+      kMap, [this](std::shared_ptr<const nav_msgs::msg::OccupancyGrid> m) {
         mapping::OccupancyGrid g;
         g.resolution = m->info().resolution();
         g.origin_x = m->info().origin().position().x();
@@ -298,8 +306,8 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
         }
         map_ = std::move(g);
       }));
-  subscriptions_.push_back(context.create_subscription<tf2_msgs::msg::TFMessage>(
-      "tf", Qos::reliable(100), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+  subscriptions_.push_back(
+      context.create_subscription(kTf, [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         for (const auto& t : m->transforms()) {
           const Pose2D p{t.transform().translation().x(), t.transform().translation().y(),
                          yaw_of(t.transform().rotation())};
@@ -309,13 +317,13 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
             odom_to_base_ = p;
         }
       }));
-  subscriptions_.push_back(context.create_subscription<tf2_msgs::msg::TFMessage>(
-      "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+  subscriptions_.push_back(context.create_subscription(
+      kTfStatic, [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         robot::add_transforms(static_frames_, *m);
         laser_mount_.reset();  // looked up again at the next scan: a mount may have changed
       }));
-  subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::LaserScan>(
-      "scan", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
+  subscriptions_.push_back(context.create_subscription(
+      kScan, [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
         // The mount of the frame this scan names (tf_static holds every fixed frame of the robot,
         // not only the laser's).
         if (!laser_mount_ || m->header().frame_id() != laser_frame_) {

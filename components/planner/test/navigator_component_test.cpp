@@ -218,6 +218,17 @@ class NavigatorTest : public ::testing::Test {
   double x = 1.5, y = 3.0, yaw = 0, min_box_gap = 1e9;
 };
 
+// describe() is what runs: every endpoint the navigator creates is a port its description lists,
+// and every port it lists is created.
+TEST_F(NavigatorTest, ItCreatesExactlyTheTopicsItDescribes) {
+  const auto& description = ComponentRegistry::instance().get("mavi::Navigator").description;
+  std::vector<Endpoint> endpoints;
+  for (const ComponentContext* c : runtime->contexts())
+    if (c->name() == "navigator") endpoints = c->endpoints();
+  EXPECT_EQ(endpoints.size(), 9u);
+  EXPECT_EQ(endpoint_mismatches(description, endpoints, true), std::vector<std::string>{});
+}
+
 TEST_F(NavigatorTest, PlansFollowsAndReachesAGoal) {
   send_goal(8.0, 2.0, M_PI / 2);
   ASSERT_TRUE(run(60, [&] {
