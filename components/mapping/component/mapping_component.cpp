@@ -68,6 +68,26 @@ SlamParams load_slam_params(const std::string& path) {
   return p;
 }
 
+// Its topics, declared once: they create the endpoints and describe() lists them.
+const auto kScan =
+    subscribes<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data(), "10 Hz", "the lidar");
+const auto kOdom =
+    subscribes<nav_msgs::msg::Odometry>("odom", Qos::reliable(50), "100 Hz", "odom -> base_link");
+const auto kTfStatic = subscribes<tf2_msgs::msg::TFMessage>(
+    "tf_static", Qos::latched(10), "latched", "base_link -> the scan's frame");
+const auto kImu = subscribes<sensor_msgs::msg::Imu>("imu/body", Qos::sensor_data(), "100 Hz",
+                                                    "its yaw rate turns the odometry between scans")
+                      .when("when use_imu is true");
+const auto kSave = subscribes<std_msgs::msg::String>("map/save", Qos::reliable(10), "on demand",
+                                                     "writes the map to that YAML path");
+const auto kMap = publishes<nav_msgs::msg::OccupancyGrid>(
+    "map", Qos::latched(1), "on a filter update, at most every map_period_s",
+    "latched; localizing: the map_file's");
+const auto kTf = publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "per scan processed",
+                                                     "map -> odom");
+const auto kPose = publishes<geometry_msgs::msg::PoseWithCovarianceStamped>(
+    "pose", Qos::reliable(10), "per scan processed", "base_link in map");
+
 // Odometry poses by stamp, for the pose at a scan's stamp.
 class PoseHistory {
  public:
@@ -194,18 +214,8 @@ ComponentDescription MappingComponent::describe() {
                {.description = "turn between scans from imu/body's yaw rate, not the odometry's"})
       .declare("save_map_on_exit", "",
                {.description = "a map_server YAML path written when the component stops"});
-  using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "scan", "sensor_msgs/msg/LaserScan", "10 Hz", "the lidar"},
-              {Dir::kSubscribes, "odom", "nav_msgs/msg/Odometry", "100 Hz", "odom -> base_link"},
-              {Dir::kSubscribes, "tf_static", "tf2_msgs/msg/TFMessage", "latched",
-               "base_link -> the scan's frame"},
-              {Dir::kSubscribes, "imu/body", "sensor_msgs/msg/Imu", "100 Hz", "with use_imu"},
-              {Dir::kSubscribes, "map/save", "std_msgs/msg/String", "on demand",
-               "writes the map to that YAML path"},
-              {Dir::kPublishes, "map", "nav_msgs/msg/OccupancyGrid", "<= 1 Hz", "latched"},
-              {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "per scan", "map -> odom"},
-              {Dir::kPublishes, "pose", "geometry_msgs/msg/PoseWithCovarianceStamped", "per scan",
-               "base_link in map"}};
+  d.topics = {kScan.describe(), kOdom.describe(), kTfStatic.describe(), kImu.describe(),
+              kSave.describe(), kMap.describe(),  kTf.describe(),       kPose.describe()};
   return d;
 }
 
@@ -233,27 +243,25 @@ MappingComponent::MappingComponent(ComponentContext& context)
     slam_->set_initial_pose(start);
   }
 
-  map_pub_ = context.create_publisher<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1));
-  tf_pub_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
-  pose_pub_ = context.create_publisher<geometry_msgs::msg::PoseWithCovarianceStamped>(
-      "pose", Qos::reliable(10));
-  scan_sub_ = context.create_subscription<sensor_msgs::msg::LaserScan>(
-      "scan", Qos::sensor_data(),
-      [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) { on_scan(*m); });
-  odom_sub_ = context.create_subscription<nav_msgs::msg::Odometry>(
-      "odom", Qos::reliable(50), [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
+  map_pub_ = context.create_publisher(kMap);
+  tf_pub_ = context.create_publisher(kTf);
+  pose_pub_ = context.create_publisher(kPose);
+  scan_sub_ = context.create_subscription(
+      kScan, [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) { on_scan(*m); });
+  odom_sub_ =
+      context.create_subscription(kOdom, [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
         const auto& p = m->pose().pose();
         const Pose2D pose{p.position().x(), p.position().y(), yaw_of(p.orientation())};
         if (is_finite(pose)) odom_history_.add(seconds(m->header().stamp()), pose);
       });
-  tf_static_sub_ = context.create_subscription<tf2_msgs::msg::TFMessage>(
-      "tf_static", Qos::latched(10), [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
+  tf_static_sub_ = context.create_subscription(
+      kTfStatic, [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         robot::add_transforms(static_frames_, *m);
         laser_mount_.reset();  // looked up again at the next scan: a mount may have changed
       });
   if (use_imu_) {
-    imu_sub_ = context.create_subscription<sensor_msgs::msg::Imu>(
-        "imu/body", Qos::sensor_data(), [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
+    imu_sub_ =
+        context.create_subscription(kImu, [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
           const double t = seconds(m->header().stamp()), w = m->angular_velocity().z();
           if (!std::isfinite(w)) return;
           if (last_imu_t_ && t > *last_imu_t_ && t - *last_imu_t_ < 0.5)
@@ -262,8 +270,8 @@ MappingComponent::MappingComponent(ComponentContext& context)
           imu_yaw_history_.add(t, Pose2D{0, 0, imu_yaw_});
         });
   }
-  save_sub_ = context.create_subscription<std_msgs::msg::String>(
-      "map/save", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::String> m) {
+  save_sub_ =
+      context.create_subscription(kSave, [this](std::shared_ptr<const std_msgs::msg::String> m) {
         std::lock_guard lock(mutex_);
         save_requests_.push_back(m->data());
         wake_.notify_one();

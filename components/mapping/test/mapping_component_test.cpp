@@ -210,6 +210,30 @@ TEST_F(MappingComponentTest, TheMountIsTheScansFrameComposedThroughTf_staticNotA
   EXPECT_NEAR(wrap_angle(yaw_of(p.orientation()) - truth.yaw), 0.0, 0.02);
 }
 
+// describe() is what runs: every endpoint the mapping creates is a port its description lists,
+// and every port it lists is created; imu/body only with use_imu, as its condition says.
+TEST_F(MappingComponentTest, ItCreatesExactlyTheTopicsItDescribes) {
+  const auto& description = ComponentRegistry::instance().get("mavi::Mapping").description;
+  const auto endpoints = [this] {
+    for (const ComponentContext* c : runtime->contexts())
+      if (c->name() == "mapping") return c->endpoints();
+    return std::vector<Endpoint>{};
+  };
+  const auto has_imu = [&] {
+    for (const Endpoint& e : endpoints())
+      if (e.topic == "imu/body") return true;
+    return false;
+  };
+  start({});
+  EXPECT_EQ(endpoints().size(), 7u);
+  EXPECT_EQ(endpoint_mismatches(description, endpoints(), true), std::vector<std::string>{});
+  EXPECT_FALSE(has_imu());
+  runtime->stop();
+  start({{"use_imu", true}});
+  EXPECT_EQ(endpoint_mismatches(description, endpoints(), true), std::vector<std::string>{});
+  EXPECT_TRUE(has_imu());
+}
+
 TEST(MappingComponentParams, AMisspeltSlamParameterIsAnError) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("mavi_slam_params_" + std::to_string(::getpid()));
