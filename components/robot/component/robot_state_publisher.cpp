@@ -27,6 +27,16 @@
 namespace mavi::robot {
 namespace {
 
+// Its topics, declared once: they create the endpoints and describe() lists them.
+const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
+    "joint_states", Qos::sensor_data(), "100 Hz", "the joints' positions");
+const auto kTf = publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "per joint_states",
+                                                     "the movable joints it names, at its stamp");
+const auto kTfStatic = publishes<tf2_msgs::msg::TFMessage>(
+    "tf_static", Qos::latched(1), "latched, once", "every fixed joint, in one message");
+const auto kRobotDescription = publishes<std_msgs::msg::String>(
+    "robot_description", Qos::latched(1), "latched, once", "the URDF text");
+
 geometry_msgs::msg::TransformStamped to_message(const FrameTransform& f) {
   geometry_msgs::msg::TransformStamped t;
   t.header().frame_id(f.parent);
@@ -70,15 +80,8 @@ ComponentDescription RobotStatePublisher::describe() {
   d.parameters.declare("urdf_file", "mavi.urdf",
                        {.description = "the robot description (URDF); relative: looked up in the "
                                        "working directory, then params/"});
-  using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz",
-               "the joints' positions"},
-              {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "per joint_states",
-               "the movable joints it names, at its stamp"},
-              {Dir::kPublishes, "tf_static", "tf2_msgs/msg/TFMessage", "latched, once",
-               "every fixed joint, in one message"},
-              {Dir::kPublishes, "robot_description", "std_msgs/msg/String", "latched, once",
-               "the URDF text"}};
+  d.topics = {kJointStates.describe(), kTf.describe(), kTfStatic.describe(),
+              kRobotDescription.describe()};
   return d;
 }
 
@@ -86,12 +89,11 @@ RobotStatePublisher::RobotStatePublisher(ComponentContext& context)
     : Component(context),
       description_(RobotDescription::load(
           find_params_file(params().get<std::string>("urdf_file"), "urdf_file"))) {
-  description_pub_ =
-      context.create_publisher<std_msgs::msg::String>("robot_description", Qos::latched(1));
-  tf_static_pub_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(1));
-  tf_pub_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
-  joint_states_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(),
+  description_pub_ = context.create_publisher(kRobotDescription);
+  tf_static_pub_ = context.create_publisher(kTfStatic);
+  tf_pub_ = context.create_publisher(kTf);
+  joint_states_sub_ = context.create_subscription(
+      kJointStates,
       [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
 }
 

@@ -171,6 +171,19 @@ TEST_F(RobotStatePublisherTest, NonFinitePositionsAreSkippedUnknownNamesIgnoredB
   EXPECT_EQ(status.level, Diagnostics::Level::kWarn);
 }
 
+TEST_F(RobotStatePublisherTest, CreatesExactlyTheEndpointsItsDescriptionDeclares) {
+  start();
+  const ComponentContext* rsp = nullptr;
+  for (const ComponentContext* c : runtime->contexts())
+    if (c->name() == "rsp") rsp = c;
+  ASSERT_TRUE(rsp);
+  EXPECT_EQ(rsp->endpoints().size(), 4u);
+  const auto wrong = endpoint_mismatches(
+      ComponentRegistry::instance().get("mavi::RobotStatePublisher").description, rsp->endpoints(),
+      true);
+  EXPECT_TRUE(wrong.empty()) << ::testing::PrintToString(wrong);
+}
+
 TEST_F(RobotStatePublisherTest, AMissingOrBrokenUrdfIsAnErrorNamingIt) {
   try {
     start({{"urdf_file", std::string("/nonexistent/robot.urdf")}});
