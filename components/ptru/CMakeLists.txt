@@ -23,5 +23,7 @@ target_compile_options(mavi_ptru PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_ptru PUBLIC mavi_ptru_core mavi_runtime mavi_msgs
   PRIVATE mavi_robot_description mavi_geometry mavi_opencv)
 
+mavi_add_test(ptru_component_test SOURCES test/ptru_component_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")
 mavi_add_test(headset_view_component_test SOURCES test/headset_view_component_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>" mavi_robot_description)

@@ -47,6 +47,46 @@
 namespace mavi::ptru {
 namespace {
 
+// Its topics, declared once: they create the endpoints and describe() lists them. The stereo pair
+// comes either raw or as JPEG, as `compressed` says: one pair of ports each.
+const auto kLeftImage =
+    subscribes<sensor_msgs::msg::Image>("stereo/left/image_raw", Qos::sensor_data(), "30 Hz",
+                                        "the left picture, rgb8")
+        .when("when compressed is off");
+const auto kRightImage =
+    subscribes<sensor_msgs::msg::Image>("stereo/right/image_raw", Qos::sensor_data(), "30 Hz",
+                                        "the right picture, rgb8")
+        .when("when compressed is off");
+const auto kLeftJpeg =
+    subscribes<sensor_msgs::msg::CompressedImage>(
+        "stereo/left/image_raw/compressed", Qos::sensor_data(), "30 Hz", "the left picture, JPEG")
+        .when("when compressed is on");
+const auto kRightJpeg =
+    subscribes<sensor_msgs::msg::CompressedImage>(
+        "stereo/right/image_raw/compressed", Qos::sensor_data(), "30 Hz", "the right picture, JPEG")
+        .when("when compressed is on");
+const auto kCameraInfo = subscribes<sensor_msgs::msg::CameraInfo>(
+    "stereo/left/camera_info", Qos::sensor_data(), "30 Hz", "the lens");
+const auto kCaptureOrientation = subscribes<geometry_msgs::msg::QuaternionStamped>(
+    "stereo/capture_orientation", Qos::sensor_data(), "30 Hz", "the head at capture");
+const auto kHmd = subscribes<geometry_msgs::msg::QuaternionStamped>(
+    "hmd/orientation", Qos::sensor_data(), "60-90 Hz", "the user's head");
+const auto kSnapshot =
+    subscribes<std_msgs::msg::String>("headset/snapshot", Qos::reliable(5), "on command",
+                                      "a path: the left eye's next view is written there as a PNG");
+const auto kLeftView =
+    publishes<sensor_msgs::msg::Image>("headset/left/image_raw", Qos::sensor_data(),
+                                       "rate_hz while pictures come", "the left eye's view");
+const auto kRightView =
+    publishes<sensor_msgs::msg::Image>("headset/right/image_raw", Qos::sensor_data(),
+                                       "rate_hz while pictures come", "the right eye's view");
+const auto kDownlink =
+    publishes<std_msgs::msg::Float64>("headset/downlink_latency", Qos::reliable(5),
+                                      "1 Hz while pictures come", "capture to display, s");
+const auto kTf =
+    publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "rate_hz while pictures come",
+                                        "base_link -> headset_{left,right}, the views' frames");
+
 struct Picture {
   double stamp = -1;
   int width = 0, height = 0;
@@ -125,21 +165,10 @@ ComponentDescription HeadsetViewComponent::describe() {
                {.description = "the linear predictor's coefficients"})
       .declare("urdf_file", "mavi.urdf",
                {.description = "the robot description: where the cameras sit on the head"});
-  using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "stereo/{left,right}/image_raw[/compressed]",
-               "sensor_msgs/msg/Image", "30 Hz", "the pictures"},
-              {Dir::kSubscribes, "stereo/left/camera_info", "sensor_msgs/msg/CameraInfo", "30 Hz",
-               "the lens"},
-              {Dir::kSubscribes, "stereo/capture_orientation",
-               "geometry_msgs/msg/QuaternionStamped", "30 Hz", "the head at capture"},
-              {Dir::kSubscribes, "hmd/orientation", "geometry_msgs/msg/QuaternionStamped",
-               "60-90 Hz", "the user's head"},
-              {Dir::kPublishes, "headset/{left,right}/image_raw", "sensor_msgs/msg/Image",
-               "rate_hz", "the eye views"},
-              {Dir::kPublishes, "headset/downlink_latency", "std_msgs/msg/Float64", "1 Hz",
-               "capture to display, s"},
-              {Dir::kPublishes, "tf", "tf2_msgs/msg/TFMessage", "rate_hz",
-               "base_link -> headset_{left,right}, the views' frames"}};
+  d.topics = {kLeftImage.describe(), kRightImage.describe(), kLeftJpeg.describe(),
+              kRightJpeg.describe(), kCameraInfo.describe(), kCaptureOrientation.describe(),
+              kHmd.describe(),       kSnapshot.describe(),   kLeftView.describe(),
+              kRightView.describe(), kDownlink.describe(),   kTf.describe()};
   return d;
 }
 
@@ -157,18 +186,14 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
     p.linear = load_linear_predictor(
         find_params_file(params().get<std::string>("predictor_file"), "predictor_file"));
   hmd_ = make_predictor(predictor, p);
-  left_out_ = context.create_publisher<sensor_msgs::msg::Image>("headset/left/image_raw",
-                                                                Qos::sensor_data());
-  right_out_ = context.create_publisher<sensor_msgs::msg::Image>("headset/right/image_raw",
-                                                                 Qos::sensor_data());
-  downlink_ = context.create_publisher<std_msgs::msg::Float64>("headset/downlink_latency",
-                                                               Qos::reliable(5));
-  tf_ = context.create_publisher<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100));
+  left_out_ = context.create_publisher(kLeftView);
+  right_out_ = context.create_publisher(kRightView);
+  downlink_ = context.create_publisher(kDownlink);
+  tf_ = context.create_publisher(kTf);
   if (params().get<bool>("compressed")) {
     for (const bool right : {false, true}) {
-      subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::CompressedImage>(
-          std::string("stereo/") + (right ? "right" : "left") + "/image_raw/compressed",
-          Qos::sensor_data(),
+      subscriptions_.push_back(context.create_subscription(
+          right ? kRightJpeg : kLeftJpeg,
           [this, right](std::shared_ptr<const sensor_msgs::msg::CompressedImage> m) {
             const cv::Mat bgr = cv::imdecode(m->data(), cv::IMREAD_COLOR);
             if (bgr.empty()) {
@@ -184,8 +209,8 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
     }
   } else {
     for (const bool right : {false, true}) {
-      subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::Image>(
-          std::string("stereo/") + (right ? "right" : "left") + "/image_raw", Qos::sensor_data(),
+      subscriptions_.push_back(context.create_subscription(
+          right ? kRightImage : kLeftImage,
           [this, right](std::shared_ptr<const sensor_msgs::msg::Image> m) {
             if (m->encoding() != "rgb8" ||
                 m->data().size() != std::size_t{m->width()} * m->height() * 3) {
@@ -197,9 +222,8 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
           }));
     }
   }
-  subscriptions_.push_back(context.create_subscription<sensor_msgs::msg::CameraInfo>(
-      "stereo/left/camera_info", Qos::sensor_data(),
-      [this](std::shared_ptr<const sensor_msgs::msg::CameraInfo> m) {
+  subscriptions_.push_back(context.create_subscription(
+      kCameraInfo, [this](std::shared_ptr<const sensor_msgs::msg::CameraInfo> m) {
         if (m->k().size() != 9 || !(m->k()[0] > 0)) return;
         Intrinsics k;
         k.width = static_cast<int>(m->width());
@@ -211,9 +235,8 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
         k.fisheye = m->distortion_model() == "equidistant";
         camera_ = k;
       }));
-  subscriptions_.push_back(context.create_subscription<geometry_msgs::msg::QuaternionStamped>(
-      "stereo/capture_orientation", Qos::sensor_data(),
-      [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
+  subscriptions_.push_back(context.create_subscription(
+      kCaptureOrientation, [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
         const Eigen::Quaterniond quat{q.w(), q.x(), q.y(), q.z()};
         if (!quat.coeffs().allFinite() || quat.norm() < 0.5) return;
@@ -222,14 +245,13 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
         while (!captures_.empty() && captures_.begin()->first < t - 1.0)
           captures_.erase(captures_.begin());
       }));
-  subscriptions_.push_back(context.create_subscription<geometry_msgs::msg::QuaternionStamped>(
-      "hmd/orientation", Qos::sensor_data(),
-      [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
+  subscriptions_.push_back(context.create_subscription(
+      kHmd, [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
         hmd_->add(seconds(m->header().stamp()), {q.w(), q.x(), q.y(), q.z()});
       }));
-  subscriptions_.push_back(context.create_subscription<std_msgs::msg::String>(
-      "headset/snapshot", Qos::reliable(5),
+  subscriptions_.push_back(context.create_subscription(
+      kSnapshot,
       [this](std::shared_ptr<const std_msgs::msg::String> m) { snapshot_request_ = m->data(); }));
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { show(); });
 }

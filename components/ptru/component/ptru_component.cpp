@@ -35,6 +35,20 @@ namespace {
 
 constexpr const char* kJoints[3] = {"ptru_pan", "ptru_tilt", "ptru_roll"};
 
+// Its topics, declared once: they create the endpoints and describe() lists them.
+const auto kHmd = subscribes<geometry_msgs::msg::QuaternionStamped>(
+    "hmd/orientation", Qos::sensor_data(), "60-90 Hz", "base_link, stamped at measurement");
+const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
+    "joint_states", Qos::sensor_data(), "100 Hz", "the PTRU joints");
+const auto kDownlink = subscribes<std_msgs::msg::Float64>(
+    "headset/downlink_latency", Qos::reliable(5), "1 Hz", "capture to display, from the client");
+// Only while following: a head that holds (no HMD for hmd_timeout_s) sends nothing.
+const auto kJointCommands = publishes<mavi_msgs::msg::JointCommand>(
+    "joint_commands", Qos::reliable(10), "rate_hz while following the HMD",
+    "ptru_pan, ptru_tilt, ptru_roll");
+const auto kState = publishes<mavi_msgs::msg::PtruState>(
+    "ptru/state", Qos::sensor_data(), "rate_hz", "angles, orientations, errors, latencies");
+
 template <class Q>
 void write(Q& out, const Eigen::Quaterniond& q) {
   out.w(q.w());
@@ -108,17 +122,8 @@ ComponentDescription PtruComponent::describe() {
                 .description = "no HMD sample for this long: hold",
                 .min = 0.05,
                 .max = 10});
-  using Dir = TopicDescription::Direction;
-  d.topics = {
-      {Dir::kSubscribes, "hmd/orientation", "geometry_msgs/msg/QuaternionStamped", "60-90 Hz",
-       "base_link, stamped at measurement"},
-      {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz", "the PTRU joints"},
-      {Dir::kSubscribes, "headset/downlink_latency", "std_msgs/msg/Float64", "1 Hz",
-       "capture to display, from the client"},
-      {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz",
-       "ptru_pan, ptru_tilt, ptru_roll"},
-      {Dir::kPublishes, "ptru/state", "mavi_msgs/msg/PtruState", "rate_hz",
-       "angles, orientations, errors, latencies"}};
+  d.topics = {kHmd.describe(), kJointStates.describe(), kDownlink.describe(),
+              kJointCommands.describe(), kState.describe()};
   return d;
 }
 
@@ -142,12 +147,10 @@ PtruComponent::PtruComponent(ComponentContext& context)
         find_params_file(params().get<std::string>("predictor_file"), "predictor_file"));
   predictor_ = make_predictor(predictor_name_, p);
 
-  commands_ =
-      context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
-  state_ = context.create_publisher<mavi_msgs::msg::PtruState>("ptru/state", Qos::sensor_data());
-  hmd_sub_ = context.create_subscription<geometry_msgs::msg::QuaternionStamped>(
-      "hmd/orientation", Qos::sensor_data(),
-      [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
+  commands_ = context.create_publisher(kJointCommands);
+  state_ = context.create_publisher(kState);
+  hmd_sub_ = context.create_subscription(
+      kHmd, [this](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) {
         const auto& q = m->quaternion();
         const Eigen::Quaterniond quat{q.w(), q.x(), q.y(), q.z()};
         const std::string& frame = m->header().frame_id();
@@ -168,9 +171,8 @@ PtruComponent::PtruComponent(ComponentContext& context)
         requested_ = canonical(quat);
         last_sample_received_ = now_s();
       });
-  joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(),
-      [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+  joints_sub_ = context.create_subscription(
+      kJointStates, [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
         std::array<std::optional<double>, 3> a;
         for (std::size_t i = 0; i < m->name().size() && i < m->position().size(); ++i) {
           for (std::size_t k = 0; k < 3; ++k) {
@@ -181,9 +183,8 @@ PtruComponent::PtruComponent(ComponentContext& context)
         measured_ = PtruAngles{*a[0], *a[1], *a[2]};
         servo_delay_.measured(seconds(m->header().stamp()), {*a[0], *a[1], *a[2]});
       });
-  downlink_sub_ = context.create_subscription<std_msgs::msg::Float64>(
-      "headset/downlink_latency", Qos::reliable(5),
-      [this](std::shared_ptr<const std_msgs::msg::Float64> m) {
+  downlink_sub_ = context.create_subscription(
+      kDownlink, [this](std::shared_ptr<const std_msgs::msg::Float64> m) {
         if (std::isfinite(m->data()) && m->data() >= 0 && m->data() < 2.0) downlink_s_ = m->data();
       });
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { cycle(); });

@@ -169,5 +169,29 @@ TEST_F(HeadsetViewTest, APictureInAFrameTheDescriptionLacksGivesItsViewNoFrame) 
   EXPECT_EQ(frames.back().transforms()[0].child_frame_id(), "headset_right");
 }
 
+// Either way the pictures come (raw or JPEG), it creates the endpoints its description declares, no
+// other, and every port without a condition.
+TEST(HeadsetView, CreatesExactlyTheEndpointsItsDescriptionDeclares) {
+  const auto& type = ComponentRegistry::instance().get("mavi::HeadsetView");
+  for (const bool compressed : {false, true}) {
+    RuntimeOptions options;
+    options.enable_dds = false;
+    Runtime runtime(options);
+    runtime.add_component(
+        "mavi::HeadsetView", "headset",
+        Parameters(type.description.parameters,
+                   {{"compressed", compressed}, {"urdf_file", std::string(MAVI_ROBOT_URDF)}},
+                   "test"));
+    ASSERT_EQ(runtime.contexts().size(), 1u);
+    const std::vector<Endpoint> endpoints = runtime.contexts()[0]->endpoints();
+    const auto wrong = endpoint_mismatches(type.description, endpoints, true);
+    EXPECT_TRUE(wrong.empty()) << "compressed " << compressed << ": "
+                               << ::testing::PrintToString(wrong);
+    std::size_t jpeg = 0;
+    for (const Endpoint& e : endpoints) jpeg += e.topic.ends_with("/image_raw/compressed");
+    EXPECT_EQ(jpeg, compressed ? 2u : 0u);
+  }
+}
+
 }  // namespace
 }  // namespace mavi::ptru

@@ -1,0 +1,111 @@
+// mavi::Ptru on a simulated clock, in one process: the endpoints it creates are the ports its
+// description declares, and joint_commands goes out only while the HMD is followed (ptru/state
+// every cycle), as describe() says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry_msgs/msg/QuaternionStamped.hpp"
+#include "mavi/ptru/head_mapping.hpp"
+#include "mavi/runtime/registry.hpp"
+#include "mavi/runtime/runtime.hpp"
+#include "mavi/runtime/stamp.hpp"
+#include "mavi_msgs/msg/JointCommand.hpp"
+#include "mavi_msgs/msg/PtruState.hpp"
+
+namespace mavi::ptru {
+namespace {
+
+using namespace std::chrono_literals;
+
+class PtruTest : public ::testing::Test {
+ protected:
+  // The parameters' defaults (params/sim.yaml gives it none), but a predictor that holds the last
+  // sample, so that the command is the HMD's orientation itself.
+  void SetUp() override {
+    RuntimeOptions options;
+    options.enable_dds = false;
+    options.diagnostics_period = Duration(0);
+    options.clock = clock;
+    runtime = std::make_unique<Runtime>(options);
+    const auto& type = ComponentRegistry::instance().get("mavi::Ptru");
+    runtime->add_component(
+        "mavi::Ptru", "ptru",
+        Parameters(type.description.parameters, {{"predictor", std::string("hold")}}, "test"));
+    auto& ctx = runtime->create_context("test");
+    hmd = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation",
+                                                                      Qos::sensor_data());
+    commands_sub = ctx.create_subscription<mavi_msgs::msg::JointCommand>(
+        "joint_commands", Qos::reliable(10),
+        [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) { commands.push_back(*m); });
+    state_sub = ctx.create_subscription<mavi_msgs::msg::PtruState>(
+        "ptru/state", Qos::sensor_data(),
+        [this](std::shared_ptr<const mavi_msgs::msg::PtruState>) { ++states; });
+    runtime->start(false);
+  }
+  void TearDown() override { runtime->stop(); }
+
+  void publish_hmd(const Eigen::Quaterniond& q) {
+    geometry_msgs::msg::QuaternionStamped m;
+    stamp(m.header(), clock->now(), "base_link");
+    m.quaternion().w(q.w());
+    m.quaternion().x(q.x());
+    m.quaternion().y(q.y());
+    m.quaternion().z(q.z());
+    hmd->publish(m);
+  }
+  void run_for(Duration d) {
+    const Time until = clock->now() + d;
+    while (clock->now() < until) {
+      clock->advance(1ms);
+      runtime->spin_some();
+    }
+  }
+
+  std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(Time(std::chrono::seconds(20)));
+  std::unique_ptr<Runtime> runtime;
+  std::shared_ptr<Publisher<geometry_msgs::msg::QuaternionStamped>> hmd;
+  std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> commands_sub;
+  std::shared_ptr<Subscription<mavi_msgs::msg::PtruState>> state_sub;
+  std::vector<mavi_msgs::msg::JointCommand> commands;
+  std::size_t states = 0;
+};
+
+TEST_F(PtruTest, CreatesExactlyTheEndpointsItsDescriptionDeclares) {
+  const ComponentContext* ptru = nullptr;
+  for (const ComponentContext* c : runtime->contexts())
+    if (c->name() == "ptru") ptru = c;
+  ASSERT_TRUE(ptru);
+  EXPECT_EQ(ptru->endpoints().size(), 5u);
+  const auto wrong = endpoint_mismatches(
+      ComponentRegistry::instance().get("mavi::Ptru").description, ptru->endpoints(), true);
+  EXPECT_TRUE(wrong.empty()) << ::testing::PrintToString(wrong);
+}
+
+TEST_F(PtruTest, CommandsTheJointsOnlyWhileFollowingTheHmdAndReportsEveryCycle) {
+  run_for(200ms);
+  EXPECT_TRUE(commands.empty()) << "no HMD yet: the head holds, nothing is sent";
+  EXPECT_GE(states, 19u);
+  const PtruAngles wanted{0.3, 0.1, -0.05};
+  for (int k = 0; k < 20; ++k) {
+    publish_hmd(orientation_of(wanted));
+    run_for(10ms);
+  }
+  ASSERT_GE(commands.size(), 15u) << "at rate_hz while the HMD is there";
+  const auto& last = commands.back();
+  ASSERT_EQ(last.name(), (std::vector<std::string>{"ptru_pan", "ptru_tilt", "ptru_roll"}));
+  ASSERT_EQ(last.position().size(), 3u);
+  EXPECT_NEAR(last.position()[0], wanted.pan, 1e-6);
+  EXPECT_NEAR(last.position()[1], wanted.tilt, 1e-6);
+  EXPECT_NEAR(last.position()[2], wanted.roll, 1e-6);
+  // The HMD falls silent: after hmd_timeout_s (0.5 s) the head holds and the commands stop.
+  run_for(600ms);
+  const std::size_t sent = commands.size();
+  const std::size_t reported = states;
+  run_for(300ms);
+  EXPECT_EQ(commands.size(), sent);
+  EXPECT_GE(states - reported, 29u) << "ptru/state goes on";
+}
+
+}  // namespace
+}  // namespace mavi::ptru
