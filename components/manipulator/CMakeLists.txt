@@ -21,3 +21,6 @@ add_library(mavi_manipulator STATIC component/manipulator_component.cpp)
 target_compile_options(mavi_manipulator PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_manipulator PUBLIC mavi_manipulator_core mavi_dcm_protocol mavi_runtime mavi_msgs
   PRIVATE mavi_robot_description)
+
+mavi_add_test(manipulator_component_test SOURCES test/manipulator_component_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>")

@@ -40,6 +40,36 @@
 namespace mavi::manipulator {
 namespace {
 
+// Its topics, declared once: they create the endpoints and describe() lists them. The grippers'
+// commands and states: one port each for all of them, filled with each gripper's role.
+const auto kPoseGoal = subscribes<geometry_msgs::msg::PoseStamped>(
+    "arm/pose_goal", Qos::reliable(10), "any", "base_link: a straight-line move of the tool");
+const auto kJointGoal = subscribes<sensor_msgs::msg::JointState>(
+    "arm/joint_goal", Qos::reliable(10), "any", "names and positions of arm joints");
+const auto kTwist = subscribes<geometry_msgs::msg::TwistStamped>(
+    "arm/twist", Qos::reliable(10), "100 Hz", "base_link: teleoperation of the tool");
+const auto kStop =
+    subscribes<std_msgs::msg::Bool>("arm/stop", Qos::reliable(10), "any", "true: hold here");
+const auto kGripperCommand =
+    subscribes<mavi_msgs::msg::GripperCommand>("<gripper>/command", Qos::reliable(10), "any",
+                                               "each gripper of arm_file (gripper, base_gripper)");
+const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
+    "joint_states", Qos::sensor_data(), "100 Hz", "the arm's joints and the grippers");
+const auto kJointCommands = publishes<mavi_msgs::msg::JointCommand>(
+    "joint_commands", Qos::reliable(10), "rate_hz while joint_states come",
+    "position goals with current limits");
+const auto kWrench = publishes<geometry_msgs::msg::WrenchStamped>(
+    "arm/wrench", Qos::sensor_data(), "rate_hz while joint_states come",
+    "estimated, at the tool point, base_link axes");
+const auto kToolPose = publishes<geometry_msgs::msg::PoseStamped>(
+    "arm/tool_pose", Qos::sensor_data(), "rate_hz while joint_states come", "measured, base_link");
+const auto kStatus =
+    publishes<mavi_msgs::msg::ArmStatus>("arm/status", Qos::latched(1), "on change, 10 Hz moving",
+                                         "latched: state, goal, progress, result and reason");
+const auto kGripperState =
+    publishes<mavi_msgs::msg::GripperState>("<gripper>/state", Qos::latched(1), "on change, 10 Hz",
+                                            "latched: state, width, force, what it grasped");
+
 bool in_base_link(const std::string& frame) { return frame.empty() || frame == "base_link"; }
 
 // The arm, checked against the servos the DCM drives (the bus layout, through dcm::servo_info()):
@@ -188,28 +218,10 @@ ComponentDescription ManipulatorComponent::describe() {
                 .description = "the most a command may ask for (within each gripper's max_current)",
                 .min = 0.5,
                 .max = 200});
-  using Dir = TopicDescription::Direction;
-  d.topics = {{Dir::kSubscribes, "arm/pose_goal", "geometry_msgs/msg/PoseStamped", "any",
-               "base_link: a straight-line move of the tool"},
-              {Dir::kSubscribes, "arm/joint_goal", "sensor_msgs/msg/JointState", "any",
-               "names and positions of arm joints"},
-              {Dir::kSubscribes, "arm/twist", "geometry_msgs/msg/TwistStamped", "100 Hz",
-               "base_link: teleoperation of the tool"},
-              {Dir::kSubscribes, "arm/stop", "std_msgs/msg/Bool", "any", "true: hold here"},
-              {Dir::kSubscribes, "<gripper>/command", "mavi_msgs/msg/GripperCommand", "any",
-               "gripper and base_gripper"},
-              {Dir::kSubscribes, "joint_states", "sensor_msgs/msg/JointState", "100 Hz",
-               "the arm's joints and the grippers"},
-              {Dir::kPublishes, "joint_commands", "mavi_msgs/msg/JointCommand", "rate_hz",
-               "position goals with current limits"},
-              {Dir::kPublishes, "arm/wrench", "geometry_msgs/msg/WrenchStamped", "rate_hz",
-               "estimated, at the tool point, base_link axes"},
-              {Dir::kPublishes, "arm/tool_pose", "geometry_msgs/msg/PoseStamped", "rate_hz",
-               "measured, base_link"},
-              {Dir::kPublishes, "arm/status", "mavi_msgs/msg/ArmStatus", "on change, 10 Hz moving",
-               "latched"},
-              {Dir::kPublishes, "<gripper>/state", "mavi_msgs/msg/GripperState", "on change, 10 Hz",
-               "latched"}};
+  d.topics = {kPoseGoal.describe(),      kJointGoal.describe(),      kTwist.describe(),
+              kStop.describe(),          kGripperCommand.describe(), kJointStates.describe(),
+              kJointCommands.describe(), kWrench.describe(),         kToolPose.describe(),
+              kStatus.describe(),        kGripperState.describe()};
   return d;
 }
 
@@ -235,13 +247,10 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       1, static_cast<std::uint64_t>(std::lround(params().get<double>("rate_hz") / 10)));
   for (std::size_t j = 0; j < 6; ++j) joint_index_[arm_.joint_names[j]] = j;
 
-  commands_ =
-      context.create_publisher<mavi_msgs::msg::JointCommand>("joint_commands", Qos::reliable(10));
-  status_ = context.create_publisher<mavi_msgs::msg::ArmStatus>("arm/status", Qos::latched(1));
-  wrench_ =
-      context.create_publisher<geometry_msgs::msg::WrenchStamped>("arm/wrench", Qos::sensor_data());
-  tool_pose_ = context.create_publisher<geometry_msgs::msg::PoseStamped>("arm/tool_pose",
-                                                                         Qos::sensor_data());
+  commands_ = context.create_publisher(kJointCommands);
+  status_ = context.create_publisher(kStatus);
+  wrench_ = context.create_publisher(kWrench);
+  tool_pose_ = context.create_publisher(kToolPose);
 
   GripperTuning tuning;
   tuning.default_force_n = params().get<double>("gripper_default_force_n");
@@ -262,10 +271,9 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
     auto g = std::make_unique<Gripper>(Gripper{GripperController(spec, arm_.statics, tuning), false,
                                                "", std::nullopt, nullptr, nullptr});
     Gripper* raw = g.get();
-    g->state = context.create_publisher<mavi_msgs::msg::GripperState>(spec.role + "/state",
-                                                                      Qos::latched(1));
-    g->commands = context.create_subscription<mavi_msgs::msg::GripperCommand>(
-        spec.role + "/command", Qos::reliable(10),
+    g->state = context.create_publisher(kGripperState, spec.role);
+    g->commands = context.create_subscription(
+        kGripperCommand,
         [this, raw](std::shared_ptr<const mavi_msgs::msg::GripperCommand> m) {
           GripperAction action;
           switch (m->action()) {
@@ -289,16 +297,16 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
           }
           raw->send = true;
           publish_gripper(*raw);
-        });
+        },
+        spec.role);
     grippers_.push_back(std::move(g));
   }
 
-  joints_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "joint_states", Qos::sensor_data(),
+  joints_sub_ = context.create_subscription(
+      kJointStates,
       [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
-  pose_sub_ = context.create_subscription<geometry_msgs::msg::PoseStamped>(
-      "arm/pose_goal", Qos::reliable(10),
-      [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) {
+  pose_sub_ = context.create_subscription(
+      kPoseGoal, [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) {
         if (!in_base_link(m->header().frame_id())) {
           refused("arm/pose_goal",
                   "frame '" + m->header().frame_id() + "': pose goals are in base_link");
@@ -315,9 +323,8 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
         }
         refused("arm/pose_goal", controller_.pose_goal(*pose));
       });
-  joint_goal_sub_ = context.create_subscription<sensor_msgs::msg::JointState>(
-      "arm/joint_goal", Qos::reliable(10),
-      [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+  joint_goal_sub_ = context.create_subscription(
+      kJointGoal, [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
         if (m->name().size() != m->position().size() || m->name().empty()) {
           refused("arm/joint_goal", std::string("needs one position per name"));
           return;
@@ -333,9 +340,8 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
         }
         refused("arm/joint_goal", controller_.joint_goal(goal));
       });
-  twist_sub_ = context.create_subscription<geometry_msgs::msg::TwistStamped>(
-      "arm/twist", Qos::reliable(10),
-      [this](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
+  twist_sub_ = context.create_subscription(
+      kTwist, [this](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
         if (!in_base_link(m->header().frame_id())) {
           refused("arm/twist", "frame '" + m->header().frame_id() + "': twists are in base_link");
           return;
@@ -347,8 +353,8 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
                     to_arm_frame(arm_.mount, {t.angular().x(), t.angular().y(), t.angular().z()}),
                     now_s()));
       });
-  stop_sub_ = context.create_subscription<std_msgs::msg::Bool>(
-      "arm/stop", Qos::reliable(10), [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+  stop_sub_ =
+      context.create_subscription(kStop, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
         if (m->data()) controller_.stop("stop requested");
       });
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { cycle(); });
