@@ -56,7 +56,8 @@ const auto kGripperCommand =
 const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
     "joint_states", Qos::sensor_data(), "100 Hz", "the arm's joints and the grippers");
 const auto kJointCommands = publishes<mavi_msgs::msg::JointCommand>(
-    "joint_commands", Qos::reliable(10), "rate_hz while joint_states come",
+    "joint_commands", Qos::reliable(10),
+    "rate_hz while joint_states come; a gripper's goal when asked",
     "position goals with current limits");
 const auto kWrench = publishes<geometry_msgs::msg::WrenchStamped>(
     "arm/wrench", Qos::sensor_data(), "rate_hz while joint_states come",
