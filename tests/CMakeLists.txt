@@ -54,6 +54,12 @@ mavi_add_test(square_odometry_test SOURCES square_odometry_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_collision_monitor>")
 
+# The wheel radius of params/mavi.urdf drives the simulated base and the odometry together (real
+# time, ~25 s).
+mavi_add_test(wheel_radius_test SOURCES wheel_radius_test.cpp PROCESSORS 2
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_collision_monitor>")
+
 # The arm on the simulated robot: a Cartesian move, compliance, the grippers (real time, ~25 s).
 mavi_add_test(arm_sim_test SOURCES arm_sim_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>")
