@@ -41,6 +41,7 @@
 #include "geometry_msgs/msg/TwistStamped.hpp"
 #include "mavi/collision_monitor/collision_monitor.hpp"
 #include "mavi/collision_monitor/obstacle_sensors.hpp"
+#include "mavi/geometry/time_conversions.hpp"
 #include "mavi/locomotion/command_mux.hpp"
 #include "mavi/locomotion/command_sources.hpp"
 #include "mavi/robot/robot_description.hpp"
@@ -56,8 +57,6 @@
 namespace mavi::collision_monitor {
 namespace {
 
-double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
-
 std::string fixed(double v, int precision) {
   char text[32];
   std::snprintf(text, sizeof text, "%.*f", precision, v);
@@ -69,17 +68,14 @@ struct Mount2D {
 };
 
 // Its topics, declared once: they create the endpoints and describe() lists them. The inputs and
-// outputs are named by input_topic and output_topic; a port's name holds one placeholder, so a
-// source's input <input_topic>/<source> is one (filled with the parameter's value, a slash and the
-// source's name), and so is its output.
+// outputs are named by input_topic and output_topic.
 const auto kInput = subscribes<geometry_msgs::msg::Twist>(
     "<input_topic>", Qos::reliable(10), "any", "the default source (cmd_vel by default)");
 const auto kInputStamped = subscribes<geometry_msgs::msg::TwistStamped>(
     "<input_topic>_stamped", Qos::reliable(10), "any",
     "the default source; dropped when older than stamped_max_age_s");
 const auto kSourceInput = subscribes<geometry_msgs::msg::Twist>(
-    "<input_topic/source>", Qos::reliable(10), "any",
-    "per source of sources_file (cmd_vel/<source> by default)");
+    "<input_topic>/<source>", Qos::reliable(10), "any", "per source of sources_file");
 const auto kScan =
     subscribes<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data(), "10 Hz", "obstacles");
 const auto kTfStatic = subscribes<tf2_msgs::msg::TFMessage>(
@@ -88,8 +84,8 @@ const auto kRange = subscribes<sensor_msgs::msg::Range>(
     "range/ultrasonic_<n>", Qos::sensor_data(), "25 Hz each",
     "obstacles, for each ultrasonic_<n> of the robot description");
 const auto kOutput = publishes<geometry_msgs::msg::TwistStamped>(
-    "<output_topic/source>", Qos::reliable(10), "each command, and rate_hz while it lives",
-    "per source, checked (cmd_vel_checked/<source> by default); stamped at its arrival");
+    "<output_topic>/<source>", Qos::reliable(10), "each command, and rate_hz while it lives",
+    "per source, checked; stamped at its arrival");
 const auto kState = publishes<std_msgs::msg::String>(
     "collision_monitor/state", Qos::latched(1), "on change; 1 Hz while slowing or stopping",
     "latched: free, or why the active source's command slows or stops");
@@ -230,7 +226,7 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
   for (const auto& s : sources_.sources) {
     Input input;
     input.source = s;
-    input.out = context.create_publisher(kOutput, out + "/" + s.name);
+    input.out = context.create_publisher(kOutput, {out, s.name});
     inputs_.push_back(std::move(input));
   }
   state_ = context.create_publisher(kState);
@@ -244,7 +240,7 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
         [this, &input, topic](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
           arrived(input, *m, topic);
         },
-        topic));
+        {in, input.source.name}));
   }
   twist_subs_.push_back(context.create_subscription(
       kInput,

@@ -31,6 +31,7 @@
 #include <cmath>
 
 #include "geometry_msgs/msg/TwistStamped.hpp"
+#include "mavi/geometry/time_conversions.hpp"
 #include "mavi/locomotion/command_mux.hpp"
 #include "mavi/locomotion/command_sources.hpp"
 #include "mavi/locomotion/mecanum_kinematics.hpp"
@@ -53,15 +54,11 @@
 namespace mavi::locomotion {
 namespace {
 
-double seconds(const builtin_interfaces::msg::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
-
-// Its topics, declared once: they create the endpoints and describe() lists them. A port's name
-// holds one placeholder, so the checked commands' <command_topic>/<source> is one: filled with
-// the parameter's value, a slash and the source's name (cmd_vel_checked/teleop by default).
+// Its topics, declared once: they create the endpoints and describe() lists them.
 const auto kCommand = subscribes<geometry_msgs::msg::TwistStamped>(
-    "<command_topic/source>", Qos::reliable(10), "any",
-    "per source of sources_file (cmd_vel_checked/<source> by default: the collision monitor's "
-    "outputs); counts for its timeout from its stamp");
+    "<command_topic>/<source>", Qos::reliable(10), "any",
+    "per source of sources_file: the collision monitor's outputs; counts for its timeout from its "
+    "stamp");
 const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
     "joint_states", Qos::sensor_data(), "100 Hz", "the wheels' velocities and currents");
 const auto kWheelsDriven = subscribes<std_msgs::msg::Bool>(
@@ -208,7 +205,7 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
         [this, name, topic](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
           command(name, *m, topic);
         },
-        topic));
+        {prefix, name}));
   }
   wheels_driven_sub_ = context.create_subscription(
       kWheelsDriven,

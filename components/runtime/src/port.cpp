@@ -1,42 +1,61 @@
 #include "mavi/runtime/port.hpp"
 
+#include <regex>
+
 namespace mavi {
 namespace {
 
-// [begin, end) of the placeholder "<...>" in a declared name; npos if none.
-std::pair<std::size_t, std::size_t> placeholder(const std::string& declared) {
-  const std::size_t open = declared.find('<');
-  if (open == std::string::npos) return {std::string::npos, std::string::npos};
-  const std::size_t close = declared.find('>', open);
-  if (close == std::string::npos) {
-    throw std::logic_error("topic '" + declared + "': a '<' without its '>'");
+// The declared name cut at its placeholders: literal, placeholder, literal, ... (literals may be
+// empty); an error on a '<' without its '>'.
+std::vector<std::string> pieces(const std::string& declared) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t open = declared.find('<', at);
+    if (open == std::string::npos) break;
+    const std::size_t close = declared.find('>', open);
+    if (close == std::string::npos) {
+      throw std::logic_error("topic '" + declared + "': a '<' without its '>'");
+    }
+    out.push_back(declared.substr(at, open - at));
+    out.push_back(declared.substr(open, close + 1 - open));
+    at = close + 1;
   }
-  return {open, close + 1};
+  out.push_back(declared.substr(at));
+  return out;
+}
+
+std::string escaped(const std::string& literal) {
+  static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
+  return std::regex_replace(literal, special, R"(\$&)");
 }
 
 }  // namespace
 
-std::string fill_topic(const std::string& declared, const std::string& fill) {
-  const auto [begin, end] = placeholder(declared);
-  if (begin == std::string::npos) {
-    if (!fill.empty()) {
-      throw std::logic_error("topic '" + declared + "' has no placeholder to fill with '" + fill +
-                             "'");
+std::string fill_topic(const std::string& declared, const TopicFill& fill) {
+  const std::vector<std::string> p = pieces(declared);
+  const std::size_t wanted = p.size() / 2;
+  if (fill.values().size() != wanted) {
+    throw std::logic_error("topic '" + declared + "' has " + std::to_string(wanted) +
+                           " placeholder(s), given " + std::to_string(fill.values().size()) +
+                           " value(s)");
+  }
+  std::string out = p[0];
+  for (std::size_t i = 0; i < wanted; ++i) {
+    if (fill.values()[i].empty()) {
+      throw std::logic_error("topic '" + declared + "': " + p[2 * i + 1] + " filled with nothing");
     }
-    return declared;
+    out += fill.values()[i] + p[2 * i + 2];
   }
-  if (fill.empty()) {
-    throw std::logic_error("topic '" + declared + "': its placeholder needs a value");
-  }
-  return declared.substr(0, begin) + fill + declared.substr(end);
+  return out;
 }
 
 bool topic_matches(const std::string& declared, const std::string& topic) {
-  const auto [begin, end] = placeholder(declared);
-  if (begin == std::string::npos) return declared == topic;
-  const std::string head = declared.substr(0, begin), tail = declared.substr(end);
-  return topic.size() > head.size() + tail.size() && topic.compare(0, head.size(), head) == 0 &&
-         topic.compare(topic.size() - tail.size(), tail.size(), tail) == 0;
+  const std::vector<std::string> p = pieces(declared);
+  if (p.size() == 1) return declared == topic;
+  std::string pattern = escaped(p[0]);
+  for (std::size_t i = 1; i < p.size(); i += 2) pattern += ".+" + escaped(p[i + 1]);
+  return std::regex_match(topic, std::regex(pattern));
 }
 
 }  // namespace mavi

@@ -23,6 +23,17 @@ TEST(Port, FillsItsPlaceholderAndMatchesItsInstancesOnly) {
   EXPECT_FALSE(topic_matches("cmd_vel/<source>", "cmd_vel_stamped"));
   EXPECT_TRUE(topic_matches("range/ultrasonic_<n>", "range/ultrasonic_11"));
   EXPECT_TRUE(topic_matches("odom", "odom"));
+  // Several placeholders, filled in order.
+  EXPECT_EQ(fill_topic("<command_topic>/<source>", {"cmd_vel_checked", "teleop"}),
+            "cmd_vel_checked/teleop");
+  EXPECT_THROW(fill_topic("<command_topic>/<source>", "teleop"), std::logic_error);
+  EXPECT_THROW(fill_topic("<a>/<b>", {"x", ""}), std::logic_error);
+  EXPECT_TRUE(topic_matches("<command_topic>/<source>", "base/checked/teleop"));
+  EXPECT_FALSE(topic_matches("<command_topic>/<source>", "teleop"));
+  EXPECT_TRUE(topic_matches("<input_topic>_stamped", "cmd_vel_stamped"));
+  EXPECT_FALSE(topic_matches("<input_topic>_stamped", "cmd_vel"));
+  EXPECT_TRUE(topic_matches("a.b/<x>", "a.b/c"));
+  EXPECT_FALSE(topic_matches("a.b/<x>", "aXb/c"));
   EXPECT_FALSE(topic_matches("odom", "odom2"));
 }
 

@@ -64,15 +64,15 @@ class ComponentContext {
       const std::string& topic, const Qos& qos,
       std::function<void(std::shared_ptr<const T>)> callback);
 
-  // From a declared port (port.hpp): `fill` fills the placeholder of its name, if it has one.
+  // From a declared port (port.hpp): `fill` fills the placeholders of its name, if it has any.
   template <class T>
-  std::shared_ptr<Publisher<T>> create_publisher(const Port<T>& port, const std::string& fill = "");
+  std::shared_ptr<Publisher<T>> create_publisher(const Port<T>& port, const TopicFill& fill = {});
 
   template <class T>
   std::shared_ptr<Subscription<T>> create_subscription(
       const Port<T>& port,
       std::type_identity_t<std::function<void(std::shared_ptr<const T>)>> callback,
-      const std::string& fill = "");
+      const TopicFill& fill = {});
 
   std::shared_ptr<Timer> create_timer(Duration period, std::function<void()> callback);
 
@@ -185,7 +185,7 @@ std::shared_ptr<Subscription<T>> ComponentContext::create_subscription(
 
 template <class T>
 std::shared_ptr<Publisher<T>> ComponentContext::create_publisher(const Port<T>& port,
-                                                                 const std::string& fill) {
+                                                                 const TopicFill& fill) {
   return make_publisher<T>(fill_topic(port.topic, fill), port.qos, port.topic);
 }
 
@@ -193,7 +193,7 @@ template <class T>
 std::shared_ptr<Subscription<T>> ComponentContext::create_subscription(
     const Port<T>& port,
     std::type_identity_t<std::function<void(std::shared_ptr<const T>)>> callback,
-    const std::string& fill) {
+    const TopicFill& fill) {
   return make_subscription<T>(fill_topic(port.topic, fill), port.qos, std::move(callback),
                               port.topic);
 }

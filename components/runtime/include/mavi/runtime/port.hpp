@@ -11,11 +11,14 @@
 //   describe(): d.topics = {kOdom.describe(), ...};
 //   constructor: odom_ = context.create_publisher(kOdom);
 //
-// A name may hold one placeholder in angle brackets, filled when the endpoint is created:
+// A name may hold placeholders in angle brackets, filled in order when the endpoint is created:
 // "cmd_vel/<source>" with create_subscription(kSource, callback, "teleop"); "<topic>" with the
-// value of the parameter `topic`. A port created only under some setting says so in `condition`.
+// value of the parameter `topic`; "<command_topic>/<source>" with {"cmd_vel_checked", "teleop"}.
+// A port created only under some setting says so in `condition`.
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "mavi/runtime/message_traits.hpp"
 #include "mavi/runtime/qos.hpp"
@@ -78,11 +81,29 @@ Port<T> subscribes(std::string topic, Qos qos, std::string rate, std::string des
           {}};
 }
 
-// The declared name with its placeholder filled; an error if `fill` is given for a name without
-// a placeholder, or none for a name with one (the component would create a topic named "<n>").
-std::string fill_topic(const std::string& declared, const std::string& fill);
+// The values for a declared name's placeholders, in order: none, one (a string; an empty one is
+// none), or several ({"a", "b"}).
+class TopicFill {
+ public:
+  TopicFill() = default;
+  TopicFill(const char* value) : TopicFill(std::string(value)) {}  // NOLINT: implicit on purpose
+  TopicFill(const std::string& value) {                            // NOLINT: implicit on purpose
+    if (!value.empty()) values_.push_back(value);
+  }
+  TopicFill(std::initializer_list<std::string> values) : values_(values) {}
+  const std::vector<std::string>& values() const { return values_; }
 
-// Whether a created topic is an instance of a declared name.
+ private:
+  std::vector<std::string> values_;
+};
+
+// The declared name with its placeholders filled; an error if the values are not one per
+// placeholder (a name without one given a value, or a name with one left as "<n>"), or if one is
+// empty.
+std::string fill_topic(const std::string& declared, const TopicFill& fill);
+
+// Whether a created topic is an instance of a declared name (each placeholder stands for one or
+// more characters).
 bool topic_matches(const std::string& declared, const std::string& topic);
 
 }  // namespace mavi
