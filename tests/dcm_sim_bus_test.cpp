@@ -63,11 +63,13 @@ TEST_F(DcmOnSimBus, AMissingServoIsReportedAndItsDataIsNeverInvented) {
   serve();
   serial::SerialPort port(link, layout.baud);
   dcm::BusMaster master(port);
-  const auto report = dcm::scan_bus(master, layout, 5ms);
+  // 20 ms for a reply, as the scan above: 5 ms, on a machine loaded by a parallel build and ctest,
+  // once took the gripper (id 11) for missing too.
+  const auto report = dcm::scan_bus(master, layout, 20ms);
   EXPECT_EQ(report.missing, (std::vector<std::uint8_t>{7}));
   const auto ids = servo_ids();
   const auto replies =
-      master.transact(dcm::sync_read(dcm::mx106_address::kGoalPosition, 4, ids), ids, 5ms);
+      master.transact(dcm::sync_read(dcm::mx106_address::kGoalPosition, 4, ids), ids, 20ms);
   ASSERT_EQ(replies.size(), ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (ids[i] == 7) {

@@ -18,6 +18,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "mavi/robot/transform_tree.hpp"
 #include "mavi/runtime/params_path.hpp"
@@ -82,8 +83,30 @@ TEST_F(TfTreeTest, EveryFrameTheSimulatedRobotNamesResolvesToBaseLink) {
 
   const std::vector<std::string> components =
       mavi::testing::add_sim_launch(runtime, launch, dir_, "tf_tree_test");
+  // Not the list of what is checked (that is whatever was published), but proof that the robot
+  // really ran: its sensors, cameras, views and localization all named their frames. It runs 10 s,
+  // and on a loaded machine up to 30 s, until each of them has been named.
+  const std::vector<std::string> expected{"base_link",
+                                          "odom",
+                                          "map",
+                                          "laser",
+                                          "body_imu_link",
+                                          "head_imu_link",
+                                          "ultrasonic_0",
+                                          "ultrasonic_11",
+                                          "stereo_left_optical",
+                                          "stereo_right_optical",
+                                          "headset_left",
+                                          "headset_right"};
+  const auto all_named = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& f : expected)
+      if (!named.count(f)) return false;
+    return true;
+  };
   runtime.start();
   std::this_thread::sleep_for(10s);
+  for (int waited = 0; waited < 200 && !all_named(); ++waited) std::this_thread::sleep_for(100ms);
   runtime.stop();
 
   std::lock_guard<std::mutex> lock(mutex);
@@ -105,12 +128,7 @@ TEST_F(TfTreeTest, EveryFrameTheSimulatedRobotNamesResolvesToBaseLink) {
   for (const auto& c : conflicts) twice += "  " + c + "\n";
   EXPECT_TRUE(conflicts.empty()) << "frames with two parents:\n" << twice;
   EXPECT_EQ(rejected, 0u) << "transforms refused (empty names, non-finite, a loop)";
-  // Not the list of what is checked (that is whatever was published), but proof that the robot
-  // really ran: its sensors, cameras, views and localization all named their frames.
-  for (const std::string frame :
-       {"base_link", "odom", "map", "laser", "body_imu_link", "head_imu_link", "ultrasonic_0",
-        "ultrasonic_11", "stereo_left_optical", "stereo_right_optical", "headset_left",
-        "headset_right"})
+  for (const std::string& frame : expected)
     EXPECT_TRUE(named.count(frame)) << frame << " was never named: did that part run?";
 }
 

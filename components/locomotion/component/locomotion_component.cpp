@@ -11,11 +11,11 @@
 // It subscribes <command_topic>/<source> (cmd_vel_checked/<source>) for every source and nothing
 // else: a launch without the collision monitor does not drive the base (nothing arrives), and no
 // command reaches the wheels unchecked. A source's command counts for its timeout from its stamp
-// (the time it arrived at the monitor, never later than now), so the monitor's re-checks of it at
-// its own rate never make it live longer. Also joint_states (the wheels), imu/body and
-// dcm/wheels_driven. Publishes joint_commands (the wheels' velocity goals, by joint name, to the
-// DCM), odom (nav_msgs/Odometry odom -> base_link) and tf at rate_hz, locomotion/active_source
-// and locomotion/stalled (latched, on change).
+// (the time it arrived at the monitor; a stamp ahead of this clock counts from when it was first
+// received here), so the monitor's re-checks of it at its own rate never make it live longer. Also
+// joint_states (the wheels), imu/body and dcm/wheels_driven. Publishes joint_commands (the wheels'
+// velocity goals, by joint name, to the DCM), odom (nav_msgs/Odometry odom -> base_link) and tf at
+// rate_hz, locomotion/active_source and locomotion/stalled (latched, on change).
 //
 // The wheels are the robot description's (`urdf_file`): their joint names, radius, lx, ly and
 // velocity limit (RobotDescription::wheel_base()).
@@ -25,10 +25,13 @@
 // wheel speeds follow from the inverse kinematics, all scaled together if one would exceed the
 // wheels' limit. "Never on three wheels" is the DCM's rule (it holds every wheel at zero while one
 // is not driven); locomotion only follows it: while dcm/wheels_driven says false its ramp is held
-// at rest, so that the base starts again from rest. Odometry integrates the measured wheel
+// at rest, so that the base starts again from rest. Before the DCM has said anything, locomotion
+// commands as usual: the DCM writes zero to every wheel until all four are driven, and a servo that
+// hears nothing from the DCM stops by its own bus watchdog. Odometry integrates the measured wheel
 // speeds (forward kinematics) with the yaw rate fused from the body IMU, on every joint_states
 // message; a wheel left out of one is completed from the other three (complete_from_three).
 #include <cmath>
+#include <map>
 
 #include "geometry_msgs/msg/TwistStamped.hpp"
 #include "mavi/geometry/time_conversions.hpp"
@@ -112,6 +115,11 @@ class LocomotionComponent : public Component {
   bool driven_once_ = false;  // the wheels have been driven: a hold from now on is a loss
   double idle_since_s_ = 0;
   std::string active_source_ = "none";
+  // Per source: the stamp of its newest command and when that stamp was first received.
+  struct FirstSeen {
+    double stamp = -1, received = 0;
+  };
+  std::map<std::string, FirstSeen> first_seen_;
   std::optional<double> last_joint_stamp_s_;
   Twist2D last_wheel_twist_;
   std::uint64_t partial_joint_states_ = 0;
@@ -240,9 +248,13 @@ void LocomotionComponent::command(const std::string& source,
                                   const geometry_msgs::msg::TwistStamped& m,
                                   const std::string& topic) {
   const Twist2D c{m.twist().linear().x(), m.twist().linear().y(), m.twist().angular().z()};
-  // The command counts from when it arrived at the monitor; a stamp ahead of this clock (another
-  // host's) counts from now, never longer.
-  const double arrival = std::min(seconds(m.header().stamp()), now_s());
+  // The command counts from when it arrived at the monitor. A stamp ahead of this clock (another
+  // host's) counts from when that stamp was first received here, so that the monitor's re-checks,
+  // which repeat the stamp, never make it live longer than its source's timeout.
+  const double stamp = seconds(m.header().stamp());
+  FirstSeen& seen = first_seen_[source];
+  if (stamp != seen.stamp) seen = {stamp, now_s()};
+  const double arrival = std::min(stamp, seen.received);
   if (mux_.submit(source, c, arrival) == CommandMux::Result::kNotFinite) {
     log().warn(topic + ": a command with NaN or Inf rejected");
     context().diagnostics().set_value("rejected_commands", static_cast<double>(mux_.rejected()));

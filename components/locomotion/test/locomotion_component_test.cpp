@@ -179,6 +179,24 @@ TEST_F(LocomotionOnSimClock, ARepublishedCommandLivesOnlyForItsTimeoutFromItsSta
   EXPECT_EQ(fastest_wheel(), 0.0);
 }
 
+// A stamp ahead of this clock (the monitor on another host whose clock runs ahead), sent again
+// and again by the monitor's re-checks: it counts from when it was first received here, so the
+// re-checks do not keep it alive (counting each from its own arrival here would).
+TEST_F(LocomotionOnSimClock, AStampAheadOfThisClockRepublishedStillLivesOnlyForItsTimeout) {
+  const Time ahead = clock->now() + 5s;
+  const double start = t();
+  while (t() < start + 1.0) {
+    if (std::lround(t() * 1000) % 10 == 0) send(*teleop, make(0.3, 0, 0), ahead);
+    clock->advance(1ms);
+    runtime->spin_some();
+    if (t() > start + 0.05 && t() < start + 0.18) {
+      EXPECT_GT(fastest_wheel(), 0.0) << "alive: within its 0.2 s, at " << t() - start;
+    } else if (t() > start + 0.2 + 0.25 + 0.02) {
+      ASSERT_EQ(fastest_wheel(), 0.0) << "dead, though it still comes, at " << t() - start;
+    }
+  }
+}
+
 // "Never on three wheels" is the DCM's rule: it holds every wheel at zero while one is not driven
 // and says so on dcm/wheels_driven. Locomotion does not judge a wheel by its states: one left out
 // of joint_states is completed from the other three in the odometry, and the base drives on until

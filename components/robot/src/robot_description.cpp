@@ -197,12 +197,21 @@ void RobotDescription::derive(const std::map<std::string, double>& cylinder_radi
     if (std::abs(cylinder_radius.at(j.child) - radius) > 1e-9)
       fail("wheel '" + j.name + "': radius " + num(cylinder_radius.at(j.child)) + " is not " +
            num(radius) + " as the others'");
-    if (std::abs(std::abs(j.axis.y()) - 1) > 1e-6)
-      fail("wheel '" + j.name + "': its axis must be base_link's y (the axle)");
+    // The axis in base_link (a joint's origin may turn its frame): +y, so that a positive
+    // velocity rolls the robot forward, as the kinematics and the bus's directions assume.
+    const Eigen::Vector3d axle = j.origin.linear() * j.axis;
+    if (!(axle.y() > 1 - 1e-6))
+      fail("wheel '" + j.name + "': its axis must be base_link's +y (the axle; positive rolls " +
+           "forward), not (" + num(axle.x()) + ", " + num(axle.y()) + ", " + num(axle.z()) + ")");
     w.joints[static_cast<std::size_t>(k)] = j.name;
     if (j.velocity > 0)
       w.max_wheel_velocity =
           w.max_wheel_velocity > 0 ? std::min(w.max_wheel_velocity, j.velocity) : j.velocity;
+  }
+  // All four limited, or none: one wheel without a limit would be left out of the base's.
+  for (const Joint* j : slot) {
+    if (w.max_wheel_velocity > 0 && !(j->velocity > 0))
+      fail("wheel '" + j->name + "' has no velocity limit and the others have: give it one");
   }
   if (!(radius > 0)) fail("the wheels' radius must be > 0");
   wheel_base_ = w;

@@ -93,6 +93,26 @@ TEST(RobotDescription, ChangingTheWheelCylinderChangesTheRadiusAndAnUnequalWheel
                RobotDescriptionError);
 }
 
+TEST(RobotDescription, AWheelThatRollsBackwardOrHasNoVelocityLimitIsRefused) {
+  // The front-left wheel's axis turned to -y: a positive velocity would roll it backward.
+  EXPECT_THROW(edited("<origin xyz=\"0.225 0.215 0.076\"/><axis xyz=\"0 1 0\"/>",
+                      "<origin xyz=\"0.225 0.215 0.076\"/><axis xyz=\"0 -1 0\"/>"),
+               RobotDescriptionError);
+  // The same axle written as x in a joint frame turned a quarter about z is fine.
+  EXPECT_NO_THROW(edited("<origin xyz=\"0.225 0.215 0.076\"/><axis xyz=\"0 1 0\"/>",
+                         "<origin xyz=\"0.225 0.215 0.076\" rpy=\"0 0 1.5707963267948966\"/>"
+                         "<axis xyz=\"1 0 0\"/>"));
+  try {
+    std::string text = mavi().urdf_text();
+    const std::string limit = "<limit velocity=\"5.0\" effort=\"8.0\"/>";
+    text.replace(text.find(limit), limit.size(), "");
+    RobotDescription::parse(text, "no_limit.urdf");
+    FAIL() << "a wheel without a velocity limit was taken";
+  } catch (const RobotDescriptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("front_left_wheel"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotDescription, ABrokenFileIsAnErrorNamingIt) {
   EXPECT_THROW(RobotDescription::parse("<robot name=\"x\"><link", "broken.urdf"),
                RobotDescriptionError);

@@ -1,9 +1,9 @@
 #pragma once
 // The HMD's orientation to the PTRU's three joint angles, and back (pure maths).
 //
-// The chain, from the bus layout: ptru_pan turns about the body's vertical z, ptru_tilt about the
-// pan-turned y (positive looks down, as a rotation about +y turns x towards −z), ptru_roll about
-// the tilted x, the cameras' line of sight. So the head's orientation is
+// The chain, as params/mavi.urdf has it: ptru_pan turns about the body's vertical z, ptru_tilt
+// about the pan-turned y (positive looks down, as a rotation about +y turns x towards −z),
+// ptru_roll about the tilted x, the cameras' line of sight. So the head's orientation is
 //   R = Rz(pan) · Ry(tilt) · Rx(roll)        (intrinsic z, y', x'' — "ZYX").
 // Inverse, from R's entries: pan = atan2(R₁₀, R₀₀), tilt = asin(−R₂₀), roll = atan2(R₂₁, R₂₂).
 // The paper's formula, θc = atan2(−2(qx qy − qw qz), qw² + qx² − qy² − qz²) etc., reads the other
