@@ -171,6 +171,38 @@ TEST_F(BusCycleOnSimBus, TorqueOnHoldsEveryJointWhereItIsThenCommandsMoveIt) {
   EXPECT_EQ(sim_value(7, "torque_enable"), 0);
 }
 
+// The adapter gone between two cycles (the pty's other side closed): a torque change cannot reach
+// the servos, and the DCM must not believe it did.
+TEST_F(BusCycleOnSimBus, ATorqueOffThePortRefusesLeavesTheServosKnownOnAndTheWheelsAskedToStop) {
+  start_cycle();
+  EXPECT_TRUE(cycle->set_torque(true).empty());
+  drive_wheels();
+  run(2);
+  ASSERT_NE(cycle->goals().by_id(1)->goal.value_or(0), 0);  // driving
+  pause();
+  server.reset();
+  EXPECT_THROW(cycle->set_torque(false), serial::SerialError);
+  for (const auto& d : cycle->devices()) {
+    if (d.spec->is_servo()) {
+      EXPECT_TRUE(d.torque_on) << d.spec->role;
+    }
+  }
+  for (const auto& g : cycle->goals().servos()) {
+    if (g.velocity_joint()) {
+      EXPECT_EQ(g.goal.value_or(-1), 0) << g.spec->role;
+    }
+  }
+}
+
+TEST_F(BusCycleOnSimBus, ATorqueOnThePortRefusesLeavesTheServosKnownOff) {
+  start_cycle();
+  run(2);
+  pause();
+  server.reset();
+  EXPECT_THROW(cycle->set_torque(true), serial::SerialError);
+  for (const auto& d : cycle->devices()) EXPECT_FALSE(d.torque_on) << d.spec->role;
+}
+
 TEST_F(BusCycleOnSimBus, WheelsStopWhenTheirCommandsStop) {
   start_cycle();
   cycle->set_torque(true);

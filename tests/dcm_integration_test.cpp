@@ -279,4 +279,59 @@ TEST(DcmIntegration, TheOperatorsTorqueOffHoldsWhenTheBusComesLater) {
   EXPECT_EQ(after_on, 1);
 }
 
+// dcm/torque_enabled after the DCM, connected with torque `on_at_start`, was asked the opposite
+// once the adapter was gone (the pty's other side closed, between two cycles: a simulated clock
+// that nobody advances runs none). `messages` counts what it published after the ask.
+bool torque_enabled_after_a_refused_change(bool on_at_start, int& messages) {
+  sim::SimulatedBus bus = sim::make_simulated_bus(kLayoutFile, {}, nullptr);
+  const std::string link = "/tmp/mavi_dcm_refused_" + std::to_string(getpid());
+  auto server = std::make_unique<sim::PtyBusServer>(bus, link);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { server->run(stop); });
+  RuntimeOptions options;
+  options.enable_dds = false;
+  options.diagnostics_period = Duration(0);
+  options.clock = std::make_shared<SimClock>(Time(std::chrono::seconds(10)));
+  Runtime runtime(options);
+  const auto& type = ComponentRegistry::instance().get("mavi::Dcm");
+  runtime.add_component("mavi::Dcm", "dcm",
+                        Parameters(type.description.parameters,
+                                   {{"port", link},
+                                    {"torque_on_start", on_at_start},
+                                    {"reply_timeout_us", 20000}},  // a loaded machine's replies
+                                   "test"));
+  ComponentContext& test = runtime.create_context("test");
+  std::vector<bool> enabled;
+  auto state = test.create_subscription<std_msgs::msg::Bool>(
+      "dcm/torque_enabled", Qos::latched(1),
+      [&](std::shared_ptr<const std_msgs::msg::Bool> m) { enabled.push_back(m->data()); });
+  auto torque = test.create_publisher<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10));
+  runtime.start(false);  // on_start connects: every device configured, torque as on_at_start
+  for (int i = 0; i < 3; ++i) runtime.spin_some();
+  EXPECT_FALSE(enabled.empty());
+  EXPECT_EQ(enabled.empty() ? !on_at_start : enabled.back(), on_at_start);
+  stop = true;
+  serving.join();
+  server.reset();  // the adapter gone: every write to the port fails
+  const std::size_t before = enabled.size();
+  std_msgs::msg::Bool ask;
+  ask.data(!on_at_start);
+  torque->publish(ask);
+  for (int i = 0; i < 3; ++i) runtime.spin_some();
+  messages = static_cast<int>(enabled.size() - before);
+  const bool last = !enabled.empty() && enabled.back();
+  runtime.stop();
+  return last;
+}
+
+// A torque change the bus refused is never reported as done: dcm/torque_enabled says what the
+// servos are known to be in (an operator must not read off while they hold).
+TEST(DcmIntegration, ATorqueChangeTheBusRefusesLeavesTheStateTheServosAreIn) {
+  int messages = 0;
+  EXPECT_TRUE(torque_enabled_after_a_refused_change(true, messages)) << "off was reported";
+  EXPECT_EQ(messages, 1);
+  EXPECT_FALSE(torque_enabled_after_a_refused_change(false, messages)) << "on was reported";
+  EXPECT_EQ(messages, 1);
+}
+
 }  // namespace

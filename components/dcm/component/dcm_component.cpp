@@ -66,9 +66,10 @@ const auto kRange =
         .when("when bus_file has ultrasonic modules, one each");
 const auto kForces = publishes<mavi_msgs::msg::ForceReadings>("dcm/forces", Qos::sensor_data(),
                                                               "100 Hz", "force sensing module [N]");
-const auto kTorqueEnabled =
-    publishes<std_msgs::msg::Bool>("dcm/torque_enabled", Qos::latched(1), "on command",
-                                   "latched: torque as last asked (off at start)");
+const auto kTorqueEnabled = publishes<std_msgs::msg::Bool>(
+    "dcm/torque_enabled", Qos::latched(1), "on command",
+    "latched: torque as the bus took it; off until the bus is up, then on if torque_on_start, "
+    "else off until dcm/torque asks; a change the bus refused leaves what the servos are in");
 const auto kWheelsDriven = publishes<std_msgs::msg::Bool>(
     "dcm/wheels_driven", Qos::latched(1), "on change",
     "latched: every wheel there with torque on; while not, every wheel holds still");
@@ -78,6 +79,14 @@ const auto kJointCommands = subscribes<mavi_msgs::msg::JointCommand>(
     "joint_commands", Qos::reliable(10), "any", "goals by joint name, SI units");
 const auto kTorque = subscribes<std_msgs::msg::Bool>("dcm/torque", Qos::reliable(10), "on command",
                                                      "torque on (holding) / off");
+
+// The joints' limits, from a description whose every wheel the layout drives (joint_limits.hpp).
+JointLimitsByName checked_limits(const BusLayout& layout, const std::string& urdf_file) {
+  const auto robot = robot::RobotDescription::load(urdf_file);
+  JointLimitsByName limits = joint_limits(layout, robot);
+  require_wheel_servos(layout, robot);
+  return limits;
+}
 
 }  // namespace
 
@@ -90,8 +99,8 @@ ComponentDescription DcmComponent::describe() {
       .declare("bus_file", "robot_bus.yaml",
                {.description = "bus layout (params/ is searched after the working directory)"})
       .declare("urdf_file", "mavi.urdf",
-               {.description = "robot description: the joints' limits (params/ is searched after "
-                               "the working directory)"})
+               {.description = "robot description: the joints' limits and the wheels bus_file must "
+                               "drive (params/ is searched after the working directory)"})
       .declare("port", "/tmp/mavi_bus",
                {.description =
                     "serial port: the USB-TTL adapter (/dev/ttyUSB0) or the simulated bus's link"})
@@ -150,8 +159,8 @@ ComponentDescription DcmComponent::describe() {
 DcmComponent::DcmComponent(ComponentContext& context)
     : Component(context),
       layout_(load_bus_layout(find_params_file(params().get<std::string>("bus_file"), "bus_file"))),
-      limits_(joint_limits(layout_, robot::RobotDescription::load(find_params_file(
-                                        params().get<std::string>("urdf_file"), "urdf_file")))),
+      limits_(checked_limits(
+          layout_, find_params_file(params().get<std::string>("urdf_file"), "urdf_file"))),
       port_path_(params().get<std::string>("port")),
       torque_on_start_(params().get<bool>("torque_on_start")),
       torque_wanted_(torque_on_start_) {
@@ -238,14 +247,16 @@ bool DcmComponent::connect() {
              std::to_string(layout_.devices.size()) + " devices ready; torque off");
   // What was last asked, the start-up's wish until the operator says otherwise: a bus that comes
   // back never switches on a torque the operator switched off.
-  if (torque_wanted_) on_torque(true);
+  if (torque_wanted_) {
+    on_torque(true);
+  } else if (torque_enabled_published_ != servo_torque_on()) {
+    publish_torque_enabled(servo_torque_on());  // configured afresh: off, whatever was said before
+  }
   return true;
 }
 
 void DcmComponent::on_start() {
-  auto message = std::make_unique<std_msgs::msg::Bool>();
-  message->data(false);
-  torque_state_->publish(std::move(message));
+  publish_torque_enabled(false);
   publish_wheels_driven(false);
   next_connect_attempt_ = context().now();
   if (connect()) return;
@@ -505,8 +516,26 @@ void DcmComponent::on_torque(bool on) {
     log_events(problems, true);
     log().info(std::string("torque ") + (on ? "on" : "off"));
   } catch (const serial::SerialError& e) {
-    log().error(std::string("torque change failed: ") + e.what());
+    // The write did not reach the servos: they are as the DCM last knew them, and that is what
+    // is published. An operator who asked off must never read off while a servo still holds.
+    const bool known = servo_torque_on();
+    log().error(std::string("torque ") + (on ? "on" : "off") + " failed, the bus refused it (" +
+                e.what() + "): torque stays " + (known ? "on" : "off"));
+    publish_torque_enabled(known);
+    return;
   }
+  publish_torque_enabled(on);
+}
+
+bool DcmComponent::servo_torque_on() const {
+  if (!connection_) return false;
+  const auto& devices = connection_->cycle.devices();
+  return std::any_of(devices.begin(), devices.end(),
+                     [](const DeviceStatus& d) { return d.spec->is_servo() && d.torque_on; });
+}
+
+void DcmComponent::publish_torque_enabled(bool on) {
+  torque_enabled_published_ = on;
   auto message = std::make_unique<std_msgs::msg::Bool>();
   message->data(on);
   torque_state_->publish(std::move(message));

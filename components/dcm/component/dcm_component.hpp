@@ -5,15 +5,16 @@
 // `port` (the robot's USB-TTL adapter, or the simulated bus's pty link), runs the bus cycle on a
 // timer at `rate_hz`, and turns what it read into messages and what it receives into goals.
 // The bus layout (`bus_file`) says which device drives what; the robot description (`urdf_file`)
-// gives the joints' limits, and must have every servo's joint (joint_limits.hpp): checked at
-// construction, before anything starts.
+// gives the joints' limits, and must have every servo's joint; the layout must drive every wheel
+// of the description's Mecanum base with a velocity-mode servo, as the DCM alone keeps the base
+// from driving on three (joint_limits.hpp): checked at construction, before anything starts.
 //
 // Publishes  joint_states         sensor_msgs/JointState  every cycle: the joints with fresh data
 //                                 (position rad|m, velocity rad/s|m/s, effort = motor current A)
 //            imu/body, imu/head   sensor_msgs/Imu         each new module sample (100 Hz)
 //            range/ultrasonic_<n> sensor_msgs/Range       each new measurement (25 Hz per sensor)
 //            dcm/forces           mavi_msgs/ForceReadings each new sample
-//            dcm/torque_enabled   std_msgs/Bool           latched: what was last asked
+//            dcm/torque_enabled   std_msgs/Bool           latched: torque as the bus took it
 //            dcm/wheels_driven    std_msgs/Bool           latched: every wheel there, torque on
 //            diagnostics          diagnostic_msgs/DiagnosticArray  one status per device, 1 Hz
 // Subscribes joint_commands       mavi_msgs/JointCommand  goals by joint name (joint_goals.hpp)
@@ -23,7 +24,9 @@
 //
 // Torque is the DCM's alone (no controller switches it): on after start-up with
 // torque_on_start, else off until the operator asks on dcm/torque; what was last asked holds
-// across a bus that goes and comes back.
+// across a bus that goes and comes back. dcm/torque_enabled says what the bus took: a change the
+// bus refused (the write failed) is logged as an error, and the state the servos are known to be
+// in is published instead (on while any servo holds).
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,6 +68,8 @@ class DcmComponent : public Component {
   void update_component_diagnostics();
   void on_command(const mavi_msgs::msg::JointCommand& command);
   void on_torque(bool on);
+  bool servo_torque_on() const;  // any servo of the connected bus known to hold with torque on
+  void publish_torque_enabled(bool on);
   void log_events(const std::vector<std::string>& events, bool as_error);
 
   BusLayout layout_;
@@ -96,6 +101,7 @@ class DcmComponent : public Component {
   std::vector<std::shared_ptr<Publisher<sensor_msgs::msg::Range>>> ranges_;  // by ultrasonic index
   std::shared_ptr<Publisher<mavi_msgs::msg::ForceReadings>> forces_;
   std::shared_ptr<Publisher<std_msgs::msg::Bool>> torque_state_;
+  std::optional<bool> torque_enabled_published_;
   std::shared_ptr<Publisher<std_msgs::msg::Bool>> wheels_driven_;
   std::optional<bool> wheels_driven_published_;
   bool wheels_lost_ = false;  // driven once, then not

@@ -538,19 +538,23 @@ std::vector<std::string> BusCycle::set_torque(bool on) {
   std::vector<std::string> problems;
   torque_requested_ = on;
   if (!on) {
-    // Off for everyone at once, answered or not: one Sync Write reaches them all.
+    // No wheel is asked to turn any more, whatever becomes of the write below.
+    for (ServoGoal& g : goals_.servos()) {
+      if (g.velocity_joint()) g.goal = 0;
+    }
+    // Off for everyone at once, answered or not: one Sync Write reaches them all. Marked off only
+    // once it went out: a write the port refused (it throws) leaves them as the DCM knew them.
+    std::vector<DeviceStatus*> servos;
     std::vector<SyncWriteEntry> entries;
     for (auto& d : devices_) {
       if (d.spec->is_servo() && d.state != DeviceStatus::State::kMissing &&
           d.state != DeviceStatus::State::kWrongModel) {
         entries.push_back({d.spec->id, {0}});
-        d.torque_on = false;
+        servos.push_back(&d);
       }
     }
     if (!entries.empty()) master_.send(sync_write(mx106_address::kTorqueEnable, 1, entries));
-    for (ServoGoal& g : goals_.servos()) {
-      if (g.velocity_joint()) g.goal = 0;
-    }
+    for (DeviceStatus* d : servos) d->torque_on = false;
     return problems;
   }
   for (auto& d : devices_) {

@@ -61,6 +61,26 @@ JointLimitsByName joint_limits(const BusLayout& layout, const robot::RobotDescri
   return out;
 }
 
+void require_wheel_servos(const BusLayout& layout, const robot::RobotDescription& robot) {
+  const robot::WheelBase* base = nullptr;
+  try {
+    base = &robot.wheel_base();
+  } catch (const robot::RobotDescriptionError&) {
+    return;  // no Mecanum base: no wheel for locomotion to command
+  }
+  for (const std::string& wheel : base->joints) {
+    const DeviceSpec* s = layout.by_role(wheel);
+    const std::string why = !s || !s->is_servo() ? "the layout has no servo for it"
+                            : *s->mode != OperatingMode::kVelocity
+                                ? "servo id " + std::to_string(s->id) + " is not in velocity mode"
+                                : "";
+    if (why.empty()) continue;
+    throw BusLayoutError(layout.source + ": no velocity-mode servo drives the Mecanum wheel '" +
+                         wheel + "' of the robot description " + robot.source() + " (" + why +
+                         "): the DCM would let the base drive on the other wheels");
+  }
+}
+
 const JointLimits& limits_of(const JointLimitsByName& limits, const DeviceSpec& servo) {
   const auto it = limits.find(servo.role);
   if (it == limits.end())

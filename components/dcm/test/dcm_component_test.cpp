@@ -1,10 +1,14 @@
 // mavi::Dcm built as the bringup builds it, with no bus behind its port: the endpoints its
 // constructor creates are exactly the ports describe() declares (one range topic per ultrasonic
-// module of the bus layout), and what it latches before any device answers.
+// module of the bus layout), what it latches before any device answers, and the bus layouts it
+// refuses.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <set>
 
@@ -100,6 +104,49 @@ TEST_F(DcmComponentTest, LatchesTorqueOffAndWheelsNotDrivenBeforeAnyBus) {
   ASSERT_TRUE(wheels.has_value());
   EXPECT_FALSE(*torque);
   EXPECT_FALSE(*wheels);
+}
+
+// The DCM alone keeps the base from driving on three wheels, and only over the wheels its layout
+// has: a layout without one of the four the robot description names must not start at all.
+TEST(DcmComponent, RefusesABusLayoutWithoutOneOfTheDescriptionsWheels) {
+  const std::string layout_file = find_params_file("robot_bus.yaml", "bus_file");
+  std::ifstream in(layout_file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string rear_left =
+      "  - {id: 3, model: MX-106(2.0), role: rear_left_wheel, mode: velocity, direction: 1}\n";
+  ASSERT_NE(text.find(rear_left), std::string::npos);
+  text.erase(text.find(rear_left), rear_left.size());
+  const auto three_wheels = std::filesystem::temp_directory_path() /
+                            ("mavi_three_wheels_" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(three_wheels) << text;
+
+  RuntimeOptions options;
+  options.enable_dds = false;
+  options.diagnostics_period = Duration(0);
+  options.clock = std::make_shared<SimClock>(Time(std::chrono::seconds(10)));
+  Runtime runtime(options);
+  const auto& type = ComponentRegistry::instance().get("mavi::Dcm");
+  auto construct = [&](const std::string& bus_file) {
+    runtime.add_component(
+        "mavi::Dcm", "dcm_" + std::to_string(getpid()),
+        Parameters(type.description.parameters,
+                   {{"bus_file", bus_file},
+                    {"port", "/tmp/mavi_dcm_component_test_" + std::to_string(getpid())}},
+                   "test"));
+  };
+  std::string error;
+  try {
+    construct(three_wheels.string());
+  } catch (const BusLayoutError& e) {
+    error = e.what();
+  }
+  std::filesystem::remove(three_wheels);
+  EXPECT_NE(error.find(three_wheels.string()), std::string::npos) << error;
+  EXPECT_NE(error.find("'rear_left_wheel'"), std::string::npos) << error;
+  EXPECT_NE(error.find("mavi.urdf"), std::string::npos) << error;
+  // The same runtime takes the full layout: the refusal was the missing wheel's.
+  EXPECT_NO_THROW(construct(layout_file));
+  runtime.stop();
 }
 
 }  // namespace

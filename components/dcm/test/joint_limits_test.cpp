@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <unistd.h>
 
@@ -27,6 +28,29 @@ std::string error_of(const std::string& devices, const robot::RobotDescription& 
   std::string error;
   try {
     joint_limits(load_bus_layout(path.string()), robot);
+  } catch (const BusLayoutError& e) {
+    error = e.what();
+  }
+  std::filesystem::remove(path);
+  return error;
+}
+
+// The error of require_wheel_servos() for the robot's layout with `from` replaced by `to`.
+std::string wheel_error_of(const std::string& from, const std::string& to,
+                           const robot::RobotDescription& robot = mavi()) {
+  std::ifstream in(kLayout);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!from.empty()) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) return "not in the layout: " + from;
+    text.replace(at, from.size(), to);
+  }
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("mavi_wheels_" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(path) << text;
+  std::string error;
+  try {
+    require_wheel_servos(load_bus_layout(path.string()), robot);
   } catch (const BusLayoutError& e) {
     error = e.what();
   }
@@ -73,6 +97,32 @@ TEST(JointLimits, AServosJointMustBeTheDescriptionsAndFitTheServo) {
   EXPECT_NE(e.find("'front_left_wheel', which has no position limits"), std::string::npos) << e;
   EXPECT_EQ(error_of("  - {id: 1, model: MX-106(2.0), role: front_left_wheel, mode: velocity}\n"),
             "");
+}
+
+TEST(JointLimits, EveryWheelOfTheDescriptionsBaseMustBeAVelocityServoOfTheLayout) {
+  EXPECT_EQ(wheel_error_of("", ""), "");  // the robot's own layout drives all four
+  // A wheel left out: the base would drive on the other three. Both files and the wheel named.
+  const std::string rear_left =
+      "  - {id: 3, model: MX-106(2.0), role: rear_left_wheel, mode: velocity, direction: 1}\n";
+  std::string e = wheel_error_of(rear_left, "");
+  EXPECT_NE(e.find("mavi_wheels_"), std::string::npos) << e;
+  EXPECT_NE(e.find("no velocity-mode servo drives the Mecanum wheel 'rear_left_wheel'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("mavi.urdf (the layout has no servo for it)"), std::string::npos) << e;
+  // There, but not counted as a wheel by the bus cycle (it is not in velocity mode).
+  e = wheel_error_of("role: rear_left_wheel, mode: velocity", "role: rear_left_wheel, mode: pwm");
+  EXPECT_NE(e.find("'rear_left_wheel'"), std::string::npos) << e;
+  EXPECT_NE(e.find("(servo id 3 is not in velocity mode)"), std::string::npos) << e;
+  // A description without a Mecanum base has no wheel to check, whatever the layout.
+  const auto arm_only = robot::RobotDescription::parse(
+      "<robot name=\"arm_only\"><link name=\"base_link\"/><link name=\"upper_arm\"/>"
+      "<joint name=\"shoulder\" type=\"revolute\"><parent link=\"base_link\"/>"
+      "<child link=\"upper_arm\"/><axis xyz=\"0 1 0\"/>"
+      "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint></robot>",
+      "arm_only.urdf");
+  ASSERT_THROW(arm_only.wheel_base(), robot::RobotDescriptionError);
+  EXPECT_EQ(wheel_error_of(rear_left, "", arm_only), "");
 }
 
 TEST(JointLimits, AVelocityLimitBeyondTheServosCeilingIsAnError) {

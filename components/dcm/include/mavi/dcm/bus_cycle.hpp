@@ -98,7 +98,9 @@ class BusCycle {
   CycleReport run_cycle(std::chrono::nanoseconds now);
 
   // Torque on: each servo's goal is first set to where it is (read now), so nothing moves until
-  // commanded. Returns a line per servo that could not be switched.
+  // commanded. Returns a line per servo that could not be switched. A port that refuses the
+  // write throws serial::SerialError, and each DeviceStatus::torque_on stays as the servo is
+  // known to be (those switched before the failure are on; off: none is marked off).
   std::vector<std::string> set_torque(bool on);
   bool torque_requested() const { return torque_requested_; }
   // Every wheel (velocity-mode servo) is there with its torque on. While one is not (missing, in
