@@ -37,24 +37,33 @@ double footprint_distance(const CollisionMonitorParams& p, double margin, double
 
 namespace {
 
-// A point given in base_link now, seen from the base after it moved for t at the twist:
-// the base's pose after t is (R(wz·t), p(t)) with p(t) = ∫ R(wz·s)·v ds, and the point is
-// R(−wz·t)·(q − p(t)).
-void point_at(const Twist2D& c, double t, double qx, double qy, double& x, double& y) {
-  const double th = c.wz * t;
-  double px, py;
-  if (std::abs(c.wz) < 1e-9) {
-    px = c.vx * t, py = c.vy * t;
-  } else {
-    // ∫₀ᵗ R(w s) v ds = (1/w)·[sin θ, cos θ − 1; 1 − cos θ, sin θ]·v
-    const double s = std::sin(th), k = 1 - std::cos(th);
-    px = (s * c.vx - k * c.vy) / c.wz;
-    py = (k * c.vx + s * c.vy) / c.wz;
+// The base after moving for t at the twist: its pose is (R(wz·t), p(t)) with
+// p(t) = ∫ R(wz·s)·v ds, and a point q given in base_link now is seen from there at
+// R(−wz·t)·(q − p(t)). Built once per instant and applied to every point: the sines and cosines
+// belong to the step, not to each of the scan's points.
+class BaseMotion {
+ public:
+  BaseMotion(const Twist2D& c, double t) {
+    const double th = c.wz * t;
+    if (std::abs(c.wz) < 1e-9) {
+      px_ = c.vx * t, py_ = c.vy * t;
+    } else {
+      // ∫₀ᵗ R(w s) v ds = (1/w)·[sin θ, cos θ − 1; 1 − cos θ, sin θ]·v
+      const double s = std::sin(th), k = 1 - std::cos(th);
+      px_ = (s * c.vx - k * c.vy) / c.wz;
+      py_ = (k * c.vx + s * c.vy) / c.wz;
+    }
+    cs_ = std::cos(th), sn_ = std::sin(th);
   }
-  const double cs = std::cos(th), sn = std::sin(th), dx = qx - px, dy = qy - py;
-  x = cs * dx + sn * dy;
-  y = -sn * dx + cs * dy;
-}
+  void point(double qx, double qy, double& x, double& y) const {
+    const double dx = qx - px_, dy = qy - py_;
+    x = cs_ * dx + sn_ * dy;
+    y = -sn_ * dx + cs_ * dy;
+  }
+
+ private:
+  double cs_, sn_, px_, py_;
+};
 
 std::string describe(const char* what, const ObstaclePoint& p, double distance) {
   char text[160];
@@ -105,9 +114,10 @@ MonitorResult monitor_command(const CollisionMonitorParams& params,
     // Inside the stop zone: only a move that opens the clearance of the closest points is let
     // through, slowly.
     double before = std::numeric_limits<double>::infinity(), after = before;
+    const BaseMotion motion(command, dt);
     for (const ObstaclePoint& p : points) {
       double x, y;
-      point_at(command, dt, p.x, p.y, x, y);
+      motion.point(p.x, p.y, x, y);
       before = std::min(before, footprint_distance(params, 0, p.x, p.y));
       after = std::min(after, footprint_distance(params, 0, x, y));
     }
@@ -129,9 +139,16 @@ MonitorResult monitor_command(const CollisionMonitorParams& params,
   // Time to contact along the command.
   for (int k = 1; k <= steps; ++k) {
     const double t = std::min(k * dt, params.horizon_s);
+    const BaseMotion motion(command, t);
     for (const ObstaclePoint& p : points) {
       double x, y;
-      point_at(command, t, p.x, p.y, x, y);
+      motion.point(p.x, p.y, x, y);
+      // Farther than the margin along one axis is clear (footprint_distance() is at least
+      // |x| − half_length and |y| − half_width there, exactly, hypot never being below its larger
+      // argument): most points are, and skip the hypot.
+      if (std::abs(x) - params.half_length >= params.stop_margin ||
+          std::abs(y) - params.half_width >= params.stop_margin)
+        continue;
       // Within the stop margin of the footprint, measured as a distance: the margin's zone has
       // round corners (the footprint grown as a rectangle would stop a base whose corner moves
       // away from a door frame, the frame diagonal to it and 0.07 m off).
