@@ -25,14 +25,15 @@
 // than stamped_max_age_s is dropped, as a NaN or Inf one is, and counted), so that publishing it
 // again never makes it live longer: locomotion's mux times each source from that stamp.
 //
-// Subscribes the inputs above; scan (sensor_msgs/LaserScan); tf_static (the laser's mount: only
-// the transform from base_link to the scan's own frame_id, of all base_link's children there);
+// Subscribes the inputs above; scan (sensor_msgs/LaserScan); tf_static (the laser's mount: the
+// transform from base_link to the scan's own frame_id, composed through whatever fixed frames lie
+// between; refused, and said so once, when the laser is not level: see laser_mount.hpp);
 // range/<frame> for each ultrasonic_<n> frame of the robot description. The footprint is the
 // description's too (`urdf_file`). Publishes the outputs above and collision_monitor/state
 // (std_msgs/String, latched): `free`, or why the command of the active source (the one
 // locomotion's mux picks) slows or stops; on a change of action, and once a second while it lasts.
-// Until the first scan only the ultrasonic sensors count; a lidar that then falls silent for
-// scan_timeout_s stops every moving command.
+// Until the first scan only the ultrasonic sensors count; a lidar that then places no scan for
+// scan_timeout_s, silent or speaking in a frame with no usable mount, stops every moving command.
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -40,11 +41,13 @@
 #include "geometry_msgs/msg/Twist.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
 #include "mavi/collision_monitor/collision_monitor.hpp"
+#include "mavi/collision_monitor/laser_mount.hpp"
 #include "mavi/collision_monitor/obstacle_sensors.hpp"
 #include "mavi/geometry/time_conversions.hpp"
 #include "mavi/locomotion/command_mux.hpp"
 #include "mavi/locomotion/command_sources.hpp"
 #include "mavi/robot/robot_description.hpp"
+#include "mavi/robot/transform_tree.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
@@ -62,10 +65,6 @@ std::string fixed(double v, int precision) {
   std::snprintf(text, sizeof text, "%.*f", precision, v);
   return text;
 }
-
-struct Mount2D {
-  double x, y, yaw;
-};
 
 // Its topics, declared once: they create the endpoints and describe() lists them. The inputs and
 // outputs are named by input_topic and output_topic.
@@ -113,6 +112,15 @@ class CollisionMonitorComponent : public Component {
   void check_and_publish(Input& input, double now);
   void tick();
   void report(const MonitorResult& r, double now);
+  // Where the scans of `frame` are placed in base_link, from tf_static (looked up once per frame
+  // until tf_static changes).
+  struct Placement {
+    std::optional<PlanarLaserMount> mount;
+    std::string why;       // when none: what is missing, for the stop's reason
+    bool refused = false;  // a mount is known but the laser is not level (logged once)
+  };
+  const Placement& placement(const std::string& frame);
+  void on_scan(const sensor_msgs::msg::LaserScan& m);
   double now_s() const { return to_seconds(context().now().time_since_epoch()); }
 
   const std::string urdf_file_;
@@ -123,8 +131,9 @@ class CollisionMonitorComponent : public Component {
   locomotion::CommandMux mux_;  // the same choice as locomotion's: whose result is the state
   std::vector<Input> inputs_;   // as sources_.sources
   double stamped_max_age_s_;
-  std::map<std::string, Mount2D> base_children_;  // tf_static: base_link -> child, in the plane
-  std::string laser_frame_;                       // the scans' frame, once one came
+  robot::TransformTree static_frames_;           // tf_static as received
+  std::map<std::string, Placement> placements_;  // by scan frame; cleared by tf_static
+  std::map<std::string, std::string> told_;      // by scan frame: what the log last said of it
   MonitorResult::Action action_ = MonitorResult::Action::kFree;
   double published_s_ = -1e9, warned_s_ = -1e9;
   std::uint64_t stops_ = 0, rejected_ = 0, rejected_stale_ = 0, unplaced_scans_ = 0;
@@ -265,38 +274,11 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
       in);
   tf_static_sub_ = context.create_subscription(
       kTfStatic, [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
-        // Every child of base_link is kept by name; a scan uses its own frame's only (the robot
-        // state publisher puts all of base_link's fixed children here, the laser one of them).
-        for (const auto& t : m->transforms()) {
-          if (t.header().frame_id() != "base_link") continue;
-          const auto& q = t.transform().rotation();
-          const Mount2D mount{t.transform().translation().x(), t.transform().translation().y(),
-                              std::atan2(2 * (q.w() * q.z() + q.x() * q.y()),
-                                         1 - 2 * (q.y() * q.y() + q.z() * q.z()))};
-          if (std::isfinite(mount.x) && std::isfinite(mount.y) && std::isfinite(mount.yaw))
-            base_children_[t.child_frame_id()] = mount;
-        }
+        robot::add_transforms(static_frames_, *m);
+        placements_.clear();  // looked up again at the next scan: a mount may have changed
       });
   scan_sub_ = context.create_subscription(
-      kScan, [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) {
-        const auto mount = base_children_.find(m->header().frame_id());
-        if (mount == base_children_.end()) {
-          // Where it looks from is unknown: not used (so far the lidar is not "seen" either).
-          if (unplaced_scans_++ % 50 == 0)
-            log().warn("scan in frame '" + m->header().frame_id() + "' skipped: no base_link -> " +
-                       m->header().frame_id() + " on tf_static");
-          return;
-        }
-        if (laser_frame_ != m->header().frame_id()) {
-          laser_frame_ = m->header().frame_id();
-          log().info(str("laser '", laser_frame_, "' at ", fixed(mount->second.x, 3), ", ",
-                         fixed(mount->second.y, 3), " m, ", fixed(mount->second.yaw, 3),
-                         " rad in base_link"));
-        }
-        sensors_.add_scan(now_s(), m->ranges(), m->angle_min(), m->angle_increment(),
-                          m->range_min(), m->range_max(), mount->second.x, mount->second.y,
-                          mount->second.yaw);
-      });
+      kScan, [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) { on_scan(*m); });
   // The mounts are the description's ultrasonic_0, ultrasonic_1, ... in order: mounts[n] is
   // ultrasonic_<n>, on range/ultrasonic_<n>.
   const auto& mounts = sensors_.ultrasonic_mounts();
@@ -322,6 +304,53 @@ void CollisionMonitorComponent::on_start() {
   m->data("free");
   state_->publish(std::move(m));
   context().diagnostics().set_value("stops", 0.0);
+}
+
+const CollisionMonitorComponent::Placement& CollisionMonitorComponent::placement(
+    const std::string& frame) {
+  if (const auto known = placements_.find(frame); known != placements_.end()) return known->second;
+  Placement p;
+  std::string told;
+  if (const auto t = static_frames_.lookup("base_link", frame)) {
+    p.mount = planar_laser_mount(*t);
+    if (p.mount) {
+      told = str("laser '", frame, "' at ", fixed(p.mount->x, 3), ", ", fixed(p.mount->y, 3),
+                 " m, ", fixed(p.mount->yaw, 3), " rad in base_link");
+    } else {
+      p.refused = true;
+      p.why = "its mount leans " + fixed(laser_tilt(*t), 3) +
+              " rad from base_link's z axis, at most " + fixed(kMaxLaserTilt, 4) +
+              ": tilted or upside down";
+      told = "laser '" + frame + "' refused: " + p.why +
+             ", its scan would be off the base's plane or mirrored in it; scans in '" + frame +
+             "' are not used and leave the base blind";
+    }
+  } else {
+    p.why = "no base_link -> " + frame + " on tf_static";
+  }
+  // Said once, and again only when it changes (tf_static is latched and may come again).
+  if (!told.empty() && told_[frame] != told) {
+    told_[frame] = told;
+    if (p.mount)
+      log().info(told);
+    else
+      log().error(told);
+  }
+  return placements_.emplace(frame, std::move(p)).first->second;
+}
+
+void CollisionMonitorComponent::on_scan(const sensor_msgs::msg::LaserScan& m) {
+  const std::string& frame = m.header().frame_id();
+  const Placement& p = placement(frame);
+  if (!p.mount) {
+    // Heard but not placed: it sees nothing, and counts as silent once the scan timeout passes.
+    sensors_.add_unplaced_scan(now_s(), frame, p.why);
+    if (!p.refused && unplaced_scans_++ % 50 == 0)
+      log().warn("scan in frame '" + frame + "' skipped: " + p.why);
+    return;
+  }
+  sensors_.add_scan(now_s(), m.ranges(), m.angle_min(), m.angle_increment(), m.range_min(),
+                    m.range_max(), p.mount->x, p.mount->y, p.mount->yaw);
 }
 
 void CollisionMonitorComponent::arrived(Input& input, const geometry_msgs::msg::Twist& t,

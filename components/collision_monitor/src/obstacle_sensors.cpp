@@ -48,6 +48,28 @@ void ObstacleSensors::add_range(double t, std::size_t index, double range, doubl
   }
 }
 
+void ObstacleSensors::add_unplaced_scan(double t, const std::string& frame,
+                                        const std::string& why) {
+  if (!scan_time_ && !first_unplaced_time_) first_unplaced_time_ = t;
+  unplaced_time_ = t;
+  unplaced_frame_ = frame;  // the same text every scan: no allocation
+  unplaced_why_ = why;
+}
+
+bool ObstacleSensors::lidar_lost(double now) const {
+  // Timed from the newest placed scan; before any, from the first scan heard at all.
+  const std::optional<double> since = scan_time_ ? scan_time_ : first_unplaced_time_;
+  return since && now - *since > params_.scan_timeout_s;
+}
+
+std::string ObstacleSensors::lidar_lost_reason(double now) const {
+  if (unplaced_time_ && (!scan_time_ || *unplaced_time_ > *scan_time_) &&
+      now - *unplaced_time_ <= params_.scan_timeout_s)
+    return "stop: scans in frame '" + unplaced_frame_ + "' cannot be placed in base_link (" +
+           unplaced_why_ + "): the base is blind";
+  return "stop: no scan for more than the scan timeout: the base is blind";
+}
+
 std::vector<ObstaclePoint> ObstacleSensors::points(double now) const {
   std::vector<ObstaclePoint> out;
   if (scan_time_ && now - *scan_time_ <= params_.scan_timeout_s) out = scan_points_;
@@ -63,7 +85,7 @@ MonitorResult check_command(const CollisionMonitorParams& params, const Obstacle
     MonitorResult r;
     r.action = MonitorResult::Action::kStop;
     r.scale = 0;
-    r.reason = "stop: no scan for more than the scan timeout: the base is blind";
+    r.reason = sensors.lidar_lost_reason(now);
     return r;
   }
   return monitor_command(params, sensors.points(now), command);

@@ -4,6 +4,7 @@
 // commands that reach the wheels.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -64,6 +65,26 @@ geometry_msgs::msg::TransformStamped mount(const std::string& child, double x, d
   t.transform().translation().y(y);
   t.transform().rotation().w(std::cos(yaw / 2));
   t.transform().rotation().z(std::sin(yaw / 2));
+  return t;
+}
+
+// parent -> child at (x, y, z), turned by roll, pitch, yaw (about x, y, z; the URDF's rpy).
+geometry_msgs::msg::TransformStamped link(const std::string& parent, const std::string& child,
+                                          double x, double y, double z, double roll, double pitch,
+                                          double yaw) {
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+  geometry_msgs::msg::TransformStamped t;
+  t.header().frame_id(parent);
+  t.child_frame_id(child);
+  t.transform().translation().x(x);
+  t.transform().translation().y(y);
+  t.transform().translation().z(z);
+  t.transform().rotation().w(q.w());
+  t.transform().rotation().x(q.x());
+  t.transform().rotation().y(q.y());
+  t.transform().rotation().z(q.z());
   return t;
 }
 
@@ -312,11 +333,11 @@ TEST_F(MonitorOnSimClock, TheLaserMountIsTheTransformToTheScansFrame) {
   run(t() + 0.5, 0.20, make(0.3, 0, 0));
   EXPECT_EQ(state.rfind("stop: obstacle at (0.35,", 0), 0u) << state;
   EXPECT_EQ(checked_of("teleop").back().vx, 0.0);
-  // Scans in a frame with no transform from base_link are not used: nothing seen, and no lidar
-  // to lose either.
+  // Scans in a frame with no transform from base_link are not used: nothing seen (and within the
+  // scan timeout, not missed either: ACommandStopsWhenTheScansCannotBePlaced).
   build(false);
   laser_at_base_link();
-  for (int i = 0; i < 50; ++i) {
+  for (int i = 0; i < 20; ++i) {
     scan->publish(wall_scan(0.20, clock->now(), "other_laser"));
     twist->publish(make(0.3, 0, 0));
     clock->advance(20ms);
@@ -324,6 +345,96 @@ TEST_F(MonitorOnSimClock, TheLaserMountIsTheTransformToTheScansFrame) {
   }
   EXPECT_EQ(state, "free");
   EXPECT_DOUBLE_EQ(checked_of("teleop").back().vx, 0.3);
+}
+
+// The laser's frame need not be a child of base_link: its mount is composed through the fixed
+// frames between, as tf would. A mast at (0.05, 0), turned left, holds a bracket 0.1 m to its
+// right and turned back: the laser sits 0.15 m ahead of base_link, looking forward.
+TEST_F(MonitorOnSimClock, AScanBelowAnIntermediateFrameIsPlacedThroughIt) {
+  build(false);
+  tf2_msgs::msg::TFMessage m;
+  m.transforms().push_back(link("base_link", "mast", 0.05, 0, 0.2, 0, 0, M_PI / 2));
+  m.transforms().push_back(link("mast", "laser_bracket", 0, -0.1, 0.05, 0, 0, 0));
+  m.transforms().push_back(link("laser_bracket", "laser", 0, 0, 0.05, 0, 0, -M_PI / 2));
+  tf_static->publish(m);
+  runtime->spin_some();
+  // 0.20 m ahead of the laser is 0.35 m ahead of base_link: in the stop zone. (The mast's offset
+  // added unturned would put the laser at (0.05, -0.1) and the wall inside the base: free.)
+  run(t() + 0.5, 0.20, make(0.3, 0, 0));
+  EXPECT_EQ(state.rfind("stop: obstacle at (0.35,", 0), 0u) << state;
+  EXPECT_EQ(checked_of("teleop").back().vx, 0.0);
+  // 1 m ahead of it: free.
+  run(t() + 0.5, 1.0, make(0.3, 0, 0));
+  EXPECT_EQ(state, "free");
+  EXPECT_DOUBLE_EQ(checked_of("teleop").back().vx, 0.3);
+}
+
+// Scans that come but cannot be placed (their frame is not on tf_static) leave the base as blind
+// as a silent lidar: within the scan timeout the command passes, after it a moving command stops
+// and the state says why; when the mount comes, the scans count again.
+TEST_F(MonitorOnSimClock, ACommandStopsWhenTheScansCannotBePlaced) {
+  auto scans_in = [&](const std::string& frame, double until, double wall) {
+    while (t() < until - 1e-9) {
+      if (std::lround(t() * 1000) % 100 == 0) scan->publish(wall_scan(wall, clock->now(), frame));
+      if (std::lround(t() * 1000) % 20 == 0) twist->publish(make(0.3, 0, 0));
+      clock->advance(1ms);
+      runtime->spin_some();
+    }
+  };
+  build(false);
+  laser_at_base_link();  // a mount, but for another frame
+  const double first = t();
+  scans_in("other_laser", first + 0.45, 3.0);
+  EXPECT_EQ(state, "free");
+  EXPECT_DOUBLE_EQ(checked_of("teleop").back().vx, 0.3);
+  scans_in("other_laser", first + 1.0, 3.0);
+  EXPECT_EQ(state,
+            "stop: scans in frame 'other_laser' cannot be placed in base_link (no base_link -> "
+            "other_laser on tf_static): the base is blind");
+  EXPECT_EQ(checked_of("teleop").back().vx, 0.0);
+  // Standing still is not stopped.
+  run(t() + 0.1, std::nullopt, make(0, 0, 0));
+  EXPECT_EQ(state, "free");
+  // Its mount comes: the scans are placed, the wall far ahead, the command passes again.
+  tf2_msgs::msg::TFMessage m;
+  m.transforms().push_back(mount("other_laser", 0.1, 0, 0));
+  tf_static->publish(m);
+  runtime->spin_some();
+  scans_in("other_laser", t() + 0.3, 3.0);
+  EXPECT_EQ(state, "free");
+  EXPECT_DOUBLE_EQ(checked_of("teleop").back().vx, 0.3);
+}
+
+// A laser tilted, or upside down (its scan would be mirrored: the wall ahead seen behind), is
+// refused: its scans are not used, and after the scan timeout the base is blind, saying why. A
+// level laser below a tilted bracket that tilts it back is accepted: the composed mount counts.
+TEST_F(MonitorOnSimClock, ATiltedOrUpsideDownLaserIsRefused) {
+  for (const auto& [roll, pitch] : {std::pair{M_PI, 0.0}, std::pair{0.0, 0.2}}) {
+    build(false);
+    tf2_msgs::msg::TFMessage m;
+    m.transforms().push_back(link("base_link", "laser", 0.15, 0, 0.3, roll, pitch, 0));
+    tf_static->publish(m);
+    runtime->spin_some();
+    run(t() + 0.3, 0.20, make(0.3, 0, 0));
+    EXPECT_EQ(state, "free") << "not used: the wall 0.20 m ahead is not seen";
+    run(t() + 0.5, 0.20, make(0.3, 0, 0));
+    EXPECT_EQ(state.rfind("stop: scans in frame 'laser' cannot be placed in base_link (its mount "
+                          "leans " +
+                              std::string(roll ? "3.142" : "0.200") + " rad",
+                          0),
+              0u)
+        << state;
+    EXPECT_NE(state.find("the base is blind"), std::string::npos) << state;
+    EXPECT_EQ(checked_of("teleop").back().vx, 0.0);
+  }
+  build(false);
+  tf2_msgs::msg::TFMessage m;
+  m.transforms().push_back(link("base_link", "bracket", 0.15, 0, 0.4, M_PI, 0, 0));
+  m.transforms().push_back(link("bracket", "laser", 0, 0, 0.1, M_PI, 0, 0));
+  tf_static->publish(m);
+  runtime->spin_some();
+  run(t() + 0.5, 0.20, make(0.3, 0, 0));
+  EXPECT_EQ(state.rfind("stop: obstacle at (0.35,", 0), 0u) << state;
 }
 
 // The footprint and the ultrasonic sensors are the robot description's: a base 1.00 m long, and

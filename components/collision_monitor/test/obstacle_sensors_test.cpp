@@ -111,3 +111,38 @@ TEST(ObstacleSensors, AMovingCommandStopsWhileTheLidarIsSilentAndStandingStillIs
   sensors.add_scan(2.0, wall, -M_PI, 2 * M_PI / 360, 0.15, 12.0, 0, 0, 0);
   EXPECT_EQ(check_command(p, sensors, {0.3, 0, 0}, 2.0).action, MonitorResult::Action::kStop);
 }
+
+// Scans that come but cannot be placed (no mount for their frame, or a refused one) see nothing,
+// and once the scan timeout passes the lidar is lost as a silent one is, saying why; placed scans
+// bring it back. A lidar never heard is not lost.
+TEST(ObstacleSensors, ALidarWhoseScansCannotBePlacedIsLostAfterTheTimeout) {
+  ObstacleSensors sensors({}, square_footprint(), ring());
+  const mavi::Twist2D forward{0.2, 0, 0};
+  EXPECT_FALSE(sensors.lidar_lost(100.0)) << "never heard";
+  for (double t = 10.0; t < 10.65; t += 0.1) sensors.add_unplaced_scan(t, "laser", "no mount");
+  EXPECT_TRUE(sensors.points(10.6).empty());
+  EXPECT_FALSE(sensors.lidar_lost(10.5));
+  EXPECT_TRUE(sensors.lidar_lost(10.6));
+  EXPECT_EQ(sensors.lidar_lost_reason(10.6),
+            "stop: scans in frame 'laser' cannot be placed in base_link (no mount): the base is "
+            "blind");
+  const MonitorResult stopped = check_command(CollisionMonitorParams{}, sensors, forward, 10.6);
+  EXPECT_EQ(stopped.action, MonitorResult::Action::kStop);
+  EXPECT_EQ(stopped.reason, sensors.lidar_lost_reason(10.6));
+  EXPECT_EQ(check_command(CollisionMonitorParams{}, sensors, mavi::Twist2D{}, 10.6).action,
+            MonitorResult::Action::kFree)
+      << "standing still is never stopped";
+  // A placed scan: the lidar is back.
+  sensors.add_scan(10.7, {2.0f}, 0.0, 0.1, 0.15, 12.0, 0, 0, 0);
+  EXPECT_FALSE(sensors.lidar_lost(10.7));
+  EXPECT_EQ(check_command(CollisionMonitorParams{}, sensors, forward, 10.7).action,
+            MonitorResult::Action::kFree);
+  // Then unplaced again (its mount replaced by a tilted one): lost from the last placed scan.
+  for (double t = 10.8; t < 11.35; t += 0.1) sensors.add_unplaced_scan(t, "laser", "tilted");
+  EXPECT_FALSE(sensors.lidar_lost(11.1));
+  EXPECT_TRUE(sensors.lidar_lost(11.3));
+  EXPECT_NE(sensors.lidar_lost_reason(11.3).find("(tilted)"), std::string::npos);
+  // And then silent: the silence is the reason.
+  EXPECT_EQ(sensors.lidar_lost_reason(12.0),
+            "stop: no scan for more than the scan timeout: the base is blind");
+}
