@@ -25,7 +25,7 @@ endif()
 # mavi::Mapping (link whole).
 add_library(mavi_mapping STATIC component/mapping_component.cpp)
 target_compile_options(mavi_mapping PRIVATE ${MAVI_WARNINGS})
-target_link_libraries(mavi_mapping PUBLIC mavi_mapping_core mavi_runtime mavi_msgs PRIVATE mavi_transform_tree yaml-cpp)
+target_link_libraries(mavi_mapping PUBLIC mavi_mapping_core mavi_runtime mavi_msgs PRIVATE mavi_geometry mavi_transform_tree yaml-cpp)
 
 mavi_add_test(mapping_component_test SOURCES test/mapping_component_test.cpp LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>"
   PROCESSORS 2)

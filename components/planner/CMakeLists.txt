@@ -47,7 +47,7 @@ mavi_add_test(planner_test SOURCES test/distance_transform_test.cpp test/plannin
 add_library(mavi_navigator STATIC component/navigator_component.cpp)
 target_compile_options(mavi_navigator PRIVATE ${MAVI_WARNINGS})
 target_include_directories(mavi_navigator PUBLIC include)
-target_link_libraries(mavi_navigator PUBLIC mavi_planner_core mavi_motion_control mavi_runtime mavi_msgs
+target_link_libraries(mavi_navigator PUBLIC mavi_planner_core mavi_motion_control mavi_runtime mavi_msgs mavi_geometry
   PRIVATE mavi_robot_description mavi_transform_tree)
 mavi_add_test(navigator_component_test SOURCES test/navigator_component_test.cpp test/steady_headings_test.cpp LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>")
 target_compile_definitions(navigator_component_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

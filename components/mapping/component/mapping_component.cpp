@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
+#include "mavi/geometry/msg_conversions.hpp"
 #include "mavi/geometry/time_conversions.hpp"
 #include "mavi/mapping/map_io.hpp"
 #include "mavi/mapping/rbpf_slam.hpp"
@@ -40,10 +41,6 @@
 
 namespace mavi::mapping {
 namespace {
-
-double yaw_of(const geometry_msgs::msg::Quaternion& q) {
-  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
-}
 
 SlamParams load_slam_params(const std::string& path) {
   SlamParams p;
@@ -250,8 +247,7 @@ MappingComponent::MappingComponent(ComponentContext& context)
       kScan, [this](std::shared_ptr<const sensor_msgs::msg::LaserScan> m) { on_scan(*m); });
   odom_sub_ =
       context.create_subscription(kOdom, [this](std::shared_ptr<const nav_msgs::msg::Odometry> m) {
-        const auto& p = m->pose().pose();
-        const Pose2D pose{p.position().x(), p.position().y(), yaw_of(p.orientation())};
+        const Pose2D pose = pose2d_from_msg(m->pose().pose());
         if (is_finite(pose)) odom_history_.add(seconds(m->header().stamp()), pose);
       });
   tf_static_sub_ = context.create_subscription(

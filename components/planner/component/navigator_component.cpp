@@ -29,6 +29,7 @@
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
 #include "geometry_msgs/msg/Twist.hpp"
+#include "mavi/geometry/msg_conversions.hpp"
 #include "mavi/planner/path_follower.hpp"
 #include "mavi/planner/planner.hpp"
 #include "mavi/planner/steady_headings.hpp"
@@ -47,10 +48,6 @@
 
 namespace mavi::planner {
 namespace {
-
-double yaw_of(const geometry_msgs::msg::Quaternion& q) {
-  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
-}
 
 // The margin of a plan out of a tight spot: the collision monitor's stop margin.
 constexpr double kTightMargin = 0.05;
@@ -295,7 +292,7 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
         g.resolution = m->info().resolution();
         g.origin_x = m->info().origin().position().x();
         g.origin_y = m->info().origin().position().y();
-        g.origin_yaw = yaw_of(m->info().origin().orientation());
+        g.origin_yaw = pose2d_from_msg(m->info().origin()).yaw;
         g.width = static_cast<int>(m->info().width());
         g.height = static_cast<int>(m->info().height());
         g.data = m->data();
@@ -309,8 +306,7 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
   subscriptions_.push_back(
       context.create_subscription(kTf, [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) {
         for (const auto& t : m->transforms()) {
-          const Pose2D p{t.transform().translation().x(), t.transform().translation().y(),
-                         yaw_of(t.transform().rotation())};
+          const Pose2D p = pose2d_from_msg(t.transform());
           if (!is_finite(p)) continue;
           if (t.header().frame_id() == "map" && t.child_frame_id() == "odom") map_to_odom_ = p;
           if (t.header().frame_id() == "odom" && t.child_frame_id() == "base_link")
@@ -386,8 +382,7 @@ std::optional<Pose2D> NavigatorComponent::robot_pose() const {
 }
 
 void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
-  const Pose2D goal{m.pose().position().x(), m.pose().position().y(),
-                    yaw_of(m.pose().orientation())};
+  const Pose2D goal = pose2d_from_msg(m.pose());
   if (m.header().frame_id() != "map") {
     set_status("failed: goal in frame '" + m.header().frame_id() + "', not map", true);
     return;
