@@ -14,6 +14,7 @@
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
+#include "mavi/runtime/testing/component_harness.hpp"
 #include "sensor_msgs/msg/CompressedImage.hpp"
 #include "sensor_msgs/msg/Image.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
@@ -22,12 +23,6 @@ namespace mavi::camera {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) out += l + "\n";
-  return out;
-}
 
 class StereoCameraComponentTest : public ::testing::Test {
  protected:
@@ -43,21 +38,13 @@ class StereoCameraComponentTest : public ::testing::Test {
     std::filesystem::remove(video);
   }
   void build(std::map<std::string, ParameterValue> values) {
-    RuntimeOptions options;
-    options.enable_dds = false;
-    options.diagnostics_period = Duration(0);
-    options.clock = clock;
-    runtime = std::make_unique<Runtime>(options);
+    runtime = mavi::testing::in_process_runtime(clock);
     values.emplace("left", video);
-    runtime->add_component("mavi::StereoCamera", "camera",
-                           Parameters(type().description.parameters, values, "test"));
+    mavi::testing::add_component(*runtime, "mavi::StereoCamera", "camera", values);
   }
-  static const ComponentType& type() {
-    return ComponentRegistry::instance().get("mavi::StereoCamera");
-  }
-  const ComponentContext& camera() const { return *runtime->contexts().front(); }
-  std::vector<std::string> mismatches() const {
-    return endpoint_mismatches(type().description, camera().endpoints(), true);
+  const ComponentContext& camera() const { return mavi::testing::context_of(*runtime, "camera"); }
+  std::string mismatches() const {
+    return mavi::testing::endpoint_mismatches_of(*runtime, "camera");
   }
 
   const std::string video = (std::filesystem::temp_directory_path() /
@@ -69,7 +56,7 @@ class StereoCameraComponentTest : public ::testing::Test {
 
 TEST_F(StereoCameraComponentTest, CreatesExactlyTheTopicsItDescribesUnderItsPrefix) {
   build({{"prefix", std::string("cam")}});
-  EXPECT_TRUE(mismatches().empty()) << joined(mismatches());
+  EXPECT_EQ(mismatches(), "");
   std::vector<std::string> topics;
   for (const Endpoint& e : camera().endpoints()) topics.push_back(e.topic);
   EXPECT_EQ(topics,
@@ -81,7 +68,7 @@ TEST_F(StereoCameraComponentTest, CreatesExactlyTheTopicsItDescribesUnderItsPref
 
 TEST_F(StereoCameraComponentTest, SubscribesNoJointStatesWithoutCaptureOrientation) {
   build({{"capture_orientation", false}});
-  EXPECT_TRUE(mismatches().empty()) << joined(mismatches());
+  EXPECT_EQ(mismatches(), "");
   for (const Endpoint& e : camera().endpoints()) EXPECT_NE(e.topic, "joint_states");
   EXPECT_EQ(camera().endpoints().size(), 7u);
 }

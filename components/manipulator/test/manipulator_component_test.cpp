@@ -8,6 +8,7 @@
 
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
+#include "mavi/runtime/testing/component_harness.hpp"
 #include "mavi_msgs/msg/GripperCommand.hpp"
 #include "mavi_msgs/msg/GripperState.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
@@ -20,14 +21,8 @@ using namespace std::chrono_literals;
 class ManipulatorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    RuntimeOptions options;
-    options.enable_dds = false;
-    options.diagnostics_period = Duration(0);
-    options.clock = clock;
-    runtime = std::make_unique<Runtime>(options);
-    const auto& type = ComponentRegistry::instance().get("mavi::Manipulator");
-    runtime->add_component("mavi::Manipulator", "manipulator",
-                           Parameters(type.description.parameters, {}, "test"));
+    runtime = mavi::testing::in_process_runtime(clock);
+    mavi::testing::add_component(*runtime, "mavi::Manipulator", "manipulator");
     auto& ctx = runtime->create_context("test");
     gripper_command = ctx.create_publisher<mavi_msgs::msg::GripperCommand>("base_gripper/command",
                                                                            Qos::reliable(10));
@@ -38,18 +33,7 @@ class ManipulatorTest : public ::testing::Test {
   }
   void TearDown() override { runtime->stop(); }
 
-  void run_for(Duration d) {
-    const Time until = clock->now() + d;
-    while (clock->now() < until) {
-      clock->advance(1ms);
-      runtime->spin_some();
-    }
-  }
-  const ComponentContext& manipulator() const {
-    for (const ComponentContext* c : runtime->contexts())
-      if (c->name() == "manipulator") return *c;
-    throw std::logic_error("no manipulator context");
-  }
+  void run_for(Duration d) { mavi::testing::run_for(*runtime, *clock, d); }
 
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(Time(std::chrono::seconds(30)));
   std::unique_ptr<Runtime> runtime;
@@ -59,10 +43,9 @@ class ManipulatorTest : public ::testing::Test {
 };
 
 TEST_F(ManipulatorTest, CreatesExactlyTheEndpointsItsDescriptionDeclares) {
-  const std::vector<Endpoint> endpoints = manipulator().endpoints();
-  const auto wrong = endpoint_mismatches(
-      ComponentRegistry::instance().get("mavi::Manipulator").description, endpoints, true);
-  EXPECT_TRUE(wrong.empty()) << ::testing::PrintToString(wrong);
+  EXPECT_EQ(mavi::testing::endpoint_mismatches_of(*runtime, "manipulator"), "");
+  const std::vector<Endpoint> endpoints =
+      mavi::testing::context_of(*runtime, "manipulator").endpoints();
   std::vector<std::string> gripper_topics;
   for (const Endpoint& e : endpoints)
     if (e.declared.starts_with("<gripper>")) gripper_topics.push_back(e.topic);

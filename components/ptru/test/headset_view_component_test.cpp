@@ -14,6 +14,7 @@
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
+#include "mavi/runtime/testing/component_harness.hpp"
 #include "sensor_msgs/msg/CameraInfo.hpp"
 #include "sensor_msgs/msg/Image.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
@@ -47,19 +48,12 @@ Eigen::Isometry3d pose_of(const geometry_msgs::msg::TransformStamped& t) {
 class HeadsetViewTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    RuntimeOptions options;
-    options.enable_dds = false;
-    options.diagnostics_period = Duration(0);
-    options.clock = clock;
-    runtime = std::make_unique<Runtime>(options);
-    const auto& type = ComponentRegistry::instance().get("mavi::HeadsetView");
-    runtime->add_component("mavi::HeadsetView", "headset",
-                           Parameters(type.description.parameters,
-                                      {{"view_width", std::int64_t{16}},
-                                       {"view_height", std::int64_t{16}},
-                                       {"predictor", std::string("hold")},
-                                       {"urdf_file", std::string(MAVI_ROBOT_URDF)}},
-                                      "test"));
+    runtime = mavi::testing::in_process_runtime(clock);
+    mavi::testing::add_component(*runtime, "mavi::HeadsetView", "headset",
+                                 {{"view_width", std::int64_t{16}},
+                                  {"view_height", std::int64_t{16}},
+                                  {"predictor", std::string("hold")},
+                                  {"urdf_file", std::string(MAVI_ROBOT_URDF)}});
     auto& ctx = runtime->create_context("test");
     info = ctx.create_publisher<sensor_msgs::msg::CameraInfo>("stereo/left/camera_info",
                                                               Qos::sensor_data());
@@ -112,13 +106,7 @@ class HeadsetViewTest : public ::testing::Test {
       (is_right ? right : left)->publish(m);
     }
   }
-  void run_for(Duration d) {
-    const Time until = clock->now() + d;
-    while (clock->now() < until) {
-      clock->advance(1ms);
-      runtime->spin_some();
-    }
-  }
+  void run_for(Duration d) { mavi::testing::run_for(*runtime, *clock, d); }
 
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(Time(std::chrono::seconds(50)));
   std::unique_ptr<Runtime> runtime;
@@ -172,21 +160,15 @@ TEST_F(HeadsetViewTest, APictureInAFrameTheDescriptionLacksGivesItsViewNoFrame) 
 // Either way the pictures come (raw or JPEG), it creates the endpoints its description declares, no
 // other, and every port without a condition.
 TEST(HeadsetView, CreatesExactlyTheEndpointsItsDescriptionDeclares) {
-  const auto& type = ComponentRegistry::instance().get("mavi::HeadsetView");
   for (const bool compressed : {false, true}) {
-    RuntimeOptions options;
-    options.enable_dds = false;
-    Runtime runtime(options);
-    runtime.add_component(
-        "mavi::HeadsetView", "headset",
-        Parameters(type.description.parameters,
-                   {{"compressed", compressed}, {"urdf_file", std::string(MAVI_ROBOT_URDF)}},
-                   "test"));
-    ASSERT_EQ(runtime.contexts().size(), 1u);
-    const std::vector<Endpoint> endpoints = runtime.contexts()[0]->endpoints();
-    const auto wrong = endpoint_mismatches(type.description, endpoints, true);
-    EXPECT_TRUE(wrong.empty()) << "compressed " << compressed << ": "
-                               << ::testing::PrintToString(wrong);
+    const auto runtime = mavi::testing::in_process_runtime();
+    mavi::testing::add_component(
+        *runtime, "mavi::HeadsetView", "headset",
+        {{"compressed", compressed}, {"urdf_file", std::string(MAVI_ROBOT_URDF)}});
+    EXPECT_EQ(mavi::testing::endpoint_mismatches_of(*runtime, "headset"), "")
+        << "compressed " << compressed;
+    const std::vector<Endpoint> endpoints =
+        mavi::testing::context_of(*runtime, "headset").endpoints();
     std::size_t jpeg = 0;
     for (const Endpoint& e : endpoints) jpeg += e.topic.ends_with("/image_raw/compressed");
     EXPECT_EQ(jpeg, compressed ? 2u : 0u);

@@ -10,6 +10,7 @@
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
+#include "mavi/runtime/testing/component_harness.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "mavi_msgs/msg/PtruState.hpp"
 
@@ -23,15 +24,9 @@ class PtruTest : public ::testing::Test {
   // The parameters' defaults (params/sim.yaml gives it none), but a predictor that holds the last
   // sample, so that the command is the HMD's orientation itself.
   void SetUp() override {
-    RuntimeOptions options;
-    options.enable_dds = false;
-    options.diagnostics_period = Duration(0);
-    options.clock = clock;
-    runtime = std::make_unique<Runtime>(options);
-    const auto& type = ComponentRegistry::instance().get("mavi::Ptru");
-    runtime->add_component(
-        "mavi::Ptru", "ptru",
-        Parameters(type.description.parameters, {{"predictor", std::string("hold")}}, "test"));
+    runtime = mavi::testing::in_process_runtime(clock);
+    mavi::testing::add_component(*runtime, "mavi::Ptru", "ptru",
+                                 {{"predictor", std::string("hold")}});
     auto& ctx = runtime->create_context("test");
     hmd = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation",
                                                                       Qos::sensor_data());
@@ -54,13 +49,7 @@ class PtruTest : public ::testing::Test {
     m.quaternion().z(q.z());
     hmd->publish(m);
   }
-  void run_for(Duration d) {
-    const Time until = clock->now() + d;
-    while (clock->now() < until) {
-      clock->advance(1ms);
-      runtime->spin_some();
-    }
-  }
+  void run_for(Duration d) { mavi::testing::run_for(*runtime, *clock, d); }
 
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(Time(std::chrono::seconds(20)));
   std::unique_ptr<Runtime> runtime;
@@ -72,14 +61,8 @@ class PtruTest : public ::testing::Test {
 };
 
 TEST_F(PtruTest, CreatesExactlyTheEndpointsItsDescriptionDeclares) {
-  const ComponentContext* ptru = nullptr;
-  for (const ComponentContext* c : runtime->contexts())
-    if (c->name() == "ptru") ptru = c;
-  ASSERT_TRUE(ptru);
-  EXPECT_EQ(ptru->endpoints().size(), 5u);
-  const auto wrong = endpoint_mismatches(
-      ComponentRegistry::instance().get("mavi::Ptru").description, ptru->endpoints(), true);
-  EXPECT_TRUE(wrong.empty()) << ::testing::PrintToString(wrong);
+  EXPECT_EQ(mavi::testing::context_of(*runtime, "ptru").endpoints().size(), 5u);
+  EXPECT_EQ(mavi::testing::endpoint_mismatches_of(*runtime, "ptru"), "");
 }
 
 TEST_F(PtruTest, CommandsTheJointsOnlyWhileFollowingTheHmdAndReportsEveryCycle) {

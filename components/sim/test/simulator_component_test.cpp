@@ -12,6 +12,7 @@
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
+#include "mavi/runtime/testing/component_harness.hpp"
 #include "sensor_msgs/msg/Image.hpp"
 
 namespace mavi::sim {
@@ -19,20 +20,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) out += l + "\n";
-  return out;
-}
-
 class SimulatorComponentTest : public ::testing::Test {
  protected:
   void build(std::map<std::string, ParameterValue> values) {
-    RuntimeOptions options;
-    options.enable_dds = false;
-    options.diagnostics_period = Duration(0);
-    options.clock = clock;
-    runtime = std::make_unique<Runtime>(options);
+    runtime = mavi::testing::in_process_runtime(clock);
     const std::string pid = std::to_string(getpid());
     // Small cameras and no periodic output: these tests are about the endpoints.
     for (auto& [key, value] : std::map<std::string, ParameterValue>{
@@ -45,19 +36,13 @@ class SimulatorComponentTest : public ::testing::Test {
              {"line_timing", false}}) {
       values.emplace(key, value);
     }
-    runtime->add_component("mavi::Simulator", "sim",
-                           Parameters(type().description.parameters, values, "test"));
+    mavi::testing::add_component(*runtime, "mavi::Simulator", "sim", values);
   }
   void TearDown() override {
     if (runtime) runtime->stop();
   }
-  static const ComponentType& type() {
-    return ComponentRegistry::instance().get("mavi::Simulator");
-  }
-  const ComponentContext& sim() const { return *runtime->contexts().front(); }
-  std::vector<std::string> mismatches() const {
-    return endpoint_mismatches(type().description, sim().endpoints(), true);
-  }
+  const ComponentContext& sim() const { return mavi::testing::context_of(*runtime, "sim"); }
+  std::string mismatches() const { return mavi::testing::endpoint_mismatches_of(*runtime, "sim"); }
   std::vector<std::string> topics() const {
     std::vector<std::string> out;
     for (const Endpoint& e : sim().endpoints()) out.push_back(e.topic);
@@ -70,7 +55,7 @@ class SimulatorComponentTest : public ::testing::Test {
 
 TEST_F(SimulatorComponentTest, TheWholeWorldCreatesExactlyTheTopicsItDescribes) {
   build({});
-  EXPECT_TRUE(mismatches().empty()) << joined(mismatches());
+  EXPECT_EQ(mismatches(), "");
   EXPECT_EQ(topics(),
             (std::vector<std::string>{
                 "sim/ground_truth", "sim/arm_joints", "sim/tool_push", "stereo/left/image_raw",
@@ -81,14 +66,14 @@ TEST_F(SimulatorComponentTest, TheWholeWorldCreatesExactlyTheTopicsItDescribes) 
 
 TEST_F(SimulatorComponentTest, WithoutArmAndCamerasTheirTopicsAreNotCreated) {
   build({{"arm_file", std::string()}, {"camera_rate_hz", 0.0}});
-  EXPECT_TRUE(mismatches().empty()) << joined(mismatches());
+  EXPECT_EQ(mismatches(), "");
   EXPECT_EQ(topics(),
             (std::vector<std::string>{"sim/ground_truth", "sim/obstacle", "sim/snapshot"}));
 }
 
 TEST_F(SimulatorComponentTest, TheBusAloneHasNoTopics) {
   build({{"world", std::string()}});
-  EXPECT_TRUE(mismatches().empty()) << joined(mismatches());
+  EXPECT_EQ(mismatches(), "");
   EXPECT_TRUE(sim().endpoints().empty());
 }
 
