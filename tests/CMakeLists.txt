@@ -29,6 +29,8 @@ target_link_libraries(mavi_bench_dcm PRIVATE mavi_dcm_on_sim_bus mavi_cli)
 
 mavi_add_test(dcm_bus_cycle_test SOURCES dcm_bus_cycle_test.cpp LIBS mavi_simulated_bus mavi_dcm_protocol)
 target_compile_definitions(dcm_bus_cycle_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+mavi_add_test(dcm_bus_faults_test SOURCES dcm_bus_faults_test.cpp LIBS mavi_simulated_bus mavi_dcm_protocol)
+target_compile_definitions(dcm_bus_faults_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 mavi_add_test(dcm_integration_test SOURCES dcm_integration_test.cpp
   LIBS mavi_simulated_bus "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>")
