@@ -17,7 +17,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)  # OMPL's headers use it (ProjectionEval
 # itself, so the library alone is linked.
 set(MAVI_OMPL_LIBRARY ${OMPL_LIBRARIES})
 list(FILTER MAVI_OMPL_LIBRARY INCLUDE REGEX "libompl")
-add_library(mavi_planner_core STATIC src/distance_transform.cpp src/planning_map.cpp src/path_check.cpp
+add_library(mavi_planner_core STATIC src/distance_transform.cpp src/planning_map.cpp src/path_check.cpp src/path_blocking.cpp
   src/grid_reference.cpp src/planner.cpp src/ompl_run_scope.cpp src/footprint_checkers.cpp
   src/clearance_objective.cpp src/deterministic_prm_star.cpp src/guide_route.cpp src/guided_sampler.cpp src/path_relaxation.cpp
   src/steady_headings.cpp)
@@ -41,7 +41,7 @@ target_compile_options(mavi_bench_planner PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bench_planner PRIVATE mavi_planner_core mavi_planner_floor_plan mavi_cli)
 
 mavi_add_test(planner_test SOURCES test/distance_transform_test.cpp test/planning_map_test.cpp
-  test/grid_reference_test.cpp test/planner_test.cpp LIBS mavi_planner_core mavi_planner_floor_plan PROCESSORS 1)
+  test/grid_reference_test.cpp test/planner_test.cpp test/path_blocking_test.cpp LIBS mavi_planner_core mavi_planner_floor_plan PROCESSORS 1)
 
 # mavi::Navigator (link whole): goal_pose to cmd_vel/navigation.
 add_library(mavi_navigator STATIC component/navigator_component.cpp)

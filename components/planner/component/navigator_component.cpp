@@ -30,6 +30,7 @@
 #include "geometry_msgs/msg/PoseStamped.hpp"
 #include "geometry_msgs/msg/Twist.hpp"
 #include "mavi/geometry/msg_conversions.hpp"
+#include "mavi/planner/path_blocking.hpp"
 #include "mavi/planner/path_follower.hpp"
 #include "mavi/planner/planner.hpp"
 #include "mavi/planner/steady_headings.hpp"
@@ -519,53 +520,11 @@ void NavigatorComponent::publish_cmd(const Twist2D& t) {
 bool NavigatorComponent::path_blocked(const Pose2D& robot,
                                       std::vector<std::pair<double, double>>& hits) const {
   if (now_s() - scan_time_ > 0.5 || !follower_.active()) return false;
-  // The scan's returns in map, against the footprint (grown by the margin) at the path's poses
-  // ahead, every 10 cm; a return the base is about to touch anyway (within 0.1 m of it now) is the
-  // collision monitor's, not a new obstacle on the path.
-  const auto& path = follower_.path();
-  std::vector<Pose2D> ahead;
-  double s = 0, nearest = 1e18;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const double d = std::hypot(path[i].x - robot.x, path[i].y - robot.y);
-    if (d < nearest) nearest = d, start = i;
-  }
-  for (std::size_t i = start; i + 1 < path.size() && s < blocked_lookahead_m_; ++i) {
-    const double len = std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-    for (double f = 0; f < len; f += 0.1)
-      ahead.push_back(
-          {path[i].x + f / len * (path[i + 1].x - path[i].x),
-           path[i].y + f / len * (path[i + 1].y - path[i].y),
-           path[i].yaw + f / len * std::remainder(path[i + 1].yaw - path[i].yaw, 2 * M_PI)});
-    s += len;
-  }
-  const double hl = map_params_.footprint.length_m / 2 + map_params_.footprint.margin_m;
-  const double hw = map_params_.footprint.width_m / 2 + map_params_.footprint.margin_m;
-  const double cr = std::cos(robot.yaw), sr = std::sin(robot.yaw);
-  // A return on or next to an obstacle the map has is that obstacle (seen from a pose a few
-  // centimetres off): only returns two cells clear of the map's obstacles are new.
-  auto known = [&](double x, double y) {
-    const int ix = static_cast<int>(std::floor((x - goal_map_.origin_x) / goal_map_.resolution));
-    const int iy = static_cast<int>(std::floor((y - goal_map_.origin_y) / goal_map_.resolution));
-    for (int dy = -2; dy <= 2; ++dy)
-      for (int dx = -2; dx <= 2; ++dx) {
-        const int cx = ix + dx, cy = iy + dy;
-        if (cx < 0 || cy < 0 || cx >= goal_map_.width || cy >= goal_map_.height) return true;
-        if (goal_map_.data[static_cast<std::size_t>(cy) * goal_map_.width + cx] >= 50) return true;
-      }
-    return false;
-  };
-  for (const auto& [bx, by] : scan_points_) {
-    const double x = robot.x + cr * bx - sr * by, y = robot.y + sr * bx + cr * by;
-    if (known(x, y)) continue;
-    for (const Pose2D& p : ahead) {
-      const double dx = x - p.x, dy = y - p.y, c = std::cos(p.yaw), sn = std::sin(p.yaw);
-      if (std::abs(c * dx + sn * dy) <= hl && std::abs(-sn * dx + c * dy) <= hw) {
-        hits.emplace_back(x, y);
-        break;
-      }
-    }
-  }
+  PathBlockingParams p;
+  p.lookahead_m = blocked_lookahead_m_;
+  p.half_length = map_params_.footprint.length_m / 2 + map_params_.footprint.margin_m;
+  p.half_width = map_params_.footprint.width_m / 2 + map_params_.footprint.margin_m;
+  hits = returns_blocking_path(p, follower_.path(), robot, scan_points_, goal_map_);
   // One return alone is noise more often than an obstacle (a grazing beam at a door frame, a
   // mixed pixel): it takes three. The lidar's 1.8° steps put three on something 0.1 m wide from
   // 1.5 m, on a 5 cm chair leg from 0.8 m (nearer, the collision monitor has it anyway).
