@@ -16,7 +16,7 @@
 #include "mavi/dcm/bus_cycle.hpp"
 #include "mavi/robot/robot_description.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 
 inline const std::string kLayoutFile = std::string(MAVI_SOURCE_DIR) + "/params/robot_bus.yaml";
 inline const std::string kUrdfFile = std::string(MAVI_SOURCE_DIR) + "/params/mavi.urdf";
@@ -28,7 +28,7 @@ class BusCycleOnSimBus : public ::testing::Test {
     limits = mavi::dcm::joint_limits(layout, mavi::robot::RobotDescription::load(kUrdfFile));
     bus = mavi::sim::make_simulated_bus(kLayoutFile, {}, nullptr);
     link = "/tmp/mavi_bus_cycle_test_" + std::to_string(getpid());
-    server = std::make_unique<mavi::sim::PtyBusServer>(bus, link);
+    server = std::make_unique<mavi::sim::BusLineServer>(bus, link);
     resume();
     port = std::make_unique<mavi::serial::SerialPort>(link, layout.baud);
     master = std::make_unique<mavi::dcm::BusMaster>(*port);
@@ -94,7 +94,7 @@ class BusCycleOnSimBus : public ::testing::Test {
   mavi::dcm::JointLimitsByName limits;
   mavi::sim::SimulatedBus bus;
   std::string link;
-  std::unique_ptr<mavi::sim::PtyBusServer> server;
+  std::unique_ptr<mavi::sim::BusLineServer> server;
   std::atomic<bool> stop{false};
   std::thread thread;
   std::unique_ptr<mavi::serial::SerialPort> port;

@@ -223,7 +223,7 @@ TEST_F(BusCycleOnSimBus, ALinkThatStillDropsRepliesIsNotTakenForAReset) {
   resume();
   run(12);
   ASSERT_EQ(status(7).state, DeviceStatus::State::kMissing);
-  sim::PtyBusServer::Faults lossy;
+  sim::BusLineServer::Faults lossy;
   lossy.corrupt_fraction = 0.1;  // about three replies in four fail their CRC
   lossy.seed = 11;
   server->set_faults(lossy);
@@ -249,7 +249,7 @@ TEST_F(BusCycleOnSimBus,
   run(3);
   for (std::uint8_t id = 1; id <= 15; ++id) ASSERT_TRUE(status(id).fresh) << int(id);
   // Every reply now arrives 5 ms after the master has given up on it.
-  sim::PtyBusServer::Faults late;
+  sim::BusLineServer::Faults late;
   late.extra_delay =
       std::chrono::duration_cast<std::chrono::microseconds>(options.reply_timeout) + 5ms;
   server->set_faults(late);
@@ -295,7 +295,7 @@ TEST_F(BusCycleOnSimBus, CorruptedRepliesAreStaleNeverRepeated) {
     bus.device(id)->set_value("present_position", 1000 + 37 * id);
   resume();
   start_cycle();
-  sim::PtyBusServer::Faults faults;
+  sim::BusLineServer::Faults faults;
   faults.corrupt_fraction = 0.02;
   faults.seed = 3;
   server->set_faults(faults);

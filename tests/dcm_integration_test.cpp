@@ -19,7 +19,7 @@
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 #include "mavi_msgs/msg/ForceReadings.hpp"
 #include "mavi_msgs/msg/JointCommand.hpp"
 #include "realtime_priorities.hpp"
@@ -71,7 +71,7 @@ TEST(DcmIntegration, TenSecondsAtOneHundredHertzWithOnePercentCorruptionPublishN
     bus.device(50)->set_value("force_" + std::to_string(c), 250 * c - 900);
 
   const std::string link = "/tmp/mavi_dcm_integration_" + std::to_string(getpid());
-  sim::PtyBusServer server(bus, link);
+  sim::BusLineServer server(bus, link);
   server.set_faults({.corrupt_fraction = 0.01, .extra_delay = 0us, .seed = 11});
   std::atomic<bool> stop{false};
   std::thread serving([&] {
@@ -263,7 +263,7 @@ TEST(DcmIntegration, TheOperatorsTorqueOffHoldsWhenTheBusComesLater) {
   ask(false);                          // the operator: off
   std::this_thread::sleep_for(100ms);
   std::atomic<bool> stop{false};
-  std::optional<sim::PtyBusServer> server;
+  std::optional<sim::BusLineServer> server;
   server.emplace(bus, link);
   std::thread serving([&] { server->run(stop); });
   std::this_thread::sleep_for(1500ms);  // connected, the devices configured
@@ -285,7 +285,7 @@ TEST(DcmIntegration, TheOperatorsTorqueOffHoldsWhenTheBusComesLater) {
 bool torque_enabled_after_a_refused_change(bool on_at_start, int& messages) {
   sim::SimulatedBus bus = sim::make_simulated_bus(kLayoutFile, {}, nullptr);
   const std::string link = "/tmp/mavi_dcm_refused_" + std::to_string(getpid());
-  auto server = std::make_unique<sim::PtyBusServer>(bus, link);
+  auto server = std::make_unique<sim::BusLineServer>(bus, link);
   std::atomic<bool> stop{false};
   std::thread serving([&] { server->run(stop); });
   RuntimeOptions options;

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "mavi/dcm/bus_master.hpp"
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 
 namespace {
 
@@ -26,7 +26,7 @@ class DcmOnSimBus : public ::testing::Test {
   }
   void serve() {
     link = "/tmp/mavi_dcm_sim_test_" + std::to_string(getpid());
-    server = std::make_unique<sim::PtyBusServer>(bus, link);
+    server = std::make_unique<sim::BusLineServer>(bus, link);
     thread = std::thread([this] { server->run(stop); });
   }
   void TearDown() override {
@@ -44,7 +44,7 @@ class DcmOnSimBus : public ::testing::Test {
   dcm::BusLayout layout;
   sim::SimulatedBus bus;
   std::string link;
-  std::unique_ptr<sim::PtyBusServer> server;
+  std::unique_ptr<sim::BusLineServer> server;
   std::atomic<bool> stop{false};
   std::thread thread;
 };
@@ -84,7 +84,7 @@ TEST_F(DcmOnSimBus, AMissingServoIsReportedAndItsDataIsNeverInvented) {
 
 TEST_F(DcmOnSimBus, CorruptedRepliesAreDroppedNeverPassedOn) {
   serve();
-  sim::PtyBusServer::Faults faults;
+  sim::BusLineServer::Faults faults;
   faults.corrupt_fraction = 0.01;  // of reply bytes: about one reply in five is hit
   faults.seed = 7;
   server->set_faults(faults);

@@ -2,9 +2,11 @@
 add_library(mavi_simulated_bus STATIC
   src/bus_from_layout.cpp
   src/linked_pty.cpp
+  src/simulated_line.cpp
+  src/socket_line_end.cpp
   src/mecanum_plant.cpp
   src/occupancy_map.cpp
-  src/pty_bus_server.cpp
+  src/bus_line_server.cpp
   src/rplidar_emulator.cpp
   src/robot_body.cpp
   src/sensor_module_model.cpp
@@ -20,7 +22,7 @@ target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol mavi_lidar_protocol mavi_manipulator_core
   mavi_robot_description mavi_geometry PRIVATE yaml-cpp mavi_opencv)
 
-mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/pty_bus_server_test.cpp test/servo_model_test.cpp
+mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/bus_line_server_test.cpp test/servo_model_test.cpp
   test/world_test.cpp test/robot_body_test.cpp LIBS mavi_simulated_bus)
 target_compile_definitions(sim_bus_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

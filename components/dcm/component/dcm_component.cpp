@@ -227,6 +227,7 @@ bool DcmComponent::connect() {
     return false;
   }
   reported_port_problem_ = false;
+  for (const std::string& note : connection_->port.notes()) log().warn(port_path_ + ": " + note);
   BusCycle& bus = connection_->cycle;
   const BusBudget& budget = bus.full_layout_budget();
   const std::string figures = std::to_string(budget.bytes_to_devices + budget.bytes_from_devices) +

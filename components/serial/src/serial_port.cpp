@@ -6,32 +6,47 @@
 #include <poll.h>
 #include <sys/file.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
+#include "mavi/serial/socket_line.hpp"
+#include "serial_failure.hpp"
+
 namespace mavi::serial {
-namespace {
-
-[[noreturn]] void fail(const std::string& path, const std::string& what, int error) {
-  throw SerialError(path + ": " + what + ": " + std::strerror(error));
-}
-
-}  // namespace
 
 SerialPort::SerialPort(const std::string& path, std::uint32_t baud) : path_(path) {
-  fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd_ < 0) fail(path, "cannot open serial port", errno);
+  if (baud == 0) throw SerialError(path + ": baud rate 0");
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0 && S_ISSOCK(info.st_mode)) {
+    baud_ = baud;
+    connect_socket_line();
+    return;
+  }
+  open_tty();
   try {
-    if (!isatty(fd_)) throw SerialError(path + ": not a serial port (tty)");
+    set_baud(baud);
+    request_low_latency();
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
+}
+
+void SerialPort::open_tty() {
+  fd_ = ::open(path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) fail(path_, "cannot open serial port", errno);
+  try {
+    if (!isatty(fd_)) throw SerialError(path_ + ": not a serial port (tty)");
     if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       if (errno == EWOULDBLOCK)
-        throw SerialError(path + ": serial port is in use by another process");
-      fail(path, "flock", errno);
+        throw SerialError(path_ + ": serial port is in use by another process");
+      fail(path_, "flock", errno);
     }
-    if (ioctl(fd_, TIOCEXCL) != 0) fail(path, "TIOCEXCL", errno);
-    set_baud(baud);
+    if (ioctl(fd_, TIOCEXCL) != 0) fail(path_, "TIOCEXCL", errno);
   } catch (...) {
     ::close(fd_);
     throw;
@@ -43,12 +58,23 @@ SerialPort::~SerialPort() {
 }
 
 SerialPort::SerialPort(SerialPort&& other) noexcept
-    : path_(std::move(other.path_)), fd_(other.fd_), baud_(other.baud_) {
+    : path_(std::move(other.path_)),
+      fd_(other.fd_),
+      baud_(other.baud_),
+      socket_(other.socket_),
+      pending_(std::move(other.pending_)),
+      pending_at_(other.pending_at_),
+      notes_(std::move(other.notes_)) {
   other.fd_ = -1;
 }
 
 void SerialPort::set_baud(std::uint32_t baud) {
   if (baud == 0) throw SerialError(path_ + ": baud rate 0");
+  if (socket_) {
+    send_socket_record(socket_line::settings_record(baud));
+    baud_ = baud;
+    return;
+  }
   termios2 tio{};
   if (ioctl(fd_, TCGETS2, &tio) != 0) fail(path_, "TCGETS2", errno);
   // Raw 8N1: no line discipline, no flow control, no translation, reads return what is there.
@@ -68,6 +94,16 @@ void SerialPort::set_baud(std::uint32_t baud) {
 }
 
 void SerialPort::write_all(std::span<const std::uint8_t> bytes) {
+  if (socket_) {
+    std::uint8_t record[socket_line::kMaxRecord];
+    record[0] = static_cast<std::uint8_t>(socket_line::Record::kBytes);
+    for (std::size_t at = 0; at < bytes.size(); at += socket_line::kMaxPayload) {
+      const std::size_t n = std::min(socket_line::kMaxPayload, bytes.size() - at);
+      std::memcpy(record + 1, bytes.data() + at, n);
+      send_socket_record(std::span(record, n + 1));
+    }
+    return;
+  }
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
@@ -85,6 +121,7 @@ void SerialPort::write_all(std::span<const std::uint8_t> bytes) {
 std::size_t SerialPort::read_some(std::span<std::uint8_t> buffer,
                                   std::chrono::microseconds timeout) {
   if (buffer.empty()) return 0;
+  if (socket_) return read_socket_line(buffer, timeout);
   pollfd p{fd_, POLLIN, 0};
   const timespec ts{static_cast<time_t>(timeout.count() / 1'000'000),
                     static_cast<long>(timeout.count() % 1'000'000) * 1000};
@@ -112,6 +149,12 @@ std::size_t SerialPort::read_some(std::span<std::uint8_t> buffer,
   return static_cast<std::size_t>(n);
 }
 
-void SerialPort::flush_input() { ioctl(fd_, TCFLSH, TCIFLUSH); }
+void SerialPort::flush_input() {
+  if (socket_) {
+    flush_socket_line();
+    return;
+  }
+  ioctl(fd_, TCFLSH, TCIFLUSH);
+}
 
 }  // namespace mavi::serial

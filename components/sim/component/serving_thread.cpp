@@ -8,7 +8,7 @@
 
 namespace mavi::sim {
 
-std::thread start_serving(PtyBusServer& server, const std::atomic<bool>& stop,
+std::thread start_serving(BusLineServer& server, const std::atomic<bool>& stop,
                           int realtime_priority, const Logger& log) {
   return std::thread([&server, &stop, realtime_priority, &log] {
     pthread_setname_np(pthread_self(), "sim_bus");

@@ -5,11 +5,11 @@
 #include <thread>
 
 #include "mavi/runtime/logger.hpp"
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 
 namespace mavi::sim {
 
-std::thread start_serving(PtyBusServer& server, const std::atomic<bool>& stop,
+std::thread start_serving(BusLineServer& server, const std::atomic<bool>& stop,
                           int realtime_priority, const Logger& log);
 
 }  // namespace mavi::sim

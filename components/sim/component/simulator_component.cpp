@@ -68,8 +68,8 @@ const auto kSnapshot = subscribes<std_msgs::msg::String>(
 ComponentDescription SimulatorComponent::describe() {
   ComponentDescription d;
   d.summary =
-      "the simulated MAVI: its Dynamixel bus behind a pty (1 Mbps line timing) and the robot in "
-      "its world";
+      "the simulated MAVI: its Dynamixel bus on a simulated serial line (1 Mbps line timing) and "
+      "the robot in its world";
   d.parameters
       .declare("bus_file", "robot_bus.yaml",
                {.description = "bus layout (params/ is searched after the working directory)"})
@@ -77,7 +77,13 @@ ComponentDescription SimulatorComponent::describe() {
                {.description = "robot description: the simulated body (wheels, footprint, sensor "
                                "mounts, head, cameras, arm)"})
       .declare("link", "/tmp/mavi_bus",
-               {.description = "symlink to the pty's slave side: the DCM's `port`"})
+               {.description = "where the bus's serial line is served: the DCM's `port`"})
+      .declare("line", "socket",
+               {.description = "the kind of the serial lines (the bus's and the lidar's): a Unix "
+                               "socket, whose timing only the serving thread sets, or a pty (for "
+                               "tools that need a tty; its bytes wait for a normal-priority "
+                               "kernel worker, so replies come late on a busy machine)",
+                .choices = {"socket", "pty"}})
       .declare("corrupt_fraction", 0.0,
                {.description = "probability that a reply byte is corrupted", .min = 0, .max = 1})
       .declare(
@@ -116,7 +122,8 @@ ComponentDescription SimulatorComponent::describe() {
           "slip_correlation_s", 0.2,
           {.unit = "s", .description = "how long a slip factor holds", .min = 0.001, .max = 10})
       .declare("lidar_link", "/tmp/mavi_lidar",
-               {.description = "symlink to the simulated RPLIDAR's pty (empty: no lidar)"})
+               {.description = "where the simulated RPLIDAR's serial line is served (empty: no "
+                               "lidar)"})
       .declare("lidar_scan_hz", 10.0,
                {.unit = "Hz",
                 .description = "rotation rate of the simulated lidar",
@@ -183,6 +190,7 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       find_params_file(params().get<std::string>("bus_file"), "bus_file");
   std::uint32_t baud = 0;
   bus_ = make_simulated_bus(layout_file, faults_at_start(params()), &baud);
+  const LineKind line_kind = *line_kind_from_name(params().get<std::string>("line"));  // choices
   if (const std::string world = params().get<std::string>("world"); !world.empty()) {
     const auto start = params().get<std::vector<double>>("start_pose");
     if (start.size() != 3)
@@ -237,7 +245,7 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       lidar.seed = options.seed + 1;
       lidar_ = std::make_unique<RplidarEmulator>(
           world_->map(), [this] { return world_->snapshot().pose; }, LidarMount{m.x, m.y, m.yaw},
-          lidar, lidar_link);
+          lidar, lidar_link, line_kind);
     }
     if (const double rate = params().get<double>("camera_rate_hz"); rate > 0) {
       CameraModel camera;
@@ -288,8 +296,9 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
       context.create_timer(from_seconds(period), [this] { log_status(); });
     }
   }
-  server_ = std::make_unique<PtyBusServer>(bus_, params().get<std::string>("link"), baud);
-  PtyBusServer::Faults faults;
+  server_ =
+      std::make_unique<BusLineServer>(bus_, params().get<std::string>("link"), baud, line_kind);
+  BusLineServer::Faults faults;
   faults.corrupt_fraction = params().get<double>("corrupt_fraction");
   faults.extra_delay = std::chrono::microseconds(params().get<std::int64_t>("reply_delay_us"));
   faults.seed = static_cast<std::uint64_t>(params().get<std::int64_t>("seed"));
@@ -302,7 +311,7 @@ SimulatorComponent::SimulatorComponent(ComponentContext& context) : Component(co
     context.create_timer(std::chrono::milliseconds(1),
                          [this] { server_->step(std::chrono::milliseconds(1)); });
   }
-  log().info("serving the bus on " + server_->link_path() + " -> " + server_->slave_path() +
+  log().info("serving the bus on " + server_->link_path() + " (" + server_->device() + ")" +
              (world_ ? ", world " + params().get<std::string>("world") : ", no world") +
              (lidar_ ? ", lidar on " + lidar_->link_path() : ""));
 }

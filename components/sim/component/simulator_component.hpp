@@ -33,7 +33,7 @@
 #include "geometry_msgs/msg/WrenchStamped.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/registry.hpp"
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 #include "mavi/sim/rplidar_emulator.hpp"
 #include "mavi/sim/sim_world.hpp"
 #include "mavi/sim/simulated_bus.hpp"
@@ -64,7 +64,7 @@ class SimulatorComponent : public Component {
 
   SimulatedBus bus_;
   std::unique_ptr<SimWorld> world_;  // null: the bus alone
-  std::unique_ptr<PtyBusServer> server_;
+  std::unique_ptr<BusLineServer> server_;
   std::unique_ptr<RplidarEmulator> lidar_;  // null without a world or a lidar link
   std::atomic<bool> stop_{false};
   std::thread thread_;

@@ -11,28 +11,28 @@ using Clock = std::chrono::steady_clock;
 using namespace lidar;
 
 RplidarEmulator::RplidarEmulator(const OccupancyMap& map, PoseSource pose, LidarMount mount,
-                                 RplidarOptions options, std::string link)
+                                 RplidarOptions options, std::string link, LineKind line)
     : map_(map),
       pose_(std::move(pose)),
       mount_(mount),
       options_(options),
-      pty_(std::move(link), options.baud),
+      line_(open_simulated_line(line, std::move(link), options.baud)),
       rng_(options.seed) {}
 
 void RplidarEmulator::inject_garbage(std::size_t bytes) { garbage_pending_ += bytes; }
 void RplidarEmulator::power_cycle() { power_cycle_pending_ = true; }
 
 void RplidarEmulator::send(std::span<const std::uint8_t> bytes) {
-  const std::uint32_t baud = pty_.line_baud();
+  const std::uint32_t baud = line_->line_baud();
   if (std::fabs(static_cast<double>(baud) - options_.baud) > 0.03 * options_.baud) {
     // A UART at the wrong rate reads other bytes than were sent.
     std::vector<std::uint8_t> garbled(bytes.size());
     std::uniform_int_distribution<int> byte(0, 255);
     for (auto& b : garbled) b = static_cast<std::uint8_t>(byte(rng_));
-    pty_.write_all(garbled);
+    line_->write_all(garbled);
     return;
   }
-  pty_.write_all(bytes);
+  line_->write_all(bytes);
 }
 
 void RplidarEmulator::print_banner() {
@@ -114,7 +114,7 @@ void RplidarEmulator::run(const std::atomic<bool>& stop) {
   const double step_q6 = 360.0 * 64 * options_.scan_hz * options_.sample_us * 1e-6;
   std::uint8_t buffer[256];
   while (!stop.load()) {
-    const std::size_t n = pty_.read_some(buffer, std::chrono::milliseconds(1));
+    const std::size_t n = line_->read_some(buffer, std::chrono::milliseconds(1));
     const auto now = Clock::now();
     requests_.feed(std::span(buffer, n));
     while (auto r = requests_.next()) handle(*r, now);
@@ -126,7 +126,7 @@ void RplidarEmulator::run(const std::atomic<bool>& stop) {
       std::vector<std::uint8_t> junk(g);
       std::uniform_int_distribution<int> byte(0, 255);
       for (auto& b : junk) b = static_cast<std::uint8_t>(byte(rng_));
-      pty_.write_all(junk);
+      line_->write_all(junk);
     }
     if (!scanning_) continue;
     // The samples whose time has come, as the line delivers them: one every sample_us.

@@ -1,7 +1,8 @@
-// mavi_sim_bus --bus params/robot_bus.yaml --link <path>
+// mavi_sim_bus --bus params/robot_bus.yaml --link <path> [--line socket|pty]
 //
-// Plays every device of the bus layout behind a pseudo-terminal linked at <path>, so that the DCM
-// (or any Protocol 2.0 master) opens <path> as it would /dev/ttyUSB0. Runs until SIGINT/SIGTERM.
+// Plays every device of the bus layout on a simulated serial line at <path> (a Unix socket, or a
+// pseudo-terminal linked there), so that the DCM (or any Protocol 2.0 master) opens <path> as it
+// would /dev/ttyUSB0. Runs until SIGINT/SIGTERM.
 // Faults: --corrupt FRACTION (of reply bytes), --delay-us N (before every reply), --remove ID
 // (repeatable), --hardware-error ID:BITS (e.g. 5:32 = overload), --seed S.
 // Exit codes: 0 clean stop, 2 bad command line or layout.
@@ -16,7 +17,7 @@
 
 #include "mavi/cli/cli.hpp"
 #include "mavi/sim/bus_from_layout.hpp"
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 
 namespace {
 
@@ -38,18 +39,22 @@ std::optional<std::pair<std::uint8_t, std::uint8_t>> hardware_error(const std::s
 
 int main(int argc, char** argv) {
   using mavi::cli::Interval;
-  std::string bus_file, link;
-  mavi::sim::PtyBusServer::Faults faults;
+  std::string bus_file, link, line = "socket";
+  mavi::sim::BusLineServer::Faults faults;
   std::vector<int> removed;
   std::vector<std::string> hardware_errors;
   long delay_us = 0;
   CLI::App app(
-      "Plays every device of a bus layout behind a pseudo-terminal linked at a path, so that the "
-      "DCM (or any Protocol 2.0 master) opens it as it would /dev/ttyUSB0. Runs until SIGINT or "
-      "SIGTERM. Exit codes: 0 clean stop, 2 bad command line or layout.",
+      "Plays every device of a bus layout on a simulated serial line at a path (a Unix socket, or "
+      "a pseudo-terminal linked there), so that the DCM (or any Protocol 2.0 master) opens it as "
+      "it would /dev/ttyUSB0. Runs until SIGINT or SIGTERM. Exit codes: 0 clean stop, 2 bad "
+      "command line or layout.",
       "mavi_sim_bus");
   app.add_option("--bus", bus_file, "the bus layout (params/robot_bus.yaml)")->required();
-  app.add_option("--link", link, "the path to link the pty at")->required();
+  app.add_option("--link", link, "the path to serve the line at")->required();
+  app.add_option("--line", line,
+                 "socket (timed by this program alone) or pty (for tools that need a tty)")
+      ->check(CLI::IsMember({"socket", "pty"}));
   mavi::cli::add_number(app, "--corrupt", faults.corrupt_fraction, Interval::closed(0, 1),
                         "the fraction of reply bytes to corrupt");
   mavi::cli::add_number(app, "--delay-us", delay_us, Interval::closed(0, 1'000'000),
@@ -88,10 +93,10 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   try {
-    mavi::sim::PtyBusServer server(bus, link, baud);
+    mavi::sim::BusLineServer server(bus, link, baud, *mavi::sim::line_kind_from_name(line));
     server.set_faults(faults);
-    std::printf("mavi_sim_bus: serving the devices of %s on %s -> %s\n", bus_file.c_str(),
-                link.c_str(), server.slave_path().c_str());
+    std::printf("mavi_sim_bus: serving the devices of %s on %s (%s)\n", bus_file.c_str(),
+                link.c_str(), server.device().c_str());
     std::fflush(stdout);
     server.run(g_stop);
     std::printf("mavi_sim_bus: %llu instructions, %llu replies, %llu CRC errors\n",

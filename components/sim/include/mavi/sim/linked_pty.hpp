@@ -10,27 +10,27 @@
 #include <span>
 #include <string>
 
+#include "mavi/sim/simulated_line.hpp"
+
 namespace mavi::sim {
 
-class LinkedPty {
+class LinkedPty : public SimulatedLine {
  public:
   // Opens the pty; if `link_path` is not empty, (re)creates a symlink there to the slave side.
   // Throws std::runtime_error naming what failed.
   LinkedPty(std::string link_path, std::uint32_t default_baud);
-  ~LinkedPty();
+  ~LinkedPty() override;
   LinkedPty(const LinkedPty&) = delete;
   LinkedPty& operator=(const LinkedPty&) = delete;
 
   const std::string& slave_path() const { return slave_path_; }
-  const std::string& link_path() const { return link_path_; }
-  std::uint32_t line_baud() const;  // as the driver set it, else the default
+  const std::string& link_path() const override { return link_path_; }
+  std::string device() const override { return "pty " + slave_path_; }
+  std::uint32_t line_baud() const override;
 
-  // What the driver wrote, waiting up to `timeout` for it (0 bytes on timeout).
-  std::size_t read_some(std::span<std::uint8_t> buffer, std::chrono::microseconds timeout);
-  // Writes every byte to the driver; false if it cannot (the pty is gone).
-  bool write_all(std::span<const std::uint8_t> bytes);
-  // Drops what the driver wrote and was not read yet.
-  void flush_input();
+  std::size_t read_some(std::span<std::uint8_t> buffer, std::chrono::microseconds timeout) override;
+  bool write_all(std::span<const std::uint8_t> bytes) override;
+  void flush_input() override;
 
  private:
   std::string link_path_;

@@ -1,8 +1,8 @@
 #pragma once
-// A simulated RPLIDAR A2 behind a pseudo-terminal: it speaks the device's serial protocol
-// (components/lidar/include/mavi/lidar/rplidar_protocol.hpp) to whatever opens the link — the
-// lidar driver, or SLAMTEC's own tools — and measures the simulated world from the robot's true
-// pose.
+// A simulated RPLIDAR A2 behind a simulated serial line (simulated_line.hpp): it speaks the
+// device's serial protocol (components/lidar/include/mavi/lidar/rplidar_protocol.hpp) to whatever
+// opens the link — the lidar driver, or SLAMTEC's own tools — and measures the simulated world from
+// the robot's true pose.
 //
 // Figures. The A2M8 reaches 8000 samples/s only in its express ("boost") modes, whose compressed
 // packets fit a 115200 baud line; the standard SCAN this emulator speaks sends 5 bytes (50 bits on
@@ -23,9 +23,9 @@
 #include <string>
 
 #include "mavi/lidar/rplidar_protocol.hpp"
-#include "mavi/sim/linked_pty.hpp"
 #include "mavi/sim/mecanum_plant.hpp"
 #include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/simulated_line.hpp"
 
 namespace mavi::sim {
 
@@ -48,7 +48,7 @@ class RplidarEmulator {
  public:
   using PoseSource = std::function<Pose2D()>;  // the robot's true pose, thread-safe
   RplidarEmulator(const OccupancyMap& map, PoseSource pose, LidarMount mount,
-                  RplidarOptions options, std::string link);
+                  RplidarOptions options, std::string link, LineKind line = LineKind::kSocket);
 
   // Serves until `stop`: answers requests, streams samples while scanning.
   void run(const std::atomic<bool>& stop);
@@ -58,7 +58,7 @@ class RplidarEmulator {
   void inject_garbage(std::size_t bytes);
   void power_cycle();
 
-  const std::string& link_path() const { return pty_.link_path(); }
+  const std::string& link_path() const { return line_->link_path(); }
   std::uint64_t samples_sent() const { return samples_sent_; }
   bool scanning() const { return scanning_; }
 
@@ -72,7 +72,7 @@ class RplidarEmulator {
   PoseSource pose_;
   LidarMount mount_;
   RplidarOptions options_;
-  LinkedPty pty_;
+  std::unique_ptr<SimulatedLine> line_;
   lidar::RequestDecoder requests_;
   std::mt19937_64 rng_;
   std::atomic<bool> scanning_{false};

@@ -1,4 +1,4 @@
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 
 #include <sys/prctl.h>
 
@@ -14,18 +14,21 @@ using dcm::line_time;  // 8N1: a start bit, 8 data bits and a stop bit per byte
 
 }  // namespace
 
-PtyBusServer::PtyBusServer(SimulatedBus& bus, std::string link_path, std::uint32_t default_baud)
-    : bus_(bus), pty_(std::move(link_path), default_baud), decoder_(1 << 12) {}
+BusLineServer::BusLineServer(SimulatedBus& bus, std::string link_path, std::uint32_t default_baud,
+                             LineKind kind)
+    : bus_(bus),
+      line_(open_simulated_line(kind, std::move(link_path), default_baud)),
+      decoder_(1 << 12) {}
 
-PtyBusServer::~PtyBusServer() = default;
+BusLineServer::~BusLineServer() = default;
 
-void PtyBusServer::set_faults(const Faults& faults) {
+void BusLineServer::set_faults(const Faults& faults) {
   std::lock_guard<std::mutex> lock(faults_mutex_);
   faults_ = faults;
   rng_.seed(faults.seed);
 }
 
-void PtyBusServer::run(const std::atomic<bool>& stop) {
+void BusLineServer::run(const std::atomic<bool>& stop) {
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // reply times to the µs, not the default 50 µs
   auto last = Clock::now();
   while (!stop.load()) {
@@ -36,15 +39,15 @@ void PtyBusServer::run(const std::atomic<bool>& stop) {
   }
 }
 
-void PtyBusServer::step(std::chrono::nanoseconds dt) {
+void BusLineServer::step(std::chrono::nanoseconds dt) {
   std::lock_guard<std::mutex> lock(bus_mutex_);
   bus_.step(dt);
   if (on_step_) on_step_(dt);
 }
 
-std::size_t PtyBusServer::serve_once(std::chrono::microseconds timeout) {
+std::size_t BusLineServer::serve_once(std::chrono::microseconds timeout) {
   std::uint8_t buffer[4096];
-  const std::size_t n = pty_.read_some(buffer, timeout);
+  const std::size_t n = line_->read_some(buffer, timeout);
   if (n == 0) return 0;
   const auto received = Clock::now();
   stats_.bytes_in += n;
@@ -68,7 +71,7 @@ std::size_t PtyBusServer::serve_once(std::chrono::microseconds timeout) {
   return handled;
 }
 
-void PtyBusServer::answer(const dcm::Packet& instruction, Clock::time_point received) {
+void BusLineServer::answer(const dcm::Packet& instruction, Clock::time_point received) {
   std::vector<dcm::Packet> replies;
   {
     std::lock_guard<std::mutex> lock(bus_mutex_);
@@ -77,14 +80,14 @@ void PtyBusServer::answer(const dcm::Packet& instruction, Clock::time_point rece
   write_on_line(dcm::encode(instruction).size(), replies, received);
 }
 
-void PtyBusServer::send_reply(const dcm::Packet& reply, Clock::time_point received) {
+void BusLineServer::send_reply(const dcm::Packet& reply, Clock::time_point received) {
   write_on_line(0, {reply}, received);
 }
 
-void PtyBusServer::write_on_line(std::size_t instruction_bytes,
-                                 const std::vector<dcm::Packet>& replies,
-                                 Clock::time_point received) {
-  const std::uint32_t baud = pty_.line_baud();
+void BusLineServer::write_on_line(std::size_t instruction_bytes,
+                                  const std::vector<dcm::Packet>& replies,
+                                  Clock::time_point received) {
+  const std::uint32_t baud = line_->line_baud();
   std::unique_lock<std::mutex> faults_lock(faults_mutex_);
   const Faults faults = faults_;
   // The instruction had to cross the line before any device could start answering, and it could
@@ -110,7 +113,7 @@ void PtyBusServer::write_on_line(std::size_t instruction_bytes,
     line_free += delay + faults.extra_delay + line_time(wire.size(), baud);
     faults_lock.unlock();
     if (line_timing_) std::this_thread::sleep_until(line_free);
-    if (!pty_.write_all(wire))
+    if (!line_->write_all(wire))
       return;  // the master went away mid-reply; the next instruction starts afresh
     ++stats_.replies;
     stats_.bytes_out += wire.size();

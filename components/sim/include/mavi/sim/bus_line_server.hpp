@@ -1,14 +1,17 @@
 #pragma once
-// Serves a SimulatedBus on a pseudo-terminal, so that a Protocol 2.0 master — the DCM, or any other
-// program — talks to it through a serial port exactly as to real hardware.
+// Serves a SimulatedBus on a simulated serial line (simulated_line.hpp: a Unix socket by default,
+// or a pseudo-terminal), so that a Protocol 2.0 master — the DCM, or any other program — talks to
+// it through a serial port exactly as to real hardware.
 //
-// Line timing: a pty moves bytes at once, a 1 Mbps line does not. Each reply is written when it
-// would have finished arriving on the real line: the instruction's own transmission, then for each
-// reply in order the device's Return Delay Time (2 µs units) and the reply's bytes, 10 bits each
-// (8N1) at the baud rate the master set on its side of the pty. The master therefore sees the cycle
-// times real hardware would give.
+// Line timing: a socket or a pty moves bytes at once, a 1 Mbps line does not. Each reply is written
+// when it would have finished arriving on the real line: the instruction's own transmission, then
+// for each reply in order the device's Return Delay Time (2 µs units) and the reply's bytes, 10
+// bits each (8N1) at the baud rate the master set on its side of the line. The master therefore
+// sees the cycle times real hardware would give, provided the serving thread runs when it should:
+// give it a real-time priority (the simulator's `realtime_priority`) and the socket line, whose
+// timing depends on nothing else.
 //
-// The pty (linked_pty.hpp) survives the master closing and reopening the port.
+// The line survives the master closing and reopening the port.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -19,12 +22,12 @@
 #include <string>
 
 #include "mavi/dcm/decoder.hpp"
-#include "mavi/sim/linked_pty.hpp"
 #include "mavi/sim/simulated_bus.hpp"
+#include "mavi/sim/simulated_line.hpp"
 
 namespace mavi::sim {
 
-class PtyBusServer {
+class BusLineServer {
  public:
   struct Stats {
     std::uint64_t instructions = 0;
@@ -33,14 +36,15 @@ class PtyBusServer {
     std::uint64_t bytes_out = 0;
   };
 
-  // Opens the pty; if `link_path` is not empty, (re)creates a symlink there to the slave.
-  PtyBusServer(SimulatedBus& bus, std::string link_path, std::uint32_t default_baud = 1'000'000);
-  ~PtyBusServer();
-  PtyBusServer(const PtyBusServer&) = delete;
-  PtyBusServer& operator=(const PtyBusServer&) = delete;
+  // Opens the line at `link_path`, replacing what is there.
+  BusLineServer(SimulatedBus& bus, std::string link_path, std::uint32_t default_baud = 1'000'000,
+                LineKind kind = LineKind::kSocket);
+  ~BusLineServer();
+  BusLineServer(const BusLineServer&) = delete;
+  BusLineServer& operator=(const BusLineServer&) = delete;
 
-  const std::string& slave_path() const { return pty_.slave_path(); }
-  const std::string& link_path() const { return pty_.link_path(); }
+  const std::string& link_path() const { return line_->link_path(); }
+  std::string device() const { return line_->device(); }
 
   // Faults to inject into what the devices send (seeded, so a run can be repeated).
   struct Faults {
@@ -81,7 +85,7 @@ class PtyBusServer {
   std::function<void(std::chrono::nanoseconds)> on_step_;
   std::atomic<bool> external_stepping_{false};
   std::atomic<bool> line_timing_{true};
-  LinkedPty pty_;
+  std::unique_ptr<SimulatedLine> line_;
   dcm::PacketDecoder decoder_;
   Stats stats_;
   std::mutex faults_mutex_;

@@ -1,24 +1,32 @@
-// A Protocol 2.0 master on a real serial-port path talks to the simulated bus through a pty.
+// A Protocol 2.0 master on a real serial-port path talks to the simulated bus through each kind
+// of simulated line (a Unix socket, a pty): the same bytes and the same line timing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "mavi/serial/serial_port.hpp"
-#include "mavi/sim/pty_bus_server.hpp"
+#include "mavi/sim/bus_line_server.hpp"
 
 namespace mavi::sim {
+
+void PrintTo(LineKind kind, std::ostream* os) {
+  *os << (kind == LineKind::kSocket ? "socket" : "pty");
+}
+
 namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-class PtyBus : public ::testing::Test {
+class LineBus : public ::testing::TestWithParam<LineKind> {
  protected:
   void SetUp() override {
     for (std::uint8_t id : {1, 2, 3}) bus.add(SimulatedDevice(dcm::mx106(), id));
     link = "/tmp/mavi_sim_bus_test_" + std::to_string(getpid());
-    server = std::make_unique<PtyBusServer>(bus, link);
+    server = std::make_unique<BusLineServer>(bus, link, 1'000'000, GetParam());
     thread = std::thread([this] { server->run(stop); });
   }
   void TearDown() override {
@@ -44,12 +52,12 @@ class PtyBus : public ::testing::Test {
 
   SimulatedBus bus;
   std::string link;
-  std::unique_ptr<PtyBusServer> server;
+  std::unique_ptr<BusLineServer> server;
   std::atomic<bool> stop{false};
   std::thread thread;
 };
 
-TEST_F(PtyBus, PingReadWriteAndSyncReadThroughTheLinkedPath) {
+TEST_P(LineBus, PingReadWriteAndSyncReadThroughTheLinkedPath) {
   serial::SerialPort port(link, 1'000'000);
   auto r = transact(port, dcm::ping(2), 1);
   ASSERT_EQ(r.size(), 1u);
@@ -67,7 +75,7 @@ TEST_F(PtyBus, PingReadWriteAndSyncReadThroughTheLinkedPath) {
   EXPECT_EQ(r[1].id, 1);
 }
 
-TEST_F(PtyBus, RepliesTakeTheTimeOfARealLine) {
+TEST_P(LineBus, RepliesTakeTheTimeOfARealLine) {
   serial::SerialPort port(link, 1'000'000);
   transact(port, dcm::ping(1), 1);  // warm up
   // Ping (10 bytes) + reply (14 bytes) at 1 Mbps = 240 µs, plus the 500 µs default return delay.
@@ -83,7 +91,7 @@ TEST_F(PtyBus, RepliesTakeTheTimeOfARealLine) {
   EXPECT_GE(Clock::now() - start_slow, 4666us);
 }
 
-TEST_F(PtyBus, InstructionsWrittenBackToBackQueueOnTheLine) {
+TEST_P(LineBus, InstructionsWrittenBackToBackQueueOnTheLine) {
   serial::SerialPort port(link, 1'000'000);
   for (std::uint8_t id : {1, 2, 3})
     transact(port, dcm::write(id, 9, std::vector<std::uint8_t>{0}), 1);  // return delay 0
@@ -99,7 +107,7 @@ TEST_F(PtyBus, InstructionsWrittenBackToBackQueueOnTheLine) {
   EXPECT_GE(Clock::now() - start, std::chrono::microseconds(10 * sync_write.size() * 10 + 240));
 }
 
-TEST_F(PtyBus, SurvivesTheMasterClosingAndReopening) {
+TEST_P(LineBus, SurvivesTheMasterClosingAndReopening) {
   {
     serial::SerialPort port(link, 1'000'000);
     ASSERT_EQ(transact(port, dcm::ping(1), 1).size(), 1u);
@@ -111,7 +119,7 @@ TEST_F(PtyBus, SurvivesTheMasterClosingAndReopening) {
   EXPECT_EQ(server->stats().instructions, 2u);
 }
 
-TEST_F(PtyBus, ACorruptedInstructionIsAnsweredWithACrcError) {
+TEST_P(LineBus, ACorruptedInstructionIsAnsweredWithACrcError) {
   serial::SerialPort port(link, 1'000'000);
   auto wire = dcm::encode(dcm::ping(1));
   wire[8] ^= 0x40;  // the CRC no longer matches
@@ -134,7 +142,7 @@ TEST_F(PtyBus, ACorruptedInstructionIsAnsweredWithACrcError) {
 namespace mavi::sim {
 namespace {
 
-TEST_F(PtyBus, ServosMoveBetweenInstructions) {
+TEST_P(LineBus, ServosMoveBetweenInstructions) {
   serial::SerialPort port(link, 1'000'000);
   std::vector<std::uint8_t> one = {1}, velocity;
   dcm::put_le(velocity, 100, 4);
@@ -150,9 +158,9 @@ TEST_F(PtyBus, ServosMoveBetweenInstructions) {
   EXPECT_GT(dcm::get_le(data, 4, 4), 2048u + 200u) << "and the encoder counts";
 }
 
-TEST_F(PtyBus, InjectedFaultsCorruptAndDelayReplies) {
+TEST_P(LineBus, InjectedFaultsCorruptAndDelayReplies) {
   serial::SerialPort port(link, 1'000'000);
-  PtyBusServer::Faults faults;
+  BusLineServer::Faults faults;
   faults.extra_delay = 5ms;
   server->set_faults(faults);  // the server thread reads it between packets; fine for a test
   const auto start = Clock::now();
@@ -163,6 +171,48 @@ TEST_F(PtyBus, InjectedFaultsCorruptAndDelayReplies) {
   server->set_faults(faults);
   EXPECT_TRUE(transact(port, dcm::ping(1), 1, 30ms).empty())
       << "every byte corrupted: nothing decodes";
+}
+
+TEST_P(LineBus, ASecondPortIsRefusedWhileTheFirstIsOpen) {
+  serial::SerialPort first(link, 1'000'000);
+  EXPECT_THROW(serial::SerialPort(link, 1'000'000), serial::SerialError);
+  EXPECT_EQ(transact(first, dcm::ping(1), 1).size(), 1u);  // the first keeps the line
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, LineBus, ::testing::Values(LineKind::kSocket, LineKind::kPty),
+                         [](const auto& info) {
+                           return info.param == LineKind::kSocket ? std::string("Socket")
+                                                                  : std::string("Pty");
+                         });
+
+TEST(SocketLine, TheLinkIsASocketAndAnOrdinaryFileIsNoSerialPort) {
+  const std::string link = "/tmp/mavi_socket_line_test_" + std::to_string(getpid());
+  {
+    SimulatedBus bus;
+    BusLineServer server(bus, link);
+    std::atomic<bool> stop{false};
+    std::thread serving([&] { server.run(stop); });
+    {
+      serial::SerialPort port(link, 1'000'000);
+      EXPECT_TRUE(port.simulated_line());
+    }
+    stop = true;
+    serving.join();
+  }
+  EXPECT_FALSE(std::filesystem::exists(link));  // the server removes its socket
+  std::ofstream(link) << "not a line";
+  EXPECT_THROW(serial::SerialPort(link, 1'000'000), serial::SerialError);
+  std::filesystem::remove(link);
+}
+
+TEST(SocketLine, APortWithoutADeviceOnTheOtherEndSaysSo) {
+  const std::string link = "/tmp/mavi_socket_line_test_silent_" + std::to_string(getpid());
+  // A socket that is listened on but never served: the handshake gets no answer.
+  SimulatedBus bus;
+  BusLineServer server(bus, link);  // not run
+  const auto start = Clock::now();
+  EXPECT_THROW(serial::SerialPort(link, 1'000'000), serial::SerialError);
+  EXPECT_LT(Clock::now() - start, 5s);
 }
 
 }  // namespace
