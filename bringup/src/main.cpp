@@ -170,6 +170,10 @@ int main(int argc, char** argv) {
     for (const auto& p : launch.processes) (p.standalone ? children : here).push_back(&p);
   }
 
+  // A process of its own is named after the launch's process (a child's is "exe" otherwise, from
+  // /proc/self/exe), so that top, perf and scripts/cpu_budget.sh tell them apart. Before any thread
+  // starts: threads inherit the name until they set their own.
+  if (cl.process) prctl(PR_SET_NAME, cl.process->substr(0, 15).c_str(), 0, 0, 0);
   mavi::bringup::block_stop_signals();  // before any thread: children and threads inherit it
   std::vector<pid_t> pids;
   for (const ProcessSpec* p : children) {
