@@ -9,6 +9,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libyaml-cpp-dev libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
+  libturbojpeg0-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev
   liburdfdom-dev libcli11-dev
