@@ -17,11 +17,12 @@ mavi_add_test(ptru_test SOURCES test/rotation_test.cpp test/head_mapping_test.cp
   test/latency_estimator_test.cpp LIBS mavi_ptru_core)
 target_compile_definitions(ptru_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# mavi::Ptru (robot) and mavi::HeadsetView (client; OpenCV for JPEG and PNG, in its .cpp only).
+# mavi::Ptru (robot) and mavi::HeadsetView (client; JPEG through mavi_jpeg, OpenCV for the PNG
+# snapshot, in its .cpp only).
 add_library(mavi_ptru STATIC component/ptru_component.cpp component/headset_view_component.cpp)
 target_compile_options(mavi_ptru PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_ptru PUBLIC mavi_ptru_core mavi_runtime mavi_msgs
-  PRIVATE mavi_robot_description mavi_geometry mavi_opencv)
+  PRIVATE mavi_robot_description mavi_geometry mavi_jpeg mavi_opencv)
 
 mavi_add_test(ptru_component_test SOURCES test/ptru_component_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")

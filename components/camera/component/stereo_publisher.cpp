@@ -1,8 +1,5 @@
 #include "stereo_publisher.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "mavi/runtime/stamp.hpp"
 
 namespace mavi::camera {
@@ -22,7 +19,7 @@ std::vector<TopicDescription> StereoPublisher::describe(const std::string& rate,
 
 StereoPublisher::StereoPublisher(ComponentContext& context, const std::string& prefix,
                                  const std::string& frame, StereoIntrinsics intrinsics)
-    : frame_(frame), intrinsics_(intrinsics) {
+    : log_(context.log()), frame_(frame), intrinsics_(intrinsics) {
   left_ = context.create_publisher(kLeftImage, prefix);
   right_ = context.create_publisher(kRightImage, prefix);
   left_info_ = context.create_publisher(kLeftInfo, prefix);
@@ -30,6 +27,11 @@ StereoPublisher::StereoPublisher(ComponentContext& context, const std::string& p
   left_jpeg_ = context.create_publisher(kLeftJpeg, prefix);
   right_jpeg_ = context.create_publisher(kRightJpeg, prefix);
   capture_ = context.create_publisher(kCaptureOrientation, prefix);
+}
+
+void StereoPublisher::set_jpeg_quality(int quality) {
+  if (quality > 0) jpeg_.set_options({.quality = quality});
+  jpeg_quality_ = quality;
 }
 
 void StereoPublisher::publish(Frame&& left, Frame&& right, Time t, const std::array<double, 4>& q) {
@@ -59,6 +61,24 @@ std::unique_ptr<sensor_msgs::msg::CameraInfo> StereoPublisher::info(const Frame&
   return m;
 }
 
+std::unique_ptr<sensor_msgs::msg::CompressedImage> StereoPublisher::jpeg(const Frame& f, bool right,
+                                                                         Time t) {
+  auto m = std::make_unique<sensor_msgs::msg::CompressedImage>();
+  stamp(m->header(), t, frame_ + (right ? "_right_optical" : "_left_optical"));
+  // As image_transport's compressed plugin names a JPEG of an rgb8 image (what OpenCV decodes it
+  // to is bgr8); the JPEG itself is YCbCr either way.
+  m->format("rgb8; jpeg compressed bgr8");
+  // Straight into the message's vector: one allocation of the JPEG's exact size, the encoder's
+  // worst-case buffer being its own and kept.
+  const codec::JpegResult r = jpeg_.encode(f.rgb, f.width, f.height, m->data());
+  if (!r) {
+    log_.warn(std::string(right ? "the right" : "the left") +
+              " frame is not encoded, no JPEG: " + r.message);
+    return nullptr;
+  }
+  return m;
+}
+
 void StereoPublisher::publish(Frame&& left, Frame&& right, Time t) {
   auto image = [&](Frame&& f, bool is_right) {
     auto m = std::make_unique<sensor_msgs::msg::Image>();
@@ -74,19 +94,8 @@ void StereoPublisher::publish(Frame&& left, Frame&& right, Time t) {
   left_info_->publish(info(left, false, t));
   right_info_->publish(info(right, true, t));
   if (jpeg_quality_ > 0) {
-    auto jpeg = [&](const Frame& f, bool is_right) {
-      auto m = std::make_unique<sensor_msgs::msg::CompressedImage>();
-      stamp(m->header(), t, frame_ + (is_right ? "_right_optical" : "_left_optical"));
-      m->format("rgb8; jpeg compressed bgr8");
-      cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data())), bgr;
-      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-      std::vector<std::uint8_t> bytes;
-      cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality_});
-      m->data(std::move(bytes));
-      return m;
-    };
-    left_jpeg_->publish(jpeg(left, false));
-    right_jpeg_->publish(jpeg(right, true));
+    if (auto m = jpeg(left, false, t)) left_jpeg_->publish(std::move(m));
+    if (auto m = jpeg(right, true, t)) right_jpeg_->publish(std::move(m));
   }
   left_->publish(image(std::move(left), false));
   right_->publish(image(std::move(right), true));

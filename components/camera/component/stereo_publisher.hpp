@@ -5,9 +5,10 @@
 // a fisheye, with zero coefficients: the simulated lenses are ideal). Frames <frame>_left_optical
 // and <frame>_right_optical. With a JPEG quality set, also
 // <prefix>/{left,right}/image_raw/compressed (sensor_msgs/CompressedImage, as image_transport's
-// compressed plugin names it) for links that leave the robot. With the head's orientation at
-// capture, <prefix>/capture_orientation (geometry_msgs/QuaternionStamped in base_link, the frames'
-// stamp): what re-projection on the client turns the picture from.
+// compressed plugin names it) for links that leave the robot: libturbojpeg straight from the rgb8
+// frame, 4:2:0, its handle and output buffer kept across frames (mavi/codec/jpeg_encoder.hpp). With
+// the head's orientation at capture, <prefix>/capture_orientation (geometry_msgs/QuaternionStamped
+// in base_link, the frames' stamp): what re-projection on the client turns the picture from.
 //
 // Its topics are declared once, here, as ports: both components that publish through it
 // (mavi::StereoCamera and mavi::Simulator) list them in their describe() with
@@ -22,6 +23,7 @@
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
 #include "mavi/camera/stereo_source.hpp"
+#include "mavi/codec/jpeg_encoder.hpp"
 #include "mavi/runtime/component.hpp"
 #include "mavi/runtime/port.hpp"
 #include "sensor_msgs/msg/CameraInfo.hpp"
@@ -74,13 +76,17 @@ class StereoPublisher {
   // The same, with the head's orientation (w, x, y, z in base_link) when the pair was captured.
   void publish(Frame&& left, Frame&& right, Time stamp,
                const std::array<double, 4>& capture_orientation);
-  void set_jpeg_quality(int quality) { jpeg_quality_ = quality; }  // 0: no compressed topics
+  // 0: no compressed topics; else 1..100 (std::invalid_argument beyond).
+  void set_jpeg_quality(int quality);
   void set_intrinsics(const StereoIntrinsics& intrinsics) { intrinsics_ = intrinsics; }
   std::uint64_t published() const { return published_; }
 
  private:
   std::unique_ptr<sensor_msgs::msg::CameraInfo> info(const Frame& f, bool right, Time stamp) const;
+  // The frame as JPEG; null (and a warning) when it cannot be encoded.
+  std::unique_ptr<sensor_msgs::msg::CompressedImage> jpeg(const Frame& f, bool right, Time stamp);
 
+  Logger log_;
   std::string frame_;
   StereoIntrinsics intrinsics_;
   std::shared_ptr<Publisher<sensor_msgs::msg::Image>> left_, right_;
@@ -88,6 +94,7 @@ class StereoPublisher {
   std::shared_ptr<Publisher<sensor_msgs::msg::CompressedImage>> left_jpeg_, right_jpeg_;
   std::shared_ptr<Publisher<geometry_msgs::msg::QuaternionStamped>> capture_;
   int jpeg_quality_ = 0;
+  codec::JpegEncoder jpeg_;
   std::uint64_t published_ = 0;
 };
 

@@ -2,9 +2,10 @@
 // reprojection.hpp, head_prediction.hpp).
 //
 // Subscribes the stereo pair (stereo/{left,right}/image_raw, or their JPEG .../compressed with
-// `compressed: true`), stereo/left/camera_info (the lens), stereo/capture_orientation (the head's
-// orientation at each capture) and hmd/orientation (the user's head, as the HMD measures it).
-// Publishes at rate_hz headset/{left,right}/image_raw: each eye's pinhole view of `view_fov`,
+// `compressed: true`, decoded by libturbojpeg straight to rgb8 into storage kept across frames:
+// mavi/codec/jpeg_decoder.hpp), stereo/left/camera_info (the lens), stereo/capture_orientation (the
+// head's orientation at each capture) and hmd/orientation (the user's head, as the HMD measures
+// it). Publishes at rate_hz headset/{left,right}/image_raw: each eye's pinhole view of `view_fov`,
 // re-projected from the newest picture's capture orientation to where the head will be when the
 // view is shown (display_latency_s ahead of the newest HMD sample), so the world stays put while
 // the picture is still on its way; and headset/downlink_latency (std_msgs/Float64, 1 Hz): capture
@@ -21,6 +22,7 @@
 // orientation must not give one stamp two transforms.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <span>
 
 #include <cmath>
 #include <map>
@@ -28,6 +30,7 @@
 #include <set>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
+#include "mavi/codec/jpeg_decoder.hpp"
 #include "mavi/geometry/time_conversions.hpp"
 #include "mavi/ptru/head_mapping.hpp"
 #include "mavi/ptru/head_prediction.hpp"
@@ -87,6 +90,8 @@ const auto kTf =
     publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "rate_hz while pictures come",
                                         "base_link -> headset_{left,right}, the views' frames");
 
+// The newest picture of one side. Its storage is kept: a steady stream of one size fills the same
+// `rgb` (and `frame`) every time, with no allocation.
 struct Picture {
   double stamp = -1;
   int width = 0, height = 0;
@@ -102,8 +107,13 @@ class HeadsetViewComponent : public Component {
   explicit HeadsetViewComponent(ComponentContext& context);
 
  private:
-  void on_image(bool right, double stamp, int width, int height, std::vector<std::uint8_t> rgb,
-                const std::string& frame);
+  // A raw rgb8 picture: copied into its side's storage.
+  void on_image(bool right, const sensor_msgs::msg::Image& m);
+  // A JPEG: decoded into the spare buffer, which then trades places with its side's storage, so a
+  // picture that fails half-way leaves the previous one whole.
+  void on_jpeg(bool right, const sensor_msgs::msg::CompressedImage& m);
+  // The side's pixels are in place: the rest of it, and the pictures' age.
+  void took(Picture& p, double stamp, int width, int height, const std::string& frame);
   void show();
   // base_link -> headset_{left,right} with the head at `display`, stamped `t`.
   void publish_view_frames(const Eigen::Quaterniond& display, Time t);
@@ -116,6 +126,8 @@ class HeadsetViewComponent : public Component {
   double display_latency_s_;
   bool reproject_;
   Picture left_, right_;
+  codec::JpegDecoder jpeg_;
+  std::vector<std::uint8_t> decoded_;  // the spare: a picture's size once the first one came
   std::map<double, Eigen::Quaterniond> captures_;  // stamp -> head orientation, the last second
   Eigen::Quaterniond last_display_ = Eigen::Quaterniond::Identity();
   double latency_sum_ = 0;
@@ -195,16 +207,7 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
       subscriptions_.push_back(context.create_subscription(
           right ? kRightJpeg : kLeftJpeg,
           [this, right](std::shared_ptr<const sensor_msgs::msg::CompressedImage> m) {
-            const cv::Mat bgr = cv::imdecode(m->data(), cv::IMREAD_COLOR);
-            if (bgr.empty()) {
-              log().warn("a JPEG picture that does not decode, dropped");
-              return;
-            }
-            cv::Mat rgb;
-            cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-            on_image(right, seconds(m->header().stamp()), rgb.cols, rgb.rows,
-                     std::vector<std::uint8_t>(rgb.data, rgb.data + rgb.total() * 3),
-                     m->header().frame_id());
+            on_jpeg(right, *m);
           }));
     }
   } else {
@@ -212,13 +215,7 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
       subscriptions_.push_back(context.create_subscription(
           right ? kRightImage : kLeftImage,
           [this, right](std::shared_ptr<const sensor_msgs::msg::Image> m) {
-            if (m->encoding() != "rgb8" ||
-                m->data().size() != std::size_t{m->width()} * m->height() * 3) {
-              log().warn("a picture that is not rgb8 of its size, dropped");
-              return;
-            }
-            on_image(right, seconds(m->header().stamp()), static_cast<int>(m->width()),
-                     static_cast<int>(m->height()), m->data(), m->header().frame_id());
+            on_image(right, *m);
           }));
     }
   }
@@ -256,10 +253,34 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { show(); });
 }
 
-void HeadsetViewComponent::on_image(bool right, double stamp, int width, int height,
-                                    std::vector<std::uint8_t> rgb, const std::string& frame) {
+void HeadsetViewComponent::on_image(bool right, const sensor_msgs::msg::Image& m) {
+  if (m.encoding() != "rgb8" || m.data().size() != std::size_t{m.width()} * m.height() * 3) {
+    log().warn("a picture that is not rgb8 of its size, dropped");
+    return;
+  }
   Picture& p = right ? right_ : left_;
-  p = {stamp, width, height, std::move(rgb), frame};
+  p.rgb.assign(m.data().begin(), m.data().end());
+  took(p, seconds(m.header().stamp()), static_cast<int>(m.width()), static_cast<int>(m.height()),
+       m.header().frame_id());
+}
+
+void HeadsetViewComponent::on_jpeg(bool right, const sensor_msgs::msg::CompressedImage& m) {
+  const codec::JpegResult r = jpeg_.decode(std::span(m.data()), decoded_);
+  if (!r) {
+    log().warn("a JPEG picture that does not decode, dropped: " + r.message);
+    return;
+  }
+  Picture& p = right ? right_ : left_;
+  std::swap(p.rgb, decoded_);
+  took(p, seconds(m.header().stamp()), r.width, r.height, m.header().frame_id());
+}
+
+void HeadsetViewComponent::took(Picture& p, double stamp, int width, int height,
+                                const std::string& frame) {
+  p.stamp = stamp;
+  p.width = width;
+  p.height = height;
+  p.frame = frame;
   latency_sum_ += now_s() - stamp;
   ++latency_count_;
 }
