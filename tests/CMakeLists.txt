@@ -80,6 +80,10 @@ mavi_add_test(navigation_sim_test SOURCES navigation_sim_test.cpp PROCESSORS 2 T
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>"
        "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_robot_state_publisher>")
 
+# The stereo pair over JPEG in one process: the StereoPublisher's messages into mavi::HeadsetView.
+mavi_add_test(stereo_jpeg_round_trip_test SOURCES stereo_jpeg_round_trip_test.cpp
+  LIBS mavi_stereo_publisher mavi_jpeg "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>" mavi_robot_description)
+
 # params/mavi.urdf's arm and head chains against the manipulator's and the PTRU's own kinematics.
 mavi_add_test(urdf_kinematics_test SOURCES urdf_kinematics_test.cpp
   LIBS mavi_robot_description mavi_manipulator_core mavi_ptru_core)
