@@ -46,6 +46,11 @@ add_executable(mavi_bench_render bench/bench_render_main.cpp)
 target_compile_options(mavi_bench_render PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_bench_render PRIVATE mavi_simulated_bus mavi_runtime mavi_opencv mavi_cli)
 
+# libturbojpeg (mavi_jpeg) against OpenCV's JPEG path on rendered 640 x 480 pictures.
+add_executable(mavi_bench_jpeg bench/bench_jpeg_main.cpp)
+target_compile_options(mavi_bench_jpeg PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_bench_jpeg PRIVATE mavi_jpeg mavi_simulated_bus mavi_runtime mavi_opencv mavi_cli)
+
 mavi_add_test(sim_clock_test SOURCES sim_clock_test.cpp LIBS mavi_dcm_protocol "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>")
 
 add_executable(mavi_bench_kinematics bench/bench_kinematics_main.cpp)
@@ -108,7 +113,7 @@ mavi_add_test(describe_test SOURCES describe_test.cpp LIBS ${_mavi_bringup_libs}
 # libFuzzer's flags.
 set(MAVI_TOOLS mavi_bringup mavi_drive mavi_arm mavi_goal mavi_head mavi_sim_bus mavi_slam_offline
   mavi_plan_offline mavi_bench_planner mavi_head_eval mavi_bench_transport mavi_bench_timer
-  mavi_bench_dcm mavi_bench_render mavi_bench_kinematics mavi_bench_dcm_decoder)
+  mavi_bench_dcm mavi_bench_render mavi_bench_kinematics mavi_bench_dcm_decoder mavi_bench_jpeg)
 
 # mavi_command_line_test(<tool> <case> <exit code> <regex> [ARGS "..."] [ENV VAR=value ...])
 function(mavi_command_line_test tool case code match)
@@ -173,6 +178,7 @@ mavi_command_line_test(mavi_bench_transport UnknownCase 2 "--only: shm" ARGS "--
 mavi_command_line_test(mavi_bench_timer SecondsOutOfRange 2 "seconds: '0'" ARGS "0")
 mavi_command_line_test(mavi_bench_dcm CorruptOutOfRange 2 "--corrupt: '2'" ARGS "--corrupt 2")
 mavi_command_line_test(mavi_bench_render PairsOutOfRange 2 "--pairs: '0'" ARGS "--pairs 0")
+mavi_command_line_test(mavi_bench_jpeg QualityOutOfRange 2 "--quality: '0'" ARGS "--quality 0")
 mavi_command_line_test(mavi_bench_kinematics StrayArgument 2 "not expected: 5" ARGS "5")
 mavi_command_line_test(mavi_bench_dcm_decoder StrayArgument 2 "not expected: extra" ARGS "extra")
 mavi_command_line_test(mavi_bench_dcm_decoder BenchmarkFlagsPassThrough 0 "BM_DecodeStatusStream"
