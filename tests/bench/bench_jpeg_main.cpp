@@ -2,21 +2,23 @@
 //
 // JPEG for the stereo topics, libturbojpeg (mavi_jpeg) against the OpenCV path it replaced, on
 // P distinct 640 × 480 pictures of the simulated flat (the simulator's StereoRenderer, a head
-// panning across it; --synthetic: mavi_jpeg's seeded test pictures instead), in one run. Each
-// repeat runs both codecs over the same N frames (the pictures in turn), one after the other; the
-// times are the medians over the repeats:
-//   codec=turbojpeg|opencv encode_ms=<per frame> decode_ms=<per frame> bytes_per_frame=<mean>
-//     mad=<mean abs diff of the round trip, levels> {encode,decode}_mallocs_per_frame=<x>
-//     {encode,decode}_malloc_kb_per_frame=<what the heap handed out, kB>
+// panning across it; --synthetic: mavi_jpeg's seeded test pictures instead), in one run.
 // OpenCV's path is the one StereoPublisher and HeadsetView had: cvtColor RGB->BGR + imencode into
-// a fresh vector, and imdecode + cvtColor BGR->RGB + a copy into a fresh vector. mavi_jpeg's
-// decode mallocs are libjpeg's own working memory for each picture (its pools, freed at the
-// picture's end); its encode's are the message's vector. Then the steady state of mavi_jpeg's
-// decode into one kept buffer (as HeadsetView does):
+// a fresh vector; imdecode + cvtColor BGR->RGB + a copy into a fresh vector. mavi_jpeg's is what
+// they do now: encode into the message's fresh vector; decode into one kept buffer.
+//
+// The machine is shared: each frame is encoded (then decoded) by both, one right after the other
+// (which first alternates), so that a burst of load falls on both alike, and the times are the
+// medians of the R × N single-frame times:
+//   codec=turbojpeg|opencv encode_ms=<median per frame> decode_ms=<median per frame>
+//     bytes_per_frame=<mean> mad=<mean abs diff of the round trip, levels>
+//     {encode,decode}_mallocs_per_frame=<malloc calls> {encode,decode}_malloc_kb_per_frame=<kB>
+// (the heap's work in a separate pass: glibc's malloc wrapped and counted). mavi_jpeg's decode
+// mallocs are libjpeg's own working memory for each picture (its pools, freed at the picture's
+// end); its encode's are the message's vector and libjpeg's pools. Then the steady state of
+// mavi_jpeg's decode into one kept buffer (HeadsetView's):
 //   steady_decode_frames=<N> steady_decode_new_calls=<operator new calls> decode_buffer_moved=<0|1>
-// both must be 0 (exit 1 otherwise). The target: encode_ms <= 3 for turbojpeg.
-#include <malloc.h>
-
+// both must be 0 (exit 1 otherwise). The target: turbojpeg's encode_ms <= 3.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -84,106 +86,73 @@ namespace codec = mavi::codec;
 using Clock = std::chrono::steady_clock;
 using Bytes = std::vector<std::uint8_t>;
 
-double ms_since(Clock::time_point start, int frames) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count() / frames;
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
-struct Figures {
-  double encode_ms = 0, decode_ms = 0, bytes = 0, mad = 0;
-  double encode_mallocs = 0, encode_kb = 0, decode_mallocs = 0, decode_kb = 0;  // per frame
+// One codec's way through a frame: encode into a fresh message vector, decode into its picture.
+struct Path {
+  virtual ~Path() = default;
+  virtual Bytes encode(const Bytes& rgb, int width, int height, int quality) = 0;
+  virtual void decode(const Bytes& jpeg, Bytes& picture) = 0;
 };
 
-// What the heap gave between a snapshot and now, per frame.
-struct HeapSnapshot {
-  long mallocs = g_mallocs.load(), bytes = g_malloc_bytes.load();
-  void since(int frames, double& mallocs_per_frame, double& kb_per_frame) const {
-    mallocs_per_frame = static_cast<double>(g_mallocs.load() - mallocs) / frames;
-    kb_per_frame = static_cast<double>(g_malloc_bytes.load() - bytes) / 1024.0 / frames;
-  }
-};
-
-// The round trip's error on every tenth frame, and the mean JPEG size.
-void finish(const std::vector<Bytes>& frames, const std::vector<Bytes>& jpegs,
-            const std::vector<Bytes>& decoded, Figures& f) {
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    f.mad += codec::testing::mean_abs_diff(frames[i], decoded[i]);
-    f.bytes += static_cast<double>(jpegs[i].size());
-  }
-  f.mad /= static_cast<double>(frames.size());
-  f.bytes /= static_cast<double>(frames.size());
-}
-
-// One pass of mavi_jpeg over `n` frames (the distinct ones in turn): one encoder into each
-// message's fresh vector, one decoder into one kept picture buffer (HeadsetView's spare).
-Figures run_turbojpeg(const std::vector<Bytes>& frames, int n, int width, int height, int quality) {
-  codec::JpegEncoder encoder({.quality = quality});
+// mavi_jpeg as StereoPublisher and HeadsetView use it: one encoder and one decoder kept, the
+// decoded picture into the same buffer every frame.
+struct Turbo : Path {
+  codec::JpegEncoder encoder;
   codec::JpegDecoder decoder;
-  const std::size_t m = frames.size();
-  std::vector<Bytes> jpegs(m), decoded(m);
-  Figures f;
-  HeapSnapshot heap;
-  auto start = Clock::now();
-  for (int i = 0; i < n; ++i) {
-    Bytes message;  // a fresh CompressedImage's data
-    if (!encoder.encode(frames[i % m], width, height, message)) std::abort();
-    jpegs[i % m] = std::move(message);
+  Bytes encode(const Bytes& rgb, int width, int height, int quality) override {
+    if (encoder.options().quality != quality) encoder.set_options({.quality = quality});
+    Bytes message;
+    if (!encoder.encode(rgb, width, height, message)) std::abort();
+    return message;
   }
-  f.encode_ms = ms_since(start, n);
-  heap.since(n, f.encode_mallocs, f.encode_kb);
-  Bytes rgb;
-  heap = HeapSnapshot();
-  start = Clock::now();
-  for (int i = 0; i < n; ++i)
-    if (!decoder.decode(jpegs[i % m], rgb)) std::abort();
-  f.decode_ms = ms_since(start, n);
-  heap.since(n, f.decode_mallocs, f.decode_kb);
-  for (std::size_t i = 0; i < m; ++i)
-    if (!decoder.decode(jpegs[i], decoded[i])) std::abort();
-  finish(frames, jpegs, decoded, f);
-  return f;
-}
+  void decode(const Bytes& jpeg, Bytes& picture) override {
+    if (!decoder.decode(jpeg, picture)) std::abort();
+  }
+};
 
-// The path StereoPublisher and HeadsetView had before mavi_jpeg.
-Figures run_opencv(const std::vector<Bytes>& frames, int n, int width, int height, int quality) {
-  const std::size_t m = frames.size();
-  std::vector<Bytes> jpegs(m), decoded(m);
-  const auto decode = [](const Bytes& jpeg) {
+// What they did before.
+struct OpenCv : Path {
+  Bytes encode(const Bytes& rgb, int width, int height, int quality) override {
+    cv::Mat in(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data())), bgr;
+    cv::cvtColor(in, bgr, cv::COLOR_RGB2BGR);
+    Bytes bytes;
+    cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
+    return bytes;
+  }
+  void decode(const Bytes& jpeg, Bytes& picture) override {
     const cv::Mat bgr = cv::imdecode(jpeg, cv::IMREAD_COLOR);
     if (bgr.empty()) std::abort();
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    return Bytes(rgb.data, rgb.data + rgb.total() * 3);
-  };
-  Figures f;
-  HeapSnapshot heap;
-  auto start = Clock::now();
-  for (int i = 0; i < n; ++i) {
-    const Bytes& frame = frames[i % m];
-    cv::Mat rgb(height, width, CV_8UC3, const_cast<std::uint8_t*>(frame.data())), bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    Bytes bytes;
-    cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
-    jpegs[i % m] = std::move(bytes);
+    picture = Bytes(rgb.data, rgb.data + rgb.total() * 3);  // HeadsetView's per-frame vector
   }
-  f.encode_ms = ms_since(start, n);
-  heap.since(n, f.encode_mallocs, f.encode_kb);
-  heap = HeapSnapshot();
-  start = Clock::now();
-  for (int i = 0; i < n; ++i) {
-    const Bytes picture = decode(jpegs[i % m]);  // HeadsetView's per-frame vector
-    if (picture.size() != frames[i % m].size()) std::abort();
-  }
-  f.decode_ms = ms_since(start, n);
-  heap.since(n, f.decode_mallocs, f.decode_kb);
-  for (std::size_t i = 0; i < m; ++i) decoded[i] = decode(jpegs[i]);
-  finish(frames, jpegs, decoded, f);
-  return f;
+};
+
+struct Figures {
+  std::vector<double> encode_ms, decode_ms;
+  double bytes = 0, mad = 0;
+  double encode_mallocs = 0, encode_kb = 0, decode_mallocs = 0, decode_kb = 0;  // per frame
+};
+
+template <class F>
+double time_ms(F&& f) {
+  const auto start = Clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The heap's work for `f` over every picture, per picture.
+template <class F>
+void heap_work(std::size_t pictures, F&& f, double& mallocs, double& kb) {
+  const long m0 = g_mallocs.load(), b0 = g_malloc_bytes.load();
+  for (std::size_t i = 0; i < pictures; ++i) f(i);
+  mallocs = static_cast<double>(g_mallocs.load() - m0) / static_cast<double>(pictures);
+  kb = static_cast<double>(g_malloc_bytes.load() - b0) / 1024.0 / static_cast<double>(pictures);
 }
 
 // Distinct pictures of the flat from a head panning across it.
@@ -197,14 +166,11 @@ std::vector<Bytes> rendered(int count, int& width, int& height) {
   height = camera.height;
   std::vector<Bytes> frames;
   RgbImage left, right;
-  const int distinct = std::min(count, 30);
-  for (int i = 0; i < distinct; ++i) {
-    renderer.render(head_pose(3.0, 9.5, 0.3, {0.05, 0, 1.3}, -1.0 + 2.0 * i / distinct, 0.1, 0.0),
+  for (int i = 0; i < count; ++i) {
+    renderer.render(head_pose(3.0, 9.5, 0.3, {0.05, 0, 1.3}, -1.0 + 2.0 * i / count, 0.1, 0.0),
                     left, right);
     frames.push_back(left.data);
   }
-  for (int i = distinct; i < count; ++i)
-    frames.push_back(frames[static_cast<std::size_t>(i % distinct)]);
   return frames;
 }
 
@@ -223,12 +189,11 @@ int main(int argc, char** argv) {
                         "frames per repeat");
   mavi::cli::add_number(app, "--pictures", pictures, mavi::cli::Interval::closed(1, 300),
                         "distinct pictures, taken in turn");
-  mavi::cli::add_number(app, "--repeats", repeats, mavi::cli::Interval::closed(1, 1000),
-                        "repeats (the times are their medians)");
+  mavi::cli::add_number(app, "--repeats", repeats, mavi::cli::Interval::closed(1, 1000), "repeats");
   mavi::cli::add_number(app, "--quality", quality, mavi::cli::Interval::closed(1, 100),
                         "JPEG quality (the camera driver's default is 80)");
   app.add_flag("--synthetic", synthetic,
-               "mavi_jpeg's seeded test picture instead of the simulator's rendering");
+               "mavi_jpeg's seeded test pictures instead of the simulator's rendering");
   if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
 
   int width = 640, height = 480;
@@ -240,57 +205,71 @@ int main(int argc, char** argv) {
   } else {
     frames = rendered(pictures, width, height);
   }
+  const std::size_t m = frames.size();
   std::printf("picture=%s width=%d height=%d quality=%d frames=%d pictures=%d repeats=%d\n",
               synthetic ? "synthetic" : "rendered", width, height, quality, frames_n, pictures,
               repeats);
 
-  std::vector<Figures> turbo, cv;
-  run_turbojpeg(frames, frames_n, width, height, quality);  // warm-up: caches, the heap
-  run_opencv(frames, frames_n, width, height, quality);
-  for (int r = 0; r < repeats; ++r) {
-    // In turn, starting with each alternately, so that neither always runs on a warmer machine.
-    if (r % 2 == 0) {
-      turbo.push_back(run_turbojpeg(frames, frames_n, width, height, quality));
-      cv.push_back(run_opencv(frames, frames_n, width, height, quality));
-    } else {
-      cv.push_back(run_opencv(frames, frames_n, width, height, quality));
-      turbo.push_back(run_turbojpeg(frames, frames_n, width, height, quality));
+  Turbo turbo;
+  OpenCv opencv;
+  Path* paths[2] = {&turbo, &opencv};
+  Figures figures[2];
+  std::vector<Bytes> jpegs[2] = {std::vector<Bytes>(m), std::vector<Bytes>(m)};
+  Bytes decoded[2];
+  for (int r = -1; r < repeats; ++r) {  // r = -1: a warm-up, not counted
+    for (int i = 0; i < frames_n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i) % m;
+      for (int j = 0; j < 2; ++j) {
+        const int c = (i + j) % 2;  // who goes first alternates
+        const double ms =
+            time_ms([&] { jpegs[c][k] = paths[c]->encode(frames[k], width, height, quality); });
+        if (r >= 0) figures[c].encode_ms.push_back(ms);
+      }
+      for (int j = 0; j < 2; ++j) {
+        const int c = (i + j) % 2;
+        const double ms = time_ms([&] { paths[c]->decode(jpegs[c][k], decoded[c]); });
+        if (r >= 0) figures[c].decode_ms.push_back(ms);
+      }
     }
   }
-  const auto print = [](const char* name, const std::vector<Figures>& runs) {
-    std::vector<double> e, d;
-    for (const Figures& f : runs) {
-      e.push_back(f.encode_ms);
-      d.push_back(f.decode_ms);
+  for (int c = 0; c < 2; ++c) {
+    Figures& f = figures[c];
+    Bytes picture;
+    heap_work(
+        m,
+        [&](std::size_t k) { jpegs[c][k] = paths[c]->encode(frames[k], width, height, quality); },
+        f.encode_mallocs, f.encode_kb);
+    paths[c]->decode(jpegs[c][0], picture);  // the kept buffer sized, as after the first frame
+    heap_work(
+        m, [&](std::size_t k) { paths[c]->decode(jpegs[c][k], picture); }, f.decode_mallocs,
+        f.decode_kb);
+    for (std::size_t k = 0; k < m; ++k) {
+      paths[c]->decode(jpegs[c][k], picture);
+      f.mad += codec::testing::mean_abs_diff(frames[k], picture) / static_cast<double>(m);
+      f.bytes += static_cast<double>(jpegs[c][k].size()) / static_cast<double>(m);
     }
-    const Figures& f = runs.front();  // sizes, errors and heap counts are the same every repeat
     std::printf(
         "codec=%s encode_ms=%.3f decode_ms=%.3f bytes_per_frame=%.0f mad=%.3f "
         "encode_mallocs_per_frame=%.1f encode_malloc_kb_per_frame=%.0f "
         "decode_mallocs_per_frame=%.1f decode_malloc_kb_per_frame=%.0f\n",
-        name, median(e), median(d), f.bytes, f.mad, f.encode_mallocs, f.encode_kb, f.decode_mallocs,
-        f.decode_kb);
-    return std::pair(median(e), median(d));
-  };
-  const auto [te, td] = print("turbojpeg", turbo);
-  const auto [ce, cd] = print("opencv", cv);
+        c == 0 ? "turbojpeg" : "opencv", median(f.encode_ms), median(f.decode_ms), f.bytes, f.mad,
+        f.encode_mallocs, f.encode_kb, f.decode_mallocs, f.decode_kb);
+  }
+  const double te = median(figures[0].encode_ms), td = median(figures[0].decode_ms);
   std::printf(
       "encode_speedup=%.2f decode_speedup=%.2f encode_target_ms=3 encode_within_target=%d\n",
-      ce / te, cd / td, te <= 3.0 ? 1 : 0);
+      median(figures[1].encode_ms) / te, median(figures[1].decode_ms) / td, te <= 3.0 ? 1 : 0);
 
   // The steady state: one decoder, one kept buffer, every frame decoded into it.
-  codec::JpegEncoder encoder({.quality = quality});
   codec::JpegDecoder decoder;
-  std::vector<Bytes> jpegs(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i)
-    if (!encoder.encode(frames[i], width, height, jpegs[i])) return 1;
   Bytes rgb;
-  if (!decoder.decode(jpegs[0], rgb)) return 1;
+  if (!decoder.decode(jpegs[0][0], rgb)) return 1;
   const std::uint8_t* storage = rgb.data();
   const std::size_t capacity = rgb.capacity();
   const long news = g_news.load();
   bool ok = true;
-  for (int i = 0; i < frames_n; ++i) ok = ok && decoder.decode(jpegs[i % jpegs.size()], rgb);
+  for (int i = 0; i < frames_n; ++i)
+    ok = ok && decoder.decode(jpegs[0][static_cast<std::size_t>(i) % m], rgb);
   const long steady_news = g_news.load() - news;
   const bool moved = rgb.data() != storage || rgb.capacity() != capacity;
   std::printf("steady_decode_frames=%d steady_decode_new_calls=%ld decode_buffer_moved=%d\n",
