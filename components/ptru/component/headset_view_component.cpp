@@ -22,12 +22,12 @@
 // orientation must not give one stamp two transforms.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <span>
 
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <set>
+#include <span>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
 #include "mavi/codec/jpeg_decoder.hpp"
