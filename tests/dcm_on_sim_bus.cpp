@@ -26,6 +26,7 @@ DcmOnSimBus::DcmOnSimBus(const DcmOnSimBusOptions& options)
       runtime_(in_process()) {
   auto sim = options.sim_parameters;
   sim["link"] = link_;
+  sim["line"] = options.line;
   sim["corrupt_fraction"] = options.corrupt_fraction;
   sim["seed"] = static_cast<std::int64_t>(options.seed);
   sim["realtime_priority"] = static_cast<std::int64_t>(options.sim_realtime_priority);

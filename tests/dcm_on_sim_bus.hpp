@@ -14,7 +14,8 @@
 namespace mavi::testing {
 
 struct DcmOnSimBusOptions {
-  std::string link;  // empty: /tmp/mavi_bus_<pid>
+  std::string link;             // empty: /tmp/mavi_bus_<pid>
+  std::string line = "socket";  // the simulator's `line`: socket or pty
   double corrupt_fraction = 0;
   std::uint64_t seed = 1;
   // SCHED_FIFO for the DCM's thread (80) and the simulated devices' (85), as on the robot, where

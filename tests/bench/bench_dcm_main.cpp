@@ -1,21 +1,24 @@
-// mavi_bench_dcm [--seconds S] [--corrupt FRACTION] [--no-realtime]
+// mavi_bench_dcm [--seconds S] [--corrupt FRACTION] [--no-realtime] [--line socket|pty] [--busy N]
 //
-// The DCM drives the simulated bus (the full MAVI layout, params/robot_bus.yaml) over a real pty
-// with 1 Mbps line timing, torque on, while a driver commands every joint at 100 Hz (wheels in
-// velocity, arm, grippers and head in position), so that every cycle writes every goal. Prints
-// the layout's computed budget and, last:
+// The DCM drives the simulated bus (the full MAVI layout, params/robot_bus.yaml) over a simulated
+// serial line (a Unix socket, or a pty: --line) with 1 Mbps line timing, torque on, while a driver
+// commands every joint at 100 Hz (wheels in velocity, arm, grippers and head in position), so that
+// every cycle writes every goal. Prints the layout's computed budget and, last:
 //   cycle_hz=<x> p50_cycle_us=<x> p99_cycle_us=<x> bus_utilization=<0..1> missed_cycles=<n>
 //   crc_errors=<n>
 // cycle times are wall times of the DCM's cycle callback (bus work and publishing); bus_utilization
 // is the mean share of the line the cycles used (bytes × 10 bits / baud + return delays);
 // missed_cycles counts periods in which no cycle ran, late_cycles (the line before) cycles that
-// ended after the next one was due.
+// ended after the next one was due. --busy N runs N busy loops (normal priority) beside it, the
+// load under which a pty's replies miss the DCM's window and the socket's do not.
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "../dcm_on_sim_bus.hpp"
 #include "mavi/cli/cli.hpp"
@@ -34,9 +37,12 @@ double value(const mavi::Diagnostics::Report& r, const std::string& key) {
 int main(int argc, char** argv) {
   double seconds = 60, corrupt = 0;
   bool no_realtime = false;
+  std::string line = "socket";
+  int busy = 0;
   CLI::App app(
-      "The DCM drives the simulated bus (the full MAVI layout, params/robot_bus.yaml) over a real "
-      "pty with 1 Mbps line timing while a driver commands every joint at 100 Hz; prints, last, "
+      "The DCM drives the simulated bus (the full MAVI layout, params/robot_bus.yaml) over a "
+      "simulated serial line with 1 Mbps line timing while a driver commands every joint at 100 "
+      "Hz; prints, last, "
       "cycle_hz p50_cycle_us p99_cycle_us bus_utilization missed_cycles crc_errors.",
       "mavi_bench_dcm");
   mavi::cli::add_number(app, "--seconds", seconds, mavi::cli::Interval::left_open(0, 3600),
@@ -45,11 +51,24 @@ int main(int argc, char** argv) {
                         "the fraction of reply bytes the bus corrupts");
   app.add_flag("--no-realtime", no_realtime,
                "the default scheduler (else SCHED_FIFO 80 for the DCM, 85 for the devices)");
+  app.add_option("--line", line, "the simulated line: socket or pty")
+      ->check(CLI::IsMember({"socket", "pty"}));
+  mavi::cli::add_number(app, "--busy", busy, mavi::cli::Interval::closed(0, 64),
+                        "busy loops (normal priority) to run beside it");
   if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
   const bool realtime = !no_realtime;
+  std::atomic<bool> stop_busy{false};
+  std::vector<std::thread> busy_loops;
+  for (int i = 0; i < busy; ++i) {
+    busy_loops.emplace_back([&stop_busy] {
+      volatile std::uint64_t spin = 0;
+      while (!stop_busy.load(std::memory_order_relaxed)) spin = spin + 1;
+    });
+  }
   using namespace mavi;
   testing::DcmOnSimBusOptions options;
   options.corrupt_fraction = corrupt;
+  options.line = line;
   options.dcm_parameters["torque_on_start"] = true;
   // As deployed: the DCM's thread real-time, the devices (their own processors on the robot)
   // served above it. Without the privilege this degrades to a warning.
@@ -81,12 +100,15 @@ int main(int argc, char** argv) {
     commands->publish(std::move(arm));
   });
   rig.start();
-  std::printf("mavi_bench_dcm: %.0f s, corrupt %.4f, %s, full MAVI layout on %s\n", seconds,
-              corrupt, realtime ? "SCHED_FIFO 80 (dcm) / 85 (devices)" : "default scheduler",
-              rig.link().c_str());
+  std::printf(
+      "mavi_bench_dcm: %.0f s, corrupt %.4f, %s, full MAVI layout on %s (%s), %d busy loops\n",
+      seconds, corrupt, realtime ? "SCHED_FIFO 80 (dcm) / 85 (devices)" : "default scheduler",
+      rig.link().c_str(), line.c_str(), busy);
   std::fflush(stdout);
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   rig.stop();
+  stop_busy = true;
+  for (auto& t : busy_loops) t.join();
   const auto r = rig.dcm_report();
   std::printf(
       "joint_states=%llu rejected_command_entries=%.0f timeouts=%.0f late_cycles=%.0f "
