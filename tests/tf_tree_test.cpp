@@ -24,6 +24,7 @@
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
+#include "sensor_msgs/msg/Image.hpp"
 #include "sim_launch.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
 
@@ -83,6 +84,14 @@ TEST_F(TfTreeTest, EveryFrameTheSimulatedRobotNamesResolvesToBaseLink) {
 
   const std::vector<std::string> components =
       mavi::testing::add_sim_launch(runtime, launch, dir_, "tf_tree_test");
+  // A viewer on both eyes, as the HMD is: the headset view shows (and puts on tf) only the views
+  // somebody subscribes, and the launch itself attaches none.
+  ComponentContext& viewer = runtime.create_context("tf_tree_test_viewer");
+  const auto ignore = [](std::shared_ptr<const sensor_msgs::msg::Image>) {};
+  const auto left_view = viewer.create_subscription<sensor_msgs::msg::Image>(
+      "headset/left/image_raw", Qos::sensor_data(), ignore);
+  const auto right_view = viewer.create_subscription<sensor_msgs::msg::Image>(
+      "headset/right/image_raw", Qos::sensor_data(), ignore);
   // Not the list of what is checked (that is whatever was published), but proof that the robot
   // really ran: its sensors, cameras, views and localization all named their frames. It runs 10 s,
   // and on a loaded machine up to 30 s, until each of them has been named.

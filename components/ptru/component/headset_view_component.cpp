@@ -11,6 +11,13 @@
 // to display, which the robot's mavi::Ptru adds to its prediction's horizon.
 // headset/snapshot (std_msgs/String, a path) writes the left eye's view as a PNG.
 //
+// An eye is re-projected only while its view has a subscriber (in this process or through DDS),
+// the left one also for a pending snapshot: the views are the HMD's, and with none attached (the
+// all-in-one `make run`) re-projecting two pictures 30 times a second for nobody was nearly all
+// of the client's CPU. A viewer that subscribes gets views from the next cycle on. The downlink
+// latency goes on regardless: the robot's head prediction needs it whether or not anyone looks.
+// Diagnostics value `watched_eyes` (0, 1, 2) says how many eyes are being shown.
+//
 // The views' frames, headset_left and headset_right, go on tf with each view (same stamp): each is
 // its camera's optical frame (the frame its picture names, stereo_left_optical...) as it would be
 // with the head at the display orientation, base_link -> camera through the robot description
@@ -74,17 +81,17 @@ const auto kHmd = subscribes<geometry_msgs::msg::QuaternionStamped>(
 const auto kSnapshot =
     subscribes<std_msgs::msg::String>("headset/snapshot", Qos::reliable(5), "on command",
                                       "a path: the left eye's next view is written there as a PNG");
-const auto kLeftView =
-    publishes<sensor_msgs::msg::Image>("headset/left/image_raw", Qos::sensor_data(),
-                                       "rate_hz while pictures come", "the left eye's view");
-const auto kRightView =
-    publishes<sensor_msgs::msg::Image>("headset/right/image_raw", Qos::sensor_data(),
-                                       "rate_hz while pictures come", "the right eye's view");
+const auto kLeftView = publishes<sensor_msgs::msg::Image>(
+    "headset/left/image_raw", Qos::sensor_data(),
+    "rate_hz while pictures come and it is subscribed", "the left eye's view");
+const auto kRightView = publishes<sensor_msgs::msg::Image>(
+    "headset/right/image_raw", Qos::sensor_data(),
+    "rate_hz while pictures come and it is subscribed", "the right eye's view");
 const auto kDownlink =
     publishes<std_msgs::msg::Float64>("headset/downlink_latency", Qos::reliable(5),
                                       "1 Hz while pictures come", "capture to display, s");
 const auto kTf =
-    publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "rate_hz while pictures come",
+    publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "with each view shown",
                                         "base_link -> headset_{left,right}, the views' frames");
 
 struct Picture {
@@ -279,6 +286,10 @@ void HeadsetViewComponent::show() {
     latency_sum_ = 0;
     latency_count_ = 0;
   }
+  const bool left_watched = left_out_->subscriber_count() > 0 || !snapshot_request_.empty();
+  const bool right_watched = right_out_->subscriber_count() > 0;
+  context().diagnostics().set_value("watched_eyes", double(left_watched) + double(right_watched));
+  if (!left_watched && !right_watched) return;  // nobody sees them: no view, no frames
   if (!camera_ || left_.stamp < 0 || right_.stamp != left_.stamp)
     return;  // a whole pair, one capture
   for (const Picture* p : {&left_, &right_}) {
@@ -296,11 +307,12 @@ void HeadsetViewComponent::show() {
   const Time shown = context().now();
   publish_view_frames(display, shown);  // first, so that a viewer can place the views it gets
   for (const bool right : {false, true}) {
+    if (!(right ? right_watched : left_watched)) continue;
     const Picture& p = right ? right_ : left_;
     auto m = std::make_unique<sensor_msgs::msg::Image>();
     std::vector<std::uint8_t> out;
     const double uncovered = reproject(p.rgb, *camera_, capture->second, display, view_, out);
-    if (!right) uncovered_ = uncovered;
+    if (!right || !left_watched) uncovered_ = uncovered;  // the left eye's, else the right's
     stamp(m->header(), shown, right ? "headset_right" : "headset_left");
     m->width(static_cast<std::uint32_t>(view_.width));
     m->height(static_cast<std::uint32_t>(view_.height));

@@ -1,10 +1,11 @@
 // mavi::HeadsetView on a simulated clock: each view pair goes out with its frames on tf,
 // base_link -> headset_{left,right}, the cameras' optical frames with the head at the display
 // orientation (the robot description at its PTRU angles), which is the capture camera turned by
-// the re-projection's rotation.
+// the re-projection's rotation; and only the eyes someone watches are re-projected.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
@@ -17,6 +18,8 @@
 #include "mavi/runtime/testing/component_harness.hpp"
 #include "sensor_msgs/msg/CameraInfo.hpp"
 #include "sensor_msgs/msg/Image.hpp"
+#include "std_msgs/msg/Float64.hpp"
+#include "std_msgs/msg/String.hpp"
 #include "tf2_msgs/msg/TFMessage.hpp"
 
 namespace mavi::ptru {
@@ -47,31 +50,43 @@ Eigen::Isometry3d pose_of(const geometry_msgs::msg::TransformStamped& t) {
 
 class HeadsetViewTest : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void SetUp() override { build(/*watch_left=*/true); }
+  // The component and the test's endpoints; `watch_left`: the left view is subscribed (`views`).
+  void build(bool watch_left) {
     runtime = mavi::testing::in_process_runtime(clock);
     mavi::testing::add_component(*runtime, "mavi::HeadsetView", "headset",
                                  {{"view_width", std::int64_t{16}},
                                   {"view_height", std::int64_t{16}},
                                   {"predictor", std::string("hold")},
                                   {"urdf_file", std::string(MAVI_ROBOT_URDF)}});
-    auto& ctx = runtime->create_context("test");
-    info = ctx.create_publisher<sensor_msgs::msg::CameraInfo>("stereo/left/camera_info",
-                                                              Qos::sensor_data());
+    ctx = &runtime->create_context("test");
+    info = ctx->create_publisher<sensor_msgs::msg::CameraInfo>("stereo/left/camera_info",
+                                                               Qos::sensor_data());
     left =
-        ctx.create_publisher<sensor_msgs::msg::Image>("stereo/left/image_raw", Qos::sensor_data());
-    right =
-        ctx.create_publisher<sensor_msgs::msg::Image>("stereo/right/image_raw", Qos::sensor_data());
-    capture = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>(
+        ctx->create_publisher<sensor_msgs::msg::Image>("stereo/left/image_raw", Qos::sensor_data());
+    right = ctx->create_publisher<sensor_msgs::msg::Image>("stereo/right/image_raw",
+                                                           Qos::sensor_data());
+    capture = ctx->create_publisher<geometry_msgs::msg::QuaternionStamped>(
         "stereo/capture_orientation", Qos::sensor_data());
-    hmd = ctx.create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation",
-                                                                      Qos::sensor_data());
-    tf_sub = ctx.create_subscription<tf2_msgs::msg::TFMessage>(
+    hmd = ctx->create_publisher<geometry_msgs::msg::QuaternionStamped>("hmd/orientation",
+                                                                       Qos::sensor_data());
+    tf_sub = ctx->create_subscription<tf2_msgs::msg::TFMessage>(
         "tf", Qos::reliable(100),
         [this](std::shared_ptr<const tf2_msgs::msg::TFMessage> m) { frames.push_back(*m); });
-    view_sub = ctx.create_subscription<sensor_msgs::msg::Image>(
-        "headset/left/image_raw", Qos::sensor_data(),
-        [this](std::shared_ptr<const sensor_msgs::msg::Image> m) { views.push_back(*m); });
+    if (watch_left) view_sub = watch("headset/left/image_raw", views);
     runtime->start(false);
+  }
+  // Subscribes a view topic: from now on somebody watches that eye.
+  std::shared_ptr<Subscription<sensor_msgs::msg::Image>> watch(
+      const std::string& topic, std::vector<sensor_msgs::msg::Image>& into) {
+    return ctx->create_subscription<sensor_msgs::msg::Image>(
+        topic, Qos::sensor_data(),
+        [&into](std::shared_ptr<const sensor_msgs::msg::Image> m) { into.push_back(*m); });
+  }
+  std::uint64_t published_on(const std::string& topic) const {
+    for (const TopicStats& s : runtime->topic_stats())
+      if (s.topic == topic) return s.published;
+    return 0;
   }
   void TearDown() override { runtime->stop(); }
 
@@ -110,6 +125,7 @@ class HeadsetViewTest : public ::testing::Test {
 
   std::shared_ptr<SimClock> clock = std::make_shared<SimClock>(Time(std::chrono::seconds(50)));
   std::unique_ptr<Runtime> runtime;
+  ComponentContext* ctx = nullptr;
   std::shared_ptr<Publisher<sensor_msgs::msg::CameraInfo>> info;
   std::shared_ptr<Publisher<sensor_msgs::msg::Image>> left, right;
   std::shared_ptr<Publisher<geometry_msgs::msg::QuaternionStamped>> capture, hmd;
@@ -155,6 +171,60 @@ TEST_F(HeadsetViewTest, APictureInAFrameTheDescriptionLacksGivesItsViewNoFrame) 
   ASSERT_FALSE(frames.empty());
   ASSERT_EQ(frames.back().transforms().size(), 1u);
   EXPECT_EQ(frames.back().transforms()[0].child_frame_id(), "headset_right");
+}
+
+TEST_F(HeadsetViewTest, OnlyTheEyesSomeoneWatchesAreReprojected) {
+  publish_quaternion(*hmd, Eigen::Quaterniond::Identity());
+  publish_pair(Eigen::Quaterniond::Identity());
+  run_for(100ms);
+  EXPECT_GT(published_on("headset/left/image_raw"), 0u);
+  EXPECT_EQ(published_on("headset/right/image_raw"), 0u) << "nobody watches the right eye";
+  ASSERT_FALSE(frames.empty()) << "a view shown has its frames";
+  EXPECT_EQ(frames.back().transforms().size(), 2u);
+
+  std::vector<sensor_msgs::msg::Image> right_views;
+  const auto right_sub = watch("headset/right/image_raw", right_views);
+  run_for(100ms);
+  EXPECT_FALSE(right_views.empty()) << "a late viewer gets views from then on";
+  EXPECT_EQ(right_views.back().header().frame_id(), "headset_right");
+}
+
+class HeadsetViewUnwatchedTest : public HeadsetViewTest {
+ protected:
+  void SetUp() override { build(/*watch_left=*/false); }
+};
+
+TEST_F(HeadsetViewUnwatchedTest, WithNobodyWatchingNoViewNorFrameGoesOutButTheDownlinkLatencyDoes) {
+  std::vector<double> downlink;
+  const auto downlink_sub = ctx->create_subscription<std_msgs::msg::Float64>(
+      "headset/downlink_latency", Qos::reliable(5),
+      [&downlink](std::shared_ptr<const std_msgs::msg::Float64> m) {
+        downlink.push_back(m->data());
+      });
+  publish_quaternion(*hmd, Eigen::Quaterniond::Identity());
+  publish_pair(Eigen::Quaterniond::Identity());
+  run_for(1100ms);  // the downlink latency goes out once a second
+  EXPECT_EQ(published_on("headset/left/image_raw"), 0u);
+  EXPECT_EQ(published_on("headset/right/image_raw"), 0u);
+  EXPECT_TRUE(frames.empty()) << "no view, no view frames on tf";
+  EXPECT_EQ(downlink.size(), 1u) << "the robot's head prediction needs it regardless";
+}
+
+TEST_F(HeadsetViewUnwatchedTest, ASnapshotIsWrittenWithNobodyWatching) {
+  const std::string path = ::testing::TempDir() + "headset_view_unwatched_snapshot.png";
+  std::filesystem::remove(path);
+  const auto snapshot =
+      ctx->create_publisher<std_msgs::msg::String>("headset/snapshot", Qos::reliable(5));
+  std_msgs::msg::String request;
+  request.data(path);
+  snapshot->publish(request);
+  publish_quaternion(*hmd, Eigen::Quaterniond::Identity());
+  publish_pair(Eigen::Quaterniond::Identity());
+  run_for(100ms);
+  EXPECT_TRUE(std::filesystem::exists(path));
+  EXPECT_EQ(published_on("headset/left/image_raw"), 1u) << "the one view the snapshot took";
+  EXPECT_EQ(published_on("headset/right/image_raw"), 0u);
+  std::filesystem::remove(path);
 }
 
 // Either way the pictures come (raw or JPEG), it creates the endpoints its description declares, no
