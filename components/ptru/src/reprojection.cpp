@@ -1,7 +1,12 @@
 #include "mavi/ptru/reprojection.hpp"
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace mavi::ptru {
 
@@ -22,21 +27,287 @@ namespace {
 // o ↦ (o_z, −o_x, −o_y).
 Eigen::Quaterniond optical_in_head() { return about_z(-M_PI / 2) * about_x(-M_PI / 2); }
 
-void sample(const std::vector<std::uint8_t>& src, int w, int h, double u, double v,
-            std::uint8_t* px) {
-  const int u0 = static_cast<int>(std::floor(u)), v0 = static_cast<int>(std::floor(v));
-  const double fu = u - u0, fv = v - v0;
-  for (int c = 0; c < 3; ++c) {
-    double acc = 0;
-    for (int dv = 0; dv < 2; ++dv) {
-      for (int du = 0; du < 2; ++du) {
-        const int x = std::clamp(u0 + du, 0, w - 1), y = std::clamp(v0 + dv, 0, h - 1);
-        acc += (du ? fu : 1 - fu) * (dv ? fv : 1 - fv) *
-               src[(static_cast<std::size_t>(y) * w + x) * 3 + c];
+// OpenCV's fixed-point maps (what cv::convertMaps makes of float maps, and what cv::remap uses
+// inside anyway): the integer pixel in a CV_16SC2 map, the fraction in 1/32 in a CV_16UC1 map,
+// row-major index (y fraction · 32 + x fraction) into its table of bilinear weights.
+constexpr int kFractionBits = cv::INTER_BITS, kFractions = 1 << kFractionBits;
+// A map entry for a display pixel without picture: two pixels off the picture, so that remap's
+// BORDER_CONSTANT gives black for all four taps.
+constexpr short kOff = -2;
+
+void check(const std::vector<std::uint8_t>& source, const Intrinsics& cam, const Intrinsics& view) {
+  // 16-bit map coordinates (and a sane bound on memory) limit the sizes.
+  const auto valid = [](const Intrinsics& k) {
+    return k.width > 0 && k.height > 0 && k.width <= 16384 && k.height <= 16384 &&
+           std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0 && k.fy > 0 &&
+           std::isfinite(k.cx) && std::isfinite(k.cy);
+  };
+  if (!valid(cam))
+    throw std::invalid_argument("reproject: the camera's intrinsics are not a camera's");
+  if (!valid(view))
+    throw std::invalid_argument("reproject: the view's intrinsics are not a camera's");
+  const std::size_t expected = static_cast<std::size_t>(cam.width) * cam.height * 3;
+  if (source.size() != expected)
+    throw std::invalid_argument("reproject: the picture has " + std::to_string(source.size()) +
+                                " bytes, not the camera's " + std::to_string(cam.width) + " × " +
+                                std::to_string(cam.height) + " × 3");
+}
+
+// The rotation from the display's optical frame into the capture camera's, as a matrix M: a
+// display ray (ox, oy, 1) is M · (ox, oy, 1) in the capture camera's optical frame.
+Eigen::Matrix3d turn_matrix(const Eigen::Quaterniond& capture, const Eigen::Quaterniond& display) {
+  const Eigen::Quaterniond turn = view_rotation(capture, display);
+  if (!turn.coeffs().allFinite())
+    throw std::invalid_argument("reproject: an orientation is not a rotation");
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i) {
+    Vec3 e{0, 0, 0};
+    e[static_cast<std::size_t>(i)] = 1;
+    const Vec3 c = rotate(turn, e);
+    m.col(i) << c[0], c[1], c[2];
+  }
+  return m;
+}
+
+// Pinhole. The homography H = K_c · M · K_d⁻¹ takes a display pixel (u, v, 1) to the picture's,
+// homogeneous; both K put pixel centres at integers, as OpenCV does, so H is used as it is
+// (WARP_INVERSE_MAP: H maps the output to the input). H's third row is the ray's z (K_c's third
+// row is (0, 0, 1)). A pixel is covered when z > 0 and −½ ≤ s_u ≤ W_c − ½, −½ ≤ s_v ≤ H_c − ½,
+// and with z > 0 each of these is a half-plane a · (u, v, 1) ≥ 0 in the display (s_u ≥ −½ ⇔
+// (h₀ + ½ h₂) · p ≥ 0, ...): the covered pixels of a row form one interval, found exactly from the
+// five half-planes. The warp replicates the picture's edge (the half pixel beyond it samples the
+// edge, as the reference does) and everything outside the intervals is set black.
+double reproject_pinhole(const cv::Mat& src, const Intrinsics& cam, const Eigen::Matrix3d& m,
+                         const Intrinsics& view, cv::Mat& dst) {
+  Eigen::Matrix3d kc, kd_inv;
+  kc << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
+  kd_inv << 1 / view.fx, 0, -view.cx / view.fx, 0, 1 / view.fy, -view.cy / view.fy, 0, 0, 1;
+  const Eigen::Matrix3d h = kc * m * kd_inv;
+  Eigen::RowVector3d planes[5] = {
+      h.row(2), h.row(0) + 0.5 * h.row(2), (cam.width - 0.5) * h.row(2) - h.row(0),
+      h.row(1) + 0.5 * h.row(2), (cam.height - 0.5) * h.row(2) - h.row(1)};
+  planes[0][2] -= 1e-9;  // z > 1e-9: nothing at the horizon of the picture's plane
+  thread_local std::vector<std::pair<int, int>> spans;  // per row, [first, last] covered pixel
+  spans.resize(static_cast<std::size_t>(view.height));
+  std::size_t covered = 0;
+  int top = view.height, bottom = -1, left = view.width, right = -1;
+  for (int v = 0; v < view.height; ++v) {
+    double lo = 0, hi = view.width - 1;
+    for (const Eigen::RowVector3d& a : planes) {
+      const double c = a[1] * v + a[2];
+      if (a[0] > 0) {
+        lo = std::max(lo, -c / a[0]);
+      } else if (a[0] < 0) {
+        hi = std::min(hi, -c / a[0]);
+      } else if (c < 0) {
+        hi = -1;
       }
     }
-    px[c] = static_cast<std::uint8_t>(std::lround(acc));
+    auto& span = spans[static_cast<std::size_t>(v)];
+    span = {0, -1};
+    if (lo <= hi) {
+      span = {static_cast<int>(std::ceil(lo)), static_cast<int>(std::floor(hi))};
+      if (span.second >= span.first) {
+        covered += static_cast<std::size_t>(span.second - span.first + 1);
+        top = std::min(top, v);
+        bottom = v;
+        left = std::min(left, span.first);
+        right = std::max(right, span.second);
+      }
+    }
   }
+  if (bottom >= 0) {
+    // Only the covered pixels' bounding box is warped: a display pixel (x, y) of the box is
+    // (x + left, y + top) of the view.
+    cv::Mat box = dst(cv::Rect(left, top, right - left + 1, bottom - top + 1));
+    Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+    shift(0, 2) = left;
+    shift(1, 2) = top;
+    const Eigen::Matrix3d hb = h * shift;
+    cv::Matx33d hcv;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) hcv(r, c) = hb(r, c);
+    const std::uint8_t* before = box.data;
+    cv::warpPerspective(src, box, hcv, box.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                        cv::BORDER_REPLICATE);
+    if (box.data != before) throw std::logic_error("reproject: the warp left the output's memory");
+  }
+  const std::size_t row = static_cast<std::size_t>(view.width) * 3;
+  for (int v = 0; v < view.height; ++v) {
+    std::uint8_t* p = dst.ptr<std::uint8_t>(v);
+    const auto [first, last] = spans[static_cast<std::size_t>(v)];
+    if (last < first) {
+      std::fill(p, p + row, 0);
+    } else {
+      std::fill(p, p + static_cast<std::size_t>(first) * 3, 0);
+      std::fill(p + static_cast<std::size_t>(last + 1) * 3, p + row, 0);
+    }
+  }
+  return 1.0 - static_cast<double>(covered) / (static_cast<double>(view.width) * view.height);
+}
+
+// Fisheye (equidistant). The picture's pixel of a display pixel: the ray (x, y, z) = M · (ox, oy,
+// 1), its angle θ = atan2(r, z) from the axis, r = |(x, y)|, and s = f · θ · (x, y) / r + c; no
+// light beyond θ_max = (W_c / 2) / f_x. Computed exactly (double) only at the nodes of a grid of
+// kStep display pixels, and bilinearly in between: the map is smooth wherever θ stays clear of π
+// (the ray straight backwards, where all directions around meet on the circle r = f π), and there
+// the interpolation is within a few hundredths of a pixel (reprojection_test measures it). A pixel
+// is covered when its interpolated s lies in the picture (half a pixel beyond its edge, sampled
+// clamped to the edge as the reference does) and inside the lens's circle, |(s − c) / f| ≤ θ_max
+// (for the exact map |(s − c) / f| = θ). A grid cell with a corner beyond kSmooth is not
+// interpolated: black when all its corners are beyond θ_max, else computed pixel by pixel.
+constexpr int kStep = 8;
+constexpr double kSmooth = 2.5;  // rad
+
+struct Node {
+  double su, sv, theta;
+};
+
+Node fisheye_node(const Intrinsics& cam, const Eigen::Matrix3d& m, const Intrinsics& view, double u,
+                  double v) {
+  const Eigen::Vector3d ray =
+      m * Eigen::Vector3d((u - view.cx) / view.fx, (v - view.cy) / view.fy, 1);
+  const double r = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1]), theta = std::atan2(r, ray[2]);
+  const double scale = r > 1e-12 ? theta / r : 1.0 / std::max(ray[2], 1e-12);
+  return {cam.fx * ray[0] * scale + cam.cx, cam.fy * ray[1] * scale + cam.cy, theta};
+}
+
+// The lens and the picture's bounds, in float for the per-pixel loop.
+struct Lens {
+  float right, bottom;     // the picture's last pixel centres
+  float cx, cy, ifx, ify;  // the principal point, 1 / the focal lengths
+  float theta_max2;        // the square of half the field of view
+};
+
+// A picture position that is not in the picture: what a pixel without light is given.
+constexpr float kNowhere = -100;
+
+// A display row's map entries from its picture coordinates; returns how many are covered. One
+// loop without branches (a mask selects an uncovered pixel's entries), so that it vectorizes.
+int write_row(const Lens& lens, const float* su, const float* sv, int n, short* xy,
+              unsigned short* frac) {
+  int covered = 0;
+  for (int u = 0; u < n; ++u) {
+    const float x = su[u], y = sv[u];
+    const float ex = (x - lens.cx) * lens.ifx, ey = (y - lens.cy) * lens.ify;
+    const int in = static_cast<int>(x >= -0.5f) & static_cast<int>(x <= lens.right + 0.5f) &
+                   static_cast<int>(y >= -0.5f) & static_cast<int>(y <= lens.bottom + 0.5f) &
+                   static_cast<int>(ex * ex + ey * ey <= lens.theta_max2);
+    const int mask = -in;  // all ones when covered
+    // Clamped to the edge pixels' centres (the reference's clamped taps give the same), rounded
+    // to the nearest 1/32 as convertMaps does.
+    const int ix = static_cast<int>(std::min(std::max(x, 0.0f), lens.right) * kFractions + 0.5f);
+    const int iy = static_cast<int>(std::min(std::max(y, 0.0f), lens.bottom) * kFractions + 0.5f);
+    xy[2 * u] = static_cast<short>(((ix >> kFractionBits) & mask) | (kOff & ~mask));
+    xy[2 * u + 1] = static_cast<short>(((iy >> kFractionBits) & mask) | (kOff & ~mask));
+    frac[u] = static_cast<unsigned short>(
+        ((iy & (kFractions - 1)) * kFractions + (ix & (kFractions - 1))) & mask);
+    covered += in;
+  }
+  return covered;
+}
+
+// A node row's picture coordinates at every display pixel of the row: linear between its nodes.
+void upsample_row(const std::vector<Node>& nodes, int gx, int j, int width, float* su, float* sv) {
+  for (int i = 0; i + 1 < gx; ++i) {
+    const Node &a = nodes[static_cast<std::size_t>(j) * gx + i],
+               &b = nodes[static_cast<std::size_t>(j) * gx + i + 1];
+    const int u0 = i * kStep, u1 = std::min(u0 + kStep, width);
+    for (int u = u0; u < u1; ++u) {
+      const double t = static_cast<double>(u - u0) / kStep;
+      su[u] = static_cast<float>(a.su + (b.su - a.su) * t);
+      sv[u] = static_cast<float>(a.sv + (b.sv - a.sv) * t);
+    }
+  }
+}
+
+double reproject_fisheye(const cv::Mat& src, const Intrinsics& cam, const Eigen::Matrix3d& m,
+                         const Intrinsics& view, cv::Mat& dst) {
+  const double theta_max = (cam.width / 2.0) / cam.fx;
+  const Lens lens{static_cast<float>(cam.width - 1),
+                  static_cast<float>(cam.height - 1),
+                  static_cast<float>(cam.cx),
+                  static_cast<float>(cam.cy),
+                  static_cast<float>(1 / cam.fx),
+                  static_cast<float>(1 / cam.fy),
+                  static_cast<float>(theta_max * theta_max)};
+  // Nodes at multiples of kStep, the last beyond the last pixel; a cell's class from its corners.
+  const int gx = (view.width - 1) / kStep + 2, gy = (view.height - 1) / kStep + 2;
+  enum Cell : std::uint8_t { kInterpolated, kDark, kExact };
+  thread_local std::vector<Node> nodes;
+  thread_local std::vector<Cell> cells;
+  thread_local std::vector<std::uint8_t> all_interpolated;  // per row of cells
+  // The picture's coordinates along the node rows above and below a display row, and on it.
+  thread_local std::vector<float> above_su, above_sv, below_su, below_sv, su, sv;
+  thread_local cv::Mat map_xy, map_frac;
+  nodes.resize(static_cast<std::size_t>(gx) * gy);
+  cells.resize(static_cast<std::size_t>(gx - 1) * (gy - 1));
+  all_interpolated.assign(static_cast<std::size_t>(gy - 1), 1);
+  for (auto* row : {&above_su, &above_sv, &below_su, &below_sv, &su, &sv})
+    row->resize(static_cast<std::size_t>(view.width));
+  map_xy.create(view.height, view.width, CV_16SC2);
+  map_frac.create(view.height, view.width, CV_16UC1);
+  for (int j = 0; j < gy; ++j)
+    for (int i = 0; i < gx; ++i)
+      nodes[static_cast<std::size_t>(j) * gx + i] =
+          fisheye_node(cam, m, view, i * kStep, j * kStep);
+  for (int j = 0; j + 1 < gy; ++j) {
+    for (int i = 0; i + 1 < gx; ++i) {
+      double most = 0, least = M_PI;
+      for (int c = 0; c < 4; ++c) {
+        const double theta = nodes[static_cast<std::size_t>(j + c / 2) * gx + i + c % 2].theta;
+        most = std::max(most, theta);
+        least = std::min(least, theta);
+      }
+      const Cell cell = most <= kSmooth ? kInterpolated : least > theta_max ? kDark : kExact;
+      cells[static_cast<std::size_t>(j) * (gx - 1) + i] = cell;
+      if (cell != kInterpolated) all_interpolated[static_cast<std::size_t>(j)] = 0;
+    }
+  }
+  std::size_t covered = 0;
+  int upsampled = -2;  // the node row now in `above` (none: not one before the first)
+  for (int v = 0; v < view.height; ++v) {
+    const int j = v / kStep;
+    if (upsampled != j) {
+      if (upsampled == j - 1) {
+        std::swap(above_su, below_su);
+        std::swap(above_sv, below_sv);
+      } else {
+        upsample_row(nodes, gx, j, view.width, above_su.data(), above_sv.data());
+      }
+      upsample_row(nodes, gx, j + 1, view.width, below_su.data(), below_sv.data());
+      upsampled = j;
+    }
+    const auto t = static_cast<float>(v - j * kStep) / kStep;
+    for (int u = 0; u < view.width; ++u) {
+      const auto k = static_cast<std::size_t>(u);
+      su[k] = above_su[k] + (below_su[k] - above_su[k]) * t;
+      sv[k] = above_sv[k] + (below_sv[k] - above_sv[k]) * t;
+    }
+    if (!all_interpolated[static_cast<std::size_t>(j)]) {
+      for (int i = 0; i + 1 < gx; ++i) {
+        const Cell cell = cells[static_cast<std::size_t>(j) * (gx - 1) + i];
+        const int u0 = i * kStep, u1 = std::min(u0 + kStep, view.width);
+        for (int u = u0; cell != kInterpolated && u < u1; ++u) {
+          const auto k = static_cast<std::size_t>(u);
+          if (cell == kDark) {
+            su[k] = kNowhere;
+            continue;
+          }
+          const Node e = fisheye_node(cam, m, view, u, v);
+          su[k] = e.theta <= theta_max ? static_cast<float>(e.su) : kNowhere;
+          sv[k] = static_cast<float>(e.sv);
+        }
+      }
+    }
+    covered +=
+        static_cast<std::size_t>(write_row(lens, su.data(), sv.data(), view.width,
+                                           map_xy.ptr<short>(v), map_frac.ptr<unsigned short>(v)));
+  }
+  const std::uint8_t* before = dst.data;
+  cv::remap(src, dst, map_xy, map_frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar());
+  if (dst.data != before) throw std::logic_error("reproject: the remap left the output's memory");
+  return 1.0 - static_cast<double>(covered) / (static_cast<double>(view.width) * view.height);
 }
 
 }  // namespace
@@ -51,52 +322,15 @@ Eigen::Quaterniond view_rotation(const Eigen::Quaterniond& capture,
 double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam,
                  const Eigen::Quaterniond& capture, const Eigen::Quaterniond& display,
                  const Intrinsics& view, std::vector<std::uint8_t>& out) {
-  out.assign(static_cast<std::size_t>(view.width) * view.height * 3, 0);
-  // The rotation from the display's optical frame into the capture camera's, as columns.
-  const Eigen::Quaterniond turn = view_rotation(capture, display);
-  Vec3 col[3];
-  for (int i = 0; i < 3; ++i) {
-    Vec3 e{0, 0, 0};
-    e[static_cast<std::size_t>(i)] = 1;
-    col[i] = rotate(turn, e);
-  }
-  std::size_t uncovered = 0;
-  for (int v = 0; v < view.height; ++v) {
-    for (int u = 0; u < view.width; ++u) {
-      const double ox = (u - view.cx) / view.fx, oy = (v - view.cy) / view.fy;
-      // The display ray in the capture camera's optical frame: M · (ox, oy, 1), M = R_opt.
-      const double x = col[0][0] * ox + col[1][0] * oy + col[2][0];
-      const double y = col[0][1] * ox + col[1][1] * oy + col[2][1];
-      const double z = col[0][2] * ox + col[1][2] * oy + col[2][2];
-      double su, sv;
-      if (cam.fisheye) {
-        const double r = std::hypot(x, y), theta = std::atan2(r, z);
-        // Beyond the lens's field of view (half of it is the image's half width over f) there is
-        // no light: the corners of a fisheye picture are black, not picture.
-        if (theta > (cam.width / 2.0) / cam.fx) {
-          ++uncovered;
-          continue;
-        }
-        const double scale = r > 1e-12 ? theta / r : 1.0 / std::max(z, 1e-12);
-        su = cam.fx * x * scale + cam.cx;
-        sv = cam.fy * y * scale + cam.cy;
-      } else {
-        if (z <= 1e-9) {
-          ++uncovered;
-          continue;
-        }
-        su = cam.fx * x / z + cam.cx;
-        sv = cam.fy * y / z + cam.cy;
-      }
-      if (su < -0.5 || sv < -0.5 || su > cam.width - 0.5 || sv > cam.height - 0.5) {
-        ++uncovered;
-        continue;
-      }
-      sample(source, cam.width, cam.height, su, sv,
-             &out[(static_cast<std::size_t>(v) * view.width + u) * 3]);
-    }
-  }
-  return static_cast<double>(uncovered) / (static_cast<double>(view.width) * view.height);
+  check(source, cam, view);
+  const Eigen::Matrix3d m = turn_matrix(capture, display);
+  // Every byte of `out` is written below: resizing keeps its storage when the size is right.
+  out.resize(static_cast<std::size_t>(view.width) * view.height * 3);
+  // OpenCV only reads the source (the const_cast is for its Mat header).
+  const cv::Mat src(cam.height, cam.width, CV_8UC3, const_cast<std::uint8_t*>(source.data()));
+  cv::Mat dst(view.height, view.width, CV_8UC3, out.data());
+  return cam.fisheye ? reproject_fisheye(src, cam, m, view, dst)
+                     : reproject_pinhole(src, cam, m, view, dst);
 }
 
 }  // namespace mavi::ptru

@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <stdexcept>
 
 #include "mavi/ptru/head_mapping.hpp"
 #include "mavi/ptru/reprojection.hpp"
+#include "reprojection_reference.hpp"
 
 namespace mavi::ptru {
 namespace {
@@ -17,7 +21,25 @@ std::array<std::uint8_t, 3> colour(const Vec3& d) {
           static_cast<std::uint8_t>(128 + 100 * std::cos(3 * az - 4 * el))};
 }
 
-std::vector<std::uint8_t> render(const Intrinsics& k, const Eigen::Quaterniond& head) {
+// Sharper: squares of 3° with their own colours over it, so that sampling errors show.
+std::array<std::uint8_t, 3> checkered(const Vec3& d) {
+  const double az = std::atan2(d[1], d[0]), el = std::atan2(d[2], std::hypot(d[0], d[1]));
+  const double square = 3 * M_PI / 180;
+  const int i = static_cast<int>(std::floor(az / square)),
+            j = static_cast<int>(std::floor(el / square));
+  std::array<std::uint8_t, 3> c = colour(d);
+  for (int k = 0; k < 3; ++k) {
+    const int shade = ((i * 7 + j * 13 + k * 5) % 9 + 9) % 9 * 12 - 48;
+    c[static_cast<std::size_t>(k)] =
+        static_cast<std::uint8_t>(std::clamp(c[static_cast<std::size_t>(k)] + shade, 0, 255));
+  }
+  return c;
+}
+
+using World = std::function<std::array<std::uint8_t, 3>(const Vec3&)>;
+
+std::vector<std::uint8_t> render(const Intrinsics& k, const Eigen::Quaterniond& head,
+                                 const World& world = colour) {
   std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width) * k.height * 3);
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
@@ -28,8 +50,8 @@ std::vector<std::uint8_t> render(const Intrinsics& k, const Eigen::Quaterniond& 
         y *= s;
         z = std::cos(theta);
       }
-      const Vec3 world = rotate(head, {z, -x, -y});  // optical to head frame, then to the world
-      const auto c = colour(world);
+      const Vec3 world_ray = rotate(head, {z, -x, -y});  // optical to head frame, then to the world
+      const auto c = world(world_ray);
       for (int ch = 0; ch < 3; ++ch)
         img[(static_cast<std::size_t>(v) * k.width + u) * 3 + ch] = c[static_cast<std::size_t>(ch)];
     }
@@ -118,6 +140,138 @@ TEST(Reprojection, TheViewRotationTurnsTheCapturesOpticalFrameToTheDisplays) {
   const Vec3 lower = rotate(view_rotation(capture, capture * about_y(a)), {0, 0, 1});
   EXPECT_NEAR(lower[1], std::sin(a), 1e-12);
   EXPECT_NEAR(lower[2], std::cos(a), 1e-12);
+}
+
+}  // namespace
+}  // namespace mavi::ptru
+
+namespace mavi::ptru {
+namespace {
+
+// The OpenCV re-projection against the per-pixel double-precision loop it replaced: the same view
+// within a grey level on average, the same uncovered share.
+struct Comparison {
+  double mean_abs = 0;       // grey levels, over every byte of the view
+  double uncovered = 0;      // the OpenCV implementation's
+  double uncovered_ref = 0;  // the reference's
+};
+
+Comparison compare(const Intrinsics& cam, const Eigen::Quaterniond& capture,
+                   const Eigen::Quaterniond& display, const Intrinsics& view) {
+  const std::vector<std::uint8_t> picture = render(cam, capture, checkered);
+  std::vector<std::uint8_t> out, expected;
+  Comparison c;
+  c.uncovered = reproject(picture, cam, capture, display, view, out);
+  c.uncovered_ref = reference::reproject(picture, cam, capture, display, view, expected);
+  double sum = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) sum += std::abs(int(out[i]) - int(expected[i]));
+  c.mean_abs = sum / static_cast<double>(out.size());
+  return c;
+}
+
+Intrinsics fisheye_of(int width, int height, double fov) {
+  Intrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fx = k.fy = (width / 2.0) / (fov / 2);
+  k.cx = width / 2.0 - 0.5;
+  k.cy = height / 2.0 - 0.5;
+  k.fisheye = true;
+  return k;
+}
+
+// Head turns between capture and display: small ones as the head makes them in a frame or two,
+// a large one with roll, and ones that leave much of the view without picture.
+const std::vector<Vec3> kTurns = {{0.01, 0.02, -0.01}, {0.0, 0.08, 0.05}, {0.05, -0.1, 0.12},
+                                  {0.3, 0.25, -0.4},   {0.0, 0.0, 0.9},   {0.1, 0.7, 0.0},
+                                  {0.0, -0.2, 1.6}};
+
+TEST(Reprojection, PinholeMatchesTheHandWrittenReferenceWithinOneGreyLevel) {
+  const Intrinsics cam = Intrinsics::pinhole(640, 480, 1.6),
+                   view = Intrinsics::pinhole(400, 400, 1.6);
+  const Eigen::Quaterniond capture = orientation_of({0.3, 0.1, 0.05});
+  for (const Vec3& turn : kTurns) {
+    const Comparison c = compare(cam, capture, capture * exp_map(turn), view);
+    EXPECT_LE(c.mean_abs, 1.0) << turn[0] << " " << turn[1] << " " << turn[2];
+    // Both count the same pixels (the interval of each row is exact): at most a tie apart.
+    EXPECT_NEAR(c.uncovered, c.uncovered_ref, 1e-4) << turn[0] << " " << turn[1] << " " << turn[2];
+  }
+  // A turn of 1.6 rad about the line of sight and sideways leaves most of the view uncovered, and
+  // one of π about the vertical all of it.
+  EXPECT_GT(compare(cam, capture, capture * exp_map(kTurns.back()), view).uncovered, 0.3);
+  const Comparison behind = compare(cam, capture, capture * about_z(M_PI), view);
+  EXPECT_EQ(behind.uncovered, 1.0);
+  EXPECT_EQ(behind.mean_abs, 0.0);
+}
+
+TEST(Reprojection, FisheyeMatchesTheHandWrittenReferenceWithinOneGreyLevel) {
+  // The robot's lenses (params/robot.yaml: 3.2 rad) and one with a wider field than the map's
+  // interpolation covers (300°: beyond θ = 2.5 rad it is computed pixel by pixel).
+  const Intrinsics view = Intrinsics::pinhole(400, 400, 1.6);
+  const Eigen::Quaterniond capture = orientation_of({-0.2, 0.15, 0.0});
+  for (const Intrinsics& cam :
+       {fisheye_of(640, 480, 3.2), fisheye_of(400, 400, 300 * M_PI / 180)}) {
+    for (const Vec3& turn : kTurns) {
+      const Comparison c = compare(cam, capture, capture * exp_map(turn), view);
+      EXPECT_LE(c.mean_abs, 1.0) << cam.width << ": " << turn[0] << " " << turn[1] << " "
+                                 << turn[2];
+      EXPECT_NEAR(c.uncovered, c.uncovered_ref, 0.002)
+          << cam.width << ": " << turn[0] << " " << turn[1] << " " << turn[2];
+    }
+  }
+  // Looking sideways out of the 183° lens: its edge crosses the view.
+  const Comparison edge = compare(fisheye_of(640, 480, 3.2), capture, capture * about_z(1.5), view);
+  EXPECT_GT(edge.uncovered_ref, 0.2);
+  EXPECT_NEAR(edge.uncovered, edge.uncovered_ref, 0.002);
+  EXPECT_LE(edge.mean_abs, 1.0);
+  // Backwards through the 300° lens: around its blind spot, where the map is computed per pixel
+  // and cells with no light at all are black.
+  const Comparison blind =
+      compare(fisheye_of(400, 400, 300 * M_PI / 180), capture, capture * about_z(M_PI), view);
+  EXPECT_GT(blind.uncovered_ref, 0.05);
+  EXPECT_LT(blind.uncovered_ref, 0.95);
+  EXPECT_NEAR(blind.uncovered, blind.uncovered_ref, 0.002);
+  EXPECT_LE(blind.mean_abs, 1.0);
+}
+
+TEST(Reprojection, KeepsTheOutputsStorageWhenItHasTheViewsSize) {
+  const Intrinsics cam = Intrinsics::pinhole(320, 240, 1.6),
+                   view = Intrinsics::pinhole(200, 150, 1.2);
+  const Intrinsics fisheye = fisheye_of(320, 240, 3.2);
+  const Eigen::Quaterniond capture = orientation_of({0.1, 0.0, 0.0});
+  const auto pinhole_picture = render(cam, capture), fisheye_picture = render(fisheye, capture);
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(view.width) * view.height * 3, 7);
+  const std::uint8_t* storage = out.data();
+  reproject(pinhole_picture, cam, capture, capture * about_z(0.3), view, out);
+  EXPECT_EQ(out.data(), storage);
+  reproject(fisheye_picture, fisheye, capture, capture * about_y(0.2), view, out);
+  EXPECT_EQ(out.data(), storage);
+  // And every byte is the view's: none of the 7s it held is left in the black.
+  std::vector<std::uint8_t> fresh;
+  reproject(fisheye_picture, fisheye, capture, capture * about_y(0.2), view, fresh);
+  EXPECT_EQ(out, fresh);
+}
+
+TEST(Reprojection, RejectsWhatIsNotAPictureOrACamera) {
+  const Intrinsics cam = Intrinsics::pinhole(64, 48, 1.2), view = Intrinsics::pinhole(32, 32, 1.0);
+  const std::vector<std::uint8_t> picture = render(cam, {1, 0, 0, 0});
+  std::vector<std::uint8_t> out(5, 9);
+  const Eigen::Quaterniond id{1, 0, 0, 0};
+  EXPECT_THROW(reproject(std::vector<std::uint8_t>(picture.begin(), picture.end() - 3), cam, id, id,
+                         view, out),
+               std::invalid_argument);
+  Intrinsics no_focal = cam;
+  no_focal.fx = 0;
+  EXPECT_THROW(reproject(picture, no_focal, id, id, view, out), std::invalid_argument);
+  Intrinsics empty = view;
+  empty.width = 0;
+  EXPECT_THROW(reproject(picture, cam, id, id, empty, out), std::invalid_argument);
+  Intrinsics nan = view;
+  nan.cx = std::nan("");
+  EXPECT_THROW(reproject(picture, cam, id, id, nan, out), std::invalid_argument);
+  EXPECT_THROW(reproject(picture, cam, {0, 0, 0, 0}, id, view, out), std::invalid_argument);
+  EXPECT_EQ(out, std::vector<std::uint8_t>(5, 9)) << "left as it was";
+  EXPECT_NO_THROW(reproject(picture, cam, id, id, view, out));
 }
 
 }  // namespace

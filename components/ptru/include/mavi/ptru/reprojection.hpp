@@ -1,5 +1,5 @@
 #pragma once
-// Re-projection of a camera image to where the head is now (pure C++, no OpenCV).
+// Re-projection of a camera image to where the head is now (OpenCV inside, none in this header).
 //
 // A picture taken with the head at orientation C (the capture), shown to a head now at D (the
 // display), must be turned by the rotation between them so that the world stays where it is:
@@ -11,6 +11,13 @@
 // cameras sit a few centimetres off the PTRU's axes, so a rotation also moves them a little; that
 // parallax is ignored (the world is far compared with it). What the picture does not contain is
 // black, and its share of the display is returned.
+//
+// How (reprojection.cpp): pinhole, cv::warpPerspective with H (bilinear, the picture's edge
+// repeated for the half pixel beyond it); fisheye, cv::remap on a fixed-point map computed exactly
+// at every 16th display pixel in each direction and bilinearly in between. OpenCV's bilinear
+// sampling is fixed-point (positions in 1/32 pixel): next to the double-precision per-pixel loop
+// this replaced (tools/reprojection_reference.hpp) the views differ by well under one grey level
+// on average (reprojection_test). OpenCV spreads the work over its threads (cv::setNumThreads).
 #include <cstdint>
 #include <vector>
 
@@ -20,8 +27,8 @@ namespace mavi::ptru {
 
 struct Intrinsics {
   int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  bool fisheye = false;  // equidistant
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // px; pixel centres at integers (OpenCV's convention)
+  bool fisheye = false;                   // equidistant
   // A pinhole view of `fov` (full horizontal angle) on width × height, principal point centred.
   static Intrinsics pinhole(int width, int height, double fov);
 };
@@ -32,8 +39,18 @@ struct Intrinsics {
 Eigen::Quaterniond view_rotation(const Eigen::Quaterniond& capture,
                                  const Eigen::Quaterniond& display);
 
-// `source` and `out` are rgb8, row-major; `out` is resized to the display's size. Returns the share
-// of display pixels the picture does not cover.
+// `source` and `out` are rgb8, row-major; `out` is resized to the display's size (its storage is
+// kept when it has that size already, and every byte is written). `view` is a pinhole (its fisheye
+// flag is not read). A display pixel is covered when its ray lands in the picture, up to half a
+// pixel beyond its edge pixels' centres, and, for a fisheye, within the lens's field of view (half
+// of it is the image's half width over fx); the rest is black.
+// Returns the share of display pixels the picture does not cover. Pinhole: exact, the covered
+// pixels of each display row being one interval, bounded by the picture's four edges and its
+// plane. Fisheye: counted pixel by pixel on the interpolated map, within a few pixels in the
+// display of the exact count.
+// Throws std::invalid_argument on intrinsics that are not a camera's (a size not in 1..16384, a
+// focal length not positive, a non-finite value), a `source` not of the camera's size, or an
+// orientation that is not a rotation (zero or not finite); `out` is then left as it was.
 double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& camera,
                  const Eigen::Quaterniond& capture, const Eigen::Quaterniond& display,
                  const Intrinsics& view, std::vector<std::uint8_t>& out);
