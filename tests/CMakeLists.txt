@@ -170,6 +170,9 @@ mavi_command_line_test(mavi_bench_transport UnknownCase 2 "--only: shm" ARGS "--
 mavi_command_line_test(mavi_bench_timer SecondsOutOfRange 2 "seconds: '0'" ARGS "0")
 mavi_command_line_test(mavi_bench_dcm CorruptOutOfRange 2 "--corrupt: '2'" ARGS "--corrupt 2")
 mavi_command_line_test(mavi_bench_render PairsOutOfRange 2 "--pairs: '0'" ARGS "--pairs 0")
+mavi_command_line_test(mavi_bench_reprojection FramesOutOfRange 2 "--frames: '0'" ARGS "--frames 0")
+mavi_command_line_test(mavi_bench_reprojection PrintsBothCameras 0 "camera=fisheye mean_abs_diff_grey="
+  ARGS "--frames 1 --repeats 1 --view-width 64 --view-height 48")
 mavi_command_line_test(mavi_bench_kinematics StrayArgument 2 "not expected: 5" ARGS "5")
 mavi_command_line_test(mavi_bench_dcm_decoder StrayArgument 2 "not expected: extra" ARGS "extra")
 mavi_command_line_test(mavi_bench_dcm_decoder BenchmarkFlagsPassThrough 0 "BM_DecodeStatusStream"
