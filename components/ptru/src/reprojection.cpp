@@ -149,13 +149,17 @@ double reproject_pinhole(const cv::Mat& src, const Intrinsics& cam, const Eigen:
 // Fisheye (equidistant). The picture's pixel of a display pixel: the ray (x, y, z) = M · (ox, oy,
 // 1), its angle θ = atan2(r, z) from the axis, r = |(x, y)|, and s = f · θ · (x, y) / r + c; no
 // light beyond θ_max = (W_c / 2) / f_x. Computed exactly (double) only at the nodes of a grid of
-// kStep display pixels, and bilinearly in between: the map is smooth wherever θ stays clear of π
-// (the ray straight backwards, where all directions around meet on the circle r = f π), and there
-// the interpolation is within a few hundredths of a pixel (reprojection_test measures it). A pixel
-// is covered when its interpolated s lies in the picture (half a pixel beyond its edge, sampled
-// clamped to the edge as the reference does) and inside the lens's circle, |(s − c) / f| ≤ θ_max
-// (for the exact map |(s − c) / f| = θ). A grid cell with a corner beyond kSmooth is not
-// interpolated: black when all its corners are beyond θ_max, else computed pixel by pixel.
+// kStep display pixels, and bilinearly in between (along the node rows, then down the display
+// rows). The map is smooth wherever θ stays clear of π (the ray straight backwards, where all
+// directions around meet on the circle r = f π); its curvature comes mostly from the view's own
+// pinhole projection, and with 8 pixels the interpolation is within 0.03 px of the exact map
+// (0.01 px on average) for a 640 × 480 view of 92°, 0.08 px (0.02) for 400 × 400 of 92°, 0.19 px
+// (0.03) for 640 × 480 of 137°, about OpenCV's own rounding to 1/32 px; every 16 pixels it was
+// four times that. A pixel is covered when its interpolated s lies in the picture (half a pixel
+// beyond its edge, sampled clamped to the edge as the reference does) and inside the lens's
+// circle, |(s − c) / f| ≤ θ_max (for the exact map |(s − c) / f| = θ). A grid cell with a corner
+// beyond kSmooth is not interpolated: black when all its corners are beyond θ_max, else computed
+// pixel by pixel (only lenses wider than 2 kSmooth, 286°, have such cells with light in them).
 constexpr int kStep = 8;
 constexpr double kSmooth = 2.5;  // rad
 

@@ -215,14 +215,14 @@ TEST(Reprojection, FisheyeMatchesTheHandWrittenReferenceWithinOneGreyLevel) {
       const Comparison c = compare(cam, capture, capture * exp_map(turn), view);
       EXPECT_LE(c.mean_abs, 1.0) << cam.width << ": " << turn[0] << " " << turn[1] << " "
                                  << turn[2];
-      EXPECT_NEAR(c.uncovered, c.uncovered_ref, 0.002)
+      EXPECT_NEAR(c.uncovered, c.uncovered_ref, 0.001)
           << cam.width << ": " << turn[0] << " " << turn[1] << " " << turn[2];
     }
   }
   // Looking sideways out of the 183° lens: its edge crosses the view.
   const Comparison edge = compare(fisheye_of(640, 480, 3.2), capture, capture * about_z(1.5), view);
   EXPECT_GT(edge.uncovered_ref, 0.2);
-  EXPECT_NEAR(edge.uncovered, edge.uncovered_ref, 0.002);
+  EXPECT_NEAR(edge.uncovered, edge.uncovered_ref, 0.001);
   EXPECT_LE(edge.mean_abs, 1.0);
   // Backwards through the 300° lens: around its blind spot, where the map is computed per pixel
   // and cells with no light at all are black.
@@ -230,7 +230,7 @@ TEST(Reprojection, FisheyeMatchesTheHandWrittenReferenceWithinOneGreyLevel) {
       compare(fisheye_of(400, 400, 300 * M_PI / 180), capture, capture * about_z(M_PI), view);
   EXPECT_GT(blind.uncovered_ref, 0.05);
   EXPECT_LT(blind.uncovered_ref, 0.95);
-  EXPECT_NEAR(blind.uncovered, blind.uncovered_ref, 0.002);
+  EXPECT_NEAR(blind.uncovered, blind.uncovered_ref, 0.001);
   EXPECT_LE(blind.mean_abs, 1.0);
 }
 

@@ -14,7 +14,7 @@
 //
 // How (reprojection.cpp): pinhole, cv::warpPerspective with H (bilinear, the picture's edge
 // repeated for the half pixel beyond it); fisheye, cv::remap on a fixed-point map computed exactly
-// at every 16th display pixel in each direction and bilinearly in between. OpenCV's bilinear
+// at every 8th display pixel in each direction and bilinearly in between. OpenCV's bilinear
 // sampling is fixed-point (positions in 1/32 pixel): next to the double-precision per-pixel loop
 // this replaced (tools/reprojection_reference.hpp) the views differ by well under one grey level
 // on average (reprojection_test). OpenCV spreads the work over its threads (cv::setNumThreads).
@@ -46,8 +46,9 @@ Eigen::Quaterniond view_rotation(const Eigen::Quaterniond& capture,
 // of it is the image's half width over fx); the rest is black.
 // Returns the share of display pixels the picture does not cover. Pinhole: exact, the covered
 // pixels of each display row being one interval, bounded by the picture's four edges and its
-// plane. Fisheye: counted pixel by pixel on the interpolated map, within a few pixels in the
-// display of the exact count.
+// plane. Fisheye: counted pixel by pixel on the interpolated map (within a few hundredths of a
+// pixel of the exact one), so within 0.1 % of the display of the exact count (reprojection_test).
+// The scratch (maps, row intervals) is per thread: calls from several threads do not share it.
 // Throws std::invalid_argument on intrinsics that are not a camera's (a size not in 1..16384, a
 // focal length not positive, a non-finite value), a `source` not of the camera's size, or an
 // orientation that is not a rotation (zero or not finite); `out` is then left as it was.
