@@ -186,22 +186,39 @@ struct Lens {
 // A picture position that is not in the picture: what a pixel without light is given.
 constexpr float kNowhere = -100;
 
-// A display row's map entries from its picture coordinates; returns how many are covered. One
-// loop without branches (a mask selects an uncovered pixel's entries), so that it vectorizes.
-int write_row(const Lens& lens, const float* su, const float* sv, int n, short* xy,
-              unsigned short* frac) {
+// On x86-64 the per-pixel loop below is compiled twice, for AVX2 and for the baseline (SSE2), and
+// the one the processor runs is chosen when the program starts (GCC's and Clang's function
+// multi-versioning): AVX2's eight lanes and packing instructions take it from 0.36 to 0.17 ms
+// for a 640 × 480 view. Elsewhere it is compiled once.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define MAVI_PTRU_AVX2_AND_BASELINE __attribute__((target_clones("avx2", "default")))
+#else
+#define MAVI_PTRU_AVX2_AND_BASELINE
+#endif
+
+// A display row's map entries; its picture coordinates lie at t ∈ [0, 1) between those of the node
+// rows above and below (the same row twice and t = 0 for coordinates given). Returns how many are
+// covered. One loop without branches (a mask selects an uncovered pixel's entries) over pointers
+// that do not alias, so that it vectorizes.
+MAVI_PTRU_AVX2_AND_BASELINE
+int write_row(const Lens& lens, const float* __restrict above_su, const float* __restrict below_su,
+              const float* __restrict above_sv, const float* __restrict below_sv, float t, int n,
+              short* __restrict xy, unsigned short* __restrict frac) {
+  const float right = lens.right, bottom = lens.bottom, cx = lens.cx, cy = lens.cy;
+  const float ifx = lens.ifx, ify = lens.ify, theta_max2 = lens.theta_max2;
   int covered = 0;
   for (int u = 0; u < n; ++u) {
-    const float x = su[u], y = sv[u];
-    const float ex = (x - lens.cx) * lens.ifx, ey = (y - lens.cy) * lens.ify;
-    const int in = static_cast<int>(x >= -0.5f) & static_cast<int>(x <= lens.right + 0.5f) &
-                   static_cast<int>(y >= -0.5f) & static_cast<int>(y <= lens.bottom + 0.5f) &
-                   static_cast<int>(ex * ex + ey * ey <= lens.theta_max2);
+    const float x = above_su[u] + (below_su[u] - above_su[u]) * t;
+    const float y = above_sv[u] + (below_sv[u] - above_sv[u]) * t;
+    const float ex = (x - cx) * ifx, ey = (y - cy) * ify;
+    const int in = static_cast<int>(x >= -0.5f) & static_cast<int>(x <= right + 0.5f) &
+                   static_cast<int>(y >= -0.5f) & static_cast<int>(y <= bottom + 0.5f) &
+                   static_cast<int>(ex * ex + ey * ey <= theta_max2);
     const int mask = -in;  // all ones when covered
     // Clamped to the edge pixels' centres (the reference's clamped taps give the same), rounded
     // to the nearest 1/32 as convertMaps does.
-    const int ix = static_cast<int>(std::min(std::max(x, 0.0f), lens.right) * kFractions + 0.5f);
-    const int iy = static_cast<int>(std::min(std::max(y, 0.0f), lens.bottom) * kFractions + 0.5f);
+    const int ix = static_cast<int>(std::min(std::max(x, 0.0f), right) * kFractions + 0.5f);
+    const int iy = static_cast<int>(std::min(std::max(y, 0.0f), bottom) * kFractions + 0.5f);
     xy[2 * u] = static_cast<short>(((ix >> kFractionBits) & mask) | (kOff & ~mask));
     xy[2 * u + 1] = static_cast<short>(((iy >> kFractionBits) & mask) | (kOff & ~mask));
     frac[u] = static_cast<unsigned short>(
@@ -225,8 +242,10 @@ void upsample_row(const std::vector<Node>& nodes, int gx, int j, int width, floa
   }
 }
 
-double reproject_fisheye(const cv::Mat& src, const Intrinsics& cam, const Eigen::Matrix3d& m,
-                         const Intrinsics& view, cv::Mat& dst) {
+// The fixed-point map of the display's pixels into the fisheye's picture; returns how many of them
+// are covered.
+std::size_t fisheye_map(const Intrinsics& cam, const Eigen::Matrix3d& m, const Intrinsics& view,
+                        cv::Mat& map_xy, cv::Mat& map_frac) {
   const double theta_max = (cam.width / 2.0) / cam.fx;
   const Lens lens{static_cast<float>(cam.width - 1),
                   static_cast<float>(cam.height - 1),
@@ -243,7 +262,6 @@ double reproject_fisheye(const cv::Mat& src, const Intrinsics& cam, const Eigen:
   thread_local std::vector<std::uint8_t> all_interpolated;  // per row of cells
   // The picture's coordinates along the node rows above and below a display row, and on it.
   thread_local std::vector<float> above_su, above_sv, below_su, below_sv, su, sv;
-  thread_local cv::Mat map_xy, map_frac;
   nodes.resize(static_cast<std::size_t>(gx) * gy);
   cells.resize(static_cast<std::size_t>(gx - 1) * (gy - 1));
   all_interpolated.assign(static_cast<std::size_t>(gy - 1), 1);
@@ -283,35 +301,64 @@ double reproject_fisheye(const cv::Mat& src, const Intrinsics& cam, const Eigen:
       upsampled = j;
     }
     const auto t = static_cast<float>(v - j * kStep) / kStep;
+    short* xy = map_xy.ptr<short>(v);
+    unsigned short* frac = map_frac.ptr<unsigned short>(v);
+    if (all_interpolated[static_cast<std::size_t>(j)]) {
+      covered += static_cast<std::size_t>(write_row(lens, above_su.data(), below_su.data(),
+                                                    above_sv.data(), below_sv.data(), t, view.width,
+                                                    xy, frac));
+      continue;
+    }
     for (int u = 0; u < view.width; ++u) {
       const auto k = static_cast<std::size_t>(u);
       su[k] = above_su[k] + (below_su[k] - above_su[k]) * t;
       sv[k] = above_sv[k] + (below_sv[k] - above_sv[k]) * t;
     }
-    if (!all_interpolated[static_cast<std::size_t>(j)]) {
-      for (int i = 0; i + 1 < gx; ++i) {
-        const Cell cell = cells[static_cast<std::size_t>(j) * (gx - 1) + i];
-        const int u0 = i * kStep, u1 = std::min(u0 + kStep, view.width);
-        for (int u = u0; cell != kInterpolated && u < u1; ++u) {
-          const auto k = static_cast<std::size_t>(u);
-          if (cell == kDark) {
-            su[k] = kNowhere;
-            continue;
-          }
-          const Node e = fisheye_node(cam, m, view, u, v);
-          su[k] = e.theta <= theta_max ? static_cast<float>(e.su) : kNowhere;
-          sv[k] = static_cast<float>(e.sv);
+    for (int i = 0; i + 1 < gx; ++i) {
+      const Cell cell = cells[static_cast<std::size_t>(j) * (gx - 1) + i];
+      const int u0 = i * kStep, u1 = std::min(u0 + kStep, view.width);
+      for (int u = u0; cell != kInterpolated && u < u1; ++u) {
+        const auto k = static_cast<std::size_t>(u);
+        if (cell == kDark) {
+          su[k] = kNowhere;
+          continue;
         }
+        const Node e = fisheye_node(cam, m, view, u, v);
+        su[k] = e.theta <= theta_max ? static_cast<float>(e.su) : kNowhere;
+        sv[k] = static_cast<float>(e.sv);
       }
     }
-    covered +=
-        static_cast<std::size_t>(write_row(lens, su.data(), sv.data(), view.width,
-                                           map_xy.ptr<short>(v), map_frac.ptr<unsigned short>(v)));
+    covered += static_cast<std::size_t>(
+        write_row(lens, su.data(), su.data(), sv.data(), sv.data(), 0, view.width, xy, frac));
+  }
+  return covered;
+}
+
+// The last map made on this thread and what it was made for. mavi::HeadsetView re-projects both
+// eyes of a pair through one lens model for one turn: the second eye's map is the first's.
+struct FisheyeMap {
+  bool valid = false;
+  Intrinsics cam, view;
+  Eigen::Matrix3d m;
+  std::size_t covered = 0;
+  cv::Mat xy, frac;
+};
+
+double reproject_fisheye(const cv::Mat& src, const Intrinsics& cam, const Eigen::Matrix3d& m,
+                         const Intrinsics& view, cv::Mat& dst) {
+  thread_local FisheyeMap map;
+  if (!(map.valid && map.cam == cam && map.view == view && map.m == m)) {
+    map.valid = false;  // until it is whole
+    map.covered = fisheye_map(cam, m, view, map.xy, map.frac);
+    map.cam = cam;
+    map.view = view;
+    map.m = m;
+    map.valid = true;
   }
   const std::uint8_t* before = dst.data;
-  cv::remap(src, dst, map_xy, map_frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar());
+  cv::remap(src, dst, map.xy, map.frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar());
   if (dst.data != before) throw std::logic_error("reproject: the remap left the output's memory");
-  return 1.0 - static_cast<double>(covered) / (static_cast<double>(view.width) * view.height);
+  return 1.0 - static_cast<double>(map.covered) / (static_cast<double>(view.width) * view.height);
 }
 
 }  // namespace

@@ -156,6 +156,12 @@ struct Comparison {
   double uncovered_ref = 0;  // the reference's
 };
 
+double mean_abs_difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += std::abs(int(a[i]) - int(b[i]));
+  return sum / static_cast<double>(a.size());
+}
+
 Comparison compare(const Intrinsics& cam, const Eigen::Quaterniond& capture,
                    const Eigen::Quaterniond& display, const Intrinsics& view) {
   const std::vector<std::uint8_t> picture = render(cam, capture, checkered);
@@ -163,9 +169,7 @@ Comparison compare(const Intrinsics& cam, const Eigen::Quaterniond& capture,
   Comparison c;
   c.uncovered = reproject(picture, cam, capture, display, view, out);
   c.uncovered_ref = reference::reproject(picture, cam, capture, display, view, expected);
-  double sum = 0;
-  for (std::size_t i = 0; i < out.size(); ++i) sum += std::abs(int(out[i]) - int(expected[i]));
-  c.mean_abs = sum / static_cast<double>(out.size());
+  c.mean_abs = mean_abs_difference(out, expected);
   return c;
 }
 
@@ -232,6 +236,33 @@ TEST(Reprojection, FisheyeMatchesTheHandWrittenReferenceWithinOneGreyLevel) {
   EXPECT_LT(blind.uncovered_ref, 0.95);
   EXPECT_NEAR(blind.uncovered, blind.uncovered_ref, 0.001);
   EXPECT_LE(blind.mean_abs, 1.0);
+}
+
+TEST(Reprojection, TheOtherEyeOfAPairReusesTheFisheyeMapButNotThePicture) {
+  const Intrinsics cam = fisheye_of(320, 240, 3.2), view = Intrinsics::pinhole(200, 200, 1.6);
+  const Eigen::Quaterniond capture = orientation_of({0.2, -0.1, 0.0}),
+                           display = capture * exp_map({0.02, 0.1, -0.05});
+  const auto left = render(cam, capture), right = render(cam, capture * about_z(0.05), checkered);
+  std::vector<std::uint8_t> scratch, alone, paired, next, expected;
+  // The right eye on its own (the call before it had another turn: its map is made afresh)...
+  reproject(left, cam, capture, display * about_y(0.3), view, scratch);
+  const double uncovered = reproject(right, cam, capture, display, view, alone);
+  // ...and after the left eye, as mavi::HeadsetView calls them: the same view of its own picture.
+  reproject(left, cam, capture, display, view, scratch);
+  EXPECT_EQ(reproject(right, cam, capture, display, view, paired), uncovered);
+  EXPECT_EQ(paired, alone);
+  EXPECT_GT(mean_abs_difference(paired, scratch), 10.0) << "not the left eye's view";
+  // A new turn, or another lens, is not served the old map.
+  const Eigen::Quaterniond turned = display * about_x(0.2);
+  reproject(right, cam, capture, turned, view, next);
+  reference::reproject(right, cam, capture, turned, view, expected);
+  EXPECT_LE(mean_abs_difference(next, expected), 1.0);
+  Intrinsics narrower = cam;
+  narrower.fx = narrower.fy = cam.fx * 1.5;
+  const auto narrow_picture = render(narrower, capture);
+  reproject(narrow_picture, narrower, capture, turned, view, next);
+  reference::reproject(narrow_picture, narrower, capture, turned, view, expected);
+  EXPECT_LE(mean_abs_difference(next, expected), 1.0);
 }
 
 TEST(Reprojection, KeepsTheOutputsStorageWhenItHasTheViewsSize) {

@@ -1,10 +1,12 @@
 // mavi_bench_reprojection [--frames N] [--repeats N] [--view-width W] [--view-height H]
+//                         [--paced-hz F]
 //
 // The cost of re-projecting one eye's view (reprojection.hpp): a 640 × 480 picture, pinhole (92°)
 // or fisheye (equidistant, 183°, as params/robot.yaml's), turned into a pinhole view of 92° on
-// W × H (640 × 480) by the rotations a head makes between capture and display (up to 10°, seeded).
-// For each camera it prints, per implementation, the wall time and the process's CPU time per eye
-// (medians over the repeats; the target is <= 1.5 ms per eye on one thread):
+// W × H (640 × 480) by the rotations a head makes between capture and display (up to 10°, seeded;
+// each frame its own picture). For each camera it prints, per implementation, the wall time and
+// the process's CPU time (all its threads) per eye, medians over the repeats; the target is
+// <= 1.5 ms per eye on one thread:
 //   camera=<c> impl=opencv threads=1 ms_per_eye=<x> cpu_ms_per_eye=<x>
 //   camera=<c> impl=opencv threads=<OpenCV's default> ms_per_eye=<x> cpu_ms_per_eye=<x>
 //   camera=<c> impl=reference threads=1 ms_per_eye=<x> cpu_ms_per_eye=<x>
@@ -12,6 +14,12 @@
 // hand-written loop it replaced), over all frames:
 //   camera=<c> mean_abs_diff_grey=<x> max_abs_diff_grey=<n> uncovered=<x> uncovered_reference=<x>
 //   uncovered_max_diff=<x>
+// Back to back, the calls keep OpenCV's worker threads busy; mavi::HeadsetView makes two (the
+// eyes) per frame at its rate and sleeps in between, where idle workers may spin or sleep.
+// --paced-hz F times that too, the OpenCV implementation only: an eye pair every 1/F s,
+// ms_per_eye the wall time of the pairs' work alone, cpu_ms_per_eye everything the process
+// spent, sleeping included, per eye:
+//   camera=<c> impl=opencv threads=<n> paced_hz=<F> ms_per_eye=<x> cpu_ms_per_eye=<x>
 #include <opencv2/core.hpp>
 
 #include <algorithm>
@@ -21,6 +29,7 @@
 #include <ctime>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mavi/cli/cli.hpp"
@@ -104,15 +113,44 @@ void time_frames(const std::vector<Frame>& frames, const Intrinsics& cam, const 
   timing.cpu.push_back((cpu_ms() - cpu0) / n);
 }
 
-void print_timing(const char* camera, const char* impl, int threads, const Timing& t) {
-  std::printf("camera=%s impl=%s threads=%d ms_per_eye=%.3f cpu_ms_per_eye=%.3f\n", camera, impl,
-              threads, median(t.wall), median(t.cpu));
+// As the component calls it: both eyes of a frame (two pictures, one turn), then a sleep until the
+// next frame is due.
+void time_paced(const std::vector<Frame>& frames, const Intrinsics& cam, const Intrinsics& view,
+                double hz, std::vector<std::uint8_t>& out, Timing& timing) {
+  using Clock = std::chrono::steady_clock;
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1 / hz));
+  const double cpu0 = cpu_ms();
+  double busy = 0;
+  auto next = Clock::now();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    const auto start = Clock::now();
+    mavi::ptru::reproject(f.picture, cam, f.capture, f.display, view, out);
+    mavi::ptru::reproject(frames[(i + 1) % frames.size()].picture, cam, f.capture, f.display, view,
+                          out);
+    busy += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    next += period;
+    std::this_thread::sleep_until(next);
+  }
+  const auto eyes = 2.0 * static_cast<double>(frames.size());
+  timing.wall.push_back(busy / eyes);
+  timing.cpu.push_back((cpu_ms() - cpu0) / eyes);
+}
+
+void print_timing(const char* camera, const char* impl, int threads, const Timing& t,
+                  double paced_hz = 0) {
+  char paced[32] = "";
+  if (paced_hz > 0) std::snprintf(paced, sizeof paced, " paced_hz=%g", paced_hz);
+  std::printf("camera=%s impl=%s threads=%d%s ms_per_eye=%.3f cpu_ms_per_eye=%.3f\n", camera, impl,
+              threads, paced, median(t.wall), median(t.cpu));
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 30, repeats = 5, view_width = 640, view_height = 480;
+  double paced_hz = 0;
   CLI::App app(
       "Times the re-projection of one eye's view (640 x 480 picture, pinhole and fisheye, into a "
       "pinhole view of 92 deg) by head rotations of up to 10 deg: OpenCV's on one thread and on "
@@ -128,6 +166,9 @@ int main(int argc, char** argv) {
                         "the view's width, px");
   mavi::cli::add_number(app, "--view-height", view_height, mavi::cli::Interval::closed(1, 16384),
                         "the view's height, px");
+  mavi::cli::add_number(app, "--paced-hz", paced_hz, mavi::cli::Interval::closed(0, 1000),
+                        "also time eye pairs paced at this rate, as the component makes them "
+                        "(0: not)");
   if (auto code = mavi::cli::parse(app, argc, argv)) return *code;
   const int default_threads = cv::getNumThreads();
   const Intrinsics view = Intrinsics::pinhole(view_width, view_height, 1.6);
@@ -166,6 +207,17 @@ int main(int argc, char** argv) {
     print_timing(name, "opencv", 1, single);
     print_timing(name, "opencv", default_threads, parallel);
     print_timing(name, "reference", 1, reference);
+    if (paced_hz > 0) {
+      Timing paced_single, paced_parallel;
+      for (int r = 0; r < repeats; ++r) {
+        cv::setNumThreads(1);
+        time_paced(set, cam, view, paced_hz, out, paced_single);
+        cv::setNumThreads(default_threads);
+        time_paced(set, cam, view, paced_hz, out, paced_parallel);
+      }
+      print_timing(name, "opencv", 1, paced_single, paced_hz);
+      print_timing(name, "opencv", default_threads, paced_parallel, paced_hz);
+    }
     double sum = 0, uncovered = 0, uncovered_reference = 0, uncovered_diff = 0;
     int worst = 0;
     std::size_t bytes = 0;

@@ -31,6 +31,7 @@ struct Intrinsics {
   bool fisheye = false;                   // equidistant
   // A pinhole view of `fov` (full horizontal angle) on width × height, principal point centred.
   static Intrinsics pinhole(int width, int height, double fov);
+  bool operator==(const Intrinsics&) const = default;
 };
 
 // The view's orientation in the capture camera's optical frame: the rotation R_opt(C⁻¹ D) above,
@@ -48,7 +49,9 @@ Eigen::Quaterniond view_rotation(const Eigen::Quaterniond& capture,
 // pixels of each display row being one interval, bounded by the picture's four edges and its
 // plane. Fisheye: counted pixel by pixel on the interpolated map (within a few hundredths of a
 // pixel of the exact one), so within 0.1 % of the display of the exact count (reprojection_test).
-// The scratch (maps, row intervals) is per thread: calls from several threads do not share it.
+// The scratch (maps, row intervals) is per thread: calls from several threads do not share it. A
+// fisheye's map is kept for the next call on the thread, which reuses it when the lenses and the
+// turn are the same (the other eye of a pair).
 // Throws std::invalid_argument on intrinsics that are not a camera's (a size not in 1..16384, a
 // focal length not positive, a non-finite value), a `source` not of the camera's size, or an
 // orientation that is not a rotation (zero or not finite); `out` is then left as it was.
