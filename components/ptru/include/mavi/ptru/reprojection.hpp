@@ -17,7 +17,8 @@
 // at every 8th display pixel in each direction and bilinearly in between. OpenCV's bilinear
 // sampling is fixed-point (positions in 1/32 pixel): next to the double-precision per-pixel loop
 // this replaced (tools/reprojection_reference.hpp) the views differ by well under one grey level
-// on average (reprojection_test). OpenCV spreads the work over its threads (cv::setNumThreads).
+// on average (reprojection_test). OpenCV spreads the work over as many threads as
+// cv::setNumThreads allows: the process's setting (mavi::HeadsetView sets one thread, for the CPU).
 #include <cstdint>
 #include <vector>
 
