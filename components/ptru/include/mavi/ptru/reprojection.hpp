@@ -12,12 +12,12 @@
 // parallax is ignored (the world is far compared with it). What the picture does not contain is
 // black, and its share of the display is returned.
 //
-// How (reprojection.cpp): pinhole, cv::warpPerspective with H (bilinear, the picture's edge
-// repeated for the half pixel beyond it); fisheye, cv::remap on a fixed-point map computed exactly
-// at every 8th display pixel in each direction and bilinearly in between. OpenCV's bilinear
-// sampling is fixed-point (positions in 1/32 pixel): next to the double-precision per-pixel loop
-// this replaced (tools/reprojection_reference.hpp) the views differ by well under one grey level
-// on average (reprojection_test). OpenCV spreads the work over as many threads as
+// How (src/reprojection.cpp, src/fisheye_map.cpp): pinhole, cv::warpPerspective with H (bilinear,
+// the picture's edge repeated for the half pixel beyond it); fisheye, cv::remap on a fixed-point
+// map computed exactly at every 8th display pixel in each direction and bilinearly in between.
+// OpenCV's bilinear sampling is fixed-point (positions in 1/32 pixel): next to the double-precision
+// per-pixel loop this replaced (tools/reprojection_reference.hpp) the views differ by well under
+// one grey level on average (reprojection_test). OpenCV spreads the work over as many threads as
 // cv::setNumThreads allows: the process's setting (mavi::HeadsetView sets one thread, for the CPU).
 #include <cstdint>
 #include <vector>
