@@ -181,7 +181,7 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
       display_latency_s_(params().get<double>("display_latency_s")),
       reproject_(params().get<bool>("reproject")) {
   // OpenCV on its caller's thread alone (process-wide; set while the components are built, before
-  // any executor runs): its worker threads made the re-projection cost 14-19 % more CPU, paced as
+  // any executor runs): its worker threads made the re-projection cost 11-19 % more CPU, paced as
   // here (mavi_bench_reprojection --paced-hz 30), to finish an eye under a millisecond sooner,
   // and CPU is what the client's two cores are short of, not that millisecond of a 33 ms frame.
   cv::setNumThreads(1);
