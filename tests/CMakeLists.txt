@@ -113,7 +113,8 @@ mavi_add_test(describe_test SOURCES describe_test.cpp LIBS ${_mavi_bringup_libs}
 # libFuzzer's flags.
 set(MAVI_TOOLS mavi_bringup mavi_drive mavi_arm mavi_goal mavi_head mavi_sim_bus mavi_slam_offline
   mavi_plan_offline mavi_bench_planner mavi_head_eval mavi_bench_transport mavi_bench_timer
-  mavi_bench_dcm mavi_bench_render mavi_bench_kinematics mavi_bench_dcm_decoder mavi_bench_jpeg)
+  mavi_bench_dcm mavi_bench_render mavi_bench_kinematics mavi_bench_dcm_decoder mavi_bench_jpeg
+  mavi_bench_reprojection)
 
 # mavi_command_line_test(<tool> <case> <exit code> <regex> [ARGS "..."] [ENV VAR=value ...])
 function(mavi_command_line_test tool case code match)
@@ -179,6 +180,9 @@ mavi_command_line_test(mavi_bench_timer SecondsOutOfRange 2 "seconds: '0'" ARGS 
 mavi_command_line_test(mavi_bench_dcm CorruptOutOfRange 2 "--corrupt: '2'" ARGS "--corrupt 2")
 mavi_command_line_test(mavi_bench_render PairsOutOfRange 2 "--pairs: '0'" ARGS "--pairs 0")
 mavi_command_line_test(mavi_bench_jpeg QualityOutOfRange 2 "--quality: '0'" ARGS "--quality 0")
+mavi_command_line_test(mavi_bench_reprojection FramesOutOfRange 2 "--frames: '0'" ARGS "--frames 0")
+mavi_command_line_test(mavi_bench_reprojection PrintsBothCameras 0 "camera=fisheye mean_abs_diff_grey="
+  ARGS "--frames 1 --repeats 1 --view-width 64 --view-height 48")
 mavi_command_line_test(mavi_bench_kinematics StrayArgument 2 "not expected: 5" ARGS "5")
 mavi_command_line_test(mavi_bench_dcm_decoder StrayArgument 2 "not expected: extra" ARGS "extra")
 mavi_command_line_test(mavi_bench_dcm_decoder BenchmarkFlagsPassThrough 0 "BM_DecodeStatusStream"
