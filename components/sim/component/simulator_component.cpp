@@ -410,7 +410,9 @@ void SimulatorComponent::log_status() {
                                            "stereo/left/image_raw", "sim/ground_truth"};
     if (std::find(std::begin(kWatched), std::end(kWatched), t.topic) == std::end(kWatched))
       continue;
-    const std::uint64_t count = std::max(t.published, t.received);
+    // A stream published here is counted where it is published: `received` counts deliveries,
+    // one per subscriber (four subscribers of joint_states made it look like 400 Hz).
+    const std::uint64_t count = t.published > 0 ? t.published : t.received;
     if (span > 0) {
       const double hz = static_cast<double>(count - last_counts_[t.topic]) / span;
       char r[64];
