@@ -23,7 +23,7 @@ BusLineServer::BusLineServer(SimulatedBus& bus, std::string link_path, std::uint
 BusLineServer::~BusLineServer() = default;
 
 void BusLineServer::set_faults(const Faults& faults) {
-  std::lock_guard<std::mutex> lock(faults_mutex_);
+  std::lock_guard<PriorityInheritingMutex> lock(faults_mutex_);
   faults_ = faults;
   rng_.seed(faults.seed);
 }
@@ -40,7 +40,7 @@ void BusLineServer::run(const std::atomic<bool>& stop) {
 }
 
 void BusLineServer::step(std::chrono::nanoseconds dt) {
-  std::lock_guard<std::mutex> lock(bus_mutex_);
+  std::lock_guard<PriorityInheritingMutex> lock(bus_mutex_);
   bus_.step(dt);
   if (on_step_) on_step_(dt);
 }
@@ -57,7 +57,7 @@ std::size_t BusLineServer::serve_once(std::chrono::microseconds timeout) {
   while (auto id = decoder_.next_crc_failure()) {
     std::optional<dcm::Packet> reply;
     {
-      std::lock_guard<std::mutex> lock(bus_mutex_);
+      std::lock_guard<PriorityInheritingMutex> lock(bus_mutex_);
       if (SimulatedDevice* device = bus_.device(*id)) reply = device->crc_error_reply();
     }
     if (reply) send_reply(*reply, received);
@@ -74,7 +74,7 @@ std::size_t BusLineServer::serve_once(std::chrono::microseconds timeout) {
 void BusLineServer::answer(const dcm::Packet& instruction, Clock::time_point received) {
   std::vector<dcm::Packet> replies;
   {
-    std::lock_guard<std::mutex> lock(bus_mutex_);
+    std::lock_guard<PriorityInheritingMutex> lock(bus_mutex_);
     replies = bus_.handle(instruction);
   }
   write_on_line(dcm::encode(instruction).size(), replies, received);
@@ -88,7 +88,7 @@ void BusLineServer::write_on_line(std::size_t instruction_bytes,
                                   const std::vector<dcm::Packet>& replies,
                                   Clock::time_point received) {
   const std::uint32_t baud = line_->line_baud();
-  std::unique_lock<std::mutex> faults_lock(faults_mutex_);
+  std::unique_lock<PriorityInheritingMutex> faults_lock(faults_mutex_);
   const Faults faults = faults_;
   // The instruction had to cross the line before any device could start answering, and it could
   // only start once what was queued before it (Sync Writes written back to back) had left.
@@ -97,7 +97,7 @@ void BusLineServer::write_on_line(std::size_t instruction_bytes,
   for (const dcm::Packet& reply : replies) {
     std::int64_t delay_units = 250;
     {
-      std::lock_guard<std::mutex> lock(bus_mutex_);
+      std::lock_guard<PriorityInheritingMutex> lock(bus_mutex_);
       if (const SimulatedDevice* device = bus_.device(reply.id))
         delay_units = device->value("return_delay_time");
     }

@@ -71,7 +71,7 @@ double SimWorld::true_joint_position(SimulatedBus& bus, const ServoOnBus* servo)
 }
 
 void SimWorld::push_tool(const manipulator::Wrench& w) {
-  std::lock_guard<std::mutex> lock(push_mutex_);
+  std::lock_guard<PriorityInheritingMutex> lock(push_mutex_);
   push_ = w;
 }
 
@@ -81,7 +81,7 @@ void SimWorld::load_arm(SimulatedBus& bus, double dt) {
   for (std::size_t j = 0; j < 6; ++j) arm_[j] = true_joint_position(bus, arm_joints_[j]);
   Wrench push;
   {
-    std::lock_guard<std::mutex> lock(push_mutex_);
+    std::lock_guard<PriorityInheritingMutex> lock(push_mutex_);
     push = push_;
   }
   const JointVector gravity = gravity_forces(arm.statics, arm_),
@@ -145,7 +145,7 @@ void SimWorld::step(SimulatedBus& bus, std::chrono::nanoseconds dt_ns) {
     write_ultrasonics(bus);
     ultrasonic_phase_s_ = std::fmod(ultrasonic_phase_s_, 0.04);
   }
-  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  std::lock_guard<PriorityInheritingMutex> lock(snapshot_mutex_);
   snapshot_ = {time_s_,     plant_.pose(), plant_.twist(), colliding, collisions_,   pan_angle_,
                tilt_angle_, roll_angle_,   ultrasonic_m_,  arm_,      gripper_width_};
 }
@@ -223,7 +223,7 @@ void SimWorld::write_ultrasonics(SimulatedBus& bus) {
 }
 
 SimWorld::Snapshot SimWorld::snapshot() const {
-  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  std::lock_guard<PriorityInheritingMutex> lock(snapshot_mutex_);
   return snapshot_;
 }
 
@@ -254,7 +254,7 @@ std::string SimWorld::place_box(const std::string& name, double min_x, double mi
   const double reach = std::hypot(body_.footprint.half_length, body_.footprint.half_width) + 0.05;
   const double nx = std::clamp(p.x, min_x, max_x), ny = std::clamp(p.y, min_y, max_y);
   if (std::hypot(p.x - nx, p.y - ny) < reach) return "the box would be on the robot";
-  std::lock_guard<std::mutex> lock(boxes_mutex_);
+  std::lock_guard<PriorityInheritingMutex> lock(boxes_mutex_);
   for (const PlacedBox& b : boxes_)
     if (b.name == name) return "a box named '" + name + "' is already in the world";
   // Per cell, how many boxes cover it and what it was before the first did: boxes may overlap,
@@ -276,7 +276,7 @@ std::string SimWorld::place_box(const std::string& name, double min_x, double mi
 }
 
 std::string SimWorld::remove_box(const std::string& name) {
-  std::lock_guard<std::mutex> lock(boxes_mutex_);
+  std::lock_guard<PriorityInheritingMutex> lock(boxes_mutex_);
   for (auto it = boxes_.begin(); it != boxes_.end(); ++it) {
     if (it->name != name) continue;
     for (const std::size_t i : it->cells)

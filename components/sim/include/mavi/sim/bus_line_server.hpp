@@ -22,6 +22,7 @@
 #include <string>
 
 #include "mavi/dcm/decoder.hpp"
+#include "mavi/sim/priority_inheriting_mutex.hpp"
 #include "mavi/sim/simulated_bus.hpp"
 #include "mavi/sim/simulated_line.hpp"
 
@@ -81,14 +82,14 @@ class BusLineServer {
                      std::chrono::steady_clock::time_point received);
 
   SimulatedBus& bus_;
-  std::mutex bus_mutex_;  // the serving thread and an external stepper share the bus
+  PriorityInheritingMutex bus_mutex_;  // the serving thread and an external stepper share the bus
   std::function<void(std::chrono::nanoseconds)> on_step_;
   std::atomic<bool> external_stepping_{false};
   std::atomic<bool> line_timing_{true};
   std::unique_ptr<SimulatedLine> line_;
   dcm::PacketDecoder decoder_;
   Stats stats_;
-  std::mutex faults_mutex_;
+  PriorityInheritingMutex faults_mutex_;
   Faults faults_;
   std::mt19937_64 rng_{1};
   std::chrono::steady_clock::time_point

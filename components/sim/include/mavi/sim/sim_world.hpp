@@ -40,6 +40,7 @@
 #include "mavi/sim/bus_devices.hpp"
 #include "mavi/sim/mecanum_plant.hpp"
 #include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/priority_inheriting_mutex.hpp"
 #include "mavi/sim/robot_body.hpp"
 #include "mavi/sim/simulated_bus.hpp"
 
@@ -131,8 +132,8 @@ class SimWorld {
   std::vector<const ServoOnBus*> grippers_;
   manipulator::JointVector arm_{};
   std::vector<double> gripper_width_;
-  std::vector<double> squeeze_;  // per gripper, m, at the last step
-  std::mutex push_mutex_;
+  std::vector<double> squeeze_;         // per gripper, m, at the last step
+  PriorityInheritingMutex push_mutex_;  // shared with the real-time serving thread
   manipulator::Wrench push_;
   double time_s_ = 0;
   double imu_phase_s_ = 0, ultrasonic_phase_s_ = 0;
@@ -145,12 +146,12 @@ class SimWorld {
   bool was_colliding_ = false;
   std::vector<double> ultrasonic_m_;
   std::uint64_t collisions_ = 0;
-  mutable std::mutex snapshot_mutex_;
+  mutable PriorityInheritingMutex snapshot_mutex_;
   struct PlacedBox {
     std::string name;
     std::vector<std::size_t> cells;  // ix + iy·width
   };
-  std::mutex boxes_mutex_;
+  PriorityInheritingMutex boxes_mutex_;
   std::vector<PlacedBox> boxes_;
   std::vector<std::uint16_t> cover_;        // per cell, the boxes on it (allocated with the first)
   std::vector<OccupancyMap::Cell> before_;  // per cell, what it was before the first box
