@@ -3,7 +3,7 @@
 # servo-latency estimate. tools/: mavi_head_eval, mavi_bench_reprojection.
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(mavi_ptru_core STATIC src/rotation.cpp src/head_mapping.cpp src/head_prediction.cpp src/head_trace.cpp
-  src/reprojection.cpp src/fisheye_map.cpp src/latency_estimator.cpp)
+  src/reprojection.cpp src/fixed_point_map.cpp src/fisheye_map.cpp src/pinhole_map.cpp src/latency_estimator.cpp)
 target_include_directories(mavi_ptru_core PUBLIC include)
 target_compile_options(mavi_ptru_core PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_ptru_core PUBLIC Eigen3::Eigen PRIVATE mavi_opencv)

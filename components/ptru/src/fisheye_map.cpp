@@ -1,22 +1,14 @@
 #include "fisheye_map.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "fixed_point_map.hpp"
+
 namespace mavi::ptru::detail {
 namespace {
-
-// OpenCV's fixed-point maps (what cv::convertMaps makes of float maps, and what cv::remap uses
-// inside anyway): the integer pixel in a CV_16SC2 map, the fraction in 1/32 in a CV_16UC1 map,
-// row-major index (y fraction · 32 + x fraction) into its table of bilinear weights.
-constexpr int kFractionBits = cv::INTER_BITS, kFractions = 1 << kFractionBits;
-// A map entry for a display pixel without picture: two pixels off the picture, so that remap's
-// BORDER_CONSTANT gives black for all four taps.
-constexpr short kOff = -2;
 
 // Fisheye (equidistant). The picture's pixel of a display pixel: the ray (x, y, z) = M · (ox, oy,
 // 1), its angle θ = atan2(r, z) from the axis, r = |(x, y)|, and s = f · θ · (x, y) / r + c; no
@@ -48,57 +40,8 @@ Node fisheye_node(const Intrinsics& cam, const Eigen::Matrix3d& m, const Intrins
   return {cam.fx * ray[0] * scale + cam.cx, cam.fy * ray[1] * scale + cam.cy, theta};
 }
 
-// The lens and the picture's bounds, in float for the per-pixel loop.
-struct Lens {
-  float right, bottom;     // the picture's last pixel centres
-  float cx, cy, ifx, ify;  // the principal point, 1 / the focal lengths
-  float theta_max2;        // the square of half the field of view
-};
-
 // A picture position that is not in the picture: what a pixel without light is given.
 constexpr float kNowhere = -100;
-
-// On x86-64 the per-pixel loop below is compiled twice, for AVX2 and for the baseline (SSE2), and
-// the one the processor runs is chosen when the program starts (GCC's and Clang's function
-// multi-versioning): AVX2's eight lanes and packing instructions take it from 0.36 to 0.17 ms
-// for a 640 × 480 view. Elsewhere it is compiled once.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define MAVI_PTRU_AVX2_AND_BASELINE __attribute__((target_clones("avx2", "default")))
-#else
-#define MAVI_PTRU_AVX2_AND_BASELINE
-#endif
-
-// A display row's map entries; its picture coordinates lie at t ∈ [0, 1) between those of the node
-// rows above and below (the same row twice and t = 0 for coordinates given). Returns how many are
-// covered. One loop without branches (a mask selects an uncovered pixel's entries) over pointers
-// that do not alias, so that it vectorizes.
-MAVI_PTRU_AVX2_AND_BASELINE
-int write_row(const Lens& lens, const float* __restrict above_su, const float* __restrict below_su,
-              const float* __restrict above_sv, const float* __restrict below_sv, float t, int n,
-              short* __restrict xy, unsigned short* __restrict frac) {
-  const float right = lens.right, bottom = lens.bottom, cx = lens.cx, cy = lens.cy;
-  const float ifx = lens.ifx, ify = lens.ify, theta_max2 = lens.theta_max2;
-  int covered = 0;
-  for (int u = 0; u < n; ++u) {
-    const float x = above_su[u] + (below_su[u] - above_su[u]) * t;
-    const float y = above_sv[u] + (below_sv[u] - above_sv[u]) * t;
-    const float ex = (x - cx) * ifx, ey = (y - cy) * ify;
-    const int in = static_cast<int>(x >= -0.5f) & static_cast<int>(x <= right + 0.5f) &
-                   static_cast<int>(y >= -0.5f) & static_cast<int>(y <= bottom + 0.5f) &
-                   static_cast<int>(ex * ex + ey * ey <= theta_max2);
-    const int mask = -in;  // all ones when covered
-    // Clamped to the edge pixels' centres (the reference's clamped taps give the same), rounded
-    // to the nearest 1/32 as convertMaps does.
-    const int ix = static_cast<int>(std::min(std::max(x, 0.0f), right) * kFractions + 0.5f);
-    const int iy = static_cast<int>(std::min(std::max(y, 0.0f), bottom) * kFractions + 0.5f);
-    xy[2 * u] = static_cast<short>(((ix >> kFractionBits) & mask) | (kOff & ~mask));
-    xy[2 * u + 1] = static_cast<short>(((iy >> kFractionBits) & mask) | (kOff & ~mask));
-    frac[u] = static_cast<unsigned short>(
-        ((iy & (kFractions - 1)) * kFractions + (ix & (kFractions - 1))) & mask);
-    covered += in;
-  }
-  return covered;
-}
 
 // A node row's picture coordinates at every display pixel of the row: linear between its nodes.
 void upsample_row(const std::vector<Node>& nodes, int gx, int j, int width, float* su, float* sv) {
@@ -119,13 +62,19 @@ void upsample_row(const std::vector<Node>& nodes, int gx, int j, int width, floa
 std::size_t fisheye_map(const Intrinsics& cam, const Eigen::Matrix3d& m, const Intrinsics& view,
                         cv::Mat& map_xy, cv::Mat& map_frac) {
   const double theta_max = (cam.width / 2.0) / cam.fx;
-  const Lens lens{static_cast<float>(cam.width - 1),
-                  static_cast<float>(cam.height - 1),
-                  static_cast<float>(cam.cx),
-                  static_cast<float>(cam.cy),
-                  static_cast<float>(1 / cam.fx),
-                  static_cast<float>(1 / cam.fy),
-                  static_cast<float>(theta_max * theta_max)};
+  // In the picture, half a pixel beyond its edge pixels' centres, and within the lens's circle.
+  const auto right = static_cast<float>(cam.width - 1), bottom = static_cast<float>(cam.height - 1);
+  const RowCoverage lens{right,
+                         bottom,
+                         -0.5f,
+                         right + 0.5f,
+                         -0.5f,
+                         bottom + 0.5f,
+                         static_cast<float>(cam.cx),
+                         static_cast<float>(cam.cy),
+                         static_cast<float>(1 / cam.fx),
+                         static_cast<float>(1 / cam.fy),
+                         static_cast<float>(theta_max * theta_max)};
   // Nodes at multiples of kStep, the last beyond the last pixel; a cell's class from its corners.
   const int gx = (view.width - 1) / kStep + 2, gy = (view.height - 1) / kStep + 2;
   enum Cell : std::uint8_t { kInterpolated, kDark, kExact };
@@ -176,9 +125,9 @@ std::size_t fisheye_map(const Intrinsics& cam, const Eigen::Matrix3d& m, const I
     short* xy = map_xy.ptr<short>(v);
     unsigned short* frac = map_frac.ptr<unsigned short>(v);
     if (all_interpolated[static_cast<std::size_t>(j)]) {
-      covered += static_cast<std::size_t>(write_row(lens, above_su.data(), below_su.data(),
-                                                    above_sv.data(), below_sv.data(), t, view.width,
-                                                    xy, frac));
+      covered += static_cast<std::size_t>(write_map_row(lens, above_su.data(), below_su.data(),
+                                                        above_sv.data(), below_sv.data(), t, 0,
+                                                        view.width - 1, view.width, xy, frac));
       continue;
     }
     for (int u = 0; u < view.width; ++u) {
@@ -200,8 +149,9 @@ std::size_t fisheye_map(const Intrinsics& cam, const Eigen::Matrix3d& m, const I
         sv[k] = static_cast<float>(e.sv);
       }
     }
-    covered += static_cast<std::size_t>(
-        write_row(lens, su.data(), su.data(), sv.data(), sv.data(), 0, view.width, xy, frac));
+    covered +=
+        static_cast<std::size_t>(write_map_row(lens, su.data(), su.data(), sv.data(), sv.data(), 0,
+                                               0, view.width - 1, view.width, xy, frac));
   }
   return covered;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "fisheye_map.hpp"
+#include "pinhole_map.hpp"
 
 namespace mavi::ptru {
 
@@ -63,108 +64,91 @@ Eigen::Matrix3d turn_matrix(const Eigen::Quaterniond& capture, const Eigen::Quat
   return m;
 }
 
-// Pinhole. The homography H = K_c · M · K_d⁻¹ takes a display pixel (u, v, 1) to the picture's,
-// homogeneous; both K put pixel centres at integers, as OpenCV does, so H is used as it is
-// (WARP_INVERSE_MAP: H maps the output to the input). H's third row is the ray's z (K_c's third
-// row is (0, 0, 1)). A pixel is covered when z > 0 and −½ ≤ s_u ≤ W_c − ½, −½ ≤ s_v ≤ H_c − ½,
-// and with z > 0 each of these is a half-plane a · (u, v, 1) ≥ 0 in the display (s_u ≥ −½ ⇔
-// (h₀ + ½ h₂) · p ≥ 0, ...): the covered pixels of a row form one interval, found exactly from the
-// five half-planes. The warp replicates the picture's edge (the half pixel beyond it samples the
-// edge, as the reference does) and everything outside the intervals is set black.
-double reproject_pinhole(const cv::Mat& src, const Intrinsics& cam, const Eigen::Matrix3d& m,
-                         const Intrinsics& view, cv::Mat& dst) {
-  Eigen::Matrix3d kc, kd_inv;
-  kc << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
-  kd_inv << 1 / view.fx, 0, -view.cx / view.fx, 0, 1 / view.fy, -view.cy / view.fy, 0, 0, 1;
-  const Eigen::Matrix3d h = kc * m * kd_inv;
-  Eigen::RowVector3d planes[5] = {
-      h.row(2), h.row(0) + 0.5 * h.row(2), (cam.width - 0.5) * h.row(2) - h.row(0),
-      h.row(1) + 0.5 * h.row(2), (cam.height - 0.5) * h.row(2) - h.row(1)};
-  planes[0][2] -= 1e-9;  // z > 1e-9: nothing at the horizon of the picture's plane
-  thread_local std::vector<std::pair<int, int>> spans;  // per row, [first, last] covered pixel
-  spans.resize(static_cast<std::size_t>(view.height));
-  std::size_t covered = 0;
-  int top = view.height, bottom = -1, left = view.width, right = -1;
-  for (int v = 0; v < view.height; ++v) {
-    double lo = 0, hi = view.width - 1;
-    for (const Eigen::RowVector3d& a : planes) {
-      const double c = a[1] * v + a[2];
-      if (a[0] > 0) {
-        lo = std::max(lo, -c / a[0]);
-      } else if (a[0] < 0) {
-        hi = std::min(hi, -c / a[0]);
-      } else if (c < 0) {
-        hi = -1;
-      }
-    }
-    auto& span = spans[static_cast<std::size_t>(v)];
-    span = {0, -1};
-    if (lo <= hi) {
-      span = {static_cast<int>(std::ceil(lo)), static_cast<int>(std::floor(hi))};
-      if (span.second >= span.first) {
-        covered += static_cast<std::size_t>(span.second - span.first + 1);
-        top = std::min(top, v);
-        bottom = v;
-        left = std::min(left, span.first);
-        right = std::max(right, span.second);
-      }
-    }
-  }
-  if (bottom >= 0) {
-    // Only the covered pixels' bounding box is warped: a display pixel (x, y) of the box is
-    // (x + left, y + top) of the view.
-    cv::Mat box = dst(cv::Rect(left, top, right - left + 1, bottom - top + 1));
-    Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
-    shift(0, 2) = left;
-    shift(1, 2) = top;
-    const Eigen::Matrix3d hb = h * shift;
-    cv::Matx33d hcv;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) hcv(r, c) = hb(r, c);
-    const std::uint8_t* before = box.data;
-    cv::warpPerspective(src, box, hcv, box.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                        cv::BORDER_REPLICATE);
-    if (box.data != before) throw std::logic_error("reproject: the warp left the output's memory");
-  }
-  const std::size_t row = static_cast<std::size_t>(view.width) * 3;
-  for (int v = 0; v < view.height; ++v) {
-    std::uint8_t* p = dst.ptr<std::uint8_t>(v);
-    const auto [first, last] = spans[static_cast<std::size_t>(v)];
-    if (last < first) {
-      std::fill(p, p + row, 0);
-    } else {
-      std::fill(p, p + static_cast<std::size_t>(first) * 3, 0);
-      std::fill(p + static_cast<std::size_t>(last + 1) * 3, p + row, 0);
-    }
-  }
-  return 1.0 - static_cast<double>(covered) / (static_cast<double>(view.width) * view.height);
-}
-
-// The last map made on this thread and what it was made for. mavi::HeadsetView re-projects both
-// eyes of a pair through one lens model for one turn: the second eye's map is the first's.
-struct FisheyeMap {
+// The last map made on this thread for a lens model and what it was made for. mavi::HeadsetView
+// re-projects both eyes of a pair through one lens model for one turn: the second eye's map is
+// the first's.
+struct CachedMap {
   bool valid = false;
   Intrinsics cam, view;
   Eigen::Matrix3d m;
   std::size_t covered = 0;
+  cv::Rect box;  // where the map is in the view (all of it for the fisheye's)
   cv::Mat xy, frac;
 };
 
+// Blacks out the view outside `box`, where no map is: each byte of `dst` is written once.
+void blacken_outside(const cv::Rect& box, cv::Mat& dst) {
+  const std::size_t row = static_cast<std::size_t>(dst.cols) * 3;
+  for (int v = 0; v < dst.rows; ++v) {
+    std::uint8_t* p = dst.ptr<std::uint8_t>(v);
+    if (v < box.y || v >= box.y + box.height) {
+      std::fill(p, p + row, 0);
+    } else {
+      std::fill(p, p + static_cast<std::size_t>(box.x) * 3, 0);
+      std::fill(p + static_cast<std::size_t>(box.x + box.width) * 3, p + row, 0);
+    }
+  }
+}
+
+// Remaps rows [first, end) of the map's box into the view.
+void remap_rows(const cv::Mat& src, const CachedMap& map, int first, int end, cv::Mat& dst) {
+  const cv::Rect rows(0, first, map.box.width, end - first);
+  cv::Mat part = dst(rows + map.box.tl());
+  const std::uint8_t* before = part.data;
+  cv::remap(src, part, map.xy(rows), map.frac(rows), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            cv::Scalar());
+  if (part.data != before) throw std::logic_error("reproject: the remap left the output's memory");
+}
+
+double uncovered_share(const CachedMap& map, const cv::Mat& dst) {
+  return 1.0 - static_cast<double>(map.covered) / (static_cast<double>(dst.cols) * dst.rows);
+}
+
+// Pinhole. The homography H = K_c · M · K_d⁻¹ takes a display pixel (u, v, 1) to the picture's,
+// homogeneous; both K put pixel centres at integers, as OpenCV does. H's third row is the ray's z
+// (K_c's third row is (0, 0, 1)). The map covers the covered pixels' bounding box (pinhole_map).
+double reproject_pinhole(const cv::Mat& src, const Intrinsics& cam, const Eigen::Matrix3d& m,
+                         const Intrinsics& view, cv::Mat& dst) {
+  thread_local CachedMap map;
+  if (!(map.valid && map.cam == cam && map.view == view && map.m == m)) {
+    map.valid = false;  // until it is whole
+    Eigen::Matrix3d kc, kd_inv;
+    kc << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
+    kd_inv << 1 / view.fx, 0, -view.cx / view.fx, 0, 1 / view.fy, -view.cy / view.fy, 0, 0, 1;
+    // Each strip of the map is remapped as soon as it is made, from the cache: remapping the
+    // whole map after making it cost 0.2-0.7 ms more per eye (mavi_bench_reprojection).
+    const detail::PinholeMap made = detail::pinhole_map(
+        cam, kc * m * kd_inv, view, map.xy, map.frac, [&](const cv::Rect& box, int first, int end) {
+          map.box = box;
+          remap_rows(src, map, first, end, dst);
+        });
+    map.covered = made.covered;
+    map.box = made.box;
+    map.cam = cam;
+    map.view = view;
+    map.m = m;
+    map.valid = true;
+  } else if (!map.box.empty()) {
+    remap_rows(src, map, 0, map.box.height, dst);
+  }
+  blacken_outside(map.box, dst);
+  return uncovered_share(map, dst);
+}
+
 double reproject_fisheye(const cv::Mat& src, const Intrinsics& cam, const Eigen::Matrix3d& m,
                          const Intrinsics& view, cv::Mat& dst) {
-  thread_local FisheyeMap map;
+  thread_local CachedMap map;
   if (!(map.valid && map.cam == cam && map.view == view && map.m == m)) {
     map.valid = false;  // until it is whole
     map.covered = detail::fisheye_map(cam, m, view, map.xy, map.frac);
+    map.box = cv::Rect(0, 0, view.width, view.height);
     map.cam = cam;
     map.view = view;
     map.m = m;
     map.valid = true;
   }
-  const std::uint8_t* before = dst.data;
-  cv::remap(src, dst, map.xy, map.frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar());
-  if (dst.data != before) throw std::logic_error("reproject: the remap left the output's memory");
-  return 1.0 - static_cast<double>(map.covered) / (static_cast<double>(view.width) * view.height);
+  remap_rows(src, map, 0, map.box.height, dst);
+  return uncovered_share(map, dst);
 }
 
 }  // namespace

@@ -265,6 +265,26 @@ TEST(Reprojection, TheOtherEyeOfAPairReusesTheFisheyeMapButNotThePicture) {
   EXPECT_LE(mean_abs_difference(next, expected), 1.0);
 }
 
+TEST(Reprojection, TheOtherEyeOfAPinholePairReusesTheMapButNotThePicture) {
+  // The first eye's map is remapped strip by strip as it is made, the second eye's all at once:
+  // both must be the view a fresh map gives. A roll leaves uncovered corners inside the map's box.
+  const Intrinsics cam = Intrinsics::pinhole(320, 240, 1.6),
+                   view = Intrinsics::pinhole(200, 150, 1.6);
+  const Eigen::Quaterniond capture = orientation_of({0.2, -0.1, 0.0}),
+                           display = capture * exp_map({0.3, 0.15, -0.1});
+  const auto left = render(cam, capture), right = render(cam, capture, checkered);
+  std::vector<std::uint8_t> scratch, alone, paired, expected;
+  reproject(left, cam, capture, display * about_y(0.3), view, scratch);
+  const double uncovered = reproject(right, cam, capture, display, view, alone);
+  EXPECT_GT(uncovered, 0.02);
+  reproject(left, cam, capture, display, view, scratch);
+  EXPECT_EQ(reproject(right, cam, capture, display, view, paired), uncovered);
+  EXPECT_EQ(paired, alone);
+  EXPECT_GT(mean_abs_difference(paired, scratch), 10.0) << "not the left eye's view";
+  EXPECT_NEAR(reference::reproject(right, cam, capture, display, view, expected), uncovered, 1e-4);
+  EXPECT_LE(mean_abs_difference(paired, expected), 1.0);
+}
+
 TEST(Reprojection, KeepsTheOutputsStorageWhenItHasTheViewsSize) {
   const Intrinsics cam = Intrinsics::pinhole(320, 240, 1.6),
                    view = Intrinsics::pinhole(200, 150, 1.2);

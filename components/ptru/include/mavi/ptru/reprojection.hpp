@@ -12,10 +12,12 @@
 // parallax is ignored (the world is far compared with it). What the picture does not contain is
 // black, and its share of the display is returned.
 //
-// How (src/reprojection.cpp, src/fisheye_map.cpp): pinhole, cv::warpPerspective with H (bilinear,
-// the picture's edge repeated for the half pixel beyond it); fisheye, cv::remap on a fixed-point
-// map computed exactly at every 8th display pixel in each direction and bilinearly in between.
-// OpenCV's bilinear sampling is fixed-point (positions in 1/32 pixel): next to the double-precision
+// How (src/reprojection.cpp, src/pinhole_map.cpp, src/fisheye_map.cpp): cv::remap on a
+// fixed-point map; pinhole, computed exactly per pixel over the covered pixels' bounding box and
+// remapped strip by strip as it is made; fisheye, computed exactly at every 8th display pixel in
+// each direction and bilinearly in between. The picture's edge is repeated for the half pixel
+// beyond it. OpenCV's bilinear sampling is fixed-point (positions in 1/32 pixel): next to the
+// double-precision
 // per-pixel loop this replaced (tools/reprojection_reference.hpp) the views differ by well under
 // one grey level on average (reprojection_test). OpenCV spreads the work over as many threads as
 // cv::setNumThreads allows: the process's setting (mavi::HeadsetView sets one thread, for the CPU).
@@ -50,9 +52,9 @@ Eigen::Quaterniond view_rotation(const Eigen::Quaterniond& capture,
 // pixels of each display row being one interval, bounded by the picture's four edges and its
 // plane. Fisheye: counted pixel by pixel on the interpolated map (within a few hundredths of a
 // pixel of the exact one), so within 0.1 % of the display of the exact count (reprojection_test).
-// The scratch (maps, row intervals) is per thread: calls from several threads do not share it. A
-// fisheye's map is kept for the next call on the thread, which reuses it when the lenses and the
-// turn are the same (the other eye of a pair).
+// The scratch (maps, row intervals) is per thread: calls from several threads do not share it. The
+// map is kept for the next call on the thread (one per lens model), which reuses it when the
+// lenses and the turn are the same (the other eye of a pair).
 // Throws std::invalid_argument on intrinsics that are not a camera's (a size not in 1..16384, a
 // focal length not positive, a non-finite value), a `source` not of the camera's size, or an
 // orientation that is not a rotation (zero or not finite); `out` is then left as it was.
