@@ -11,7 +11,9 @@ add_library(mavi_simulated_bus STATIC
   src/servo_model.cpp
   src/simulated_bus.cpp
   src/sim_world.cpp
+  src/azimuth_surfaces.cpp
   src/stereo_renderer.cpp
+  src/stereo_rows.cpp
   src/top_down_view.cpp
   src/world_regions.cpp
   src/simulated_device.cpp)

@@ -160,6 +160,13 @@ void OccupancyMap::set(int ix, int iy, Cell c) {
       .store(c, std::memory_order_relaxed);
 }
 
+void OccupancyMap::copy_cells(std::vector<Cell>& out) const {
+  out.resize(cells_.size());
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    out[i] = std::atomic_ref<Cell>(const_cast<Cell&>(cells_[i])).load(std::memory_order_relaxed);
+  }
+}
+
 bool OccupancyMap::blocked(double x, double y) const {
   const int ix = static_cast<int>(std::floor((x - origin_x_) / resolution_));
   const int iy = static_cast<int>(std::floor((y - origin_y_) / resolution_));

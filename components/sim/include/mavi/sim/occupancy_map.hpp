@@ -49,6 +49,9 @@ class OccupancyMap {
   void set(int ix, int iy, Cell c);
   // Anything outside the map is occupied: the robot cannot leave it.
   bool blocked(double x, double y) const;
+  // Every cell, row-major from iy = 0, each read atomically as cell() reads it: a copy to render
+  // one frame from (stereo_renderer.hpp), at a fraction of the cost of cell() per cell.
+  void copy_cells(std::vector<Cell>& out) const;
 
   // Distance from (x, y) along `angle` to the first blocked cell, or `max_range` if none is closer.
   // Exact grid traversal (Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing",

@@ -6,18 +6,21 @@
 //
 // Rendering, exactly per pixel and cheap: every pixel's ray meets a wall or an obstacle's side or
 // top, the floor or the ceiling. What a ray can meet depends only on its horizontal direction, so
-// each frame first walks `azimuth_bins` 2-D rays from the camera through the map
-// (occupancy_map.hpp), noting the obstacles each passes — where it enters and leaves them, their
-// height and colour (world_regions.hpp) — up to the first full-height wall. Each pixel then looks
-// its azimuth up and follows its own height along it: below an obstacle's top at its entry, it sees
-// the side; above it, and below it at the exit, the top; above throughout, the next one; what is
-// left is floor or ceiling. Cameras: pinhole (fx = fy, principal point at the centre) or fisheye
-// (equidistant, r = f·θ), per CameraModel.
+// the azimuth is divided into `azimuth_bins` bins, and each bin's 2-D ray is walked from the camera
+// through the map (occupancy_map.hpp), noting the obstacles it passes — where it enters and leaves
+// them, their height and colour (world_regions.hpp) — up to the first full-height wall; lazily, and
+// only as far as a pixel asks (src/azimuth_surfaces.hpp). Each pixel then looks its azimuth up and
+// follows its own height along it: below an obstacle's top at its entry, it sees the side; above
+// it, and below it at the exit, the top; above throughout, the next one; what is left is floor or
+// ceiling (src/stereo_rows.hpp: a row at a time, in SSE2). Cameras: pinhole (fx = fy, principal
+// point at the centre) or fisheye (equidistant, r = f·θ), per CameraModel. A 640 × 480 pair takes a
+// few ms on one core (tests/bench/bench_render_main.cpp).
 //
 // Frames (REP 103/105): the head frame is x forward, y left, z up; a camera's optical frame is
 // z forward, x right, y down. The left camera sits at +baseline/2 along the head's y axis.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "mavi/sim/occupancy_map.hpp"
@@ -59,32 +62,19 @@ class StereoRenderer {
  public:
   StereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera, double baseline_m,
                  std::vector<WorldRegion> regions = {});
-  // Renders both views from the head's pose; the images are resized as needed.
+  ~StereoRenderer();
+  StereoRenderer(StereoRenderer&&) noexcept;
+  StereoRenderer& operator=(StereoRenderer&&) noexcept;
+  // Renders both views from the head's pose; the images are resized as needed. One thread.
   void render(const Transform3& head, RgbImage& left, RgbImage& right);
   const CameraModel& camera() const { return camera_; }
   double baseline() const { return baseline_; }
 
  private:
-  void render_one(const Transform3& head, double y_offset, RgbImage& out);
-
-  const OccupancyMap& map_;
-  SceneOptions scene_;
+  struct Impl;  // the lens, the azimuth bins and the row buffers (src/stereo_renderer.cpp)
   CameraModel camera_;
   double baseline_;
-  std::vector<std::array<float, 3>> rays_;  // per pixel, in the optical frame, unit length
-  // What an azimuth's ray passes, nearest first; the last is a full-height wall (or nothing).
-  struct Surface {
-    float d_in = 0, d_out = 0;  // horizontal distances where the ray enters and leaves it
-    float s = 0;                // where along the entry face (m), for its texture
-    float height = 0;
-    std::array<int, 3> colour{};
-  };
-  static constexpr int kSurfaces = 4;
-  void walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out,
-            std::uint8_t& count) const;
-  std::vector<WorldRegion> regions_;
-  std::vector<std::array<Surface, kSurfaces>> surfaces_;  // per azimuth bin
-  std::vector<std::uint8_t> surface_count_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace mavi::sim
