@@ -9,13 +9,17 @@
 // from the camera's height z₀ is at z₀ + σ·d, and once that is below the floor or above the
 // ceiling nothing further along can show, for no obstacle is higher than the ceiling. So a bin is
 // walked when a pixel first asks for it, to where that pixel's ray leaves the room (steep rays:
-// a few cells), and again, further, when a flatter ray asks; a walk that reaches a full-height
+// a few cells), and on from there when a flatter ray asks; a walk that reaches a full-height
 // wall is complete. A fisheye's rays near the nadir cover every azimuth but only a few
 // centimetres of each.
 //
 // The walk is the grid traversal of OccupancyMap::walk (Amanatides & Woo 1987), in the same
 // arithmetic, on a copy of the map taken once per stereo pair (so that a frame is consistent while
-// obstacles are placed) in which every cell already knows its region (world_regions.hpp).
+// obstacles are placed) in which every cell already knows its region (world_regions.hpp), and
+// with empty space skipped: each free cell also knows its clearance r, the Chebyshev distance to
+// the nearest blocked cell, so the (2r − 1)-cell square around it is free and the walk jumps to
+// where the ray leaves that square (Cohen & Sheffer, "Proximity clouds — an acceleration technique
+// for 3D grid traversal", The Visual Computer 1994, in 2-D).
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -67,12 +71,22 @@ class AzimuthSurfaces {
   static constexpr float kComplete = std::numeric_limits<float>::infinity();
 
   void extend(int bin, float slope);
-  // Walks bin `bin` up to `range` (m), replacing its surfaces; sets its reach.
-  void walk(int bin, double range);
+  // Where a bin's walk stands: the next cell boundaries it crosses in x and y (in cells along the
+  // ray, as OccupancyMap::walk's t_max), the cell it is in (an index into codes_), whether that is
+  // inside an obstacle.
+  struct Walk {
+    double t_max_x = 0, t_max_y = 0;
+    std::int32_t cell = 0;
+    bool inside = false;
+  };
+  void start(int bin);
+  // Walks bin `bin` on to `range` (m), adding surfaces; sets its reach.
+  void advance(int bin, double range);
   // The obstacle entered at distance `d` (m) through a face perpendicular to `axis`, into cell
-  // (ix, iy) of region code `code`.
-  Surface enter(int bin, double d, int ix, int iy, int axis, std::uint8_t code) const;
+  // `cell` of region code `code`.
+  Surface enter(int bin, double d, std::int32_t cell, int axis, std::uint8_t code) const;
   std::uint8_t region_code(int ix, int iy) const;
+  void compute_clearance();
 
   const OccupancyMap& map_;
   std::vector<WorldRegion> regions_;
@@ -81,13 +95,14 @@ class AzimuthSurfaces {
   std::vector<std::array<double, 2>> directions_;  // per bin, unit (cos, sin)
 
   // The map's copy: the cells as last read, and per cell (with a one-cell border around the map,
-  // row-major, stride width + 2) 0 where free, else the region code of what blocks it.
+  // row-major, stride width + 2) 0 where free, else the region code of what blocks it; and the
+  // free cells' clearance (0 where blocked, at most 255).
   std::vector<OccupancyMap::Cell> cells_, fresh_;
-  std::vector<std::uint8_t> codes_;
+  std::vector<std::uint8_t> codes_, clearance_;
   int stride_ = 0;
 
   // The frame: the camera centre, in the map and in cells.
-  double x_ = 0, y_ = 0;
+  double x_ = 0, y_ = 0, gx_ = 0, gy_ = 0;
   float z_ = 0, ceiling_ = 0;
   bool camera_blocked_ = false;
   // Per bin (and the empty bin): how far it is walked (NaN: not yet; kComplete: to its end) and
@@ -95,6 +110,7 @@ class AzimuthSurfaces {
   std::vector<float> reach_;
   std::vector<std::int32_t> first_;
   std::vector<std::int32_t> count_;
+  std::vector<Walk> walks_;
   std::vector<Surface> pool_;
 };
 
