@@ -12,6 +12,7 @@ add_library(mavi_simulated_bus STATIC
   src/simulated_bus.cpp
   src/sim_world.cpp
   src/azimuth_surfaces.cpp
+  src/obstacle_grid.cpp
   src/stereo_renderer.cpp
   src/stereo_rows.cpp
   src/top_down_view.cpp
@@ -25,6 +26,13 @@ target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol mavi_lidar_pro
 mavi_add_test(sim_bus_test SOURCES test/simulated_bus_test.cpp test/pty_bus_server_test.cpp test/servo_model_test.cpp
   test/world_test.cpp test/robot_body_test.cpp LIBS mavi_simulated_bus)
 target_compile_definitions(sim_bus_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The renderer against the per-pixel reference it replaced (kept in test/ only), and its SIMD
+# texture against the scalar one (a private header of src/).
+mavi_add_test(stereo_renderer_test SOURCES test/stereo_renderer_test.cpp
+  test/reference_stereo_renderer.cpp test/render_texture_test.cpp LIBS mavi_simulated_bus)
+target_compile_definitions(stereo_renderer_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(stereo_renderer_test PRIVATE src)
 
 add_executable(mavi_sim_bus src/sim_bus_main.cpp)
 target_compile_options(mavi_sim_bus PRIVATE ${MAVI_WARNINGS})

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "azimuth_surfaces.hpp"
+#include "obstacle_grid.hpp"
 #include "stereo_rows.hpp"
 
 namespace mavi::sim {
@@ -40,15 +41,18 @@ struct StereoRenderer::Impl {
   Impl(const OccupancyMap& map, const SceneOptions& scene, const CameraModel& camera,
        std::vector<WorldRegion> regions)
       : scene(scene),
-        surfaces(map, std::move(regions), scene.wall_height, scene.azimuth_bins, scene.max_range),
-        row(camera.width) {}
-  void render_view(const Transform3& head, double y_offset, const CameraModel& camera,
-                   RgbImage& out);
+        grid(map, std::move(regions), scene.wall_height),
+        views{render::AzimuthSurfaces(grid, scene.azimuth_bins, scene.max_range),
+              render::AzimuthSurfaces(grid, scene.azimuth_bins, scene.max_range)},
+        rays(camera.width),
+        shades(camera.width) {}
 
   SceneOptions scene;
-  render::AzimuthSurfaces surfaces;
-  render::RowBuffers row;
-  // Fisheye: each pixel's w (stereo_rows.hpp), rows of row.padded_width, NaN outside the image
+  render::ObstacleGrid grid;                  // the map's copy, for both views
+  std::array<render::AzimuthSurfaces, 2> views;  // left, right
+  render::RowRays rays;                       // one row's rays, the same for both views
+  render::RowShades shades;
+  // Fisheye: each pixel's w (stereo_rows.hpp), rows of padded(width), NaN outside the image
   // circle. Empty for a pinhole (w = 1).
   std::vector<float> w;
 };
@@ -64,7 +68,9 @@ StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, Came
   if (camera.kind == CameraModel::Kind::kPinhole && !(camera.horizontal_fov < M_PI)) {
     fail("a pinhole camera sees less than 180 degrees");
   }
-  if (scene.azimuth_bins < 1) fail("azimuth_bins must be at least 1");
+  if (scene.azimuth_bins < 4 || scene.azimuth_bins % 4 != 0) {
+    fail("azimuth_bins must be a positive multiple of 4 (a whole number per quadrant)");
+  }
   if (!(scene.wall_height > 0) || !(scene.max_range > 0)) {
     fail("wall_height and max_range must be positive");
   }
@@ -73,7 +79,7 @@ StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, Came
     // Equidistant: the distance from the centre is the angle from the axis, θ = |(x, y)|, and
     // w = θ/tan θ (stereo_rows.hpp). Outside the image circle (the corners of a wide lens) there
     // is no light: NaN, drawn black.
-    const int stride = impl_->row.padded_width;
+    const int stride = render::padded(camera.width);
     const double f = camera.focal_px(), cx = camera.width / 2.0 - 0.5,
                  cy = camera.height / 2.0 - 0.5;
     impl_->w.resize(static_cast<std::size_t>(stride) * camera.height);
@@ -94,41 +100,47 @@ StereoRenderer::StereoRenderer(StereoRenderer&&) noexcept = default;
 StereoRenderer& StereoRenderer::operator=(StereoRenderer&&) noexcept = default;
 
 void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& right) {
-  impl_->surfaces.update_map();  // one copy of the map for both views
-  impl_->render_view(head, +baseline_ / 2, camera_, left);
-  impl_->render_view(head, -baseline_ / 2, camera_, right);
-}
-
-void StereoRenderer::Impl::render_view(const Transform3& head, double y_offset,
-                                       const CameraModel& camera, RgbImage& out) {
-  out.width = camera.width;
-  out.height = camera.height;
-  out.data.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  Impl& m = *impl_;
+  m.grid.update();  // one copy of the map for both views
   const auto& R = head.r;
-  // The camera centre: the head point moved along the head's y axis.
-  const double px = head.t[0] + R[1] * y_offset, py = head.t[1] + R[4] * y_offset,
-               pz = head.t[2] + R[7] * y_offset;
-  surfaces.begin(px, py, pz);
-  render::ViewFrame view;
-  view.x = static_cast<float>(px);
-  view.y = static_cast<float>(py);
-  view.z = static_cast<float>(pz);
-  view.ceiling = static_cast<float>(scene.wall_height);
+  render::HeadFrame frame;
   for (int k = 0; k < 3; ++k) {
-    view.r0[k] = static_cast<float>(R[3 * k]);
-    view.r1[k] = static_cast<float>(R[3 * k + 1]);
-    view.r2[k] = static_cast<float>(R[3 * k + 2]);
+    frame.r0[k] = static_cast<float>(R[3 * k]);
+    frame.r1[k] = static_cast<float>(R[3 * k + 1]);
+    frame.r2[k] = static_cast<float>(R[3 * k + 2]);
   }
-  view.focal = static_cast<float>(camera.focal_px());
-  view.cx = static_cast<float>(camera.width / 2.0 - 0.5);
-  view.cy = static_cast<float>(camera.height / 2.0 - 0.5);
-  view.bins = scene.azimuth_bins;
-  view.empty_bin = surfaces.empty_bin();
-  const auto stride = static_cast<std::size_t>(row.padded_width);
-  for (int v = 0; v < camera.height; ++v) {
-    render::trace_row(view, v, w.empty() ? nullptr : w.data() + v * stride, row);
-    render::find_obstacles(view, camera.width, surfaces, row);
-    render::shade_row(row, camera.width, out.data.data() + static_cast<std::size_t>(v) * out.width * 3);
+  frame.focal = static_cast<float>(camera_.focal_px());
+  frame.cx = static_cast<float>(camera_.width / 2.0 - 0.5);
+  frame.cy = static_cast<float>(camera_.height / 2.0 - 0.5);
+  frame.bins = m.scene.azimuth_bins;
+  frame.empty_bin = m.views[0].empty_bin();
+  // The camera centres: the head point moved ±baseline/2 along the head's y axis (left +).
+  std::array<render::EyeFrame, 2> eyes;
+  std::array<RgbImage*, 2> images{&left, &right};
+  for (int e = 0; e < 2; ++e) {
+    const double offset = e == 0 ? baseline_ / 2 : -baseline_ / 2;
+    const double x = head.t[0] + R[1] * offset, y = head.t[1] + R[4] * offset,
+                 z = head.t[2] + R[7] * offset;
+    m.views[e].begin(x, y, z);
+    eyes[e] = {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
+               static_cast<float>(m.scene.wall_height)};
+    images[e]->width = camera_.width;
+    images[e]->height = camera_.height;
+    images[e]->data.resize(static_cast<std::size_t>(camera_.width) * camera_.height * 3);
+  }
+  const auto stride = static_cast<std::size_t>(render::padded(camera_.width));
+  const auto row_bytes = static_cast<std::size_t>(camera_.width) * 3;
+  // Rows from the middle out: a bin is first asked for by the ray nearest the horizon, which
+  // needs it walked furthest, so that the steeper rays after it rarely need it walked on.
+  for (int k = 0; k < camera_.height; ++k) {
+    const int middle = (camera_.height + 1) / 2;
+    const int v = k % 2 == 0 ? middle - 1 - k / 2 : middle + k / 2;
+    render::trace_rays(frame, v, m.w.empty() ? nullptr : m.w.data() + v * stride, m.rays);
+    for (int e = 0; e < 2; ++e) {
+      render::find_floor(eyes[e], frame.empty_bin, m.rays, m.shades);
+      render::find_obstacles(eyes[e], camera_.width, m.rays, m.views[e], m.shades);
+      render::shade_row(m.shades, camera_.width, images[e]->data.data() + v * row_bytes);
+    }
   }
 }
 

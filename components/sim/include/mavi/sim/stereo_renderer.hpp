@@ -54,7 +54,7 @@ Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> head_
 
 struct SceneOptions {
   double wall_height = 2.5;  // m
-  int azimuth_bins = 8192;
+  int azimuth_bins = 8192;  // a multiple of 4: each quadrant of azimuth has as many
   double max_range = 30.0;  // m
 };
 

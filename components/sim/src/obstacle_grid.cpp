@@ -1,0 +1,122 @@
+#include "obstacle_grid.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "render_texture.hpp"
+
+namespace mavi::sim::render {
+namespace {
+
+constexpr std::array<std::array<int, 3>, 8> kPalette{{{200, 190, 170},
+                                                      {170, 190, 210},
+                                                      {210, 180, 160},
+                                                      {180, 210, 180},
+                                                      {220, 210, 150},
+                                                      {190, 170, 200},
+                                                      {160, 160, 160},
+                                                      {210, 200, 190}}};
+
+std::uint32_t packed(const std::array<int, 3>& c) {
+  const auto byte = [](int v) { return static_cast<std::uint32_t>(std::clamp(v, 0, 255)); };
+  return byte(c[0]) | byte(c[1]) << 8 | byte(c[2]) << 16;
+}
+
+// An obstacle of this height and colour; its top is the colour a tenth darker.
+ObstacleGrid::Look look_of(double height, const std::array<int, 3>& c) {
+  return {static_cast<float>(height), packed(c),
+          packed({c[0] * 9 / 10, c[1] * 9 / 10, c[2] * 9 / 10})};
+}
+
+}  // namespace
+
+ObstacleGrid::ObstacleGrid(const OccupancyMap& map, std::vector<WorldRegion> regions,
+                           double wall_height)
+    : map_(map),
+      regions_(std::move(regions)),
+      wall_height_(wall_height),
+      stride_(map.width() + 2),
+      codes_(static_cast<std::size_t>(stride_) * (map.height() + 2), kFree),
+      clearance_(codes_.size(), 0) {}
+
+std::uint8_t ObstacleGrid::region_code(int ix, int iy) const {
+  // The region is the one the cell's centre lies in (an entry point is on the cell's edge, and
+  // rounding may put it just outside a region's box).
+  const double res = map_.resolution();
+  const double cx = map_.origin_x() + (ix + 0.5) * res, cy = map_.origin_y() + (iy + 0.5) * res;
+  for (std::size_t i = 0; i < regions_.size(); ++i) {
+    if (regions_[i].contains(cx, cy)) {
+      return i + 2 < kLookUp ? static_cast<std::uint8_t>(i + 2) : kLookUp;
+    }
+  }
+  return kDefaultWall;
+}
+
+void ObstacleGrid::update() {
+  map_.copy_cells(fresh_);
+  if (fresh_.size() == cells_.size() &&
+      std::memcmp(fresh_.data(), cells_.data(), cells_.size() * sizeof(OccupancyMap::Cell)) == 0) {
+    return;
+  }
+  cells_.swap(fresh_);
+  const int w = map_.width(), h = map_.height();
+  for (int iy = -1; iy <= h; ++iy) {
+    for (int ix = -1; ix <= w; ++ix) {
+      const bool border = ix < 0 || iy < 0 || ix >= w || iy >= h;
+      const bool blocked =
+          border || cells_[static_cast<std::size_t>(iy) * w + ix] != OccupancyMap::Cell::kFree;
+      codes_[static_cast<std::size_t>(index(ix, iy))] =
+          !blocked ? kFree
+                   : static_cast<std::uint8_t>(region_code(ix, iy) | (border ? kBorder : 0));
+    }
+  }
+  compute_clearance();
+}
+
+void ObstacleGrid::compute_clearance() {
+  // The chessboard distance transform in two raster passes (Rosenfeld & Pfaltz, "Sequential
+  // operations in digital picture processing", J. ACM 1966): each cell takes the least of its
+  // already visited 8-neighbours plus one, forward then backward; exact for this metric. The
+  // border is blocked, so every free cell ends up with a finite clearance.
+  const int w = stride_, h = map_.height() + 2;
+  std::vector<int> d(codes_.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = codes_[i] == kFree ? 1 << 20 : 0;
+  const auto at = [&](int x, int y) -> int& { return d[static_cast<std::size_t>(y) * w + x]; };
+  for (int y = 1; y < h - 1; ++y) {
+    for (int x = 1; x < w - 1; ++x) {
+      at(x, y) = std::min({at(x, y), at(x - 1, y) + 1, at(x - 1, y - 1) + 1, at(x, y - 1) + 1,
+                           at(x + 1, y - 1) + 1});
+    }
+  }
+  for (int y = h - 2; y >= 1; --y) {
+    for (int x = w - 2; x >= 1; --x) {
+      at(x, y) = std::min({at(x, y), at(x + 1, y) + 1, at(x + 1, y + 1) + 1, at(x, y + 1) + 1,
+                           at(x - 1, y + 1) + 1});
+    }
+  }
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    clearance_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
+  }
+}
+
+ObstacleGrid::Look ObstacleGrid::look(std::int32_t index, double hx, double hy, int axis) const {
+  std::uint8_t c = code(index) & static_cast<std::uint8_t>(~kBorder);
+  if (c == kLookUp) {
+    const int ix = index % stride_ - 1, iy = index / stride_ - 1;
+    const double res = map_.resolution();
+    const double cx = map_.origin_x() + (ix + 0.5) * res, cy = map_.origin_y() + (iy + 0.5) * res;
+    for (const WorldRegion& r : regions_) {
+      if (r.contains(cx, cy)) return look_of(r.wall_height, r.colour);
+    }
+    c = kDefaultWall;
+  }
+  if (c != kDefaultWall) return look_of(regions_[c - 2u].wall_height, regions_[c - 2u].colour);
+  // Walls are coloured by 4 m blocks of the map, and by the face's orientation.
+  return look_of(wall_height_, kPalette[hash3(fast_floor((hx - map_.origin_x()) / 4.0),
+                                              fast_floor((hy - map_.origin_y()) / 4.0), axis) %
+                                        kPalette.size()]);
+}
+
+ObstacleGrid::Look ObstacleGrid::inside_look() const { return look_of(wall_height_, kPalette[0]); }
+
+}  // namespace mavi::sim::render

@@ -1,0 +1,59 @@
+#pragma once
+// The map as the renderer walks it: a copy, taken once per stereo pair so that a frame is
+// consistent while obstacles are placed, with a one-cell border around it (outside the map
+// everything is blocked, occupancy_map.hpp). Each cell knows what blocks it — its region
+// (world_regions.hpp), looked up once per map change rather than at every ray's entry — and each
+// free cell its clearance r: the Chebyshev distance to the nearest blocked cell, so that the
+// (2r − 1)-cell square around it is free (azimuth_surfaces.hpp jumps over it).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "mavi/sim/occupancy_map.hpp"
+#include "mavi/sim/world_regions.hpp"
+
+namespace mavi::sim::render {
+
+class ObstacleGrid {
+ public:
+  // Cell codes: free, a wall of the default height and colour, 2 + i for region i, a region
+  // beyond those (looked up when entered); the cells around the map also carry kBorder.
+  static constexpr std::uint8_t kFree = 0, kDefaultWall = 1, kLookUp = 0x7F, kBorder = 0x80;
+
+  ObstacleGrid(const OccupancyMap& map, std::vector<WorldRegion> regions, double wall_height);
+
+  // Copies the map; where it changed (or the first time), redoes the codes and the clearance.
+  void update();
+
+  const OccupancyMap& map() const { return map_; }
+  double wall_height() const { return wall_height_; }
+  // Cells are indexed row-major with the border: cell (ix, iy) for ix, iy in −1 .. size.
+  int stride() const { return stride_; }
+  std::int32_t index(int ix, int iy) const { return (iy + 1) * stride_ + ix + 1; }
+  std::uint8_t code(std::int32_t index) const { return codes_[static_cast<std::size_t>(index)]; }
+  const std::uint8_t* codes() const { return codes_.data(); }
+  const std::uint8_t* clearance() const { return clearance_.data(); }
+
+  // What a ray sees of the obstacle it enters at (hx, hy), into cell `index`, through a face
+  // perpendicular to x (axis 0) or y (1). Colours packed r | g << 8 | b << 16.
+  struct Look {
+    float height;
+    std::uint32_t side_rgb, top_rgb;
+  };
+  Look look(std::int32_t index, double hx, double hy, int axis) const;
+  // What a camera inside an obstacle sees all around.
+  Look inside_look() const;
+
+ private:
+  std::uint8_t region_code(int ix, int iy) const;
+  void compute_clearance();
+
+  const OccupancyMap& map_;
+  std::vector<WorldRegion> regions_;
+  double wall_height_;
+  int stride_;
+  std::vector<OccupancyMap::Cell> cells_, fresh_;  // the map as last copied, and the new copy
+  std::vector<std::uint8_t> codes_, clearance_;    // clearance 0 where blocked, at most 255
+};
+
+}  // namespace mavi::sim::render
