@@ -15,6 +15,7 @@ add_library(mavi_simulated_bus STATIC
   src/obstacle_grid.cpp
   src/stereo_renderer.cpp
   src/stereo_rows.cpp
+  src/stereo_rows_avx2.cpp
   src/top_down_view.cpp
   src/world_regions.cpp
   src/simulated_device.cpp)
@@ -30,7 +31,8 @@ target_compile_definitions(sim_bus_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_
 # The renderer against the per-pixel reference it replaced (kept in test/ only), and its SIMD
 # texture against the scalar one (a private header of src/).
 mavi_add_test(stereo_renderer_test SOURCES test/stereo_renderer_test.cpp
-  test/reference_stereo_renderer.cpp test/render_texture_test.cpp LIBS mavi_simulated_bus)
+  test/reference_stereo_renderer.cpp test/render_texture_test.cpp test/row_passes_test.cpp
+  LIBS mavi_simulated_bus)
 target_compile_definitions(stereo_renderer_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(stereo_renderer_test PRIVATE src)
 

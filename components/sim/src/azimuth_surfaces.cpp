@@ -34,7 +34,7 @@ void AzimuthSurfaces::begin(double x, double y, double z) {
   camera_blocked_ = ix < 0 || iy < 0 || ix >= map.width() || iy >= map.height() ||
                     grid_.code(grid_.index(ix, iy)) != ObstacleGrid::kFree;
   ++frame_;
-  bins_state_.back() = {frame_, kComplete, 0, {}};  // the empty bin
+  bins_state_.back() = {frame_, frame_, kComplete, 0, {}};  // the empty bin
 }
 
 void AzimuthSurfaces::extend(int bin, float slope) {
@@ -48,7 +48,7 @@ void AzimuthSurfaces::extend(int bin, float slope) {
   if (slope > 0) need = (ceiling_ + 2 * kMargin - z_) / slope;
   // Further than asked, twice as far as before: the rows above the horizon ask for a little more
   // each, and a walk on costs more to set up than a few cells more of it.
-  double range = std::max(need, 0.5);
+  double range = std::max(need, walked ? 0.5 : kFirstWalk);
   if (!walked) {
     start(bin);
     if (state.reach == kComplete) return;  // the camera in a wall
@@ -77,6 +77,7 @@ void AzimuthSurfaces::start(int bin) {
     state.surfaces[0] = {0, 0, 0, look.height, look.side_rgb, look.top_rgb};
     state.count = 1;
     state.reach = kComplete;
+    state.complete_frame = frame_;
     return;
   }
   // As OccupancyMap::walk: in cell units from the map's lower-left corner, where the ray crosses
@@ -110,6 +111,7 @@ void AzimuthSurfaces::advance(int bin, double range) {
   const auto finish = [&](float reach) {
     walks_[b] = w;
     state.reach = reach;
+    if (reach == kComplete) state.complete_frame = frame_;
   };
   // Outside an obstacle the walk goes on over free cells (code 0); inside, over blocked cells of
   // the map (1..0x7F): (code − low) < span as unsigned bytes.

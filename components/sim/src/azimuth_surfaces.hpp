@@ -47,9 +47,10 @@ class AzimuthSurfaces {
   // A bin that has no surfaces and never needs walking (pixels outside a fisheye's circle).
   int empty_bin() const { return bins_; }
 
-  // Per bin: in which frame it was walked, how far (m; kComplete: to its end), what it passes.
+  // Per bin: in which frame it was walked and in which walked to its end (the last frame it was,
+  // so most pixels check one number), how far (m), what it passes.
   struct Bin {
-    std::uint32_t frame = 0;
+    std::uint32_t complete_frame = 0, frame = 0;
     float reach = 0;
     std::int32_t count = 0;
     std::array<Surface, kMaxSurfaces> surfaces;
@@ -57,8 +58,10 @@ class AzimuthSurfaces {
   // The bin, walked far enough for a ray of `slope` from the camera's height.
   const Bin& bin(int index, float slope) {
     const Bin& b = bins_state_[static_cast<std::size_t>(index)];
-    const float z = z_ + b.reach * slope;
-    if (b.frame != frame_ || !(z <= -kMargin || z >= ceiling_ + kMargin)) extend(index, slope);
+    if (b.complete_frame != frame_) {
+      const float z = z_ + b.reach * slope;
+      if (b.frame != frame_ || !(z <= -kMargin || z >= ceiling_ + kMargin)) extend(index, slope);
+    }
     return b;
   }
 
@@ -66,6 +69,9 @@ class AzimuthSurfaces {
   // Room for rounding (m) between where the ray is checked to have left the room and the walk.
   static constexpr float kMargin = 1e-3f;
   static constexpr float kComplete = std::numeric_limits<float>::infinity();
+  // How far (m) a bin is walked at first at least: most walks then meet a full wall and are
+  // complete, and the pixels after need not check how far.
+  static constexpr double kFirstWalk = 3.0;
 
   // Where a bin's walk stands: the next cell boundaries it crosses in x and y (in cells along the
   // ray, as OccupancyMap::walk's t_max), the cell it is in, whether that is inside an obstacle.

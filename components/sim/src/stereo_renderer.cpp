@@ -128,6 +128,7 @@ void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& ri
     images[e]->height = camera_.height;
     images[e]->data.resize(static_cast<std::size_t>(camera_.width) * camera_.height * 3);
   }
+  const render::RowPasses& passes = render::RowPasses::best();
   const auto stride = static_cast<std::size_t>(render::padded(camera_.width));
   const auto row_bytes = static_cast<std::size_t>(camera_.width) * 3;
   // Rows from the middle out: a bin is first asked for by the ray nearest the horizon, which
@@ -135,11 +136,11 @@ void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& ri
   for (int k = 0; k < camera_.height; ++k) {
     const int middle = (camera_.height + 1) / 2;
     const int v = k % 2 == 0 ? middle - 1 - k / 2 : middle + k / 2;
-    render::trace_rays(frame, v, m.w.empty() ? nullptr : m.w.data() + v * stride, m.rays);
+    passes.trace_rays(frame, v, m.w.empty() ? nullptr : m.w.data() + v * stride, m.rays);
     for (int e = 0; e < 2; ++e) {
-      render::find_floor(eyes[e], frame.empty_bin, m.rays, m.shades);
+      passes.find_floor(eyes[e], frame.empty_bin, m.rays, m.shades);
       render::find_obstacles(eyes[e], camera_.width, m.rays, m.views[e], m.shades);
-      render::shade_row(m.shades, camera_.width, images[e]->data.data() + v * row_bytes);
+      passes.shade_row(m.shades, camera_.width, images[e]->data.data() + v * row_bytes);
     }
   }
 }

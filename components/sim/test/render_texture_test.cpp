@@ -1,15 +1,21 @@
-// The renderer's eight-at-a-time SSE2 texture (render_texture.hpp) against the scalar one it
+// The renderer's vector texture (row_kernels.hpp) against the scalar one (render_texture.hpp) it
 // must equal bit for bit: the 16-bit-halves hash, the division by 510, block boundaries and
-// negative coordinates.
+// negative coordinates; in SSE2 here (row_passes_test.cpp: AVX2 gives the same bits).
 #include "render_texture.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
 #include <random>
+
+#include "lanes_sse2.hpp"
+#include "row_kernels.hpp"
 
 namespace mavi::sim::render {
 namespace {
+
+using Kernels = RowKernels<Sse2>;
 
 std::array<std::int16_t, 8> lanes(__m128i x) {
   std::array<std::int16_t, 8> out;
@@ -21,7 +27,7 @@ TEST(RenderTexture, TheMultiplyForTheDivisionBy510IsExactForEverySum) {
   for (int s = 0; s <= 510; s += 8) {
     std::array<std::int16_t, 8> in;
     for (int k = 0; k < 8; ++k) in[k] = static_cast<std::int16_t>(std::min(510, s + k));
-    const auto out = lanes(simd::times_80_over_510(
+    const auto out = lanes(Kernels::times_80_over_510(
         _mm_loadu_si128(reinterpret_cast<const __m128i*>(in.data()))));
     for (int k = 0; k < 8; ++k) ASSERT_EQ(out[k], in[k] * 80 / 510) << "sum " << in[k];
   }
@@ -38,7 +44,7 @@ TEST(RenderTexture, TheHashInHalvesEqualsTheScalarHash) {
     }
     for (int c : {7, 11}) {
       const auto out = lanes(
-          simd::hash3_low_byte(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a.data())),
+          Kernels::hash3_low_byte(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a.data())),
                                _mm_loadu_si128(reinterpret_cast<const __m128i*>(b.data())), c));
       for (int k = 0; k < 8; ++k) ASSERT_EQ(out[k], static_cast<int>(hash3(a[k], b[k], c) & 0xFF));
     }
@@ -58,10 +64,10 @@ TEST(RenderTexture, EightAtATimeEqualsTheScalarDetailWithinItsRange) {
     }
     const __m128 u0 = _mm_loadu_ps(u.data()), u1 = _mm_loadu_ps(u.data() + 4);
     const __m128 v0 = _mm_loadu_ps(v.data()), v1 = _mm_loadu_ps(v.data() + 4);
-    ASSERT_TRUE(simd::in_detail8_range(u0, u1, v0, v1));
-    const auto out = lanes(simd::detail8(u0, u1, v0, v1));
+    ASSERT_TRUE(Kernels::in_detail_range(u0, u1, v0, v1));
+    const auto out = lanes(Kernels::detail(u0, u1, v0, v1));
     for (int k = 0; k < 8; ++k) {
-      // The scalar detail of the same float coordinates, scaled in float as detail8 does.
+      // The scalar detail of the same float coordinates, scaled in float as the vector one does.
       const float fu = u[k] * 50.0f, fv = v[k] * 50.0f;
       const auto fine = hash3(fast_floor(fu), fast_floor(fv), 7) & 0xFF;
       const auto coarse = hash3(fast_floor(fu) >> 2, fast_floor(fv) >> 2, 11) & 0xFF;
@@ -78,9 +84,9 @@ TEST(RenderTexture, EightAtATimeEqualsTheScalarDetailWithinItsRange) {
 TEST(RenderTexture, OutOfRangeCoordinatesAreRefusedAndClampedInScalar) {
   const __m128 in = _mm_set1_ps(1.0f), out = _mm_set_ps(0, 0, 700.0f, 0);
   const __m128 nan = _mm_set1_ps(std::numeric_limits<float>::quiet_NaN());
-  EXPECT_TRUE(simd::in_detail8_range(in, in, in, in));
-  EXPECT_FALSE(simd::in_detail8_range(in, out, in, in));
-  EXPECT_FALSE(simd::in_detail8_range(in, in, in, nan));
+  EXPECT_TRUE(Kernels::in_detail_range(in, in, in, in));
+  EXPECT_FALSE(Kernels::in_detail_range(in, out, in, in));
+  EXPECT_FALSE(Kernels::in_detail_range(in, in, in, nan));
   // The scalar detail takes anything, even NaN and infinity, and stays in its range.
   for (double x : {1e300, -1e300, std::numeric_limits<double>::quiet_NaN(), 1e9}) {
     const int d = detail(x, 2.0);
