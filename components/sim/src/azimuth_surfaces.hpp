@@ -3,24 +3,21 @@
 // `bins` horizontal directions (uniform in diamond angle, diamond_angle.hpp), the obstacles its
 // 2-D ray passes in the map, nearest first — where it enters and leaves each (horizontal
 // distance), its height, its colours and where along the entry face it enters (the texture's
-// horizontal coordinate) — up to the first full-height wall (nothing behind it shows).
+// horizontal coordinate) — up to the first full-height wall (nothing behind it shows), at most
+// kMaxSurfaces of them, within max_range.
 //
-// Walked lazily and only as far as needed: a pixel's ray of slope σ (height gained per metre)
-// from the camera's height z₀ is at z₀ + σ·d, and once that is below the floor or above the
-// ceiling nothing further along can show, for no obstacle is higher than the ceiling. So a bin is
-// walked when a pixel first asks for it, to where that pixel's ray leaves the room (steep rays:
-// a few cells), and on from there when a flatter ray asks; a walk that reaches a full-height
-// wall is complete. A fisheye's rays near the nadir cover every azimuth but only a few
-// centimetres of each.
+// A bin is walked once per frame, when a pixel first looks at it: a pinhole's view needs a fifth
+// of them. (Walking only as far as each pixel's ray stays in the room, and on when a flatter ray
+// asks, saves nothing measurable in the default flat once empty space is skipped as below.)
 //
 // The walk is the grid traversal of OccupancyMap::walk (Amanatides & Woo, "A Fast Voxel Traversal
-// Algorithm for Ray Tracing", Eurographics 1987) on the map's copy (obstacle_grid.hpp), with
-// empty space skipped: from a free cell of clearance r the walk jumps to where the ray leaves the
-// free (2r − 1)-cell square around it (Cohen & Sheffer, "Proximity clouds — an acceleration
-// technique for 3D grid traversal", The Visual Computer 1994, here in 2-D).
+// Algorithm for Ray Tracing", Eurographics 1987) on the map's copy (obstacle_grid.hpp), skipping
+// what it need not look at: from a cell whose run is r the walk jumps to where the ray leaves the
+// (2r − 1)-cell square around it, all free or all inside an obstacle (Cohen & Sheffer, "Proximity
+// clouds — an acceleration technique for 3D grid traversal", The Visual Computer 1994, here in
+// 2-D and for the inside of obstacles too).
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "obstacle_grid.hpp"
@@ -41,50 +38,34 @@ class AzimuthSurfaces {
 
   AzimuthSurfaces(const ObstacleGrid& grid, int bins, double max_range);
 
-  // Starts a frame from the camera centre (x, y, z): every bin unwalked.
-  void begin(double x, double y, double z);
+  // Starts a frame from the camera centre (x, y): every bin unwalked.
+  void begin(double x, double y);
 
   // A bin that has no surfaces and never needs walking (pixels outside a fisheye's circle).
   int empty_bin() const { return bins_; }
 
-  // Per bin: in which frame it was walked and in which walked to its end (the last frame it was,
-  // so most pixels check one number), how far (m), what it passes.
-  struct Bin {
-    std::uint32_t complete_frame = 0, frame = 0;
-    float reach = 0;
+  // What the pixels' loop reads, per bin: in which frame it was walked, how many surfaces it has
+  // and the nearest — 32 bytes, so that a row's bins stay in L1 for the next row.
+  struct First {
+    std::uint32_t frame = 0;
     std::int32_t count = 0;
-    std::array<Surface, kMaxSurfaces> surfaces;
+    Surface surface;
   };
-  // The bin, walked far enough for a ray of `slope` from the camera's height.
-  const Bin& bin(int index, float slope) {
-    const Bin& b = bins_state_[static_cast<std::size_t>(index)];
-    if (b.complete_frame != frame_) {
-      const float z = z_ + b.reach * slope;
-      if (b.frame != frame_ || !(z <= -kMargin || z >= ceiling_ + kMargin)) extend(index, slope);
-    }
-    return b;
+  // The bin's First, walked in this frame.
+  const First& first(int bin) {
+    const First& f = firsts_[static_cast<std::size_t>(bin)];
+    if (f.frame != frame_) walk(bin);
+    return f;
+  }
+  // The bin's further surfaces, 1 .. count − 1 (after first()).
+  const Surface& further(int bin, int k) const {
+    return further_[static_cast<std::size_t>(bin) * (kMaxSurfaces - 1) + k - 1];
   }
 
  private:
-  // Room for rounding (m) between where the ray is checked to have left the room and the walk.
-  static constexpr float kMargin = 1e-3f;
-  static constexpr float kComplete = std::numeric_limits<float>::infinity();
-  // How far (m) a bin is walked at first at least: most walks then meet a full wall and are
-  // complete, and the pixels after need not check how far.
-  static constexpr double kFirstWalk = 3.0;
-
-  // Where a bin's walk stands: the next cell boundaries it crosses in x and y (in cells along the
-  // ray, as OccupancyMap::walk's t_max), the cell it is in, whether that is inside an obstacle.
-  struct Walk {
-    double t_max_x = 0, t_max_y = 0;
-    std::int32_t cell = 0;
-    bool inside = false;
-  };
-
-  void extend(int bin, float slope);
-  void start(int bin);
-  // Walks bin `bin` on to `range` (m), adding surfaces; sets its reach.
-  void advance(int bin, double range);
+  void walk(int bin);
+  // The obstacle entered at distance `d` (m) through a face perpendicular to `axis`, into cell
+  // `cell`.
   Surface enter(int bin, double d, std::int32_t cell, int axis) const;
 
   const ObstacleGrid& grid_;
@@ -93,11 +74,10 @@ class AzimuthSurfaces {
   std::vector<std::array<double, 2>> directions_;  // per bin, unit (cos, sin)
 
   double x_ = 0, y_ = 0, gx_ = 0, gy_ = 0;  // the camera centre, in m and in cells
-  float z_ = 0, ceiling_ = 0;
   bool camera_blocked_ = false;
-  std::uint32_t frame_ = 0;      // counts begin(); bins of other frames are unwalked
-  std::vector<Bin> bins_state_;  // and the empty bin last
-  std::vector<Walk> walks_;
+  std::uint32_t frame_ = 0;       // counts begin(); bins of other frames are unwalked
+  std::vector<First> firsts_;     // per bin, and the empty bin last
+  std::vector<Surface> further_;  // per bin, kMaxSurfaces − 1
 };
 
 }  // namespace mavi::sim::render

@@ -37,7 +37,7 @@ ObstacleGrid::ObstacleGrid(const OccupancyMap& map, std::vector<WorldRegion> reg
       wall_height_(wall_height),
       stride_(map.width() + 2),
       codes_(static_cast<std::size_t>(stride_) * (map.height() + 2), kFree),
-      clearance_(codes_.size(), 0) {}
+      runs_(codes_.size(), 0) {}
 
 std::uint8_t ObstacleGrid::region_code(int ix, int iy) const {
   // The region is the one the cell's centre lies in (an entry point is on the cell's edge, and
@@ -70,18 +70,37 @@ void ObstacleGrid::update() {
                    : static_cast<std::uint8_t>(region_code(ix, iy) | (border ? kBorder : 0));
     }
   }
-  compute_clearance();
+  compute_runs();
 }
 
-void ObstacleGrid::compute_clearance() {
+void ObstacleGrid::compute_runs() {
   // The chessboard distance transform in two raster passes (Rosenfeld & Pfaltz, "Sequential
   // operations in digital picture processing", J. ACM 1966): each cell takes the least of its
-  // already visited 8-neighbours plus one, forward then backward; exact for this metric. The
-  // border is blocked, so every free cell ends up with a finite clearance.
+  // already visited 8-neighbours plus one, forward then backward; exact for this metric. Sources
+  // (distance 0) are the border and the cells of the other kind, so one transform serves the
+  // free cells and the blocked ones alike, given the kinds apart: a source is where the kind
+  // changes between neighbours, each cell then at distance (1 + its distance to such a change).
   const int w = stride_, h = map_.height() + 2;
-  std::vector<int> d(codes_.size());
-  for (std::size_t i = 0; i < d.size(); ++i) d[i] = codes_[i] == kFree ? 1 << 20 : 0;
+  const auto kind = [&](std::size_t i) {
+    return codes_[i] & kBorder ? 2 : codes_[i] == kFree ? 0 : 1;
+  };
+  std::vector<int> d(codes_.size(), 1 << 20);
   const auto at = [&](int x, int y) -> int& { return d[static_cast<std::size_t>(y) * w + x]; };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const auto i = static_cast<std::size_t>(y) * w + x;
+      if (kind(i) == 2) {
+        at(x, y) = 0;
+        continue;
+      }
+      // Next to a cell of the other kind (or the border): the other kind is at distance 1.
+      for (int dy = -1; dy <= 1 && at(x, y) > 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (kind(static_cast<std::size_t>(y + dy) * w + (x + dx)) != kind(i)) at(x, y) = 1;
+        }
+      }
+    }
+  }
   for (int y = 1; y < h - 1; ++y) {
     for (int x = 1; x < w - 1; ++x) {
       at(x, y) = std::min({at(x, y), at(x - 1, y) + 1, at(x - 1, y - 1) + 1, at(x, y - 1) + 1,
@@ -94,9 +113,7 @@ void ObstacleGrid::compute_clearance() {
                            at(x - 1, y + 1) + 1});
     }
   }
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    clearance_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
-  }
+  for (std::size_t i = 0; i < d.size(); ++i) runs_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
 }
 
 ObstacleGrid::Look ObstacleGrid::look(std::int32_t index, double hx, double hy, int axis) const {

@@ -2,9 +2,10 @@
 // The map as the renderer walks it: a copy, taken once per stereo pair so that a frame is
 // consistent while obstacles are placed, with a one-cell border around it (outside the map
 // everything is blocked, occupancy_map.hpp). Each cell knows what blocks it — its region
-// (world_regions.hpp), looked up once per map change rather than at every ray's entry — and each
-// free cell its clearance r: the Chebyshev distance to the nearest blocked cell, so that the
-// (2r − 1)-cell square around it is free (azimuth_surfaces.hpp jumps over it).
+// (world_regions.hpp), looked up once per map change rather than at every ray's entry — and its
+// run r: the Chebyshev distance to the nearest cell of the other kind (free or blocked; the
+// border counts as other to both), so that the (2r − 1)-cell square around it is all free or all
+// blocked and a walk has nothing to note in it (azimuth_surfaces.hpp jumps over it).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -32,7 +33,7 @@ class ObstacleGrid {
   std::int32_t index(int ix, int iy) const { return (iy + 1) * stride_ + ix + 1; }
   std::uint8_t code(std::int32_t index) const { return codes_[static_cast<std::size_t>(index)]; }
   const std::uint8_t* codes() const { return codes_.data(); }
-  const std::uint8_t* clearance() const { return clearance_.data(); }
+  const std::uint8_t* runs() const { return runs_.data(); }
 
   // What a ray sees of the obstacle it enters at (hx, hy), into cell `index`, through a face
   // perpendicular to x (axis 0) or y (1). Colours packed r | g << 8 | b << 16.
@@ -46,14 +47,14 @@ class ObstacleGrid {
 
  private:
   std::uint8_t region_code(int ix, int iy) const;
-  void compute_clearance();
+  void compute_runs();
 
   const OccupancyMap& map_;
   std::vector<WorldRegion> regions_;
   double wall_height_;
   int stride_;
   std::vector<OccupancyMap::Cell> cells_, fresh_;  // the map as last copied, and the new copy
-  std::vector<std::uint8_t> codes_, clearance_;    // clearance 0 where blocked, at most 255
+  std::vector<std::uint8_t> codes_, runs_;          // runs at most 255, 0 on the border
 };
 
 }  // namespace mavi::sim::render

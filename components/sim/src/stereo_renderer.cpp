@@ -121,7 +121,7 @@ void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& ri
     const double offset = e == 0 ? baseline_ / 2 : -baseline_ / 2;
     const double x = head.t[0] + R[1] * offset, y = head.t[1] + R[4] * offset,
                  z = head.t[2] + R[7] * offset;
-    m.views[e].begin(x, y, z);
+    m.views[e].begin(x, y);
     eyes[e] = {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
                static_cast<float>(m.scene.wall_height)};
     images[e]->width = camera_.width;

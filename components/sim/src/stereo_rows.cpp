@@ -32,9 +32,12 @@ void find_obstacles(const EyeFrame& eye, int width, const RowRays& rays, Azimuth
   std::int32_t* const shades = out.shade.data();
   for (int i = 0; i < width; ++i) {
     const float slope = slopes[i];
-    const AzimuthSurfaces::Bin& bin = surfaces.bin(bins[i], slope);
-    for (int j = 0; j < bin.count; ++j) {
-      const Surface& f = bin.surfaces[static_cast<std::size_t>(j)];
+    const int bin = bins[i];
+    const AzimuthSurfaces::First& first = surfaces.first(bin);
+    const int count = first.count;
+    // The nearest obstacle from the bin's First; the others, rarely, from further().
+    for (int j = 0; j < count; ++j) {
+      const Surface& f = j == 0 ? first.surface : surfaces.further(bin, j);
       const float z_in = z0 + f.d_in * slope;
       if (z_in < 0) break;  // the floor comes first
       if (z_in <= f.height) {  // the side facing the camera
