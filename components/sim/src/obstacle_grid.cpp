@@ -37,7 +37,12 @@ ObstacleGrid::ObstacleGrid(const OccupancyMap& map, std::vector<WorldRegion> reg
       wall_height_(wall_height),
       stride_(map.width() + 2),
       codes_(static_cast<std::size_t>(stride_) * (map.height() + 2), kFree),
-      runs_(codes_.size(), 0) {}
+      runs_(codes_.size(), 0) {
+  for (std::size_t i = 0; i < regions_.size() && i + 2 < kLookUp; ++i) {
+    region_looks_.push_back(look_of(regions_[i].wall_height, regions_[i].colour));
+  }
+  for (const auto& c : kPalette) palette_looks_.push_back(look_of(wall_height_, c));
+}
 
 std::uint8_t ObstacleGrid::region_code(int ix, int iy) const {
   // The region is the one the cell's centre lies in (an entry point is on the cell's edge, and
@@ -116,24 +121,20 @@ void ObstacleGrid::compute_runs() {
   for (std::size_t i = 0; i < d.size(); ++i) runs_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
 }
 
-ObstacleGrid::Look ObstacleGrid::look(std::int32_t index, double hx, double hy, int axis) const {
-  std::uint8_t c = code(index) & static_cast<std::uint8_t>(~kBorder);
-  if (c == kLookUp) {
-    const int ix = index % stride_ - 1, iy = index / stride_ - 1;
-    const double res = map_.resolution();
-    const double cx = map_.origin_x() + (ix + 0.5) * res, cy = map_.origin_y() + (iy + 0.5) * res;
-    for (const WorldRegion& r : regions_) {
-      if (r.contains(cx, cy)) return look_of(r.wall_height, r.colour);
-    }
-    c = kDefaultWall;
-  }
-  if (c != kDefaultWall) return look_of(regions_[c - 2u].wall_height, regions_[c - 2u].colour);
-  // Walls are coloured by 4 m blocks of the map, and by the face's orientation.
-  return look_of(wall_height_, kPalette[hash3(fast_floor((hx - map_.origin_x()) / 4.0),
-                                              fast_floor((hy - map_.origin_y()) / 4.0), axis) %
-                                        kPalette.size()]);
+ObstacleGrid::Look ObstacleGrid::default_wall(double hx, double hy, int axis) const {
+  return palette_looks_[hash3(fast_floor((hx - map_.origin_x()) / 4.0),
+                              fast_floor((hy - map_.origin_y()) / 4.0), axis) %
+                        palette_looks_.size()];
 }
 
-ObstacleGrid::Look ObstacleGrid::inside_look() const { return look_of(wall_height_, kPalette[0]); }
+ObstacleGrid::Look ObstacleGrid::looked_up(std::int32_t index) const {
+  const int ix = index % stride_ - 1, iy = index / stride_ - 1;
+  const double res = map_.resolution();
+  const double cx = map_.origin_x() + (ix + 0.5) * res, cy = map_.origin_y() + (iy + 0.5) * res;
+  for (const WorldRegion& r : regions_) {
+    if (r.contains(cx, cy)) return look_of(r.wall_height, r.colour);
+  }
+  return palette_looks_[0];  // not reached: the code says a region contains the cell
+}
 
 }  // namespace mavi::sim::render

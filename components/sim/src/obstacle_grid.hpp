@@ -41,16 +41,27 @@ class ObstacleGrid {
     float height;
     std::uint32_t side_rgb, top_rgb;
   };
-  Look look(std::int32_t index, double hx, double hy, int axis) const;
+  Look look(std::int32_t index, double hx, double hy, int axis) const {
+    const std::uint8_t c = code(index) & static_cast<std::uint8_t>(~kBorder);
+    return c == kDefaultWall ? default_wall(hx, hy, axis)
+           : c == kLookUp    ? looked_up(index)
+                             : region_looks_[c - 2u];
+  }
   // What a camera inside an obstacle sees all around.
-  Look inside_look() const;
+  Look inside_look() const { return palette_looks_[0]; }
 
  private:
   std::uint8_t region_code(int ix, int iy) const;
+  // Walls are coloured by 4 m blocks of the map, and by the face's orientation.
+  Look default_wall(double hx, double hy, int axis) const;
+  Look looked_up(std::int32_t index) const;  // a region beyond the codes'
+
   void compute_runs();
 
   const OccupancyMap& map_;
   std::vector<WorldRegion> regions_;
+  std::vector<Look> region_looks_;  // per region with a code
+  std::vector<Look> palette_looks_;
   double wall_height_;
   int stride_;
   std::vector<OccupancyMap::Cell> cells_, fresh_;  // the map as last copied, and the new copy
