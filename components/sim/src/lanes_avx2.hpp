@@ -16,6 +16,7 @@ struct Avx2 {
   using F = __m256;
   using I = __m256i;
   static constexpr int kLanes = 8;
+  static constexpr bool kMultiply32 = true;  // vpmulld
 
   // Floats.
   static F load(const float* p) { return _mm256_loadu_ps(p); }
@@ -58,6 +59,15 @@ struct Avx2 {
   static I shift_left32(I x) {
     return _mm256_slli_epi32(x, N);
   }
+  template <int N>
+  static I shift_right32(I x) {
+    return _mm256_srli_epi32(x, N);
+  }
+  template <int N>
+  static I shift_right_arithmetic32(I x) {
+    return _mm256_srai_epi32(x, N);
+  }
+  static I mul_low32(I a, I b) { return _mm256_mullo_epi32(a, b); }
   static I bit_and(I a, I b) { return _mm256_and_si256(a, b); }
   static I bit_or(I a, I b) { return _mm256_or_si256(a, b); }
   static I bit_xor(I a, I b) { return _mm256_xor_si256(a, b); }

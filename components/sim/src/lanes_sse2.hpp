@@ -12,6 +12,7 @@ struct Sse2 {
   using F = __m128;
   using I = __m128i;
   static constexpr int kLanes = 4;
+  static constexpr bool kMultiply32 = false;  // pmulld is SSE4.1: the hash runs in 16-bit halves
 
   // Floats.
   static F load(const float* p) { return _mm_loadu_ps(p); }

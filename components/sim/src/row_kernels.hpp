@@ -86,12 +86,36 @@ struct RowKernels {
   // floating point is 4 × 12.5u, a power of two apart), hence the arithmetic shift.
   static I detail(F u0, F u1, F v0, F v1) {
     const F k50 = V::set(50.0f);
-    const I fu = V::pack16(floor(V::mul(u0, k50)), floor(V::mul(u1, k50)));
-    const I fv = V::pack16(floor(V::mul(v0, k50)), floor(V::mul(v1, k50)));
-    const I fine = hash3_low_byte(fu, fv, 7);
-    const I coarse = hash3_low_byte(V::template shift_right_arithmetic16<2>(fu),
-                                    V::template shift_right_arithmetic16<2>(fv), 11);
-    return V::sub16(times_80_over_510(V::add16(fine, coarse)), V::set16(40));
+    const I fu0 = floor(V::mul(u0, k50)), fu1 = floor(V::mul(u1, k50));
+    const I fv0 = floor(V::mul(v0, k50)), fv1 = floor(V::mul(v1, k50));
+    I sum;
+    if constexpr (V::kMultiply32) {
+      // With a 32-bit multiply, hash3 as written, in 32-bit lanes; the sums then as int16.
+      sum = V::pack16(octaves32(fu0, fv0), octaves32(fu1, fv1));
+    } else {
+      const I fu = V::pack16(fu0, fu1), fv = V::pack16(fv0, fv1);
+      const I fine = hash3_low_byte(fu, fv, 7);
+      const I coarse = hash3_low_byte(V::template shift_right_arithmetic16<2>(fu),
+                                      V::template shift_right_arithmetic16<2>(fv), 11);
+      sum = V::add16(fine, coarse);
+    }
+    return V::sub16(times_80_over_510(sum), V::set16(40));
+  }
+  static I set32(std::uint32_t k) { return V::set32(static_cast<std::int32_t>(k)); }
+  // hash3(a, b, c) & 0xFF as written, in int32 lanes (kMultiply32 only).
+  static I hash3_low_byte32(I a, I b, std::int32_t c) {
+    I h = V::bit_xor(V::bit_xor(V::mul_low32(a, set32(0x8DA6B343u)),
+                                V::mul_low32(b, set32(0xD8163841u))),
+                     set32(static_cast<std::uint32_t>(c) * 0xCB1AB31Fu));
+    h = V::bit_xor(h, V::template shift_right32<13>(h));
+    h = V::mul_low32(h, set32(0x5bd1e995u));
+    return V::bit_and(V::bit_xor(h, V::template shift_right32<15>(h)), V::set32(0xFF));
+  }
+  // The fine and the coarse octave's hashes, added, for int32 block indices (kMultiply32 only).
+  static I octaves32(I fu, I fv) {
+    return V::add32(hash3_low_byte32(fu, fv, 7),
+                    hash3_low_byte32(V::template shift_right_arithmetic32<2>(fu),
+                                     V::template shift_right_arithmetic32<2>(fv), 11));
   }
   // Whether all 2·kLanes coordinates are within detail()'s range (false for NaN).
   static F in_detail_range(F x) {
