@@ -51,19 +51,16 @@ class AzimuthSurfaces {
     std::int32_t count = 0;
     Surface surface;
   };
-  // The bin's First, walked in this frame.
-  const First& first(int bin) {
-    const First& f = firsts_[static_cast<std::size_t>(bin)];
-    if (f.frame != frame_) walk(bin);
-    return f;
-  }
+  // Per bin; a bin whose First is not of this frame() is to be walked first.
+  const First* firsts() const { return firsts_.data(); }
+  std::uint32_t frame() const { return frame_; }
+  void walk(int bin);
   // The bin's further surfaces, 1 .. count − 1 (after first()).
   const Surface& further(int bin, int k) const {
     return further_[static_cast<std::size_t>(bin) * (kMaxSurfaces - 1) + k - 1];
   }
 
  private:
-  void walk(int bin);
   // The obstacle entered at distance `d` (m) through a face perpendicular to `axis`, into cell
   // `cell`.
   Surface enter(int bin, double d, std::int32_t cell, int axis) const;

@@ -30,10 +30,14 @@ void find_obstacles(const EyeFrame& eye, int width, const RowRays& rays, Azimuth
   float *const us = out.u.data(), *const vs = out.v.data();
   std::uint32_t* const rgbs = out.rgb.data();
   std::int32_t* const shades = out.shade.data();
+  // Raw pointers and copies, as the compiler would reload them after every store otherwise.
+  const AzimuthSurfaces::First* const firsts = surfaces.firsts();
+  const std::uint32_t frame = surfaces.frame();
   for (int i = 0; i < width; ++i) {
     const float slope = slopes[i];
     const int bin = bins[i];
-    const AzimuthSurfaces::First& first = surfaces.first(bin);
+    const AzimuthSurfaces::First& first = firsts[bin];
+    if (first.frame != frame) surfaces.walk(bin);
     const int count = first.count;
     // The nearest obstacle from the bin's First; the others, rarely, from further().
     for (int j = 0; j < count; ++j) {
