@@ -68,10 +68,17 @@ class AzimuthSurfaces {
   const ObstacleGrid& grid_;
   double max_range_;
   int bins_;
-  std::vector<std::array<double, 2>> directions_;  // per bin, unit (cos, sin)
+  // Per bin: the unit direction of its centre, and how far apart its ray crosses cell boundaries
+  // along x and along y (in cells).
+  struct Direction {
+    double dx, dy, t_delta_x, t_delta_y;
+  };
+  std::vector<Direction> directions_;
 
   double x_ = 0, y_ = 0, gx_ = 0, gy_ = 0;  // the camera centre, in m and in cells
+  double ahead_x_ = 0, behind_x_ = 0, ahead_y_ = 0, behind_y_ = 0;
   bool camera_blocked_ = false;
+  std::int32_t camera_cell_ = 0;
   std::uint32_t frame_ = 0;       // counts begin(); bins of other frames are unwalked
   std::vector<First> firsts_;     // per bin, and the empty bin last
   std::vector<Surface> further_;  // per bin, kMaxSurfaces − 1
