@@ -16,10 +16,15 @@ add_library(mavi_simulated_bus STATIC
   src/stereo_renderer.cpp
   src/stereo_rows.cpp
   src/stereo_rows_avx2.cpp
+  src/stereo_rows_avx512.cpp
   src/top_down_view.cpp
   src/world_regions.cpp
   src/simulated_device.cpp)
 target_include_directories(mavi_simulated_bus PUBLIC include)
+# The renderer's AVX2 and AVX-512 row passes (stereo_rows.hpp) give the bits of the SSE2 ones: no
+# multiply-add fused where the target has FMA (GCC fuses by default in C++).
+set_source_files_properties(src/stereo_rows_avx2.cpp src/stereo_rows_avx512.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_options(mavi_simulated_bus PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_simulated_bus PUBLIC mavi_dcm_protocol mavi_lidar_protocol mavi_manipulator_core
   mavi_robot_description mavi_geometry PRIVATE yaml-cpp mavi_opencv)

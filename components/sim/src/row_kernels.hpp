@@ -4,7 +4,7 @@
 // in 16-bit lanes. Everything here is a member of the class template, so that the two
 // instantiations, compiled for different instruction sets in different files, share no symbol.
 //
-// Rows are padded to a multiple of 16 pixels (stereo_rows.hpp), enough for either.
+// Rows are padded to a multiple of 32 pixels (stereo_rows.hpp), enough for any.
 #include <cstdint>
 
 #include "render_texture.hpp"

@@ -9,7 +9,7 @@
 
 namespace mavi::sim::render {
 
-int padded(int width) { return (width + 15) / 16 * 16; }
+int padded(int width) { return (width + 31) / 32 * 32; }
 
 RowRays::RowRays(int width)
     : bin(static_cast<std::size_t>(padded(width))),
@@ -86,7 +86,7 @@ const RowPasses& RowPasses::sse2() {
 }
 
 const RowPasses& RowPasses::best() {
-  static const RowPasses& passes = avx2() ? *avx2() : sse2();
+  static const RowPasses& passes = avx512() ? *avx512() : avx2() ? *avx2() : sse2();
   return passes;
 }
 

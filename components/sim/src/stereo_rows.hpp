@@ -12,8 +12,9 @@
 //  4. per view, shade_row (vector): the texture at those coordinates (render_texture.hpp) around
 //     each pixel's base colour, into rgb8.
 //
-// The vector passes come in SSE2 (the build's baseline) and AVX2, chosen by what the CPU has
-// (RowPasses::best); both give the same bits.
+// The vector passes come in SSE2 (the build's baseline), AVX2 and AVX-512, chosen by what the
+// CPU has (RowPasses::best); SSE2 and AVX2 give the same bits, AVX-512 but for its finer
+// reciprocal estimates (lanes_avx512.hpp).
 //
 // A pixel (u, v) of either lens looks along (x, y, w) in the optical frame, x = (u − cx)/f,
 // y = (v − cy)/f: w = 1 for a pinhole; for an equidistant fisheye (r = f·θ, r = |(x, y)| = θ) the
@@ -41,7 +42,7 @@ struct EyeFrame {
   float x = 0, y = 0, z = 0, ceiling = 0;
 };
 
-// Row buffers are rounded up to a multiple of 16 pixels (the widest vector step).
+// Row buffers are rounded up to a multiple of 32 pixels (the widest vector step).
 int padded(int width);
 
 struct RowRays {
@@ -78,7 +79,8 @@ struct RowPasses {
   void (*shade_row)(const RowShades& row, int width, std::uint8_t* out);
 
   static const RowPasses& sse2();
-  static const RowPasses* avx2();  // null where the CPU has no AVX2
+  static const RowPasses* avx2();    // null where the CPU has no AVX2
+  static const RowPasses* avx512();  // null where the CPU has no AVX-512 F, BW and DQ
   static const RowPasses& best();
 };
 
