@@ -52,7 +52,7 @@ Surface AzimuthSurfaces::enter(int bin, double d, std::int32_t cell, int axis) c
   const double hx = x_ + dir.dx * d, hy = y_ + dir.dy * d;
   const ObstacleGrid::Look look = grid_.look(cell, hx, hy, axis);
   return {static_cast<float>(d), static_cast<float>(d), static_cast<float>(axis == 0 ? hy : hx),
-          look.height, look.side_rgb, look.top_rgb};
+          look.height,           look.side_rgb,         look.top_rgb};
 }
 
 void AzimuthSurfaces::walk(int bin) {

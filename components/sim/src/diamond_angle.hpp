@@ -1,21 +1,18 @@
 #pragma once
 // A "diamond angle": a monotonic stand-in for atan2 over [0, 4) with one division and no
 // trigonometry — every pixel looks its azimuth up, so this is on the hot path. Quadrant by
-// quadrant, with a = |dx|, b = |dy|:
+// quadrant, with a = |dx|, b = |dy|, as the renderer this one replaced computed it:
 //
 //   dx ≥ 0, dy ≥ 0: b/(a + b)      dx < 0, dy ≥ 0: 1 + a/(a + b)
 //   dx < 0, dy < 0: 2 + b/(a + b)  dx ≥ 0, dy < 0: 3 + a/(a + b)
 //
-// The renderer's azimuth bins are uniform in this measure (not quite in angle: they are up to
-// 1.41 × finer along the diagonals).
+// The renderer's azimuth bins are uniform in this measure, not quite in angle: dp/dθ =
+// 1/(cos θ + sin θ)² in the first quadrant, so a bin is twice as wide along a diagonal as along
+// an axis.
 namespace mavi::sim::render {
 
-inline double diamond_angle(double dx, double dy) {
-  if (dy >= 0) return dx >= 0 ? dy / (dx + dy + 1e-300) : 1 - dx / (-dx + dy);
-  return dx < 0 ? 2 - dy / (-dx - dy) : 3 + dx / (dx - dy);
-}
-
-// The direction of a diamond angle (the inverse of the above, not normalised).
+// The pixels compute it in row_kernels.hpp; here its inverse, the direction of a diamond angle
+// (not normalised), for the bins' centres.
 inline void diamond_direction(double p, double& dx, double& dy) {
   if (p < 1) {
     dx = 1 - p, dy = p;

@@ -43,9 +43,7 @@ struct Avx2 {
   static F floats(I x) { return _mm256_castsi256_ps(x); }
 
   // int32 lanes.
-  static I load(const std::int32_t* p) {
-    return _mm256_loadu_si256(reinterpret_cast<const I*>(p));
-  }
+  static I load(const std::int32_t* p) { return _mm256_loadu_si256(reinterpret_cast<const I*>(p)); }
   static I load(const std::uint32_t* p) {
     return _mm256_loadu_si256(reinterpret_cast<const I*>(p));
   }

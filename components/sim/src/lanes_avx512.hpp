@@ -110,9 +110,9 @@ struct Avx512 {
     const __m128i second = _mm_set_epi32(0x0000FFFF, static_cast<int>(0xFF000000u), 0x0000FFFF,
                                          static_cast<int>(0xFF000000u));
     const __m128i low = _mm_set_epi32(0, 0, -1, -1);
-    const __m128i quarters[4] = {
-        _mm512_extracti32x4_epi32(px, 0), _mm512_extracti32x4_epi32(px, 1),
-        _mm512_extracti32x4_epi32(px, 2), _mm512_extracti32x4_epi32(px, 3)};
+    const __m128i quarters[4] = {_mm512_extracti32x4_epi32(px, 0), _mm512_extracti32x4_epi32(px, 1),
+                                 _mm512_extracti32x4_epi32(px, 2),
+                                 _mm512_extracti32x4_epi32(px, 3)};
     for (int q = 0; q < 4; ++q) {
       const __m128i x = quarters[q];
       const __m128i six =

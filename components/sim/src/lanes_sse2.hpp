@@ -95,8 +95,8 @@ struct Sse2 {
     const I first = _mm_set_epi32(0, 0x00FFFFFF, 0, 0x00FFFFFF);
     const I second = _mm_set_epi32(0x0000FFFF, static_cast<int>(0xFF000000u), 0x0000FFFF,
                                    static_cast<int>(0xFF000000u));
-    const I six = _mm_or_si128(_mm_and_si128(px, first),
-                               _mm_and_si128(_mm_srli_epi64(px, 8), second));
+    const I six =
+        _mm_or_si128(_mm_and_si128(px, first), _mm_and_si128(_mm_srli_epi64(px, 8), second));
     const I low = _mm_set_epi32(0, 0, -1, -1);
     const I packed =
         _mm_or_si128(_mm_and_si128(six, low), _mm_srli_si128(_mm_andnot_si128(low, six), 2));

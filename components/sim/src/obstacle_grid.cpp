@@ -1,6 +1,7 @@
 #include "obstacle_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "render_texture.hpp"
@@ -118,7 +119,8 @@ void ObstacleGrid::compute_runs() {
                            at(x - 1, y + 1) + 1});
     }
   }
-  for (std::size_t i = 0; i < d.size(); ++i) runs_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
+  for (std::size_t i = 0; i < d.size(); ++i)
+    runs_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
 }
 
 ObstacleGrid::Look ObstacleGrid::default_wall(double hx, double hy, int axis) const {

@@ -6,7 +6,6 @@
 // run r: the Chebyshev distance to the nearest cell of the other kind (free or blocked; the
 // border counts as other to both), so that the (2r − 1)-cell square around it is all free or all
 // blocked and a walk has nothing to note in it (azimuth_surfaces.hpp jumps over it).
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -65,7 +64,7 @@ class ObstacleGrid {
   double wall_height_;
   int stride_;
   std::vector<OccupancyMap::Cell> cells_, fresh_;  // the map as last copied, and the new copy
-  std::vector<std::uint8_t> codes_, runs_;          // runs at most 255, 0 on the border
+  std::vector<std::uint8_t> codes_, runs_;         // runs at most 255, 0 on the border
 };
 
 }  // namespace mavi::sim::render

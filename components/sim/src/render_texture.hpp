@@ -2,10 +2,11 @@
 // The renderer's texture: a function of the world point, so that both cameras see the same one.
 // Two octaves of hashed blocks, 2 cm and 8 cm, −40..+40 grey levels around a base colour:
 //
-//   detail(u, v) = (hash3(⌊50u⌋, ⌊50v⌋, 7) mod 256 + hash3(⌊12.5u⌋, ⌊12.5v⌋, 11) mod 256)·80/510 − 40
+//   detail(u, v) = (hash3(⌊50u⌋, ⌊50v⌋, 7) mod 256 + hash3(⌊12.5u⌋, ⌊12.5v⌋, 11) mod 256)·80/510 −
+//   40
 //
 // Scalar here, for the few points that need it and for the tests; row_kernels.hpp computes it for
-// eight or sixteen points at once, which is what makes a 640 × 480 pair cheap.
+// 8, 16 or 32 points at once, which is what makes a 640 × 480 pair cheap.
 //
 // Private to the renderer (components/sim/src); the tests include it to compare the two forms.
 #include <cstdint>

@@ -59,7 +59,8 @@ struct RowKernels {
   // x ^ (x >> N) for 0 < N < 16: the low half takes the high half's bottom N bits.
   template <int N>
   static Halves xor_shifted(Halves x) {
-    const I lo = V::bit_or(V::template shift_right16<N>(x.lo), V::template shift_left16<16 - N>(x.hi));
+    const I lo =
+        V::bit_or(V::template shift_right16<N>(x.lo), V::template shift_left16<16 - N>(x.hi));
     return {V::bit_xor(x.lo, lo), V::bit_xor(x.hi, V::template shift_right16<N>(x.hi))};
   }
   // An int16 as the 32-bit integer it stands for: the high half is its sign, 0 or 0xFFFF.
@@ -104,9 +105,9 @@ struct RowKernels {
   static I set32(std::uint32_t k) { return V::set32(static_cast<std::int32_t>(k)); }
   // hash3(a, b, c) & 0xFF as written, in int32 lanes (kMultiply32 only).
   static I hash3_low_byte32(I a, I b, std::int32_t c) {
-    I h = V::bit_xor(V::bit_xor(V::mul_low32(a, set32(0x8DA6B343u)),
-                                V::mul_low32(b, set32(0xD8163841u))),
-                     set32(static_cast<std::uint32_t>(c) * 0xCB1AB31Fu));
+    I h = V::bit_xor(
+        V::bit_xor(V::mul_low32(a, set32(0x8DA6B343u)), V::mul_low32(b, set32(0xD8163841u))),
+        set32(static_cast<std::uint32_t>(c) * 0xCB1AB31Fu));
     h = V::bit_xor(h, V::template shift_right32<13>(h));
     h = V::mul_low32(h, set32(0x5bd1e995u));
     return V::bit_and(V::bit_xor(h, V::template shift_right32<15>(h)), V::set32(0xFF));

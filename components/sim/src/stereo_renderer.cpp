@@ -48,9 +48,9 @@ struct StereoRenderer::Impl {
         shades(camera.width) {}
 
   SceneOptions scene;
-  render::ObstacleGrid grid;                  // the map's copy, for both views
+  render::ObstacleGrid grid;                     // the map's copy, for both views
   std::array<render::AzimuthSurfaces, 2> views;  // left, right
-  render::RowRays rays;                       // one row's rays, the same for both views
+  render::RowRays rays;                          // one row's rays, the same for both views
   render::RowShades shades;
   // Fisheye: each pixel's w (stereo_rows.hpp), rows of padded(width), NaN outside the image
   // circle. Empty for a pinhole (w = 1).
@@ -131,11 +131,7 @@ void StereoRenderer::render(const Transform3& head, RgbImage& left, RgbImage& ri
   const render::RowPasses& passes = render::RowPasses::best();
   const auto stride = static_cast<std::size_t>(render::padded(camera_.width));
   const auto row_bytes = static_cast<std::size_t>(camera_.width) * 3;
-  // Rows from the middle out: a bin is first asked for by the ray nearest the horizon, which
-  // needs it walked furthest, so that the steeper rays after it rarely need it walked on.
-  for (int k = 0; k < camera_.height; ++k) {
-    const int middle = (camera_.height + 1) / 2;
-    const int v = k % 2 == 0 ? middle - 1 - k / 2 : middle + k / 2;
+  for (int v = 0; v < camera_.height; ++v) {
     passes.trace_rays(frame, v, m.w.empty() ? nullptr : m.w.data() + v * stride, m.rays);
     for (int e = 0; e < 2; ++e) {
       passes.find_floor(eyes[e], frame.empty_bin, m.rays, m.shades);

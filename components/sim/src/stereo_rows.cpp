@@ -43,7 +43,7 @@ void find_obstacles(const EyeFrame& eye, int width, const RowRays& rays, Azimuth
     for (int j = 0; j < count; ++j) {
       const Surface& f = j == 0 ? first.surface : surfaces.further(bin, j);
       const float z_in = z0 + f.d_in * slope;
-      if (z_in < 0) break;  // the floor comes first
+      if (z_in < 0) break;     // the floor comes first
       if (z_in <= f.height) {  // the side facing the camera
         us[i] = f.s;
         vs[i] = z_in;

@@ -18,7 +18,8 @@
 #include "stereo_rows.hpp"
 
 #if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq"))), apply_to = function)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq"))), \
+                             apply_to = function)
 #else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512bw,avx512dq")
@@ -41,8 +42,8 @@ namespace mavi::sim::render {
 
 const RowPasses* RowPasses::avx512() {
   static const bool available = __builtin_cpu_supports("avx512f") &&
-                                    __builtin_cpu_supports("avx512bw") &&
-                                    __builtin_cpu_supports("avx512dq");
+                                __builtin_cpu_supports("avx512bw") &&
+                                __builtin_cpu_supports("avx512dq");
   static const RowPasses passes{&RowKernels<Avx512>::trace_rays, &RowKernels<Avx512>::find_floor,
                                 &RowKernels<Avx512>::shade_row};
   return available ? &passes : nullptr;

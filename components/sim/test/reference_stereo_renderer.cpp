@@ -67,8 +67,9 @@ inline void put(std::uint8_t* px, const std::array<int, 3>& base, int d) {
 
 }  // namespace
 
-ReferenceStereoRenderer::ReferenceStereoRenderer(const OccupancyMap& map, SceneOptions scene, CameraModel camera,
-                               double baseline_m, std::vector<WorldRegion> regions)
+ReferenceStereoRenderer::ReferenceStereoRenderer(const OccupancyMap& map, SceneOptions scene,
+                                                 CameraModel camera, double baseline_m,
+                                                 std::vector<WorldRegion> regions)
     : map_(map),
       scene_(scene),
       camera_(camera),
@@ -101,8 +102,8 @@ ReferenceStereoRenderer::ReferenceStereoRenderer(const OccupancyMap& map, SceneO
   surface_count_.resize(surfaces_.size());
 }
 
-void ReferenceStereoRenderer::walk(double x, double y, double angle, std::array<Surface, kSurfaces>& out,
-                          std::uint8_t& count) const {
+void ReferenceStereoRenderer::walk(double x, double y, double angle,
+                                   std::array<Surface, kSurfaces>& out, std::uint8_t& count) const {
   // Along the ray (OccupancyMap::walk), every entry into an obstacle and the exit that follows,
   // until a full-height wall, kSurfaces obstacles or the range.
   count = 0;

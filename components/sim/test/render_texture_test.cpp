@@ -27,8 +27,8 @@ TEST(RenderTexture, TheMultiplyForTheDivisionBy510IsExactForEverySum) {
   for (int s = 0; s <= 510; s += 8) {
     std::array<std::int16_t, 8> in;
     for (int k = 0; k < 8; ++k) in[k] = static_cast<std::int16_t>(std::min(510, s + k));
-    const auto out = lanes(Kernels::times_80_over_510(
-        _mm_loadu_si128(reinterpret_cast<const __m128i*>(in.data()))));
+    const auto out = lanes(
+        Kernels::times_80_over_510(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in.data()))));
     for (int k = 0; k < 8; ++k) ASSERT_EQ(out[k], in[k] * 80 / 510) << "sum " << in[k];
   }
 }
@@ -45,7 +45,7 @@ TEST(RenderTexture, TheHashInHalvesEqualsTheScalarHash) {
     for (int c : {7, 11}) {
       const auto out = lanes(
           Kernels::hash3_low_byte(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a.data())),
-                               _mm_loadu_si128(reinterpret_cast<const __m128i*>(b.data())), c));
+                                  _mm_loadu_si128(reinterpret_cast<const __m128i*>(b.data())), c));
       for (int k = 0; k < 8; ++k) ASSERT_EQ(out[k], static_cast<int>(hash3(a[k], b[k], c) & 0xFF));
     }
   }

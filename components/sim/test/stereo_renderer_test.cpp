@@ -51,9 +51,9 @@ struct Pose {
 // Around the flat: along a corridor, over the bed (its top), by the sofa and the dining table,
 // looking down steeply, up at the ceiling, rolled, and upside down.
 const Pose kPoses[] = {
-    {3.0, 9.5, 0.3, 1.3, -0.6, 0.1, 0.0},  {1.0, 7.25, 0.0, 1.3, 0.0, 0.0, 0.0},
-    {2.0, 4.0, -1.2, 1.2, 0.2, 0.5, 0.0},  {4.0, 11.0, 2.0, 1.0, -0.3, 0.2, 0.4},
-    {8.0, 9.0, 1.0, 1.3, 0.5, 1.2, -0.3},  {5.0, 5.0, 3.0, 1.4, 0.0, -0.9, 0.2},
+    {3.0, 9.5, 0.3, 1.3, -0.6, 0.1, 0.0},   {1.0, 7.25, 0.0, 1.3, 0.0, 0.0, 0.0},
+    {2.0, 4.0, -1.2, 1.2, 0.2, 0.5, 0.0},   {4.0, 11.0, 2.0, 1.0, -0.3, 0.2, 0.4},
+    {8.0, 9.0, 1.0, 1.3, 0.5, 1.2, -0.3},   {5.0, 5.0, 3.0, 1.4, 0.0, -0.9, 0.2},
     {12.0, 7.2, -2.5, 1.3, 0.8, 0.3, 1.57}, {15.0, 12.0, 0.7, 1.1, -1.0, 0.0, 3.14},
 };
 
@@ -161,7 +161,21 @@ TEST(StereoRendererMatchesReference, AnOpenWorldWithoutWallsAndTheCameraInAWall)
   }
 }
 
-TEST(StereoRenderer, RejectsAnEmptyImageOrNoAzimuthBins) {
+TEST(StereoRendererMatchesReference, WithMoreRegionsThanCellCodes) {
+  // The flat's furniture after 130 regions far away: beyond the 125 a cell's code can name, so
+  // every piece is looked up when a ray enters it.
+  const OccupancyMap map = OccupancyMap::load(kFlat);
+  std::vector<WorldRegion> regions;
+  for (int i = 0; i < 130; ++i) {
+    regions.push_back({"far", {1000.0 + i, 0, 1000.5 + i, 1}, 1.0, {10, 20, 30}});
+  }
+  for (const WorldRegion& r : load_world_regions(kFlat)) regions.push_back(r);
+  const Difference d = compare(map, pinhole(), regions);
+  EXPECT_LT(d.mean, kMeanBound);
+  EXPECT_LT(d.far_share, kFarBound);
+}
+
+TEST(StereoRendererInput, RejectsAnEmptyImageFewAzimuthBinsOrAWidePinhole) {
   const OccupancyMap map(10, 10, 0.05, 0, 0);
   CameraModel empty;
   empty.width = 0;

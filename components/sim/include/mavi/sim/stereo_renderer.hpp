@@ -8,13 +8,14 @@
 // top, the floor or the ceiling. What a ray can meet depends only on its horizontal direction, so
 // the azimuth is divided into `azimuth_bins` bins, and each bin's 2-D ray is walked from the camera
 // through the map (occupancy_map.hpp), noting the obstacles it passes — where it enters and leaves
-// them, their height and colour (world_regions.hpp) — up to the first full-height wall; lazily, and
-// only as far as a pixel asks (src/azimuth_surfaces.hpp). Each pixel then looks its azimuth up and
-// follows its own height along it: below an obstacle's top at its entry, it sees the side; above
-// it, and below it at the exit, the top; above throughout, the next one; what is left is floor or
-// ceiling (src/stereo_rows.hpp: a row at a time, in SSE2). Cameras: pinhole (fx = fy, principal
-// point at the centre) or fisheye (equidistant, r = f·θ), per CameraModel. A 640 × 480 pair takes a
-// few ms on one core (tests/bench/bench_render_main.cpp).
+// them, their height and colour (world_regions.hpp) — up to the first full-height wall; once per
+// frame, for the bins some pixel looks at, jumping over free space (src/azimuth_surfaces.hpp).
+// Each pixel then looks its azimuth up and follows its own height along it: below an obstacle's
+// top at its entry, it sees the side; above it, and below it at the exit, the top; above
+// throughout, the next one; what is left is floor or ceiling. A row at a time, the two views
+// together, in SSE2 or, where the CPU has them, AVX2 or AVX-512 (src/stereo_rows.hpp). Cameras:
+// pinhole (fx = fy, principal point at the centre) or fisheye (equidistant, r = f·θ), per
+// CameraModel. A 640 × 480 pair takes about 3 ms on one core (tests/bench/bench_render_main.cpp).
 //
 // Frames (REP 103/105): the head frame is x forward, y left, z up; a camera's optical frame is
 // z forward, x right, y down. The left camera sits at +baseline/2 along the head's y axis.
@@ -54,8 +55,8 @@ Transform3 head_pose(double x, double y, double yaw, std::array<double, 3> head_
 
 struct SceneOptions {
   double wall_height = 2.5;  // m
-  int azimuth_bins = 8192;  // a multiple of 4: each quadrant of azimuth has as many
-  double max_range = 30.0;  // m
+  int azimuth_bins = 8192;   // a multiple of 4: each quadrant of azimuth has as many
+  double max_range = 30.0;   // m
 };
 
 class StereoRenderer {
