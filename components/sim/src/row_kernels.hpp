@@ -1,8 +1,9 @@
 #pragma once
-// The vector passes of a row (stereo_rows.hpp), written once for V = Sse2 (lanes_sse2.hpp) and
-// Avx2 (lanes_avx2.hpp): V::kLanes pixels per step, 2·V::kLanes for the texture, whose hash runs
-// in 16-bit lanes. Everything here is a member of the class template, so that the two
-// instantiations, compiled for different instruction sets in different files, share no symbol.
+// The vector passes of a row (stereo_rows.hpp), written once for V = Sse2, Avx2 and Avx512
+// (lanes_*.hpp): V::kLanes pixels per step, 2·V::kLanes for the texture, whose hash runs in
+// 32-bit lanes where V multiplies those, else in 16-bit halves. Everything here is a member of
+// the class template, so that the instantiations, compiled for different instruction sets in
+// different files, share no symbol.
 //
 // Rows are padded to a multiple of 32 pixels (stereo_rows.hpp), enough for any.
 #include <cstdint>
@@ -18,8 +19,8 @@ struct RowKernels {
   using I = typename V::I;
   static constexpr int kLanes = V::kLanes;
 
-  // 1/x to about 23 bits: the 12-bit estimate and one Newton step, r·(2 − x·r) (a division is
-  // several times slower, and this is the hot loop).
+  // 1/x to about 23 bits: the 12-bit (AVX-512: 14-bit) estimate and one Newton step,
+  // r·(2 − x·r) (a division is several times slower, and this is the hot loop).
   static F reciprocal(F x) {
     const F r = V::approx_reciprocal(x);
     return V::mul(r, V::sub(V::set(2.0f), V::mul(x, r)));
@@ -39,9 +40,9 @@ struct RowKernels {
   static void find_floor(const EyeFrame& eye, int empty_bin, const RowRays& rays, RowShades& out);
   static void shade_row(const RowShades& row, int width, std::uint8_t* out);
 
-  // The texture's hash in 16-bit lanes. Eight 32-bit integers per register pair of 16-bit halves,
-  // x = hi·2¹⁶ + lo: SSE2 has no 32-bit multiply (pmulld is SSE4.1), but it multiplies eight
-  // 16-bit lanes at once, low and high halves.
+  // The texture's hash in 16-bit lanes, for SSE2: 32-bit integers as register pairs of 16-bit
+  // halves, x = hi·2¹⁶ + lo. SSE2 has no 32-bit multiply (pmulld is SSE4.1), but it multiplies
+  // eight 16-bit lanes at once, low and high halves.
   struct Halves {
     I lo, hi;
   };
@@ -118,7 +119,8 @@ struct RowKernels {
                     hash3_low_byte32(V::template shift_right_arithmetic32<2>(fu),
                                      V::template shift_right_arithmetic32<2>(fv), 11));
   }
-  // Whether all 2·kLanes coordinates are within detail()'s range (false for NaN).
+  // Whether coordinates are within detail()'s range (false for NaN): lane by lane, and all
+  // 2·kLanes.
   static F in_detail_range(F x) {
     return V::less(V::bit_and(x, V::floats(V::set32(0x7FFFFFFF))), V::set(kDetailLanesRange));
   }

@@ -68,6 +68,7 @@ StereoRenderer::StereoRenderer(const OccupancyMap& map, SceneOptions scene, Came
   if (camera.kind == CameraModel::Kind::kPinhole && !(camera.horizontal_fov < M_PI)) {
     fail("a pinhole camera sees less than 180 degrees");
   }
+  if (!(camera.horizontal_fov < 2 * M_PI)) fail("a camera sees less than 360 degrees");
   if (scene.azimuth_bins < 4 || scene.azimuth_bins % 4 != 0) {
     fail("azimuth_bins must be a positive multiple of 4 (a whole number per quadrant)");
   }

@@ -19,8 +19,9 @@ namespace {
 
 const std::string kFlat = std::string(MAVI_SOURCE_DIR) + "/params/worlds/flat.yaml";
 
-// How far two images are apart: the mean absolute difference over all channels (grey levels), and
-// the share of pixels whose largest channel difference exceeds kFar.
+// How far images are from their references, the worst over those added: the mean absolute
+// difference over all channels (grey levels), and the share of pixels whose largest channel
+// difference exceeds kFar.
 struct Difference {
   static constexpr int kFar = 16;
   double mean = 0, far_share = 0;
@@ -84,8 +85,13 @@ Difference compare(const OccupancyMap& map, const CameraModel& camera,
   return worst;
 }
 
-// Float rounding moves a few pixels across an edge or a texture block's boundary: well under a
-// grey level on average, a few pixels in ten thousand far off.
+// The fast renderer works in float where the reference worked in double: a pixel's azimuth bin,
+// its height where its ray meets an obstacle and its texture coordinates round differently, so
+// now and then a pixel lands across an obstacle's edge or (mostly) across a texture block's. As
+// measured: 0.02 % of the pixels differ at all, 0.005 % by more than 16 grey levels; the worst
+// image (a level head along the corridor, whose columns each keep one bin, so that one column
+// across a bin's edge differs all along) has a mean difference of 0.02 and 0.04 % far off. A
+// wrong bin everywhere (one over) gives 1.4 to 3.9 and 3 to 10 %, a floor colour 4 levels off 0.3.
 constexpr double kMeanBound = 0.05, kFarBound = 1e-3;
 
 TEST(StereoRendererMatchesReference, PinholeOverPansTiltsAndRolls) {
@@ -175,7 +181,7 @@ TEST(StereoRendererMatchesReference, WithMoreRegionsThanCellCodes) {
   EXPECT_LT(d.far_share, kFarBound);
 }
 
-TEST(StereoRendererInput, RejectsAnEmptyImageFewAzimuthBinsOrAWidePinhole) {
+TEST(StereoRendererInput, RejectsAnEmptyImageOddAzimuthBinsOrTooWideALens) {
   const OccupancyMap map(10, 10, 0.05, 0, 0);
   CameraModel empty;
   empty.width = 0;
@@ -186,6 +192,9 @@ TEST(StereoRendererInput, RejectsAnEmptyImageFewAzimuthBinsOrAWidePinhole) {
   CameraModel wide;
   wide.horizontal_fov = 3.2;  // a pinhole cannot
   EXPECT_THROW(StereoRenderer(map, {}, wide, 0.06), std::invalid_argument);
+  EXPECT_THROW(StereoRenderer(map, {}, fisheye(7.0), 0.06), std::invalid_argument);
+  scene.azimuth_bins = 8190;  // not a whole number per quadrant
+  EXPECT_THROW(StereoRenderer(map, scene, pinhole(), 0.06), std::invalid_argument);
 }
 
 }  // namespace
