@@ -1,13 +1,19 @@
 // A Protocol 2.0 master on a real serial-port path talks to the simulated bus through each kind
 // of simulated line (a Unix socket, a pty): the same bytes and the same line timing.
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "mavi/serial/serial_port.hpp"
+#include "mavi/serial/socket_line.hpp"
 #include "mavi/sim/bus_line_server.hpp"
 
 namespace mavi::sim {
@@ -203,6 +209,49 @@ TEST(SocketLine, TheLinkIsASocketAndAnOrdinaryFileIsNoSerialPort) {
   std::ofstream(link) << "not a line";
   EXPECT_THROW(serial::SerialPort(link, 1'000'000), serial::SerialError);
   std::filesystem::remove(link);
+}
+
+TEST(SocketLine, MalformedRecordsAreIgnoredAndTheLineServesOn) {
+  const std::string link = "/tmp/mavi_socket_line_test_malformed_" + std::to_string(getpid());
+  SimulatedBus bus;
+  bus.add(SimulatedDevice(dcm::mx106(), 1));
+  BusLineServer server(bus, link);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { server.run(stop); });
+  // A client of its own, without SerialPort: records no port would send.
+  const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::memcpy(address.sun_path, link.c_str(), link.size() + 1);
+  ASSERT_EQ(::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  const std::vector<std::vector<std::uint8_t>> junk = {
+      {0x07, 1, 2, 3},                  // an unknown kind
+      {0x01, 0x40},                     // settings cut short
+      {0x01, 0, 0, 0, 0, 0, 0},         // settings too long
+      {0x01, 0, 0, 0, 0},               // a baud rate of 0
+      {0x01, 0x40, 0x42, 0x0F, 0x00}};  // 1 000 000 again
+  for (const auto& r : junk) ASSERT_EQ(::send(fd, r.data(), r.size(), 0), ssize_t(r.size()));
+  std::vector<std::uint8_t> ping = {0x00};  // line bytes: a ping to device 1
+  const auto wire = dcm::encode(dcm::ping(1));
+  ping.insert(ping.end(), wire.begin(), wire.end());
+  ASSERT_EQ(::send(fd, ping.data(), ping.size(), 0), ssize_t(ping.size()));
+  dcm::PacketDecoder decoder;
+  std::optional<dcm::Packet> reply;
+  for (int i = 0; i < 100 && !reply; ++i) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 20) <= 0) continue;
+    std::uint8_t record[serial::socket_line::kMaxRecord];
+    const ssize_t n = ::recv(fd, record, sizeof record, 0);
+    ASSERT_GT(n, 0);
+    if (record[0] != 0x00) continue;  // the answer to the settings
+    decoder.feed(std::span(record + 1, static_cast<std::size_t>(n - 1)));
+    reply = decoder.next();
+  }
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_EQ(reply->id, 1);
+  ::close(fd);
+  stop = true;
+  serving.join();
 }
 
 TEST(SocketLine, APortWithoutADeviceOnTheOtherEndSaysSo) {
