@@ -1,5 +1,6 @@
 # The main job of `make run`: the simulated MAVI and the robot's stack on it.
-#  - sim plays every device of params/robot_bus.yaml behind a pty at /tmp/mavi_bus and moves the
+#  - sim plays every device of params/robot_bus.yaml on a simulated serial line at /tmp/mavi_bus (a
+#    Unix socket the DCM opens as it would a tty: see the README's simulator section) and moves the
 #    simulated MAVI in the flat of params/worlds/flat.yaml as its wheel servos turn (and loads the
 #    arm's servos with gravity and pushes); the DCM drives the bus at 100 Hz exactly as it would
 #    drive the robot's USB-TTL adapter (each in a thread of its own: the DCM's cycle must not wait
