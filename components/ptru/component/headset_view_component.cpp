@@ -35,6 +35,7 @@
 #include <mutex>
 #include <set>
 #include <span>
+#include <stdexcept>
 
 #include "geometry_msgs/msg/QuaternionStamped.hpp"
 #include "mavi/codec/jpeg_decoder.hpp"
@@ -242,6 +243,10 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
         k.cx = m->k()[2];
         k.cy = m->k()[5];
         k.fisheye = m->distortion_model() == "equidistant";
+        if (!k.valid()) {
+          log().warn("a camera_info that is not a camera's (size or intrinsics), ignored");
+          return;
+        }
         camera_ = k;
       }));
   subscriptions_.push_back(context.create_subscription(
@@ -337,7 +342,15 @@ void HeadsetViewComponent::show() {
     const Picture& p = right ? right_ : left_;
     auto m = std::make_unique<sensor_msgs::msg::Image>();
     std::vector<std::uint8_t> out;
-    const double uncovered = reproject(p.rgb, *camera_, capture->second, display, view_, out);
+    double uncovered = 1;
+    try {
+      uncovered = reproject(p.rgb, *camera_, capture->second, display, view_, out);
+    } catch (const std::invalid_argument& e) {
+      // What came from the network does not add up (an orientation that is no rotation, say):
+      // no view this cycle, never a crash.
+      log().warn(std::string("no view: ") + e.what());
+      return;
+    }
     if (!right || !left_watched) uncovered_ = uncovered;  // the left eye's, else the right's
     stamp(m->header(), shown, right ? "headset_right" : "headset_left");
     m->width(static_cast<std::uint32_t>(view_.width));

@@ -23,6 +23,12 @@ Intrinsics Intrinsics::pinhole(int width, int height, double fov) {
   return k;
 }
 
+bool Intrinsics::valid() const {
+  // 16-bit map coordinates (and a sane bound on memory) limit the sizes.
+  return width > 0 && height > 0 && width <= 16384 && height <= 16384 && std::isfinite(fx) &&
+         std::isfinite(fy) && fx > 0 && fy > 0 && std::isfinite(cx) && std::isfinite(cy);
+}
+
 namespace {
 
 // The optical frame (x right, y down, z forward) in the head frame (x forward, y left, z up):
@@ -31,15 +37,9 @@ namespace {
 Eigen::Quaterniond optical_in_head() { return about_z(-M_PI / 2) * about_x(-M_PI / 2); }
 
 void check(const std::vector<std::uint8_t>& source, const Intrinsics& cam, const Intrinsics& view) {
-  // 16-bit map coordinates (and a sane bound on memory) limit the sizes.
-  const auto valid = [](const Intrinsics& k) {
-    return k.width > 0 && k.height > 0 && k.width <= 16384 && k.height <= 16384 &&
-           std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0 && k.fy > 0 &&
-           std::isfinite(k.cx) && std::isfinite(k.cy);
-  };
-  if (!valid(cam))
+  if (!cam.valid())
     throw std::invalid_argument("reproject: the camera's intrinsics are not a camera's");
-  if (!valid(view))
+  if (!view.valid())
     throw std::invalid_argument("reproject: the view's intrinsics are not a camera's");
   const std::size_t expected = static_cast<std::size_t>(cam.width) * cam.height * 3;
   if (source.size() != expected)

@@ -4,6 +4,8 @@
 // the re-projection's rotation; and only the eyes someone watches are re-projected.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -187,6 +189,38 @@ TEST_F(HeadsetViewTest, OnlyTheEyesSomeoneWatchesAreReprojected) {
   run_for(100ms);
   EXPECT_FALSE(right_views.empty()) << "a late viewer gets views from then on";
   EXPECT_EQ(right_views.back().header().frame_id(), "headset_right");
+}
+
+TEST_F(HeadsetViewTest, ACameraInfoThatIsNoCameraAndANanHeadAreSurvivedNotShown) {
+  publish_quaternion(*hmd, Eigen::Quaterniond::Identity());
+  publish_pair(Eigen::Quaterniond::Identity());
+  run_for(100ms);
+  ASSERT_FALSE(views.empty());
+  // Intrinsics from the network that no camera has: ignored, the lens known before stays.
+  for (const double fx : {std::numeric_limits<double>::infinity(), 20.0}) {
+    sensor_msgs::msg::CameraInfo k;
+    k.width(fx == 20.0 ? 100000 : 32);
+    k.height(24);
+    k.k({fx, 0, 15.5, 0, 20, std::numeric_limits<double>::quiet_NaN(), 0, 0, 1});
+    info->publish(k);
+  }
+  const std::size_t before = views.size();
+  run_for(100ms);
+  EXPECT_GT(views.size(), before) << "the views go on with the lens known before";
+  // A head orientation that is no rotation: not taken (the views go on from the last head that
+  // was one), and no crash.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  publish_quaternion(*hmd, Eigen::Quaterniond(nan, nan, nan, nan));
+  const std::size_t with_nan = views.size();
+  run_for(100ms);
+  EXPECT_GT(views.size(), with_nan);
+  ASSERT_FALSE(frames.empty());
+  for (const auto& t : frames.back().transforms()) {
+    const auto& r = t.transform().rotation();
+    EXPECT_TRUE(std::isfinite(r.w()) && std::isfinite(r.x()) && std::isfinite(r.y()) &&
+                std::isfinite(r.z()))
+        << t.child_frame_id();
+  }
 }
 
 class HeadsetViewUnwatchedTest : public HeadsetViewTest {

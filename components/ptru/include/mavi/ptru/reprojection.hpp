@@ -34,6 +34,9 @@ struct Intrinsics {
   bool fisheye = false;                   // equidistant
   // A pinhole view of `fov` (full horizontal angle) on width × height, principal point centred.
   static Intrinsics pinhole(int width, int height, double fov);
+  // A camera reproject() takes: a size in [1, 16384] (16-bit map coordinates), finite positive
+  // focal lengths, a finite principal point.
+  bool valid() const;
   bool operator==(const Intrinsics&) const = default;
 };
 
