@@ -36,27 +36,9 @@ std::array<std::uint8_t, 3> checkered(const Vec3& d) {
   return c;
 }
 
-using World = std::function<std::array<std::uint8_t, 3>(const Vec3&)>;
-
 std::vector<std::uint8_t> render(const Intrinsics& k, const Eigen::Quaterniond& head,
-                                 const World& world = colour) {
-  std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width) * k.height * 3);
-  for (int v = 0; v < k.height; ++v) {
-    for (int u = 0; u < k.width; ++u) {
-      double x = (u - k.cx) / k.fx, y = (v - k.cy) / k.fy, z = 1;
-      if (k.fisheye) {
-        const double theta = std::hypot(x, y), s = theta > 1e-12 ? std::sin(theta) / theta : 1;
-        x *= s;
-        y *= s;
-        z = std::cos(theta);
-      }
-      const Vec3 world_ray = rotate(head, {z, -x, -y});  // optical to head frame, then to the world
-      const auto c = world(world_ray);
-      for (int ch = 0; ch < 3; ++ch)
-        img[(static_cast<std::size_t>(v) * k.width + u) * 3 + ch] = c[static_cast<std::size_t>(ch)];
-    }
-  }
-  return img;
+                                 const reference::WorldLight& world = colour) {
+  return reference::render_world(k, head, world);
 }
 
 double mean_difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {

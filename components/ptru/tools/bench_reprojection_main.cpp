@@ -62,22 +62,7 @@ std::array<std::uint8_t, 3> world_colour(const Vec3& d) {
 }
 
 std::vector<std::uint8_t> picture(const Intrinsics& k, const Eigen::Quaterniond& head) {
-  std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width) * k.height * 3);
-  for (int v = 0; v < k.height; ++v) {
-    for (int u = 0; u < k.width; ++u) {
-      double x = (u - k.cx) / k.fx, y = (v - k.cy) / k.fy, z = 1;
-      if (k.fisheye) {
-        const double theta = std::hypot(x, y), s = theta > 1e-12 ? std::sin(theta) / theta : 1;
-        x *= s;
-        y *= s;
-        z = std::cos(theta);
-      }
-      const auto c = world_colour(rotate(head, {z, -x, -y}));
-      std::copy(c.begin(), c.end(),
-                img.begin() + (static_cast<std::ptrdiff_t>(v) * k.width + u) * 3);
-    }
-  }
-  return img;
+  return reference::render_world(k, head, world_colour);
 }
 
 struct Frame {

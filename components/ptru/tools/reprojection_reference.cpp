@@ -76,4 +76,24 @@ double reproject(const std::vector<std::uint8_t>& source, const Intrinsics& cam,
   return static_cast<double>(uncovered) / (static_cast<double>(view.width) * view.height);
 }
 
+std::vector<std::uint8_t> render_world(const Intrinsics& k, const Eigen::Quaterniond& head,
+                                       const WorldLight& world) {
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width) * k.height * 3);
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      double x = (u - k.cx) / k.fx, y = (v - k.cy) / k.fy, z = 1;
+      if (k.fisheye) {
+        const double theta = std::hypot(x, y), s = theta > 1e-12 ? std::sin(theta) / theta : 1;
+        x *= s;
+        y *= s;
+        z = std::cos(theta);
+      }
+      const auto c = world(rotate(head, {z, -x, -y}));  // optical to head frame, then the world
+      std::copy(c.begin(), c.end(),
+                img.begin() + (static_cast<std::ptrdiff_t>(v) * k.width + u) * 3);
+    }
+  }
+  return img;
+}
+
 }  // namespace mavi::ptru::reference

@@ -62,8 +62,7 @@ SerialPort::SerialPort(SerialPort&& other) noexcept
       fd_(other.fd_),
       baud_(other.baud_),
       socket_(other.socket_),
-      pending_(std::move(other.pending_)),
-      pending_at_(other.pending_at_),
+      received_(other.received_),
       notes_(std::move(other.notes_)) {
   other.fd_ = -1;
 }
@@ -95,13 +94,10 @@ void SerialPort::set_baud(std::uint32_t baud) {
 
 void SerialPort::write_all(std::span<const std::uint8_t> bytes) {
   if (socket_) {
-    std::uint8_t record[socket_line::kMaxRecord];
-    record[0] = static_cast<std::uint8_t>(socket_line::Record::kBytes);
-    for (std::size_t at = 0; at < bytes.size(); at += socket_line::kMaxPayload) {
-      const std::size_t n = std::min(socket_line::kMaxPayload, bytes.size() - at);
-      std::memcpy(record + 1, bytes.data() + at, n);
-      send_socket_record(std::span(record, n + 1));
-    }
+    socket_line::send_as_records(bytes, [this](std::span<const std::uint8_t> record) {
+      send_socket_record(record);  // throws when it cannot
+      return true;
+    });
     return;
   }
   std::size_t done = 0;

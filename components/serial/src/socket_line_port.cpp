@@ -69,47 +69,31 @@ void SerialPort::send_socket_record(std::span<const std::uint8_t> record) {
 std::size_t SerialPort::read_socket_line(std::span<std::uint8_t> buffer,
                                          std::chrono::microseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (pending_at_ >= pending_.size()) {
-    const auto left =
-        std::max(std::chrono::nanoseconds(0),
-                 std::chrono::nanoseconds(deadline - std::chrono::steady_clock::now()));
-    const timespec ts{static_cast<time_t>(left.count() / 1'000'000'000),
-                      static_cast<long>(left.count() % 1'000'000'000)};
+  while (received_.drained()) {
+    const timespec left = socket_line::time_left(deadline);
     pollfd p{fd_, POLLIN, 0};
-    const int ready = ::ppoll(&p, 1, &ts, nullptr);
+    const int ready = ::ppoll(&p, 1, &left, nullptr);
     if (ready < 0) {
       if (errno == EINTR) return 0;
       fail(path_, "poll", errno);
     }
     if (ready == 0) return 0;
-    pending_.resize(socket_line::kMaxRecord);
-    const ssize_t n = ::recv(fd_, pending_.data(), pending_.size(), MSG_DONTWAIT);
-    if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
-      pending_.clear();
-      continue;
-    }
+    const auto space = received_.space();
+    const ssize_t n = ::recv(fd_, space.data(), space.size(), MSG_DONTWAIT);
+    if (n < 0 && (errno == EAGAIN || errno == EINTR)) continue;
     if (n <= 0) {
       // The simulator went away: as on a pty whose master closed, nothing can arrive. Wait out
       // the timeout instead of returning at once, so a polling loop does not spin.
-      pending_.clear();
-      pending_at_ = 0;
-      if (left.count() > 0) ::nanosleep(&ts, nullptr);
+      ::nanosleep(&left, nullptr);
       return 0;
     }
-    pending_.resize(static_cast<std::size_t>(n));
-    pending_at_ = 1;
-    if (pending_[0] != static_cast<std::uint8_t>(socket_line::Record::kBytes))
-      pending_.clear();  // settings from the device: nothing a reader sees
+    received_.accept(static_cast<std::size_t>(n));  // the device's settings: nothing to read
   }
-  const std::size_t n = std::min(buffer.size(), pending_.size() - pending_at_);
-  std::memcpy(buffer.data(), pending_.data() + pending_at_, n);
-  pending_at_ += n;
-  return n;
+  return received_.take(buffer);
 }
 
 void SerialPort::flush_socket_line() {
-  pending_.clear();
-  pending_at_ = 0;
+  received_.clear();
   std::uint8_t sink[socket_line::kMaxRecord];
   while (::recv(fd_, sink, sizeof sink, MSG_DONTWAIT) > 0) {
   }

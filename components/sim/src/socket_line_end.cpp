@@ -91,73 +91,49 @@ bool SocketLineEnd::port_closed() const {
 void SocketLineEnd::drop_port() {
   if (port_ >= 0) ::close(port_);
   port_ = -1;
-  pending_.clear();
-  pending_at_ = 0;
+  received_.clear();
 }
 
 bool SocketLineEnd::take_record() {
-  pending_.resize(line::kMaxRecord);
-  const ssize_t n = ::recv(port_, pending_.data(), pending_.size(), MSG_DONTWAIT);
-  if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
-    pending_.clear();
-    return true;
-  }
+  const auto space = received_.space();
+  const ssize_t n = ::recv(port_, space.data(), space.size(), MSG_DONTWAIT);
+  if (n < 0 && (errno == EAGAIN || errno == EINTR)) return true;
   if (n <= 0) return false;
-  pending_.resize(static_cast<std::size_t>(n));
-  pending_at_ = 1;
-  if (const auto baud = line::baud_of(pending_)) {
+  if (const auto baud = line::baud_of(received_.accept(static_cast<std::size_t>(n)))) {
     // The port's settings: the first one is answered, so that the port knows it has the line.
     baud_ = *baud;
-    pending_.clear();
     if (answered_) return true;
     answered_ = true;
     return send_record(port_, line::settings_record(*baud));
   }
-  if (pending_[0] != static_cast<std::uint8_t>(line::Record::kBytes)) pending_.clear();
-  return true;
+  return true;  // line bytes, now readable, or a record of no known kind: dropped
 }
 
 std::size_t SocketLineEnd::read_some(std::span<std::uint8_t> buffer,
                                      std::chrono::microseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (pending_at_ >= pending_.size()) {
-    const auto left =
-        std::max(std::chrono::nanoseconds(0),
-                 std::chrono::nanoseconds(deadline - std::chrono::steady_clock::now()));
-    const timespec ts{static_cast<time_t>(left.count() / 1'000'000'000),
-                      static_cast<long>(left.count() % 1'000'000'000)};
+  while (received_.drained()) {
+    const timespec left = line::time_left(deadline);
     pollfd p[2] = {{listener_, POLLIN, 0}, {port_, POLLIN, 0}};
-    const int ready = ::ppoll(p, port_ >= 0 ? 2 : 1, &ts, nullptr);
+    const int ready = ::ppoll(p, port_ >= 0 ? 2 : 1, &left, nullptr);
     if (ready <= 0) return 0;
     if (p[0].revents & POLLIN) accept_port();
     if (port_ >= 0 && (p[1].revents & (POLLIN | POLLHUP | POLLERR)) && !take_record()) drop_port();
-    if (left.count() == 0) break;
+    if (left.tv_sec == 0 && left.tv_nsec == 0) break;
   }
-  if (pending_at_ >= pending_.size()) return 0;
-  const std::size_t n = std::min(buffer.size(), pending_.size() - pending_at_);
-  std::memcpy(buffer.data(), pending_.data() + pending_at_, n);
-  pending_at_ += n;
-  return n;
+  return received_.take(buffer);
 }
 
 bool SocketLineEnd::write_all(std::span<const std::uint8_t> bytes) {
   if (port_ < 0) return false;
-  std::uint8_t record[line::kMaxRecord];
-  record[0] = static_cast<std::uint8_t>(line::Record::kBytes);
-  for (std::size_t at = 0; at < bytes.size(); at += line::kMaxPayload) {
-    const std::size_t n = std::min(line::kMaxPayload, bytes.size() - at);
-    std::memcpy(record + 1, bytes.data() + at, n);
-    if (!send_record(port_, std::span(record, n + 1))) {
-      drop_port();
-      return false;
-    }
-  }
-  return true;
+  if (line::send_as_records(bytes, [this](auto record) { return send_record(port_, record); }))
+    return true;
+  drop_port();
+  return false;
 }
 
 void SocketLineEnd::flush_input() {
-  pending_.clear();
-  pending_at_ = 0;
+  received_.clear();
   while (port_ >= 0) {
     pollfd p{port_, POLLIN, 0};
     if (::poll(&p, 1, 0) <= 0) break;
@@ -165,8 +141,7 @@ void SocketLineEnd::flush_input() {
       drop_port();
       break;
     }
-    pending_.clear();  // line bytes are dropped; settings were applied by take_record
-    pending_at_ = 0;
+    received_.clear();  // line bytes are dropped; settings were applied by take_record
   }
 }
 

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "mavi/serial/socket_line.hpp"
+
 namespace mavi::serial {
 
 class SerialError : public std::runtime_error {
@@ -63,8 +65,7 @@ class SerialPort {
   int fd_ = -1;
   std::uint32_t baud_ = 0;
   bool socket_ = false;
-  std::vector<std::uint8_t> pending_;  // a socket record's bytes not yet read
-  std::size_t pending_at_ = 0;
+  socket_line::ReceivedRecord received_;  // on a simulated line: its bytes not yet read
   std::vector<std::string> notes_;
 };
 

@@ -4,7 +4,8 @@
 // second port that connects while one is served is closed at once, as a tty refuses a second
 // open (TIOCEXCL). When the port goes away, the next one may connect.
 #include <atomic>
-#include <vector>
+
+#include "mavi/serial/socket_line.hpp"
 
 #include "mavi/sim/simulated_line.hpp"
 
@@ -35,10 +36,9 @@ class SocketLineEnd : public SimulatedLine {
   std::uint32_t default_baud_;
   std::atomic<std::uint32_t> baud_;
   int listener_ = -1;
-  int port_ = -1;                      // the driver's connection, -1 when none
-  bool answered_ = false;              // its first settings record was answered
-  std::vector<std::uint8_t> pending_;  // a record's line bytes not yet read
-  std::size_t pending_at_ = 0;
+  int port_ = -1;                                 // the driver's connection, -1 when none
+  bool answered_ = false;                         // its first settings record was answered
+  serial::socket_line::ReceivedRecord received_;  // its line bytes not yet read
 };
 
 }  // namespace mavi::sim
