@@ -13,9 +13,10 @@
 // command reaches the wheels unchecked. A source's command counts for its timeout from its stamp
 // (the time it arrived at the monitor; a stamp ahead of this clock counts from when it was first
 // received here), so the monitor's re-checks of it at its own rate never make it live longer. Also
-// joint_states (the wheels), imu/body and dcm/wheels_driven. Publishes joint_commands (the wheels'
-// velocity goals, by joint name, to the DCM), odom (nav_msgs/Odometry odom -> base_link) and tf at
-// rate_hz, locomotion/active_source and locomotion/stalled (latched, on change).
+// joint_states (the wheels), imu/body, dcm/wheels_driven and estop (the emergency stop,
+// mavi/runtime/emergency_stop.hpp). Publishes joint_commands (the wheels' velocity goals, by joint
+// name, to the DCM), odom (nav_msgs/Odometry odom -> base_link) and tf at rate_hz,
+// locomotion/active_source and locomotion/stalled (latched, on change).
 //
 // The wheels are the robot description's (`urdf_file`): their joint names, radius, lx, ly and
 // velocity limit (RobotDescription::wheel_base()).
@@ -30,6 +31,11 @@
 // hears nothing from the DCM stops by its own bus watchdog. Odometry integrates the measured wheel
 // speeds (forward kinematics) with the yaw rate fused from the body IMU, on every joint_states
 // message; a wheel left out of one is completed from the other three (complete_from_three).
+//
+// The emergency stop (estop true) overrides all of it: the target is zero whatever the mux says,
+// reached at estop_deceleration, and the wheel goals stay zero until estop says false; then the
+// ramp starts again from where it is (at rest) at the normal acceleration limits, towards the
+// mux's command of then. locomotion/active_source says "estop" meanwhile.
 #include <cmath>
 #include <map>
 
@@ -43,6 +49,7 @@
 #include "mavi/locomotion/yaw_fusion.hpp"
 #include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
+#include "mavi/runtime/emergency_stop.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
@@ -68,6 +75,8 @@ const auto kWheelsDriven = subscribes<std_msgs::msg::Bool>(
     "dcm/wheels_driven", Qos::latched(1), "on change", "false holds the base still");
 const auto kImu = subscribes<sensor_msgs::msg::Imu>(
     "imu/body", Qos::sensor_data(), "100 Hz", "yaw rate, fused into the odometry with use_imu");
+const auto kEstop =
+    obeys_emergency_stop("true: to rest at estop_deceleration, held there until false");
 const auto kJointCommands = publishes<mavi_msgs::msg::JointCommand>(
     "joint_commands", Qos::reliable(10), "rate_hz", "wheel velocity goals");
 const auto kOdom =
@@ -75,7 +84,8 @@ const auto kOdom =
 const auto kTf =
     publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "rate_hz", "odom -> base_link");
 const auto kActiveSource = publishes<std_msgs::msg::String>(
-    "locomotion/active_source", Qos::latched(1), "on change", "latched: the mux's choice, or none");
+    "locomotion/active_source", Qos::latched(1), "on change",
+    "latched: the mux's choice, none, or estop while the emergency stop holds the base");
 const auto kStalled = publishes<std_msgs::msg::Bool>(
     "locomotion/stalled", Qos::latched(1), "on change", "latched: the base is stopped by a stall");
 
@@ -102,6 +112,8 @@ class LocomotionComponent : public Component {
   double max_wheel_speed_;
   CommandMux mux_;
   VelocityLimiter limiter_;
+  VelocityLimiter emergency_;  // the same limits but the deceleration: estop_deceleration
+  bool estop_ = false;         // estop: true engages, false releases; none received: released
   Odometry odometry_;
   Odometry wheels_only_;  // the same without the IMU, for comparison (diagnostics)
   YawRateFusion fusion_;
@@ -135,6 +147,7 @@ class LocomotionComponent : public Component {
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joints_sub_;
   std::shared_ptr<Subscription<std_msgs::msg::Bool>> wheels_driven_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::Imu>> imu_sub_;
+  std::shared_ptr<Subscription<std_msgs::msg::Bool>> estop_sub_;
 };
 
 ComponentDescription LocomotionComponent::describe() {
@@ -157,6 +170,18 @@ ComponentDescription LocomotionComponent::describe() {
                {.unit = "per s", .description = "x, y, yaw", .min = 0.01, .max = 20})
       .declare("max_deceleration", std::vector<double>{1.2, 1.2, 3.0},
                {.unit = "per s", .description = "x, y, yaw", .min = 0.01, .max = 40})
+      // The emergency stop's ramp. 3 m/s² stops 0.3 m/s in 0.1 s (the top speed, 0.5 m/s, in
+      // 0.17 s); 10 rad/s² is the same 3 m/s² at the wheels, 0.31 m from the centre, and stops
+      // the top yaw rate, 1.5 rad/s, in 0.15 s. Not more: 0.3 g is about what Mecanum rollers
+      // hold on an indoor floor, and a base whose wheels stand ly = 0.215 m off its centre line
+      // tips sideways at a/g = ly / h, which 0.3 g stays below for a centre of mass up to 0.7 m.
+      // The servos' own lag comes on top (tests/estop_sim_test.cpp measures the whole stop).
+      .declare("estop_deceleration", std::vector<double>{3.0, 3.0, 10.0},
+               {.unit = "per s",
+                .description = "x, y, yaw, while the emergency stop is engaged (at least "
+                               "max_deceleration)",
+                .min = 0.01,
+                .max = 40})
       .declare("use_imu", true, {.description = "fuse the body IMU's yaw rate into the odometry"})
       .declare("stall_current_a", 3.5,
                {.unit = "A",
@@ -165,9 +190,10 @@ ComponentDescription LocomotionComponent::describe() {
                 .max = 10})
       .declare("stall_time_s", 0.3,
                {.unit = "s", .description = "for this long", .min = 0.02, .max = 5});
-  d.topics = {kCommand.describe(), kJointStates.describe(),   kWheelsDriven.describe(),
-              kImu.describe(),     kJointCommands.describe(), kOdom.describe(),
-              kTf.describe(),      kActiveSource.describe(),  kStalled.describe()};
+  d.topics = {kCommand.describe(), kJointStates.describe(), kWheelsDriven.describe(),
+              kImu.describe(),     kEstop.describe(),       kJointCommands.describe(),
+              kOdom.describe(),    kTf.describe(),          kActiveSource.describe(),
+              kStalled.describe()};
   return d;
 }
 
@@ -197,6 +223,22 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
         return std::array<AxisLimits, 3>{AxisLimits{v[0], a[0], d[0]}, AxisLimits{v[1], a[1], d[1]},
                                          AxisLimits{v[2], a[2], d[2]}};
       }()),
+      emergency_([&] {
+        const auto v = params().get<std::vector<double>>("max_velocity");
+        const auto a = params().get<std::vector<double>>("max_acceleration");
+        const auto d = params().get<std::vector<double>>("max_deceleration");
+        const auto e = params().get<std::vector<double>>("estop_deceleration");
+        if (e.size() != 3) throw std::invalid_argument("estop_deceleration: [x, y, yaw]");
+        for (std::size_t i = 0; i < 3; ++i) {
+          // An emergency stop slower than an ordinary one would be no emergency stop.
+          if (e[i] < d[i])
+            throw std::invalid_argument("estop_deceleration " + std::to_string(e[i]) +
+                                        " is below max_deceleration " + std::to_string(d[i]) +
+                                        " (axis " + std::to_string(i) + " of x, y, yaw)");
+        }
+        return std::array<AxisLimits, 3>{AxisLimits{v[0], a[0], e[0]}, AxisLimits{v[1], a[1], e[1]},
+                                         AxisLimits{v[2], a[2], e[2]}};
+      }()),
       use_imu_(params().get<bool>("use_imu")),
       stall_current_a_(params().get<double>("stall_current_a")),
       stall_time_s_(params().get<double>("stall_time_s")) {
@@ -221,6 +263,16 @@ LocomotionComponent::LocomotionComponent(ComponentContext& context)
   joints_sub_ = context.create_subscription(
       kJointStates,
       [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
+  estop_sub_ =
+      context.create_subscription(kEstop, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        if (m->data() == estop_) return;
+        estop_ = m->data();
+        if (estop_) {
+          log().warn("emergency stop: the base stops and holds until it is released");
+        } else {
+          log().info("emergency stop released: the base follows its commands again, from rest");
+        }
+      });
   imu_sub_ =
       context.create_subscription(kImu, [this](std::shared_ptr<const sensor_msgs::msg::Imu> m) {
         const Twist2D wheels = last_wheel_twist_;
@@ -288,7 +340,7 @@ void LocomotionComponent::cycle() {
   const double dt = std::clamp(now - last_cycle_s_, 0.0, 0.1);
   last_cycle_s_ = now;
   const auto active = mux_.active(now);
-  const std::string source = active ? active->source : "none";
+  const std::string source = estop_ ? "estop" : active ? active->source : "none";
   if (source != active_source_) {
     active_source_ = source;
     auto m = std::make_unique<std_msgs::msg::String>();
@@ -323,7 +375,16 @@ void LocomotionComponent::cycle() {
     limiter_.set_current({});
     target = {};
   }
-  Twist2D limited = limiter_.step(target, dt);
+  Twist2D limited;
+  if (estop_) {
+    // Zero whatever the mux says, at the emergency deceleration, on the one ramp: a release goes on
+    // from where it is, at rest by then, at the acceleration limits.
+    emergency_.set_current(limiter_.current());
+    limited = emergency_.step({}, dt);
+    limiter_.set_current(limited);
+  } else {
+    limited = limiter_.step(target, dt);
+  }
   WheelSpeeds wheels = inverse_kinematics(geometry_, limited);
   if (saturate(wheels, max_wheel_speed_) < 1.0)
     limiter_.set_current(forward_kinematics(geometry_, wheels));

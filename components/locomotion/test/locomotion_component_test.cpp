@@ -11,6 +11,7 @@
 
 #include "geometry_msgs/msg/Twist.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
+#include "mavi/runtime/emergency_stop.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
@@ -18,6 +19,7 @@
 #include "nav_msgs/msg/Odometry.hpp"
 #include "sensor_msgs/msg/JointState.hpp"
 #include "std_msgs/msg/Bool.hpp"
+#include "std_msgs/msg/String.hpp"
 
 namespace mavi::locomotion {
 namespace {
@@ -70,6 +72,10 @@ class LocomotionOnSimClock : public ::testing::Test {
     teleop_in =
         ctx.create_publisher<geometry_msgs::msg::Twist>("cmd_vel/teleop", Qos::reliable(10));
     wheels_driven = ctx.create_publisher<std_msgs::msg::Bool>("dcm/wheels_driven", Qos::latched(1));
+    estop = ctx.create_publisher<std_msgs::msg::Bool>(kEmergencyStopTopic, emergency_stop_qos());
+    active = ctx.create_subscription<std_msgs::msg::String>(
+        "locomotion/active_source", Qos::latched(1),
+        [this](std::shared_ptr<const std_msgs::msg::String> m) { active_source = m->data(); });
     runtime->start(false);
   }
   double t() const { return to_seconds(clock->now().time_since_epoch()); }
@@ -109,6 +115,11 @@ class LocomotionOnSimClock : public ::testing::Test {
     m.data(on);
     wheels_driven->publish(m);
   }
+  void emergency_stop(bool engaged) {
+    std_msgs::msg::Bool m;
+    m.data(engaged);
+    estop->publish(m);
+  }
   double fastest_wheel() const {
     double m = 0;
     for (double v : last.velocity()) m = std::max(m, std::fabs(v));
@@ -135,7 +146,9 @@ class LocomotionOnSimClock : public ::testing::Test {
   std::shared_ptr<Subscription<mavi_msgs::msg::JointCommand>> goals;
   std::shared_ptr<Subscription<nav_msgs::msg::Odometry>> odom;
   std::shared_ptr<Publisher<sensor_msgs::msg::JointState>> joints;
-  std::shared_ptr<Publisher<std_msgs::msg::Bool>> wheels_driven;
+  std::shared_ptr<Publisher<std_msgs::msg::Bool>> wheels_driven, estop;
+  std::shared_ptr<Subscription<std_msgs::msg::String>> active;
+  std::string active_source;
   std::vector<std::string> reporting;  // wheels whose states run_until publishes
   mavi_msgs::msg::JointCommand last;
   nav_msgs::msg::Odometry last_odom;
@@ -264,6 +277,98 @@ TEST_F(LocomotionOnSimClock, TheBaseHoldsStillWhileTheDcmDoesNotDriveEveryWheel)
   run_until(t() + 1.0, forward);
   EXPECT_GT(fastest_wheel(), 3.5);
   EXPECT_EQ(report().level, Diagnostics::Level::kOk);
+}
+
+// The emergency stop: the base ramps to rest at estop_deceleration (3 m/s²: 0.3 m/s in 0.1 s, not
+// at the 1.2 m/s² of an ordinary stop, 0.25 s) and holds there, teleop commands still coming, for
+// as long as it is engaged; only false releases it, and the base starts again from rest.
+TEST_F(LocomotionOnSimClock, TheEmergencyStopHoldsTheBaseAtRestUntilReleased) {
+  const auto forward = make(0.3, 0, 0);  // 3.95 rad/s on every wheel
+  reporting = kWheels;
+  run_until(t() + 1.5, forward);
+  ASSERT_NEAR(fastest_wheel(), 0.3 / 0.076, 1e-9);
+  EXPECT_EQ(active_source, "teleop");
+  emergency_stop(true);
+  const double engaged = t();
+  run_until(engaged + 0.05, forward);
+  EXPECT_GT(fastest_wheel(), 1.0) << "a ramp, not a jump to zero";
+  EXPECT_LT(fastest_wheel(), 0.3 / 0.076 * 0.7) << "at 3 m/s², not the 1.2 m/s² of a stop";
+  run_until(engaged + 0.1 + 0.01 + 2e-3, forward);  // the ramp and at most one cycle
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  EXPECT_EQ(active_source, "estop");
+  // Held: teleop goes on for 10 s, the stop is engaged again (no change), nothing times out.
+  for (int k = 0; k < 100; ++k) {
+    if (k == 50) emergency_stop(true);
+    run_until(t() + 0.1, forward);
+    ASSERT_EQ(fastest_wheel(), 0.0) << "at " << t() - engaged << " s";
+  }
+  EXPECT_EQ(report().values.at("active_source"), "estop");
+  // Released: the same command drives again, from rest at the acceleration limit (0.6 m/s²).
+  emergency_stop(false);
+  run_until(t() + 0.05, forward);
+  EXPECT_GT(fastest_wheel(), 0.0);
+  EXPECT_LT(fastest_wheel(), 0.6 * 0.07 / 0.076) << "from rest: not a jump back to speed";
+  EXPECT_EQ(active_source, "teleop");
+  run_until(t() + 1.0, forward);
+  EXPECT_NEAR(fastest_wheel(), 0.3 / 0.076, 1e-9);
+}
+
+// Each axis at its own emergency deceleration: 0.8 rad/s (4.6 rad/s on the wheels) in 0.08 s at
+// 10 rad/s², where an ordinary stop at 3 rad/s² takes 0.27 s.
+TEST_F(LocomotionOnSimClock, TheEmergencyStopTurnsToRestAtItsYawDeceleration) {
+  const auto turn = make(0, 0, 0.8);
+  run_until(t() + 2.0, turn);
+  ASSERT_NEAR(fastest_wheel(), 0.8 * (0.225 + 0.215) / 0.076, 1e-9);
+  emergency_stop(true);
+  const double engaged = t();
+  run_until(engaged + 0.04, turn);
+  EXPECT_GT(fastest_wheel(), 1.0);
+  EXPECT_LT(fastest_wheel(), 0.5 * (0.225 + 0.215) / 0.076) << "0.8 - 10 x 0.03 rad/s at most";
+  run_until(engaged + 0.08 + 0.01 + 2e-3, turn);
+  EXPECT_EQ(fastest_wheel(), 0.0);
+}
+
+// A locomotion that starts while the stop is engaged holds from its first cycle: the latched value
+// is there when it subscribes. And an emergency deceleration below the ordinary one is refused.
+TEST_F(LocomotionOnSimClock, ALocomotionStartedDuringAnEmergencyStopHoldsTheBase) {
+  runtime->stop();
+  RuntimeOptions options;
+  options.enable_dds = false;
+  options.diagnostics_period = Duration(0);
+  options.clock = clock;
+  runtime = std::make_unique<Runtime>(options);
+  auto& ctx = runtime->create_context("test");
+  estop = ctx.create_publisher<std_msgs::msg::Bool>(kEmergencyStopTopic, emergency_stop_qos());
+  emergency_stop(true);
+  const auto& type = ComponentRegistry::instance().get("mavi::Locomotion");
+  runtime->add_component("mavi::Locomotion", "locomotion",
+                         Parameters(type.description.parameters, {}, "test"));
+  teleop = ctx.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel_checked/teleop",
+                                                                  Qos::reliable(10));
+  goals = ctx.create_subscription<mavi_msgs::msg::JointCommand>(
+      "joint_commands", Qos::reliable(100),
+      [this](std::shared_ptr<const mavi_msgs::msg::JointCommand> m) {
+        last = *m;
+        ++received;
+      });
+  runtime->start(false);
+  run_until(t() + 1.0, make(0.3, 0, 0));
+  EXPECT_GT(received, 90u);
+  EXPECT_EQ(fastest_wheel(), 0.0);
+  emergency_stop(false);
+  run_until(t() + 1.0, make(0.3, 0, 0));
+  EXPECT_GT(fastest_wheel(), 3.0);
+
+  try {
+    Runtime r(options);
+    r.add_component(
+        "mavi::Locomotion", "slow_stop",
+        Parameters(type.description.parameters,
+                   {{"estop_deceleration", std::vector<double>{3.0, 1.0, 10.0}}}, "test"));
+    ADD_FAILURE() << "an emergency stop slower than max_deceleration accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("estop_deceleration"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(LocomotionOnSimClock, NanIsRejectedAndHugeValuesAreLimitedWithTheirDirection) {
