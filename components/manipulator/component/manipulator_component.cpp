@@ -5,7 +5,8 @@
 // Subscribes arm/pose_goal (geometry_msgs/PoseStamped in base_link), arm/joint_goal
 // (sensor_msgs/JointState: names and positions of some arm joints), arm/twist
 // (geometry_msgs/TwistStamped in base_link, teleoperation), arm/stop (std_msgs/Bool, true stops),
-// <gripper>/command (mavi_msgs/GripperCommand) for each gripper of arm.yaml, and joint_states.
+// <gripper>/command (mavi_msgs/GripperCommand) for each gripper of arm.yaml, joint_states and
+// estop (the emergency stop, mavi/runtime/emergency_stop.hpp).
 // Publishes joint_commands (position goals with the current limits, by joint name, to the DCM) at
 // rate_hz, arm/wrench (geometry_msgs/WrenchStamped: the force and torque the surroundings exert on
 // the tool point, in base_link axes) and arm/tool_pose (PoseStamped, measured) at rate_hz,
@@ -16,8 +17,19 @@
 // Safe by default: no joint data for joint_state_timeout_s while moving stops the arm where its
 // setpoint is (the DCM holds it); a goal in another frame, with NaN, unknown joints or beyond the
 // workspace is refused with its reason on arm/status and nothing moves.
+//
+// The emergency stop (estop true) stops the arm as arm/stop does: it holds its setpoint of now,
+// the goal running is aborted ("emergency stop") and arm/status says holding. Until estop says
+// false, every pose, joint and twist goal is refused ("emergency stop engaged", on arm/status;
+// logged once per topic) and so is every gripper command (in the log). The grippers keep their
+// goals: a gripper that holds an object goes on squeezing it at its capped current, since opening
+// or going limp would drop the object, which is a hazard of its own (a tool onto a foot, a cup of
+// tea); a gripper on its way finishes, at the force the command allowed (gripper_max_force_n at
+// most).
+// After the release the arm holds until the next goal: nothing resumes by itself.
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
@@ -27,6 +39,7 @@
 #include "mavi/manipulator/gripper_control.hpp"
 #include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
+#include "mavi/runtime/emergency_stop.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
@@ -55,6 +68,8 @@ const auto kGripperCommand =
                                                "each gripper of arm_file (gripper, base_gripper)");
 const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
     "joint_states", Qos::sensor_data(), "100 Hz", "the arm's joints and the grippers");
+const auto kEstop = obeys_emergency_stop(
+    "true: the arm holds, its goal aborted; goals and gripper commands refused until false");
 const auto kJointCommands = publishes<mavi_msgs::msg::JointCommand>(
     "joint_commands", Qos::reliable(10),
     "rate_hz while joint_states come; a gripper's goal when asked",
@@ -131,6 +146,9 @@ class ManipulatorComponent : public Component {
   void publish_status();
   void publish_gripper(Gripper& g);
   void refused(const char* topic, const std::optional<std::string>& why);
+  // While the emergency stop is engaged: refuses what came on `topic` and says so (an arm goal on
+  // arm/status as well); else false.
+  bool refused_by_estop(const std::string& topic, bool arm_goal = true);
   double now_s() const { return to_seconds(context().now().time_since_epoch()); }
 
   ArmDescription arm_;
@@ -144,6 +162,8 @@ class ManipulatorComponent : public Component {
   std::uint64_t published_version_ = ~0ull;
   std::uint64_t cycles_ = 0, tenth_ = 10;  // cycles per 0.1 s
   bool warned_stale_ = false;
+  bool estop_ = false;                    // estop: true engages, false releases; none: released
+  std::set<std::string> estop_refusals_;  // topics refused during this engagement, logged once
 
   std::shared_ptr<Publisher<mavi_msgs::msg::JointCommand>> commands_;
   std::shared_ptr<Publisher<mavi_msgs::msg::ArmStatus>> status_;
@@ -154,6 +174,7 @@ class ManipulatorComponent : public Component {
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joint_goal_sub_;
   std::shared_ptr<Subscription<geometry_msgs::msg::TwistStamped>> twist_sub_;
   std::shared_ptr<Subscription<std_msgs::msg::Bool>> stop_sub_;
+  std::shared_ptr<Subscription<std_msgs::msg::Bool>> estop_sub_;
 };
 
 ComponentDescription ManipulatorComponent::describe() {
@@ -219,10 +240,10 @@ ComponentDescription ManipulatorComponent::describe() {
                 .description = "the most a command may ask for (within each gripper's max_current)",
                 .min = 0.5,
                 .max = 200});
-  d.topics = {kPoseGoal.describe(),      kJointGoal.describe(),      kTwist.describe(),
-              kStop.describe(),          kGripperCommand.describe(), kJointStates.describe(),
-              kJointCommands.describe(), kWrench.describe(),         kToolPose.describe(),
-              kStatus.describe(),        kGripperState.describe()};
+  d.topics = {kPoseGoal.describe(), kJointGoal.describe(),      kTwist.describe(),
+              kStop.describe(),     kGripperCommand.describe(), kJointStates.describe(),
+              kEstop.describe(),    kJointCommands.describe(),  kWrench.describe(),
+              kToolPose.describe(), kStatus.describe(),         kGripperState.describe()};
   return d;
 }
 
@@ -276,6 +297,7 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
     g->commands = context.create_subscription(
         kGripperCommand,
         [this, raw](std::shared_ptr<const mavi_msgs::msg::GripperCommand> m) {
+          if (refused_by_estop(raw->controller.spec().role + "/command", false)) return;
           GripperAction action;
           switch (m->action()) {
             case mavi_msgs::msg::GripperCommand_Constants::OPEN:
@@ -308,6 +330,7 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) { on_joint_states(*m); });
   pose_sub_ = context.create_subscription(
       kPoseGoal, [this](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) {
+        if (refused_by_estop("arm/pose_goal")) return;
         if (!in_base_link(m->header().frame_id())) {
           refused("arm/pose_goal",
                   "frame '" + m->header().frame_id() + "': pose goals are in base_link");
@@ -326,6 +349,7 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       });
   joint_goal_sub_ = context.create_subscription(
       kJointGoal, [this](std::shared_ptr<const sensor_msgs::msg::JointState> m) {
+        if (refused_by_estop("arm/joint_goal")) return;
         if (m->name().size() != m->position().size() || m->name().empty()) {
           refused("arm/joint_goal", std::string("needs one position per name"));
           return;
@@ -343,6 +367,7 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       });
   twist_sub_ = context.create_subscription(
       kTwist, [this](std::shared_ptr<const geometry_msgs::msg::TwistStamped> m) {
+        if (refused_by_estop("arm/twist")) return;
         if (!in_base_link(m->header().frame_id())) {
           refused("arm/twist", "frame '" + m->header().frame_id() + "': twists are in base_link");
           return;
@@ -358,6 +383,19 @@ ManipulatorComponent::ManipulatorComponent(ComponentContext& context)
       context.create_subscription(kStop, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
         if (m->data()) controller_.stop("stop requested");
       });
+  estop_sub_ =
+      context.create_subscription(kEstop, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        if (m->data() == estop_) return;
+        estop_ = m->data();
+        estop_refusals_.clear();
+        if (estop_) {
+          // arm/stop's path: the setpoint of now is held, the goal running is aborted.
+          controller_.stop("emergency stop");
+          log().warn("emergency stop: the arm holds; goals and gripper commands are refused");
+        } else {
+          log().info("emergency stop released: the arm holds until the next goal");
+        }
+      });
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { cycle(); });
 }
 
@@ -367,6 +405,17 @@ void ManipulatorComponent::refused(const char* topic, const std::optional<std::s
   if (controller_.status().result != "rejected" || controller_.status().reason != *why)
     controller_.refuse(*why);
   log().warn(std::string(topic) + " refused: " + *why);
+}
+
+bool ManipulatorComponent::refused_by_estop(const std::string& topic, bool arm_goal) {
+  if (!estop_) return false;
+  const std::string why = "emergency stop engaged";
+  if (arm_goal && (controller_.status().result != "rejected" || controller_.status().reason != why))
+    controller_.refuse(why);
+  // Once per topic: a twist comes at 100 Hz.
+  if (estop_refusals_.insert(topic).second)
+    log().warn(topic + " refused: " + why + " (said once until the release)");
+  return true;
 }
 
 void ManipulatorComponent::on_start() { publish_status(); }
