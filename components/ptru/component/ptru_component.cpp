@@ -3,15 +3,18 @@
 //
 // Subscribes hmd/orientation (geometry_msgs/QuaternionStamped: the HMD's orientation relative to
 // the robot's body, frame base_link, stamped when the HMD measured it), joint_states (the PTRU's
-// joints) and headset/downlink_latency (std_msgs/Float64: camera capture to display, as the
-// client measures it). Publishes joint_commands (ptru_pan, ptru_tilt, ptru_roll) and ptru/state
-// (mavi_msgs/PtruState) at rate_hz.
+// joints), headset/downlink_latency (std_msgs/Float64: camera capture to display, as the
+// client measures it) and estop (the emergency stop, mavi/runtime/emergency_stop.hpp). Publishes
+// joint_commands (ptru_pan, ptru_tilt, ptru_roll) and ptru/state (mavi_msgs/PtruState) at rate_hz.
 //
 // Each cycle the head is pointed where the HMD will be when the picture taken now is shown:
 // the prediction's horizon is the newest sample's age (uplink) + the servos' delay (measured
 // online from commands and joint states) + the downlink the client reports — the motion-to-photon
 // delay. No HMD sample for hmd_timeout_s: the head holds where it is (a dropped link must not
 // leave it sweeping). NaN or degenerate quaternions and other frames are refused and counted.
+// The emergency stop (estop true) holds the head too: one goal at the angles measured then (the
+// last goal sent leads the head, so holding that would let it move on), and nothing more until
+// estop says false; then it follows the HMD again, whose samples it has gone on taking meanwhile.
 #include <cmath>
 #include <tuple>
 
@@ -22,6 +25,7 @@
 #include "mavi/ptru/latency_estimator.hpp"
 #include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/component.hpp"
+#include "mavi/runtime/emergency_stop.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
@@ -42,10 +46,12 @@ const auto kJointStates = subscribes<sensor_msgs::msg::JointState>(
     "joint_states", Qos::sensor_data(), "100 Hz", "the PTRU joints");
 const auto kDownlink = subscribes<std_msgs::msg::Float64>(
     "headset/downlink_latency", Qos::reliable(5), "1 Hz", "capture to display, from the client");
-// Only while following: a head that holds (no HMD for hmd_timeout_s) sends nothing.
+const auto kEstop = obeys_emergency_stop("true: the head holds where it is until false");
+// Only while following: a head that holds (no HMD for hmd_timeout_s) sends nothing; one held by
+// the emergency stop, its hold goal once.
 const auto kJointCommands = publishes<mavi_msgs::msg::JointCommand>(
-    "joint_commands", Qos::reliable(10), "rate_hz while following the HMD",
-    "ptru_pan, ptru_tilt, ptru_roll");
+    "joint_commands", Qos::reliable(10),
+    "rate_hz while following the HMD; once on an emergency stop", "ptru_pan, ptru_tilt, ptru_roll");
 const auto kState = publishes<mavi_msgs::msg::PtruState>(
     "ptru/state", Qos::sensor_data(), "rate_hz", "angles, orientations, errors, latencies");
 
@@ -66,6 +72,7 @@ class PtruComponent : public Component {
 
  private:
   void cycle();
+  void send(const PtruAngles& angles);
   double now_s() const { return to_seconds(context().now().time_since_epoch()); }
 
   PtruLimits limits_;
@@ -79,6 +86,7 @@ class PtruComponent : public Component {
   std::optional<PtruAngles> measured_;
   PtruAngles commanded_;
   bool holding_ = true;
+  bool estop_ = false;  // estop: true engages, false releases; none received: released
   std::uint64_t refused_ = 0, cycles_ = 0;
 
   std::shared_ptr<Publisher<mavi_msgs::msg::JointCommand>> commands_;
@@ -86,6 +94,7 @@ class PtruComponent : public Component {
   std::shared_ptr<Subscription<geometry_msgs::msg::QuaternionStamped>> hmd_sub_;
   std::shared_ptr<Subscription<sensor_msgs::msg::JointState>> joints_sub_;
   std::shared_ptr<Subscription<std_msgs::msg::Float64>> downlink_sub_;
+  std::shared_ptr<Subscription<std_msgs::msg::Bool>> estop_sub_;
 };
 
 ComponentDescription PtruComponent::describe() {
@@ -122,8 +131,8 @@ ComponentDescription PtruComponent::describe() {
                 .description = "no HMD sample for this long: hold",
                 .min = 0.05,
                 .max = 10});
-  d.topics = {kHmd.describe(), kJointStates.describe(), kDownlink.describe(),
-              kJointCommands.describe(), kState.describe()};
+  d.topics = {kHmd.describe(),   kJointStates.describe(),   kDownlink.describe(),
+              kEstop.describe(), kJointCommands.describe(), kState.describe()};
   return d;
 }
 
@@ -187,6 +196,21 @@ PtruComponent::PtruComponent(ComponentContext& context)
       kDownlink, [this](std::shared_ptr<const std_msgs::msg::Float64> m) {
         if (std::isfinite(m->data()) && m->data() >= 0 && m->data() < 2.0) downlink_s_ = m->data();
       });
+  estop_sub_ =
+      context.create_subscription(kEstop, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        if (m->data() == estop_) return;
+        estop_ = m->data();
+        if (!estop_) {
+          log().info("emergency stop released: the head follows the HMD again");
+          return;
+        }
+        holding_ = true;
+        if (measured_) {
+          commanded_ = *measured_;
+          send(commanded_);
+        }
+        log().warn("emergency stop: the head holds until it is released");
+      });
   context.create_timer(from_seconds(1.0 / params().get<double>("rate_hz")), [this] { cycle(); });
 }
 
@@ -196,7 +220,8 @@ void PtruComponent::cycle() {
   if (cycles_ % 100 == 0) servo_delay_.update();
   const double servo = servo_delay_.estimate().value_or(default_servo_s_);
   const double downlink = downlink_s_.value_or(default_downlink_s_);
-  const bool fresh = last_sample_received_ && now - *last_sample_received_ <= hmd_timeout_s_;
+  const bool fresh =
+      !estop_ && last_sample_received_ && now - *last_sample_received_ <= hmd_timeout_s_;
   double uplink = 0, latency = 0;
   Eigen::Quaterniond target = orientation_of(commanded_);
   if (fresh && !predictor_->empty()) {
@@ -206,7 +231,7 @@ void PtruComponent::cycle() {
     latency = fixed_latency_s_ > 0 ? fixed_latency_s_ : uplink + servo + downlink;
     target = predictor_->predict(fixed_latency_s_ > 0 ? fixed_latency_s_ : latency);
     holding_ = false;
-  } else if (!holding_) {
+  } else if (!holding_) {  // (an emergency stop has set it already)
     holding_ = true;
     if (measured_) commanded_ = *measured_;
     log().warn("no HMD orientation for " + std::to_string(hmd_timeout_s_) + " s: the head holds");
@@ -214,14 +239,9 @@ void PtruComponent::cycle() {
   const auto command = command_for(target, limits_, measured_.value_or(commanded_));
   if (!holding_ && command) {
     commanded_ = command->angles;
-    auto m = std::make_unique<mavi_msgs::msg::JointCommand>();
-    stamp(m->header(), context().now(), "");
-    m->mode(mavi_msgs::msg::JointCommand_Constants::MODE_POSITION);
-    m->name({kJoints[0], kJoints[1], kJoints[2]});
-    m->position({commanded_.pan, commanded_.tilt, commanded_.roll});
-    commands_->publish(std::move(m));
-    servo_delay_.command(to_seconds(context().now().time_since_epoch()),
-                         {commanded_.pan, commanded_.tilt, commanded_.roll});
+    send(commanded_);
+    // (Not the emergency stop's hold: a step back to where the head is says nothing of its delay.)
+    servo_delay_.command(now, {commanded_.pan, commanded_.tilt, commanded_.roll});
   }
   auto s = std::make_unique<mavi_msgs::msg::PtruState>();
   stamp(s->header(), context().now(), "base_link");
@@ -240,6 +260,15 @@ void PtruComponent::cycle() {
   s->downlink_latency(downlink);
   s->predictor(predictor_name_);
   state_->publish(std::move(s));
+}
+
+void PtruComponent::send(const PtruAngles& a) {
+  auto m = std::make_unique<mavi_msgs::msg::JointCommand>();
+  stamp(m->header(), context().now(), "");
+  m->mode(mavi_msgs::msg::JointCommand_Constants::MODE_POSITION);
+  m->name({kJoints[0], kJoints[1], kJoints[2]});
+  m->position({a.pan, a.tilt, a.roll});
+  commands_->publish(std::move(m));
 }
 
 static const RegisterComponent<PtruComponent> kRegistration{"mavi::Ptru"};
