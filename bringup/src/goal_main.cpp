@@ -1,9 +1,9 @@
 // mavi_goal X Y [YAW] [--domain N] [--timeout S] — sends the robot (real or simulated) to a pose in
 // `map` (m, m, rad; yaw 0 if left out) over DDS: publishes goal_pose, prints every change of
-// navigation/status (planning, following, reached, failed: <why>, cancelled) and exits 0 when the
-// goal was reached, 1 when it failed or was cancelled, 2 on a usage error. Ctrl-C cancels the goal
-// (navigation/cancel) before it exits. Domain: --domain, else MAVI_DOMAIN_ID, else ROS_DOMAIN_ID,
-// else 0.
+// navigation/status (planning, following, reached, failed: <why>, cancelled[: emergency stop]) and
+// exits 0 when the goal was reached, 1 when it failed or was cancelled, 2 on a usage error. Ctrl-C
+// cancels the goal (navigation/cancel) before it exits. Domain: --domain, else MAVI_DOMAIN_ID, else
+// ROS_DOMAIN_ID, else 0.
 #include <signal.h>
 
 #include <atomic>
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
       std::printf("mavi_goal: %s (%.1f s)\n", s.c_str(), elapsed());
       std::fflush(stdout);
       if (s == "reached") return finish(0);
-      if (s.rfind("failed", 0) == 0 || s == "cancelled") return finish(1);
+      if (s.rfind("failed", 0) == 0 || s.rfind("cancelled", 0) == 0) return finish(1);
     }
   }
   std::cerr << "mavi_goal: no result within " << timeout << " s" << std::endl;

@@ -4,7 +4,8 @@
 // Subscribes goal_pose (geometry_msgs/PoseStamped in map), navigation/cancel (std_msgs/Bool),
 // map (nav_msgs/OccupancyGrid, latched), tf (map -> odom from the mapping, odom -> base_link
 // from the locomotion), tf_static (the fixed frames: the laser's mount is base_link -> the scan's
-// frame, composed through them) and scan. Publishes plan (nav_msgs/Path,
+// frame, composed through them), scan and estop (the emergency stop,
+// mavi/runtime/emergency_stop.hpp). Publishes plan (nav_msgs/Path,
 // latched), navigation/status (std_msgs/String, latched: idle, planning, following, reached,
 // cancelled, failed: <reason>) and cmd_vel/navigation (geometry_msgs/Twist) at rate_hz while it
 // follows. The collision monitor (mavi::CollisionMonitor) checks every command on its way to the
@@ -20,6 +21,11 @@
 // again after stuck_timeout_s without progress. After goal_timeout_s, or max_replans plans in a
 // row that found nothing or got nowhere, it gives up with the reason. The footprint is the robot
 // description's (urdf_file: base_link's collision box).
+//
+// The emergency stop (estop true) cancels the goal ("cancelled: emergency stop", and one zero on
+// cmd_vel/navigation, as a cancel does) and every goal that comes while it is engaged fails
+// ("failed: emergency stop engaged"). A goal is never resumed after the release: the user, who
+// pressed the stop for a reason, sends a new one.
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -37,6 +43,7 @@
 #include "mavi/robot/robot_description.hpp"
 #include "mavi/robot/transform_tree.hpp"
 #include "mavi/runtime/component.hpp"
+#include "mavi/runtime/emergency_stop.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
@@ -68,10 +75,11 @@ const auto kTfStatic = subscribes<tf2_msgs::msg::TFMessage>(
     "tf_static", Qos::latched(10), "latched", "base_link -> the scan's frame");
 const auto kScan =
     subscribes<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data(), "10 Hz", "blocked paths");
+const auto kEstop = obeys_emergency_stop("true: the goal is cancelled, and goals fail until false");
 const auto kPlan = publishes<nav_msgs::msg::Path>("plan", Qos::latched(1), "per plan", "latched");
 const auto kStatus = publishes<std_msgs::msg::String>(
     "navigation/status", Qos::latched(1), "on change, and in answer to each goal",
-    "latched: idle, planning, following, reached, cancelled, failed: <reason>");
+    "latched: idle, planning, following, reached, cancelled[: emergency stop], failed: <reason>");
 const auto kCommand = publishes<geometry_msgs::msg::Twist>(
     "cmd_vel/navigation", Qos::reliable(10), "rate_hz while following",
     "to the collision monitor; a zero when it stops, plans or loses its pose");
@@ -128,6 +136,7 @@ class NavigatorComponent : public Component {
   std::uint64_t plans_requested_ = 0;
   double last_cycle_s_ = 0;
   std::string status_;
+  bool estop_ = false;  // estop: true engages, false releases; none received: released
 
   // Planning thread.
   std::thread worker_;
@@ -227,9 +236,9 @@ ComponentDescription NavigatorComponent::describe() {
                 .description = "how far ahead a blocked path counts",
                 .min = 0.1,
                 .max = 20});
-  d.topics = {kGoal.describe(), kCancel.describe(),   kMap.describe(),
-              kTf.describe(),   kTfStatic.describe(), kScan.describe(),
-              kPlan.describe(), kStatus.describe(),   kCommand.describe()};
+  d.topics = {kGoal.describe(),     kCancel.describe(), kMap.describe(),   kTf.describe(),
+              kTfStatic.describe(), kScan.describe(),   kEstop.describe(), kPlan.describe(),
+              kStatus.describe(),   kCommand.describe()};
   return d;
 }
 
@@ -286,6 +295,12 @@ NavigatorComponent::NavigatorComponent(ComponentContext& context)
   subscriptions_.push_back(
       context.create_subscription(kCancel, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
         if (m->data() && state_ != State::kIdle) finish("cancelled");
+      }));
+  subscriptions_.push_back(
+      context.create_subscription(kEstop, [this](std::shared_ptr<const std_msgs::msg::Bool> m) {
+        if (m->data() == estop_) return;
+        estop_ = m->data();
+        if (estop_ && state_ != State::kIdle) finish("cancelled: emergency stop");
       }));
   subscriptions_.push_back(context.create_subscription(
       kMap, [this](std::shared_ptr<const nav_msgs::msg::OccupancyGrid> m) {
@@ -383,6 +398,10 @@ std::optional<Pose2D> NavigatorComponent::robot_pose() const {
 }
 
 void NavigatorComponent::on_goal(const geometry_msgs::msg::PoseStamped& m) {
+  if (estop_) {
+    set_status("failed: emergency stop engaged", true);
+    return;
+  }
   const Pose2D goal = pose2d_from_msg(m.pose());
   if (m.header().frame_id() != "map") {
     set_status("failed: goal in frame '" + m.header().frame_id() + "', not map", true);

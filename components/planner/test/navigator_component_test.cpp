@@ -2,7 +2,7 @@
 // follows cmd_vel/navigation exactly: a goal across an empty room is planned, followed and
 // reached; a box put on the path after the start is seen by the scan, stops the base, and the
 // new plan goes round it; bad goals fail with their reason; the footprint is the robot
-// description's.
+// description's; the emergency stop cancels the goal and refuses new ones while it is engaged.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -14,6 +14,7 @@
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
 #include "geometry_msgs/msg/Twist.hpp"
+#include "mavi/runtime/emergency_stop.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
@@ -74,7 +75,10 @@ class NavigatorTest : public ::testing::Test {
     scan_pub = ctx.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
     cmd_sub = ctx.create_subscription<geometry_msgs::msg::Twist>(
         "cmd_vel/navigation", Qos::reliable(10),
-        [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) { cmd = *m; });
+        [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) {
+          cmd = *m;
+          ++cmds;
+        });
     status_sub = ctx.create_subscription<std_msgs::msg::String>(
         "navigation/status", Qos::latched(1),
         [this](std::shared_ptr<const std_msgs::msg::String> m) {
@@ -82,6 +86,7 @@ class NavigatorTest : public ::testing::Test {
         });
     plan_sub = ctx.create_subscription<nav_msgs::msg::Path>(
         "plan", Qos::latched(1), [this](std::shared_ptr<const nav_msgs::msg::Path>) { ++plans; });
+    estop = ctx.create_publisher<std_msgs::msg::Bool>(kEmergencyStopTopic, emergency_stop_qos());
     runtime->start(false);
     // A 10 m × 6 m room, walls 0.1 m thick, at 0.05 m.
     walls = {{0, 0, 10, 0.1}, {0, 5.9, 10, 6}, {0, 0, 0.1, 6}, {9.9, 0, 10, 6}};
@@ -211,7 +216,9 @@ class NavigatorTest : public ::testing::Test {
   std::shared_ptr<Subscription<geometry_msgs::msg::Twist>> cmd_sub;
   std::shared_ptr<Subscription<std_msgs::msg::String>> status_sub;
   std::shared_ptr<Subscription<nav_msgs::msg::Path>> plan_sub;
+  std::shared_ptr<Publisher<std_msgs::msg::Bool>> estop;
   geometry_msgs::msg::Twist cmd;
+  std::size_t cmds = 0;  // cmd_vel/navigation messages
   std::vector<std::string> statuses;
   std::vector<Box> walls, obstacles;
   int plans = 0;
@@ -225,7 +232,7 @@ TEST_F(NavigatorTest, ItCreatesExactlyTheTopicsItDescribes) {
   std::vector<Endpoint> endpoints;
   for (const ComponentContext* c : runtime->contexts())
     if (c->name() == "navigator") endpoints = c->endpoints();
-  EXPECT_EQ(endpoints.size(), 9u);
+  EXPECT_EQ(endpoints.size(), 10u);
   EXPECT_EQ(endpoint_mismatches(description, endpoints, true), std::vector<std::string>{});
 }
 
@@ -244,6 +251,42 @@ TEST_F(NavigatorTest, PlansFollowsAndReachesAGoal) {
 }
 
 TEST_F(NavigatorTest, ABoxOnThePathStopsTheBaseAndTheNewPlanGoesRoundIt) { go_round_a_box(); }
+
+// The emergency stop cancels the goal on its way (one zero command, then silence), refuses goals
+// while it is engaged, and resumes nothing after the release: the next goal is a new one.
+TEST_F(NavigatorTest, TheEmergencyStopCancelsTheGoalAndRefusesGoalsUntilReleased) {
+  const auto emergency_stop = [&](bool engaged) {
+    std_msgs::msg::Bool m;
+    m.data(engaged);
+    estop->publish(m);
+  };
+  send_goal(8.0, 3.0, 0.0);
+  ASSERT_TRUE(run(30, [&] { return x > 2.5; })) << "never got going";
+  ASSERT_EQ(statuses.back(), "following");
+  emergency_stop(true);
+  run(0.05, [] { return false; });
+  EXPECT_EQ(statuses.back(), "cancelled: emergency stop");
+  EXPECT_EQ(cmd.linear().x(), 0.0);
+  EXPECT_EQ(cmd.angular().z(), 0.0);
+  const std::size_t sent = cmds;
+  const double stopped_at = x;
+  send_goal(8.0, 3.0, 0.0);
+  run(2, [] { return false; });
+  EXPECT_EQ(statuses.back(), "failed: emergency stop engaged");
+  EXPECT_EQ(cmds, sent) << "nothing on cmd_vel/navigation while engaged";
+  EXPECT_EQ(x, stopped_at);
+  emergency_stop(false);
+  run(2, [] { return false; });
+  EXPECT_EQ(statuses.back(), "failed: emergency stop engaged") << "the old goal is not resumed";
+  EXPECT_EQ(cmds, sent);
+  send_goal(8.0, 3.0, 0.0);
+  run(0.02, [] { return false; });
+  EXPECT_EQ(statuses.back(), "planning");
+  ASSERT_TRUE(run(
+      60, [&] { return statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0; }));
+  EXPECT_EQ(statuses.back(), "reached");
+  EXPECT_NEAR(x, 8.0, 0.1);
+}
 
 TEST_F(NavigatorTest, TheLaserMountIsTheScansFrameComposedThroughTf_static) {
   // tf_static as the robot state publisher sends it: one message with many children of
