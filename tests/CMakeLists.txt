@@ -72,6 +72,12 @@ mavi_add_test(arm_sim_test SOURCES arm_sim_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>")
 target_compile_definitions(arm_sim_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The emergency stop on the simulated robot: the base at 0.3 m/s and the arm moving, stopped and
+# held under teleop, then released (real time, ~7 s).
+mavi_add_test(estop_sim_test SOURCES estop_sim_test.cpp
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_locomotion>"
+       "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_collision_monitor>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>")
+
 # The head on the simulated robot: HMD orientations move the PTRU, the head IMU agrees (~6 s).
 mavi_add_test(ptru_sim_test SOURCES ptru_sim_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_dcm>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_sim>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>")
