@@ -29,3 +29,7 @@ target_link_libraries(mavi_head PRIVATE mavi_runtime mavi_msgs mavi_ptru_core ma
 add_executable(mavi_goal src/goal_main.cpp)
 target_compile_options(mavi_goal PRIVATE ${MAVI_WARNINGS})
 target_link_libraries(mavi_goal PRIVATE mavi_runtime mavi_msgs mavi_cli)
+
+add_executable(mavi_estop src/estop_main.cpp)
+target_compile_options(mavi_estop PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_estop PRIVATE mavi_runtime mavi_msgs mavi_cli)

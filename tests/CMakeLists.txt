@@ -117,7 +117,7 @@ mavi_add_test(describe_test SOURCES describe_test.cpp LIBS ${_mavi_bringup_libs}
 # CommandLine.EveryToolIsListed fails when an executable target that is not a test (it links no
 # gtest_main) is missing from the list. mavi_fuzz_dcm_decoder is a test (DcmDecoderFuzz) that keeps
 # libFuzzer's flags.
-set(MAVI_TOOLS mavi_bringup mavi_drive mavi_arm mavi_goal mavi_head mavi_sim_bus mavi_slam_offline
+set(MAVI_TOOLS mavi_bringup mavi_drive mavi_arm mavi_goal mavi_head mavi_estop mavi_sim_bus mavi_slam_offline
   mavi_plan_offline mavi_bench_planner mavi_head_eval mavi_bench_transport mavi_bench_timer
   mavi_bench_dcm mavi_bench_render mavi_bench_kinematics mavi_bench_dcm_decoder mavi_bench_jpeg
   mavi_bench_reprojection)
@@ -162,6 +162,9 @@ mavi_command_line_test(mavi_arm BadDomainVariable 2 "MAVI_DOMAIN_ID = '1.5'" ARG
 mavi_command_line_test(mavi_goal NegativeXAndBadYaw 2 "yaw: 'north' is not a number" ARGS "-1.5 -2 north")
 mavi_command_line_test(mavi_goal MissingY 2 "y is required" ARGS "3.0")
 mavi_command_line_test(mavi_goal TimeoutOutOfRange 2 "--timeout: '0'" ARGS "1 2 --timeout 0")
+mavi_command_line_test(mavi_estop NoState 2 "state is required" ARGS "--wait 1")
+mavi_command_line_test(mavi_estop BadState 2 "state: maybe not in" ARGS "maybe")
+mavi_command_line_test(mavi_estop WaitOutOfRange 2 "--wait: '0'" ARGS "on --wait 0")
 mavi_command_line_test(mavi_head AnglesOrTrace 2 "--pan-deg excludes --trace" ARGS "--pan-deg 4 --trace t.csv")
 mavi_command_line_test(mavi_head NothingToPlay 2 "give angles" ARGS "--seconds 2")
 mavi_command_line_test(mavi_head PanNotANumber 2 "--pan-deg: 'left' is not a number" ARGS "--pan-deg left")
