@@ -279,9 +279,11 @@ TEST_F(NavigatorTest, TheEmergencyStopCancelsTheGoalAndRefusesGoalsUntilReleased
   run(2, [] { return false; });
   EXPECT_EQ(statuses.back(), "failed: emergency stop engaged") << "the old goal is not resumed";
   EXPECT_EQ(cmds, sent);
+  const std::size_t before = statuses.size();
   send_goal(8.0, 3.0, 0.0);
   run(0.02, [] { return false; });
-  EXPECT_EQ(statuses.back(), "planning");
+  ASSERT_GT(statuses.size(), before);
+  EXPECT_EQ(statuses[before], "planning") << "a new goal";
   ASSERT_TRUE(run(
       60, [&] { return statuses.back() == "reached" || statuses.back().rfind("failed", 0) == 0; }));
   EXPECT_EQ(statuses.back(), "reached");
