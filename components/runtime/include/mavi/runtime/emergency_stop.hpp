@@ -12,11 +12,12 @@
 // that starts while the stop is engaged gets `true` from the publisher's history when it matches.
 //
 // Never published: not engaged. The robot must run without a station (a test, mavi_drive from a
-// shell, the robot's share of a launch alone), and a station that is gone is already covered: every
-// base command times out (0.2 s for teleop) and every teleop twist of the arm too, so nothing moves
-// on an old command. An engaged default would make each of those wait for someone to publish
-// false. A publisher must therefore never publish a default of its own at start-up: a restarted
-// station that published false would release a stop the operator engaged before.
+// shell, the robot's share of a launch alone), and a station that is gone is already covered: base
+// commands time out (0.2 s for teleop) and so does the arm's teleoperation, so the base and a
+// teleoperated arm stop by themselves. An engaged default would make each of those wait for
+// someone to publish false. A publisher must therefore never publish a default of its own at
+// start-up: a restarted station that published false would release a stop the operator engaged
+// before.
 #include <string>
 #include <utility>
 
