@@ -12,7 +12,8 @@ target_link_libraries(mavi_bringup PRIVATE mavi_launch mavi_cli "$<LINK_LIBRARY:
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_manipulator>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_ptru>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_mapping>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_navigator>"
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_robot_state_publisher>")
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_robot_state_publisher>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_station>")
 
 add_executable(mavi_drive src/drive_main.cpp)
 target_compile_options(mavi_drive PRIVATE ${MAVI_WARNINGS})

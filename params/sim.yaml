@@ -15,7 +15,8 @@
 #  - talker -> listener on `chatter`: both in the robot's process, zero-copy in-process;
 #  - talker_dds (robot) -> listener_dds (client) on `chatter_dds`: the client's process is
 #    standalone, so even this all-in-one launch starts it as a second OS process and the messages
-#    cross Fast DDS; so do the stereo pictures to the client's headset view (mavi::HeadsetView).
+#    cross Fast DDS; so do the stereo pictures to the client's headset view (mavi::HeadsetView);
+#  - the operator's station (mavi::OperatorStation) on the client: the web page at the URL it prints.
 # Run one host's share with --host robot / --host client (on two machines, for instance).
 domain: 0
 clock: system   # stamps comparable across hosts (chrony); the HMD and the cameras are timed by it
@@ -92,6 +93,14 @@ hosts:
           - type: mavi::Listener
             name: listener_dds
             parameters: {topic: chatter_dds}
-          # The HMD's eye views, re-projected to the head's orientation at display.
+          # The HMD's eye views, re-projected to the head's orientation at display. The downlink
+          # latency the PTRU's prediction adds is the station's (capture to paint, measured in the
+          # driver's page), not this estimate: one publisher of headset/downlink_latency.
           - type: mavi::HeadsetView
             name: headset
+            parameters: {publish_downlink_latency: false}
+          # The operator's station: open the URL it prints (http://127.0.0.1:8080/?token=...) to
+          # watch, drive, navigate, move the arm and turn the head. On a thread of its own (no
+          # `thread:`), its networking on one more; the web page from components/station/web.
+          - type: mavi::OperatorStation
+            name: station

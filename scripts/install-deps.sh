@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev
   liburdfdom-dev libcli11-dev
+  libboost-dev nlohmann-json3-dev
 )
 
 missing=()

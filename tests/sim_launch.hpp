@@ -1,8 +1,8 @@
 #pragma once
 // params/sim.yaml, `make run`'s launch, as tests run it in one process: its components with the
 // launch's parameters, but where a test must differ: its own pty links under `dir` (no clash with
-// `make run` or another test), no snapshot files or status lines, and small, slower cameras and
-// views (two cores shared with everything else).
+// `make run` or another test), no snapshot files or status lines, small, slower cameras and
+// views (two cores shared with everything else), and the operator station on any free port.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -41,6 +41,7 @@ inline std::map<std::string, std::map<std::string, ParameterValue>> sim_test_ove
       {"mavi::Lidar", {{"port", lidar}}},
       {"mavi::HeadsetView",
        {{"view_width", std::int64_t{64}}, {"view_height", std::int64_t{64}}, {"rate_hz", 10.0}}},
+      {"mavi::OperatorStation", {{"port", std::int64_t{0}}}},  // no clash with make run's 8080
   };
 }
 

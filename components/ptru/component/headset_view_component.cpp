@@ -9,7 +9,11 @@
 // re-projected from the newest picture's capture orientation to where the head will be when the
 // view is shown (display_latency_s ahead of the newest HMD sample), so the world stays put while
 // the picture is still on its way; and headset/downlink_latency (std_msgs/Float64, 1 Hz): capture
-// to display, which the robot's mavi::Ptru adds to its prediction's horizon.
+// to display, which the robot's mavi::Ptru adds to its prediction's horizon, unless
+// publish_downlink_latency is off (mavi::OperatorStation publishes the one measured to the paint
+// then: one publisher per topic). Before each pair of views, headset/view_capture
+// (mavi_msgs/ViewCapture): the views' stamp and the capture stamp of the pictures they are made
+// from, which a view's own stamp (its display time) does not say.
 // headset/snapshot (std_msgs/String, a path) writes the left eye's view as a PNG.
 //
 // An eye is re-projected only while its view has a subscriber (in this process or through DDS),
@@ -48,6 +52,7 @@
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
+#include "mavi_msgs/msg/ViewCapture.hpp"
 #include "sensor_msgs/msg/CameraInfo.hpp"
 #include "sensor_msgs/msg/CompressedImage.hpp"
 #include "sensor_msgs/msg/Image.hpp"
@@ -93,7 +98,11 @@ const auto kRightView = publishes<sensor_msgs::msg::Image>(
     "rate_hz while pictures come and it is subscribed", "the right eye's view");
 const auto kDownlink =
     publishes<std_msgs::msg::Float64>("headset/downlink_latency", Qos::reliable(5),
-                                      "1 Hz while pictures come", "capture to display, s");
+                                      "1 Hz while pictures come", "capture to display, s")
+        .when("when publish_downlink_latency is on");
+const auto kViewCapture = publishes<mavi_msgs::msg::ViewCapture>(
+    "headset/view_capture", Qos::reliable(10), "before each pair of views shown",
+    "the views' stamp and their pictures' capture stamp");
 const auto kTf =
     publishes<tf2_msgs::msg::TFMessage>("tf", Qos::reliable(100), "with each view shown",
                                         "base_link -> headset_{left,right}, the views' frames");
@@ -102,6 +111,7 @@ const auto kTf =
 // `rgb` (and `frame`) every time, with no allocation.
 struct Picture {
   double stamp = -1;
+  builtin_interfaces::msg::Time capture;  // the same stamp, as it came (for headset/view_capture)
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;
   std::string frame;  // its camera's optical frame
@@ -146,7 +156,8 @@ class HeadsetViewComponent : public Component {
   std::set<std::string> unknown_frames_;  // pictures' frames the description lacks, warned once
 
   std::shared_ptr<Publisher<sensor_msgs::msg::Image>> left_out_, right_out_;
-  std::shared_ptr<Publisher<std_msgs::msg::Float64>> downlink_;
+  std::shared_ptr<Publisher<std_msgs::msg::Float64>> downlink_;  // null: not published here
+  std::shared_ptr<Publisher<mavi_msgs::msg::ViewCapture>> view_capture_;
   std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> tf_;
   std::vector<std::shared_ptr<void>> subscriptions_;
 };
@@ -184,11 +195,16 @@ ComponentDescription HeadsetViewComponent::describe() {
       .declare("predictor_file", "head_predictor.yaml",
                {.description = "the linear predictor's coefficients"})
       .declare("urdf_file", "mavi.urdf",
-               {.description = "the robot description: where the cameras sit on the head"});
+               {.description = "the robot description: where the cameras sit on the head"})
+      .declare("publish_downlink_latency", true,
+               {.description = "publish headset/downlink_latency (the pictures' age on arrival "
+                               "plus display_latency_s); off where the operator station "
+                               "publishes the latency measured to the paint"});
   d.topics = {kLeftImage.describe(), kRightImage.describe(), kLeftJpeg.describe(),
               kRightJpeg.describe(), kCameraInfo.describe(), kCaptureOrientation.describe(),
               kHmd.describe(),       kSnapshot.describe(),   kLeftView.describe(),
-              kRightView.describe(), kDownlink.describe(),   kTf.describe()};
+              kRightView.describe(), kDownlink.describe(),   kViewCapture.describe(),
+              kTf.describe()};
   return d;
 }
 
@@ -213,7 +229,9 @@ HeadsetViewComponent::HeadsetViewComponent(ComponentContext& context)
   hmd_ = make_predictor(predictor, p);
   left_out_ = context.create_publisher(kLeftView);
   right_out_ = context.create_publisher(kRightView);
-  downlink_ = context.create_publisher(kDownlink);
+  if (params().get<bool>("publish_downlink_latency"))
+    downlink_ = context.create_publisher(kDownlink);
+  view_capture_ = context.create_publisher(kViewCapture);
   tf_ = context.create_publisher(kTf);
   if (params().get<bool>("compressed")) {
     for (const bool right : {false, true}) {
@@ -277,6 +295,7 @@ void HeadsetViewComponent::on_image(bool right, const sensor_msgs::msg::Image& m
   }
   Picture& p = right ? right_ : left_;
   p.rgb.assign(m.data().begin(), m.data().end());
+  p.capture = m.header().stamp();
   took(p, seconds(m.header().stamp()), static_cast<int>(m.width()), static_cast<int>(m.height()),
        m.header().frame_id());
 }
@@ -289,6 +308,7 @@ void HeadsetViewComponent::on_jpeg(bool right, const sensor_msgs::msg::Compresse
   }
   Picture& p = right ? right_ : left_;
   std::swap(p.rgb, decoded_);
+  p.capture = m.header().stamp();
   took(p, seconds(m.header().stamp()), r.width, r.height, m.header().frame_id());
 }
 
@@ -310,9 +330,11 @@ void HeadsetViewComponent::show() {
     // Capture to display: the pictures' age on arrival, plus the display's own latency.
     const double downlink =
         std::clamp(latency_sum_ / latency_count_, 0.0, 1.0) + display_latency_s_;
-    auto m = std::make_unique<std_msgs::msg::Float64>();
-    m->data(downlink);
-    downlink_->publish(std::move(m));
+    if (downlink_) {
+      auto m = std::make_unique<std_msgs::msg::Float64>();
+      m->data(downlink);
+      downlink_->publish(std::move(m));
+    }
     context().diagnostics().set_value("downlink_latency_s", downlink);
     latency_sum_ = 0;
     latency_count_ = 0;
@@ -337,6 +359,10 @@ void HeadsetViewComponent::show() {
   last_display_ = display;
   const Time shown = context().now();
   publish_view_frames(display, shown);  // first, so that a viewer can place the views it gets
+  auto capture_msg = std::make_unique<mavi_msgs::msg::ViewCapture>();
+  stamp(capture_msg->header(), shown, description_.root_frame());
+  capture_msg->capture_stamp(left_.capture);
+  view_capture_->publish(std::move(capture_msg));  // before the views, so that it is there first
   for (const bool right : {false, true}) {
     if (!(right ? right_watched : left_watched)) continue;
     const Picture& p = right ? right_ : left_;
