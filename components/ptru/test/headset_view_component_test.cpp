@@ -18,6 +18,7 @@
 #include "mavi/runtime/runtime.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/runtime/testing/component_harness.hpp"
+#include "mavi_msgs/msg/ViewCapture.hpp"
 #include "sensor_msgs/msg/CameraInfo.hpp"
 #include "sensor_msgs/msg/Image.hpp"
 #include "std_msgs/msg/Float64.hpp"
@@ -223,6 +224,40 @@ TEST_F(HeadsetViewTest, ACameraInfoThatIsNoCameraAndANanHeadAreSurvivedNotShown)
   }
 }
 
+TEST_F(HeadsetViewTest, EachViewPairIsPrecededByItsPicturesCaptureStamp) {
+  // The order both arrive in, as a viewer (the operator station) sees them.
+  std::vector<std::string> order;
+  std::vector<mavi_msgs::msg::ViewCapture> captures;
+  const auto capture_sub = ctx->create_subscription<mavi_msgs::msg::ViewCapture>(
+      "headset/view_capture", Qos::reliable(10),
+      [&](std::shared_ptr<const mavi_msgs::msg::ViewCapture> m) {
+        captures.push_back(*m);
+        order.push_back("capture");
+      });
+  const auto order_sub = ctx->create_subscription<sensor_msgs::msg::Image>(
+      "headset/left/image_raw", Qos::sensor_data(),
+      [&](std::shared_ptr<const sensor_msgs::msg::Image>) { order.push_back("view"); });
+  publish_quaternion(*hmd, Eigen::Quaterniond::Identity());
+  const Time taken = clock->now();
+  publish_pair(Eigen::Quaterniond::Identity());
+  run_for(100ms);
+  ASSERT_FALSE(views.empty());
+  ASSERT_EQ(captures.size(), views.size()) << "one per view pair";
+  const auto& c = captures.back();
+  EXPECT_EQ(c.header().frame_id(), "base_link");
+  EXPECT_EQ(c.header().stamp().sec(), views.back().header().stamp().sec());
+  EXPECT_EQ(c.header().stamp().nanosec(), views.back().header().stamp().nanosec());
+  const auto shown = views.back().header().stamp();
+  const std::int64_t ns = to_ns(taken);
+  EXPECT_GT(shown.sec() * 1'000'000'000LL + shown.nanosec(), ns) << "views are stamped when shown";
+  EXPECT_EQ(c.capture_stamp().sec(), ns / 1'000'000'000);
+  EXPECT_EQ(c.capture_stamp().nanosec(), ns % 1'000'000'000);
+  for (std::size_t i = 0; i + 1 < order.size(); i += 2) {
+    EXPECT_EQ(order[i], "capture") << i;
+    EXPECT_EQ(order[i + 1], "view") << i;
+  }
+}
+
 class HeadsetViewUnwatchedTest : public HeadsetViewTest {
  protected:
   void SetUp() override { build(/*watch_left=*/false); }
@@ -277,6 +312,18 @@ TEST(HeadsetView, CreatesExactlyTheEndpointsItsDescriptionDeclares) {
     for (const Endpoint& e : endpoints) jpeg += e.topic.ends_with("/image_raw/compressed");
     EXPECT_EQ(jpeg, compressed ? 2u : 0u);
   }
+}
+
+// Where the operator station publishes the latency measured to the paint, HeadsetView leaves the
+// topic to it: one publisher.
+TEST(HeadsetView, WithPublishDownlinkLatencyOffItDoesNotPublishIt) {
+  const auto runtime = mavi::testing::in_process_runtime();
+  mavi::testing::add_component(
+      *runtime, "mavi::HeadsetView", "headset",
+      {{"publish_downlink_latency", false}, {"urdf_file", std::string(MAVI_ROBOT_URDF)}});
+  EXPECT_EQ(mavi::testing::endpoint_mismatches_of(*runtime, "headset"), "");
+  for (const Endpoint& e : mavi::testing::context_of(*runtime, "headset").endpoints())
+    EXPECT_NE(e.topic, "headset/downlink_latency");
 }
 
 }  // namespace
