@@ -114,7 +114,7 @@ mavi_add_test(describe_test SOURCES describe_test.cpp LIBS ${_mavi_bringup_libs}
 set(MAVI_TOOLS mavi_bringup mavi_drive mavi_arm mavi_goal mavi_head mavi_sim_bus mavi_slam_offline
   mavi_plan_offline mavi_bench_planner mavi_head_eval mavi_bench_transport mavi_bench_timer
   mavi_bench_dcm mavi_bench_render mavi_bench_kinematics mavi_bench_dcm_decoder mavi_bench_jpeg
-  mavi_bench_reprojection)
+  mavi_bench_reprojection mavi_bench_station)
 
 # mavi_command_line_test(<tool> <case> <exit code> <regex> [ARGS "..."] [ENV VAR=value ...])
 function(mavi_command_line_test tool case code match)

@@ -30,9 +30,15 @@ mavi_add_test(station_test SOURCES test/control_message_test.cpp test/driver_lea
   LIBS mavi_station_core mavi_manipulator_core mavi_robot_description)
 target_compile_definitions(station_test PRIVATE MAVI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# The server against a real client (Beast's), on 127.0.0.1 and a free port.
-mavi_add_test(station_server_test SOURCES test/station_server_test.cpp test/ws_test_client.cpp
-  LIBS mavi_station_server Boost::headers)
+# A real page for the tests and the benchmark: Beast's HTTP and WebSocket client, with time limits.
+add_library(mavi_station_test_client STATIC test/ws_test_client.cpp)
+target_include_directories(mavi_station_test_client PUBLIC test)
+target_compile_options(mavi_station_test_client PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_station_test_client PRIVATE Boost::headers Threads::Threads)
+
+# The server against a real client, on 127.0.0.1 and a free port.
+mavi_add_test(station_server_test SOURCES test/station_server_test.cpp
+  LIBS mavi_station_server mavi_station_test_client)
 
 add_library(mavi_station STATIC component/operator_station_component.cpp component/page_messages.cpp)
 target_compile_options(mavi_station PRIVATE ${MAVI_WARNINGS})
@@ -43,5 +49,11 @@ target_link_libraries(mavi_station PUBLIC mavi_station_server mavi_runtime mavi_
   nlohmann_json::nlohmann_json)
 
 mavi_add_test(operator_station_component_test SOURCES test/operator_station_component_test.cpp
-  test/ws_test_client.cpp
-  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_station>" Boost::headers)
+  LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_station>" mavi_station_test_client
+  nlohmann_json::nlohmann_json)
+
+# mavi_bench_station: the station streaming two 640 x 480 streams to one page, its CPU and JPEG.
+add_executable(mavi_bench_station bench/bench_station_main.cpp)
+target_compile_options(mavi_bench_station PRIVATE ${MAVI_WARNINGS})
+target_link_libraries(mavi_bench_station PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_station>"
+  mavi_station_test_client mavi_simulated_bus mavi_runtime mavi_cli nlohmann_json::nlohmann_json)

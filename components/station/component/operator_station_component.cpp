@@ -491,6 +491,7 @@ OperatorStationComponent::OperatorStationComponent(ComponentContext& context)
   options.port = static_cast<std::uint16_t>(params().get<int>("port"));
   options.token = token_;
   options.web_root = web_root_;
+  options.thread_name = name() + "_net";
   ServerHandlers handlers;
   Executor& executor = context.executor();
   handlers.opened = [this, &executor](ClientId c) { executor.post([this, c] { opened(c); }); };

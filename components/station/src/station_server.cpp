@@ -1,5 +1,7 @@
 #include "mavi/station/station_server.hpp"
 
+#include <pthread.h>
+
 #include <atomic>
 #include <utility>  // before Asio: 1.74's awaitable.hpp uses std::exchange unincluded
 
@@ -386,6 +388,8 @@ void StationServer::start() {
   impl_->do_accept();
   impl_->running = true;
   impl_->thread = std::thread([this] { impl_->ioc.run(); });
+  pthread_setname_np(impl_->thread.native_handle(),
+                     impl_->options.thread_name.substr(0, 15).c_str());
 }
 
 void StationServer::stop() {

@@ -30,6 +30,7 @@ struct ServerOptions {
   std::filesystem::path web_root;
   std::size_t max_text_bytes = kMaxControlBytes;
   std::size_t max_queued_text_bytes = 4 << 20;  // a page that reads nothing is closed past this
+  std::string thread_name = "station_net";      // the io thread's, as top and /proc show it
 };
 
 // Called on the io thread. A handler left empty is not called.
