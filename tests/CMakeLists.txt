@@ -183,6 +183,7 @@ mavi_command_line_test(mavi_bench_jpeg QualityOutOfRange 2 "--quality: '0'" ARGS
 mavi_command_line_test(mavi_bench_reprojection FramesOutOfRange 2 "--frames: '0'" ARGS "--frames 0")
 mavi_command_line_test(mavi_bench_reprojection PrintsBothCameras 0 "camera=fisheye mean_abs_diff_grey="
   ARGS "--frames 1 --repeats 1 --view-width 64 --view-height 48")
+mavi_command_line_test(mavi_bench_station SecondsOutOfRange 2 "--seconds: '1'" ARGS "--seconds 1")
 mavi_command_line_test(mavi_bench_kinematics StrayArgument 2 "not expected: 5" ARGS "5")
 mavi_command_line_test(mavi_bench_dcm_decoder StrayArgument 2 "not expected: extra" ARGS "extra")
 mavi_command_line_test(mavi_bench_dcm_decoder BenchmarkFlagsPassThrough 0 "BM_DecodeStatusStream"

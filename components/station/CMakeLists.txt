@@ -50,7 +50,7 @@ target_link_libraries(mavi_station PUBLIC mavi_station_server mavi_runtime mavi_
 
 mavi_add_test(operator_station_component_test SOURCES test/operator_station_component_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_station>" mavi_station_test_client
-  nlohmann_json::nlohmann_json)
+  mavi_robot_description nlohmann_json::nlohmann_json)
 
 # mavi_bench_station: the station streaming two 640 x 480 streams to one page, its CPU and JPEG.
 add_executable(mavi_bench_station bench/bench_station_main.cpp)

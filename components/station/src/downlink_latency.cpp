@@ -7,7 +7,7 @@ namespace mavi::station {
 std::optional<double> DownlinkLatency::take_median(double now) {
   std::vector<double> recent;
   for (const Sample& s : samples_)
-    if (s.t > now - 1.0 && s.t <= now) recent.push_back(s.latency);
+    if (s.t >= now - 1.0 && s.t <= now) recent.push_back(s.latency);
   std::erase_if(samples_, [now](const Sample& s) { return s.t <= now; });
   if (recent.empty()) return std::nullopt;
   const std::size_t mid = recent.size() / 2;

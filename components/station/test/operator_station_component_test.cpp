@@ -10,15 +10,25 @@
 #include <thread>
 
 #include "geometry_msgs/msg/PoseStamped.hpp"
+#include "geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
+#include "geometry_msgs/msg/QuaternionStamped.hpp"
 #include "geometry_msgs/msg/Twist.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
+#include "geometry_msgs/msg/WrenchStamped.hpp"
+#include "mavi/robot/robot_description.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/runtime/testing/component_harness.hpp"
 #include "mavi/station/binary_frame.hpp"
 #include "mavi/station/driver_lease.hpp"
 #include "mavi_msgs/msg/ViewCapture.hpp"
+#include "nav_msgs/msg/OccupancyGrid.hpp"
+#include "nav_msgs/msg/Path.hpp"
 #include "sensor_msgs/msg/Image.hpp"
+#include "sensor_msgs/msg/LaserScan.hpp"
 #include "std_msgs/msg/Bool.hpp"
+#include "std_msgs/msg/Float64.hpp"
+#include "std_msgs/msg/String.hpp"
+#include "tf2_msgs/msg/TFMessage.hpp"
 #include "ws_test_client.hpp"
 
 namespace mavi::station {
@@ -41,7 +51,8 @@ class OperatorStationTest : public ::testing::Test {
     mavi::testing::add_component(
         *runtime_, "mavi::OperatorStation", "station",
         {{"port", std::int64_t{0}}, {"token", kToken}, {"web_root", dir_.string()}});
-    ComponentContext& test = runtime_->create_context("test");
+    test_ = &runtime_->create_context("test");
+    ComponentContext& test = *test_;
     drive_sub_ = test.create_subscription<geometry_msgs::msg::Twist>(
         "cmd_vel/teleop", Qos::reliable(100),
         [this](std::shared_ptr<const geometry_msgs::msg::Twist> m) { drives_.push_back(*m); });
@@ -109,6 +120,26 @@ class OperatorStationTest : public ::testing::Test {
     if (!m) return std::nullopt;
     return json::parse(*m);
   }
+  // The next message of `type` for which `where` holds.
+  template <class Where>
+  std::optional<json> next_where(WsClient& page, const std::string& type, Where where) {
+    const auto until = std::chrono::steady_clock::now() + 3s;
+    while (std::chrono::steady_clock::now() < until) {
+      auto m = next(page, type);
+      if (m && where(*m)) return m;
+    }
+    return std::nullopt;
+  }
+  // Every text message the page gets in the next 200 ms (wall time), the runtime running.
+  std::vector<json> collect(WsClient& page) {
+    std::vector<json> out;
+    const auto until = std::chrono::steady_clock::now() + 200ms;
+    while (std::chrono::steady_clock::now() < until) {
+      runtime_->spin_some();
+      if (const auto m = page.read(5ms); m && !m->binary) out.push_back(json::parse(m->data));
+    }
+    return out;
+  }
   void take(WsClient& page) {
     page.send_text(R"({"type":"control","action":"take"})");
     ASSERT_TRUE(next(page, "control"));
@@ -118,6 +149,7 @@ class OperatorStationTest : public ::testing::Test {
   std::shared_ptr<SimClock> clock_;
   std::unique_ptr<Runtime> runtime_;
   std::uint16_t port_ = 0;
+  ComponentContext* test_ = nullptr;  // the test's own endpoints, also made after the start
   std::vector<geometry_msgs::msg::Twist> drives_;
   std::vector<geometry_msgs::msg::TwistStamped> arm_;
   std::vector<geometry_msgs::msg::PoseStamped> poses_;
@@ -330,6 +362,202 @@ TEST_F(OperatorStationTest, ANamedPoseIsSentAsAPoseGoal) {
   EXPECT_DOUBLE_EQ(poses_[0].pose().position().x(), 0.55);
   EXPECT_DOUBLE_EQ(poses_[0].pose().position().z(), 0.55);
   EXPECT_DOUBLE_EQ(poses_[0].pose().orientation().w(), 1.0);
+}
+
+TEST_F(OperatorStationTest, TheMapGoesToEveryPageAsAKind2FrameAlsoOnConnect) {
+  WsClient early;
+  open(early);
+  ComponentContext& test = *test_;
+  const auto map = test.create_publisher<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1));
+  auto m = std::make_unique<nav_msgs::msg::OccupancyGrid>();
+  stamp(m->header(), clock_->now(), "map");
+  m->info().width(3);
+  m->info().height(2);
+  m->info().resolution(0.05f);
+  m->info().origin().position().x(-1.5);
+  m->info().origin().position().y(2.0);
+  m->info().origin().orientation().w(1);
+  m->data({-1, 0, 100, 50, -1, 0});
+  map->publish(std::move(m));
+  for (WsClient* page : {&early, static_cast<WsClient*>(nullptr)}) {
+    WsClient late;
+    if (!page) {
+      open(late);  // connected after the map: gets it at once
+      page = &late;
+    }
+    std::optional<testing::WsMessage> frame;
+    ASSERT_TRUE(pump([&] { return (frame = page->read(20ms)) && frame->binary; }));
+    const std::vector<std::uint8_t> bytes(frame->data.begin(), frame->data.end());
+    const auto d = decode_frame(bytes);
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->kind, 2);
+    const json meta = json::parse(d->meta);
+    EXPECT_EQ(meta.at("width"), 3);
+    EXPECT_EQ(meta.at("height"), 2);
+    EXPECT_NEAR(meta.at("resolution").get<double>(), 0.05, 1e-7);
+    EXPECT_EQ(meta.at("origin"), json::array({-1.5, 2.0, 0.0}));
+    ASSERT_EQ(d->payload.size(), 6u);
+    EXPECT_EQ(static_cast<std::int8_t>(d->payload[0]), -1);
+    EXPECT_EQ(d->payload[2], 100);
+  }
+}
+
+TEST_F(OperatorStationTest, GoalCancelAndHeadFromTheDriverAreTheirTopics) {
+  ComponentContext& test = *test_;
+  std::vector<geometry_msgs::msg::PoseStamped> goals;
+  std::vector<bool> cancels;
+  std::vector<geometry_msgs::msg::QuaternionStamped> heads;
+  const auto goal_sub = test.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "goal_pose", Qos::reliable(10),
+      [&](std::shared_ptr<const geometry_msgs::msg::PoseStamped> m) { goals.push_back(*m); });
+  const auto cancel_sub = test.create_subscription<std_msgs::msg::Bool>(
+      "navigation/cancel", Qos::reliable(10),
+      [&](std::shared_ptr<const std_msgs::msg::Bool> m) { cancels.push_back(m->data()); });
+  const auto head_sub = test.create_subscription<geometry_msgs::msg::QuaternionStamped>(
+      "hmd/orientation", Qos::sensor_data(),
+      [&](std::shared_ptr<const geometry_msgs::msg::QuaternionStamped> m) { heads.push_back(*m); });
+  WsClient page;
+  open(page);
+  take(page);
+  page.send_text(R"({"type":"goal","x":4.0,"y":7.25,"yaw":1.5707963267948966})");
+  ASSERT_TRUE(pump([&] { return goals.size() == 1; }));
+  EXPECT_EQ(goals[0].header().frame_id(), "map");
+  EXPECT_EQ(goals[0].pose().position().x(), 4.0);
+  EXPECT_NEAR(goals[0].pose().orientation().z(), std::sqrt(0.5), 1e-12);
+  // The station's own subscription shows it back (after the empty one of the connect).
+  const auto shown = next_where(page, "goal", [](const json& g) { return !g.at("y").is_null(); });
+  ASSERT_TRUE(shown);
+  EXPECT_EQ(shown->at("y"), 7.25);
+  page.send_text(R"({"type":"cancel"})");
+  ASSERT_TRUE(pump([&] { return cancels.size() == 1; }));
+  EXPECT_TRUE(cancels[0]);
+  page.send_text(R"({"type":"head","qw":0.70710678,"qx":0,"qy":0,"qz":0.70710678,"stamp":999.9})");
+  ASSERT_TRUE(pump([&] { return heads.size() == 1; }));
+  EXPECT_EQ(heads[0].header().frame_id(), "base_link");
+  EXPECT_EQ(heads[0].header().stamp().sec(), 999);
+  EXPECT_NEAR(heads[0].header().stamp().nanosec(), 900'000'000, 1000);
+  EXPECT_NEAR(heads[0].quaternion().w(), std::sqrt(0.5), 1e-12) << "renormalized";
+}
+
+TEST_F(OperatorStationTest, TheDriversPaintedFramesGiveTheDownlinkLatency) {
+  ComponentContext& test = *test_;
+  std::vector<double> latencies;
+  const auto sub = test.create_subscription<std_msgs::msg::Float64>(
+      "headset/downlink_latency", Qos::reliable(5),
+      [&](std::shared_ptr<const std_msgs::msg::Float64> m) { latencies.push_back(m->data()); });
+  WsClient driver, watcher;
+  open(driver);
+  open(watcher);
+  take(driver);
+  for (const double latency : {0.060, 0.050, 0.070})
+    driver.send_text(R"({"type":"painted","stream":"headset/left","stamp":999.5,"paint":)" +
+                     std::to_string(999.5 + latency) + "}");
+  watcher.send_text(R"({"type":"painted","stream":"headset/left","stamp":999.5,"paint":1002})");
+  settle();
+  mavi::testing::run_for(*runtime_, *clock_, 1s);
+  ASSERT_EQ(latencies.size(), 1u);
+  EXPECT_NEAR(latencies[0], 0.060, 1e-6) << "the driver's median; the watcher's not counted";
+  mavi::testing::run_for(*runtime_, *clock_, 1s);
+  EXPECT_EQ(latencies.size(), 1u) << "no frames painted, nothing published";
+}
+
+TEST_F(OperatorStationTest, ProximityHapticsAndTheScanFromTheRobotsState) {
+  const auto urdf = robot::RobotDescription::load(MAVI_ROBOT_URDF);
+  const double half_length = urdf.footprint().half_length;
+  ComponentContext& test = *test_;
+  const auto tf_static =
+      test.create_publisher<tf2_msgs::msg::TFMessage>("tf_static", Qos::latched(1));
+  const auto scan = test.create_publisher<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data());
+  const auto pose = test.create_publisher<geometry_msgs::msg::PoseWithCovarianceStamped>(
+      "pose", Qos::reliable(10));
+  const auto wrench =
+      test.create_publisher<geometry_msgs::msg::WrenchStamped>("arm/wrench", Qos::sensor_data());
+  const auto state =
+      test.create_publisher<std_msgs::msg::String>("collision_monitor/state", Qos::latched(1));
+  WsClient page;
+  open(page);
+  // The laser 0.2 m ahead of base_link, level; one beam straight ahead at 1 m.
+  tf2_msgs::msg::TFMessage tf;
+  geometry_msgs::msg::TransformStamped t;
+  t.header().frame_id("base_link");
+  t.child_frame_id("test_laser");
+  t.transform().translation().x(0.2);
+  t.transform().rotation().w(1);
+  tf.transforms().push_back(t);
+  tf_static->publish(tf);
+  geometry_msgs::msg::PoseWithCovarianceStamped p;
+  stamp(p.header(), clock_->now(), "map");
+  p.pose().pose().position().x(2.0);
+  p.pose().pose().position().y(3.0);
+  p.pose().pose().orientation().w(1);
+  pose->publish(p);
+  sensor_msgs::msg::LaserScan s;
+  stamp(s.header(), clock_->now(), "test_laser");
+  s.angle_min(0);
+  s.angle_increment(0.01f);
+  s.range_min(0.15f);
+  s.range_max(12);
+  s.ranges({1.0f});
+  scan->publish(s);
+  std_msgs::msg::String slow;
+  slow.data("slow: lidar 0.12 m from the footprint");
+  state->publish(slow);
+  geometry_msgs::msg::WrenchStamped w;
+  w.wrench().force().z(-8);  // above contact_force_n (5 N)
+  wrench->publish(w);
+  settle();
+  mavi::testing::run_for(*runtime_, *clock_, 250ms);  // two of the 10 Hz ticks
+  std::optional<json> proximity, scan_shown;
+  std::set<std::string> cues;
+  for (const json& m : collect(page)) {
+    const std::string type = m.at("type");
+    if (type == "proximity") proximity = m;
+    if (type == "scan") scan_shown = m;
+    if (type == "haptic") cues.insert(m.at("cue").get<std::string>());
+  }
+  ASSERT_TRUE(proximity);
+  const json& sectors = proximity->at("sectors");
+  ASSERT_EQ(sectors.size(), 12u);
+  ASSERT_TRUE(sectors[0].is_number()) << *proximity;
+  EXPECT_NEAR(sectors[0].get<double>(), 1.2 - half_length, 0.006);
+  for (std::size_t i = 1; i < 12; ++i) EXPECT_TRUE(sectors[i].is_null()) << i;
+  EXPECT_EQ(proximity->at("state"), "slow: lidar 0.12 m from the footprint");
+  ASSERT_TRUE(scan_shown);
+  EXPECT_EQ(scan_shown->at("points"), json::array({3.2, 3.0})) << "in map: robot at (2, 3)";
+  EXPECT_EQ(cues, (std::set<std::string>{"contact", "slow"}));
+}
+
+TEST_F(OperatorStationTest, TheDistanceLeftAlongThePlan) {
+  ComponentContext& test = *test_;
+  const auto plan = test.create_publisher<nav_msgs::msg::Path>("plan", Qos::latched(1));
+  const auto status =
+      test.create_publisher<std_msgs::msg::String>("navigation/status", Qos::latched(1));
+  const auto pose = test.create_publisher<geometry_msgs::msg::PoseWithCovarianceStamped>(
+      "pose", Qos::reliable(10));
+  WsClient page;
+  open(page);
+  nav_msgs::msg::Path path;
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}}) {
+    geometry_msgs::msg::PoseStamped q;
+    q.pose().position().x(x);
+    q.pose().position().y(y);
+    path.poses().push_back(q);
+  }
+  plan->publish(path);
+  geometry_msgs::msg::PoseWithCovarianceStamped p;
+  p.pose().pose().position().x(1.0);
+  p.pose().pose().orientation().w(1);
+  pose->publish(p);
+  const auto shown = next(page, "plan");
+  ASSERT_TRUE(shown);
+  settle();
+  std_msgs::msg::String following;
+  following.data("following");
+  status->publish(following);
+  const auto nav =
+      next_where(page, "nav", [](const json& n) { return n.at("status") == "following"; });
+  ASSERT_TRUE(nav);
+  EXPECT_NEAR(nav->at("distance_left").get<double>(), 6.0, 1e-9);
 }
 
 }  // namespace

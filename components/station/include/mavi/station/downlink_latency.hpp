@@ -13,7 +13,7 @@ class DownlinkLatency {
   // A painted frame: `latency` s, reported at `t`.
   void add(double t, double latency) { samples_.push_back({t, latency}); }
 
-  // The median of the samples of (now − 1 s, now], which are then dropped with any older;
+  // The median of the samples of [now − 1 s, now], which are then dropped with any older;
   // nullopt when there were none.
   std::optional<double> take_median(double now);
 
