@@ -40,7 +40,9 @@ target_link_libraries(mavi_station_test_client PRIVATE Boost::headers Threads::T
 mavi_add_test(station_server_test SOURCES test/station_server_test.cpp
   LIBS mavi_station_server mavi_station_test_client)
 
-add_library(mavi_station STATIC component/operator_station_component.cpp component/page_messages.cpp)
+add_library(mavi_station STATIC component/operator_station_component.cpp
+  component/operator_station_commands.cpp component/operator_station_description.cpp
+  component/page_messages.cpp component/video_frames.cpp)
 target_compile_options(mavi_station PRIVATE ${MAVI_WARNINGS})
 target_compile_definitions(mavi_station PRIVATE
   MAVI_STATION_WEB_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/web")

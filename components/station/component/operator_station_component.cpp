@@ -1,326 +1,31 @@
-// mavi::OperatorStation — the operator's station on the client host: one web page, served here,
-// bridged to the robot's topics (the wire protocol: components/station/PROTOCOL.md; the libraries:
-// control_message.hpp, driver_lease.hpp, command_watchdog.hpp, proximity.hpp, haptic_cues.hpp,
-// downlink_latency.hpp, path_progress.hpp, scan_points.hpp; the server: station_server.hpp).
-//
-// At start it listens on address:port (127.0.0.1:8080; port 0: any free one) and logs the page's
-// URL with the access token (`token`, or 128 random bits): http://<address>:<port>/?token=<token>.
-// Every page that holds the token may watch; one at a time drives (the first to take control).
-//
-// Publishes, each on a command from the driver's page:
-//   cmd_vel/teleop (geometry_msgs/Twist)            drive, 20 Hz while held; one zero when the
-//   arm/twist (geometry_msgs/TwistStamped)          arm_twist  } stream stops for
-//                                                               } command_timeout_s, the driver's
-//                                                               } socket closes or the driver
-//                                                               changes
-//   arm/pose_goal (geometry_msgs/PoseStamped)       arm_pose, arm_named (named_poses)
-//   gripper/command, base_gripper/command (mavi_msgs/GripperCommand)
-//   hmd/orientation (geometry_msgs/QuaternionStamped)  head, the user's head in base_link
-//   goal_pose (geometry_msgs/PoseStamped, map)      goal
-//   navigation/cancel (std_msgs/Bool)               cancel
-//   estop (std_msgs/Bool, latched)                  estop: engaged by any page, released by the
-//   driver headset/downlink_latency (std_msgs/Float64)     1 Hz: the median capture-to-paint
-//   latency the
-//                                                   driver's page reports
-// Subscribes, for the pages: map, pose, scan, tf_static (the laser's mount), plan,
-// navigation/status, goal_pose, arm/status, arm/wrench, gripper/state, base_gripper/state,
-// ptru/state, range/ultrasonic_<n> and collision_monitor/state (the proximity ring, the haptic
-// cues), diagnostics, estop; and the video, headset/{left,right}/image_raw (their capture stamps
-// from headset/view_capture) and stereo/{left,right}/image_raw, each subscribed once a page first
-// watches it (a headset view is computed only while subscribed) and encoded to JPEG once per
-// picture while some page watches it, the frame shared by all of them.
-//
-// The networking runs on the server's own thread; it parses each control message there (and
-// answers `time` at once, for the clock sync), then posts the command to this component's
-// executor. Diagnostics values: rejected_messages, clients, frames_encoded, encode_ms (the mean
-// JPEG encode of the last second), frames_replaced (pictures a slow page skipped).
-#include <atomic>
+// mavi::OperatorStation: the component (what it does: operator_station_component.hpp).
+#include "operator_station_component.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
-#include <map>
-#include <memory>
-#include <set>
 
-#include "geometry_msgs/msg/PoseStamped.hpp"
-#include "geometry_msgs/msg/PoseWithCovarianceStamped.hpp"
-#include "geometry_msgs/msg/QuaternionStamped.hpp"
-#include "geometry_msgs/msg/Twist.hpp"
-#include "geometry_msgs/msg/TwistStamped.hpp"
-#include "geometry_msgs/msg/WrenchStamped.hpp"
-#include "mavi/codec/jpeg_encoder.hpp"
-#include "mavi/collision_monitor/laser_mount.hpp"
-#include "mavi/collision_monitor/obstacle_sensors.hpp"
 #include "mavi/geometry/time_conversions.hpp"
-#include "mavi/robot/robot_description.hpp"
-#include "mavi/robot/transform_tree.hpp"
-#include "mavi/runtime/component.hpp"
 #include "mavi/runtime/params_path.hpp"
 #include "mavi/runtime/registry.hpp"
 #include "mavi/runtime/stamp.hpp"
 #include "mavi/station/binary_frame.hpp"
-#include "mavi/station/command_watchdog.hpp"
-#include "mavi/station/control_message.hpp"
-#include "mavi/station/downlink_latency.hpp"
-#include "mavi/station/driver_lease.hpp"
-#include "mavi/station/haptic_cues.hpp"
-#include "mavi/station/named_poses.hpp"
-#include "mavi/station/path_progress.hpp"
 #include "mavi/station/proximity.hpp"
-#include "mavi/station/scan_points.hpp"
-#include "mavi/station/station_server.hpp"
 #include "mavi/station/token.hpp"
-#include "mavi_msgs/msg/ArmStatus.hpp"
-#include "mavi_msgs/msg/GripperCommand.hpp"
-#include "mavi_msgs/msg/GripperState.hpp"
-#include "mavi_msgs/msg/PtruState.hpp"
-#include "mavi_msgs/msg/ViewCapture.hpp"
-#include "nav_msgs/msg/OccupancyGrid.hpp"
-#include "nav_msgs/msg/Path.hpp"
 #include "page_messages.hpp"
-#include "sensor_msgs/msg/Image.hpp"
-#include "sensor_msgs/msg/LaserScan.hpp"
-#include "sensor_msgs/msg/Range.hpp"
-#include "std_msgs/msg/Bool.hpp"
-#include "std_msgs/msg/Float64.hpp"
-#include "std_msgs/msg/String.hpp"
-#include "tf2_msgs/msg/TFMessage.hpp"
 
 namespace mavi::station {
+
+using namespace ports;
+
 namespace {
-
-// Its topics, declared once: they create the endpoints and describe() lists them.
-const auto kDrive = publishes<geometry_msgs::msg::Twist>("cmd_vel/teleop", Qos::reliable(10),
-                                                         "20 Hz while the page drives",
-                                                         "drive; one zero when its stream stops");
-const auto kArmTwist = publishes<geometry_msgs::msg::TwistStamped>(
-    "arm/twist", Qos::reliable(10), "20 Hz while the page jogs",
-    "arm_twist, base_link; one zero when its stream stops");
-const auto kArmPose = publishes<geometry_msgs::msg::PoseStamped>(
-    "arm/pose_goal", Qos::reliable(10), "on command", "arm_pose, arm_named: base_link");
-const auto kGripperCommand = publishes<mavi_msgs::msg::GripperCommand>(
-    "<gripper>/command", Qos::reliable(10), "on command", "gripper and base_gripper");
-const auto kHmd = publishes<geometry_msgs::msg::QuaternionStamped>(
-    "hmd/orientation", Qos::sensor_data(), "as the page sends (60-90 Hz in XR)",
-    "head: the user's head in base_link, stamped at measurement");
-const auto kGoalOut = publishes<geometry_msgs::msg::PoseStamped>("goal_pose", Qos::reliable(10),
-                                                                 "on command", "goal: in map");
-const auto kCancel = publishes<std_msgs::msg::Bool>("navigation/cancel", Qos::reliable(10),
-                                                    "on command", "cancel: true");
-// The emergency stop. Until the robot side declares the topic once (it obeys it in
-// mavi::Locomotion, mavi::Manipulator, mavi::Ptru and mavi::Navigator), it is declared here as
-// the issue gives it: std_msgs/Bool, reliable, transient-local, depth 1.
-const auto kEstopOut = publishes<std_msgs::msg::Bool>(
-    "estop", Qos::latched(1), "on command", "latched: true from any page, false from the driver");
-const auto kDownlink = publishes<std_msgs::msg::Float64>(
-    "headset/downlink_latency", Qos::reliable(5), "1 Hz while the driver's page paints video",
-    "capture to paint, s: the median of the last second");
-
-const auto kMap = subscribes<nav_msgs::msg::OccupancyGrid>("map", Qos::latched(1), "latched",
-                                                           "drawn on the page");
-const auto kPose = subscribes<geometry_msgs::msg::PoseWithCovarianceStamped>(
-    "pose", Qos::reliable(10), "per scan processed", "base_link in map");
-const auto kScan =
-    subscribes<sensor_msgs::msg::LaserScan>("scan", Qos::sensor_data(), "10 Hz", "drawn in map");
-const auto kTfStatic = subscribes<tf2_msgs::msg::TFMessage>(
-    "tf_static", Qos::latched(10), "latched", "base_link -> the scan's frame");
-const auto kPlan =
-    subscribes<nav_msgs::msg::Path>("plan", Qos::latched(1), "per plan", "drawn; distance left");
-const auto kNavStatus =
-    subscribes<std_msgs::msg::String>("navigation/status", Qos::latched(1), "on change", "shown");
-const auto kGoalIn = subscribes<geometry_msgs::msg::PoseStamped>(
-    "goal_pose", Qos::reliable(10), "any", "every goal, from any source, drawn");
-const auto kArmStatus = subscribes<mavi_msgs::msg::ArmStatus>("arm/status", Qos::latched(1),
-                                                              "on change, 10 Hz moving", "shown");
-const auto kWrench = subscribes<geometry_msgs::msg::WrenchStamped>(
-    "arm/wrench", Qos::sensor_data(), "100 Hz", "the arrow at the tool; the contact cue");
-const auto kGripperState = subscribes<mavi_msgs::msg::GripperState>(
-    "<gripper>/state", Qos::latched(1), "on change, 10 Hz", "gripper and base_gripper; grasp cue");
-const auto kPtru = subscribes<mavi_msgs::msg::PtruState>("ptru/state", Qos::sensor_data(), "100 Hz",
-                                                         "the head's angles, shown");
-const auto kRange = subscribes<sensor_msgs::msg::Range>(
-    "range/ultrasonic_<n>", Qos::sensor_data(), "25 Hz each",
-    "the proximity ring, for each ultrasonic_<n> of the robot description");
-const auto kCollisionState = subscribes<std_msgs::msg::String>(
-    "collision_monitor/state", Qos::latched(1), "on change", "shown; the slow cue");
-const auto kDiagnostics = subscribes<diagnostic_msgs::msg::DiagnosticArray>(
-    "diagnostics", Qos::reliable(10), "1 Hz per process", "the state panel");
-const auto kEstopIn = subscribes<std_msgs::msg::Bool>("estop", Qos::latched(1), "on change",
-                                                      "shown, from any source");
-const auto kViewCapture =
-    subscribes<mavi_msgs::msg::ViewCapture>("headset/view_capture", Qos::reliable(10),
-                                            "per view pair", "each headset view's capture stamp");
-const auto kVideo =
-    subscribes<sensor_msgs::msg::Image>("<stream>/image_raw", Qos::sensor_data(), "30 Hz",
-                                        "headset/{left,right}, stereo/{left,right}: rgb8")
-        .when("once a page watches that stream");
-
-// The video streams the pages may watch, in the protocol's names; each is <name>/image_raw.
-const std::vector<std::string> kStreams = {"headset/left", "headset/right", "stereo/left",
-                                           "stereo/right"};
 
 double yaw_of(double w, double x, double y, double z) {
   return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
 }
 
 }  // namespace
-
-class OperatorStationComponent : public Component {
- public:
-  static ComponentDescription describe();
-  explicit OperatorStationComponent(ComponentContext& context);
-  void on_start() override;
-  void on_stop() override;
-
- private:
-  struct Page {
-    std::set<std::size_t> streams;  // indices into kStreams
-  };
-  struct Stream {
-    std::shared_ptr<Subscription<sensor_msgs::msg::Image>> subscription;  // once first watched
-    std::uint64_t seq = 0;
-  };
-
-  // On the server's thread.
-  void parse_on_io(ClientId client, const std::string& text);
-  void refuse(ClientId client, const std::optional<std::string>& for_type,
-              const std::string& reason);
-  // On the executor.
-  void opened(ClientId client);
-  void closed(ClientId client);
-  void handle(ClientId client, const ControlCommand& command);
-  void control(ClientId client, const ControlRequest& request);
-  void watch(ClientId client, const VideoSelect& select);
-  void driver_changed();
-  void on_image(std::size_t stream, const sensor_msgs::msg::Image& m);
-  void on_map(const nav_msgs::msg::OccupancyGrid& m);
-  void on_scan(const sensor_msgs::msg::LaserScan& m);
-  void on_nav_status(const std::string& status);
-  void publish_drive(double vx, double vy, double wz);
-  void publish_arm_twist(const ArmTwist& t);
-  void publish_arm_pose(double x, double y, double z, double roll, double pitch, double yaw);
-  void deadman();
-  void tick();
-  void cue(const std::optional<HapticCue>& c);
-  void send(ClientId client, std::string text) { server_->send_text(client, std::move(text)); }
-  void broadcast(const std::string& text);
-  const std::optional<collision_monitor::PlanarLaserMount>& laser_mount(const std::string& frame);
-  double now_s() const { return to_seconds(context().now().time_since_epoch()); }
-
-  const ControlLimits limits_;
-  const std::vector<NamedPose> named_poses_;
-  ParseContext parse_context_;  // its `now` set per message, on the server's thread
-  const std::string token_;
-  std::string web_root_;
-  const robot::RobotDescription description_;
-  collision_monitor::CollisionMonitorParams footprint_;
-  collision_monitor::ObstacleSensors sensors_;
-  HapticCues haptics_;
-  CommandWatchdog drive_watchdog_, arm_watchdog_;
-  DownlinkLatency downlink_latency_;
-  DriverLease lease_;
-  std::map<ClientId, Page> pages_;
-  std::vector<Stream> streams_{kStreams.size()};
-  codec::JpegEncoder jpeg_;
-  std::vector<std::uint8_t> jpeg_out_;
-  std::map<std::int64_t, double> view_captures_;  // a view's stamp (ns) -> its capture (s)
-  std::atomic<std::uint64_t> rejected_{0};
-
-  // The newest of what the pages are shown.
-  std::shared_ptr<const std::vector<std::uint8_t>> map_frame_;
-  std::optional<Pose2D> pose_;
-  double pose_stamp_ = 0;
-  bool pose_fresh_ = false;
-  std::shared_ptr<const sensor_msgs::msg::LaserScan> scan_;
-  bool scan_fresh_ = false;
-  robot::TransformTree static_frames_;
-  std::map<std::string, std::optional<collision_monitor::PlanarLaserMount>> laser_mounts_;
-  std::vector<PathPoint> plan_;
-  std::optional<Pose2D> goal_;
-  std::string nav_status_ = "unknown";
-  std::optional<std::string> arm_text_;
-  std::map<std::string, std::string> gripper_text_;
-  std::optional<std::string> wrench_text_, ptru_text_;
-  std::string collision_state_ = "unknown";
-  std::map<std::string, diagnostic_msgs::msg::DiagnosticStatus> devices_;
-  bool estop_ = false;
-  std::uint64_t ticks_ = 0, frames_encoded_ = 0;
-  double encode_s_ = 0;
-  int encodes_ = 0;
-
-  std::shared_ptr<Publisher<geometry_msgs::msg::Twist>> drive_;
-  std::shared_ptr<Publisher<geometry_msgs::msg::TwistStamped>> arm_twist_;
-  std::shared_ptr<Publisher<geometry_msgs::msg::PoseStamped>> arm_pose_, goal_out_;
-  std::map<std::string, std::shared_ptr<Publisher<mavi_msgs::msg::GripperCommand>>> grippers_;
-  std::shared_ptr<Publisher<geometry_msgs::msg::QuaternionStamped>> hmd_;
-  std::shared_ptr<Publisher<std_msgs::msg::Bool>> cancel_, estop_out_;
-  std::shared_ptr<Publisher<std_msgs::msg::Float64>> downlink_;
-  std::vector<std::shared_ptr<void>> subscriptions_;
-  std::unique_ptr<StationServer> server_;  // last: its thread calls into everything above
-};
-
-ComponentDescription OperatorStationComponent::describe() {
-  ComponentDescription d;
-  d.summary =
-      "the operator's station: serves the web page and bridges it to the robot (video, drive, "
-      "navigate, arm, head, proximity, haptics, emergency stop)";
-  d.parameters
-      .declare("address", "127.0.0.1",
-               {.description = "where to listen (0.0.0.0: every interface; the token guards it)"})
-      .declare("port", 8080, {.description = "TCP port; 0: any free one", .min = 0, .max = 65535})
-      .declare("token", "",
-               {.description = "the access token (at least 16 characters); empty: 128 random bits"})
-      .declare("web_root", MAVI_STATION_WEB_ROOT,
-               {.description = "the page's files (relative: looked up as params files are)"})
-      .declare("named_poses", "station.yaml",
-               {.description = "a file with the arm's named poses (arm_named)"})
-      .declare("urdf_file", "mavi.urdf",
-               {.description = "robot description: the footprint and the ultrasonic mounts"})
-      .declare("max_linear_speed", 0.5,
-               {.unit = "m/s", .description = "drive: each of |vx|, |vy|", .min = 0, .max = 5})
-      .declare("max_angular_speed", 1.5,
-               {.unit = "rad/s", .description = "drive: |wz|", .min = 0, .max = 10})
-      .declare(
-          "max_arm_linear_speed", 0.2,
-          {.unit = "m/s", .description = "arm_twist: each of |vx|, |vy|, |vz|", .min = 0, .max = 2})
-      .declare("max_arm_angular_speed", 1.0,
-               {.unit = "rad/s",
-                .description = "arm_twist: each of |wx|, |wy|, |wz|",
-                .min = 0,
-                .max = 10})
-      .declare("max_gripper_force", 40.0,
-               {.unit = "N",
-                .description = "gripper: the force a page may ask for",
-                .min = 0,
-                .max = 200})
-      .declare("command_timeout_s", 0.25,
-               {.unit = "s",
-                .description = "drive and arm_twist: silence this long publishes one zero",
-                .min = 0.05,
-                .max = 5})
-      .declare("jpeg_quality", 80, {.description = "of the video", .min = 1, .max = 100})
-      .declare("contact_force_n", 5.0,
-               {.unit = "N",
-                .description = "the contact cue: the force at the tool above this",
-                .min = 0.1,
-                .max = 500});
-  d.topics = {kDrive.describe(),        kArmTwist.describe(),
-              kArmPose.describe(),      kGripperCommand.describe(),
-              kHmd.describe(),          kGoalOut.describe(),
-              kCancel.describe(),       kEstopOut.describe(),
-              kDownlink.describe(),     kMap.describe(),
-              kPose.describe(),         kScan.describe(),
-              kTfStatic.describe(),     kPlan.describe(),
-              kNavStatus.describe(),    kGoalIn.describe(),
-              kArmStatus.describe(),    kWrench.describe(),
-              kGripperState.describe(), kPtru.describe(),
-              kRange.describe(),        kCollisionState.describe(),
-              kDiagnostics.describe(),  kEstopIn.describe(),
-              kViewCapture.describe(),  kVideo.describe()};
-  return d;
-}
 
 namespace {
 
@@ -368,7 +73,7 @@ OperatorStationComponent::OperatorStationComponent(ComponentContext& context)
       haptics_(HapticParams{.contact_force_n = params().get<double>("contact_force_n")}),
       drive_watchdog_(params().get<double>("command_timeout_s")),
       arm_watchdog_(params().get<double>("command_timeout_s")),
-      jpeg_(codec::JpegEncoderOptions{.quality = params().get<int>("jpeg_quality")}) {
+      frames_(params().get<int>("jpeg_quality")) {
   parse_context_.limits = limits_;
   parse_context_.streams = kStreams;
   for (const NamedPose& p : named_poses_) parse_context_.named_poses.push_back(p.name);
@@ -477,9 +182,7 @@ OperatorStationComponent::OperatorStationComponent(ComponentContext& context)
   }));
   keep(context.create_subscription(
       kViewCapture, [this](std::shared_ptr<const mavi_msgs::msg::ViewCapture> m) {
-        view_captures_[to_ns(time_point_from_msg<Time>(m->header().stamp()))] =
-            seconds(m->capture_stamp());
-        while (view_captures_.size() > 64) view_captures_.erase(view_captures_.begin());
+        frames_.view_captured(m->header().stamp(), seconds(m->capture_stamp()));
       }));
 
   // The dead-man at 50 Hz: a zero within 20 ms of the timeout.
@@ -494,7 +197,13 @@ OperatorStationComponent::OperatorStationComponent(ComponentContext& context)
   options.thread_name = name() + "_net";
   ServerHandlers handlers;
   Executor& executor = context.executor();
-  handlers.opened = [this, &executor](ClientId c) { executor.post([this, c] { opened(c); }); };
+  handlers.opened = [this, &executor](ClientId c) {
+    // The welcome from this thread, before anything the page's own messages could make it send
+    // from here (a `time` answer): it is the first message, as the protocol has it.
+    server_->send_text(c,
+                       welcome_json({c, now_s(), parse_context_.named_poses, kStreams, limits_}));
+    executor.post([this, c] { opened(c); });
+  };
   handlers.closed = [this, &executor](ClientId c) { executor.post([this, c] { closed(c); }); };
   handlers.text = [this](ClientId c, std::string text) { parse_on_io(c, text); };
   handlers.refused = [this](ClientId c, std::string reason) { refuse(c, std::nullopt, reason); };
@@ -551,7 +260,6 @@ void OperatorStationComponent::broadcast(const std::string& text) {
 void OperatorStationComponent::opened(ClientId client) {
   pages_[client] = Page{};
   lease_.connect(client);
-  send(client, welcome_json({client, now_s(), parse_context_.named_poses, kStreams, limits_}));
   for (const auto& [id, page] : pages_)
     send(id, control_json(lease_.driver(), id, lease_.clients()));
   send(client, estop_json(estop_));
@@ -577,104 +285,6 @@ void OperatorStationComponent::closed(ClientId client) {
       str("page ", client, " gone", drove ? " (it drove)" : "", " (", pages_.size(), " now)"));
 }
 
-void OperatorStationComponent::driver_changed() {
-  // Whoever drove has no say any more: what its streams were doing stops now.
-  if (drive_watchdog_.cut()) publish_drive(0, 0, 0);
-  if (arm_watchdog_.cut()) publish_arm_twist({0, 0, 0, 0, 0, 0});
-}
-
-void OperatorStationComponent::handle(ClientId client, const ControlCommand& command) {
-  if (!pages_.count(client)) return;  // gone meanwhile
-  if (needs_driver(command) && !lease_.drives(client)) {
-    refuse(client, std::string(type_name(command)), lease_.who_drives(client));
-    return;
-  }
-  const double now = now_s();
-  std::visit(
-      [&](const auto& c) {
-        using T = std::decay_t<decltype(c)>;
-        if constexpr (std::is_same_v<T, TimeSync>) {
-          send(client, time_json(c.t0, now));
-        } else if constexpr (std::is_same_v<T, VideoSelect>) {
-          watch(client, c);
-        } else if constexpr (std::is_same_v<T, Painted>) {
-          if (lease_.drives(client)) downlink_latency_.add(now, c.paint - c.stamp);
-        } else if constexpr (std::is_same_v<T, Drive>) {
-          drive_watchdog_.command(now, c.vx != 0 || c.vy != 0 || c.wz != 0);
-          publish_drive(c.vx, c.vy, c.wz);
-        } else if constexpr (std::is_same_v<T, ArmTwist>) {
-          arm_watchdog_.command(
-              now, c.vx != 0 || c.vy != 0 || c.vz != 0 || c.wx != 0 || c.wy != 0 || c.wz != 0);
-          publish_arm_twist(c);
-        } else if constexpr (std::is_same_v<T, ArmPoseGoal>) {
-          publish_arm_pose(c.x, c.y, c.z, c.roll, c.pitch, c.yaw);
-        } else if constexpr (std::is_same_v<T, ArmNamed>) {
-          for (const NamedPose& p : named_poses_)
-            if (p.name == c.name) publish_arm_pose(p.x, p.y, p.z, p.roll, p.pitch, p.yaw);
-        } else if constexpr (std::is_same_v<T, GripperAction>) {
-          auto m = std::make_unique<mavi_msgs::msg::GripperCommand>();
-          stamp(m->header(), context().now(), "");
-          m->action(c.close ? mavi_msgs::msg::GripperCommand_Constants::CLOSE
-                            : mavi_msgs::msg::GripperCommand_Constants::OPEN);
-          m->max_force(c.force);
-          grippers_.at(c.gripper)->publish(std::move(m));
-        } else if constexpr (std::is_same_v<T, HeadOrientation>) {
-          auto m = std::make_unique<geometry_msgs::msg::QuaternionStamped>();
-          m->header().stamp(time_msg_from_seconds(c.stamp));
-          m->header().frame_id("base_link");
-          m->quaternion().w(c.qw);
-          m->quaternion().x(c.qx);
-          m->quaternion().y(c.qy);
-          m->quaternion().z(c.qz);
-          hmd_->publish(std::move(m));
-        } else if constexpr (std::is_same_v<T, NavGoal>) {
-          auto m = std::make_unique<geometry_msgs::msg::PoseStamped>();
-          stamp(m->header(), context().now(), "map");
-          m->pose().position().x(c.x);
-          m->pose().position().y(c.y);
-          m->pose().orientation().w(std::cos(c.yaw / 2));
-          m->pose().orientation().z(std::sin(c.yaw / 2));
-          goal_out_->publish(std::move(m));
-        } else if constexpr (std::is_same_v<T, NavCancel>) {
-          auto m = std::make_unique<std_msgs::msg::Bool>();
-          m->data(true);
-          cancel_->publish(std::move(m));
-        } else if constexpr (std::is_same_v<T, Estop>) {
-          auto m = std::make_unique<std_msgs::msg::Bool>();
-          m->data(c.engaged);
-          estop_out_->publish(std::move(m));
-          if (c.engaged) log().warn(str("emergency stop engaged by page ", client));
-        } else if constexpr (std::is_same_v<T, ControlRequest>) {
-          control(client, c);
-        }
-      },
-      command);
-}
-
-void OperatorStationComponent::control(ClientId client, const ControlRequest& request) {
-  DriverLease::Outcome o;
-  switch (request.action) {
-    case ControlRequest::Action::kTake:
-      o = lease_.take(client);
-      break;
-    case ControlRequest::Action::kRelease:
-      o = lease_.release(client);
-      break;
-    case ControlRequest::Action::kHandOver:
-      o = lease_.hand_over(client, request.to);
-      break;
-  }
-  if (!o.ok) {
-    refuse(client, std::string("control"), o.reason);
-    return;
-  }
-  if (!o.changed) return;
-  driver_changed();
-  for (const auto& [id, page] : pages_)
-    send(id, control_json(lease_.driver(), id, lease_.clients()));
-  log().info(lease_.driver() ? str("page ", *lease_.driver(), " drives") : str("nobody drives"));
-}
-
 void OperatorStationComponent::watch(ClientId client, const VideoSelect& select) {
   Page& page = pages_.at(client);
   page.streams.clear();
@@ -682,8 +292,8 @@ void OperatorStationComponent::watch(ClientId client, const VideoSelect& select)
     const std::size_t i = static_cast<std::size_t>(
         std::find(kStreams.begin(), kStreams.end(), name) - kStreams.begin());
     page.streams.insert(i);
-    if (!streams_[i].subscription)
-      streams_[i].subscription = context().create_subscription(
+    if (!video_[i])
+      video_[i] = context().create_subscription(
           kVideo, [this, i](std::shared_ptr<const sensor_msgs::msg::Image> m) { on_image(i, *m); },
           name);
   }
@@ -694,32 +304,13 @@ void OperatorStationComponent::on_image(std::size_t stream, const sensor_msgs::m
   for (const auto& [id, page] : pages_)
     if (page.streams.count(stream)) watching.push_back(id);
   if (watching.empty()) return;  // nobody watches: no encode
-  if (m.encoding() != "rgb8" || m.data().size() != std::size_t{m.width()} * m.height() * 3 ||
-      m.step() != m.width() * 3)
-    return;
-  // A headset view's capture: from headset/view_capture, by the view's stamp; a raw camera's is
-  // its own stamp.
-  double capture = seconds(m.header().stamp());
-  if (stream < 2) {
-    const auto it = view_captures_.find(to_ns(time_point_from_msg<Time>(m.header().stamp())));
-    if (it != view_captures_.end()) capture = it->second;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const codec::JpegResult r = jpeg_.encode(std::span(m.data()), static_cast<int>(m.width()),
-                                           static_cast<int>(m.height()), jpeg_out_);
-  encode_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ++encodes_;
-  if (!r) {
-    log().warn("a picture that does not encode: " + r.message);
-    return;
-  }
-  ++frames_encoded_;
   const std::string& name = kStreams[stream];
-  auto frame = std::make_shared<const std::vector<std::uint8_t>>(
-      encode_frame(FrameKind::kVideo,
-                   video_meta_json(name, capture, ++streams_[stream].seq,
-                                   static_cast<int>(m.width()), static_cast<int>(m.height())),
-                   jpeg_out_));
+  std::string why;
+  const auto frame = frames_.frame(name, name.starts_with("headset/"), m, why);
+  if (!frame) {
+    if (warned_.insert(why).second) log().warn(why + " (said once)");
+    return;
+  }
   for (const ClientId id : watching) server_->send_frame(id, name, frame);
 }
 
@@ -766,47 +357,6 @@ void OperatorStationComponent::on_nav_status(const std::string& status) {
   broadcast(nav_json(status, pose_ ? distance_left(plan_, pose_->x, pose_->y) : std::nullopt));
 }
 
-void OperatorStationComponent::publish_drive(double vx, double vy, double wz) {
-  auto m = std::make_unique<geometry_msgs::msg::Twist>();
-  m->linear().x(vx);
-  m->linear().y(vy);
-  m->angular().z(wz);
-  drive_->publish(std::move(m));
-}
-
-void OperatorStationComponent::publish_arm_twist(const ArmTwist& t) {
-  auto m = std::make_unique<geometry_msgs::msg::TwistStamped>();
-  stamp(m->header(), context().now(), "base_link");
-  m->twist().linear().x(t.vx);
-  m->twist().linear().y(t.vy);
-  m->twist().linear().z(t.vz);
-  m->twist().angular().x(t.wx);
-  m->twist().angular().y(t.wy);
-  m->twist().angular().z(t.wz);
-  arm_twist_->publish(std::move(m));
-}
-
-void OperatorStationComponent::publish_arm_pose(double x, double y, double z, double roll,
-                                                double pitch, double yaw) {
-  auto m = std::make_unique<geometry_msgs::msg::PoseStamped>();
-  stamp(m->header(), context().now(), "base_link");
-  m->pose().position().x(x);
-  m->pose().position().y(y);
-  m->pose().position().z(z);
-  const Quaternion q = tool_orientation(roll, pitch, yaw);
-  m->pose().orientation().w(q.w);
-  m->pose().orientation().x(q.x);
-  m->pose().orientation().y(q.y);
-  m->pose().orientation().z(q.z);
-  arm_pose_->publish(std::move(m));
-}
-
-void OperatorStationComponent::deadman() {
-  const double now = now_s();
-  if (drive_watchdog_.expired(now)) publish_drive(0, 0, 0);
-  if (arm_watchdog_.expired(now)) publish_arm_twist({0, 0, 0, 0, 0, 0});
-}
-
 void OperatorStationComponent::cue(const std::optional<HapticCue>& c) {
   if (c) broadcast(haptic_json(*c));
 }
@@ -851,11 +401,10 @@ void OperatorStationComponent::tick() {
       context().diagnostics().set_value("downlink_latency_s", *latency);
     }
     const ServerStats s = server_->stats();
-    context().diagnostics().set_value("frames_encoded", static_cast<double>(frames_encoded_));
+    context().diagnostics().set_value("frames_encoded", static_cast<double>(frames_.encoded()));
     context().diagnostics().set_value("frames_replaced", static_cast<double>(s.frames_replaced));
-    if (encodes_ > 0) context().diagnostics().set_value("encode_ms", 1000 * encode_s_ / encodes_);
-    encode_s_ = 0;
-    encodes_ = 0;
+    if (const auto ms = frames_.take_mean_encode_ms())
+      context().diagnostics().set_value("encode_ms", *ms);
   }
 }
 

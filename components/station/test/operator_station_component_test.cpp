@@ -166,6 +166,31 @@ TEST_F(OperatorStationTest, CreatesWhatItDeclares) {
   EXPECT_EQ(mavi::testing::endpoint_mismatches_of(*runtime_, "station"), "");
 }
 
+TEST_F(OperatorStationTest, TheFirstMessageIsTheWelcomeThenTheControlState) {
+  WsClient page;
+  ASSERT_EQ(page.connect(port_, "/ws?token=" + kToken), 101);
+  page.send_text(R"({"type":"time","t0":1})");  // answered on the network thread: still second
+  std::optional<testing::WsMessage> first;
+  ASSERT_TRUE(pump([&] { return (first = page.read(20ms)).has_value(); }));
+  const json welcome = json::parse(first->data);
+  EXPECT_EQ(welcome.at("type"), "welcome");
+  EXPECT_EQ(welcome.at("client"), 1);
+  EXPECT_DOUBLE_EQ(welcome.at("now").get<double>(), 1000.0);
+  EXPECT_EQ(welcome.at("streams"),
+            json::array({"headset/left", "headset/right", "stereo/left", "stereo/right"}));
+  EXPECT_EQ(welcome.at("named_poses").at(0), "ready");
+  EXPECT_EQ(welcome.at("limits").at("max_linear_speed"), 0.5);
+  EXPECT_EQ(welcome.at("limits").size(), 5u);
+  const auto control = next(page, "control");
+  ASSERT_TRUE(control);
+  EXPECT_TRUE(control->at("driver").is_null());
+  EXPECT_EQ(control->at("you"), 1);
+  EXPECT_EQ(control->at("clients"), json::array({1}));
+  const auto estop = next(page, "estop");
+  ASSERT_TRUE(estop);
+  EXPECT_EQ(estop->at("engaged"), false);
+}
+
 TEST_F(OperatorStationTest, DriveReachesCmdVelTeleop) {
   WsClient page;
   open(page);
