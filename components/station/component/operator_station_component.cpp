@@ -25,10 +25,6 @@ double yaw_of(double w, double x, double y, double z) {
   return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
 }
 
-}  // namespace
-
-namespace {
-
 std::string station_token(const std::string& configured) {
   if (configured.empty()) return generate_token();
   if (configured.size() < 16)

@@ -365,6 +365,11 @@ StationServer::StationServer(ServerOptions options, ServerHandlers handlers)
     : impl_(std::make_unique<Impl>(std::move(options), std::move(handlers))) {
   if (impl_->options.token.empty())
     throw std::invalid_argument("the station's server needs a token");
+  beast::error_code ec;
+  asio::ip::make_address(impl_->options.address, ec);
+  if (ec)
+    throw std::invalid_argument("address '" + impl_->options.address +
+                                "' is no IP address (127.0.0.1, 0.0.0.0, ::1, ...)");
 }
 
 StationServer::~StationServer() { stop(); }
@@ -372,8 +377,7 @@ StationServer::~StationServer() { stop(); }
 void StationServer::start() {
   if (impl_->running) return;
   beast::error_code ec;
-  const auto address = asio::ip::make_address(impl_->options.address, ec);
-  if (ec) throw std::runtime_error("address '" + impl_->options.address + "' is no IP address");
+  const auto address = asio::ip::make_address(impl_->options.address);  // checked when built
   const tcp::endpoint endpoint(address, impl_->options.port);
   tcp::acceptor acceptor(impl_->ioc);
   acceptor.open(endpoint.protocol(), ec);

@@ -585,5 +585,29 @@ TEST_F(OperatorStationTest, TheDistanceLeftAlongThePlan) {
   EXPECT_NEAR(nav->at("distance_left").get<double>(), 6.0, 1e-9);
 }
 
+TEST(OperatorStation, BadParametersAreAClearErrorBeforeAnythingListens) {
+  const auto build = [](std::map<std::string, ParameterValue> values) {
+    const auto runtime = mavi::testing::in_process_runtime();
+    values["port"] = std::int64_t{0};
+    mavi::testing::add_component(*runtime, "mavi::OperatorStation", "station", values);
+  };
+  const auto message = [&](std::map<std::string, ParameterValue> values) -> std::string {
+    try {
+      build(values);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message({{"token", std::string("short")}}).find("at least 16"), std::string::npos);
+  EXPECT_NE(message({{"token", std::string("with spaces in it, 1234")}}).find("letters, digits"),
+            std::string::npos);
+  EXPECT_NE(message({{"named_poses", std::string("no_such_file.yaml")}}).find("named_poses"),
+            std::string::npos);
+  EXPECT_NE(message({{"address", std::string("not-an-address")}}).find("no IP address"),
+            std::string::npos);
+  EXPECT_EQ(message({}), "") << "its defaults build";
+}
+
 }  // namespace
 }  // namespace mavi::station

@@ -242,8 +242,7 @@ TEST(StationServer, AnAddressInUseIsAClearError) {
         << e.what();
   }
   o.address = "not-an-address";
-  StationServer third(o, {});
-  EXPECT_THROW(third.start(), std::runtime_error);
+  EXPECT_THROW(StationServer(o, {}), std::invalid_argument) << "refused when built";
 }
 
 }  // namespace
