@@ -12,6 +12,7 @@
 #include "geometry_msgs/msg/Twist.hpp"
 #include "geometry_msgs/msg/TwistStamped.hpp"
 #include "geometry_msgs/msg/WrenchStamped.hpp"
+#include "mavi/runtime/emergency_stop.hpp"
 #include "mavi/runtime/port.hpp"
 #include "mavi_msgs/msg/ArmStatus.hpp"
 #include "mavi_msgs/msg/GripperCommand.hpp"
@@ -49,8 +50,8 @@ inline const auto kCancel = publishes<std_msgs::msg::Bool>("navigation/cancel", 
 // The emergency stop. Until the robot side declares the topic once (it obeys it in
 // mavi::Locomotion, mavi::Manipulator, mavi::Ptru and mavi::Navigator), it is declared here as
 // the issue gives it: std_msgs/Bool, reliable, transient-local, depth 1.
-inline const auto kEstopOut = publishes<std_msgs::msg::Bool>(
-    "estop", Qos::latched(1), "on command", "latched: true from any page, false from the driver");
+inline const auto kEstopOut =
+    commands_emergency_stop("latched: true from any page, false from the driver");
 inline const auto kDownlink = publishes<std_msgs::msg::Float64>(
     "headset/downlink_latency", Qos::reliable(5), "1 Hz while the driver's page paints video",
     "capture to paint, s: the median of the last second");
@@ -84,8 +85,7 @@ inline const auto kCollisionState = subscribes<std_msgs::msg::String>(
     "collision_monitor/state", Qos::latched(1), "on change", "shown; the slow cue");
 inline const auto kDiagnostics = subscribes<diagnostic_msgs::msg::DiagnosticArray>(
     "diagnostics", Qos::reliable(10), "1 Hz per process", "the state panel");
-inline const auto kEstopIn = subscribes<std_msgs::msg::Bool>("estop", Qos::latched(1), "on change",
-                                                             "shown, from any source");
+inline const auto kEstopIn = obeys_emergency_stop("shown, from any source");
 inline const auto kViewCapture =
     subscribes<mavi_msgs::msg::ViewCapture>("headset/view_capture", Qos::reliable(10),
                                             "per view pair", "each headset view's capture stamp");
