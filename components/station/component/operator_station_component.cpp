@@ -194,11 +194,10 @@ OperatorStationComponent::OperatorStationComponent(ComponentContext& context)
   ServerHandlers handlers;
   Executor& executor = context.executor();
   handlers.opened = [this, &executor](ClientId c) {
-    // The welcome from this thread, before anything the page's own messages could make it send
-    // from here (a `time` answer): it is the first message, as the protocol has it.
-    server_->send_text(c,
-                       welcome_json({c, now_s(), parse_context_.named_poses, kStreams, limits_}));
+    // The welcome is the first message, as the protocol has it: queued by the server before
+    // anything sent from here or from the executor.
     executor.post([this, c] { opened(c); });
+    return welcome_json({c, now_s(), parse_context_.named_poses, kStreams, limits_});
   };
   handlers.closed = [this, &executor](ClientId c) { executor.post([this, c] { closed(c); }); };
   handlers.text = [this](ClientId c, std::string text) { parse_on_io(c, text); };

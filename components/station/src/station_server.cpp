@@ -106,7 +106,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return;
       self->id_ = self->server_.add(self);
-      if (self->server_.handlers.opened) self->server_.handlers.opened(self->id_);
+      if (self->server_.handlers.opened) {
+        std::string first = self->server_.handlers.opened(self->id_);
+        if (!first.empty()) self->queue_text(std::move(first));
+      }
       self->read();
     });
   }

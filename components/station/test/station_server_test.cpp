@@ -58,7 +58,10 @@ class StationServerTest : public ::testing::Test {
     o.web_root = dir_ / "web";
     o.max_text_bytes = 64 * 1024;
     ServerHandlers h;
-    h.opened = [this](ClientId c) { record([&] { seen_.opened.push_back(c); }); };
+    h.opened = [this](ClientId c) {
+      record([&] { seen_.opened.push_back(c); });
+      return std::string();
+    };
     h.closed = [this](ClientId c) { record([&] { seen_.closed.push_back(c); }); };
     h.text = [this](ClientId c, std::string t) {
       record([&] { seen_.texts.push_back(t); });

@@ -35,7 +35,11 @@ struct ServerOptions {
 
 // Called on the io thread. A handler left empty is not called.
 struct ServerHandlers {
-  std::function<void(ClientId)> opened;                // a page is connected (after the upgrade)
+  // A page is connected (after the upgrade); what it returns, unless empty, is its first message.
+  // Why returned and not sent: a send_text() from within a handler of the io thread can be
+  // overtaken by one posted from another thread meanwhile (Asio queues a handler's own posts
+  // privately until it returns), and the first message must be first.
+  std::function<std::string(ClientId)> opened;
   std::function<void(ClientId, std::string)> text;     // a whole text frame, within the limit
   std::function<void(ClientId, std::string)> refused;  // a frame refused unread: why
   std::function<void(ClientId)> closed;                // the page is gone
