@@ -51,4 +51,10 @@ hosts:
         components:
           - type: mavi::HeadsetView
             name: headset
-            parameters: {compressed: true}
+            parameters: {compressed: true, publish_downlink_latency: false}   # the station measures it at the page
+          # The operator's station: open the URL it prints on the client host's browser. It listens
+          # on 127.0.0.1 only; to reach it from another machine set `address` (and keep the token
+          # secret: anyone with the URL drives). Its raw-camera streams show nothing here: the
+          # camera sends only JPEG to the client; the headset views are what the operator sees.
+          - type: mavi::OperatorStation
+            name: station
