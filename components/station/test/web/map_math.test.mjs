@@ -61,3 +61,19 @@ test('a heading arrow points up the screen for yaw 90°', () => {
   const [x0, y0, x1, y1] = m.headingArrow(v, 0, 0, Math.PI / 2, 10);
   near(x1 - x0, 0); near(y1 - y0, -10);
 });
+
+test('the grid picture lands where its cells are, for a rotated origin too', () => {
+  for (const yaw of [0, 0.7, -2.0]) {
+    const map = { width: 8, height: 6, resolution: 0.25, origin: [1.5, -2, yaw] };
+    const v = new m.MapView(300, 200);
+    v.cx = 1; v.cy = -1; v.scale = 30;
+    const [a, b, c, d, e, f] = m.gridImageTransform(v, map);
+    for (const [col, row] of [[0, 0], [8, 6], [3, 2]]) {
+      // grid corner (col, row) is picture pixel (col, height - row)
+      const i = col, j = map.height - row;
+      const want = v.mapToPixel(...m.gridCornerToMap(map, col, row));
+      near(a * i + c * j + e, want[0], 1e-9);
+      near(b * i + d * j + f, want[1], 1e-9);
+    }
+  }
+});

@@ -103,3 +103,20 @@ export function headingArrow(view, x, y, yaw, lengthPx) {
   const [px, py] = view.mapToPixel(x, y);
   return [px, py, px + Math.cos(yaw) * lengthPx, py - Math.sin(yaw) * lengthPx];
 }
+
+// The canvas transform (for ctx.setTransform(a, b, c, d, e, f): x' = a i + c j + e,
+// y' = b i + d j + f) that draws the grid's picture (mapToRgba: column i, row j from the top) in
+// place. Picture pixel (i, j) has its top-left corner at grid corner (i, height - j), which is in
+// map o + res R(yaw) (i, height - j); the view then maps (x, y) to (W/2 + (x - cx) s,
+// H/2 - (y - cy) s). Composed, with c = cos yaw, n = sin yaw, k = s res:
+//   x' = k c i + k n j + W/2 + s (ox - cx) - k n height
+//   y' = -k n i + k c j + H/2 - s (oy - cy) - k c height
+export function gridImageTransform(view, map) {
+  const [ox, oy, yaw] = map.origin;
+  const c = Math.cos(yaw), n = Math.sin(yaw), s = view.scale, k = s * map.resolution;
+  return [
+    k * c, -k * n, k * n, k * c,
+    view.width / 2 + s * (ox - view.cx) - k * n * map.height,
+    view.height / 2 - s * (oy - view.cy) - k * c * map.height,
+  ];
+}
