@@ -1,5 +1,8 @@
 # Cross-component and multi-process tests, and the benchmarks.
 
+# The operator station in a browser, and its probe (before the tools' list below gathers them).
+add_subdirectory(browser)
+
 add_executable(mavi_bench_transport
   bench/bench_transport_main.cpp bench/bench_common.cpp bench/runtime_pair.cpp bench/raw_dds_pair.cpp)
 target_compile_options(mavi_bench_transport PRIVATE ${MAVI_WARNINGS})
@@ -114,7 +117,7 @@ mavi_add_test(describe_test SOURCES describe_test.cpp LIBS ${_mavi_bringup_libs}
 set(MAVI_TOOLS mavi_bringup mavi_drive mavi_arm mavi_goal mavi_head mavi_sim_bus mavi_slam_offline
   mavi_plan_offline mavi_bench_planner mavi_head_eval mavi_bench_transport mavi_bench_timer
   mavi_bench_dcm mavi_bench_render mavi_bench_kinematics mavi_bench_dcm_decoder mavi_bench_jpeg
-  mavi_bench_reprojection)
+  mavi_bench_reprojection mavi_station_probe)
 
 # mavi_command_line_test(<tool> <case> <exit code> <regex> [ARGS "..."] [ENV VAR=value ...])
 function(mavi_command_line_test tool case code match)
