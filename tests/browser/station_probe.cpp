@@ -4,8 +4,8 @@
 // object per line on stdout, each with `topic`, `t` (the wall clock when it arrived, s since the
 // epoch: the station's and the page's clock, for latencies) and the message's fields:
 //   sim/ground_truth    x y yaw (map), vx vy wz (base_link)       at most --truth-rate per second
-//   sim/arm_joints      q (the arm's six joints), tool {x y z} (base_link, by forward kinematics
-//                       of params/arm.yaml), at most --truth-rate per second
+//   sim/arm_joints      q (the arm's six joints), tool {x y z qw qx qy qz} (base_link, by forward
+//                       kinematics of params/arm.yaml), at most --truth-rate per second
 //   ptru/state          pan tilt roll, requested and actual {w x y z}, view_error
 //   arm/status          state goal goal_id progress result reason
 //   gripper/state, base_gripper/state   state width force grasped object_width
@@ -201,7 +201,9 @@ int main(int argc, char** argv) {
                                orientation);
         std::ostringstream t;
         t.precision(9);
-        t << "{\"x\":" << tool[0] << ",\"y\":" << tool[1] << ",\"z\":" << tool[2] << '}';
+        t << "{\"x\":" << tool[0] << ",\"y\":" << tool[1] << ",\"z\":" << tool[2]
+          << ",\"qw\":" << orientation.w() << ",\"qx\":" << orientation.x()
+          << ",\"qy\":" << orientation.y() << ",\"qz\":" << orientation.z() << '}';
         Line("sim/arm_joints").raw("q", joints.str()).raw("tool", t.str()).print();
       });
   auto ptru = ctx.create_subscription<mavi_msgs::msg::PtruState>(
