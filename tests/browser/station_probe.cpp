@@ -12,10 +12,11 @@
 //   cmd_vel/teleop      vx vy wz (each message)
 //   estop               engaged
 //   hmd/orientation     w x y z, stamp
-// Prints {"topic":"ready"} once its readers exist. Runs until stdin closes, SIGINT/SIGTERM, or
-// --seconds have passed.
+// Prints {"topic":"ready"} once its readers exist. Runs until SIGINT/SIGTERM, --seconds, or (when
+// stdin is a pipe) stdin closes.
 #include <poll.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -274,10 +275,15 @@ int main(int argc, char** argv) {
   Line("ready").print();
 
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  // When stdin is a pipe (the test's), its closing (the test ended, or died) ends the probe: no
+  // orphan left behind. Any other stdin (a terminal, /dev/null) is not watched.
+  struct stat in_stat {};
+  const bool watch_stdin = fstat(0, &in_stat) == 0 && S_ISFIFO(in_stat.st_mode);
   while (!g_stop && (seconds <= 0 || std::chrono::steady_clock::now() < until)) {
-    // stdin closing (the test ended, or died) ends the probe: no orphan left behind.
     pollfd in{.fd = 0, .events = POLLIN, .revents = 0};
-    if (poll(&in, 1, 100) > 0) {
+    if (!watch_stdin) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    } else if (poll(&in, 1, 100) > 0) {
       char buffer[256];
       if (read(0, buffer, sizeof buffer) <= 0) break;
     }
