@@ -120,7 +120,13 @@ export async function startRobot(name, { cameraWidth = 320, cameraHeight = 240, 
   });
   const logPath = join(ARTIFACTS, `${name}.bringup.log`);
   const log = createWriteStream(logPath);
-  const bringup = spawn(env('MAVI_BRINGUP'), [launch, '--domain', domain], { stdio: ['ignore', 'pipe', 'pipe'] });
+  // Through a shell that holds the test's pipe on its stdin: when the test ends, or dies (a ctest
+  // timeout kills node), the pipe closes and the shell stops the bringup (SIGINT, then SIGKILL
+  // after 15 s), so no real-time robot outlives its test.
+  const guard = 'b="$1"; shift; "$b" "$@" & c=$!; read _; kill -INT $c 2>/dev/null; ' +
+    '( sleep 15; kill -KILL $c 2>/dev/null ) & k=$!; wait $c; s=$?; kill $k 2>/dev/null; exit $s';
+  const bringup = spawn('/bin/sh', ['-c', guard, 'guard', env('MAVI_BRINGUP'), launch, '--domain', domain],
+    { stdio: ['pipe', 'pipe', 'pipe'] });
   bringup.stdout.pipe(log);
   bringup.stderr.pipe(log);
   const probeChild = spawn(env('MAVI_PROBE'), ['--domain', domain, '--truth-rate', '100'], { stdio: ['pipe', 'pipe', 'pipe'] });
@@ -137,10 +143,8 @@ export async function startRobot(name, { cameraWidth = 320, cameraHeight = 240, 
     async stop() {
       probeChild.stdin.end();
       const gone = (child) => new Promise((r) => (child.exitCode !== null || child.signalCode !== null ? r() : child.on('exit', r)));
-      if (exited === null) bringup.kill('SIGINT');
-      const timer = setTimeout(() => bringup.kill('SIGKILL'), 15000);
+      bringup.stdin.end();
       await Promise.all([gone(bringup), gone(probeChild)]);
-      clearTimeout(timer);
       rmSync(dir, { recursive: true, force: true });
     },
   };

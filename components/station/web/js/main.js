@@ -89,9 +89,13 @@ head.onChange((q, source) => {
 $('#map-fit').addEventListener('click', () => mapPanel.fit());
 $('#nav-cancel').addEventListener('click', () => sendAsDriver({ type: 'cancel' }));
 socket.on('nav', (m) => {
+  window.mavi.nav = m;
   $('#nav-status').textContent = m.status || '—';
   $('#nav-left').textContent = Number.isFinite(m.distance_left) ? `${m.distance_left.toFixed(2)} m left` : '';
 });
 
 // For the browser tests and for a look from the console: the page's state, read-only use.
-window.mavi = { socket, clock, video, head, drive, map: mapPanel, arm, haptics, estop, control, xr, errors };
+window.mavi = { socket, clock, video, head, drive, map: mapPanel, arm, haptics, estop, control, xr, errors, diagnostics: null, nav: null };
+socket.on('diagnostics', (m) => {
+  window.mavi.diagnostics = m;
+});
