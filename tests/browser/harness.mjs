@@ -137,7 +137,7 @@ export async function startRobot(name, { cameraWidth = 320, cameraHeight = 240, 
     exited = { code, signal };
   });
   const robot = {
-    dir, port, domain, probe, logPath,
+    dir, port, domain, probe, logPath, pid: bringup.pid,
     base: `http://127.0.0.1:${port}`,
     url: `http://127.0.0.1:${port}/?token=${TOKEN}`,
     async stop() {
