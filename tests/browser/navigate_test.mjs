@@ -28,6 +28,13 @@ async function clientPoint(page, x, y) {
 test('a goal pressed and dragged on the map is reached within 0.15 m of the truth', async () => {
   const page = await h.openPage(browser, robot);
   await page.waitForFunction(() => window.mavi.map.map !== null && window.mavi.map.pose !== null, null, { timeout: 30000 });
+  // Standing still, the lidar's beams fan out along the corridor with unseen cells between them,
+  // and the planner plans only through seen space (README, Navigation): drive a little first.
+  await page.click('h1');
+  await page.keyboard.down('KeyW');
+  await h.sleep(2);
+  await page.keyboard.up('KeyW');
+  await h.sleep(1.5);
   // Zoom in on the corridor so that a pixel is a couple of centimetres.
   await page.evaluate(() => {
     const v = window.mavi.map.view;
