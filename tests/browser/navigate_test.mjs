@@ -57,7 +57,7 @@ test('a goal pressed and dragged on the map is reached within 0.15 m of the trut
   console.log(`goal from the drag: ${JSON.stringify(sent)}`);
   assert.ok(Math.hypot(sent.x - goal.x, sent.y - goal.y) < 0.05, 'the press is the position');
   assert.ok(Math.abs(sent.yaw - goal.yaw) < 0.05, 'the drag is the heading');
-  await page.waitForFunction(() => window.mavi.nav && /reached|failed|aborted/.test(window.mavi.nav.status), null, { timeout: 90000 });
+  await page.waitForFunction(() => window.mavi.nav && /reached|failed|aborted|cancelled/.test(window.mavi.nav.status), null, { timeout: 90000 });
   const status = await page.evaluate(() => window.mavi.nav.status);
   const at = robot.probe.latest('sim/ground_truth');
   const off = Math.hypot(at.x - sent.x, at.y - sent.y);

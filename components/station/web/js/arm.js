@@ -14,7 +14,7 @@ export class ArmPanel {
     this.el = {
       form: $('#arm-form'), named: $('#arm-named'), jog: $('#arm-jog'), state: $('#arm-state'),
       progress: $('#arm-progress'), result: $('#arm-result'), wrench: $('#arm-wrench'),
-      wrenchText: $('#arm-wrench-text'), stop: $('#arm-stop'),
+      wrenchText: $('#arm-wrench-text'),
     };
     this.el.form.addEventListener('submit', (e) => {
       e.preventDefault();
