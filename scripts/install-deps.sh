@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev
   liburdfdom-dev libcli11-dev
+  libboost-dev nlohmann-json3-dev
   chromium nodejs  # the browser tests (tests/browser): Debian's Chromium, driven by playwright-core on node
 )
 
