@@ -1,7 +1,7 @@
 // Browser tests 2, 7 and 8 (issue 19): drive and stop (release, and closing the tab), one driver at
 // a time, and malformed messages rejected without motion. One robot start; the base starts at
 // map (1.0, 7.25), facing +x along the flat's corridor.
-import { after, before, test } from 'node:test';
+import { after, afterEach, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as h from './harness.mjs';
 
@@ -10,6 +10,7 @@ before(async () => {
   robot = await h.startRobot('drive');
   browser = await h.launchBrowser();
 });
+afterEach(() => h.closePages());
 after(async () => {
   await browser?.close();
   await robot?.stop();

@@ -1,6 +1,6 @@
 // Browser test 6 (issue 19): the emergency stop (Space, or the button on any page) stops the base
 // and the arm within 0.2 s; they stay stopped until the driver releases it.
-import { after, before, test } from 'node:test';
+import { after, afterEach, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as h from './harness.mjs';
 
@@ -9,6 +9,7 @@ before(async () => {
   robot = await h.startRobot('estop');
   browser = await h.launchBrowser();
 });
+afterEach(() => h.closePages());
 after(async () => {
   await browser?.close();
   await robot?.stop();

@@ -121,9 +121,10 @@ export async function startRobot(name, { cameraWidth = 320, cameraHeight = 240, 
   const logPath = join(ARTIFACTS, `${name}.bringup.log`);
   const log = createWriteStream(logPath);
   // Through a shell that holds the test's pipe on its stdin: when the test ends, or dies (a ctest
-  // timeout kills node), the pipe closes and the shell stops the bringup (SIGINT, then SIGKILL
-  // after 15 s), so no real-time robot outlives its test.
-  const guard = 'b="$1"; shift; "$b" "$@" & c=$!; read _; kill -INT $c 2>/dev/null; ' +
+  // timeout kills node), the pipe closes and the shell stops the bringup (SIGTERM, then SIGKILL
+  // after 15 s), so no real-time robot outlives its test. (Not SIGINT: a non-interactive shell
+  // starts its background commands with SIGINT ignored.)
+  const guard = 'b="$1"; shift; "$b" "$@" & c=$!; read _; kill -TERM $c 2>/dev/null; ' +
     '( sleep 15; kill -KILL $c 2>/dev/null ) & k=$!; wait $c; s=$?; kill $k 2>/dev/null; exit $s';
   const bringup = spawn('/bin/sh', ['-c', guard, 'guard', env('MAVI_BRINGUP'), launch, '--domain', domain],
     { stdio: ['pipe', 'pipe', 'pipe'] });
@@ -144,7 +145,9 @@ export async function startRobot(name, { cameraWidth = 320, cameraHeight = 240, 
       probeChild.stdin.end();
       const gone = (child) => new Promise((r) => (child.exitCode !== null || child.signalCode !== null ? r() : child.on('exit', r)));
       bringup.stdin.end();
+      const timer = setTimeout(() => probeChild.kill('SIGTERM'), 5000);
       await Promise.all([gone(bringup), gone(probeChild)]);
+      clearTimeout(timer);
       rmSync(dir, { recursive: true, force: true });
     },
   };
@@ -172,18 +175,30 @@ export async function startRobot(name, { cameraWidth = 320, cameraHeight = 240, 
 export async function launchBrowser() {
   return chromium.launch({
     executablePath: process.env.MAVI_CHROMIUM ?? '/usr/bin/chromium',
-    // Running as root (CI) needs --no-sandbox. The rest: no GPU here (WebGL on SwiftShader for the
-    // XR eye views), and no throttling of a page the headless browser thinks is hidden.
-    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
-      '--disable-background-timer-throttling', '--disable-renderer-backgrounding',
+    // Running as root (CI) needs --no-sandbox; no throttling of a page the headless browser thinks
+    // is hidden. Not --use-angle=swiftshader: compositing through it paints 13 fps here where the
+    // default paints 30 (and WebGL2, for the XR eye views, is there either way).
+    // --enable-unsafe-swiftshader: WebGL on the CPU (no GPU here), which Chromium no longer falls
+    // back to by itself.
+    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--disable-background-timer-throttling', '--disable-renderer-backgrounding',
       '--disable-backgrounding-occluded-windows'],
   });
+}
+
+// The browser contexts the tests opened, closed after each test whatever its outcome (a page
+// left open would keep driving).
+const contexts = new Set();
+export async function closePages() {
+  await Promise.all([...contexts].map((c) => c.close().catch(() => {})));
+  contexts.clear();
 }
 
 // Opens the page and waits for it to be connected (and, with takeControl, to drive). Console
 // errors and page errors are collected in page.problems.
 export async function openPage(browser, robot, { takeControl = true, initScript = null, url = robot.url } = {}) {
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  contexts.add(context);
+  context.on('close', () => contexts.delete(context));
   const page = await context.newPage();
   page.problems = [];
   page.on('console', (m) => {

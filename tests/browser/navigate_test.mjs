@@ -1,7 +1,7 @@
 // Browser test 3 (issue 19): a click-and-drag goal on the page's map is reached, within 0.15 m of
 // the truth. The base starts at map (1.0, 7.25) facing +x in the flat's corridor (y 6.5-8.0,
 // x 0-12: params/worlds/flat.yaml), which the lidar sees from the start.
-import { after, before, test } from 'node:test';
+import { after, afterEach, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as h from './harness.mjs';
 
@@ -10,6 +10,7 @@ before(async () => {
   robot = await h.startRobot('navigate');
   browser = await h.launchBrowser();
 });
+afterEach(() => h.closePages());
 after(async () => {
   await browser?.close();
   await robot?.stop();

@@ -1,7 +1,8 @@
 // Browser tests 1 and 5 (issue 19): the page and its video; the head from a pointer drag and from
 // the page's own WebXR code (with a test-only navigator.xr that supplies poses). One robot start.
-import { after, before, test } from 'node:test';
+import { after, afterEach, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { request } from 'node:http';
 import * as h from './harness.mjs';
 
 let robot, browser;
@@ -9,6 +10,7 @@ before(async () => {
   robot = await h.startRobot('page');
   browser = await h.launchBrowser();
 });
+afterEach(() => h.closePages());
 after(async () => {
   await browser?.close();
   await robot?.stop();
@@ -38,15 +40,25 @@ function angle(a, b) {
 }
 
 test('a wrong token is refused and the page says so', async () => {
-  const r = await fetch(`${robot.base}/ws?token=wrong`, {
-    headers: { Connection: 'Upgrade', Upgrade: 'websocket', 'Sec-WebSocket-Version': '13', 'Sec-WebSocket-Key': 'dGhlIHNhbXBsZSBub25jZQ==' },
+  const status = await new Promise((resolve, reject) => {
+    const req = request(`${robot.base}/ws?token=wrong`, {
+      headers: { Connection: 'Upgrade', Upgrade: 'websocket', 'Sec-WebSocket-Version': '13', 'Sec-WebSocket-Key': 'dGhlIHNhbXBsZSBub25jZQ==' },
+    });
+    req.on('response', (r) => {
+      r.resume();
+      resolve(r.statusCode);
+    });
+    req.on('upgrade', () => resolve(101));
+    req.on('error', reject);
+    req.end();
   });
-  assert.equal(r.status, 403);
+  assert.equal(status, 403);
   const context = await browser.newContext();
   const page = await context.newPage();
   await page.goto(`${robot.base}/?token=wrong`);
   await page.waitForFunction(() => document.querySelector('#link').textContent.includes('refused'), null, { timeout: 10000 });
   await h.screenshot(page, 'wrong_token');
+  assert.equal(await page.evaluate(() => window.mavi.socket.open), false);
   await context.close();
 });
 
@@ -116,6 +128,9 @@ function xrStandIn() {
     }
   }
   window.XRWebGLLayer = XRWebGLLayer;
+  // The device's side of an XR-compatible context (without an XR device Chromium never
+  // resolves makeXRCompatible).
+  WebGL2RenderingContext.prototype.makeXRCompatible = () => Promise.resolve();
   const views = [{ eye: 'left' }, { eye: 'right' }];
   const session = {
     ended: false,

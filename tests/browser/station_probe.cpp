@@ -13,7 +13,7 @@
 //   estop               engaged
 //   hmd/orientation     w x y z, stamp
 // Prints {"topic":"ready"} once its readers exist. Runs until SIGINT/SIGTERM, --seconds, or (when
-// stdin is a pipe) stdin closes.
+// stdin is a pipe or a socket) stdin closes.
 #include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -275,10 +275,12 @@ int main(int argc, char** argv) {
   Line("ready").print();
 
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  // When stdin is a pipe (the test's), its closing (the test ended, or died) ends the probe: no
-  // orphan left behind. Any other stdin (a terminal, /dev/null) is not watched.
+  // When stdin is a pipe or a socket (node's child_process pipes are socket pairs), its closing
+  // (the test ended, or died) ends the probe: no orphan left behind. Any other stdin (a terminal,
+  // /dev/null) is not watched.
   struct stat in_stat {};
-  const bool watch_stdin = fstat(0, &in_stat) == 0 && S_ISFIFO(in_stat.st_mode);
+  const bool watch_stdin =
+      fstat(0, &in_stat) == 0 && (S_ISFIFO(in_stat.st_mode) || S_ISSOCK(in_stat.st_mode));
   while (!g_stop && (seconds <= 0 || std::chrono::steady_clock::now() < until)) {
     pollfd in{.fd = 0, .events = POLLIN, .revents = 0};
     if (!watch_stdin) {

@@ -52,13 +52,11 @@ hosts:
     processes:
       client_main:
         standalone: true
-        threads:
-          station: {}
         components:
           - type: mavi::HeadsetView
             name: headset
-            parameters: {view_width: @VIEW_WIDTH@, view_height: @VIEW_HEIGHT@, rate_hz: @VIEW_RATE@}
+            parameters: {view_width: @VIEW_WIDTH@, view_height: @VIEW_HEIGHT@, rate_hz: @VIEW_RATE@,
+                         publish_downlink_latency: false}
           - type: mavi::OperatorStation
             name: station
             parameters: {address: 127.0.0.1, port: @PORT@, token: "@TOKEN@", web_root: "@WEB_ROOT@"}
-            thread: station

@@ -6,6 +6,10 @@ import {
 } from './frames.js';
 
 const MIN_PERIOD_S = 1 / 60; // the PTRU takes HMD samples at 60-90 Hz
+// Once the head has been moved, its orientation keeps going out at this rate while the page drives,
+// as a headset's would: the PTRU predicts from the samples' motion, and a stream that stopped
+// mid-drag would leave the head where the last velocity pointed.
+const HOLD_PERIOD_S = 1 / 30;
 // The PTRU's joint limits (params/mavi.urdf: pan ±2.8, tilt ±0.8 rad), a little inside.
 const LIMITS = { yaw: 2.7, pitch: 0.75 };
 const RAD_PER_PIXEL = 0.004;
@@ -24,7 +28,11 @@ export class Head {
     this.sent = 0;
     this.listeners = [];
     this.deviceReference = null;
+    this.moved = false;
     this.setupPointer(surface);
+    setInterval(() => {
+      if (this.moved && performance.now() / 1000 - this.lastSent >= HOLD_PERIOD_S - 0.002) this.send();
+    }, HOLD_PERIOD_S * 1000);
   }
 
   onChange(fn) {
@@ -34,6 +42,7 @@ export class Head {
   // A new head orientation (base_link), sent at most at 60 Hz; the newest one always goes out.
   set(q, source) {
     this.q = q;
+    this.moved = true;
     this.source = source;
     for (const fn of this.listeners) fn(q, source);
     const now = performance.now() / 1000;

@@ -91,7 +91,13 @@ export class XrView {
         button.hidden = !ok;
       })
       .catch(() => {});
-    button.addEventListener('click', () => (this.session ? this.session.end() : this.start()));
+    button.addEventListener('click', () => {
+      if (this.session) this.session.end();
+      else this.start().catch((e) => {
+        console.warn(`WebXR: ${e.message}`);
+        if (this.session) this.session.end();
+      });
+    });
   }
 
   async start() {
@@ -100,7 +106,8 @@ export class XrView {
     const canvas = document.createElement('canvas');
     const gl = canvas.getContext('webgl2', { xrCompatible: true });
     if (!gl) throw new Error('WebXR: no WebGL2');
-    if (gl.makeXRCompatible) await gl.makeXRCompatible();
+    // Asked for at creation; only a context that did not get it needs the (slower) call.
+    if (!gl.getContextAttributes().xrCompatible && gl.makeXRCompatible) await gl.makeXRCompatible();
     const layer = new XRWebGLLayer(session, gl);
     await session.updateRenderState({ baseLayer: layer });
     const space = await session.requestReferenceSpace('local');
