@@ -39,7 +39,7 @@ test('malformed messages are answered with an error, move nothing, and the conne
     ['unknown type', '{"type":"fly","vx":1}', 'fly'],
     ['NaN as a string', '{"type":"drive","vx":"NaN","vy":0,"wz":0}', 'drive'],
     ['NaN bare', '{"type":"drive","vx":NaN,"vy":0,"wz":0}', null],
-    ['Infinity by overflow', '{"type":"drive","vx":1e999,"vy":0,"wz":0}', 'drive'],
+    ['Infinity by overflow', '{"type":"drive","vx":1e999,"vy":0,"wz":0}', null], // not JSON to the station
     ['Infinity as a string', '{"type":"goal","x":"Infinity","y":7,"yaw":0}', 'goal'],
     ['speed out of range', '{"type":"drive","vx":5.0,"vy":0,"wz":0}', 'drive'],
     ['goal out of range', '{"type":"goal","x":5000,"y":7,"yaw":0}', 'goal'],
@@ -112,7 +112,7 @@ test('closing the tab while W is held stops the base within 0.3 s', async () => 
   await atRest();
   await focus(page);
   await page.keyboard.down('KeyW');
-  await robot.probe.waitFor('sim/ground_truth', (m) => h.speed(m) > 0.2, 5, 'the base moving');
+  await robot.probe.waitFor('sim/ground_truth', (m) => h.speed(m) > 0.15, 5, 'the base moving');
   await h.sleep(0.5);
   const closing = h.now();
   await page.close();

@@ -37,7 +37,7 @@ test('Space stops the base and the arm within 0.2 s, and they stay stopped until
   await robot.probe.waitFor('arm/status', (m) => m.state === 'moving', 5, 'the arm moving');
   await page.click('h1');
   await page.keyboard.down('KeyW');
-  await robot.probe.waitFor('sim/ground_truth', (m) => h.speed(m) > 0.2, 5, 'the base moving');
+  await robot.probe.waitFor('sim/ground_truth', (m) => h.speed(m) > 0.15, 5, 'the base moving');
   await page.keyboard.press('Space');
   const t = h.now();
   await robot.probe.waitFor('estop', (m) => m.engaged, 2, 'estop engaged on DDS');

@@ -7,7 +7,7 @@ const limits = { max_linear_speed: 0.6, max_angular_speed: 1.5, max_arm_linear_s
 
 test('the default speed stops the base within 0.3 s at locomotion deceleration', () => {
   const decel = 1.2; // m/s², locomotion's max_deceleration in x and y
-  const pipeline = 0.03; // page -> wheels
+  const pipeline = 0.1; // page -> wheels, and the servos' tail to under 1 cm/s (measured)
   assert.ok(d.DRIVE_SPEEDS.normal.linear / decel + pipeline <= 0.3);
   assert.ok(d.DRIVE_SPEEDS.normal.angular / 3.0 + pipeline <= 0.3);
   // and two seconds held move it at least 0.3 m (ramp at 0.6 m/s²)
@@ -16,8 +16,8 @@ test('the default speed stops the base within 0.3 s at locomotion deceleration',
 });
 
 test('W forward, A left, Q counter-clockwise; opposite keys cancel; Shift is faster', () => {
-  assert.deepEqual(d.driveFromKeys(new Set(['KeyW']), false, limits), { vx: 0.25, vy: 0, wz: 0 });
-  assert.deepEqual(d.driveFromKeys(new Set(['KeyA', 'KeyQ']), false, limits), { vx: 0, vy: 0.25, wz: 0.6 });
+  assert.deepEqual(d.driveFromKeys(new Set(['KeyW']), false, limits), { vx: 0.2, vy: 0, wz: 0 });
+  assert.deepEqual(d.driveFromKeys(new Set(['KeyA', 'KeyQ']), false, limits), { vx: 0, vy: 0.2, wz: 0.5 });
   assert.deepEqual(d.driveFromKeys(new Set(['KeyD', 'KeyE', 'KeyS']), true, limits), { vx: -0.5, vy: -0.5, wz: -1.2 });
   assert.deepEqual(d.driveFromKeys(new Set(['KeyW', 'KeyS']), false, limits), { vx: 0, vy: 0, wz: 0 });
   assert.equal(d.driveFromKeys(new Set(['Space', 'KeyX']), false, limits), null);
@@ -39,7 +39,7 @@ test('the gamepad moves only while the right trigger is held past half', () => {
     axes, buttons: Array.from({ length: 16 }, (_, i) => ({ value: i === 7 ? trigger : 0, pressed: i === 4 ? fast : i === 7 && trigger > 0.5 })),
   });
   assert.equal(d.fromGamepad(pad(0.3, [0, -1, 0, 0]), 'drive', limits), null);
-  assert.deepEqual(d.fromGamepad(pad(0.9, [0, -1, 0.1, 0]), 'drive', limits), { vx: 0.25, vy: -0, wz: -0 });
+  assert.deepEqual(d.fromGamepad(pad(0.9, [0, -1, 0.1, 0]), 'drive', limits), { vx: 0.2, vy: -0, wz: -0 });
   const turn = d.fromGamepad(pad(1, [0, 0, 1, 0], true), 'drive', limits);
   assert.ok(Math.abs(turn.wz + 1.2) < 1e-12);
   const jog = d.fromGamepad(pad(1, [0, 0, 0, -1]), 'jog', limits);
@@ -56,7 +56,7 @@ test('the dead zone is taken out and the rest rescaled', () => {
 test('held commands go out at 20 Hz and on change, one zero at release, then nothing', () => {
   const zero = { vx: 0, vy: 0, wz: 0 };
   const s = new d.DeadManSender(zero);
-  const w = { vx: 0.25, vy: 0, wz: 0 };
+  const w = { vx: 0.2, vy: 0, wz: 0 };
   const sent = [];
   for (let t = 0; t <= 1.0001; t += 0.01) {
     const cmd = t < 0.5 ? w : t < 0.7 ? { ...w, wz: 0.6 } : null;

@@ -3,14 +3,16 @@
 //
 // Speeds. Locomotion decelerates at 1.2 m/s² in x and y and 3.0 rad/s² in yaw (max_deceleration
 // in components/locomotion/component/locomotion_component.cpp), so from v the base needs v / 1.2 s
-// to stop. The operator must be able to stop within 0.3 s of letting go; about 30 ms of that goes
-// to the page's zero reaching the wheels (socket, station, collision monitor, the 100 Hz loop and
-// the servos), which leaves 0.27 s of braking: v <= 0.32 m/s. The default is 0.25 m/s (0.21 s of
-// braking) and 0.6 rad/s (0.2 s); Shift doubles both for open floor (0.42 s to stop: said beside
-// the keys on the page). Two seconds held at 0.25 m/s, with the 0.6 m/s² ramp up (0.42 s, 5 cm),
-// cover 0.45 m.
+// of ramp to stop. The operator must be able to stop within 0.3 s of letting go. Measured on the
+// simulated robot (tests/browser/drive_test.mjs), the rest is about 0.1 s: ~30 ms for the page's
+// zero to reach the wheels (socket, station, collision monitor, the 100 Hz loop) and ~70 ms of
+// the servos' lag (a 50 ms first-order tail) until the base is under 1 cm/s. That leaves 0.2 s of
+// ramp: v <= 0.24 m/s. The default is 0.2 m/s (0.17 s of ramp, ~0.27 s to rest) and 0.5 rad/s
+// (0.17 s); Shift goes to 0.5 m/s and 1.2 rad/s for open floor (~0.5 s to rest: said beside the
+// keys on the page). Two seconds held at 0.2 m/s, with the 0.6 m/s² ramp up (0.33 s, 3 cm),
+// cover 0.36 m.
 export const DRIVE_SPEEDS = {
-  normal: { linear: 0.25, angular: 0.6 },
+  normal: { linear: 0.2, angular: 0.5 },
   fast: { linear: 0.5, angular: 1.2 },
 };
 export const JOG_SPEEDS = { linear: 0.05, angular: 0.3 };
