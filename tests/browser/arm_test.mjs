@@ -70,7 +70,8 @@ test('closing the gripper on the object shows the grasp', async () => {
   console.log(`gripper: ${grasp.state}, ${(grasp.object_width * 1000).toFixed(1)} mm, ${grasp.force.toFixed(1)} N`);
   await page.waitForSelector('[data-gripper=gripper].grasped', { timeout: 5000 });
   const text = await page.textContent('[data-gripper=gripper] .gripper-state');
-  assert.match(text, /holding 4\d mm/);
+  const held = text.match(/holding (\d+) mm/);
+  assert.ok(held && Math.abs(Number(held[1]) - 40) <= 3, `the page says '${text}'`);
   await page.waitForFunction(() => window.mavi.haptics.last && window.mavi.haptics.last.cue === 'grasp', null, { timeout: 5000 });
   await h.screenshot(page, 'grasp');
   assert.deepEqual(page.problems, []);
