@@ -48,18 +48,23 @@ test('a pose goal from the form is reached by the true arm', async () => {
   assert.equal(await page.evaluate(() => document.querySelector('#arm-progress').value), 1);
 });
 
-test('jog mode moves the tool up while R is held', async () => {
+test('jog mode moves the tool to the right while D is held', async () => {
+  // Sideways: the shoulder and the elbow (the lift, which up and down would use, accelerates at
+  // 0.02 m/s² only: params/arm.yaml).
   const start = robot.probe.latest('sim/arm_joints').tool;
   await page.check('#arm-jog');
   await page.click('h1');
-  await page.keyboard.down('KeyR');
+  const t0 = h.now();
+  await page.keyboard.down('KeyD');
   await h.sleep(1);
-  await page.keyboard.up('KeyR');
+  await page.keyboard.up('KeyD');
   await h.sleep(0.5);
   const end = robot.probe.latest('sim/arm_joints').tool;
-  console.log(`jog: tool z ${start.z.toFixed(3)} -> ${end.z.toFixed(3)}`);
-  assert.ok(end.z - start.z > 0.02, `the tool rose ${end.z - start.z} m`);
-  assert.ok(Math.hypot(end.x - start.x, end.y - start.y) < 0.01);
+  console.log(`jog: tool y ${start.y.toFixed(3)} -> ${end.y.toFixed(3)}, z ${start.z.toFixed(3)} -> ${end.z.toFixed(3)}`);
+  assert.ok(start.y - end.y > 0.02, `the tool went ${start.y - end.y} m to the right`);
+  assert.ok(Math.abs(end.x - start.x) < 0.01 && Math.abs(end.z - start.z) < 0.01);
+  // The base stayed: the keys jogged the arm, not the wheels.
+  assert.deepEqual(robot.probe.since('cmd_vel/teleop', t0).filter((m) => m.vy !== 0), []);
   await page.uncheck('#arm-jog');
 });
 
