@@ -43,7 +43,9 @@ test('a goal pressed and dragged on the map is reached within 0.15 m of the trut
     window.mavi.map.userMoved = true;
     window.mavi.map.dirty();
   });
-  const goal = { x: 3.5, y: 7.1, yaw: 0.5 };
+  // The heading a little off the corridor's axis (0.66 x 0.60 m footprint, 1.5 m corridor: 0.5 rad would
+  // touch its walls).
+  const goal = { x: 3.5, y: 7.25, yaw: 0.2 };
   const [px, py] = await clientPoint(page, goal.x, goal.y);
   const [dx, dy] = await clientPoint(page, goal.x + Math.cos(goal.yaw), goal.y + Math.sin(goal.yaw));
   await page.mouse.move(px, py);

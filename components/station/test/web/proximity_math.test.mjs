@@ -22,12 +22,12 @@ test('sector 0 is drawn up the screen (forward), sector 3 to the left (base_link
 });
 
 test('near is red, far is green, no reading is grey', () => {
-  assert.equal(p.sectorColour(0.1), 'hsl(0, 85%, 45%)');
+  assert.equal(p.sectorColour(0.02), 'hsl(0, 85%, 45%)');
   assert.equal(p.sectorColour(5), 'hsl(120, 85%, 45%)');
-  assert.equal(p.sectorColour((0.35 + 1.5) / 2), 'hsl(60, 85%, 45%)');
+  assert.equal(p.sectorColour((p.NEAR_M + p.FAR_M) / 2), 'hsl(60, 85%, 45%)');
   assert.equal(p.sectorColour(null), 'hsl(0, 0%, 55%)');
   assert.equal(p.sectorColour(NaN), 'hsl(0, 0%, 55%)');
-  assert.ok(p.sectorFill(0.2) > p.sectorFill(1.0));
+  assert.ok(p.sectorFill(0.1) > p.sectorFill(0.5));
 });
 
 test('the monitor state in words', () => {

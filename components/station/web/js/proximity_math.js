@@ -19,17 +19,20 @@ export function sectorArc(k) {
   return { start: canvasAngle(theta + SECTOR_WIDTH / 2), end: canvasAngle(theta - SECTOR_WIDTH / 2) };
 }
 
-// Colour by distance: red at or below `near` (m), through orange and yellow, green at or beyond
-// `far`; grey for no reading (null: nothing seen in that sector). Hue runs 0 (red) -> 120 (green)
-// linearly in distance between near and far.
-export function sectorColour(distance, near = 0.35, far = 1.5) {
+// Colour by distance (from the robot's footprint, as the station measures it): red at or below
+// `near` (m; the collision monitor stops 0.05 m short), through orange (it slows within 0.15 m)
+// and yellow, green at or beyond `far`; grey for no reading (null: nothing seen in that sector).
+// Hue runs 0 (red) -> 120 (green) linearly in distance between near and far.
+export const NEAR_M = 0.05;
+export const FAR_M = 0.6;
+export function sectorColour(distance, near = NEAR_M, far = FAR_M) {
   if (distance === null || distance === undefined || !Number.isFinite(distance)) return 'hsl(0, 0%, 55%)';
   const t = Math.max(0, Math.min(1, (distance - near) / (far - near)));
   return `hsl(${Math.round(120 * t)}, 85%, 45%)`;
 }
 
 // How full the sector is drawn (the nearer, the fuller): 1 at `near`, 0.25 at `far` and beyond.
-export function sectorFill(distance, near = 0.35, far = 1.5) {
+export function sectorFill(distance, near = NEAR_M, far = FAR_M) {
   if (distance === null || distance === undefined || !Number.isFinite(distance)) return 0.25;
   const t = Math.max(0, Math.min(1, (distance - near) / (far - near)));
   return 1 - 0.75 * t;
