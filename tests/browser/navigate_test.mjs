@@ -29,13 +29,33 @@ async function clientPoint(page, x, y) {
 test('a goal pressed and dragged on the map is reached within 0.15 m of the truth', async () => {
   const page = await h.openPage(browser, robot);
   await page.waitForFunction(() => window.mavi.map.map !== null && window.mavi.map.pose !== null, null, { timeout: 30000 });
+  // Facing back down the corridor (a click without a drag would face away from the robot, yaw 0);
+  // off the corridor's axis the 0.66 x 0.60 m footprint comes within the navigator's margin of
+  // its walls (0.2 rad did at 3.2 m).
+  const goal = { x: 2.9, y: 7.25, yaw: Math.PI };
   // Standing still, the lidar's beams fan out along the corridor with unseen cells between them,
-  // and the planner plans only through seen space (README, Navigation): drive a little first.
+  // and the planner plans only through seen space (README, Navigation): drive (W, a second at a
+  // time) until the page's map has seen the square around the goal.
+  const seen = () => page.evaluate(([gx, gy]) => {
+    const m = window.mavi.map.map;
+    for (let x = gx - 0.4; x <= gx + 0.4; x += m.resolution)
+      for (let y = gy - 0.4; y <= gy + 0.4; y += m.resolution) {
+        const u = Math.floor((x - m.origin[0]) / m.resolution), v = Math.floor((y - m.origin[1]) / m.resolution);
+        if (u < 0 || v < 0 || u >= m.width || v >= m.height) return false;
+        const c = m.cells[v * m.width + u];
+        if (c < 0 || c > 50) return false;
+      }
+    return true;
+  }, [goal.x, goal.y]);
   await page.click('h1');
-  await page.keyboard.down('KeyW');
-  await h.sleep(2);
-  await page.keyboard.up('KeyW');
-  await h.sleep(1.5);
+  for (let i = 0; i < 6 && !(await seen()); ++i) {
+    await page.keyboard.down('KeyW');
+    await h.sleep(1);
+    await page.keyboard.up('KeyW');
+    await h.sleep(1.5); // the next map (the mapping publishes it every second or so)
+  }
+  assert.ok(await seen(), 'the map has not seen the goal');
+  console.log(`driven to x = ${robot.probe.latest('sim/ground_truth').x.toFixed(2)} before the goal`);
   // Zoom in on the corridor so that a pixel is a couple of centimetres.
   await page.evaluate(() => {
     const v = window.mavi.map.view;
@@ -43,9 +63,6 @@ test('a goal pressed and dragged on the map is reached within 0.15 m of the trut
     window.mavi.map.userMoved = true;
     window.mavi.map.dirty();
   });
-  // The heading a little off the corridor's axis (0.66 x 0.60 m footprint, 1.5 m corridor: 0.5 rad would
-  // touch its walls).
-  const goal = { x: 3.5, y: 7.25, yaw: 0.2 };
   const [px, py] = await clientPoint(page, goal.x, goal.y);
   const [dx, dy] = await clientPoint(page, goal.x + Math.cos(goal.yaw), goal.y + Math.sin(goal.yaw));
   await page.mouse.move(px, py);
@@ -59,7 +76,7 @@ test('a goal pressed and dragged on the map is reached within 0.15 m of the trut
   const sent = await page.evaluate(() => window.mavi.map.goal);
   console.log(`goal from the drag: ${JSON.stringify(sent)}`);
   assert.ok(Math.hypot(sent.x - goal.x, sent.y - goal.y) < 0.05, 'the press is the position');
-  assert.ok(Math.abs(sent.yaw - goal.yaw) < 0.05, 'the drag is the heading');
+  assert.ok(Math.abs(Math.atan2(Math.sin(sent.yaw - goal.yaw), Math.cos(sent.yaw - goal.yaw))) < 0.05, 'the drag is the heading');
   await page.waitForFunction(() => window.mavi.nav && /reached|failed|aborted|cancelled/.test(window.mavi.nav.status), null, { timeout: 90000 });
   const status = await page.evaluate(() => window.mavi.nav.status);
   const at = robot.probe.latest('sim/ground_truth');
