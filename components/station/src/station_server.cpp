@@ -1,5 +1,7 @@
 #include "mavi/station/station_server.hpp"
 
+#include <pthread.h>
+
 #include <atomic>
 #include <utility>  // before Asio: 1.74's awaitable.hpp uses std::exchange unincluded
 
@@ -363,6 +365,11 @@ StationServer::StationServer(ServerOptions options, ServerHandlers handlers)
     : impl_(std::make_unique<Impl>(std::move(options), std::move(handlers))) {
   if (impl_->options.token.empty())
     throw std::invalid_argument("the station's server needs a token");
+  beast::error_code ec;
+  asio::ip::make_address(impl_->options.address, ec);
+  if (ec)
+    throw std::invalid_argument("address '" + impl_->options.address +
+                                "' is no IP address (127.0.0.1, 0.0.0.0, ::1, ...)");
 }
 
 StationServer::~StationServer() { stop(); }
@@ -370,8 +377,7 @@ StationServer::~StationServer() { stop(); }
 void StationServer::start() {
   if (impl_->running) return;
   beast::error_code ec;
-  const auto address = asio::ip::make_address(impl_->options.address, ec);
-  if (ec) throw std::runtime_error("address '" + impl_->options.address + "' is no IP address");
+  const auto address = asio::ip::make_address(impl_->options.address);  // checked when built
   const tcp::endpoint endpoint(address, impl_->options.port);
   tcp::acceptor acceptor(impl_->ioc);
   acceptor.open(endpoint.protocol(), ec);
@@ -386,6 +392,8 @@ void StationServer::start() {
   impl_->do_accept();
   impl_->running = true;
   impl_->thread = std::thread([this] { impl_->ioc.run(); });
+  pthread_setname_np(impl_->thread.native_handle(),
+                     impl_->options.thread_name.substr(0, 15).c_str());
 }
 
 void StationServer::stop() {
