@@ -85,6 +85,11 @@ test('a goal pressed and dragged on the map is reached within 0.15 m of the trut
   assert.match(status, /reached/);
   assert.ok(off <= 0.15, `${off} m from the goal`);
   await h.screenshot(page, 'goal_reached');
+  // The README's picture (docs/station.jpg is one of these): the page after the goal, smaller, as
+  // a JPEG.
+  await page.setViewportSize({ width: 1200, height: 760 });
+  await h.sleep(1);
+  await page.screenshot({ path: `${h.ARTIFACTS}/station_readme.jpg`, type: 'jpeg', quality: 70 });
   assert.deepEqual(page.problems, []);
   await page.context().close();
 });

@@ -81,10 +81,6 @@ test('the page loads with no console error and shows moving video at 25 fps or m
   assert.ok((await page.evaluate(canvasSpread)).sd > 5);
   await page.waitForFunction(() => document.querySelector('#state-devices').children.length > 0, null, { timeout: 10000 });
   await h.screenshot(page, 'station_page');
-  // The README's picture (docs/station.jpg is one of these): smaller, as a JPEG.
-  await page.setViewportSize({ width: 1200, height: 760 });
-  await h.sleep(0.5);
-  await page.screenshot({ path: `${h.ARTIFACTS}/station_page_small.jpg`, type: 'jpeg', quality: 70 });
   assert.deepEqual(page.problems, []);
   await page.context().close();
 });
