@@ -1,6 +1,7 @@
-// Browser test 4 (issue 19): a pose goal from the page's form is reached; jogging moves the tool;
-// closing the gripper on the simulator's object (gripper_objects in station_sim.yaml: 4 cm in
-// `gripper`) shows the grasp on the page. One robot start.
+// Browser test 4 (issue 19): a pose goal from the page's form is reached; jogging moves the tool
+// (keys, and a stand-in gamepad's stick with its trigger as the dead-man); closing the gripper on
+// the simulator's object (gripper_objects in station_sim.yaml: 4 cm in `gripper`) shows the grasp
+// on the page and rumbles the gamepad. One robot start.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as h from './harness.mjs';
@@ -9,8 +10,26 @@ let robot, browser, page;
 before(async () => {
   robot = await h.startRobot('arm');
   browser = await h.launchBrowser();
-  page = await h.openPage(browser, robot);
+  page = await h.openPage(browser, robot, { initScript: gamepadStandIn });
 });
+
+// A gamepad in the standard mapping whose dual-rumble actuator records what it is asked to play,
+// and whose sticks and trigger the test sets (window.__pad): the Gamepad API as the page sees it.
+function gamepadStandIn() {
+  const buttons = Array.from({ length: 17 }, () => ({ pressed: false, touched: false, value: 0 }));
+  window.__rumbles = [];
+  window.__pad = {
+    id: 'test pad', index: 0, connected: true, mapping: 'standard', timestamp: 0, axes: [0, 0, 0, 0], buttons,
+    vibrationActuator: {
+      type: 'dual-rumble',
+      playEffect(type, params) {
+        window.__rumbles.push({ type, ...params });
+        return Promise.resolve('complete');
+      },
+    },
+  };
+  navigator.getGamepads = () => [window.__pad, null, null, null];
+}
 after(async () => {
   await browser?.close();
   await robot?.stop();
@@ -68,6 +87,25 @@ test('jog mode moves the tool to the right while D is held', async () => {
   await page.uncheck('#arm-jog');
 });
 
+test('the gamepad jogs the arm only while its right trigger is held', async () => {
+  await page.check('#arm-jog');
+  const start = robot.probe.latest('sim/arm_joints').tool;
+  // Left stick forward, trigger up: nothing.
+  await page.evaluate(() => { window.__pad.axes[1] = -1; });
+  await h.sleep(0.7);
+  const idle = robot.probe.latest('sim/arm_joints').tool;
+  assert.ok(Math.hypot(idle.x - start.x, idle.y - start.y) < 0.002, 'moved without the trigger');
+  // Trigger held for 1 s: the tool goes forward.
+  await page.evaluate(() => { const b = window.__pad.buttons[7]; b.pressed = true; b.value = 1; });
+  await h.sleep(1);
+  await page.evaluate(() => { const b = window.__pad.buttons[7]; b.pressed = false; b.value = 0; window.__pad.axes[1] = 0; });
+  await h.sleep(0.5);
+  const end = robot.probe.latest('sim/arm_joints').tool;
+  console.log(`gamepad jog: tool x ${start.x.toFixed(3)} -> ${end.x.toFixed(3)}`);
+  assert.ok(end.x - start.x > 0.02, `the tool went ${end.x - start.x} m forward`);
+  await page.uncheck('#arm-jog');
+});
+
 test('closing the gripper on the object shows the grasp', async () => {
   await page.fill('[data-gripper=gripper] input[type=range]', '15');
   await page.click('[data-gripper=gripper] .close');
@@ -78,6 +116,11 @@ test('closing the gripper on the object shows the grasp', async () => {
   const held = text.match(/holding (\d+) mm/);
   assert.ok(held && Math.abs(Number(held[1]) - 40) <= 3, `the page says '${text}'`);
   await page.waitForFunction(() => window.mavi.haptics.last && window.mavi.haptics.last.cue === 'grasp', null, { timeout: 5000 });
+  // The same cue on the gamepad: a dual rumble of the weak motor.
+  const rumble = await page.evaluate(() => window.__rumbles.at(-1));
+  console.log(`rumble: ${JSON.stringify(rumble)}`);
+  assert.equal(rumble.type, 'dual-rumble');
+  assert.ok(rumble.weakMagnitude > 0 && rumble.duration > 0);
   await h.screenshot(page, 'grasp');
   assert.deepEqual(page.problems, []);
 });

@@ -11,7 +11,11 @@ import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { createInterface } from 'node:readline';
-import { chromium } from 'playwright-core';
+
+// playwright-core from tests/browser/node_modules (scripts/install-deps.sh runs npm ci there).
+const { chromium } = await import('playwright-core').catch((e) => {
+  throw new Error(`playwright-core is not installed in tests/browser (bash scripts/install-deps.sh): ${e.message}`);
+});
 
 const env = (name, fallback) => {
   const v = process.env[name] ?? fallback;
