@@ -19,13 +19,22 @@ export class Control {
     socket.on('welcome', (m) => {
       this.you = m.client;
     });
+    // The first page takes control: on the first control state after each (re)connect, a page
+    // asks for it if nobody drives (a driver whose link blinked gets it back if it is still free).
+    // After that only the buttons ask: a page never grabs control that another just released.
+    this.takeOnConnect = true;
     socket.on('control', (m) => {
+      if (this.takeOnConnect) {
+        this.takeOnConnect = false;
+        if (m.driver === null) socket.send({ type: 'control', action: 'take' });
+      }
       this.you = m.you;
       this.driver = m.driver;
       this.clients = m.clients;
       this.update();
     });
     socket.onState((state) => {
+      if (state === 'open') this.takeOnConnect = true;
       if (state !== 'open') {
         this.driver = null;
         this.update();
