@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 
 namespace mavi::station {
 namespace {
@@ -27,6 +28,10 @@ struct Refused {
   std::optional<std::string> for_type;
   std::string reason_part;  // a piece of the reason
 };
+
+// What gtest shows of a case (in lists, too) instead of the struct's bytes; a failure shows the
+// text itself.
+void PrintTo(const Refused& r, std::ostream* os) { *os << "refused: " << r.reason_part; }
 
 class Refusals : public ::testing::TestWithParam<Refused> {};
 
@@ -117,7 +122,13 @@ const Refused kRefused[] = {
     {"{\"type\":\"control\",\"action\":\"take\",\"to\":2}", "control", "hand_over only"},
 };
 
-INSTANTIATE_TEST_SUITE_P(PageToStation, Refusals, ::testing::ValuesIn(kRefused));
+// Named by row and the type refused (gtest would name them by their bytes, pointers included: a
+// different test name in every build).
+INSTANTIATE_TEST_SUITE_P(PageToStation, Refusals, ::testing::ValuesIn(kRefused),
+                         [](const ::testing::TestParamInfo<Refused>& info) {
+                           return "Row" + std::to_string(info.index) + "_" +
+                                  info.param.for_type.value_or("untyped");
+                         });
 
 TEST(ControlMessage, AFrameOver64KiBIsRefusedUnparsed) {
   std::string text = "{\"type\":\"cancel\"}";
