@@ -140,9 +140,12 @@ class OperatorStationTest : public ::testing::Test {
     }
     return out;
   }
+  // Takes control, and waits for the state that says so: the page may still hold earlier control
+  // states (one per page that connected), and a take still in flight could lose to another page's.
   void take(WsClient& page) {
     page.send_text(R"({"type":"control","action":"take"})");
-    ASSERT_TRUE(next(page, "control"));
+    ASSERT_TRUE(
+        next_where(page, "control", [](const json& m) { return m.at("driver") == m.at("you"); }));
   }
 
   std::filesystem::path dir_;
