@@ -205,12 +205,7 @@ CollisionMonitorComponent::CollisionMonitorComponent(ComponentContext& context)
       sources_(locomotion::load_command_sources(
           find_params_file(params().get<std::string>("sources_file"), "sources_file"))),
       params_([&] {
-        const robot::Footprint& f = description_.footprint();
-        if (!(f.half_length > 0 && f.half_width > 0))
-          throw std::invalid_argument(urdf_file_ +
-                                      ": no footprint (base_link has no collision box)");
-        CollisionMonitorParams m;
-        m.half_length = f.half_length, m.half_width = f.half_width;
+        CollisionMonitorParams m = footprint_params(description_.footprint(), urdf_file_);
         m.stop_margin = params().get<double>("stop_margin");
         m.slow_margin = params().get<double>("slow_margin");
         m.slow_factor = params().get<double>("slow_factor");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace mavi::collision_monitor {
 
@@ -89,6 +90,15 @@ MonitorResult check_command(const CollisionMonitorParams& params, const Obstacle
     return r;
   }
   return monitor_command(params, sensors.points(now), command);
+}
+
+CollisionMonitorParams footprint_params(const robot::Footprint& f, const std::string& urdf_file) {
+  if (!(f.half_length > 0 && f.half_width > 0))
+    throw std::invalid_argument(urdf_file + ": no footprint (base_link has no collision box)");
+  CollisionMonitorParams m;
+  m.half_length = f.half_length;
+  m.half_width = f.half_width;
+  return m;
 }
 
 }  // namespace mavi::collision_monitor

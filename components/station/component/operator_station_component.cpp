@@ -57,14 +57,8 @@ OperatorStationComponent::OperatorStationComponent(ComponentContext& context)
       web_root_(find_web_root(params().get<std::string>("web_root"))),
       description_(robot::RobotDescription::load(
           find_params_file(params().get<std::string>("urdf_file"), "urdf_file"))),
-      footprint_([&] {
-        collision_monitor::CollisionMonitorParams f;
-        if (description_.footprint().half_length > 0) {
-          f.half_length = description_.footprint().half_length;
-          f.half_width = description_.footprint().half_width;
-        }
-        return f;
-      }()),
+      footprint_(collision_monitor::footprint_params(description_.footprint(),
+                                                     params().get<std::string>("urdf_file"))),
       sensors_({}, footprint_, description_.numbered_mounts("ultrasonic_")),
       haptics_(HapticParams{.contact_force_n = params().get<double>("contact_force_n")}),
       drive_watchdog_(params().get<double>("command_timeout_s")),

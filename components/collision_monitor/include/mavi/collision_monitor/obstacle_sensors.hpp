@@ -75,4 +75,10 @@ class ObstacleSensors {
 MonitorResult check_command(const CollisionMonitorParams& params, const ObstacleSensors& sensors,
                             const Twist2D& command, double now);
 
+// Params whose footprint is the robot description's (its one owner), the rest at their defaults.
+// No footprint (base_link has no collision box) is std::invalid_argument naming `urdf_file`:
+// distances to an invented footprint would look right and be wrong.
+CollisionMonitorParams footprint_params(const robot::Footprint& footprint,
+                                        const std::string& urdf_file);
+
 }  // namespace mavi::collision_monitor
