@@ -50,7 +50,8 @@ target_link_libraries(mavi_station PUBLIC mavi_station_server mavi_runtime mavi_
   PRIVATE mavi_station_core mavi_jpeg mavi_geometry mavi_robot_description mavi_transform_tree
   nlohmann_json::nlohmann_json)
 
-mavi_add_test(operator_station_component_test SOURCES test/operator_station_component_test.cpp
+mavi_add_test(operator_station_component_test SOURCES test/operator_station_commands_test.cpp
+  test/operator_station_feeds_test.cpp
   LIBS "$<LINK_LIBRARY:WHOLE_ARCHIVE,mavi_station>" mavi_station_test_client
   mavi_robot_description nlohmann_json::nlohmann_json)
 
