@@ -44,7 +44,8 @@ mavi_add_test(planner_test SOURCES test/distance_transform_test.cpp test/plannin
   test/grid_reference_test.cpp test/planner_test.cpp test/path_blocking_test.cpp LIBS mavi_planner_core mavi_planner_floor_plan PROCESSORS 1)
 
 # mavi::Navigator (link whole): goal_pose to cmd_vel/navigation.
-add_library(mavi_navigator STATIC component/navigator_component.cpp)
+add_library(mavi_navigator STATIC component/navigator_component.cpp component/navigator_planning.cpp
+  component/navigator_following.cpp)
 target_compile_options(mavi_navigator PRIVATE ${MAVI_WARNINGS})
 target_include_directories(mavi_navigator PUBLIC include)
 target_link_libraries(mavi_navigator PUBLIC mavi_planner_core mavi_motion_control mavi_runtime mavi_msgs mavi_geometry
